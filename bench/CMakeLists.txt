@@ -1,0 +1,1 @@
+# Benchmarks: added by the modules that have them.

@@ -1,0 +1,24 @@
+# Helpers that keep every module's CMakeLists short.
+
+# shaker_module(NAME SOURCES... DEPS ...): a static library shaker_<NAME> whose headers are
+# included as "<module>/<file>.h" from engine/.
+function(shaker_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(shaker_${name} STATIC ${M_SOURCES})
+  target_include_directories(shaker_${name} PUBLIC ${PROJECT_SOURCE_DIR}/engine)
+  target_link_libraries(shaker_${name} PUBLIC ${M_DEPS})
+  set_target_properties(shaker_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+# shaker_test(NAME SOURCES... DEPS ...): a GoogleTest binary registered test-by-test with CTest.
+function(shaker_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;DEPS;PROPERTIES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    SHAKER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SHAKER_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    SHAKER_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  include(GoogleTest)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${T_PROPERTIES})
+endfunction()

@@ -1,0 +1,11 @@
+# One folder per module of architecture.md, in dependency order.
+add_subdirectory(core)
+add_subdirectory(skeleton)
+add_subdirectory(clip)
+add_subdirectory(style)
+
+# Everything the app links: every module library.
+add_library(shaker_engine INTERFACE)
+target_link_libraries(shaker_engine INTERFACE shaker_clip shaker_skeleton shaker_core)
+
+add_subdirectory(app)

@@ -1,0 +1,16 @@
+#include <ostream>
+#include <span>
+#include <string>
+
+#include "core/error.h"
+#include "skeleton/humanoid.h"
+
+namespace shaker::app {
+
+int run_skeleton(std::span<const std::string> args, std::ostream& out, std::ostream&) {
+  if (!args.empty()) throw Error("unexpected argument '" + args[0] + "' (shaker skeleton takes none)");
+  out << humanoid_table();
+  return 0;
+}
+
+}  // namespace shaker::app

@@ -1,0 +1,43 @@
+// Clip-primitive from sampled frames (thesis 4.3.1, A.2): motion capture or a recorded
+// final-cut. Rotations are stored compactly as exponential maps and evaluated by slerp between
+// the two surrounding frames; the root translation is interpolated linearly.
+#pragma once
+
+#include <vector>
+
+#include "clip/clip.h"
+
+namespace shaker {
+
+struct SampledFrames {
+  double fps = 30.0;
+  double start = 0.0;  // time of frame 0, seconds
+  int frame_count = 0;
+  GroupSet groups = 0;            // groups the frames define
+  std::vector<Vec3> root;         // frame_count root translations
+  std::vector<Vec3> rotations;    // frame_count * bodypart_count rotation vectors, frame-major
+};
+
+class SampledPrimitive final : public Clip {
+ public:
+  // Validates sizes, a positive finite frame rate, at least one frame, finite values and groups
+  // known to the model; throws shaker::Error otherwise.
+  SampledPrimitive(const CharacterModel& model, SampledFrames frames);
+
+  TimeInterval interval() const override;
+  GroupSet defined_groups(double) const override { return frames_.groups; }
+  void evaluate(double t, GroupSet groups, Pose& out, const BelowLevels* below) const override;
+  Quat rotation(int bodypart, double t, const BelowLevels* below) const override;
+  Vec3 translation(double t, const BelowLevels* below) const override;
+
+  const SampledFrames& frames() const { return frames_; }
+  double frame_time(int frame) const { return frames_.start + frame / frames_.fps; }
+
+ private:
+  // Frame index and fraction of t, clamped to the frames.
+  void locate(double t, int& i, double& f) const;
+
+  SampledFrames frames_;
+};
+
+}  // namespace shaker

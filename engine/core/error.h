@@ -1,0 +1,43 @@
+// Errors that carry where bad input came from. Everything below app reports problems by
+// throwing shaker::Error; app prints what() and exits non-zero.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace shaker {
+
+// A place in a text input; line and column count from 1, 0 means unknown.
+struct SourceLocation {
+  std::string file;
+  int line = 0;
+  int column = 0;
+
+  // "file:line:column", dropping the parts that are unknown.
+  std::string str() const;
+};
+
+class Error : public std::runtime_error {
+ public:
+  explicit Error(const std::string& message) : std::runtime_error(message) {}
+  Error(const SourceLocation& where, const std::string& message)
+      : std::runtime_error(where.str() + ": " + message), where_(where) {}
+
+  const SourceLocation& where() const { return where_; }
+
+ private:
+  SourceLocation where_;
+};
+
+// The candidate closest to `name` by edit distance (case-insensitive), or "" when none is
+// close enough to be a plausible typo.
+std::string closest_name(std::string_view name,
+                         const std::vector<std::string>& candidates);
+
+// ", did you mean 'X'?" or "" — the suffix every "unknown name" message uses.
+std::string did_you_mean(std::string_view name,
+                         const std::vector<std::string>& candidates);
+
+}  // namespace shaker

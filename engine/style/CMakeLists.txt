@@ -1,0 +1,1 @@
+# The style module (style files: data model, parser, validator, writer). See engine/README.md.

@@ -1,0 +1,5 @@
+add_subdirectory(core)
+add_subdirectory(skeleton)
+add_subdirectory(clip)
+add_subdirectory(style)
+add_subdirectory(app)
