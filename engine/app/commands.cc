@@ -13,11 +13,13 @@ namespace {
 
 const Command kCommands[] = {
     {"skeleton", "print the canonical humanoid in the humanoid.tsv layout",
-     "usage: shaker skeleton\n\nPrints the project's definition of the canonical humanoid (21 bodyparts, 7\n"
+     "usage: shaker skeleton\n\nPrints the project's definition of the canonical humanoid (21 "
+     "bodyparts, 7\n"
      "bodypart-groups, 49 DOFs) in the tab-separated layout of shared/design/humanoid.tsv.\n",
      run_skeleton},
     {"demo", "synthesise a short motion from the clip language and print what it made",
-     "usage: shaker demo\n\nBuilds a small clip expression on the canonical humanoid, evaluates it at 30 fps\n"
+     "usage: shaker demo\n\nBuilds a small clip expression on the canonical humanoid, evaluates it "
+     "at 30 fps\n"
      "and prints a summary of the motion (the main job until scenes land).\n",
      run_demo},
 };

@@ -8,7 +8,8 @@
 namespace shaker::app {
 
 int run_skeleton(std::span<const std::string> args, std::ostream& out, std::ostream&) {
-  if (!args.empty()) throw Error("unexpected argument '" + args[0] + "' (shaker skeleton takes none)");
+  if (!args.empty())
+    throw Error("unexpected argument '" + args[0] + "' (shaker skeleton takes none)");
   out << humanoid_table();
   return 0;
 }

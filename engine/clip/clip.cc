@@ -55,7 +55,8 @@ void Clip::require_groups(GroupSet groups, GroupSet defined, double t) const {
   for (int g = 0; g < model().group_count(); ++g) {
     if (has_group(missing, g)) names += (names.empty() ? "" : ", ") + model().group_name(g);
   }
-  throw Error("clip does not define bodypart-group(s) " + names + " at t=" + std::to_string(t) + " s");
+  throw Error("clip does not define bodypart-group(s) " + names + " at t=" + std::to_string(t) +
+              " s");
 }
 
 }  // namespace shaker

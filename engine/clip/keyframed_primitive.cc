@@ -38,7 +38,8 @@ KeyframedPrimitive::KeyframedPrimitive(const CharacterModel& model, KeyframedCur
     hi = std::max(hi, t.back());
   };
   const TranslationKeys& r = curves_.root;
-  if (r.times.size() != r.values.size()) throw Error("keyframed clip: root times and values differ in count");
+  if (r.times.size() != r.values.size())
+    throw Error("keyframed clip: root times and values differ in count");
   check_times(r.times, "the root translation");
   for (const Vec3& v : r.values) {
     if (!is_finite(v)) throw Error("keyframed clip: non-finite root translation");
@@ -51,7 +52,8 @@ KeyframedPrimitive::KeyframedPrimitive(const CharacterModel& model, KeyframedCur
   for (int b = 0; b < n; ++b) {
     RotationKeys& k = curves_.rotations[b];
     const std::string& name = model.bodypart(b).name;
-    if (k.times.size() != k.values.size()) throw Error("keyframed clip: " + name + " times and values differ in count");
+    if (k.times.size() != k.values.size())
+      throw Error("keyframed clip: " + name + " times and values differ in count");
     check_times(k.times, name);
     for (const Quat& q : k.values) {
       if (!is_finite(q) || std::fabs(glm::length(q) - 1.0) > 1e-6) {

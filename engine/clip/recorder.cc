@@ -22,11 +22,13 @@ FrameRecorder::FrameRecorder(const CharacterModel& model, double fps, double sta
 
 void FrameRecorder::record(int frame, const Pose& pose) {
   if (frame < 0 || frame >= frames_.frame_count) {
-    throw Error("recorder: frame " + std::to_string(frame) + " outside 0.." + std::to_string(frames_.frame_count - 1));
+    throw Error("recorder: frame " + std::to_string(frame) + " outside 0.." +
+                std::to_string(frames_.frame_count - 1));
   }
   const int n = model_->bodypart_count();
   frames_.root[frame] = pose.root;
-  for (int b = 0; b < n; ++b) frames_.rotations[size_t(frame) * n + b] = quat_log(pose.rotations[b]);
+  for (int b = 0; b < n; ++b)
+    frames_.rotations[size_t(frame) * n + b] = quat_log(pose.rotations[b]);
   recorded_[frame] = 1;
 }
 

@@ -9,13 +9,14 @@ namespace shaker {
 SampledPrimitive::SampledPrimitive(const CharacterModel& model, SampledFrames frames)
     : Clip(model), frames_(std::move(frames)) {
   const auto& f = frames_;
-  if (!(f.fps > 0.0) || !std::isfinite(f.fps)) throw Error("sampled clip: frame rate must be positive");
+  if (!(f.fps > 0.0) || !std::isfinite(f.fps))
+    throw Error("sampled clip: frame rate must be positive");
   if (!std::isfinite(f.start)) throw Error("sampled clip: start time must be finite");
   if (f.frame_count < 1) throw Error("sampled clip: needs at least one frame");
   if (f.root.size() != size_t(f.frame_count) ||
       f.rotations.size() != size_t(f.frame_count) * size_t(model.bodypart_count())) {
-    throw Error("sampled clip: frame data does not match " + std::to_string(f.frame_count) + " frames of " +
-                std::to_string(model.bodypart_count()) + " bodyparts");
+    throw Error("sampled clip: frame data does not match " + std::to_string(f.frame_count) +
+                " frames of " + std::to_string(model.bodypart_count()) + " bodyparts");
   }
   if ((f.groups & ~model.all_groups()) != 0 || f.groups == 0) {
     throw Error("sampled clip: group set is empty or names groups the model lacks");

@@ -13,9 +13,9 @@ struct SampledFrames {
   double fps = 30.0;
   double start = 0.0;  // time of frame 0, seconds
   int frame_count = 0;
-  GroupSet groups = 0;            // groups the frames define
-  std::vector<Vec3> root;         // frame_count root translations
-  std::vector<Vec3> rotations;    // frame_count * bodypart_count rotation vectors, frame-major
+  GroupSet groups = 0;          // groups the frames define
+  std::vector<Vec3> root;       // frame_count root translations
+  std::vector<Vec3> rotations;  // frame_count * bodypart_count rotation vectors, frame-major
 };
 
 class SampledPrimitive final : public Clip {

@@ -35,8 +35,7 @@ size_t edit_distance(std::string_view a, std::string_view b) {
 
 }  // namespace
 
-std::string closest_name(std::string_view name,
-                         const std::vector<std::string>& candidates) {
+std::string closest_name(std::string_view name, const std::vector<std::string>& candidates) {
   std::string best;
   size_t best_d = std::string::npos;
   for (const auto& c : candidates) {
@@ -51,8 +50,7 @@ std::string closest_name(std::string_view name,
   return best_d <= limit ? best : std::string();
 }
 
-std::string did_you_mean(std::string_view name,
-                         const std::vector<std::string>& candidates) {
+std::string did_you_mean(std::string_view name, const std::vector<std::string>& candidates) {
   const std::string best = closest_name(name, candidates);
   return best.empty() ? std::string() : ", did you mean '" + best + "'?";
 }

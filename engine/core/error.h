@@ -33,11 +33,9 @@ class Error : public std::runtime_error {
 
 // The candidate closest to `name` by edit distance (case-insensitive), or "" when none is
 // close enough to be a plausible typo.
-std::string closest_name(std::string_view name,
-                         const std::vector<std::string>& candidates);
+std::string closest_name(std::string_view name, const std::vector<std::string>& candidates);
 
 // ", did you mean 'X'?" or "" — the suffix every "unknown name" message uses.
-std::string did_you_mean(std::string_view name,
-                         const std::vector<std::string>& candidates);
+std::string did_you_mean(std::string_view name, const std::vector<std::string>& candidates);
 
 }  // namespace shaker

@@ -11,8 +11,7 @@ namespace shaker {
 
 // Value of the cubic through (t0, p0, m0) and (t1, p1, m1) at t; requires t1 > t0.
 template <typename T>
-T hermite(double t0, const T& p0, const T& m0, double t1, const T& p1,
-          const T& m1, double t) {
+T hermite(double t0, const T& p0, const T& m0, double t1, const T& p1, const T& m1, double t) {
   const double h = t1 - t0;
   const double s = (t - t0) / h;
   const double s2 = s * s, s3 = s2 * s;
@@ -23,8 +22,8 @@ T hermite(double t0, const T& p0, const T& m0, double t1, const T& p1,
 
 // Time derivative of the same cubic.
 template <typename T>
-T hermite_derivative(double t0, const T& p0, const T& m0, double t1,
-                     const T& p1, const T& m1, double t) {
+T hermite_derivative(double t0, const T& p0, const T& m0, double t1, const T& p1, const T& m1,
+                     double t) {
   const double h = t1 - t0;
   const double s = (t - t0) / h;
   const double s2 = s * s;
@@ -36,8 +35,7 @@ T hermite_derivative(double t0, const T& p0, const T& m0, double t1,
 // Catmull-Rom tangent at key i of a non-uniform sequence: the slope of the chord through its
 // neighbours; one-sided at the ends (zero for a single key).
 template <typename T>
-T catmull_rom_tangent(std::span<const double> times, std::span<const T> values,
-                      size_t i) {
+T catmull_rom_tangent(std::span<const double> times, std::span<const T> values, size_t i) {
   const size_t n = times.size();
   if (n < 2) return values[0] * 0.0;
   const size_t a = i == 0 ? 0 : i - 1;

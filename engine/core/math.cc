@@ -51,17 +51,14 @@ double rotation_angle(const Quat& q) {
   return 2.0 * std::atan2(s, c.w);
 }
 
-double angle_between(const Quat& a, const Quat& b) {
-  return rotation_angle(glm::conjugate(a) * b);
-}
+double angle_between(const Quat& a, const Quat& b) { return rotation_angle(glm::conjugate(a) * b); }
 
 bool is_finite(const Vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
 bool is_finite(const Quat& q) {
-  return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) &&
-         std::isfinite(q.z);
+  return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
 }
 
 }  // namespace shaker

@@ -3,8 +3,7 @@
 namespace shaker {
 
 std::vector<SphericalSegment> spherical_controls(std::span<const double> times,
-                                                 std::span<const Quat> keys,
-                                                 std::vector<Quat>& q) {
+                                                 std::span<const Quat> keys, std::vector<Quat>& q) {
   const size_t n = keys.size();
   q.assign(keys.begin(), keys.end());
   for (size_t i = 1; i < n; ++i) {
@@ -27,8 +26,7 @@ std::vector<SphericalSegment> spherical_controls(std::span<const double> times,
   return seg;
 }
 
-Quat spherical_bezier(const Quat& q0, const Quat& a, const Quat& b,
-                      const Quat& q1, double u) {
+Quat spherical_bezier(const Quat& q0, const Quat& a, const Quat& b, const Quat& q1, double u) {
   const Quat p01 = slerp(q0, a, u), p12 = slerp(a, b, u), p23 = slerp(b, q1, u);
   const Quat p012 = slerp(p01, p12, u), p123 = slerp(p12, p23, u);
   return slerp(p012, p123, u);

@@ -24,7 +24,6 @@ std::vector<SphericalSegment> spherical_controls(std::span<const double> times,
                                                  std::vector<Quat>& keys_out);
 
 // de Casteljau evaluation of one segment at u in [0, 1].
-Quat spherical_bezier(const Quat& q0, const Quat& a, const Quat& b,
-                      const Quat& q1, double u);
+Quat spherical_bezier(const Quat& q0, const Quat& a, const Quat& b, const Quat& q1, double u);
 
 }  // namespace shaker

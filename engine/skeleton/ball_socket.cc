@@ -32,8 +32,7 @@ double half_axis(double v, double lo, double hi) { return v >= 0.0 ? hi : -lo; }
 
 // Nearest point on the ellipse (x/a)^2 + (y/b)^2 = 1 to (x, y) in the first quadrant, by
 // bisection on the Lagrange parameter (robust for any aspect ratio; Eberly's method).
-void nearest_on_ellipse(double a, double b, double x, double y, double& ox,
-                        double& oy) {
+void nearest_on_ellipse(double a, double b, double x, double y, double& ox, double& oy) {
   // Called only for points outside the ellipse, so on an axis the nearest point is the vertex.
   if (y <= 0.0) {
     ox = a;

@@ -16,15 +16,15 @@ namespace {
 }  // namespace
 
 CharacterModel::CharacterModel(std::string class_name, std::vector<Bodypart> bodyparts,
-                               std::vector<std::string> group_names,
-                               std::vector<Handle> handles)
+                               std::vector<std::string> group_names, std::vector<Handle> handles)
     : class_name_(std::move(class_name)),
       bodyparts_(std::move(bodyparts)),
       group_names_(std::move(group_names)),
       handles_(std::move(handles)) {
   const int n = int(bodyparts_.size());
   if (n == 0) fail(class_name_, "has no bodyparts");
-  if (n > kMaxBodyparts) fail(class_name_, "has more than " + std::to_string(kMaxBodyparts) + " bodyparts");
+  if (n > kMaxBodyparts)
+    fail(class_name_, "has more than " + std::to_string(kMaxBodyparts) + " bodyparts");
   if (group_names_.empty() || int(group_names_.size()) > kMaxGroups)
     fail(class_name_, "needs 1 to " + std::to_string(kMaxGroups) + " bodypart-groups");
   std::set<std::string> names;
@@ -43,9 +43,11 @@ CharacterModel::CharacterModel(std::string class_name, std::vector<Bodypart> bod
       fail(class_name_, "bodypart '" + b.name + "' has no valid group");
     if (!(b.mass > 0.0) || !std::isfinite(b.mass))
       fail(class_name_, "bodypart '" + b.name + "' needs a positive mass");
-    if (b.mirror < 0 || b.mirror >= n) fail(class_name_, "bodypart '" + b.name + "' has no valid mirror");
+    if (b.mirror < 0 || b.mirror >= n)
+      fail(class_name_, "bodypart '" + b.name + "' has no valid mirror");
     for (const Range& r : b.joint.limits) {
-      if (!(r.min <= r.max)) fail(class_name_, "bodypart '" + b.name + "' has a limit with min > max");
+      if (!(r.min <= r.max))
+        fail(class_name_, "bodypart '" + b.name + "' has a limit with min > max");
     }
     if ((b.joint.type == JointType::kPivot || b.joint.type == JointType::kElbow) &&
         b.joint.axes[0] == b.joint.axes[1])
@@ -74,7 +76,8 @@ CharacterModel::CharacterModel(std::string class_name, std::vector<Bodypart> bod
   std::set<std::string> hnames;
   for (const Handle& h : handles_) {
     if (!hnames.insert(h.name).second) fail(class_name_, "duplicate handle '" + h.name + "'");
-    if (h.bodypart < 0 || h.bodypart >= n) fail(class_name_, "handle '" + h.name + "' has no bodypart");
+    if (h.bodypart < 0 || h.bodypart >= n)
+      fail(class_name_, "handle '" + h.name + "' has no bodypart");
   }
 }
 
@@ -87,7 +90,9 @@ int CharacterModel::find_bodypart(std::string_view name) const {
 
 int CharacterModel::bodypart_index(std::string_view name) const {
   const int i = find_bodypart(name);
-  if (i < 0) throw Error("unknown bodypart '" + std::string(name) + "'" + did_you_mean(name, bodypart_names()));
+  if (i < 0)
+    throw Error("unknown bodypart '" + std::string(name) + "'" +
+                did_you_mean(name, bodypart_names()));
   return i;
 }
 
@@ -106,7 +111,9 @@ int CharacterModel::find_group(std::string_view name) const {
 
 int CharacterModel::group_index(std::string_view name) const {
   const int g = find_group(name);
-  if (g < 0) throw Error("unknown bodypart-group '" + std::string(name) + "'" + did_you_mean(name, group_names_));
+  if (g < 0)
+    throw Error("unknown bodypart-group '" + std::string(name) + "'" +
+                did_you_mean(name, group_names_));
   return g;
 }
 

@@ -1,9 +1,9 @@
 #include "skeleton/character_table.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <algorithm>
 #include <map>
 
 #include "core/error.h"
@@ -12,9 +12,9 @@ namespace shaker {
 
 namespace {
 
-const char* const kColumns[] = {"name",     "parent",   "group",    "type",     "axes",
-                                "offset_x", "offset_y", "offset_z", "mass_kg",  "shape",
-                                "extent_x", "extent_y", "extent_z", "centre_x", "centre_y",
+const char* const kColumns[] = {"name",     "parent",     "group",    "type",     "axes",
+                                "offset_x", "offset_y",   "offset_z", "mass_kg",  "shape",
+                                "extent_x", "extent_y",   "extent_z", "centre_x", "centre_y",
                                 "centre_z", "limits_deg", "mirror"};
 constexpr int kColumnCount = 18;
 
@@ -55,8 +55,9 @@ JointType parse_type(const Cell& c, const SourceLocation& row) {
   for (size_t i = 0; i < names.size(); ++i) {
     if (c.text == names[i]) return types[i];
   }
-  throw Error({row.file, row.line, c.column}, "expected a joint type (rigid6, hinge1, pivot2, ball3, elbow2), found '" +
-                                                  std::string(c.text) + "'" + did_you_mean(c.text, names));
+  throw Error({row.file, row.line, c.column},
+              "expected a joint type (rigid6, hinge1, pivot2, ball3, elbow2), found '" +
+                  std::string(c.text) + "'" + did_you_mean(c.text, names));
 }
 
 int axis_index(char a) { return a == 'x' ? 0 : a == 'y' ? 1 : a == 'z' ? 2 : -1; }
@@ -64,14 +65,16 @@ int axis_index(char a) { return a == 'x' ? 0 : a == 'y' ? 1 : a == 'z' ? 2 : -1;
 // "x:-20:35 z:-35:35" or "twist:-35:35 sx:-25:50 sz:-30:30" into the joint's limits (radians).
 void parse_limits(const Cell& c, const SourceLocation& row, Joint& j) {
   if (j.type == JointType::kRigidBody) {
-    if (c.text != "-") throw Error({row.file, row.line, c.column}, "a rigid6 joint has no limits: expected '-'");
+    if (c.text != "-")
+      throw Error({row.file, row.line, c.column}, "a rigid6 joint has no limits: expected '-'");
     return;
   }
   std::vector<std::string> expected;
   if (j.type == JointType::kBallSocket) {
     expected = {"twist", "sx", "sz"};
   } else {
-    for (int i = 0; i < dof_count(j.type); ++i) expected.push_back(std::string(1, "xyz"[j.axes[i]]));
+    for (int i = 0; i < dof_count(j.type); ++i)
+      expected.push_back(std::string(1, "xyz"[j.axes[i]]));
   }
   size_t pos = 0;
   for (size_t k = 0; k < expected.size(); ++k) {
@@ -84,7 +87,8 @@ void parse_limits(const Cell& c, const SourceLocation& row, Joint& j) {
     if (c2 == item.npos || item.substr(0, c1) != expected[k]) {
       throw Error(at, "expected '" + expected[k] + ":min:max', found '" + std::string(item) + "'");
     }
-    const double lo = parse_number({item.substr(c1 + 1, c2 - c1 - 1), at.column + int(c1) + 1}, row);
+    const double lo =
+        parse_number({item.substr(c1 + 1, c2 - c1 - 1), at.column + int(c1) + 1}, row);
     const double hi = parse_number({item.substr(c2 + 1), at.column + int(c2) + 1}, row);
     if (lo > hi) throw Error(at, "limit minimum " + std::string(item) + " exceeds its maximum");
     j.limits[k] = {lo * kDegToRad, hi * kDegToRad};
@@ -159,7 +163,8 @@ CharacterTable parse_character_table(std::string_view text, const std::string& s
       continue;
     }
     if (int(cells.size()) != kColumnCount) {
-      throw Error({source, line_no, 1}, "expected " + std::to_string(kColumnCount) + " tab-separated columns, found " +
+      throw Error({source, line_no, 1}, "expected " + std::to_string(kColumnCount) +
+                                            " tab-separated columns, found " +
                                             std::to_string(cells.size()));
     }
     rows.push_back(std::move(cells));
@@ -188,8 +193,8 @@ CharacterTable parse_character_table(std::string_view text, const std::string& s
       auto it = index.find(c[1].text);
       if (it == index.end() || it->second >= int(r)) {
         throw Error({source, row.line, c[1].column},
-                    "expected the name of an earlier bodypart as parent, found '" + std::string(c[1].text) + "'" +
-                        did_you_mean(c[1].text, names));
+                    "expected the name of an earlier bodypart as parent, found '" +
+                        std::string(c[1].text) + "'" + did_you_mean(c[1].text, names));
       }
       b.parent = it->second;
     }
@@ -197,7 +202,8 @@ CharacterTable parse_character_table(std::string_view text, const std::string& s
     auto g = std::find(table.group_names.begin(), table.group_names.end(), group);
     if (g == table.group_names.end()) {
       if (!group_order.empty()) {
-        throw Error({source, row.line, c[2].column}, "unknown bodypart-group '" + group + "'" + did_you_mean(group, group_order));
+        throw Error({source, row.line, c[2].column},
+                    "unknown bodypart-group '" + group + "'" + did_you_mean(group, group_order));
       }
       table.group_names.push_back(group);
       g = table.group_names.end() - 1;
@@ -213,13 +219,15 @@ CharacterTable parse_character_table(std::string_view text, const std::string& s
                                      axis_index(ax[2]) >= 0 && ax[0] != ax[2];
       if (!ok) {
         throw Error({source, row.line, c[4].column},
-                    std::string("expected ") + (rot == 1 ? "one axis (x, y or z)" : "two different axes like 'x,z'") +
+                    std::string("expected ") +
+                        (rot == 1 ? "one axis (x, y or z)" : "two different axes like 'x,z'") +
                         ", found '" + std::string(ax) + "'");
       }
       b.joint.axes[0] = axis_index(ax[0]);
       if (rot == 2) b.joint.axes[1] = axis_index(ax[2]);
       if (b.joint.type == JointType::kElbow && (b.joint.axes[0] != 0 || b.joint.axes[1] != 1)) {
-        throw Error({source, row.line, c[4].column}, "an elbow2 joint bends about x then twists about y: expected 'x,y'");
+        throw Error({source, row.line, c[4].column},
+                    "an elbow2 joint bends about x then twists about y: expected 'x,y'");
       }
     } else if (c[4].text != "-") {
       throw Error({source, row.line, c[4].column}, "expected '-' (this joint type takes no axes)");
@@ -234,15 +242,19 @@ CharacterTable parse_character_table(std::string_view text, const std::string& s
     } else if (c[9].text == "capsule") {
       b.shape.kind = ShapeKind::kCapsule;
     } else {
-      throw Error({source, row.line, c[9].column}, "expected a shape (ellipsoid, box or capsule), found '" +
-                                                       std::string(c[9].text) + "'");
+      throw Error(
+          {source, row.line, c[9].column},
+          "expected a shape (ellipsoid, box or capsule), found '" + std::string(c[9].text) + "'");
     }
-    b.shape.extent = Vec3(parse_number(c[10], row), parse_number(c[11], row), parse_number(c[12], row));
-    b.shape.centre = Vec3(parse_number(c[13], row), parse_number(c[14], row), parse_number(c[15], row));
+    b.shape.extent =
+        Vec3(parse_number(c[10], row), parse_number(c[11], row), parse_number(c[12], row));
+    b.shape.centre =
+        Vec3(parse_number(c[13], row), parse_number(c[14], row), parse_number(c[15], row));
     parse_limits(c[16], row, b.joint);
     auto m = index.find(c[17].text);
     if (m == index.end()) {
-      throw Error({source, row.line, c[17].column}, "unknown mirror bodypart '" + std::string(c[17].text) + "'" +
+      throw Error({source, row.line, c[17].column}, "unknown mirror bodypart '" +
+                                                        std::string(c[17].text) + "'" +
                                                         did_you_mean(c[17].text, names));
     }
     b.mirror = m->second;

@@ -2,8 +2,7 @@
 
 namespace shaker {
 
-void world_transforms(const CharacterModel& model, const Pose& pose,
-                      std::span<Transform> out) {
+void world_transforms(const CharacterModel& model, const Pose& pose, std::span<Transform> out) {
   const int n = model.bodypart_count();
   out[0] = {pose.root, pose.rotations[0]};
   for (int i = 1; i < n; ++i) {
@@ -12,8 +11,7 @@ void world_transforms(const CharacterModel& model, const Pose& pose,
   }
 }
 
-Vec3 world_point(const CharacterModel& model, const Pose& pose, int bodypart,
-                 const Vec3& local) {
+Vec3 world_point(const CharacterModel& model, const Pose& pose, int bodypart, const Vec3& local) {
   Vec3 p = local;
   for (int i = bodypart; i > 0; i = model.bodypart(i).parent) {
     p = pose.rotations[i] * p + model.bodypart(i).offset;
@@ -21,8 +19,7 @@ Vec3 world_point(const CharacterModel& model, const Pose& pose, int bodypart,
   return pose.rotations[0] * p + pose.root;
 }
 
-Vec3 handle_position(const CharacterModel& model, const Pose& pose,
-                     const Handle& handle) {
+Vec3 handle_position(const CharacterModel& model, const Pose& pose, const Handle& handle) {
   return world_point(model, pose, handle.bodypart, handle.point);
 }
 

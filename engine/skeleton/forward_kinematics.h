@@ -9,14 +9,11 @@
 namespace shaker {
 
 // out[i] maps bodypart i's frame to the world; out must hold bodypart_count() transforms.
-void world_transforms(const CharacterModel& model, const Pose& pose,
-                      std::span<Transform> out);
+void world_transforms(const CharacterModel& model, const Pose& pose, std::span<Transform> out);
 
 // World position of `local` (in bodypart's frame) by walking up the hierarchy only.
-Vec3 world_point(const CharacterModel& model, const Pose& pose, int bodypart,
-                 const Vec3& local);
-Vec3 handle_position(const CharacterModel& model, const Pose& pose,
-                     const Handle& handle);
+Vec3 world_point(const CharacterModel& model, const Pose& pose, int bodypart, const Vec3& local);
+Vec3 handle_position(const CharacterModel& model, const Pose& pose, const Handle& handle);
 
 // Mass-weighted mean of the shape centres, from precomputed world transforms.
 Vec3 centre_of_mass(const CharacterModel& model, std::span<const Transform> world);

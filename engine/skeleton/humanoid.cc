@@ -8,7 +8,8 @@ namespace {
 
 // The project's definition of the canonical humanoid, in the layout of humanoid.tsv. Limits may
 // be refined here (keeping humanoid.md's sign conventions); every other column is the design's.
-constexpr const char* kTable = R"TSV(# Canonical humanoid "adult-male-180" — one row per bodypart, parent before child. See humanoid.md.
+constexpr const char* kTable =
+    R"TSV(# Canonical humanoid "adult-male-180" — one row per bodypart, parent before child. See humanoid.md.
 # Frame: metres, right-handed, +Y up, actor faces +Z, actor's left is +X (glTF conventions).
 # Rest pose = every joint rotation identity: standing upright, arms hanging straight down, palms facing the thighs, feet forward.
 # offset_*: this bodypart's joint centre in the parent's frame, at rest (for the root: its world position at rest).

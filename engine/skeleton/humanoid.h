@@ -10,18 +10,40 @@ namespace shaker {
 
 // Bodypart indices, in the table's order.
 enum HumanoidPart : int {
-  kWaist, kAbdomen, kChest, kNeck, kHead,
-  kLShoulder, kLBicep, kLForearm, kLHand,
-  kRShoulder, kRBicep, kRForearm, kRHand,
-  kLThigh, kLShin, kLFoot, kLToes,
-  kRThigh, kRShin, kRFoot, kRToes,
+  kWaist,
+  kAbdomen,
+  kChest,
+  kNeck,
+  kHead,
+  kLShoulder,
+  kLBicep,
+  kLForearm,
+  kLHand,
+  kRShoulder,
+  kRBicep,
+  kRForearm,
+  kRHand,
+  kLThigh,
+  kLShin,
+  kLFoot,
+  kLToes,
+  kRThigh,
+  kRShin,
+  kRFoot,
+  kRToes,
   kHumanoidPartCount
 };
 
 // Group indices, in the thesis' order.
 enum HumanoidGroup : int {
-  kGroupWaist, kGroupTorso, kGroupHeadNeck, kGroupLeftLeg, kGroupRightLeg,
-  kGroupLeftArm, kGroupRightArm, kHumanoidGroupCount
+  kGroupWaist,
+  kGroupTorso,
+  kGroupHeadNeck,
+  kGroupLeftLeg,
+  kGroupRightLeg,
+  kGroupLeftArm,
+  kGroupRightArm,
+  kHumanoidGroupCount
 };
 
 // The project's own definition, built once.

@@ -9,11 +9,16 @@ namespace shaker {
 
 int dof_count(JointType type) {
   switch (type) {
-    case JointType::kRigidBody: return 6;
-    case JointType::kHinge: return 1;
-    case JointType::kPivot: return 2;
-    case JointType::kBallSocket: return 3;
-    case JointType::kElbow: return 2;
+    case JointType::kRigidBody:
+      return 6;
+    case JointType::kHinge:
+      return 1;
+    case JointType::kPivot:
+      return 2;
+    case JointType::kBallSocket:
+      return 3;
+    case JointType::kElbow:
+      return 2;
   }
   return 0;
 }
@@ -24,11 +29,16 @@ int rotation_dof_count(JointType type) {
 
 const char* joint_type_name(JointType type) {
   switch (type) {
-    case JointType::kRigidBody: return "rigid6";
-    case JointType::kHinge: return "hinge1";
-    case JointType::kPivot: return "pivot2";
-    case JointType::kBallSocket: return "ball3";
-    case JointType::kElbow: return "elbow2";
+    case JointType::kRigidBody:
+      return "rigid6";
+    case JointType::kHinge:
+      return "hinge1";
+    case JointType::kPivot:
+      return "pivot2";
+    case JointType::kBallSocket:
+      return "ball3";
+    case JointType::kElbow:
+      return "elbow2";
   }
   return "?";
 }
@@ -44,7 +54,8 @@ std::string dof_name(const Joint& j, int dof) {
       static const char* const kBall[] = {"twist", "sx", "sz"};
       return kBall[dof];
     }
-    default: return kAxis[j.axes[dof]];
+    default:
+      return kAxis[j.axes[dof]];
   }
 }
 
@@ -58,8 +69,7 @@ namespace {
 
 // R(a, alpha) * R(b, beta) for orthogonal axes a, b; decomposed through where q sends b
 // (R(b) fixes b) and then where the remainder sends a.
-void two_axis_from_quat(int ia, int ib, const Quat& q, double& alpha,
-                        double& beta) {
+void two_axis_from_quat(int ia, int ib, const Quat& q, double& alpha, double& beta) {
   const Vec3 a = unit_axis(ia), b = unit_axis(ib), c = glm::cross(a, b);
   const Vec3 qb = q * b;
   alpha = std::atan2(glm::dot(qb, c), glm::dot(qb, b));
@@ -76,13 +86,15 @@ SwingBounds swing_bounds(const Joint& j) {
 
 Quat joint_to_quat(const Joint& j, std::span<const double> d) {
   switch (j.type) {
-    case JointType::kRigidBody: return quat_exp(Vec3(d[0], d[1], d[2]));
-    case JointType::kHinge: return axis_angle(unit_axis(j.axes[0]), d[0]);
+    case JointType::kRigidBody:
+      return quat_exp(Vec3(d[0], d[1], d[2]));
+    case JointType::kHinge:
+      return axis_angle(unit_axis(j.axes[0]), d[0]);
     case JointType::kPivot:
     case JointType::kElbow:
-      return axis_angle(unit_axis(j.axes[0]), d[0]) *
-             axis_angle(unit_axis(j.axes[1]), d[1]);
-    case JointType::kBallSocket: return swing_twist_to_quat({d[0], d[1], d[2]});
+      return axis_angle(unit_axis(j.axes[0]), d[0]) * axis_angle(unit_axis(j.axes[1]), d[1]);
+    case JointType::kBallSocket:
+      return swing_twist_to_quat({d[0], d[1], d[2]});
   }
   return identity_quat();
 }
@@ -105,7 +117,9 @@ void joint_from_quat(const Joint& j, const Quat& q_in, std::span<double> d) {
       return;
     }
     case JointType::kPivot:
-    case JointType::kElbow: two_axis_from_quat(j.axes[0], j.axes[1], q, d[0], d[1]); return;
+    case JointType::kElbow:
+      two_axis_from_quat(j.axes[0], j.axes[1], q, d[0], d[1]);
+      return;
     case JointType::kBallSocket: {
       const SwingTwist st = swing_twist_from_quat(q);
       d[0] = st.twist;
@@ -118,7 +132,8 @@ void joint_from_quat(const Joint& j, const Quat& q_in, std::span<double> d) {
 
 bool joint_within_limits(const Joint& j, std::span<const double> d, double tol) {
   switch (j.type) {
-    case JointType::kRigidBody: return true;
+    case JointType::kRigidBody:
+      return true;
     case JointType::kBallSocket: {
       const Range& tw = j.limits[0];
       if (d[0] < tw.min - tol || d[0] > tw.max + tol) return false;
@@ -140,7 +155,8 @@ bool joint_clamp(const Joint& j, std::span<double> d) {
     v = c;
   };
   switch (j.type) {
-    case JointType::kRigidBody: return false;
+    case JointType::kRigidBody:
+      return false;
     case JointType::kBallSocket: {
       clamp1(d[0], j.limits[0]);
       const double sx = d[1], sz = d[2];

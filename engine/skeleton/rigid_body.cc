@@ -7,7 +7,8 @@
 namespace shaker {
 
 CharacterModel make_rigid_body(const std::string& name, const Shape& shape, double mass) {
-  if (!(shape.extent.x > 0 && shape.extent.y > 0 && shape.extent.z > 0) || !is_finite(shape.extent)) {
+  if (!(shape.extent.x > 0 && shape.extent.y > 0 && shape.extent.z > 0) ||
+      !is_finite(shape.extent)) {
     throw Error("rigid body '" + name + "': extents must be positive");
   }
   Bodypart b;
@@ -31,8 +32,9 @@ CharacterModel make_box(const std::string& name, const Vec3& extent, double mass
 }
 
 CharacterModel make_capsule(const std::string& name, double radius, double length, double mass) {
-  return make_rigid_body(name, {ShapeKind::kCapsule, Vec3(2 * radius, length + 2 * radius, 2 * radius), Vec3(0.0)},
-                         mass);
+  return make_rigid_body(
+      name, {ShapeKind::kCapsule, Vec3(2 * radius, length + 2 * radius, 2 * radius), Vec3(0.0)},
+      mass);
 }
 
 }  // namespace shaker

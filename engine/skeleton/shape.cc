@@ -4,9 +4,12 @@ namespace shaker {
 
 const char* shape_kind_name(ShapeKind kind) {
   switch (kind) {
-    case ShapeKind::kEllipsoid: return "ellipsoid";
-    case ShapeKind::kBox: return "box";
-    case ShapeKind::kCapsule: return "capsule";
+    case ShapeKind::kEllipsoid:
+      return "ellipsoid";
+    case ShapeKind::kBox:
+      return "box";
+    case ShapeKind::kCapsule:
+      return "capsule";
   }
   return "?";
 }
