@@ -1,5 +1,10 @@
 # Helpers that keep every module's CMakeLists short.
 
+# Where the shared design, benchmark and mocap folders live (read-only; never copied into the
+# project). Tests that need them report a skip when the folder is absent.
+get_filename_component(_shaker_default_shared "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
+set(SHAKER_SHARED_DIR "${_shaker_default_shared}" CACHE PATH "The shared/ folder beside the project")
+
 # shaker_module(NAME SOURCES... DEPS ...): a static library shaker_<NAME> whose headers are
 # included as "<module>/<file>.h" from engine/.
 function(shaker_module name)
@@ -18,7 +23,7 @@ function(shaker_test name)
   target_compile_definitions(${name} PRIVATE
     SHAKER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SHAKER_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    SHAKER_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+    SHAKER_SHARED_DIR="${SHAKER_SHARED_DIR}")
   include(GoogleTest)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${T_PROPERTIES})
 endfunction()
