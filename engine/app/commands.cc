@@ -8,6 +8,7 @@ namespace shaker::app {
 // One declaration and one table row per command; each lives in its own file.
 int run_skeleton(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int run_demo(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int run_bench(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 
 namespace {
 
@@ -22,6 +23,10 @@ const Command kCommands[] = {
      "at 30 fps\n"
      "and prints a summary of the motion (the main job until scenes land).\n",
      run_demo},
+    {"bench", "run a benchmark and print its figures (shaker bench WHAT)",
+     "usage: shaker bench WHAT [ARGS...]\n\nRuns one benchmark and prints its figures; run without "
+     "WHAT for the list.\n",
+     run_bench},
 };
 
 }  // namespace

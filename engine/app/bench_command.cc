@@ -1,0 +1,36 @@
+#include "app/bench_command.h"
+
+#include <ostream>
+#include <vector>
+
+#include "core/error.h"
+
+namespace shaker::app {
+
+// One declaration and one table row per benchmark.
+int bench_clip(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+
+namespace {
+
+const Benchmark kBenchmarks[] = {
+    {"clip", "shaker bench clip — full-pose evaluation of a 10-operator clip expression",
+     bench_clip},
+};
+
+}  // namespace
+
+int run_bench(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
+  std::vector<std::string> names;
+  for (const Benchmark& b : kBenchmarks) names.push_back(b.name);
+  if (args.empty()) {
+    err << "usage: shaker bench WHAT [ARGS...]\n";
+    for (const Benchmark& b : kBenchmarks) err << "  " << b.usage << "\n";
+    return 2;
+  }
+  for (const Benchmark& b : kBenchmarks) {
+    if (args[0] == b.name) return b.run(args.subspan(1), out, err);
+  }
+  throw Error("unknown benchmark '" + args[0] + "'" + did_you_mean(args[0], names));
+}
+
+}  // namespace shaker::app
