@@ -25,5 +25,7 @@ function(shaker_test name)
     SHAKER_BINARY_DIR="${PROJECT_BINARY_DIR}"
     SHAKER_SHARED_DIR="${SHAKER_SHARED_DIR}")
   include(GoogleTest)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${T_PROPERTIES})
+  # A GTEST_SKIP() shows as skipped in CTest, never as passed.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" ${T_PROPERTIES})
 endfunction()

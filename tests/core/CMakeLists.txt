@@ -1,1 +1,3 @@
-# tests of the core module
+shaker_test(core_test
+  SOURCES math_test.cc error_test.cc curves_test.cc
+  DEPS shaker_core)
