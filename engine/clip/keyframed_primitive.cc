@@ -48,7 +48,7 @@ KeyframedPrimitive::KeyframedPrimitive(const CharacterModel& model, KeyframedCur
   for (size_t i = 0; i < r.times.size(); ++i) {
     root_tangents_.push_back(catmull_rom_tangent<Vec3>(r.times, r.values, i));
   }
-  controls_.resize(n);
+  segments_.resize(n);
   for (int b = 0; b < n; ++b) {
     RotationKeys& k = curves_.rotations[b];
     const std::string& name = model.bodypart(b).name;
@@ -62,7 +62,7 @@ KeyframedPrimitive::KeyframedPrimitive(const CharacterModel& model, KeyframedCur
     }
     span_of(k.times);
     std::vector<Quat> aligned;
-    controls_[b] = spherical_controls(k.times, k.values, aligned);
+    segments_[b] = spherical_cubics(k.times, k.values, aligned);
     k.values = std::move(aligned);
   }
   if (!(lo <= hi)) throw Error("keyframed clip: has no keys");
@@ -75,9 +75,8 @@ Quat KeyframedPrimitive::eval_rotation(int b, double t) const {
   if (k.times.size() == 1 || !(t > k.times.front())) return k.values.front();
   if (t >= k.times.back()) return k.values.back();
   const size_t s = find_segment(k.times, t);
-  const double u = (t - k.times[s]) / (k.times[s + 1] - k.times[s]);
-  const SphericalSegment& c = controls_[b][s];
-  return spherical_bezier(k.values[s], c.a, c.b, k.values[s + 1], u);
+  if (t == k.times[s]) return k.values[s];  // keys exactly, not to rounding
+  return segments_[b][s].at((t - k.times[s]) / (k.times[s + 1] - k.times[s]));
 }
 
 Vec3 KeyframedPrimitive::eval_translation(double t) const {

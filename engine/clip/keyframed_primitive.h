@@ -1,6 +1,7 @@
-// Clip-primitive from keyframed curves (thesis 4.3.1, A.2): each bodypart's rotation is a
-// spherical cubic through its keys, the root translation a Catmull-Rom Hermite spline. Curves
-// may have different key times; a bodypart of a defined group with no keys stays at rest.
+// Clip-primitive from keyframed curves (thesis 4.3.1, A.2): each bodypart's rotation is a C1
+// spherical cubic through its keys (core/spherical_curve.h, one exponential map per evaluation),
+// the root translation a Catmull-Rom Hermite spline. Curves may have different key times; a
+// bodypart of a defined group with no keys stays at rest.
 #pragma once
 
 #include <vector>
@@ -45,7 +46,7 @@ class KeyframedPrimitive final : public Clip {
   Vec3 eval_translation(double t) const;
 
   KeyframedCurves curves_;
-  std::vector<std::vector<SphericalSegment>> controls_;  // per bodypart
+  std::vector<std::vector<SphericalCubic>> segments_;  // per bodypart
   std::vector<Vec3> root_tangents_;
   TimeInterval interval_;
 };
