@@ -30,7 +30,8 @@ class ClipBlend final : public Clip {
 
   TimeInterval interval() const override { return interval_; }
   GroupSet defined_groups(double t) const override;
-  void evaluate(double t, GroupSet groups, Pose& out, const BelowLevels* below) const override;
+  void evaluate(double t, GroupSet groups, Pose& out,
+                const BelowLevels* below = nullptr) const override;
 
   // Weight of the second operand at t (0 before the region, 1 after it).
   double weight(double t) const;

@@ -14,13 +14,14 @@ class ClipHold final : public Clip {
 
   TimeInterval interval() const override { return interval_; }
   GroupSet defined_groups(double) const override { return clip_->defined_groups(instant_); }
-  void evaluate(double, GroupSet groups, Pose& out, const BelowLevels* below) const override {
+  void evaluate(double, GroupSet groups, Pose& out,
+                const BelowLevels* below = nullptr) const override {
     clip_->evaluate(instant_, groups, out, below);
   }
-  Quat rotation(int bodypart, double, const BelowLevels* below) const override {
+  Quat rotation(int bodypart, double, const BelowLevels* below = nullptr) const override {
     return clip_->rotation(bodypart, instant_, below);
   }
-  Vec3 translation(double, const BelowLevels* below) const override {
+  Vec3 translation(double, const BelowLevels* below = nullptr) const override {
     return clip_->translation(instant_, below);
   }
 

@@ -35,9 +35,10 @@ class KeyframedPrimitive final : public Clip {
 
   TimeInterval interval() const override { return interval_; }
   GroupSet defined_groups(double) const override { return curves_.groups; }
-  void evaluate(double t, GroupSet groups, Pose& out, const BelowLevels* below) const override;
-  Quat rotation(int bodypart, double t, const BelowLevels* below) const override;
-  Vec3 translation(double t, const BelowLevels* below) const override;
+  void evaluate(double t, GroupSet groups, Pose& out,
+                const BelowLevels* below = nullptr) const override;
+  Quat rotation(int bodypart, double t, const BelowLevels* below = nullptr) const override;
+  Vec3 translation(double t, const BelowLevels* below = nullptr) const override;
 
   const KeyframedCurves& curves() const { return curves_; }
 

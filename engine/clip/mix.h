@@ -35,7 +35,8 @@ class ClipMix final : public Clip {
 
   TimeInterval interval() const override { return first_->interval(); }
   GroupSet defined_groups(double t) const override;
-  void evaluate(double t, GroupSet groups, Pose& out, const BelowLevels* below) const override;
+  void evaluate(double t, GroupSet groups, Pose& out,
+                const BelowLevels* below = nullptr) const override;
 
   const std::vector<double>& weights() const { return weights_; }
   MixMode mode() const { return mode_; }

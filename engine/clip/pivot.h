@@ -14,9 +14,10 @@ class ClipPivot final : public Clip {
 
   TimeInterval interval() const override { return clip_->interval(); }
   GroupSet defined_groups(double t) const override { return clip_->defined_groups(t); }
-  void evaluate(double t, GroupSet groups, Pose& out, const BelowLevels* below) const override;
-  Quat rotation(int bodypart, double t, const BelowLevels* below) const override;
-  Vec3 translation(double t, const BelowLevels* below) const override;
+  void evaluate(double t, GroupSet groups, Pose& out,
+                const BelowLevels* below = nullptr) const override;
+  Quat rotation(int bodypart, double t, const BelowLevels* below = nullptr) const override;
+  Vec3 translation(double t, const BelowLevels* below = nullptr) const override;
 
   const Vec3& pivot_point() const { return pivot_; }
   const Quat& rotate() const { return rotate_; }

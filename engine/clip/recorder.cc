@@ -11,6 +11,9 @@ FrameRecorder::FrameRecorder(const CharacterModel& model, double fps, double sta
     : model_(&model) {
   if (frame_count < 1) throw Error("recorder: needs at least one frame");
   if (!(fps > 0.0) || !std::isfinite(fps)) throw Error("recorder: frame rate must be positive");
+  if (!std::isfinite(start)) throw Error("recorder: start time must be finite");
+  if (groups == 0 || (groups & ~model.all_groups()) != 0)
+    throw Error("recorder: group set is empty or names groups the model lacks");
   frames_.fps = fps;
   frames_.start = start;
   frames_.frame_count = frame_count;

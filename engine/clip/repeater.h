@@ -27,7 +27,8 @@ class ClipRepeater final : public Clip {
 
   TimeInterval interval() const override { return interval_; }
   GroupSet defined_groups(double t) const override;
-  void evaluate(double t, GroupSet groups, Pose& out, const BelowLevels* below) const override;
+  void evaluate(double t, GroupSet groups, Pose& out,
+                const BelowLevels* below = nullptr) const override;
 
   int cycles() const { return cycles_; }
   double period() const { return period_; }

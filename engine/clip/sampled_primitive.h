@@ -26,9 +26,10 @@ class SampledPrimitive final : public Clip {
 
   TimeInterval interval() const override;
   GroupSet defined_groups(double) const override { return frames_.groups; }
-  void evaluate(double t, GroupSet groups, Pose& out, const BelowLevels* below) const override;
-  Quat rotation(int bodypart, double t, const BelowLevels* below) const override;
-  Vec3 translation(double t, const BelowLevels* below) const override;
+  void evaluate(double t, GroupSet groups, Pose& out,
+                const BelowLevels* below = nullptr) const override;
+  Quat rotation(int bodypart, double t, const BelowLevels* below = nullptr) const override;
+  Vec3 translation(double t, const BelowLevels* below = nullptr) const override;
 
   const SampledFrames& frames() const { return frames_; }
   double frame_time(int frame) const { return frames_.start + frame / frames_.fps; }

@@ -79,9 +79,10 @@ class ClipSpaceWarp final : public Clip {
 
   TimeInterval interval() const override { return base_->interval(); }
   GroupSet defined_groups(double t) const override { return base_->defined_groups(t); }
-  void evaluate(double t, GroupSet groups, Pose& out, const BelowLevels* below) const override;
-  Quat rotation(int bodypart, double t, const BelowLevels* below) const override;
-  Vec3 translation(double t, const BelowLevels* below) const override;
+  void evaluate(double t, GroupSet groups, Pose& out,
+                const BelowLevels* below = nullptr) const override;
+  Quat rotation(int bodypart, double t, const BelowLevels* below = nullptr) const override;
+  Vec3 translation(double t, const BelowLevels* below = nullptr) const override;
 
   // The displacement at t: rotation d(t) of a bodypart, root offset.
   Quat rotation_displacement(int bodypart, double t) const;

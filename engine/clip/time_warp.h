@@ -25,9 +25,10 @@ class ClipTimeWarp final : public Clip {
 
   TimeInterval interval() const override { return interval_; }
   GroupSet defined_groups(double t) const override;
-  void evaluate(double t, GroupSet groups, Pose& out, const BelowLevels* below) const override;
-  Quat rotation(int bodypart, double t, const BelowLevels* below) const override;
-  Vec3 translation(double t, const BelowLevels* below) const override;
+  void evaluate(double t, GroupSet groups, Pose& out,
+                const BelowLevels* below = nullptr) const override;
+  Quat rotation(int bodypart, double t, const BelowLevels* below = nullptr) const override;
+  Vec3 translation(double t, const BelowLevels* below = nullptr) const override;
 
   // thesis OrigTimeFromWarped / WarpedTimeFromOrig; exact inverses of each other.
   double original_time(double warped_time) const;

@@ -18,7 +18,8 @@ class ClipTrajectory final : public Clip {
 
   TimeInterval interval() const override { return clip_->interval(); }
   GroupSet defined_groups(double t) const override { return clip_->defined_groups(t); }
-  void evaluate(double t, GroupSet groups, Pose& out, const BelowLevels* below) const override;
+  void evaluate(double t, GroupSet groups, Pose& out,
+                const BelowLevels* below = nullptr) const override;
 
   // The ballistic centre of mass at t in [takeoff, landing].
   Vec3 centre_of_mass_path(double t) const;

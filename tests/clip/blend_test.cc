@@ -1,0 +1,95 @@
+// Clip-blend: weights 0 and 1 reproduce the operands, the Hermite weight curve in between, and
+// operands defining different groups.
+#include "clip/blend.h"
+
+#include <gtest/gtest.h>
+
+#include "clip/time_warp.h"
+#include "clip_fixtures.h"
+#include "core/error.h"
+#include "skeleton/rigid_body.h"
+
+namespace shaker::test {
+namespace {
+
+TEST(ClipBlend, EndsReproduceTheOperands) {
+  const auto a = keyframed_motion(1.0);
+  const auto b = make_time_shift(keyframed_motion(1.0, 0.125, 1.3), 0.0, 0.6);  // [0.6, 1.6]
+  const ClipBlend blend(a, b);
+  EXPECT_DOUBLE_EQ(blend.region().start, 0.6);
+  EXPECT_DOUBLE_EQ(blend.region().end, 1.0);
+  EXPECT_DOUBLE_EQ(blend.interval().start, 0.0);
+  EXPECT_DOUBLE_EQ(blend.interval().end, 1.6);
+  for (double t : {0.0, 0.3, 0.6})  // weight 0
+    EXPECT_EQ(pose_distance(pose_of(blend, t), pose_of(*a, t)), 0.0) << t;
+  for (double t : {1.0, 1.2, 1.6})  // weight 1
+    EXPECT_EQ(pose_distance(pose_of(blend, t), pose_of(*b, t)), 0.0) << t;
+  // Mid-region: ease-in/out weight 1/2, so every rotation is the slerp midpoint.
+  EXPECT_DOUBLE_EQ(blend.weight(0.8), 0.5);
+  EXPECT_NEAR(blend.weight(0.7), 0.15625, 1e-15);  // 3 s^2 - 2 s^3 at s = 1/4
+  const Pose m = pose_of(blend, 0.8), pa = pose_of(*a, 0.8), pb = pose_of(*b, 0.8);
+  for (int p = 0; p < H().bodypart_count(); ++p) {
+    const double whole = angle_between(pa.rotations[p], pb.rotations[p]);
+    EXPECT_NEAR(angle_between(pa.rotations[p], m.rotations[p]), 0.5 * whole, 1e-12);
+  }
+  EXPECT_LT(glm::length(m.root - 0.5 * (pa.root + pb.root)), 1e-15);
+}
+
+TEST(ClipBlend, LinearWeightAndExplicitRegion) {
+  const auto a = keyframed_motion(1.0), b = keyframed_motion(1.0, 0.125, 2.0);
+  BlendOptions o;
+  o.start = 0.2;
+  o.end = 0.6;
+  o.start_slope = o.end_slope = 1.0;  // a linear ramp
+  const ClipBlend blend(a, b, o);
+  EXPECT_NEAR(blend.weight(0.3), 0.25, 1e-15);
+  EXPECT_EQ(pose_distance(pose_of(blend, 0.1), pose_of(*a, 0.1)), 0.0);
+  EXPECT_EQ(pose_distance(pose_of(blend, 0.7), pose_of(*b, 0.7)), 0.0);
+}
+
+TEST(ClipBlend, OperandsWithDifferentGroups) {
+  const auto full = keyframed_motion(1.0);
+  const auto arm = keyframed_motion(1.0, 0.125, 1.0, group_bit(kGroupRightArm));
+  BlendOptions o;
+  o.start = 0.2;
+  o.end = 0.6;
+  const ClipBlend blend(full, arm, o);
+  EXPECT_EQ(blend.defined_groups(0.1), H().all_groups());
+  EXPECT_EQ(blend.defined_groups(0.4), H().all_groups());  // the union inside the region
+  EXPECT_EQ(blend.defined_groups(0.8), group_bit(kGroupRightArm));
+  const Pose p = pose_of(blend, 0.4), f = pose_of(*full, 0.4);
+  // Groups only the first defines come from it unchanged; the right arm is blended.
+  EXPECT_EQ(pose_distance(p, f, H().all_groups() & ~group_bit(kGroupRightArm)), 0.0);
+  EXPECT_GT(angle_between(p.rotations[kRBicep], f.rotations[kRBicep]), 1e-3);
+  Pose q;
+  EXPECT_THROW(blend.evaluate(0.8, group_bit(kGroupHeadNeck), q), Error);
+}
+
+TEST(ClipBlend, RejectsInvalidInput) {
+  const auto a = keyframed_motion(1.0);
+  const auto late = make_time_shift(keyframed_motion(1.0), 0.0, 2.0);
+  EXPECT_THROW(ClipBlend(nullptr, a), Error);
+  EXPECT_THROW(ClipBlend(a, nullptr), Error);
+  EXPECT_THROW(ClipBlend(a, late), Error);  // no overlap
+  static const CharacterModel ball = make_ball("ball", 0.1, 0.5);
+  KeyframedCurves c;
+  c.groups = ball.all_groups();
+  c.rotations.resize(1);
+  c.root = {{0.0, 1.0}, {Vec3(0.0), Vec3(1.0)}};
+  EXPECT_THROW(ClipBlend(a, std::make_shared<const KeyframedPrimitive>(ball, c)), Error);
+  auto with = [&](auto edit) {
+    BlendOptions o;
+    edit(o);
+    return o;
+  };
+  EXPECT_THROW(ClipBlend(a, a, with([](auto& o) { o.start = -0.5; })), Error);
+  EXPECT_THROW(ClipBlend(a, a, with([](auto& o) { o.end = 1.5; })), Error);
+  EXPECT_THROW(ClipBlend(a, a, with([](auto& o) { o.start = 0.7, o.end = 0.3; })), Error);
+  EXPECT_THROW(ClipBlend(a, a, with([](auto& o) { o.start = INFINITY; })), Error);
+  EXPECT_THROW(ClipBlend(a, a, with([](auto& o) { o.start_slope = -0.1; })), Error);
+  EXPECT_THROW(ClipBlend(a, a, with([](auto& o) { o.end_slope = 3.5; })), Error);
+  EXPECT_THROW(ClipBlend(a, a, with([](auto& o) { o.end_slope = NAN; })), Error);
+}
+
+}  // namespace
+}  // namespace shaker::test
