@@ -1,34 +1,56 @@
-#include <chrono>
+#include <algorithm>
+#include <ctime>
 #include <ostream>
 #include <span>
 #include <string>
+#include <vector>
 
-#include "clip/keyframed_primitive.h"
+#include "clip/example_throw.h"
 #include "core/error.h"
 #include "skeleton/humanoid.h"
 
 namespace shaker::app {
 
-// Placeholder measurement of a keyframed primitive until the clip operators land; the clip
-// operators' work replaces it with the 10-operator throw-like expression.
+namespace {
+
+// This thread's CPU time in microseconds: the machine is shared, so wall time would count the
+// other processes' slices.
+double cpu_us() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e6 + ts.tv_nsec * 1e-3;
+}
+
+// Median over repeated runs of the mean CPU time of one full-pose evaluation, in microseconds;
+// times sweep the clip's interval.
+double pose_us(const Clip& clip) {
+  Pose pose;
+  const TimeInterval iv = clip.interval();
+  const int per_run = 20000, runs = 15;
+  std::vector<double> us;
+  double sink = 0.0;
+  for (int r = 0; r < runs; ++r) {
+    const double t0 = cpu_us();
+    for (int i = 0; i < per_run; ++i) {
+      clip.pose(iv.start + iv.duration() * ((i % 997) / 996.0), pose);
+      sink += pose.root.x;
+    }
+    us.push_back((cpu_us() - t0) / per_run);
+  }
+  std::sort(us.begin(), us.end());
+  return us[us.size() / 2] + 0.0 * sink;
+}
+
+}  // namespace
+
+// `shaker bench clip`: full humanoid pose from one sampled primitive and from the ten-layer
+// throw-like expression of thesis figure 5-3 (clip/example_throw.h).
 int bench_clip(std::span<const std::string> args, std::ostream& out, std::ostream&) {
   if (!args.empty()) throw Error("unexpected argument '" + args[0] + "'");
-  const CharacterModel& h = humanoid();
-  KeyframedCurves c;
-  c.groups = h.all_groups();
-  c.rotations.resize(h.bodypart_count());
-  for (int b = 0; b < h.bodypart_count(); ++b) {
-    c.rotations[b] = {{0.0, 0.5, 1.0},
-                      {identity_quat(), quat_exp(Vec3(0.1, 0.05, 0.02)), identity_quat()}};
-  }
-  const KeyframedPrimitive clip(h, c);
-  Pose p;
-  const int n = 200000;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < n; ++i) clip.pose((i % 1000) * 1e-3, p);
-  const double us =
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / n;
-  out << "clip: keyframed_pose_us=" << us << "\n";
+  const auto bases = make_example_throw_bases(humanoid());
+  const double sampled = pose_us(*bases[0]);
+  const double expr = pose_us(*make_example_throw(bases));
+  out << "clip: sampled_pose_us=" << sampled << " expr10_pose_us=" << expr << "\n";
   return 0;
 }
 

@@ -39,6 +39,12 @@ ClipBlend::ClipBlend(ClipPtr first, ClipPtr second, BlendOptions o)
   m0_ = o.start_slope;
   m1_ = o.end_slope;
   interval_ = {std::min(a.start, b.start), std::max(a.end, b.end)};
+  const auto* pa = dynamic_cast<const ClipPivot*>(first_.get());
+  const auto* pb = dynamic_cast<const ClipPivot*>(second_.get());
+  if (pa && pb && pa->operand() == pb->operand()) {
+    pivot_a_ = pa;
+    pivot_b_ = pb;
+  }
 }
 
 double ClipBlend::weight(double t) const {
@@ -60,6 +66,20 @@ void ClipBlend::evaluate(double t, GroupSet groups, Pose& out, const BelowLevels
   const GroupSet a = first_->defined_groups(t), b = second_->defined_groups(t);
   require_groups(groups, a | b, t);
   const double w = weight(t);
+  if (pivot_a_) {
+    // One evaluation: slerp(q, q, w) = q on every curve but the root's.
+    const int rg = root_group(model());
+    pivot_a_->operand()->evaluate(t, groups, out, below);
+    if (!has_group(groups, rg)) return;
+    Pose pb;
+    pb.root = out.root;
+    pb.rotations[0] = out.rotations[0];
+    pivot_a_->pivot_root(out);
+    pivot_b_->pivot_root(pb);
+    out.rotations[0] = slerp(out.rotations[0], pb.rotations[0], w);
+    out.root += (pb.root - out.root) * w;
+    return;
+  }
   const GroupSet from_a = groups & a, from_b = groups & b;
   if (from_a) first_->evaluate(t, from_a, out, below);
   if (from_b) {

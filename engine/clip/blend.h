@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "clip/clip.h"
+#include "clip/pivot.h"
 
 namespace shaker {
 
@@ -39,6 +40,10 @@ class ClipBlend final : public Clip {
 
  private:
   ClipPtr first_, second_;
+  // Both operands pivots of one clip (thesis figure 5-3 layers 7-8, stepping into a new
+  // direction): evaluated once, only the root curves differ.
+  const ClipPivot* pivot_a_ = nullptr;
+  const ClipPivot* pivot_b_ = nullptr;
   double start_, end_, m0_, m1_;
   TimeInterval interval_;
 };

@@ -22,10 +22,7 @@ ClipPivot::ClipPivot(ClipPtr clip, const Vec3& pivot_point, const Quat& rotate,
 
 void ClipPivot::evaluate(double t, GroupSet groups, Pose& out, const BelowLevels* below) const {
   clip_->evaluate(t, groups, out, below);
-  if (has_group(groups, root_group(model()))) {
-    out.rotations[0] = rotate_ * out.rotations[0];
-    out.root = final_ + rotate_ * (out.root - pivot_);
-  }
+  if (has_group(groups, root_group(model()))) pivot_root(out);
 }
 
 Quat ClipPivot::rotation(int bodypart, double t, const BelowLevels* below) const {

@@ -22,6 +22,12 @@ class ClipPivot final : public Clip {
   const Vec3& pivot_point() const { return pivot_; }
   const Quat& rotate() const { return rotate_; }
   const Vec3& final_pos() const { return final_; }
+  const ClipPtr& operand() const { return clip_; }
+  // Applies the pivot to the root curves of a pose evaluated from the operand.
+  void pivot_root(Pose& p) const {
+    p.rotations[0] = rotate_ * p.rotations[0];
+    p.root = final_ + rotate_ * (p.root - pivot_);
+  }
 
  private:
   ClipPtr clip_;

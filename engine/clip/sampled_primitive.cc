@@ -27,6 +27,31 @@ SampledPrimitive::SampledPrimitive(const CharacterModel& model, SampledFrames fr
   for (const Vec3& v : f.rotations) {
     if (!is_finite(v)) throw Error("sampled clip: non-finite rotation");
   }
+  const size_t n = model.bodypart_count();
+  quats_.resize(f.rotations.size());
+  for (size_t i = 0; i < f.rotations.size(); ++i) {
+    quats_[i] = quat_exp(f.rotations[i]);
+    if (i >= n && glm::dot(quats_[i - n], quats_[i]) < 0.0) quats_[i] = -quats_[i];
+  }
+  arcs_.resize(f.rotations.size());
+  for (size_t i = 0; i + n < quats_.size(); ++i) {
+    const Quat& a = quats_[i];
+    const Quat& b = quats_[i + n];
+    const double c = glm::dot(a, b);
+    const double s = glm::length(b - a * c);
+    if (c <= 1.0 - 1e-12) arcs_[i] = {std::atan2(s, c), 1.0 / s};  // else nlerp (theta = 0)
+  }
+}
+
+Quat SampledPrimitive::slerp_frames(size_t i, size_t n, int bodypart, double f) const {
+  const size_t k = i * n + bodypart;
+  const Quat& a = quats_[k];
+  const Quat& b = quats_[k + n];
+  const Arc& arc = arcs_[k];
+  if (arc.theta == 0.0) return glm::normalize(a * (1.0 - f) + b * f);
+  double su, cu;
+  ::sincos(f * arc.theta, &su, &cu);
+  return a * cu + (b - a * glm::dot(a, b)) * (su * arc.inv_sin);
 }
 
 TimeInterval SampledPrimitive::interval() const {
@@ -55,11 +80,10 @@ void SampledPrimitive::evaluate(double t, GroupSet groups, Pose& out, const Belo
   locate(t, i, f);
   const int n = model().bodypart_count();
   const int j = f > 0.0 ? i + 1 : i;
-  const Vec3* a = &frames_.rotations[size_t(i) * n];
-  const Vec3* b = &frames_.rotations[size_t(j) * n];
+  const Quat* a = &quats_[size_t(i) * n];
   for (int k = 0; k < n; ++k) {
     if (!has_group(groups, model().bodypart(k).group)) continue;
-    out.rotations[k] = f > 0.0 ? slerp(quat_exp(a[k]), quat_exp(b[k]), f) : quat_exp(a[k]);
+    out.rotations[k] = f > 0.0 ? slerp_frames(i, n, k, f) : a[k];
   }
   if (has_group(groups, root_group(model()))) {
     out.root = frames_.root[i] + (frames_.root[j] - frames_.root[i]) * f;
@@ -72,8 +96,7 @@ Quat SampledPrimitive::rotation(int bodypart, double t, const BelowLevels*) cons
   double f;
   locate(t, i, f);
   const size_t n = model().bodypart_count();
-  const Quat a = quat_exp(frames_.rotations[i * n + bodypart]);
-  return f > 0.0 ? slerp(a, quat_exp(frames_.rotations[(i + 1) * n + bodypart]), f) : a;
+  return f > 0.0 ? slerp_frames(i, n, bodypart, f) : quats_[i * n + bodypart];
 }
 
 Vec3 SampledPrimitive::translation(double t, const BelowLevels*) const {

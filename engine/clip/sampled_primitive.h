@@ -1,6 +1,9 @@
 // Clip-primitive from sampled frames (thesis 4.3.1, A.2): motion capture or a recorded
-// final-cut. Rotations are stored compactly as exponential maps and evaluated by slerp between
-// the two surrounding frames; the root translation is interpolated linearly.
+// final-cut. Rotations are given and kept as exponential maps (the compact form styles and
+// recordings carry) and evaluated by slerp between the two surrounding frames. Evaluation is
+// trig-bound, so construction decodes the quaternions and each frame-to-frame arc's angle once
+// (48 bytes per sample beside the 24 of the exponential map), leaving one sincos per slerp; the
+// root translation is interpolated linearly.
 #pragma once
 
 #include <vector>
@@ -39,6 +42,16 @@ class SampledPrimitive final : public Clip {
   void locate(double t, int& i, double& f) const;
 
   SampledFrames frames_;
+  // Slerp from frame i to i + 1 of one bodypart: q(f) = a cos(f theta) + perp sin(f theta) / s,
+  // perp = b - a (a . b), s = |perp|.
+  Quat slerp_frames(size_t i, size_t n, int bodypart, double f) const;
+
+  struct Arc {
+    double theta = 0.0;    // angle between the frames' quaternions (0 when nearly equal)
+    double inv_sin = 0.0;  // 1 / |perp|
+  };
+  std::vector<Quat> quats_;  // decoded rotations, frame-major, hemisphere-aligned in time
+  std::vector<Arc> arcs_;    // the arc from each frame to the next, frame-major
 };
 
 }  // namespace shaker

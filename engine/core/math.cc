@@ -6,10 +6,15 @@ namespace shaker {
 
 Quat quat_exp(const Vec3& v) {
   const double theta = glm::length(v);
-  const double half = 0.5 * theta;
   // sin(theta/2)/theta by its Taylor series near zero to stay accurate (Grassia 1998).
-  const double k = theta < 1e-6 ? 0.5 - theta * theta / 48.0 : std::sin(half) / theta;
-  return Quat(std::cos(half), k * v.x, k * v.y, k * v.z);
+  if (theta < 1e-6) {
+    const double k = 0.5 - theta * theta / 48.0;
+    return Quat(1.0 - theta * theta / 8.0, k * v.x, k * v.y, k * v.z);
+  }
+  double s, c;
+  ::sincos(0.5 * theta, &s, &c);  // one call for both: clip evaluation is trig-bound
+  const double k = s / theta;
+  return Quat(c, k * v.x, k * v.y, k * v.z);
 }
 
 Vec3 quat_log(const Quat& q_in) {
@@ -35,14 +40,18 @@ Quat slerp(const Quat& a, const Quat& b_in, double u) {
     b = -b;
     c = -c;
   }
+  if (u == 1.0) return b;
   if (c > 1.0 - 1e-12) {
     return glm::normalize(a * (1.0 - u) + b * u);
   }
-  const double theta = std::acos(c);
-  const double s = std::sin(theta);
-  const double wa = std::sin((1.0 - u) * theta) / s;
-  const double wb = std::sin(u * theta) / s;
-  return a * wa + b * wb;
+  // a cos(u theta) + e sin(u theta), e the unit quaternion orthogonal to a towards b: one
+  // atan2 and one sincos instead of acos and three sines.
+  const Quat perp = b - a * c;
+  const double s = glm::length(perp);
+  const double theta = std::atan2(s, c);
+  double su, cu;
+  ::sincos(u * theta, &su, &cu);
+  return a * cu + perp * (su / s);
 }
 
 double rotation_angle(const Quat& q) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "clip/pivot.h"
 #include "clip/time_warp.h"
 #include "clip_fixtures.h"
 #include "core/error.h"
@@ -63,6 +64,30 @@ TEST(ClipBlend, OperandsWithDifferentGroups) {
   EXPECT_GT(angle_between(p.rotations[kRBicep], f.rotations[kRBicep]), 1e-3);
   Pose q;
   EXPECT_THROW(blend.evaluate(0.8, group_bit(kGroupHeadNeck), q), Error);
+}
+
+// Blending two pivots of one clip evaluates it once; the result equals the general path (two
+// evaluations of two separate but identical clips).
+TEST(ClipBlend, BlendOfTwoPivotsOfOneClip) {
+  const auto x = keyframed_motion(1.0), y = keyframed_motion(1.0);
+  const Quat r1 = axis_angle(Vec3(0, 1, 0), 0.3), r2 = axis_angle(Vec3(0, 1, 0), 1.2);
+  const Vec3 at(0.5, 0.0, 1.0), to(2.0, 0.0, -1.0);
+  BlendOptions o;
+  o.start = 0.2;
+  o.end = 0.7;
+  const ClipBlend shared(make_pivot(x, at, r1, to), make_pivot(x, at, r2, to), o);
+  const ClipBlend general(make_pivot(x, at, r1, to), make_pivot(y, at, r2, to), o);
+  for (double t : {0.1, 0.3, 0.45, 0.6, 0.9}) {
+    EXPECT_LT(pose_distance(pose_of(shared, t), pose_of(general, t)), 1e-12) << t;
+    Pose a, b;
+    shared.evaluate(t, group_bit(kGroupLeftArm), a);
+    general.evaluate(t, group_bit(kGroupLeftArm), b);
+    EXPECT_LT(pose_distance(a, b, group_bit(kGroupLeftArm)), 1e-12);
+  }
+  // Mid-blend the facing is really between the two.
+  const double turn = angle_between(shared.rotation(0, 0.45), x->rotation(0, 0.45));
+  EXPECT_GT(turn, 0.35);
+  EXPECT_LT(turn, 1.15);
 }
 
 TEST(ClipBlend, RejectsInvalidInput) {
