@@ -80,6 +80,20 @@ SpaceWarpKeys& SpaceWarpKeys::zero_translation(double t, WarpTangents m) {
   return translation_displacement(t, Vec3(0.0), m);
 }
 
+SpaceWarpKeys& SpaceWarpKeys::remove_at(double t) {
+  std::erase_if(root, [t](const TranslationWarpKey& k) { return k.time == t; });
+  for (auto& c : rotations) std::erase_if(c, [t](const RotationWarpKey& k) { return k.time == t; });
+  return *this;
+}
+
+bool SpaceWarpKeys::empty() const {
+  if (!root.empty()) return false;
+  for (const auto& c : rotations) {
+    if (!c.empty()) return false;
+  }
+  return true;
+}
+
 ClipSpaceWarp::ClipSpaceWarp(ClipPtr base, const SpaceWarpKeys& keys, SpaceWarpOptions opt)
     : Clip(base ? base->model() : throw Error("space-warp: the operand clip is null")),
       base_(std::move(base)) {

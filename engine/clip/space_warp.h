@@ -60,6 +60,9 @@ struct SpaceWarpKeys {
   SpaceWarpKeys& zero_rotation(int bodypart, double t,
                                WarpTangents tangents = WarpTangents::kSmooth);
   SpaceWarpKeys& zero_translation(double t, WarpTangents tangents = WarpTangents::kSmooth);
+  // Removes every key at exactly time t, on every curve (thesis RemoveAllWarpsAtTime).
+  SpaceWarpKeys& remove_at(double t);
+  bool empty() const;
 };
 
 struct SpaceWarpOptions {

@@ -1,11 +1,47 @@
 // The ten-layer throw-like expression of the benchmarks: every operator working together.
+#include "clip/example_throw.h"
+
 #include <gtest/gtest.h>
 
-#include "clip/example_throw.h"
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
 #include "clip_fixtures.h"
+
+// Every heap allocation of this test binary, to show that evaluation makes none.
+namespace shaker::test {
+std::atomic<long> g_allocations{0};
+}  // namespace shaker::test
+
+void* operator new(std::size_t n) {
+  ++shaker::test::g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace shaker::test {
 namespace {
+
+TEST(ExampleThrow, EvaluationAllocatesNothing) {
+  const auto bases = make_example_throw_bases(H());
+  const ClipPtr expr = make_example_throw(bases);
+  Pose p;
+  const long before = g_allocations.load();
+  for (int i = 0; i <= 1000; ++i) {
+    const double t = -0.1 + 1.6 * i / 1000.0;
+    expr->pose(t, p);
+    (void)expr->rotation(kRHand, t);
+    (void)expr->translation(t);
+    (void)expr->angular_velocity(kLBicep, t);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  // The counter works: building allocates.
+  const ClipPtr again = make_example_throw(bases);
+  EXPECT_GT(g_allocations.load() - before, 10);
+}
 
 TEST(ExampleThrow, EvaluatesAContinuousFullPoseEverywhere) {
   const auto bases = make_example_throw_bases(H());

@@ -74,7 +74,20 @@ TEST(ClipMirror, MirrorsDefinedGroups) {
   EXPECT_EQ(m.mirror_groups(group_bit(kGroupTorso)), group_bit(kGroupTorso));
 }
 
-TEST(ClipMirror, RejectsInvalidInput) { EXPECT_THROW(ClipMirror(nullptr), Error); }
+TEST(ClipMirror, RejectsInvalidInput) {
+  EXPECT_THROW(ClipMirror(nullptr), Error);
+  // A model whose mirror map splits a group: the left hand moved into the torso's group, its
+  // counterpart still in the right arm's.
+  std::vector<Bodypart> parts = H().bodyparts();
+  parts[kLHand].group = kGroupTorso;
+  const CharacterModel odd("odd-humanoid", parts, H().group_names(), {});
+  KeyframedCurves c;
+  c.groups = odd.all_groups();
+  c.rotations.resize(odd.bodypart_count());
+  c.root = {{0.0, 1.0}, {Vec3(0, 1, 0), Vec3(0, 1, 1)}};
+  const auto clip = std::make_shared<const KeyframedPrimitive>(odd, c);
+  EXPECT_THROW(ClipMirror{clip}, Error);
+}
 
 }  // namespace
 }  // namespace shaker::test

@@ -130,6 +130,21 @@ TEST(ClipSpaceWarp, RestrictedToGroups) {
   EXPECT_THROW(ClipSpaceWarp(base, root, opt), Error);
 }
 
+TEST(ClipSpaceWarp, BuilderRemovesKeysAtATime) {
+  SpaceWarpKeys keys;
+  keys.zero(H(), 0.0, H().all_groups()).pose(H(), 0.5, H().rest_pose(), H().all_groups());
+  EXPECT_EQ(keys.root.size(), 2u);
+  EXPECT_EQ(keys.rotations[kRToes].size(), 2u);
+  keys.remove_at(0.5);
+  EXPECT_EQ(keys.root.size(), 1u);
+  EXPECT_EQ(keys.rotations[kRToes].size(), 1u);
+  keys.remove_at(0.0);
+  EXPECT_TRUE(keys.empty());
+  // No keys: the operand unchanged.
+  const auto base = keyframed_motion(1.0);
+  EXPECT_EQ(pose_distance(pose_of(ClipSpaceWarp(base, keys), 0.3), pose_of(*base, 0.3)), 0.0);
+}
+
 TEST(ClipSpaceWarp, RejectsInvalidInput) {
   const auto base = keyframed_motion(1.0);
   SpaceWarpKeys ok;
