@@ -6,6 +6,6 @@ add_subdirectory(style)
 
 # Everything the app links: every module library.
 add_library(shaker_engine INTERFACE)
-target_link_libraries(shaker_engine INTERFACE shaker_clip shaker_skeleton shaker_core)
+target_link_libraries(shaker_engine INTERFACE shaker_style shaker_clip shaker_skeleton shaker_core)
 
 add_subdirectory(app)

@@ -9,6 +9,7 @@ namespace shaker::app {
 int run_skeleton(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int run_demo(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int run_bench(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int run_validate(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 
 namespace {
 
@@ -27,6 +28,12 @@ const Command kCommands[] = {
      "usage: shaker bench WHAT [ARGS...]\n\nRuns one benchmark and prints its figures; run without "
      "WHAT for the list.\n",
      run_bench},
+    {"validate", "check style files (shaker validate FILE...)",
+     "usage: shaker validate FILE...\n\nParses each .style file (docs/style-format.md) and checks "
+     "it: syntax, bodyparts,\n"
+     "joint limits, ordering, and its motion model's requirements where registered. Prints\n"
+     "'FILE: ok (N base motions)' or each error as file:line:column; exits 1 on any error.\n",
+     run_validate},
 };
 
 }  // namespace

@@ -1,0 +1,259 @@
+// The `base-motion NAME ... end` block of a style file.
+#include <string>
+
+#include "style/style_syntax.h"
+
+namespace shaker::style_syntax {
+
+namespace {
+
+std::string dof_label(const CharacterModel& m, int b, int d) {
+  const Joint& j = m.bodypart(b).joint;
+  const bool metres = j.type == JointType::kRigidBody && d < 3;
+  return m.bodypart(b).name + "'s " + dof_name(j, d) + (metres ? " in metres" : " in degrees");
+}
+
+std::string dof_list(const CharacterModel& m, int b) {
+  const Joint& j = m.bodypart(b).joint;
+  std::string s;
+  for (int d = 0; d < dof_count(j.type); ++d) s += (d ? " " : "") + dof_name(j, d);
+  return s;
+}
+
+// BODYPART v... ; returns the values and records where each came from.
+JointValue parse_joint_line(const Cursor& c, const StyleLine& l, ValuesLocation& where) {
+  JointValue v;
+  v.bodypart = c.bodypart(l, 0);
+  where.at = c.at(l, 0);
+  const int n = dof_count(c.model().bodypart(v.bodypart).joint.type);
+  for (int d = 0; d < n; ++d) {
+    v.dofs.push_back(c.number(l, 1 + d, dof_label(c.model(), v.bodypart, d)));
+    where.columns.push_back(c.at(l, 1 + d).column);
+  }
+  c.expect_end(l, 1 + n,
+               c.model().bodypart(v.bodypart).name + "'s " + std::to_string(n) + " values (" +
+                   dof_list(c.model(), v.bodypart) + ")");
+  return v;
+}
+
+PoseKey parse_key(Cursor& c, const StyleLine& open, BaseMotionLocations& where) {
+  PoseKey k;
+  k.time = c.number(open, 1, "the key's time in seconds");
+  where.keys.push_back(c.at(open, 1));
+  c.expect_end(open, 2, "the key's time");
+  where.joints.emplace_back();
+  while (!c.at_end()) {
+    const StyleLine& l = c.next();
+    if (l.tokens[0].text == "end") {
+      c.expect_end(l, 1, "'end'");
+      return k;
+    }
+    if (c.model().find_bodypart(l.tokens[0].text) < 0) {
+      c.expected(l, 0, "a bodypart name or 'end'",
+                 did_you_mean(l.tokens[0].text, c.model().bodypart_names()));
+    }
+    where.joints.back().emplace_back();
+    k.joints.push_back(parse_joint_line(c, l, where.joints.back().back()));
+  }
+  c.expected_at_end_of_file("'end' closing the key at line " + std::to_string(open.number));
+}
+
+void parse_frames(Cursor& c, const StyleLine& open, SampledCurves& s, BaseMotionLocations& where) {
+  c.expect_end(open, 1, "'frames'");
+  where.frames = c.at(open, 0);
+  const CharacterModel& m = c.model();
+  // Without a `channels` line, a frame gives every bodypart in the model's order.
+  auto all_channels = [&] {
+    for (int b = 0; b < m.bodypart_count(); ++b) {
+      s.channels.push_back(b);
+      where.channels.push_back(where.frames);
+    }
+  };
+  std::vector<std::pair<int, int>> columns;  // (bodypart, dof) of each value of a frame
+  while (!c.at_end()) {
+    const StyleLine& l = c.next();
+    const std::string_view first = l.tokens[0].text;
+    if (first == "end") {
+      c.expect_end(l, 1, "'end'");
+      if (s.channels.empty()) all_channels();
+      return;
+    }
+    if (first == "channels") {
+      if (!s.channels.empty()) {
+        c.expected(l, 0, "a frame of numbers or 'end' ('channels' comes once, before the frames)");
+      }
+      if (l.tokens.size() < 2) c.expected(l, 1, "a bodypart name");
+      for (size_t i = 1; i < l.tokens.size(); ++i) {
+        s.channels.push_back(c.bodypart(l, i));
+        where.channels.push_back(c.at(l, i));
+      }
+      continue;
+    }
+    if (!Cursor::looks_like_number(first)) {
+      c.expected(l, 0, "a frame of numbers, 'channels' or 'end'");
+    }
+    if (s.channels.empty()) all_channels();
+    if (columns.empty()) {
+      for (int b : s.channels) {
+        for (int d = 0; d < dof_count(m.bodypart(b).joint.type); ++d) columns.push_back({b, d});
+      }
+    }
+    std::vector<double> frame;
+    frame.reserve(columns.size());
+    ValuesLocation loc;
+    loc.at = c.at(l, 0);
+    for (size_t i = 0; i < columns.size(); ++i) {
+      frame.push_back(c.number(l, i,
+                               "value " + std::to_string(i + 1) + " of the frame (" +
+                                   dof_label(m, columns[i].first, columns[i].second) + ")"));
+      loc.columns.push_back(c.at(l, i).column);
+    }
+    c.expect_end(l, columns.size(),
+                 "the frame's " + std::to_string(columns.size()) + " values (one per channel DOF)");
+    s.frames.push_back(std::move(frame));
+    where.frame_lines.push_back(std::move(loc));
+  }
+  c.expected_at_end_of_file("'end' closing 'frames' (line " + std::to_string(open.number) + ")");
+}
+
+void parse_footstep(const Cursor& c, const StyleLine& l, BaseMotion& b,
+                    BaseMotionLocations& where) {
+  Footstep f;
+  f.foot = c.bodypart(l, 1);
+  where.footsteps.push_back(c.at(l, 1));
+  std::array<SourceLocation, 3> times;
+  int event_column[3] = {0, 0, 0};
+  size_t i = 2;
+  if (i >= l.tokens.size()) c.expected(l, i, "'lift-off', 'heel-strike' or 'toe-strike'");
+  while (i < l.tokens.size()) {
+    const int k = c.word(l, i, {"lift-off", "heel-strike", "toe-strike"}, "a footstep event");
+    if (event_column[k] > 0) {
+      c.expected(l, i, "each footstep event once",
+                 " (the first is at column " + std::to_string(event_column[k]) + ")");
+    }
+    event_column[k] = l.tokens[i].column;
+    const std::string event(l.tokens[i].text);
+    std::optional<double>& t = k == 0 ? f.lift_off : k == 1 ? f.heel_strike : f.toe_strike;
+    t = c.number_or_none(l, i + 1, "the " + event + " time");
+    times[k] = c.at(l, i + 1);
+    i += 2;
+  }
+  where.footstep_times.push_back(times);
+  b.footsteps.push_back(f);
+}
+
+void parse_annotation(const Cursor& c, const StyleLine& l, BaseMotion& b,
+                      BaseMotionLocations& where) {
+  Annotation a;
+  a.name = c.name(l, 1, "an annotation name");
+  where.annotations.push_back(c.at(l, 1));
+  size_t i = 2;
+  if (i < l.tokens.size() && !Cursor::looks_like_number(l.tokens[i].text)) {
+    a.bodypart = c.bodypart(l, i);
+    ++i;
+    const Vec3 p = c.vec3(l, i, "the point of annotation '" + a.name + "'");
+    a.values = {p.x, p.y, p.z};
+    c.expect_end(l, i + 3, "the point of annotation '" + a.name + "'");
+  } else {
+    const std::string what = "a value of annotation '" + a.name + "'";
+    if (i >= l.tokens.size())
+      c.expected(l, i, what + " (1 or 3 numbers, or a bodypart and a point)");
+    a.values.push_back(c.number(l, i, what));
+    if (i + 1 < l.tokens.size()) {
+      a.values.push_back(c.number(l, i + 1, what));
+      a.values.push_back(c.number(l, i + 2, what + " (1 or 3 numbers)"));
+      c.expect_end(l, i + 3, "the 3 values of annotation '" + a.name + "'");
+    }
+  }
+  b.annotations.push_back(std::move(a));
+}
+
+}  // namespace
+
+BaseMotion parse_base_motion(Cursor& c, const StyleLine& header, BaseMotionLocations& where) {
+  BaseMotion b;
+  b.name = c.name(header, 1, "a base-motion name");
+  where.header = c.at(header, 1);
+  c.expect_end(header, 2, "the base motion's name");
+  SourceLocation seen_key_times, seen_handedness, seen_key;
+  while (!c.at_end()) {
+    const StyleLine& l = c.next();
+    const int k = c.word(
+        l, 0, {"fps", "key-times", "footstep", "handedness", "annotation", "key", "frames", "end"},
+        "a base-motion key");
+    switch (k) {
+      case 0:
+        if (where.fps.line > 0)
+          c.expected(l, 0, "a single 'fps' line",
+                     " (the first is at line " + std::to_string(where.fps.line) + ")");
+        b.fps = c.number(l, 1, "the frame rate in frames per second");
+        where.fps = c.at(l, 1);
+        c.expect_end(l, 2, "the frame rate");
+        break;
+      case 1:
+        if (seen_key_times.line > 0) {
+          c.expected(l, 0, "a single 'key-times' line",
+                     " (the first is at line " + std::to_string(seen_key_times.line) + ")");
+        }
+        seen_key_times = c.at(l, 0);
+        if (l.tokens.size() < 2) c.expected(l, 1, "a key-time name");
+        for (size_t i = 1; i < l.tokens.size(); i += 2) {
+          KeyTime kt;
+          kt.name = c.name(l, i, "a key-time name");
+          kt.seconds = c.number(l, i + 1, "the time of key-time '" + kt.name + "' in seconds");
+          where.key_time_names.push_back(c.at(l, i));
+          where.key_times.push_back(c.at(l, i + 1));
+          b.key_times.push_back(std::move(kt));
+        }
+        break;
+      case 2:
+        parse_footstep(c, l, b, where);
+        break;
+      case 3:
+        if (seen_handedness.line > 0) {
+          c.expected(l, 0, "a single 'handedness' line",
+                     " (the first is at line " + std::to_string(seen_handedness.line) + ")");
+        }
+        seen_handedness = c.at(l, 0);
+        b.handedness = Handedness(c.word(l, 1, {"none", "left", "right"}, "a handedness"));
+        c.expect_end(l, 2, "the handedness");
+        break;
+      case 4:
+        parse_annotation(c, l, b, where);
+        break;
+      case 5:
+        if (where.frames.line > 0) {
+          c.expected(l, 0, "no 'key' in a base motion given as frames",
+                     " ('frames' is at line " + std::to_string(where.frames.line) + ")");
+        }
+        seen_key = c.at(l, 0);
+        b.keys.push_back(parse_key(c, l, where));
+        break;
+      case 6:
+        if (where.frames.line > 0) {
+          c.expected(l, 0, "a single 'frames' block",
+                     " (the first is at line " + std::to_string(where.frames.line) + ")");
+        }
+        if (seen_key.line > 0) {
+          c.expected(l, 0, "no 'frames' in a base motion given as keys",
+                     " (a key is at line " + std::to_string(seen_key.line) + ")");
+        }
+        parse_frames(c, l, b.sampled, where);
+        break;
+      case 7:
+        c.expect_end(l, 1, "'end'");
+        where.end = c.at(l, 0);
+        if (seen_key_times.line == 0) {
+          c.expected(l, 0, "a 'key-times' line in base motion '" + b.name + "'");
+        }
+        if (b.keys.empty() && !b.is_sampled()) {
+          c.expected(l, 0, "'key' or 'frames' blocks in base motion '" + b.name + "'");
+        }
+        return b;
+    }
+  }
+  c.expected_at_end_of_file("'end' closing base motion '" + b.name + "' (line " +
+                            std::to_string(header.number) + ")");
+}
+
+}  // namespace shaker::style_syntax

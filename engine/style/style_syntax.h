@@ -1,0 +1,70 @@
+// Internal to the style parser: a cursor over tokenized lines with the token readers every block
+// shares, each throwing "file:line:column: expected X, found Y".
+#pragma once
+
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/error.h"
+#include "skeleton/character_model.h"
+#include "style/style.h"
+#include "style/style_lexer.h"
+#include "style/style_locations.h"
+
+namespace shaker::style_syntax {
+
+// Bounds on what a style may hold; generous for real styles, small enough that no input can
+// make the parser work or allocate absurdly.
+inline constexpr double kMaxMagnitude = 1e9;
+inline constexpr size_t kMaxNameLength = 64;
+
+class Cursor {
+ public:
+  Cursor(std::string_view text, std::string file, const CharacterModel& model);
+
+  bool at_end() const { return pos_ >= lines_.size(); }
+  const StyleLine& next() { return lines_[pos_++]; }
+  const CharacterModel& model() const { return *model_; }
+  const std::string& file() const { return file_; }
+
+  // Token i of the line, or just past its end when i is beyond the last token.
+  SourceLocation at(const StyleLine& l, size_t i) const;
+  SourceLocation line_start(const StyleLine& l) const { return {file_, l.number, 1}; }
+  SourceLocation end_of_file() const;
+
+  [[noreturn]] void expected(const StyleLine& l, size_t i, const std::string& what,
+                             const std::string& suffix = "") const;
+  [[noreturn]] void expected_at_end_of_file(const std::string& what) const;
+  // Throws unless token i is past the end of the line.
+  void expect_end(const StyleLine& l, size_t i, const std::string& after) const;
+
+  static bool looks_like_number(std::string_view t);
+  // A finite number of magnitude <= kMaxMagnitude.
+  double number(const StyleLine& l, size_t i, const std::string& what) const;
+  // A number or the word `none`.
+  std::optional<double> number_or_none(const StyleLine& l, size_t i, const std::string& what) const;
+  // A letter, then letters, digits, '-' or '_'; at most kMaxNameLength bytes.
+  std::string name(const StyleLine& l, size_t i, const std::string& what) const;
+  int bodypart(const StyleLine& l, size_t i) const;
+  // One of `words`, with a did-you-mean suggestion otherwise; returns its index.
+  int word(const StyleLine& l, size_t i, std::initializer_list<const char*> words,
+           const std::string& what) const;
+  // A handle name ("L_Hand.palm") or BODYPART x y z; advances i past it.
+  BodyPoint body_point(const StyleLine& l, size_t& i) const;
+  // Exactly three numbers from token i on.
+  Vec3 vec3(const StyleLine& l, size_t i, const std::string& what) const;
+
+ private:
+  std::vector<StyleLine> lines_;
+  size_t pos_ = 0;
+  std::string file_;
+  const CharacterModel* model_;
+};
+
+// Block parsers; each is called after its opening line and consumes up to its `end`.
+BaseMotion parse_base_motion(Cursor& c, const StyleLine& header, BaseMotionLocations& where);
+
+}  // namespace shaker::style_syntax

@@ -1,0 +1,155 @@
+#include "style/style_writer.h"
+
+#include <charconv>
+#include <cstdio>
+#include <fstream>
+
+#include "core/error.h"
+#include "style/style_validator.h"
+
+namespace shaker {
+
+namespace {
+
+class Writer {
+ public:
+  explicit Writer(const CharacterModel& m) : m_(m) {}
+
+  Writer& word(std::string_view w) {
+    if (!at_line_start_) out_ += ' ';
+    out_ += w;
+    at_line_start_ = false;
+    return *this;
+  }
+  Writer& num(double v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return word(std::string_view(buf, r.ptr - buf));
+  }
+  Writer& time(const std::optional<double>& t) { return t ? num(*t) : word("none"); }
+  Writer& part(int b) { return word(m_.bodypart(b).name); }
+  Writer& point(const BodyPoint& p) {
+    if (!p.handle.empty()) return word(p.handle);
+    return part(p.bodypart).num(p.point.x).num(p.point.y).num(p.point.z);
+  }
+  Writer& line(int indent) {
+    out_ += '\n';
+    out_.append(size_t(indent) * 2, ' ');
+    at_line_start_ = true;
+    return *this;
+  }
+  std::string& text() { return out_; }
+
+ private:
+  const CharacterModel& m_;
+  std::string out_;
+  bool at_line_start_ = true;
+};
+
+void write_base_motion(Writer& w, const BaseMotion& b) {
+  w.line(0).word("base-motion").word(b.name);
+  w.line(1).word("fps").num(b.fps);
+  w.line(1).word("key-times");
+  for (const KeyTime& k : b.key_times) w.word(k.name).num(k.seconds);
+  if (b.handedness != Handedness::kNone) {
+    w.line(1).word("handedness").word(handedness_name(b.handedness));
+  }
+  for (const Footstep& f : b.footsteps) {
+    w.line(1).word("footstep").part(f.foot);
+    w.word("lift-off").time(f.lift_off).word("heel-strike").time(f.heel_strike);
+    w.word("toe-strike").time(f.toe_strike);
+  }
+  for (const Annotation& a : b.annotations) {
+    w.line(1).word("annotation").word(a.name);
+    if (a.bodypart >= 0) w.part(a.bodypart);
+    for (double v : a.values) w.num(v);
+  }
+  for (const PoseKey& k : b.keys) {
+    w.line(1).word("key").num(k.time);
+    for (const JointValue& j : k.joints) {
+      w.line(2).part(j.bodypart);
+      for (double v : j.dofs) w.num(v);
+    }
+    w.line(1).word("end");
+  }
+  if (b.is_sampled()) {
+    w.line(1).word("frames");
+    w.line(2).word("channels");
+    for (int c : b.sampled.channels) w.part(c);
+    for (const std::vector<double>& f : b.sampled.frames) {
+      w.line(2);
+      for (double v : f) w.num(v);
+    }
+    w.line(1).word("end");
+  }
+  w.line(0).word("end");
+}
+
+}  // namespace
+
+std::string write_style(const Style& s, const CharacterModel& m) {
+  check_style(s, m);
+  Writer w(m);
+  w.word("style").word(s.name);
+  w.line(0).word("motion-model").word(s.motion_model);
+  w.line(0).word("character").word(s.character);
+  const TransitionPreferences& t = s.transition;
+  if (!(t == TransitionPreferences())) {
+    w.line(0).line(0).word("transition");
+    if (t.duration != TransitionDuration::kUnspecified) {
+      w.line(1).word("duration").word(transition_duration_name(t.duration));
+    }
+    if (t.geometry != TransitionGeometry::kUnspecified) {
+      w.line(1).word("geometry").word(transition_geometry_name(t.geometry));
+    }
+    if (t.enter) w.line(1).word("enter").num(*t.enter);
+    if (t.exit) w.line(1).word("exit").num(*t.exit);
+    w.line(0).word("end");
+  }
+  if (!s.defaults.empty()) {
+    w.line(0).line(0).word("defaults");
+    for (const ParameterDefault& d : s.defaults) {
+      w.line(1).word(d.name);
+      if (!d.word.empty()) w.word(d.word);
+      for (double v : d.values) w.num(v);
+    }
+    w.line(0).word("end");
+  }
+  for (const Invariant& inv : s.invariants) {
+    w.line(0).line(0).word("invariant").word(inv.name);
+    w.line(1).word("kind").word(invariant_kind_name(inv.kind));
+    w.line(1).word("handle").point(inv.handle);
+    if (inv.target) w.line(1).word("target").point(*inv.target);
+    if (inv.kind == InvariantKind::kAim || inv.axis != Vec3(0.0, 0.0, 1.0)) {
+      w.line(1).word("axis").num(inv.axis.x).num(inv.axis.y).num(inv.axis.z);
+    }
+    w.line(1).word("during").num(inv.from).num(inv.to);
+    w.line(0).word("end");
+  }
+  for (const BaseMotion& b : s.base_motions) {
+    w.line(0);
+    write_base_motion(w, b);
+  }
+  w.line(0);
+  return std::move(w.text());
+}
+
+void save_style(const std::string& path, const Style& style, const CharacterModel& model) {
+  const std::string text = write_style(style, model);
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw Error(SourceLocation{path, 0, 0}, "cannot write the style file");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw Error(SourceLocation{path, 0, 0}, "cannot write the style file");
+  }
+}
+
+}  // namespace shaker
