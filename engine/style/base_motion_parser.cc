@@ -27,12 +27,13 @@ JointValue parse_joint_line(const Cursor& c, const StyleLine& l, ValuesLocation&
   where.at = c.at(l, 0);
   const int n = dof_count(c.model().bodypart(v.bodypart).joint.type);
   for (int d = 0; d < n; ++d) {
-    v.dofs.push_back(c.number(l, 1 + d, dof_label(c.model(), v.bodypart, d)));
+    v.dofs.push_back(c.number(l, 1 + d, [&] { return dof_label(c.model(), v.bodypart, d); }));
     where.columns.push_back(c.at(l, 1 + d).column);
   }
-  c.expect_end(l, 1 + n,
-               c.model().bodypart(v.bodypart).name + "'s " + std::to_string(n) + " values (" +
-                   dof_list(c.model(), v.bodypart) + ")");
+  c.expect_end(l, 1 + n, [&] {
+    return c.model().bodypart(v.bodypart).name + "'s " + std::to_string(n) + " values (" +
+           dof_list(c.model(), v.bodypart) + ")";
+  });
   return v;
 }
 
@@ -103,13 +104,15 @@ void parse_frames(Cursor& c, const StyleLine& open, SampledCurves& s, BaseMotion
     ValuesLocation loc;
     loc.at = c.at(l, 0);
     for (size_t i = 0; i < columns.size(); ++i) {
-      frame.push_back(c.number(l, i,
-                               "value " + std::to_string(i + 1) + " of the frame (" +
-                                   dof_label(m, columns[i].first, columns[i].second) + ")"));
+      frame.push_back(c.number(l, i, [&] {
+        return "value " + std::to_string(i + 1) + " of the frame (" +
+               dof_label(m, columns[i].first, columns[i].second) + ")";
+      }));
       loc.columns.push_back(c.at(l, i).column);
     }
-    c.expect_end(l, columns.size(),
-                 "the frame's " + std::to_string(columns.size()) + " values (one per channel DOF)");
+    c.expect_end(l, columns.size(), [&] {
+      return "the frame's " + std::to_string(columns.size()) + " values (one per channel DOF)";
+    });
     s.frames.push_back(std::move(frame));
     where.frame_lines.push_back(std::move(loc));
   }
@@ -200,7 +203,8 @@ BaseMotion parse_base_motion(Cursor& c, const StyleLine& header, BaseMotionLocat
         for (size_t i = 1; i < l.tokens.size(); i += 2) {
           KeyTime kt;
           kt.name = c.name(l, i, "a key-time name");
-          kt.seconds = c.number(l, i + 1, "the time of key-time '" + kt.name + "' in seconds");
+          kt.seconds = c.number(
+              l, i + 1, [&] { return "the time of key-time '" + kt.name + "' in seconds"; });
           where.key_time_names.push_back(c.at(l, i));
           where.key_times.push_back(c.at(l, i + 1));
           b.key_times.push_back(std::move(kt));

@@ -27,10 +27,6 @@ void Cursor::expected_at_end_of_file(const std::string& what) const {
   throw Error(end_of_file(), "expected " + what + ", found end of file");
 }
 
-void Cursor::expect_end(const StyleLine& l, size_t i, const std::string& after) const {
-  if (i < l.tokens.size()) expected(l, i, "end of line after " + after);
-}
-
 bool Cursor::looks_like_number(std::string_view t) {
   if (!t.empty() && (t[0] == '+' || t[0] == '-')) t.remove_prefix(1);
   if (t.empty()) return false;
@@ -41,19 +37,16 @@ bool Cursor::looks_like_number(std::string_view t) {
   return lower == "nan" || lower == "inf" || lower == "infinity";
 }
 
-double Cursor::number(const StyleLine& l, size_t i, const std::string& what) const {
-  if (i >= l.tokens.size()) expected(l, i, what);
+const char* Cursor::read_number(const StyleLine& l, size_t i, double& v) const {
+  if (i >= l.tokens.size()) return "";
   std::string_view t = l.tokens[i].text;
   if (t.size() > 1 && t[0] == '+' && t[1] != '-') t.remove_prefix(1);
-  double v = 0.0;
   const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
-  if (r.ec == std::errc::result_out_of_range) {
-    expected(l, i, what + " (a finite number)");
-  }
-  if (r.ec != std::errc() || r.ptr != t.data() + t.size()) expected(l, i, what + " (a number)");
-  if (!std::isfinite(v)) expected(l, i, what + " (a finite number)");
-  if (std::fabs(v) > kMaxMagnitude) expected(l, i, what + " (a number within +-1e9)");
-  return v;
+  if (r.ec == std::errc::result_out_of_range) return " (a finite number)";
+  if (r.ec != std::errc() || r.ptr != t.data() + t.size()) return " (a number)";
+  if (!std::isfinite(v)) return " (a finite number)";
+  if (std::fabs(v) > kMaxMagnitude) return " (a number within +-1e9)";
+  return nullptr;
 }
 
 std::optional<double> Cursor::number_or_none(const StyleLine& l, size_t i,
@@ -62,7 +55,7 @@ std::optional<double> Cursor::number_or_none(const StyleLine& l, size_t i,
   if (i < l.tokens.size() && !looks_like_number(l.tokens[i].text)) {
     expected(l, i, what + " (seconds or 'none')");
   }
-  return number(l, i, what + " (seconds or 'none')");
+  return number(l, i, [&] { return what + " (seconds or 'none')"; });
 }
 
 std::string Cursor::name(const StyleLine& l, size_t i, const std::string& what) const {
@@ -88,15 +81,16 @@ int Cursor::bodypart(const StyleLine& l, size_t i) const {
 }
 
 int Cursor::word(const StyleLine& l, size_t i, std::initializer_list<const char*> words,
-                 const std::string& what) const {
-  std::vector<std::string> names;
-  std::string list;
+                 const char* what) const {
+  int k = 0;
   for (const char* w : words) {
-    if (i < l.tokens.size() && l.tokens[i].text == w) return int(names.size());
-    names.push_back(w);
-    list += (list.empty() ? "" : ", ") + std::string(w);
+    if (i < l.tokens.size() && l.tokens[i].text == w) return k;
+    ++k;
   }
-  expected(l, i, what + " (" + list + ")",
+  std::vector<std::string> names(words.begin(), words.end());
+  std::string list;
+  for (const std::string& w : names) list += (list.empty() ? "" : ", ") + w;
+  expected(l, i, std::string(what) + " (" + list + ")",
            i < l.tokens.size() ? did_you_mean(l.tokens[i].text, names) : std::string());
 }
 

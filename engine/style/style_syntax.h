@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "core/error.h"
@@ -38,12 +39,25 @@ class Cursor {
   [[noreturn]] void expected(const StyleLine& l, size_t i, const std::string& what,
                              const std::string& suffix = "") const;
   [[noreturn]] void expected_at_end_of_file(const std::string& what) const;
+
+  // The readers below take `what` (or `after`) as a string or as a callable returning one, so
+  // that messages are only composed when there is an error to report.
+
   // Throws unless token i is past the end of the line.
-  void expect_end(const StyleLine& l, size_t i, const std::string& after) const;
+  template <typename What>
+  void expect_end(const StyleLine& l, size_t i, const What& after) const {
+    if (i < l.tokens.size()) expected(l, i, "end of line after " + describe(after));
+  }
 
   static bool looks_like_number(std::string_view t);
   // A finite number of magnitude <= kMaxMagnitude.
-  double number(const StyleLine& l, size_t i, const std::string& what) const;
+  template <typename What>
+  double number(const StyleLine& l, size_t i, const What& what) const {
+    double v = 0.0;
+    const char* problem = read_number(l, i, v);
+    if (problem) expected(l, i, describe(what) + problem);
+    return v;
+  }
   // A number or the word `none`.
   std::optional<double> number_or_none(const StyleLine& l, size_t i, const std::string& what) const;
   // A letter, then letters, digits, '-' or '_'; at most kMaxNameLength bytes.
@@ -51,13 +65,24 @@ class Cursor {
   int bodypart(const StyleLine& l, size_t i) const;
   // One of `words`, with a did-you-mean suggestion otherwise; returns its index.
   int word(const StyleLine& l, size_t i, std::initializer_list<const char*> words,
-           const std::string& what) const;
+           const char* what) const;
   // A handle name ("L_Hand.palm") or BODYPART x y z; advances i past it.
   BodyPoint body_point(const StyleLine& l, size_t& i) const;
   // Exactly three numbers from token i on.
   Vec3 vec3(const StyleLine& l, size_t i, const std::string& what) const;
 
  private:
+  template <typename What>
+  static std::string describe(const What& what) {
+    if constexpr (std::is_invocable_v<What>) {
+      return what();
+    } else {
+      return std::string(what);
+    }
+  }
+  // nullptr on success, else what was wrong: " (a number)", " (a finite number)", ...
+  const char* read_number(const StyleLine& l, size_t i, double& v) const;
+
   std::vector<StyleLine> lines_;
   size_t pos_ = 0;
   std::string file_;
