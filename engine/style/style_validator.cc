@@ -25,6 +25,10 @@ void check_invariants(const Style& s, const CharacterModel& m, double last_canon
     const Invariant& inv = s.invariants[i];
     const InvariantLocations* at = w ? item(&w->invariants, i) : nullptr;
     const std::string path = "invariant '" + inv.name + "'";
+    if (!style_rules::is_style_name(inv.name)) {
+      r.add(at ? &at->header : nullptr, path,
+            "expected an invariant name, found '" + inv.name + "'");
+    }
     for (size_t j = 0; j < i; ++j) {
       if (s.invariants[j].name == inv.name) {
         r.add(at ? &at->header : nullptr, path,
