@@ -19,10 +19,12 @@ const Command kCommands[] = {
      "bodyparts, 7\n"
      "bodypart-groups, 49 DOFs) in the tab-separated layout of shared/design/humanoid.tsv.\n",
      run_skeleton},
-    {"demo", "synthesise a short motion from the clip language and print what it made",
-     "usage: shaker demo\n\nBuilds a small clip expression on the canonical humanoid, evaluates it "
-     "at 30 fps\n"
-     "and prints a summary of the motion (the main job until scenes land).\n",
+    {"demo", "animate a style's base motion through the clip language and print what it made",
+     "usage: shaker demo [STYLE]\n\nLoads STYLE (default styles/check-watch/default.style), turns "
+     "its first base motion\n"
+     "into a clip, mirrors it and stretches it to 1.5 times its duration, and prints the acting\n"
+     "hand at every key-time of both and the frames outside joint limits (the main job until\n"
+     "scenes land).\n",
      run_demo},
     {"bench", "run a benchmark and print its figures (shaker bench WHAT)",
      "usage: shaker bench WHAT [ARGS...]\n\nRuns one benchmark and prints its figures; run without "

@@ -52,12 +52,23 @@ TEST(Cli, SkeletonRejectsArguments) {
   EXPECT_NE(r.err.find("unexpected argument 'extra'"), std::string::npos);
 }
 
-TEST(Cli, DemoPrintsTheSynthesisedPalmPath) {
-  const CommandResult r = run_shaker("demo");
-  EXPECT_EQ(r.status, 0);
-  // Frame 0 is the rest pose: the right palm hangs at (-0.19, 0.80, 0).
-  EXPECT_NE(r.out.find("frame   0  t=0.000 s  R_Hand.palm = (-0.190, 0.800, 0.000) m"),
-            std::string::npos);
+TEST(Cli, DemoAnimatesTheCheckWatchStyleAndItsMirror) {
+  const CommandResult r = run_shaker("demo " SHAKER_SOURCE_DIR "/styles/check-watch/default.style");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("style 'default' of motion model 'check-watch'"), std::string::npos)
+      << r.out;
+  // At 'start' the watch hand hangs at rest, the left palm at (+0.19, 0.80, 0); the mirror
+  // puts the right palm at exactly the opposite x.
+  EXPECT_NE(r.out.find("L_Hand.palm = (+0.190, 0.800, 0.000) m"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("R_Hand.palm = (-0.190, 0.800, 0.000) m"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("frames outside joint limits: 0 authored, 0 mirrored"), std::string::npos)
+      << r.out;
+}
+
+TEST(Cli, DemoOfAMissingStyleIsAnError) {
+  const CommandResult r = run_shaker("demo /nonexistent/x.style");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("/nonexistent/x.style"), std::string::npos) << r.err;
 }
 
 }  // namespace
