@@ -9,14 +9,6 @@
 
 namespace shaker {
 
-namespace {
-std::string num(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.9g", x);
-  return b;
-}
-}  // namespace
-
 ClipBlend::ClipBlend(ClipPtr first, ClipPtr second, BlendOptions o)
     : Clip(first ? first->model() : throw Error("blend: the first operand clip is null")),
       first_(std::move(first)),
@@ -27,13 +19,15 @@ ClipBlend::ClipBlend(ClipPtr first, ClipPtr second, BlendOptions o)
   const TimeInterval a = first_->interval(), b = second_->interval();
   const double lo = std::max(a.start, b.start), hi = std::min(a.end, b.end);
   if (lo > hi)
-    throw Error("blend: the operands do not overlap in time ([" + num(a.start) + ", " + num(a.end) +
-                "] and [" + num(b.start) + ", " + num(b.end) + "])");
+    throw Error("blend: the operands do not overlap in time ([" + format_number(a.start) + ", " +
+                format_number(a.end) + "] and [" + format_number(b.start) + ", " +
+                format_number(b.end) + "])");
   start_ = std::isnan(o.start) ? lo : o.start;
   end_ = std::isnan(o.end) ? hi : o.end;
   if (!std::isfinite(start_) || !std::isfinite(end_) || start_ > end_ || start_ < lo || end_ > hi)
-    throw Error("blend: the blend region [" + num(start_) + ", " + num(end_) +
-                "] must lie within the overlap [" + num(lo) + ", " + num(hi) + "]");
+    throw Error("blend: the blend region [" + format_number(start_) + ", " + format_number(end_) +
+                "] must lie within the overlap [" + format_number(lo) + ", " + format_number(hi) +
+                "]");
   if (!(o.start_slope >= 0.0 && o.start_slope <= 3.0 && o.end_slope >= 0.0 && o.end_slope <= 3.0))
     throw Error("blend: the weight curve's slopes must lie in [0, 3]");
   m0_ = o.start_slope;

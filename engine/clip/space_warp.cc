@@ -10,12 +10,6 @@ namespace shaker {
 
 namespace {
 
-std::string num(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.9g", x);
-  return b;
-}
-
 std::vector<RotationWarpKey>& curve(SpaceWarpKeys& k, int bodypart) {
   if (bodypart < 0 || bodypart >= kMaxBodyparts)
     throw Error("space-warp: bodypart index " + std::to_string(bodypart) + " is out of range");
@@ -33,7 +27,8 @@ std::vector<K> sorted(std::vector<K> keys, const std::string& what) {
                    [](const K& a, const K& b) { return a.time < b.time; });
   for (size_t i = 1; i < keys.size(); ++i) {
     if (keys[i].time == keys[i - 1].time)
-      throw Error("space-warp: two keys on " + what + " at t=" + num(keys[i].time) + " s");
+      throw Error("space-warp: two keys on " + what + " at t=" + format_number(keys[i].time) +
+                  " s");
   }
   return keys;
 }
@@ -102,9 +97,9 @@ ClipSpaceWarp::ClipSpaceWarp(ClipPtr base, const SpaceWarpKeys& keys, SpaceWarpO
   if ((groups_ & ~m.all_groups()) != 0)
     throw Error("space-warp: the group set names groups the model lacks");
   if (!(opt.fps > 0.0) || !std::isfinite(opt.fps))
-    throw Error("space-warp: frame rate must be positive, found " + num(opt.fps));
+    throw Error("space-warp: frame rate must be positive, found " + format_number(opt.fps));
   if (!(opt.g1_scale > 0.0 && opt.g1_scale <= 1.0))
-    throw Error("space-warp: g1_scale must lie in (0, 1], found " + num(opt.g1_scale));
+    throw Error("space-warp: g1_scale must lie in (0, 1], found " + format_number(opt.g1_scale));
   const double linear_below = 3.0 / opt.fps;
   auto require_warped = [&](int group, const std::string& what) {
     if (!has_group(groups_, group))
@@ -139,7 +134,7 @@ ClipSpaceWarp::ClipSpaceWarp(ClipPtr base, const SpaceWarpKeys& keys, SpaceWarpO
     std::vector<DisplacementKey> d;
     for (const RotationWarpKey& k : sorted(keys.rotations[b], name)) {
       if (!is_finite(k.value) || std::fabs(glm::length(k.value) - 1.0) > 1e-6)
-        throw Error("space-warp: key on " + name + " at t=" + num(k.time) +
+        throw Error("space-warp: key on " + name + " at t=" + format_number(k.time) +
                     " s is not a unit quaternion");
       const Quat q = glm::normalize(k.value);
       const Quat disp =

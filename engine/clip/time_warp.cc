@@ -11,12 +11,6 @@ namespace shaker {
 
 namespace {
 
-std::string num(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.9g", x);
-  return b;
-}
-
 // True when the cubic Hermite segment never moves against `sign` (its derivative, a quadratic,
 // keeps the sign on [0, 1]).
 bool segment_monotone(double p0, double m0, double p1, double m1, double h, double sign) {
@@ -52,7 +46,8 @@ ClipTimeWarp::ClipTimeWarp(ClipPtr warped, std::vector<TimeWarpKey> keys)
     o_.push_back(keys_[i].original);
   }
   for (size_t i = 1; i < n; ++i) {
-    if (w_[i] == w_[i - 1]) throw Error("time-warp: two keys at warped time " + num(w_[i]) + " s");
+    if (w_[i] == w_[i - 1])
+      throw Error("time-warp: two keys at warped time " + format_number(w_[i]) + " s");
   }
   if (n >= 2) sign_ = o_[1] > o_[0] ? 1.0 : -1.0;
   for (size_t i = 1; i < n; ++i) {
@@ -61,8 +56,8 @@ ClipTimeWarp::ClipTimeWarp(ClipPtr warped, std::vector<TimeWarpKey> keys)
       throw Error(
           "time-warp: keys are not monotone: original times must all increase or all "
           "decrease with warped time, found " +
-          num(o_[i - 1]) + " s then " + num(o_[i]) + " s at warped " + num(w_[i - 1]) + " s and " +
-          num(w_[i]) + " s");
+          format_number(o_[i - 1]) + " s then " + format_number(o_[i]) + " s at warped " +
+          format_number(w_[i - 1]) + " s and " + format_number(w_[i]) + " s");
     }
   }
   tangents_.assign(n, sign_);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 
 namespace shaker {
 
@@ -53,6 +54,12 @@ std::string closest_name(std::string_view name, const std::vector<std::string>& 
 std::string did_you_mean(std::string_view name, const std::vector<std::string>& candidates) {
   const std::string best = closest_name(name, candidates);
   return best.empty() ? std::string() : ", did you mean '" + best + "'?";
+}
+
+std::string format_number(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.9g", x);
+  return b;
 }
 
 }  // namespace shaker

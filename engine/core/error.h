@@ -38,4 +38,7 @@ std::string closest_name(std::string_view name, const std::vector<std::string>& 
 // ", did you mean 'X'?" or "" — the suffix every "unknown name" message uses.
 std::string did_you_mean(std::string_view name, const std::vector<std::string>& candidates);
 
+// A number as error messages print it: up to 9 significant digits, shortest form ("0.5", "1e-12").
+std::string format_number(double x);
+
 }  // namespace shaker
