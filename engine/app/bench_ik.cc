@@ -1,0 +1,113 @@
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <ostream>
+#include <span>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "ik/solver.h"
+#include "ik/standard_problems.h"
+#include "skeleton/humanoid.h"
+
+namespace shaker::app {
+
+namespace {
+
+struct KindStats {
+  int problems = 0, solved = 0;
+  std::vector<double> us;
+  double max_mm = 0.0, max_deg = 0.0;
+};
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const size_t i = std::min(v.size() - 1, size_t(p * double(v.size() - 1) + 0.5));
+  return v[i];
+}
+
+std::string fmt(double v, int digits) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(digits);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+// `shaker bench ik FILE`: every standard problem solved from the rest pose (feet held, palm and
+// gaze goals; minimal deviation from the rest pose), one line per kind, the unsolved ones with
+// the limits that bind, then the summary line of the issue.
+int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream&) {
+  if (args.size() != 1)
+    throw Error("usage: shaker bench ik FILE (e.g. ../shared/bench/ik_problems.tsv)");
+  std::ifstream in(args[0], std::ios::binary);
+  if (!in) throw Error("cannot open '" + args[0] + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  const CharacterModel& h = humanoid();
+  const auto problems = ik::parse_standard_problems(text.str(), args[0], h);
+  if (problems.empty()) throw Error(args[0] + ": no problems");
+
+  const Pose rest = h.rest_pose();
+  ik::Solver solver;
+  std::vector<ik::IkActor> actors(1);
+  std::map<std::string, KindStats> kinds;
+  std::vector<std::string> kind_order;
+  KindStats all;
+  std::vector<std::string> unsolved;
+  for (const ik::StandardProblem& p : problems) {
+    actors[0].model = &h;
+    actors[0].pose = rest;
+    actors[0].reference = &rest;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto constraints = ik::standard_constraints(h, p);
+    const ik::IkResult r = solver.solve(actors, constraints);
+    const double us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    const ik::StandardErrors e = ik::standard_errors(h, p, actors[0].pose);
+    if (!kinds.count(p.kind)) kind_order.push_back(p.kind);
+    KindStats& k = kinds[p.kind];
+    for (KindStats* s : {&k, &all}) {
+      ++s->problems;
+      s->us.push_back(us);
+      if (e.solved()) {
+        ++s->solved;
+        s->max_mm = std::max(s->max_mm, e.handle_mm);
+        s->max_deg = std::max(s->max_deg, e.gaze_deg);
+      }
+    }
+    if (!e.solved()) {
+      std::string binds;
+      for (const ik::ActiveLimit& l : r.active_limits) {
+        binds += (binds.empty() ? "" : ", ") + ik::describe(h, l);
+      }
+      unsolved.push_back("  unsolved " + std::to_string(p.id) + " " + p.kind +
+                         ": palm_mm=" + fmt(e.handle_mm, 1) + " gaze_deg=" + fmt(e.gaze_deg, 3) +
+                         " foot_mm=" + fmt(e.foot_mm, 3) + " foot_deg=" + fmt(e.foot_deg, 3) +
+                         (e.within_limits ? "" : " LIMIT VIOLATED") +
+                         " iterations=" + std::to_string(r.iterations) +
+                         " binding: " + (binds.empty() ? "none" : binds));
+    }
+  }
+  for (const std::string& name : kind_order) {
+    const KindStats& k = kinds[name];
+    out << name << ": problems=" << k.problems << " solved=" << k.solved
+        << " median_us=" << fmt(percentile(k.us, 0.5), 1)
+        << " p99_us=" << fmt(percentile(k.us, 0.99), 1) << " max_residual_mm=" << fmt(k.max_mm, 3)
+        << " max_gaze_deg=" << fmt(k.max_deg, 4) << "\n";
+  }
+  for (const std::string& u : unsolved) out << u << "\n";
+  out << "ik: problems=" << all.problems << " solved=" << all.solved
+      << " median_us=" << fmt(percentile(all.us, 0.5), 1)
+      << " p99_us=" << fmt(percentile(all.us, 0.99), 1) << " max_residual_mm=" << fmt(all.max_mm, 3)
+      << " max_gaze_deg=" << fmt(all.max_deg, 4) << "\n";
+  return 0;
+}
+
+}  // namespace shaker::app

@@ -1,0 +1,54 @@
+#include "ik/constraint.h"
+
+#include "core/error.h"
+
+namespace shaker::ik {
+
+void add_body_jacobian(const EvalContext& ctx, int actor, int bodypart, const Vec3& x,
+                       const Vec3* lin, const Vec3* ang, int k, JacobianRows j) {
+  const Kinematics& kin = *ctx.actors[actor];
+  const int* col = ctx.columns[actor];
+  const CharacterModel& m = kin.model();
+  for (int b = bodypart; b >= 0; b = m.bodypart(b).parent) {
+    const int first = m.first_dof(b), count = dof_count(m.bodypart(b).joint.type);
+    for (int s = first; s < first + count; ++s) {
+      const int c = col[s];
+      if (c < 0) continue;
+      const DofAxis& a = kin.axis(s);
+      if (a.translation) {
+        if (lin)
+          for (int i = 0; i < k; ++i) j.row(i)[c] += glm::dot(lin[i], a.axis);
+        continue;
+      }
+      // lin · (w × r) = w · (r × lin).
+      const Vec3 r = x - a.origin;
+      for (int i = 0; i < k; ++i) {
+        Vec3 g(0.0);
+        if (lin) g += glm::cross(r, lin[i]);
+        if (ang) g += ang[i];
+        j.row(i)[c] += glm::dot(a.axis, g);
+      }
+    }
+  }
+}
+
+BodyPoint body_point(const CharacterModel& model, std::string_view handle, int actor) {
+  const Handle& h = model.handle(handle);
+  return {actor, h.bodypart, h.point};
+}
+
+double Constraint::tolerance(double position_tol, double) const { return position_tol; }
+
+void check_body(std::span<const CharacterModel* const> models, int actor, int bodypart,
+                const char* what) {
+  if (actor < 0 || actor >= int(models.size())) {
+    throw Error(std::string(what) + ": actor " + std::to_string(actor) + " is not in the solve (" +
+                std::to_string(models.size()) + " actors)");
+  }
+  if (bodypart < 0 || bodypart >= models[actor]->bodypart_count()) {
+    throw Error(std::string(what) + ": bodypart " + std::to_string(bodypart) +
+                " is out of range for '" + models[actor]->class_name() + "'");
+  }
+}
+
+}  // namespace shaker::ik

@@ -1,0 +1,4 @@
+# tests of the ik module
+shaker_test(shaker_ik_tests
+  SOURCES constraint_jacobian_test.cc
+  DEPS shaker_ik)
