@@ -64,7 +64,7 @@ int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream&
   for (const ik::StandardProblem& p : problems) {
     actors[0].model = &h;
     actors[0].pose = rest;
-    actors[0].reference = &rest;
+    actors[0].reference = nullptr;
     const auto t0 = std::chrono::steady_clock::now();
     const auto constraints = ik::standard_constraints(h, p);
     const ik::IkResult r = solver.solve(actors, constraints);

@@ -3,6 +3,8 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "core/error.h"
 #include "ik/joint_limits.h"
@@ -55,6 +57,23 @@ struct FreeVar {
   double u0 = 1.0, u1 = 0.0;
 };
 
+// Moves live hinges and elbow bends that sit on a limit `margin` inside it (or to mid-range
+// for a narrower range).
+void leave_straight_limbs(const CharacterModel& m, const std::vector<char>& live, double margin,
+                          std::vector<double>& dofs) {
+  if (!(margin > 0.0)) return;
+  for (int b = 1; b < m.bodypart_count(); ++b) {
+    const Joint& j = m.bodypart(b).joint;
+    if (j.type != JointType::kHinge && j.type != JointType::kElbow) continue;
+    const int d = m.first_dof(b);
+    if (!live.empty() && !live[d]) continue;
+    const Range& r = j.limits[0];
+    const double inset = std::min(margin, 0.5 * (r.max - r.min));
+    if (dofs[d] <= r.min) dofs[d] = r.min + inset;
+    else if (dofs[d] >= r.max) dofs[d] = r.max - inset;
+  }
+}
+
 }  // namespace
 
 std::vector<char> live_dofs(const CharacterModel& model, GroupSet groups) {
@@ -84,14 +103,15 @@ struct Solver::Workspace {
   // Constraints in priority order and their first rows; level boundaries.
   std::vector<int> order, first_row, level_start;
   std::vector<double> jac, c, tol;
-  std::vector<double> mass, qref, qdot, q0dot, xi_c, isw, trial;
+  std::vector<double> mass, qref, qdot, qtop, q0dot, xi_c, isw, trial;
   std::vector<char> fixed;
   std::vector<int> tangent_of;  // per column: index into tangents, or -1
   std::vector<Tangent> tangents;
   std::vector<FreeVar> vars;
   std::vector<ActiveLimit> active;
-  Eigen::MatrixXd a, p, q, aq, g, mfull, h, t;
-  Eigen::VectorXd rhs, y, res, z;
+  Eigen::MatrixXd a, p, aq, g, gsave, proj, mfull, h, t;
+  std::vector<std::pair<int, int>> done;
+  Eigen::VectorXd rhs, y, y_top, yref, res, res2, z;
 };
 
 Solver::Solver(SolverOptions options) : options_(options), ws_(std::make_unique<Workspace>()) {}
@@ -144,6 +164,7 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
     w.dofs[a].resize(m.dof_count());
     pose_to_dofs(m, actors[a].pose, w.dofs[a]);
     clamp_dofs(m, w.dofs[a]);
+    leave_straight_limbs(m, actors[a].live, o.straight_limb_margin, w.dofs[a]);
     if (actors[a].reference) {
       w.ref[a].resize(m.dof_count());
       pose_to_dofs(m, *actors[a].reference, w.ref[a]);
@@ -160,6 +181,8 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
     w.col_ptr[a] = w.cols[a].data();
   }
   const int n = int(w.col_actor.size());
+  bool any_reference = false;
+  for (int a = 0; a < na; ++a) any_reference |= !w.ref[a].empty();
   const int nc = int(constraints.size());
   bool moments = true;  // the mass matrix always needs them
   w.order.resize(nc);
@@ -178,11 +201,13 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
     const Constraint& con = *constraints[w.order[i]];
     if (i == 0 || con.priority() != constraints[w.order[i - 1]]->priority())
       w.level_start.push_back(k);
+  w.done.resize(w.level_start.size());
     w.first_row[i] = k;
     k += con.rows();
   }
   w.first_row[nc] = k;
   w.level_start.push_back(k);
+  w.done.resize(w.level_start.size());
   w.jac.assign(size_t(k) * std::max(n, 1), 0.0);
   w.c.assign(k, 0.0);
   w.tol.assign(k, 0.0);
@@ -200,9 +225,13 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
   if (w.a.rows() != k || w.a.cols() != n) {
     w.a.resize(k, n);
     w.p.resize(k, n);
-    w.aq.resize(k, n);
     w.g.resize(k, k);
-    w.q.resize(n, n);
+    w.gsave.resize(k, k);
+    w.res2.resize(k);
+    w.y_top.resize(n);
+    w.yref.resize(n);
+    w.proj.resize(k, k);
+    w.aq.resize(std::max(k, 1), k);
     w.rhs.resize(k);
     w.res.resize(k);
     w.z.resize(k);
@@ -245,8 +274,22 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
 
   double best = HUGE_VAL;
   int stall = 0;
+  // Adaptive trust region for the goal levels: grows while the linear model predicts the
+  // goals' progress well, shrinks when it does not.
+  double radius = o.trust_radius, goal_before = 0.0, goal_predicted = 0.0;
+  const int goal_row = w.level_start.size() > 2 ? w.level_start[1] : k;
+  auto goal_norm2 = [&] {
+    double g = 0.0;
+    for (int r = goal_row; r < k; ++r) g += w.c[r] * w.c[r];
+    return g;
+  };
   for (;;) {
     const double rho = evaluate();
+    if (result.iterations > 0 && goal_before > goal_predicted) {
+      const double agreement = (goal_before - goal_norm2()) / (goal_before - goal_predicted);
+      if (agreement > 0.75) radius = std::min(4.0 * radius, 1e3);
+      else if (agreement < 0.25) radius = std::max(0.25 * radius, 1e-4);
+    }
     if (!std::isfinite(rho)) throw Error("IK solve: constraint residual is not finite");
     if (result.solved || result.iterations >= o.max_iterations || n == 0) break;
     if (rho < best * (1.0 - 1e-3)) {
@@ -266,7 +309,7 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
       for (int d = 0; d < m.dof_count(); ++d) {
         const int c = w.cols[a][d];
         if (c < 0) continue;
-        w.mass[c] = diag[d] + (refd ? o.restitution : 0.0);
+        w.mass[c] = diag[d] + o.restitution;
         w.qref[c] = refd ? -(w.dofs[a][d] - w.ref[a][d]) / o.step : 0.0;
       }
     }
@@ -283,7 +326,7 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
             const int ce = w.cols[a][e];
             if (ce >= 0) w.mfull(c, ce) = ma(d, e);
           }
-          if (!w.ref[a].empty()) w.mfull(c, c) += o.restitution;
+          w.mfull(c, c) += o.restitution;
         }
       }
     }
@@ -314,13 +357,16 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
         for (int j = 0; j < mv; ++j) {
           const FreeVar& v = w.vars[j];
           double wj = v.u0 * v.u0 * w.mass[v.c0],
-                 g = v.u0 * w.mass[v.c0] * (w.qref[v.c0] - w.q0dot[v.c0]);
+                 g = -v.u0 * w.mass[v.c0] * w.q0dot[v.c0];
+          double gr = v.u0 * w.mass[v.c0] * w.qref[v.c0];
           if (v.c1 >= 0) {
             wj += v.u1 * v.u1 * w.mass[v.c1];
-            g += v.u1 * w.mass[v.c1] * (w.qref[v.c1] - w.q0dot[v.c1]);
+            g -= v.u1 * w.mass[v.c1] * w.q0dot[v.c1];
+            gr += v.u1 * w.mass[v.c1] * w.qref[v.c1];
           }
           w.xi_c[j] = g / wj;
           w.isw[j] = 1.0 / std::sqrt(wj);
+          w.yref(j) = gr * w.isw[j];
           w.trial[v.c0] += v.u0 * w.xi_c[j];
           if (v.c1 >= 0) w.trial[v.c1] += v.u1 * w.xi_c[j];
         }
@@ -337,13 +383,20 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
         auto hm = w.h.topLeftCorner(mv, mv);
         hm.noalias() = tm.transpose() * w.mfull * tm;
         Eigen::VectorXd e(n);
-        for (int c = 0; c < n; ++c) e(c) = w.qref[c] - w.q0dot[c];
+        for (int c = 0; c < n; ++c) e(c) = -w.q0dot[c];
         const Eigen::VectorXd gv = tm.transpose() * (w.mfull * e);
+        for (int c = 0; c < n; ++c) e(c) = w.qref[c];
+        w.yref.head(mv) = tm.transpose() * (w.mfull * e);
         double mn, mx;
         if (!cholesky(hm, mv, mn, mx))
           throw Error("IK solve: mass matrix is not positive definite");
         Eigen::VectorXd xc = gv;
         cholesky_solve(hm, mv, xc);
+        for (int i = 0; i < mv; ++i) {  // y_ref = L^-1 T^T M q̇_ref
+          double acc = w.yref(i);
+          for (int p = 0; p < i; ++p) acc -= hm(i, p) * w.yref(p);
+          w.yref(i) = acc / hm(i, i);
+        }
         for (int j = 0; j < mv; ++j) {
           w.xi_c[j] = xc(j);
           w.trial[w.vars[j].c0] += w.vars[j].u0 * xc(j);
@@ -365,95 +418,165 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
         w.rhs(r) = -o.alpha * w.c[r] - s;
       }
 
-      // ---- Prioritised minimum-norm solve of A y = rhs, level by level.
+      // ---- Prioritised minimum-norm solve of A y = rhs, level by level. Level l's rows are
+      // projected onto the null space of the levels above: P_l = A_l − Σ_j (A_l P_j^T) G_j^-1 P_j
+      // with G_j = P_j P_j^T (the P_j are mutually orthogonal), each G_j kept as its Cholesky
+      // factor (lightly regularised so a rank-deficient level still projects).
       auto y = w.y.head(mv);
       y.setZero();
-      int rank = 0;
+      int done = 0;  // levels projected so far, as (first row, rows) in w.done
+      auto project = [&](Eigen::Ref<Eigen::MatrixXd> x, int rows) {
+        for (int d = 0; d < done; ++d) {
+          const int q0 = w.done[d].first, kq = w.done[d].second;
+          const auto pq = w.p.block(q0, 0, kq, mv);
+          auto t = w.aq.topLeftCorner(rows, kq);
+          t.noalias() = x.lazyProduct(pq.transpose());
+          const auto lq = w.proj.block(q0, q0, kq, kq);
+          for (int r = 0; r < rows; ++r) {
+            auto tr = w.res2.head(kq);
+            tr = t.row(r).transpose();
+            cholesky_solve(lq, kq, tr);
+            t.row(r) = tr.transpose();
+          }
+          x.noalias() -= t.lazyProduct(pq);
+        }
+      };
       for (size_t lv = 0; lv + 1 < w.level_start.size(); ++lv) {
         const int r0 = w.level_start[lv], kl = w.level_start[lv + 1] - r0;
+        if (lv == 1) w.y_top.head(mv) = y;
         if (kl == 0 || mv == 0) continue;
         const auto al = w.a.block(r0, 0, kl, mv);
         auto res = w.res.head(kl);
-        res.noalias() = w.rhs.segment(r0, kl) - al * y;
-        auto pl = w.p.topLeftCorner(kl, mv);
+        res.noalias() = w.rhs.segment(r0, kl) - al.lazyProduct(y);
+        auto pl = w.p.block(r0, 0, kl, mv);
         pl = al;
-        if (rank > 0) {
-          const auto qb = w.q.topLeftCorner(mv, rank);
-          auto aq = w.aq.topLeftCorner(kl, rank);
-          aq.noalias() = al * qb;
-          pl.noalias() -= aq * qb.transpose();
-        }
-        auto gl = w.g.topLeftCorner(kl, kl);
-        gl.noalias() = pl * pl.transpose();
-        const double scale = gl.diagonal().maxCoeff();
+        project(pl, kl);
+        auto gs = w.gsave.topLeftCorner(kl, kl);
+        gs.noalias() = pl.lazyProduct(pl.transpose());
+        const double scale = gs.diagonal().maxCoeff();
         if (!(scale > 0.0)) continue;  // nothing this level can move
-        Eigen::MatrixXd gsave = gl;    // small (kl × kl)
+        auto gl = w.g.topLeftCorner(kl, kl);
+        gl = gs;
         double mn, mx;
         const bool ok = cholesky(gl, kl, mn, mx);
         const double ratio = ok ? mn / mx : 0.0;
+        // The projector's factor: G itself when well-conditioned.
+        auto lp = w.proj.block(r0, r0, kl, kl);
+        if (ok && ratio > 1e-10) {
+          lp = gl;
+        } else {
+          lp = gs;
+          lp.diagonal().array() += 1e-10 * scale;
+          cholesky(lp, kl, mn, mx);
+        }
+        w.done[done++] = {r0, kl};
+        double mu = 0.0;
         if (ratio < o.relax_ratio) {
-          // Near-singular: damp this level only.
-          const double lambda2 = o.damping * scale * (1.0 - ratio / o.relax_ratio);
-          gl = gsave;
-          gl.diagonal().array() += lambda2;
-          cholesky(gl, kl, mn, mx);
+          // Near-singular (the pivot ratio bounds the condition number from below): damp this
+          // level only.
+          mu = o.damping * scale * (1.0 - ratio / o.relax_ratio);
           result.relaxed = true;
         }
         auto z = w.z.head(kl);
-        z = res;
-        cholesky_solve(gl, kl, z);
-        y.noalias() += pl.transpose() * z;
-        // Extend the orthonormal basis of the constrained directions (modified Gram-Schmidt).
-        for (int i = 0; i < kl && rank < mv; ++i) {
-          auto v = w.q.col(rank).head(mv);
-          v = pl.row(i).transpose();
-          for (int pass = 0; pass < 2; ++pass)
-            for (int j = 0; j < rank; ++j) v -= w.q.col(j).head(mv).dot(v) * w.q.col(j).head(mv);
-          const double nv = v.norm();
-          if (nv > 1e-7 * std::sqrt(scale)) {
-            v /= nv;
-            ++rank;
+        auto solve_damped = [&](double m2) {
+          gl = gs;
+          gl.diagonal().array() += m2;
+          double a, b;
+          cholesky(gl, kl, a, b);
+          z = res;
+          cholesky_solve(gl, kl, z);
+        };
+        if (mu > 0.0 || !ok) {
+          solve_damped(mu);
+        } else {
+          z = res;
+          cholesky_solve(gl, kl, z);
+        }
+        if (lv > 0 && o.trust_radius > 0.0) {
+          // Goals move at most `radius` in the mass-weighted metric (|y| = |q̇|_M) per
+          // sub-problem: find the damping mu with |y(mu)| = radius by Newton's method on
+          // 1/|y| (Moré & Sorensen), so a goal that is far, or nearly singular, is approached
+          // along a well-conditioned path instead of a huge thrashing step.
+          auto ynorm = [&] { return std::sqrt(std::max(0.0, z.dot(gs * z))); };
+          double yn = ynorm();
+          if (yn > radius) {
+            result.relaxed = true;
+            for (int it = 0; it < 8 && std::fabs(yn - radius) > 0.05 * radius; ++it) {
+              auto wv = w.res2.head(kl);
+              wv = z;
+              cholesky_solve(gl, kl, wv);
+              const double dphi = z.dot(gs * wv) / (yn * yn * yn);
+              if (!(dphi > 0.0)) break;
+              mu = std::max(0.0, mu - (1.0 / yn - 1.0 / radius) / dphi);
+              solve_damped(mu);
+              yn = ynorm();
+            }
           }
         }
+        y.noalias() += pl.transpose().lazyProduct(z);
       }
 
-      // ---- q̇ = base + T (y scaled back), bounded per DOF.
-      std::copy(w.trial.begin(), w.trial.end(), w.qdot.begin());
-      for (int j = 0; j < mv; ++j) {
-        const FreeVar& v = w.vars[j];
-        double dx;
-        if (o.mass_matrix == MassMatrixKind::kDiagonal) {
-          dx = y(j) * w.isw[j];
-        } else {
-          // ξ − ξ_c = L^-T y: back substitution, done once for all j below.
-          dx = 0.0;
-        }
-        w.qdot[v.c0] += v.u0 * dx;
-        if (v.c1 >= 0) w.qdot[v.c1] += v.u1 * dx;
+      if (w.level_start.size() <= 2) w.y_top.head(mv) = y;
+      if (any_reference) {
+        // Minimal deviation (4.4.1): the pull towards the reference pose acts in the null space
+        // of every constraint, i.e. argmin |y − y_ref| subject to the levels' equations.
+        auto yr = w.yref.head(mv);
+        Eigen::Map<Eigen::RowVectorXd> yrow(yr.data(), mv);
+        project(yrow, 1);
+        // Within the goals' trust region too: the linear null space is only locally null.
+        const double nr = yr.norm();
+        if (nr > radius) yr *= radius / nr;
+        y += yr;
       }
-      if (o.mass_matrix == MassMatrixKind::kFull) {
-        Eigen::VectorXd x = y;
+
+      // ---- q̇ = base + T ξ, from the top level alone and from every level.
+      auto to_qdot = [&](const Eigen::Ref<const Eigen::VectorXd>& yv, std::vector<double>& out) {
+        out.assign(w.trial.begin(), w.trial.end());
+        if (o.mass_matrix == MassMatrixKind::kDiagonal) {
+          for (int j = 0; j < mv; ++j) {
+            const FreeVar& v = w.vars[j];
+            const double dx = yv(j) * w.isw[j];
+            out[v.c0] += v.u0 * dx;
+            if (v.c1 >= 0) out[v.c1] += v.u1 * dx;
+          }
+          return;
+        }
+        // ξ − ξ_c = L^-T y by back substitution.
+        Eigen::VectorXd x = yv;
         const auto hm = w.h.topLeftCorner(mv, mv);
         for (int i = mv - 1; i >= 0; --i) {
-          double s = x(i);
-          for (int p = i + 1; p < mv; ++p) s -= hm(p, i) * x(p);
-          x(i) = s / hm(i, i);
+          double acc = x(i);
+          for (int p = i + 1; p < mv; ++p) acc -= hm(p, i) * x(p);
+          x(i) = acc / hm(i, i);
         }
         for (int j = 0; j < mv; ++j) {
-          w.qdot[w.vars[j].c0] += w.vars[j].u0 * x(j);
-          if (w.vars[j].c1 >= 0) w.qdot[w.vars[j].c1] += w.vars[j].u1 * x(j);
+          out[w.vars[j].c0] += w.vars[j].u0 * x(j);
+          if (w.vars[j].c1 >= 0) out[w.vars[j].c1] += w.vars[j].u1 * x(j);
+        }
+      };
+      to_qdot(w.y_top.head(mv), w.qtop);
+      to_qdot(y, w.qdot);
+      // Bounded joint velocities: the lower levels' share of the step shrinks first, so the
+      // top level (planted feet) is still met exactly; only a top-level step beyond the bound
+      // scales everything.
+      double s = 1.0, over = 1.0;
+      for (int c = 0; c < n; ++c) {
+        const bool tr = w.kin[w.col_actor[c]].axis(w.col_dof[c]).translation;
+        const double lim = tr ? o.max_translation_step : o.max_rotation_step;
+        const double top = w.qtop[c], rest = w.qdot[c] - top;
+        if (std::fabs(top) >= lim) {
+          over = std::max(over, std::fabs(top) / lim);
+          s = 0.0;
+        } else if (std::fabs(top + rest) > lim) {
+          s = std::min(s, ((rest > 0.0 ? lim : -lim) - top) / rest);
         }
       }
-      double rot = 0.0, tra = 0.0;
-      for (int c = 0; c < n; ++c) {
-        const DofAxis& ax = w.kin[w.col_actor[c]].axis(w.col_dof[c]);
-        (ax.translation ? tra : rot) = std::max(ax.translation ? tra : rot, std::fabs(w.qdot[c]));
+      for (int c = 0; c < n; ++c) w.qdot[c] = (w.qtop[c] + s * (w.qdot[c] - w.qtop[c])) / over;
+      if (std::getenv("IKDBG")) {
+        int arg = 0;
+        for (int c = 0; c < n; ++c) if (std::fabs(w.qdot[c]) > std::fabs(w.qdot[arg])) arg = c;
+        std::fprintf(stderr, "  it %d round %d radius %.3g s %.3g over %.3g maxdof %d %.3g relaxed %d\n", result.iterations, round, radius, s, over, w.col_dof[arg], w.qdot[arg], int(result.relaxed));
       }
-      double s = 1.0;
-      if (rot > o.max_rotation_step) s = std::min(s, o.max_rotation_step / rot);
-      if (tra > o.max_translation_step) s = std::min(s, o.max_translation_step / tra);
-      if (s < 1.0)
-        for (double& v : w.qdot) v *= s;
       for (double v : w.qdot)
         if (!std::isfinite(v)) throw Error("IK solve: the step is not finite");
 
@@ -472,6 +595,15 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
       for (double v : w.qdot) mx = std::max(mx, std::fabs(v));
       return mx;
     }());
+
+    goal_before = goal_norm2();
+    goal_predicted = 0.0;
+    for (int r = goal_row; r < k; ++r) {
+      const double* row = w.jac.data() + size_t(r) * n;
+      double v = w.c[r];
+      for (int c = 0; c < n; ++c) v += row[c] * w.qdot[c];
+      goal_predicted += v * v;
+    }
 
     // ---- Integrate (eq. 4.4) and stay inside the limits.
     for (int c = 0; c < n; ++c) w.dofs[w.col_actor[c]][w.col_dof[c]] += w.qdot[c];
