@@ -1,5 +1,5 @@
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <fstream>
 #include <map>
 #include <ostream>
@@ -19,6 +19,7 @@ namespace {
 
 struct KindStats {
   int problems = 0, solved = 0;
+  long iterations = 0, solves = 0;
   std::vector<double> us;
   double max_mm = 0.0, max_deg = 0.0;
 };
@@ -36,6 +37,14 @@ std::string fmt(double v, int digits) {
   s.precision(digits);
   s << v;
   return s.str();
+}
+
+// CPU time of this thread: the solve's cost on one core, without the time other processes on
+// a shared machine take from it.
+double thread_seconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
 }  // namespace
@@ -65,16 +74,17 @@ int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream&
     actors[0].model = &h;
     actors[0].pose = rest;
     actors[0].reference = nullptr;
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = thread_seconds();
     const auto constraints = ik::standard_constraints(h, p);
     const ik::IkResult r = solver.solve(actors, constraints);
-    const double us =
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    const double us = 1e6 * (thread_seconds() - t0);
     const ik::StandardErrors e = ik::standard_errors(h, p, actors[0].pose);
     if (!kinds.count(p.kind)) kind_order.push_back(p.kind);
     KindStats& k = kinds[p.kind];
     for (KindStats* s : {&k, &all}) {
       ++s->problems;
+      s->iterations += r.iterations;
+      s->solves += r.solves;
       s->us.push_back(us);
       if (e.solved()) {
         ++s->solved;
@@ -100,7 +110,9 @@ int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream&
     out << name << ": problems=" << k.problems << " solved=" << k.solved
         << " median_us=" << fmt(percentile(k.us, 0.5), 1)
         << " p99_us=" << fmt(percentile(k.us, 0.99), 1) << " max_residual_mm=" << fmt(k.max_mm, 3)
-        << " max_gaze_deg=" << fmt(k.max_deg, 4) << "\n";
+        << " max_gaze_deg=" << fmt(k.max_deg, 4)
+        << " iterations=" << fmt(double(k.iterations) / k.problems, 1)
+        << " solves=" << fmt(double(k.solves) / k.problems, 1) << "\n";
   }
   for (const std::string& u : unsolved) out << u << "\n";
   out << "ik: problems=" << all.problems << " solved=" << all.solved

@@ -3,8 +3,6 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "core/error.h"
 #include "ik/joint_limits.h"
@@ -51,7 +49,10 @@ void cholesky_solve(const Eigen::Ref<const Eigen::MatrixXd>& l, int k,
   }
 }
 
-// A free variable of the reduced sub-problem: q̇[c0] += u0 ξ, q̇[c1] += u1 ξ (c1 < 0: none).
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// A free variable of the reduced sub-problem: q̇[c0] += u0 ξ, q̇[c1] += u1 ξ (a single DOF has
+// c1 = c0 and u1 = 0).
 struct FreeVar {
   int c0 = 0, c1 = -1;
   double u0 = 1.0, u1 = 0.0;
@@ -69,8 +70,10 @@ void leave_straight_limbs(const CharacterModel& m, const std::vector<char>& live
     if (!live.empty() && !live[d]) continue;
     const Range& r = j.limits[0];
     const double inset = std::min(margin, 0.5 * (r.max - r.min));
-    if (dofs[d] <= r.min) dofs[d] = r.min + inset;
-    else if (dofs[d] >= r.max) dofs[d] = r.max - inset;
+    if (dofs[d] <= r.min)
+      dofs[d] = r.min + inset;
+    else if (dofs[d] >= r.max)
+      dofs[d] = r.max - inset;
   }
 }
 
@@ -108,9 +111,15 @@ struct Solver::Workspace {
   std::vector<int> tangent_of;  // per column: index into tangents, or -1
   std::vector<Tangent> tangents;
   std::vector<FreeVar> vars;
+  std::vector<int> vc0, vc1;
+  std::vector<double> vu0, vu1;
+  std::vector<char> colnz;  // per column: some constraint row depends on it
   std::vector<ActiveLimit> active;
-  Eigen::MatrixXd a, p, aq, g, gsave, proj, mfull, h, t;
+  // A and its projections are row-major: every product below is a dot product of rows.
+  RowMatrix a, p, aq, qrows;
+  Eigen::MatrixXd g, gsave, proj, mfull, h, t;
   std::vector<std::pair<int, int>> done;
+  std::vector<int> width;
   Eigen::VectorXd rhs, y, y_top, yref, res, res2, z;
 };
 
@@ -201,13 +210,15 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
     const Constraint& con = *constraints[w.order[i]];
     if (i == 0 || con.priority() != constraints[w.order[i - 1]]->priority())
       w.level_start.push_back(k);
-  w.done.resize(w.level_start.size());
+    w.done.resize(w.level_start.size());
+    w.width.resize(w.level_start.size());
     w.first_row[i] = k;
     k += con.rows();
   }
   w.first_row[nc] = k;
   w.level_start.push_back(k);
   w.done.resize(w.level_start.size());
+  w.width.resize(w.level_start.size());
   w.jac.assign(size_t(k) * std::max(n, 1), 0.0);
   w.c.assign(k, 0.0);
   w.tol.assign(k, 0.0);
@@ -221,10 +232,16 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
   w.qdot.assign(n, 0.0);
   w.q0dot.assign(n, 0.0);
   w.fixed.assign(n, 0);
+  w.colnz.assign(n, 0);
+  w.vc0.resize(n);
+  w.vc1.resize(n);
+  w.vu0.resize(n);
+  w.vu1.resize(n);
   w.tangent_of.assign(n, -1);
   if (w.a.rows() != k || w.a.cols() != n) {
     w.a.resize(k, n);
     w.p.resize(k, n);
+    w.qrows.resize(k, n);
     w.g.resize(k, k);
     w.gsave.resize(k, k);
     w.res2.resize(k);
@@ -287,8 +304,10 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
     const double rho = evaluate();
     if (result.iterations > 0 && goal_before > goal_predicted) {
       const double agreement = (goal_before - goal_norm2()) / (goal_before - goal_predicted);
-      if (agreement > 0.75) radius = std::min(4.0 * radius, 1e3);
-      else if (agreement < 0.25) radius = std::max(0.25 * radius, 1e-4);
+      if (agreement > 0.75)
+        radius = std::min(4.0 * radius, 1e3);
+      else if (agreement < 0.25)
+        radius = std::max(0.25 * radius, 1e-4);
     }
     if (!std::isfinite(rho)) throw Error("IK solve: constraint residual is not finite");
     if (result.solved || result.iterations >= o.max_iterations || n == 0) break;
@@ -299,6 +318,14 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
       break;
     }
     ++result.iterations;
+    // Per column: 2 if a top-level row depends on it, 1 if only lower levels do, 0 if none.
+    std::fill(w.colnz.begin(), w.colnz.end(), 0);
+    for (int r = 0; r < k; ++r) {
+      const double* row = w.jac.data() + size_t(r) * n;
+      const char mark = r < (w.level_start.size() > 1 ? w.level_start[1] : k) ? 2 : 1;
+      for (int c = 0; c < n; ++c)
+        if (row[c] != 0.0) w.colnz[c] = std::max(w.colnz[c], mark);
+    }
 
     // ---- Objective: mass matrix and centre q̇_ref.
     for (int a = 0; a < na; ++a) {
@@ -341,9 +368,22 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
       ++result.solves;
       // Free variables.
       w.vars.clear();
-      for (int c = 0; c < n; ++c)
-        if (!w.fixed[c] && w.tangent_of[c] < 0) w.vars.push_back({c, -1, 1.0, 0.0});
-      for (const Tangent& t : w.tangents) w.vars.push_back({t.c0, t.c1, t.u0, t.u1});
+      // A DOF no constraint moves stays put (its minimum-norm velocity is zero) unless a
+      // reference pose pulls it; leaving it out keeps the dense solve small.
+      // The variables the top level depends on come first, so that its rows (and the
+      // projections onto their null space) only span the leading m_top columns.
+      int m_top = 0;
+      for (int pass = 0; pass < 2; ++pass) {
+        for (int c = 0; c < n; ++c) {
+          if (w.fixed[c] || w.tangent_of[c] >= 0 || (!any_reference && !w.colnz[c])) continue;
+          if ((w.colnz[c] == 2) == (pass == 0)) w.vars.push_back({c, c, 1.0, 0.0});
+        }
+        for (const Tangent& t : w.tangents) {
+          if ((w.colnz[t.c0] == 2 || w.colnz[t.c1] == 2) == (pass == 0))
+            w.vars.push_back({t.c0, t.c1, t.u0, t.u1});
+        }
+        if (pass == 0) m_top = int(w.vars.size());
+      }
       const int mv = int(w.vars.size());
       w.xi_c.assign(mv, 0.0);
       w.isw.assign(mv, 0.0);
@@ -351,13 +391,12 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
       w.trial.assign(w.q0dot.begin(), w.q0dot.end());
       auto jt = [&](int r, const FreeVar& v) {
         const double* row = w.jac.data() + size_t(r) * n;
-        return row[v.c0] * v.u0 + (v.c1 >= 0 ? row[v.c1] * v.u1 : 0.0);
+        return row[v.c0] * v.u0 + row[v.c1] * v.u1;
       };
       if (o.mass_matrix == MassMatrixKind::kDiagonal) {
         for (int j = 0; j < mv; ++j) {
           const FreeVar& v = w.vars[j];
-          double wj = v.u0 * v.u0 * w.mass[v.c0],
-                 g = -v.u0 * w.mass[v.c0] * w.q0dot[v.c0];
+          double wj = v.u0 * v.u0 * w.mass[v.c0], g = -v.u0 * w.mass[v.c0] * w.q0dot[v.c0];
           double gr = v.u0 * w.mass[v.c0] * w.qref[v.c0];
           if (v.c1 >= 0) {
             wj += v.u1 * v.u1 * w.mass[v.c1];
@@ -370,15 +409,24 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
           w.trial[v.c0] += v.u0 * w.xi_c[j];
           if (v.c1 >= 0) w.trial[v.c1] += v.u1 * w.xi_c[j];
         }
-        for (int r = 0; r < k; ++r)
-          for (int j = 0; j < mv; ++j) w.a(r, j) = jt(r, w.vars[j]) * w.isw[j];
+        for (int j = 0; j < mv; ++j) {
+          w.vc0[j] = w.vars[j].c0;
+          w.vc1[j] = w.vars[j].c1;
+          w.vu0[j] = w.vars[j].u0 * w.isw[j];
+          w.vu1[j] = w.vars[j].u1 * w.isw[j];
+        }
+        for (int r = 0; r < k; ++r) {
+          const double* row = w.jac.data() + size_t(r) * n;
+          double* ar = &w.a(r, 0);
+          for (int j = 0; j < mv; ++j) ar[j] = row[w.vc0[j]] * w.vu0[j] + row[w.vc1[j]] * w.vu1[j];
+        }
       } else {
         // Full: H = T^T M T = L L^T, ξ = ξ_c + L^-T y, A = J T L^-T.
         auto tm = w.t.topLeftCorner(n, mv);
         tm.setZero();
         for (int j = 0; j < mv; ++j) {
           tm(w.vars[j].c0, j) = w.vars[j].u0;
-          if (w.vars[j].c1 >= 0) tm(w.vars[j].c1, j) = w.vars[j].u1;
+          tm(w.vars[j].c1, j) += w.vars[j].u1;
         }
         auto hm = w.h.topLeftCorner(mv, mv);
         hm.noalias() = tm.transpose() * w.mfull * tm;
@@ -425,20 +473,13 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
       auto y = w.y.head(mv);
       y.setZero();
       int done = 0;  // levels projected so far, as (first row, rows) in w.done
-      auto project = [&](Eigen::Ref<Eigen::MatrixXd> x, int rows) {
+      auto project = [&](Eigen::Ref<RowMatrix> x, int rows) {
         for (int d = 0; d < done; ++d) {
-          const int q0 = w.done[d].first, kq = w.done[d].second;
-          const auto pq = w.p.block(q0, 0, kq, mv);
+          const int q0 = w.done[d].first, kq = w.done[d].second, wq = w.width[d];
+          const auto qd = w.qrows.block(q0, 0, kq, wq);  // orthonormal rows
           auto t = w.aq.topLeftCorner(rows, kq);
-          t.noalias() = x.lazyProduct(pq.transpose());
-          const auto lq = w.proj.block(q0, q0, kq, kq);
-          for (int r = 0; r < rows; ++r) {
-            auto tr = w.res2.head(kq);
-            tr = t.row(r).transpose();
-            cholesky_solve(lq, kq, tr);
-            t.row(r) = tr.transpose();
-          }
-          x.noalias() -= t.lazyProduct(pq);
+          t.noalias() = x.leftCols(wq).lazyProduct(qd.transpose());
+          x.leftCols(wq).noalias() -= t.lazyProduct(qd);
         }
       };
       for (size_t lv = 0; lv + 1 < w.level_start.size(); ++lv) {
@@ -448,9 +489,11 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
         const auto al = w.a.block(r0, 0, kl, mv);
         auto res = w.res.head(kl);
         res.noalias() = w.rhs.segment(r0, kl) - al.lazyProduct(y);
-        auto pl = w.p.block(r0, 0, kl, mv);
-        pl = al;
-        project(pl, kl);
+        const int width = lv == 0 ? m_top : mv;
+        auto pfull = w.p.block(r0, 0, kl, mv);
+        pfull = al;
+        project(pfull, kl);
+        const auto pl = w.p.block(r0, 0, kl, width);
         auto gs = w.gsave.topLeftCorner(kl, kl);
         gs.noalias() = pl.lazyProduct(pl.transpose());
         const double scale = gs.diagonal().maxCoeff();
@@ -469,6 +512,14 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
           lp.diagonal().array() += 1e-10 * scale;
           cholesky(lp, kl, mn, mx);
         }
+        // Orthonormal rows spanning this level: Q = L^-1 P (Q Q^T = I).
+        for (int i = 0; i < kl; ++i) {
+          auto qi = w.qrows.row(r0 + i).head(width);
+          qi = pl.row(i);
+          for (int p = 0; p < i; ++p) qi -= lp(i, p) * w.qrows.row(r0 + p).head(width);
+          qi /= lp(i, i);
+        }
+        w.width[done] = width;
         w.done[done++] = {r0, kl};
         double mu = 0.0;
         if (ratio < o.relax_ratio) {
@@ -513,7 +564,7 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
             }
           }
         }
-        y.noalias() += pl.transpose().lazyProduct(z);
+        y.head(width).noalias() += pl.transpose().lazyProduct(z);
       }
 
       if (w.level_start.size() <= 2) w.y_top.head(mv) = y;
@@ -521,7 +572,7 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
         // Minimal deviation (4.4.1): the pull towards the reference pose acts in the null space
         // of every constraint, i.e. argmin |y − y_ref| subject to the levels' equations.
         auto yr = w.yref.head(mv);
-        Eigen::Map<Eigen::RowVectorXd> yrow(yr.data(), mv);
+        Eigen::Map<RowMatrix> yrow(yr.data(), 1, mv);
         project(yrow, 1);
         // Within the goals' trust region too: the linear null space is only locally null.
         const double nr = yr.norm();
@@ -572,11 +623,6 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
         }
       }
       for (int c = 0; c < n; ++c) w.qdot[c] = (w.qtop[c] + s * (w.qdot[c] - w.qtop[c])) / over;
-      if (std::getenv("IKDBG")) {
-        int arg = 0;
-        for (int c = 0; c < n; ++c) if (std::fabs(w.qdot[c]) > std::fabs(w.qdot[arg])) arg = c;
-        std::fprintf(stderr, "  it %d round %d radius %.3g s %.3g over %.3g maxdof %d %.3g relaxed %d\n", result.iterations, round, radius, s, over, w.col_dof[arg], w.qdot[arg], int(result.relaxed));
-      }
       for (double v : w.qdot)
         if (!std::isfinite(v)) throw Error("IK solve: the step is not finite");
 

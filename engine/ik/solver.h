@@ -31,8 +31,8 @@ enum class MassMatrixKind { kDiagonal, kFull };
 
 struct SolverOptions {
   MassMatrixKind mass_matrix = MassMatrixKind::kDiagonal;
-  double alpha = 1.0;         // eq. 4.1: fraction of the violation removed per step
-  double step = 8.0;          // k of 4.4.1: a reference pulls 1/k of the deviation per step
+  double alpha = 1.0;        // eq. 4.1: fraction of the violation removed per step
+  double step = 8.0;         // k of 4.4.1: a reference pulls 1/k of the deviation per step
   double restitution = 0.5;  // n of 4.4.1: N = n·I added to M_d (kg m², kg)
   int max_iterations = 60;
   double position_tolerance = 2e-5;   // m, per constraint row
@@ -41,7 +41,7 @@ struct SolverOptions {
   double max_translation_step = 0.1;  // m per iteration
   double relax_ratio = 1e-4;          // min/max Cholesky pivot below which a level is damped
   double damping = 1e-3;              // damping added at full relaxation, relative to max pivot
-  double trust_radius = 0.3;           // goal step per sub-problem, |q̇|_M in sqrt(kg) m
+  double trust_radius = 0.3;          // goal step per sub-problem, |q̇|_M in sqrt(kg) m
   int stall_iterations = 4;           // stop when the residual has not fallen for this many
   int max_active_set_rounds = 10;
   // A hinge (or an elbow's bend) that starts exactly on a limit is moved this far inside it
