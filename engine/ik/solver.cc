@@ -59,10 +59,11 @@ struct FreeVar {
 };
 
 // Moves live hinges and elbow bends that sit on a limit `margin` inside it (or to mid-range
-// for a narrower range).
-void leave_straight_limbs(const CharacterModel& m, const std::vector<char>& live, double margin,
+// for a narrower range); returns true if any moved.
+bool leave_straight_limbs(const CharacterModel& m, const std::vector<char>& live, double margin,
                           std::vector<double>& dofs) {
-  if (!(margin > 0.0)) return;
+  bool moved = false;
+  if (!(margin > 0.0)) return moved;
   for (int b = 1; b < m.bodypart_count(); ++b) {
     const Joint& j = m.bodypart(b).joint;
     if (j.type != JointType::kHinge && j.type != JointType::kElbow) continue;
@@ -70,11 +71,15 @@ void leave_straight_limbs(const CharacterModel& m, const std::vector<char>& live
     if (!live.empty() && !live[d]) continue;
     const Range& r = j.limits[0];
     const double inset = std::min(margin, 0.5 * (r.max - r.min));
-    if (dofs[d] <= r.min)
+    if (dofs[d] <= r.min) {
       dofs[d] = r.min + inset;
-    else if (dofs[d] >= r.max)
+      moved = true;
+    } else if (dofs[d] >= r.max) {
       dofs[d] = r.max - inset;
+      moved = true;
+    }
   }
+  return moved;
 }
 
 }  // namespace
@@ -173,7 +178,6 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
     w.dofs[a].resize(m.dof_count());
     pose_to_dofs(m, actors[a].pose, w.dofs[a]);
     clamp_dofs(m, w.dofs[a]);
-    leave_straight_limbs(m, actors[a].live, o.straight_limb_margin, w.dofs[a]);
     if (actors[a].reference) {
       w.ref[a].resize(m.dof_count());
       pose_to_dofs(m, *actors[a].reference, w.ref[a]);
@@ -291,6 +295,7 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
 
   double best = HUGE_VAL;
   int stall = 0;
+  bool straightened = false;
   // Adaptive trust region for the goal levels: grows while the linear model predicts the
   // goals' progress well, shrinks when it does not.
   double radius = o.trust_radius, goal_before = 0.0, goal_predicted = 0.0;
@@ -311,6 +316,16 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
     }
     if (!std::isfinite(rho)) throw Error("IK solve: constraint residual is not finite");
     if (result.solved || result.iterations >= o.max_iterations || n == 0) break;
+    // Only a pose that needs solving leaves its straight limbs: a satisfied start pose (the
+    // constraint engine's warped frames) comes back unchanged.
+    if (result.iterations == 0 && !straightened) {
+      straightened = true;
+      bool moved = false;
+      for (int a = 0; a < na; ++a)
+        moved |=
+            leave_straight_limbs(*w.models[a], actors[a].live, o.straight_limb_margin, w.dofs[a]);
+      if (moved) continue;
+    }
     if (rho < best * (1.0 - 1e-3)) {
       best = rho;
       stall = 0;

@@ -1,0 +1,229 @@
+#include "ik/constraint_engine.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+#include <thread>
+
+#include "clip/recorder.h"
+#include "clip/space_warp.h"
+#include "core/error.h"
+#include "skeleton/dofs.h"
+
+namespace shaker::ik {
+
+namespace {
+
+std::string num(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.9g", x);
+  return b;
+}
+
+// A constraint's active frames [first, last].
+struct FrameSpan {
+  int first = 0, last = -1;
+};
+
+struct Frames {
+  double start = 0.0, fps = 30.0;
+  int count = 0;
+  double time(int f) const { return start + f / fps; }
+  // Frame nearest t, clamped.
+  int nearest(double t) const {
+    return std::clamp(int(std::lround((t - start) * fps)), 0, count - 1);
+  }
+};
+
+FrameSpan active_frames(const Frames& fr, const TimeInterval& iv) {
+  if (iv.start == iv.end) {
+    const int f = int(std::lround((iv.start - fr.start) * fr.fps));
+    return f >= 0 && f < fr.count ? FrameSpan{f, f} : FrameSpan{};
+  }
+  FrameSpan s;
+  s.first = std::max(0, int(std::ceil((iv.start - fr.start) * fr.fps - 1e-9)));
+  s.last = std::min(fr.count - 1, int(std::floor((iv.end - fr.start) * fr.fps + 1e-9)));
+  return s;
+}
+
+// Solves one frame: the constraints active at it, the pose `start` (also the reference), live
+// groups `groups`. Returns the result; the solution is written into `pose`.
+IkResult solve_frame(Solver& solver, const CharacterModel& m, const Pose& reference,
+                     GroupSet groups, std::span<const ConstraintPtr> active, double time,
+                     Pose& pose) {
+  IkActor actor;
+  actor.model = &m;
+  actor.pose = reference;
+  actor.reference = &reference;
+  actor.live = live_dofs(m, groups);
+  IkResult r = solver.solve(std::span<IkActor>(&actor, 1), active, time);
+  pose = actor.pose;
+  return r;
+}
+
+}  // namespace
+
+GroupSet chain_groups(const CharacterModel& model, int bodypart) {
+  if (bodypart < 0 || bodypart >= model.bodypart_count())
+    throw Error("chain_groups: bodypart index " + std::to_string(bodypart) + " is out of range");
+  GroupSet g = kNoGroups;
+  for (int b = bodypart; b >= 0; b = model.bodypart(b).parent)
+    g |= group_bit(model.bodypart(b).group);
+  return g;
+}
+
+ConstraintEngineResult run_constraint_engine(const ClipPtr& rough_cut,
+                                             std::span<const TimedConstraint> constraints,
+                                             std::span<const BracketKey> brackets,
+                                             const ConstraintEngineOptions& options) {
+  // ---- Validation, before any work.
+  if (!rough_cut) throw Error("constraint engine: the rough-cut clip is null");
+  const CharacterModel& m = rough_cut->model();
+  if (!(options.fps > 0.0) || !std::isfinite(options.fps))
+    throw Error("constraint engine: frame rate must be positive, found " + num(options.fps));
+  if (options.threads < 0)
+    throw Error("constraint engine: thread count must be >= 0, found " +
+                std::to_string(options.threads));
+  const TimeInterval iv = rough_cut->interval();
+  Frames fr{iv.start, options.fps, int(std::floor(iv.duration() * options.fps + 1e-9)) + 1};
+  if (!std::isfinite(iv.start) || !std::isfinite(iv.end) || iv.duration() * options.fps < 1.0)
+    throw Error("constraint engine: the rough-cut is shorter than one frame at " +
+                num(options.fps) + " fps");
+  for (double t : {iv.start, iv.end}) {
+    if (!rough_cut->full_complement(t))
+      throw Error("constraint engine: the rough-cut does not define every group at t=" + num(t) +
+                  " s");
+  }
+  const CharacterModel* models[] = {&m};
+  std::vector<FrameSpan> spans(constraints.size());
+  for (size_t i = 0; i < constraints.size(); ++i) {
+    const TimedConstraint& c = constraints[i];
+    const std::string which = "constraint " + std::to_string(i);
+    if (!c.constraint) throw Error("constraint engine: " + which + " is null");
+    c.constraint->validate(models);
+    if (!std::isfinite(c.active.start) || !std::isfinite(c.active.end) ||
+        c.active.end < c.active.start)
+      throw Error("constraint engine: " + which + " (" + c.constraint->describe() +
+                  ") has an interval that is not finite or ends before it starts");
+    if (c.groups == kNoGroups || (c.groups & ~m.all_groups()) != 0)
+      throw Error("constraint engine: " + which + " (" + c.constraint->describe() +
+                  ") needs a non-empty set of the model's groups to key");
+    spans[i] = active_frames(fr, c.active);
+    if (spans[i].first > spans[i].last)
+      throw Error("constraint engine: " + which + " (" + c.constraint->describe() +
+                  ") is active at no frame of the rough-cut [" + num(iv.start) + ", " +
+                  num(iv.end) + "] s");
+  }
+  for (size_t i = 0; i < brackets.size(); ++i) {
+    const BracketKey& k = brackets[i];
+    if (!std::isfinite(k.time) || !iv.contains(k.time))
+      throw Error("constraint engine: bracketing key " + std::to_string(i) +
+                  " at t=" + num(k.time) + " s lies outside the rough-cut [" + num(iv.start) +
+                  ", " + num(iv.end) + "] s");
+    if ((k.groups & ~m.all_groups()) != 0)
+      throw Error("constraint engine: bracketing key " + std::to_string(i) +
+                  " names groups the model lacks");
+  }
+
+  // Active constraints and their groups at frame f.
+  auto active_at = [&](int f, std::vector<ConstraintPtr>& out) {
+    out.clear();
+    GroupSet g = kNoGroups;
+    for (size_t i = 0; i < constraints.size(); ++i) {
+      if (f < spans[i].first || f > spans[i].last) continue;
+      out.push_back(constraints[i].constraint);
+      g |= constraints[i].groups;
+    }
+    return g;
+  };
+
+  // ---- 1. Warp keys at bracketing and (de)activation frames. Every constraint active at such
+  // a frame is either switching there or persistent, so its groups are keyed.
+  std::map<int, GroupSet> key_frames;
+  for (const BracketKey& k : brackets) key_frames[fr.nearest(k.time)] |= k.groups;
+  for (const FrameSpan& s : spans) {
+    key_frames[s.first] |= kNoGroups;
+    key_frames[s.last] |= kNoGroups;
+  }
+  ConstraintEngineResult result;
+  SpaceWarpKeys keys;
+  Solver solver(options.solver);
+  std::vector<ConstraintPtr> active;
+  Pose rough = m.rest_pose(), solved = rough;
+  for (const auto& [f, bracket_groups] : key_frames) {
+    const GroupSet g = bracket_groups | active_at(f, active);
+    if (g == kNoGroups) continue;
+    const double t = fr.time(f);
+    if (active.empty()) {
+      keys.zero(m, t, g);
+    } else {
+      rough_cut->pose(t, rough);
+      solve_frame(solver, m, rough, g, active, t, solved);
+      keys.pose(m, t, solved, g);
+    }
+    ++result.warp_keys;
+  }
+  SpaceWarpOptions warp_options;
+  warp_options.fps = options.fps;
+  ClipPtr warped = keys.empty() ? rough_cut : make_space_warp(rough_cut, keys, warp_options);
+  result.warped = warped;
+
+  // ---- 2. Per-frame IK on the warped clip, frames split into contiguous blocks per thread.
+  FrameRecorder recorder(m, fr.fps, fr.start, fr.count, m.all_groups());
+  std::vector<double> residual(fr.count, 0.0);
+  std::vector<char> constrained(fr.count, 0), ok(fr.count, 1);
+  auto run_block = [&](int begin, int end) {
+    Solver s(options.solver);
+    std::vector<ConstraintPtr> act;
+    Pose base = m.rest_pose(), out = base;
+    for (int f = begin; f < end; ++f) {
+      const double t = fr.time(f);
+      warped->pose(t, base);
+      const GroupSet g = active_at(f, act);
+      if (act.empty()) {
+        clamp_pose(m, base);
+        recorder.record(f, base);
+        continue;
+      }
+      const IkResult r = solve_frame(s, m, base, g, act, t, out);
+      constrained[f] = 1;
+      ok[f] = r.solved;
+      for (double x : r.residuals) residual[f] = std::max(residual[f], x);
+      recorder.record(f, out);
+    }
+  };
+  int threads = options.threads == 0 ? int(std::max(1u, std::thread::hardware_concurrency()))
+                                     : options.threads;
+  threads = std::min(threads, fr.count);
+  if (threads <= 1) {
+    run_block(0, fr.count);
+  } else {
+    std::vector<std::thread> pool;
+    std::vector<std::exception_ptr> errors(threads);
+    for (int i = 0; i < threads; ++i) {
+      const int b = int(int64_t(fr.count) * i / threads),
+                e = int(int64_t(fr.count) * (i + 1) / threads);
+      pool.emplace_back([&, i, b, e] {
+        try {
+          run_block(b, e);
+        } catch (...) {
+          errors[i] = std::current_exception();
+        }
+      });
+    }
+    for (std::thread& th : pool) th.join();
+    for (const std::exception_ptr& e : errors)
+      if (e) std::rethrow_exception(e);
+  }
+  for (int f = 0; f < fr.count; ++f) {
+    if (!constrained[f]) continue;
+    ++result.solved_frames;
+    result.max_residual = std::max(result.max_residual, residual[f]);
+    if (!ok[f]) result.unsolved_frames.push_back(f);
+  }
+  result.final_cut = recorder.finish();
+  return result;
+}
+
+}  // namespace shaker::ik

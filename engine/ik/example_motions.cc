@@ -1,0 +1,66 @@
+#include "ik/example_motions.h"
+
+#include <cmath>
+#include <memory>
+
+#include "clip/keyframed_primitive.h"
+#include "core/error.h"
+#include "skeleton/humanoid.h"
+
+namespace shaker::ik {
+
+namespace {
+
+KeyframedCurves empty_curves(const CharacterModel& h) {
+  if (h.bodypart_count() != kHumanoidPartCount)
+    throw Error("example motions: expected the canonical humanoid, found '" + h.class_name() + "'");
+  KeyframedCurves c;
+  c.groups = h.all_groups();
+  c.rotations.resize(h.bodypart_count());
+  return c;
+}
+
+Quat about_x(double a) { return axis_angle(Vec3(1, 0, 0), a); }
+
+void key(KeyframedCurves& c, int part, double t, const Quat& q) {
+  c.rotations[part].times.push_back(t);
+  c.rotations[part].values.push_back(q);
+}
+
+}  // namespace
+
+ClipPtr example_reach(const CharacterModel& h) {
+  KeyframedCurves c = empty_curves(h);
+  // Shoulder flexion with the elbow bent, a slight forward lean: the palm ends in front of the
+  // chest, short of full extension so that a target further away is reachable.
+  const double times[] = {0.0, kReachStart, kReachGoal, kReachSettle, kReachEnd};
+  const double bicep[] = {0.0, 0.0, -1.25, -1.2, -1.2};
+  // The relaxed arm hangs a little bent, so the spline's overshoot before the reach stays
+  // within the elbow's range.
+  const double elbow[] = {-0.15, -0.15, -1.0, -1.05, -1.05};
+  const double lean[] = {0.0, 0.0, 0.12, 0.1, 0.1};
+  for (int i = 0; i < 5; ++i) {
+    key(c, kRBicep, times[i], about_x(bicep[i]));
+    key(c, kRForearm, times[i], about_x(elbow[i]));
+    key(c, kAbdomen, times[i], about_x(lean[i]));
+  }
+  return std::make_shared<KeyframedPrimitive>(h, std::move(c));
+}
+
+ClipPtr example_sway(const CharacterModel& h, double seconds) {
+  if (!(seconds >= 1.0) || !std::isfinite(seconds))
+    throw Error("example sway: expected at least one second");
+  KeyframedCurves c = empty_curves(h);
+  const int n = int(std::floor(seconds * 2.0)) + 1;
+  for (int i = 0; i < n; ++i) {
+    const double t = 0.5 * i, p = 0.9 * t;
+    key(c, kAbdomen, t, quat_exp(Vec3(0.08 * std::sin(p), 0.15 * std::sin(0.7 * p), 0.0)));
+    key(c, kRBicep, t, quat_exp(Vec3(-0.6 - 0.4 * std::sin(1.3 * p), 0.0, -0.2)));
+    key(c, kRForearm, t, about_x(-0.8 - 0.3 * std::cos(p)));
+    key(c, kLBicep, t, quat_exp(Vec3(-0.5 - 0.4 * std::cos(1.1 * p), 0.0, 0.2)));
+    key(c, kLForearm, t, about_x(-0.9 - 0.3 * std::sin(p)));
+  }
+  return std::make_shared<KeyframedPrimitive>(h, std::move(c));
+}
+
+}  // namespace shaker::ik
