@@ -10,13 +10,17 @@ namespace shaker::app {
 // One declaration and one table row per benchmark.
 int bench_clip(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int bench_cleanup(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 
 namespace {
 
 const Benchmark kBenchmarks[] = {
     {"clip", "shaker bench clip — full-pose evaluation of a 10-operator clip expression",
      bench_clip},
-    {"ik", "shaker bench ik FILE — the standard whole-body IK problems (../shared/bench)", bench_ik},
+    {"ik", "shaker bench ik FILE — the standard whole-body IK problems (../shared/bench)",
+     bench_ik},
+    {"cleanup", "shaker bench cleanup — the constraint engine on a 60 s rough-cut, feet planted",
+     bench_cleanup},
 };
 
 }  // namespace

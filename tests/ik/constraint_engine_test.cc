@@ -12,7 +12,6 @@
 
 #include "core/error.h"
 #include "ik/example_motions.h"
-#include "ik/orientation_constraints.h"
 #include "ik/position_constraints.h"
 #include "skeleton/dofs.h"
 #include "skeleton/forward_kinematics.h"
@@ -97,51 +96,17 @@ TEST(ConstraintEngine, ReachExampleHasNoLeapAndMeetsTheTarget) {
   EXPECT_GT(inside, 0.05);
 }
 
-// A rough-cut with both feet planted and a right-hand goal switching every second.
-struct Scene {
-  ClipPtr rough;
-  std::vector<TimedConstraint> constraints;
-};
-
-Scene planted_scene(double seconds) {
-  Scene s;
-  s.rough = example_sway(H(), seconds);
-  Pose rest = H().rest_pose();
-  Transform w[kMaxBodyparts];
-  world_transforms(H(), rest, std::span<Transform>(w, H().bodypart_count()));
-  const TimeInterval all{0.0, seconds};
-  for (const char* foot : {"L_Foot", "R_Foot"}) {
-    const BodyPoint ball = body_point(H(), std::string(foot) + ".ball");
-    const GroupSet g = chain_groups(H(), ball.bodypart);
-    s.constraints.push_back(
-        {std::make_shared<NailConstraint>(ball, w[ball.bodypart].apply(ball.local)), all, g});
-    s.constraints.push_back({std::make_shared<OrientationConstraint>(BodyFrame{0, ball.bodypart},
-                                                                     w[ball.bodypart].rotation),
-                             all, g});
-  }
-  const BodyPoint palm = body_point(H(), "R_Hand.palm");
-  for (int k = 0; k + 1 <= int(seconds); ++k) {
-    // Near where the sway puts the hand at that second, moved by up to 8 cm.
-    const Vec3 p = handle_at(*s.rough, palm, k + 0.5) +
-                   0.08 * Vec3(std::sin(1.7 * k), 0.5 * std::cos(2.3 * k), std::cos(1.1 * k));
-    s.constraints.push_back({std::make_shared<NailConstraint>(palm, p, 1),
-                             {double(k), k + 1.0 - 1.0 / 30.0},
-                             chain_groups(H(), kRHand)});
-  }
-  return s;
-}
-
 TEST(ConstraintEngine, MultiThreadedFinalCutIsBitIdentical) {
-  const Scene s = planted_scene(4.0);
+  const ExampleScene s = example_planted_scene(H(), 4.0);
   ConstraintEngineOptions one, many;
   many.threads = 4;
-  const ConstraintEngineResult a = run_constraint_engine(s.rough, s.constraints, {}, one);
-  const ConstraintEngineResult b = run_constraint_engine(s.rough, s.constraints, {}, many);
+  const ConstraintEngineResult a = run_constraint_engine(s.rough_cut, s.constraints, {}, one);
+  const ConstraintEngineResult b = run_constraint_engine(s.rough_cut, s.constraints, {}, many);
   const SampledFrames& fa = a.final_cut->frames();
   const SampledFrames& fb = b.final_cut->frames();
-  ASSERT_EQ(fa.frame_count, 121);
+  ASSERT_EQ(fa.frame_count, 120);
   ASSERT_EQ(fa.frame_count, fb.frame_count);
-  EXPECT_EQ(a.solved_frames, 121);
+  EXPECT_EQ(a.solved_frames, 120);
   EXPECT_EQ(a.unsolved_frames, b.unsolved_frames);
   EXPECT_TRUE(a.unsolved_frames.empty());
   EXPECT_LT(a.max_residual, 1e-4);
