@@ -173,6 +173,7 @@ ConstraintEngineResult run_constraint_engine(const ClipPtr& rough_cut,
   FrameRecorder recorder(m, fr.fps, fr.start, fr.count, m.all_groups());
   std::vector<double> residual(fr.count, 0.0);
   std::vector<char> constrained(fr.count, 0), ok(fr.count, 1);
+  std::vector<int> iterations(fr.count, 0);
   auto run_block = [&](int begin, int end) {
     Solver s(options.solver);
     std::vector<ConstraintPtr> act;
@@ -189,6 +190,7 @@ ConstraintEngineResult run_constraint_engine(const ClipPtr& rough_cut,
       const IkResult r = solve_frame(s, m, base, g, act, t, out);
       constrained[f] = 1;
       ok[f] = r.solved;
+      iterations[f] = r.iterations;
       for (double x : r.residuals) residual[f] = std::max(residual[f], x);
       recorder.record(f, out);
     }
@@ -219,6 +221,7 @@ ConstraintEngineResult run_constraint_engine(const ClipPtr& rough_cut,
   for (int f = 0; f < fr.count; ++f) {
     if (!constrained[f]) continue;
     ++result.solved_frames;
+    result.iterations += iterations[f];
     result.max_residual = std::max(result.max_residual, residual[f]);
     if (!ok[f]) result.unsolved_frames.push_back(f);
   }

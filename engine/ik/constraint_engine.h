@@ -56,6 +56,7 @@ struct ConstraintEngineResult {
   int solved_frames = 0;               // frames with an active constraint, solved
   std::vector<int> unsolved_frames;    // frames where some active constraint was not met
   double max_residual = 0.0;           // worst constraint row over every solved frame
+  long iterations = 0;                 // IK sub-problems over every solved frame
 };
 
 // Throws shaker::Error for a null rough-cut or constraint, a rough-cut that lacks a full
