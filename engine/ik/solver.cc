@@ -295,7 +295,14 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
 
   double best = HUGE_VAL;
   int stall = 0;
-  bool straightened = false;
+  bool straightened = false, polishing = false;
+  int polished = 0;
+  auto top_satisfied = [&] {
+    const int top_rows = w.level_start.size() > 1 ? w.level_start[1] : k;
+    for (int r = 0; r < top_rows; ++r)
+      if (std::fabs(w.c[r]) > w.tol[r]) return false;
+    return true;
+  };
   // Adaptive trust region for the goal levels: grows while the linear model predicts the
   // goals' progress well, shrinks when it does not.
   double radius = o.trust_radius, goal_before = 0.0, goal_predicted = 0.0;
@@ -315,7 +322,23 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
         radius = std::max(0.25 * radius, 1e-4);
     }
     if (!std::isfinite(rho)) throw Error("IK solve: constraint residual is not finite");
-    if (result.solved || result.iterations >= o.max_iterations || n == 0) break;
+    if (result.solved || n == 0) break;
+    if (!polishing) {
+      bool stop = result.iterations >= o.max_iterations;
+      if (!stop && rho < best * (1.0 - 1e-3)) {
+        best = rho;
+        stall = 0;
+      } else if (!stop && ++stall >= o.stall_iterations) {
+        stop = true;
+      }
+      if (stop) {
+        // The goals have gone as far as they can; if linearisation error left the top level
+        // (planted feet) off, a few steps for it alone put it back exactly.
+        if (w.level_start.size() <= 2 || top_satisfied()) break;
+        polishing = true;
+      }
+    }
+    if (polishing && (polished++ >= o.polish_iterations || top_satisfied())) break;
     // Only a pose that needs solving leaves its straight limbs: a satisfied start pose (the
     // constraint engine's warped frames) comes back unchanged.
     if (result.iterations == 0 && !straightened) {
@@ -325,12 +348,6 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
         moved |=
             leave_straight_limbs(*w.models[a], actors[a].live, o.straight_limb_margin, w.dofs[a]);
       if (moved) continue;
-    }
-    if (rho < best * (1.0 - 1e-3)) {
-      best = rho;
-      stall = 0;
-    } else if (++stall >= o.stall_iterations) {
-      break;
     }
     ++result.iterations;
     // Per column: 2 if a top-level row depends on it, 1 if only lower levels do, 0 if none.
@@ -621,7 +638,10 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
         }
       };
       to_qdot(w.y_top.head(mv), w.qtop);
-      to_qdot(y, w.qdot);
+      if (polishing)
+        w.qdot = w.qtop;
+      else
+        to_qdot(y, w.qdot);
       // Bounded joint velocities: the lower levels' share of the step shrinks first, so the
       // top level (planted feet) is still met exactly; only a top-level step beyond the bound
       // scales everything.
@@ -651,6 +671,9 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
       }
       if (!added) break;
     }
+    // The limits that bind the goals' last sub-problem (polishing steps only restore the top
+    // level).
+    if (!polishing) result.active_limits = w.active;
     result.max_step = std::max(result.max_step, [&] {
       double mx = 0.0;
       for (double v : w.qdot) mx = std::max(mx, std::fabs(v));
@@ -672,7 +695,6 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
   }
 
   for (int a = 0; a < na; ++a) dofs_to_pose(*w.models[a], w.dofs[a], actors[a].pose);
-  result.active_limits = w.active;
   return result;
 }
 

@@ -43,6 +43,7 @@ struct SolverOptions {
   double damping = 1e-3;              // damping added at full relaxation, relative to max pivot
   double trust_radius = 0.3;          // goal step per sub-problem, |q̇|_M in sqrt(kg) m
   int stall_iterations = 4;           // stop when the residual has not fallen for this many
+  int polish_iterations = 3;          // then at most this many steps for the top level alone
   int max_active_set_rounds = 10;
   // A hinge (or an elbow's bend) that starts exactly on a limit is moved this far inside it
   // first: the straight knee or elbow is a singular configuration (4.3.6.4) in which the limb

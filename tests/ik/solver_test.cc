@@ -1,0 +1,248 @@
+// The solver (thesis 4.3.6.1–4.3.6.5): convergence, joint limits, out-of-reach goals,
+// priorities, and one state vector over two actors.
+#include "ik/solver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "core/error.h"
+#include "ik/orientation_constraints.h"
+#include "ik/position_constraints.h"
+#include "skeleton/dofs.h"
+#include "skeleton/forward_kinematics.h"
+#include "skeleton/humanoid.h"
+#include "test_util.h"
+
+namespace shaker::ik {
+namespace {
+
+const CharacterModel& H() { return humanoid(); }
+
+Pose pose_of(const std::vector<double>& dofs) {
+  Pose p;
+  dofs_to_pose(H(), dofs, p);
+  return p;
+}
+
+Vec3 point(const Pose& p, const BodyPoint& b) {
+  Transform w[kMaxBodyparts];
+  world_transforms(H(), p, std::span<Transform>(w, H().bodypart_count()));
+  return w[b.bodypart].apply(b.local);
+}
+
+bool finite_pose(const Pose& p) {
+  bool ok = is_finite(p.root);
+  for (int i = 0; i < H().bodypart_count(); ++i) ok = ok && is_finite(p.rotations[i]);
+  return ok;
+}
+
+// Both feet held where they stand in `p` (priority 0), for actor `actor`.
+std::vector<ConstraintPtr> planted_feet(const Pose& p, int actor = 0) {
+  std::vector<ConstraintPtr> cs;
+  Transform w[kMaxBodyparts];
+  world_transforms(H(), p, std::span<Transform>(w, H().bodypart_count()));
+  for (const char* foot : {"L_Foot.ball", "R_Foot.ball"}) {
+    const BodyPoint b = body_point(H(), foot, actor);
+    cs.push_back(std::make_shared<NailConstraint>(b, w[b.bodypart].apply(b.local), 0));
+    cs.push_back(std::make_shared<OrientationConstraint>(BodyFrame{actor, b.bodypart},
+                                                         w[b.bodypart].rotation, 0));
+  }
+  return cs;
+}
+
+// Targets taken from other random poses are reachable; from random starts the solver meets
+// them, with both mass matrices.
+TEST(Solver, ConvergesOnReachableTargetsFromRandomStarts) {
+  std::mt19937 rng(11);
+  const BodyPoint palm = body_point(H(), "R_Hand.palm"), lpalm = body_point(H(), "L_Hand.palm");
+  for (MassMatrixKind kind : {MassMatrixKind::kDiagonal, MassMatrixKind::kFull}) {
+    SolverOptions o;
+    o.mass_matrix = kind;
+    Solver solver(o);
+    int solved = 0;
+    const int trials = 20;
+    for (int trial = 0; trial < trials; ++trial) {
+      const Pose start = pose_of(testing::random_dofs(H(), rng, 0.6));
+      Pose goal = pose_of(testing::random_dofs(H(), rng, 0.6));
+      goal.root = start.root;
+      goal.rotations[kWaist] = start.rotations[kWaist];
+      std::vector<ConstraintPtr> cs = planted_feet(start);
+      cs.push_back(std::make_shared<NailConstraint>(palm, point(goal, palm), 1));
+      cs.push_back(std::make_shared<NailConstraint>(lpalm, point(goal, lpalm), 1));
+      IkActor a;
+      a.model = &H();
+      a.pose = start;
+      const IkResult r = solver.solve(std::span(&a, 1), cs);
+      ASSERT_TRUE(finite_pose(a.pose));
+      EXPECT_TRUE(pose_within_limits(H(), a.pose));
+      if (r.solved) {
+        ++solved;
+        EXPECT_LT(glm::length(point(a.pose, palm) - point(goal, palm)), 1e-4);
+      }
+      // The feet never give way, solved or not.
+      EXPECT_LT(r.residuals[0], 1e-4);
+      EXPECT_LT(r.residuals[2], 1e-4);
+    }
+    EXPECT_GE(solved, trials - 1) << (kind == MassMatrixKind::kFull ? "full" : "diagonal");
+  }
+}
+
+// Random sweeps of targets near and beyond the arm's reach, from starts with the shoulder's
+// ball joint on the edge of its swing cone (and twist at a bound): no returned pose leaves the
+// limits.
+TEST(Solver, NeverViolatesLimits) {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Solver solver;
+  const BodyPoint palm = body_point(H(), "R_Hand.palm");
+  const BodyPoint eyes = body_point(H(), "Head.eyes");
+  int on_a_limit = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<double> d = testing::random_dofs(H(), rng, 1.0);
+    for (int part : {int(kRBicep), int(kLBicep), int(kLThigh)}) {
+      const Joint& j = H().bodypart(part).joint;
+      double* b = d.data() + H().first_dof(part);
+      const double th = 3.14159265 * u(rng);
+      const double sx = std::cos(th) >= 0 ? j.limits[1].max : -j.limits[1].min;
+      const double sz = std::sin(th) >= 0 ? j.limits[2].max : -j.limits[2].min;
+      b[0] = trial % 2 ? j.limits[0].max : j.limits[0].min;
+      b[1] = sx * std::cos(th);
+      b[2] = sz * std::sin(th);
+      ASSERT_TRUE(joint_within_limits(j, std::span<const double>(b, 3), 1e-9));
+    }
+    const Pose start = pose_of(d);
+    const Vec3 shoulder = point(start, BodyPoint{0, kRBicep, Vec3(0.0)});
+    const Vec3 target =
+        shoulder + (0.4 + 0.6 * (u(rng) + 1.0)) * glm::normalize(Vec3(u(rng), u(rng), u(rng)));
+    std::vector<ConstraintPtr> cs = planted_feet(start);
+    cs.push_back(std::make_shared<NailConstraint>(palm, target, 1));
+    cs.push_back(std::make_shared<AimConstraint>(eyes, Vec3(0, 0, 1), target, 2));
+    IkActor a;
+    a.model = &H();
+    a.pose = start;
+    const IkResult r = solver.solve(std::span(&a, 1), cs);
+    ASSERT_TRUE(finite_pose(a.pose));
+    EXPECT_TRUE(pose_within_limits(H(), a.pose)) << "trial " << trial;
+    on_a_limit += !r.active_limits.empty();
+  }
+  EXPECT_GT(on_a_limit, 5);  // the sweep does drive joints onto their limits
+}
+
+// A target 3 m away: a finite pose, reported unsolved, joint speeds bounded on the way, the
+// feet held exactly, and the solver stops once it makes no progress.
+TEST(Solver, OutOfReachTargetEndsUnsolvedWithBoundedSteps) {
+  SolverOptions o;
+  Solver solver(o);
+  const Pose rest = H().rest_pose();
+  const BodyPoint palm = body_point(H(), "R_Hand.palm");
+  std::vector<ConstraintPtr> cs = planted_feet(rest);
+  const Vec3 target(-0.5, 1.4, 3.0);
+  cs.push_back(std::make_shared<NailConstraint>(palm, target, 1));
+  IkActor a;
+  a.model = &H();
+  a.pose = rest;
+  const IkResult r = solver.solve(std::span(&a, 1), cs);
+  ASSERT_TRUE(finite_pose(a.pose));
+  EXPECT_FALSE(r.solved);
+  EXPECT_FALSE(r.satisfied[4]);
+  for (int i = 0; i < 4; ++i) EXPECT_LT(r.residuals[i], 1e-5) << i;  // held exactly
+  std::printf("out of reach: residuals %g %g %g %g %g iterations %d max_step %g\n", r.residuals[0],
+              r.residuals[1], r.residuals[2], r.residuals[3], r.residuals[4], r.iterations,
+              r.max_step);
+  EXPECT_LE(r.max_step, o.max_rotation_step + 1e-12);
+  EXPECT_LT(r.iterations, o.max_iterations);
+  EXPECT_TRUE(pose_within_limits(H(), a.pose));
+  EXPECT_FALSE(r.active_limits.empty());
+  // As close as the body allows: the palm has come well towards the target.
+  const double before = glm::length(point(rest, palm) - target);
+  const double after = glm::length(point(a.pose, palm) - target);
+  EXPECT_LT(after, before - 0.3);
+  EXPECT_GT(r.residuals[4], 0.1);
+}
+
+// Thesis 4.3.6.1: one state vector over two actors; a point-to-point constraint between their
+// hands solved with only actor 0 live, then with both.
+TEST(Solver, TwoActorPointToPointWithOneOrBothSidesLive) {
+  const Pose rest = H().rest_pose();
+  Pose other = rest;
+  other.root = Vec3(0.2, 1.0, 0.9);
+  other.rotations[kWaist] = axis_angle(Vec3(0, 1, 0), 3.14159265);  // facing actor 0
+  const BodyPoint mine = body_point(H(), "R_Hand.palm", 0);
+  const BodyPoint theirs = body_point(H(), "R_Hand.palm", 1);
+  for (bool both : {false, true}) {
+    std::vector<ConstraintPtr> cs = planted_feet(rest, 0);
+    for (const ConstraintPtr& c : planted_feet(other, 1)) cs.push_back(c);
+    cs.push_back(std::make_shared<PointToPointConstraint>(mine, theirs, 1));
+    std::vector<IkActor> actors(2);
+    actors[0].model = actors[1].model = &H();
+    actors[0].pose = rest;
+    actors[1].pose = other;
+    if (!both) actors[1].live.assign(H().dof_count(), 0);
+    Solver solver;
+    const IkResult r = solver.solve(actors, cs);
+    EXPECT_TRUE(r.solved) << (both ? "both" : "one");
+    const Vec3 a = point(actors[0].pose, mine);
+    Transform w[kMaxBodyparts];
+    world_transforms(H(), actors[1].pose, std::span<Transform>(w, H().bodypart_count()));
+    const Vec3 b = w[kRHand].apply(theirs.local);
+    EXPECT_LT(glm::length(a - b), 1e-4);
+    // How far each actor's hand moved from where it started.
+    Transform w0[kMaxBodyparts];
+    world_transforms(H(), other, std::span<Transform>(w0, H().bodypart_count()));
+    const double moved1 = glm::length(b - w0[kRHand].apply(theirs.local));
+    const double moved0 = glm::length(a - point(rest, mine));
+    EXPECT_GT(moved0, 0.1);
+    if (both) {
+      EXPECT_GT(moved1, 0.1);  // they meet part-way
+    } else {
+      EXPECT_EQ(moved1, 0.0);
+      for (int i = 0; i < H().bodypart_count(); ++i)
+        EXPECT_EQ(angle_between(actors[1].pose.rotations[i], other.rotations[i]), 0.0);
+    }
+    EXPECT_TRUE(pose_within_limits(H(), actors[0].pose));
+    EXPECT_TRUE(pose_within_limits(H(), actors[1].pose));
+  }
+}
+
+// A satisfied start pose comes back unchanged (what the constraint engine relies on).
+TEST(Solver, SatisfiedStartPoseIsReturnedUnchanged) {
+  const Pose rest = H().rest_pose();
+  Solver solver;
+  IkActor a;
+  a.model = &H();
+  a.pose = rest;
+  const IkResult r = solver.solve(std::span(&a, 1), planted_feet(rest));
+  EXPECT_TRUE(r.solved);
+  EXPECT_EQ(r.iterations, 0);
+  for (int i = 0; i < H().bodypart_count(); ++i)
+    EXPECT_LT(angle_between(a.pose.rotations[i], rest.rotations[i]), 1e-12);
+}
+
+TEST(Solver, RejectsBadInput) {
+  Solver solver;
+  const std::vector<ConstraintPtr> none;
+  EXPECT_THROW(solver.solve({}, none), Error);
+  IkActor a;
+  EXPECT_THROW(solver.solve(std::span(&a, 1), none), Error);  // no model
+  a.model = &H();
+  a.pose = H().rest_pose();
+  a.live.assign(3, 1);
+  EXPECT_THROW(solver.solve(std::span(&a, 1), none), Error);  // wrong live mask
+  a.live.clear();
+  a.pose.root.y = NAN;
+  EXPECT_THROW(solver.solve(std::span(&a, 1), none), Error);
+  a.pose = H().rest_pose();
+  const std::vector<ConstraintPtr> null_one = {nullptr};
+  EXPECT_THROW(solver.solve(std::span(&a, 1), null_one), Error);
+  const std::vector<ConstraintPtr> other_actor = {
+      std::make_shared<NailConstraint>(BodyPoint{1, kRHand, Vec3(0.0)}, Vec3(0.0))};
+  EXPECT_THROW(solver.solve(std::span(&a, 1), other_actor), Error);
+}
+
+}  // namespace
+}  // namespace shaker::ik
