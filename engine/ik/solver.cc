@@ -295,6 +295,7 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
 
   double best = HUGE_VAL;
   int stall = 0;
+  double pull = 1.0;  // weight of the reference pose's pull
   bool straightened = false, polishing = false;
   int polished = 0;
   auto top_satisfied = [&] {
@@ -328,6 +329,10 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
       if (!stop && rho < best * (1.0 - 1e-3)) {
         best = rho;
         stall = 0;
+      } else if (!stop && any_reference && pull > 1e-3) {
+        // The pull towards the reference is undoing the constraints' progress (its null
+        // space is only locally null): weaken it before giving up.
+        pull *= 0.25;
       } else if (!stop && ++stall >= o.stall_iterations) {
         stop = true;
       }
@@ -608,7 +613,7 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
         project(yrow, 1);
         // Within the goals' trust region too: the linear null space is only locally null.
         const double nr = yr.norm();
-        if (nr > radius) yr *= radius / nr;
+        yr *= (nr > radius ? radius / nr : 1.0) * pull;
         y += yr;
       }
 

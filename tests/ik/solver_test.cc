@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "ik/orientation_constraints.h"
+#include "ik/pose_distance.h"
 #include "ik/position_constraints.h"
 #include "skeleton/dofs.h"
 #include "skeleton/forward_kinematics.h"
@@ -221,6 +222,66 @@ TEST(Solver, SatisfiedStartPoseIsReturnedUnchanged) {
   EXPECT_EQ(r.iterations, 0);
   for (int i = 0; i < H().bodypart_count(); ++i)
     EXPECT_LT(angle_between(a.pose.rotations[i], rest.rotations[i]), 1e-12);
+}
+
+// Minimal deviation (thesis 4.4.1): with a reference pose the solution is pulled towards it in
+// the constraint's null space; without one it stays near the start. Both meet the goal.
+TEST(Solver, ReferencePosePullsTheSolutionTowardsIt) {
+  std::mt19937 rng(13);
+  const Pose rest = H().rest_pose();
+  const BodyPoint palm = body_point(H(), "R_Hand.palm");
+  for (int trial = 0; trial < 4; ++trial) {
+    Pose start = pose_of(testing::random_dofs(H(), rng, 0.5));
+    start.root = rest.root;
+    start.rotations[kWaist] = rest.rotations[kWaist];
+    const std::vector<ConstraintPtr> cs = {
+        std::make_shared<NailConstraint>(palm, point(start, palm) + Vec3(0.05, 0.05, 0.1))};
+    double distance[2];
+    for (int with = 0; with < 2; ++with) {
+      IkActor a;
+      a.model = &H();
+      a.pose = start;
+      a.reference = with ? &rest : nullptr;
+      Solver solver;
+      const IkResult r = solver.solve(std::span(&a, 1), cs);
+      EXPECT_TRUE(r.solved) << "trial " << trial << (with ? " with" : " without");
+      distance[with] = pose_distance(H(), a.pose, rest);
+    }
+    EXPECT_LT(distance[1], 0.8 * distance[0]) << "trial " << trial;
+  }
+}
+
+// The arm driven straight towards a point just beyond its length (a singular configuration,
+// 4.3.6.4): the solver detects the ill-conditioning and relaxes instead of thrashing, and ends
+// finite, within the limits, reported unsolved, as close as the straight arm gets.
+TEST(Solver, RelaxesNearASingularStraightArm) {
+  const Pose rest = H().rest_pose();
+  const BodyPoint palm = body_point(H(), "R_Hand.palm");
+  const Vec3 shoulder = point(rest, BodyPoint{0, kRBicep, Vec3(0.0)});
+  const double length = glm::length(point(rest, palm) - shoulder);
+  IkActor a;
+  a.model = &H();
+  a.pose = rest;
+  // Only the arm below the shoulder girdle: the palm then reaches no further than `length`.
+  a.live.assign(H().dof_count(), 0);
+  for (int part : {int(kRBicep), int(kRForearm), int(kRHand)}) {
+    for (int d = 0; d < dof_count(H().bodypart(part).joint.type); ++d)
+      a.live[H().first_dof(part) + d] = 1;
+  }
+  const std::vector<ConstraintPtr> cs = {
+      std::make_shared<NailConstraint>(palm, shoulder + Vec3(0.0, 0.0, 1.03 * length), 0)};
+  SolverOptions o;
+  Solver solver(o);
+  const IkResult r = solver.solve(std::span(&a, 1), cs);
+  ASSERT_TRUE(finite_pose(a.pose));
+  EXPECT_TRUE(r.relaxed);
+  EXPECT_FALSE(r.solved);
+  EXPECT_LT(r.iterations, o.max_iterations);
+  EXPECT_LE(r.max_step, o.max_rotation_step + 1e-12);
+  EXPECT_TRUE(pose_within_limits(H(), a.pose));
+  // The miss is the 3 % the target lies beyond the straight arm.
+  EXPECT_NEAR(glm::length(point(a.pose, palm) - (shoulder + Vec3(0.0, 0.0, 1.03 * length))),
+              0.03 * length, 0.005 * length);
 }
 
 TEST(Solver, RejectsBadInput) {
