@@ -114,6 +114,7 @@ struct Solver::Workspace {
   std::vector<double> mass, qref, qdot, qtop, q0dot, xi_c, isw, trial;
   std::vector<char> fixed;
   std::vector<int> tangent_of;  // per column: index into tangents, or -1
+  std::vector<int> trial_nz;    // columns where the base step is non-zero
   std::vector<Tangent> tangents;
   std::vector<FreeVar> vars;
   std::vector<int> vc0, vc1;
@@ -496,10 +497,14 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
           }
         }
       }
+      // The base step is zero but for the columns the active limits touch.
+      w.trial_nz.clear();
+      for (int c = 0; c < n; ++c)
+        if (w.trial[c] != 0.0) w.trial_nz.push_back(c);
       for (int r = 0; r < k; ++r) {
         const double* row = w.jac.data() + size_t(r) * n;
         double s = 0.0;
-        for (int c = 0; c < n; ++c) s += row[c] * w.trial[c];
+        for (int c : w.trial_nz) s += row[c] * w.trial[c];
         w.rhs(r) = -o.alpha * w.c[r] - s;
       }
 
