@@ -136,6 +136,69 @@ TEST(ConstraintJacobian, JointValueMatchesFiniteDifferences) {
   }
 }
 
+// Constraints between two actors of one state vector (actor 0's DOFs in columns 0..n-1, actor
+// 1's in n..2n-1): the Jacobian covers both sides.
+double two_actor_jacobian_error(const Constraint& c, std::mt19937& rng) {
+  const CharacterModel& m = humanoid();
+  const int n = m.dof_count(), k = c.rows();
+  Kinematics kin0(m), kin1(m);
+  std::vector<int> cols0(n), cols1(n);
+  for (int i = 0; i < n; ++i) {
+    cols0[i] = i;
+    cols1[i] = n + i;
+  }
+  const Kinematics* kp[] = {&kin0, &kin1};
+  const int* cp[] = {cols0.data(), cols1.data()};
+  std::vector<double> q = random_dofs(m, rng, 1.0), q1 = random_dofs(m, rng, 1.0);
+  q1[2] += 0.8;  // the second actor stands in front of the first
+  q.insert(q.end(), q1.begin(), q1.end());
+  auto eval = [&](const std::vector<double>& x, std::vector<double>& v, std::vector<double>* j) {
+    kin0.update(std::span<const double>(x.data(), n), true);
+    kin1.update(std::span<const double>(x.data() + n, n), true);
+    v.assign(k, 0.0);
+    std::vector<double> dummy;
+    std::vector<double>& jj = j ? *j : dummy;
+    jj.assign(size_t(k) * 2 * n, 0.0);
+    c.evaluate(EvalContext{kp, cp, 0.0}, v, JacobianRows{jj.data(), 2 * n});
+  };
+  std::vector<double> v0, jac, vp, vm;
+  eval(q, v0, &jac);
+  double worst = 0.0, biggest = 1e-12;
+  const double h = 1e-6;
+  bool both_sides[2] = {false, false};
+  for (int s = 0; s < 2 * n; ++s) {
+    std::vector<double> qp = q, qm = q;
+    qp[s] += h;
+    qm[s] -= h;
+    eval(qp, vp, nullptr);
+    eval(qm, vm, nullptr);
+    for (int i = 0; i < k; ++i) {
+      const double num = (vp[i] - vm[i]) / (2 * h);
+      const double ana = jac[size_t(i) * 2 * n + s];
+      worst = std::max(worst, std::fabs(num - ana));
+      biggest = std::max(biggest, std::fabs(ana));
+      if (std::fabs(ana) > 1e-3) both_sides[s >= n] = true;
+    }
+  }
+  EXPECT_TRUE(both_sides[0] && both_sides[1]);
+  return worst / biggest;
+}
+
+TEST(ConstraintJacobian, TwoActorConstraintsMatchFiniteDifferences) {
+  std::mt19937 rng(14);
+  const PointToPointConstraint p2p(body_point(H(), "R_Hand.palm", 0),
+                                   body_point(H(), "L_Hand.palm", 1));
+  const AimConstraint aim(body_point(H(), "Head.eyes", 0), Vec3(0, 0, 1),
+                          body_point(H(), "Head.eyes", 1));
+  const OrientationConstraint orient(BodyFrame{0, kRHand}, BodyFrame{1, kLHand},
+                                     quat_exp(Vec3(0.1, -0.2, 0.3)));
+  for (int trial = 0; trial < 5; ++trial) {
+    EXPECT_LT(two_actor_jacobian_error(p2p, rng), 1e-6);
+    EXPECT_LT(two_actor_jacobian_error(aim, rng), 1e-6);
+    EXPECT_LT(two_actor_jacobian_error(orient, rng), 1e-6);
+  }
+}
+
 TEST(ConstraintJacobian, ExpMapLeftJacobianMatchesFiniteDifferences) {
   const Vec3 v(0.4, -0.7, 0.2);
   const Mat3 jl = exp_map_left_jacobian(v);
