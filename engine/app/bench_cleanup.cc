@@ -61,9 +61,10 @@ int bench_cleanup(std::span<const std::string> args, std::ostream& out, std::ost
   const double wall = wall_seconds() - w0;
   const int frames = r.final_cut->frames().frame_count;
   out << "cleanup-detail: constraints=" << scene.constraints.size() << " warp_keys=" << r.warp_keys
-      << " solved_frames=" << r.solved_frames << " unsolved_frames=" << r.unsolved_frames.size()
-      << " max_residual_mm=" << fmt(1000.0 * r.max_residual, 4)
-      << " iterations_per_frame=" << fmt(double(r.iterations) / std::max(1, r.solved_frames), 2)
+      << " constrained_frames=" << r.constrained_frames
+      << " unsolved_frames=" << r.unsolved_frames.size()
+      << " max_residual_mm=" << fmt(1000.0 * r.max_residual, 4) << " iterations_per_frame="
+      << fmt(double(r.iterations) / std::max(1, r.constrained_frames), 2)
       << " us_per_frame=" << fmt(1e6 * best / frames, 1)
       << " threads=" << std::max(1u, std::thread::hardware_concurrency())
       << " wall_ms_all_threads=" << fmt(1000.0 * wall, 1) << " same_as_one_thread="

@@ -220,7 +220,7 @@ ConstraintEngineResult run_constraint_engine(const ClipPtr& rough_cut,
   }
   for (int f = 0; f < fr.count; ++f) {
     if (!constrained[f]) continue;
-    ++result.solved_frames;
+    ++result.constrained_frames;
     result.iterations += iterations[f];
     result.max_residual = std::max(result.max_residual, residual[f]);
     if (!ok[f]) result.unsolved_frames.push_back(f);

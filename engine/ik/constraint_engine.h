@@ -53,7 +53,7 @@ struct ConstraintEngineResult {
   std::shared_ptr<const SampledPrimitive> final_cut;
   std::shared_ptr<const Clip> warped;  // the space-warped rough-cut
   int warp_keys = 0;                   // key frames (bracketing and (de)activation)
-  int solved_frames = 0;               // frames with an active constraint, solved
+  int constrained_frames = 0;          // frames with an active constraint, each solved by IK
   std::vector<int> unsolved_frames;    // frames where some active constraint was not met
   double max_residual = 0.0;           // worst constraint row over every solved frame
   long iterations = 0;                 // IK sub-problems over every solved frame

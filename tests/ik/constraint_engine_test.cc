@@ -56,7 +56,7 @@ TEST(ConstraintEngine, ReachExampleHasNoLeapAndMeetsTheTarget) {
   const ConstraintEngineResult r = run_constraint_engine(rough, std::span(&nail, 1), brackets, opt);
   ASSERT_TRUE(r.final_cut);
   EXPECT_EQ(r.warp_keys, 3);
-  EXPECT_EQ(r.solved_frames, 1);
+  EXPECT_EQ(r.constrained_frames, 1);
   EXPECT_TRUE(r.unsolved_frames.empty());
 
   const int frames = r.final_cut->frames().frame_count;
@@ -106,7 +106,7 @@ TEST(ConstraintEngine, MultiThreadedFinalCutIsBitIdentical) {
   const SampledFrames& fb = b.final_cut->frames();
   ASSERT_EQ(fa.frame_count, 120);
   ASSERT_EQ(fa.frame_count, fb.frame_count);
-  EXPECT_EQ(a.solved_frames, 120);
+  EXPECT_EQ(a.constrained_frames, 120);
   EXPECT_EQ(a.unsolved_frames, b.unsolved_frames);
   EXPECT_TRUE(a.unsolved_frames.empty());
   EXPECT_LT(a.max_residual, 1e-4);
