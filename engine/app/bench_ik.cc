@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <ctime>
 #include <fstream>
 #include <map>
@@ -16,6 +17,8 @@
 namespace shaker::app {
 
 namespace {
+
+constexpr int kRepeats = 3;
 
 struct KindStats {
   int problems = 0, solved = 0;
@@ -50,8 +53,8 @@ double thread_seconds() {
 }  // namespace
 
 // `shaker bench ik FILE`: every standard problem solved from the rest pose (feet held, palm and
-// gaze goals; minimal deviation from the rest pose), one line per kind, the unsolved ones with
-// the limits that bind, then the summary line of the issue.
+// gaze goals), each timed as the best of kRepeats identical solves, one line per kind, the unsolved
+// ones with the limits that bind, then the summary line of the issue.
 int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream&) {
   if (args.size() != 1)
     throw Error("usage: shaker bench ik FILE (e.g. ../shared/bench/ik_problems.tsv)");
@@ -71,13 +74,19 @@ int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream&
   KindStats all;
   std::vector<std::string> unsolved;
   for (const ik::StandardProblem& p : problems) {
-    actors[0].model = &h;
-    actors[0].pose = rest;
-    actors[0].reference = nullptr;
-    const double t0 = thread_seconds();
-    const auto constraints = ik::standard_constraints(h, p);
-    const ik::IkResult r = solver.solve(actors, constraints);
-    const double us = 1e6 * (thread_seconds() - t0);
+    // Best of kRepeats identical (deterministic) solves: the solve's own cost, with less of
+    // what other processes on a shared machine add to it.
+    double us = HUGE_VAL;
+    ik::IkResult r;
+    for (int repeat = 0; repeat < kRepeats; ++repeat) {
+      actors[0].model = &h;
+      actors[0].pose = rest;
+      actors[0].reference = nullptr;
+      const double t0 = thread_seconds();
+      const auto constraints = ik::standard_constraints(h, p);
+      r = solver.solve(actors, constraints);
+      us = std::min(us, 1e6 * (thread_seconds() - t0));
+    }
     const ik::StandardErrors e = ik::standard_errors(h, p, actors[0].pose);
     if (!kinds.count(p.kind)) kind_order.push_back(p.kind);
     KindStats& k = kinds[p.kind];
