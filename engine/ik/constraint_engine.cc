@@ -62,6 +62,32 @@ IkResult solve_frame(Solver& solver, const CharacterModel& m, const Pose& refere
   return r;
 }
 
+// Runs body(begin, end) over [0, count) split into contiguous blocks, one per thread; each item
+// is computed the same way whatever the split, so results do not depend on the thread count.
+template <typename Body>
+void parallel_blocks(int count, int threads, const Body& body) {
+  threads = std::max(1, std::min(threads, count));
+  if (threads == 1) {
+    body(0, count);
+    return;
+  }
+  std::vector<std::thread> pool;
+  std::vector<std::exception_ptr> errors(threads);
+  for (int i = 0; i < threads; ++i) {
+    const int b = int(int64_t(count) * i / threads), e = int(int64_t(count) * (i + 1) / threads);
+    pool.emplace_back([&, i, b, e] {
+      try {
+        body(b, e);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    });
+  }
+  for (std::thread& th : pool) th.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
 }  // namespace
 
 GroupSet chain_groups(const CharacterModel& model, int bodypart) {
@@ -146,24 +172,43 @@ ConstraintEngineResult run_constraint_engine(const ClipPtr& rough_cut,
     key_frames[s.first] |= kNoGroups;
     key_frames[s.last] |= kNoGroups;
   }
+  const int threads = options.threads == 0 ? int(std::max(1u, std::thread::hardware_concurrency()))
+                                           : options.threads;
   ConstraintEngineResult result;
-  SpaceWarpKeys keys;
-  Solver solver(options.solver);
-  std::vector<ConstraintPtr> active;
-  Pose rough = m.rest_pose(), solved = rough;
+  struct KeyFrame {
+    int frame;
+    GroupSet groups;
+    Pose pose;
+    bool zero;
+  };
+  std::vector<KeyFrame> key_list;
   for (const auto& [f, bracket_groups] : key_frames) {
+    std::vector<ConstraintPtr> active;
     const GroupSet g = bracket_groups | active_at(f, active);
-    if (g == kNoGroups) continue;
-    const double t = fr.time(f);
-    if (active.empty()) {
-      keys.zero(m, t, g);
-    } else {
-      rough_cut->pose(t, rough);
-      solve_frame(solver, m, rough, g, active, t, solved);
-      keys.pose(m, t, solved, g);
-    }
-    ++result.warp_keys;
+    if (g != kNoGroups) key_list.push_back({f, g, Pose(), active.empty()});
   }
+  // The key solves are independent of each other too.
+  parallel_blocks(int(key_list.size()), threads, [&](int begin, int end) {
+    Solver solver(options.solver);
+    std::vector<ConstraintPtr> active;
+    Pose rough = m.rest_pose();
+    for (int i = begin; i < end; ++i) {
+      KeyFrame& k = key_list[i];
+      if (k.zero) continue;
+      const double t = fr.time(k.frame);
+      active_at(k.frame, active);
+      rough_cut->pose(t, rough);
+      solve_frame(solver, m, rough, k.groups, active, t, k.pose);
+    }
+  });
+  SpaceWarpKeys keys;
+  for (const KeyFrame& k : key_list) {
+    if (k.zero)
+      keys.zero(m, fr.time(k.frame), k.groups);
+    else
+      keys.pose(m, fr.time(k.frame), k.pose, k.groups);
+  }
+  result.warp_keys = int(key_list.size());
   SpaceWarpOptions warp_options;
   warp_options.fps = options.fps;
   ClipPtr warped = keys.empty() ? rough_cut : make_space_warp(rough_cut, keys, warp_options);
@@ -195,29 +240,7 @@ ConstraintEngineResult run_constraint_engine(const ClipPtr& rough_cut,
       recorder.record(f, out);
     }
   };
-  int threads = options.threads == 0 ? int(std::max(1u, std::thread::hardware_concurrency()))
-                                     : options.threads;
-  threads = std::min(threads, fr.count);
-  if (threads <= 1) {
-    run_block(0, fr.count);
-  } else {
-    std::vector<std::thread> pool;
-    std::vector<std::exception_ptr> errors(threads);
-    for (int i = 0; i < threads; ++i) {
-      const int b = int(int64_t(fr.count) * i / threads),
-                e = int(int64_t(fr.count) * (i + 1) / threads);
-      pool.emplace_back([&, i, b, e] {
-        try {
-          run_block(b, e);
-        } catch (...) {
-          errors[i] = std::current_exception();
-        }
-      });
-    }
-    for (std::thread& th : pool) th.join();
-    for (const std::exception_ptr& e : errors)
-      if (e) std::rethrow_exception(e);
-  }
+  parallel_blocks(fr.count, threads, run_block);
   for (int f = 0; f < fr.count; ++f) {
     if (!constrained[f]) continue;
     ++result.constrained_frames;
