@@ -16,6 +16,12 @@
 // range, a ball's twist range or its elliptical swing cone) is held on the limit's boundary and
 // the sub-problem is solved again, until no limit is added. Steps are bounded per DOF, and every
 // pose the solver returns lies within the joint limits.
+//
+// Termination: all constraints within tolerance, or no progress for a few iterations. Before
+// giving up, a reference pull that keeps undoing the constraints' progress is weakened, and when
+// the goals have stalled with the top level off (linearisation error of a stretched body), a few
+// steps for the top level alone restore it, so planted feet are held whatever the goals do. A
+// start pose that already satisfies every constraint is returned unchanged.
 #pragma once
 
 #include <memory>
