@@ -1,0 +1,15 @@
+# The Vulkan renderer (issue 4): headless on lavapipe and windowed with GLFW, frame outputs.
+find_package(Vulkan QUIET)
+shaker_require(Vulkan_FOUND libvulkan-dev "the Vulkan loader and headers")
+find_package(PNG QUIET)
+shaker_require(PNG_FOUND libpng-dev "libpng")
+find_package(glfw3 3.3 CONFIG QUIET)
+shaker_require(glfw3_FOUND libglfw3-dev "GLFW 3")
+add_subdirectory(${PROJECT_SOURCE_DIR}/shaders ${PROJECT_BINARY_DIR}/shaders)
+
+shaker_module(render
+  SOURCES validation.cc gpu_context.cc draw_list.cc camera.cc mesh.cc font.cc image.cc
+          pipelines.cc instances.cc renderer.cc
+  DEPS shaker_skeleton Vulkan::Vulkan PNG::PNG glfw)
+add_dependencies(shaker_render shaker_shaders)
+target_include_directories(shaker_render PRIVATE ${SHAKER_SHADER_INCLUDE_DIR})

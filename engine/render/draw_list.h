@@ -1,0 +1,68 @@
+// What the renderer draws, as plain data (issue 4: "any set of actors in any poses"): actors and
+// rigid bodies, each a character model in a pose, static boxes, and the frame number and time
+// for the overlay. The scenes module fills one DrawList per frame; the renderer reads it and
+// keeps nothing. Models are borrowed and must outlive the list.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+#include "core/math.h"
+#include "skeleton/character_model.h"
+#include "skeleton/pose.h"
+
+namespace shaker::render {
+
+using Colour = glm::vec3;  // linear 0..1, written to the image as is
+
+// A character model (humanoid or rigid body) in a pose: every bodypart drawn as its shape.
+struct Figure {
+  const CharacterModel* model = nullptr;
+  Pose pose;
+  Colour colour{0.8f, 0.5f, 0.3f};
+  std::string name;  // shown above it when DrawList::show_names is set
+};
+
+// A box that never moves (walls, tables): full extents, centred at `centre`.
+struct StaticBox {
+  Vec3 centre{0.0};
+  Quat rotation{1.0, 0.0, 0.0, 0.0};
+  Vec3 extent{1.0};
+  Colour colour{0.55f, 0.55f, 0.6f};
+};
+
+struct DrawList {
+  std::vector<Figure> actors;  // framed by automatic cameras; the viewer jumps between them
+  std::vector<Figure> bodies;  // rigid bodies and props
+  std::vector<StaticBox> boxes;
+
+  bool floor = true;    // the floor with its grid
+  bool shadows = true;  // the directional light's shadow map
+  bool overlay = true;  // frame number and time
+  bool show_names = false;
+  int frame_number = 0;
+  double time = 0.0;  // seconds
+};
+
+// Checks every figure has a model and a finite pose, every box finite positive extents; throws
+// shaker::Error naming the offending entry.
+void validate(const DrawList& list);
+
+// Axis-aligned bounds of everything drawn (the floor excluded); empty when nothing is.
+struct Bounds {
+  Vec3 min{1e300};
+  Vec3 max{-1e300};
+  bool empty() const { return min.x > max.x; }
+  void add(const Vec3& p, double radius);
+  void add(const Bounds& b);
+  Vec3 centre() const { return 0.5 * (min + max); }
+  double radius() const;  // of the bounding sphere through the box's corners
+};
+
+// Bounds of one figure in its pose (each bodypart's shape by its bounding sphere).
+Bounds figure_bounds(const Figure& f);
+// Bounds of the actors only (`actors_only`), or of actors, bodies and boxes.
+Bounds draw_list_bounds(const DrawList& list, bool actors_only);
+
+}  // namespace shaker::render

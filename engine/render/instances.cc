@@ -1,0 +1,124 @@
+#include "render/instances.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "render/font.h"
+#include "skeleton/forward_kinematics.h"
+
+namespace shaker::render {
+
+namespace {
+
+// The instance mapping the unit mesh through diag(scale), then `t`.
+GpuInstance instance(const Transform& t, const Vec3& scale, const Colour& c) {
+  const glm::dmat3 r = glm::mat3_cast(t.rotation);
+  GpuInstance g;
+  for (int row = 0; row < 3; ++row) {
+    g.row[row] = glm::vec4(float(r[0][row] * scale.x), float(r[1][row] * scale.y),
+                           float(r[2][row] * scale.z), float(t.translation[row]));
+  }
+  g.colour = glm::vec4(c, 1.0f);
+  return g;
+}
+
+void add_figure(const Figure& f, FrameInstances& out) {
+  Transform world[kMaxBodyparts];
+  const int n = f.model->bodypart_count();
+  world_transforms(*f.model, f.pose, std::span<Transform>(world, n));
+  for (int i = 0; i < n; ++i) {
+    const Shape& s = f.model->bodypart(i).shape;
+    const Transform at{world[i].apply(s.centre), world[i].rotation};
+    const Vec3 half = 0.5 * s.extent;
+    switch (s.kind) {
+      case ShapeKind::kEllipsoid:
+        out.spheres.push_back(instance(at, half, f.colour));
+        break;
+      case ShapeKind::kBox:
+        out.boxes.push_back(instance(at, half, f.colour));
+        break;
+      case ShapeKind::kCapsule: {
+        const double r = half.x, h = std::max(0.0, half.y - half.x);
+        out.cylinders.push_back(instance(at, Vec3(r, h, r), f.colour));
+        for (double side : {-1.0, 1.0}) {
+          const Transform cap{at.apply(Vec3(0.0, side * h, 0.0)), at.rotation};
+          out.spheres.push_back(instance(cap, Vec3(r), f.colour));
+        }
+        break;
+      }
+    }
+    out.casters.add(at.translation, glm::length(half));
+  }
+}
+
+void add_text(std::vector<GpuGlyph>& out, const std::string& text, float x, float y, float scale,
+              const glm::vec4& colour) {
+  // A one-pixel dark drop shadow keeps the text legible on the floor and on the sky.
+  for (int pass = 0; pass < 2; ++pass) {
+    const float off = pass == 0 ? scale : 0.0f;
+    const glm::vec4 c = pass == 0 ? glm::vec4(0.05f, 0.05f, 0.05f, 1.0f) : colour;
+    for (size_t k = 0; k < text.size(); ++k) {
+      const float gx = x + off + float(k) * kGlyphCellWidth * scale;
+      out.push_back({glm::vec4(gx, y + off, float(glyph_cell(text[k])), scale), c});
+    }
+  }
+}
+
+}  // namespace
+
+FrameInstances build_instances(const DrawList& list) {
+  FrameInstances out;
+  for (const Figure& f : list.actors) add_figure(f, out);
+  for (const Figure& f : list.bodies) add_figure(f, out);
+  for (const StaticBox& b : list.boxes) {
+    out.boxes.push_back(instance({b.centre, b.rotation}, 0.5 * b.extent, b.colour));
+    out.casters.add(b.centre, 0.5 * glm::length(b.extent));
+  }
+  return out;
+}
+
+Vec3 light_direction() { return glm::normalize(Vec3(-0.45, 1.0, 0.35)); }
+
+glm::mat4 light_view_proj(const Bounds& casters) {
+  const Vec3 c = casters.empty() ? Vec3(0.0) : casters.centre();
+  const double r = casters.empty() ? 1.0 : std::max(casters.radius(), 0.1);
+  const Vec3 l = light_direction();
+  const Vec3 eye = c + (r + 0.5) * l;
+  // Far enough to reach the floor beneath the casters' sphere along the light.
+  const double far = (r + 0.5) + r + (std::max(c.y, 0.0) + r) / l.y + 1.0;
+  const glm::dmat4 view = glm::lookAtRH(eye, c, Vec3(0.0, 0.0, -1.0));
+  const glm::dmat4 proj = glm::orthoRH_ZO(-r, r, -r, r, 0.0, far);
+  return glm::mat4(proj * view);
+}
+
+std::string overlay_caption(const DrawList& list) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "frame %d  t=%.3f s", list.frame_number, list.time);
+  return buf;
+}
+
+std::vector<GpuGlyph> build_overlay(const DrawList& list, const CameraView& view, int width,
+                                    int height) {
+  std::vector<GpuGlyph> out;
+  if (!list.overlay) return out;
+  const float scale = float(std::max(1, height / 300));
+  add_text(out, overlay_caption(list), 6.0f * scale, 6.0f * scale, scale, glm::vec4(1.0f));
+  if (!list.show_names) return out;
+  for (const Figure& f : list.actors) {
+    if (f.name.empty()) continue;
+    const Bounds b = figure_bounds(f);
+    double x, y;
+    if (!project(view, Vec3(b.centre().x, b.max.y + 0.08, b.centre().z), width, height, x, y)) {
+      continue;
+    }
+    const float w = float(f.name.size()) * kGlyphCellWidth * scale;
+    add_text(out, f.name, float(std::floor(x - 0.5 * w)),
+             float(std::floor(y)) - kGlyphCellHeight * scale, scale,
+             glm::vec4(f.colour, 1.0f) * 0.5f + glm::vec4(0.5f));
+  }
+  return out;
+}
+
+}  // namespace shaker::render

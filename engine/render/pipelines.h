@@ -1,0 +1,57 @@
+// The render passes and graphics pipelines shared by the headless and windowed paths: a
+// depth-only shadow pass from the light, and the main pass (multisampled colour and depth,
+// resolved into a single-sampled RGBA8 image) drawing meshes, the floor and the text overlay.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include "render/gpu_context.h"
+
+namespace shaker::render {
+
+struct PipelineFormats {
+  VkFormat colour = VK_FORMAT_R8G8B8A8_UNORM;
+  VkFormat depth = VK_FORMAT_UNDEFINED;
+  VkFormat shadow = VK_FORMAT_UNDEFINED;
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_4_BIT;
+};
+
+// Chooses formats and the sample count (4x when colour and depth both support it, else 1x)
+// from what the device reports; throws when no depth format is usable.
+PipelineFormats choose_formats(const GpuContext& gpu);
+
+class Pipelines {
+ public:
+  Pipelines(const GpuContext& gpu, const PipelineFormats& formats);
+  ~Pipelines();
+  Pipelines(const Pipelines&) = delete;
+  Pipelines& operator=(const Pipelines&) = delete;
+
+  const PipelineFormats& formats() const { return formats_; }
+  VkRenderPass main_pass() const { return main_pass_; }
+  VkRenderPass shadow_pass() const { return shadow_pass_; }
+  VkDescriptorSetLayout set_layout() const { return set_layout_; }
+  VkPipelineLayout layout() const { return layout_; }
+  VkPipeline mesh() const { return mesh_; }
+  VkPipeline shadow() const { return shadow_; }
+  VkPipeline floor() const { return floor_; }
+  VkPipeline overlay() const { return overlay_; }
+
+ private:
+  void create_passes();
+  void create_layout();
+  void create_pipelines();
+
+  const GpuContext& gpu_;
+  PipelineFormats formats_;
+  VkRenderPass main_pass_ = VK_NULL_HANDLE;
+  VkRenderPass shadow_pass_ = VK_NULL_HANDLE;
+  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  VkPipeline mesh_ = VK_NULL_HANDLE;
+  VkPipeline shadow_ = VK_NULL_HANDLE;
+  VkPipeline floor_ = VK_NULL_HANDLE;
+  VkPipeline overlay_ = VK_NULL_HANDLE;
+};
+
+}  // namespace shaker::render

@@ -1,0 +1,464 @@
+#include "render/renderer.h"
+
+#include <array>
+#include <cstring>
+
+#include "core/error.h"
+#include "render/font.h"
+#include "render/mesh.h"
+
+namespace shaker::render {
+
+namespace {
+
+// Colours of the world (linear values written to the image as is).
+constexpr glm::vec4 kSky(0.78f, 0.84f, 0.90f, 1.0f);
+constexpr float kAmbient = 0.38f;
+constexpr double kFloorHalfSize = 25.0;  // metres
+constexpr double kGridSpacing = 1.0;     // metres
+
+struct MeshRange {
+  uint32_t first_index = 0;
+  uint32_t index_count = 0;
+  int32_t vertex_offset = 0;
+};
+
+void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
+                   VkImageLayout from, VkImageLayout to, VkAccessFlags src_access,
+                   VkAccessFlags dst_access, VkPipelineStageFlags src_stage,
+                   VkPipelineStageFlags dst_stage) {
+  VkImageMemoryBarrier b{};
+  b.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER;
+  b.srcAccessMask = src_access;
+  b.dstAccessMask = dst_access;
+  b.oldLayout = from;
+  b.newLayout = to;
+  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.image = image;
+  b.subresourceRange = {aspect, 0, 1, 0, 1};
+  vkCmdPipelineBarrier(cmd, src_stage, dst_stage, 0, 0, nullptr, 0, nullptr, 1, &b);
+}
+
+}  // namespace
+
+struct RenderResources {
+  // Static.
+  GpuBuffer vertices, indices;
+  MeshRange sphere, cube, cylinder;
+  GpuImage font;
+  GpuImage shadow_map;
+  VkFramebuffer shadow_framebuffer = VK_NULL_HANDLE;
+  VkSampler font_sampler = VK_NULL_HANDLE, shadow_sampler = VK_NULL_HANDLE;
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  GpuBuffer globals;
+  // Per frame, grown on demand.
+  GpuBuffer instances, glyphs;
+  size_t instance_capacity = 0, glyph_capacity = 0;
+  // Size-dependent.
+  GpuImage colour, depth, resolved;
+  VkFramebuffer framebuffer = VK_NULL_HANDLE;
+  // Headless submission.
+  VkCommandBuffer cmd = VK_NULL_HANDLE;
+  VkFence fence = VK_NULL_HANDLE;
+  GpuBuffer readback;
+};
+
+Renderer::Renderer(GpuContext& gpu, const RenderSettings& settings)
+    : gpu_(gpu), settings_(settings), res_(std::make_unique<RenderResources>()) {
+  auto in = [](int v, int lo, int hi) { return v >= lo && v <= hi; };
+  if (!in(settings.width, 16, 8192) || !in(settings.height, 16, 8192)) {
+    throw Error("image size must lie in 16..8192 pixels per side, found " +
+                std::to_string(settings.width) + "x" + std::to_string(settings.height));
+  }
+  if (!in(settings.shadow_map_size, 256, 8192)) {
+    throw Error("shadow map size must lie in 256..8192, found " +
+                std::to_string(settings.shadow_map_size));
+  }
+  pipelines_ = std::make_unique<Pipelines>(gpu, choose_formats(gpu));
+  upload_static();
+  create_size_dependent();
+  VkCommandBufferAllocateInfo alloc{};
+  alloc.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
+  alloc.commandPool = gpu.command_pool();
+  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  alloc.commandBufferCount = 1;
+  vk_check(vkAllocateCommandBuffers(gpu.device(), &alloc, &res_->cmd), "vkAllocateCommandBuffers");
+  VkFenceCreateInfo fence{};
+  fence.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
+  vk_check(vkCreateFence(gpu.device(), &fence, nullptr, &res_->fence), "vkCreateFence");
+}
+
+Renderer::~Renderer() {
+  VkDevice d = gpu_.device();
+  vkDeviceWaitIdle(d);
+  destroy_size_dependent();
+  RenderResources& r = *res_;
+  if (r.fence) vkDestroyFence(d, r.fence, nullptr);
+  if (r.cmd) vkFreeCommandBuffers(d, gpu_.command_pool(), 1, &r.cmd);
+  if (r.shadow_framebuffer) vkDestroyFramebuffer(d, r.shadow_framebuffer, nullptr);
+  if (r.pool) vkDestroyDescriptorPool(d, r.pool, nullptr);
+  if (r.font_sampler) vkDestroySampler(d, r.font_sampler, nullptr);
+  if (r.shadow_sampler) vkDestroySampler(d, r.shadow_sampler, nullptr);
+  for (GpuBuffer* b : {&r.vertices, &r.indices, &r.globals, &r.instances, &r.glyphs}) {
+    gpu_.destroy(*b);
+  }
+  gpu_.destroy(r.font);
+  gpu_.destroy(r.shadow_map);
+}
+
+void Renderer::upload_static() {
+  RenderResources& r = *res_;
+  VkDevice d = gpu_.device();
+  // Meshes: one vertex and one index buffer holding all three.
+  const Mesh meshes[3] = {make_sphere(14, 9), make_cube(), make_cylinder(14)};
+  MeshRange* ranges[3] = {&r.sphere, &r.cube, &r.cylinder};
+  std::vector<Vertex> vertices;
+  std::vector<uint16_t> indices;
+  for (int i = 0; i < 3; ++i) {
+    *ranges[i] = {uint32_t(indices.size()), uint32_t(meshes[i].indices.size()),
+                  int32_t(vertices.size())};
+    vertices.insert(vertices.end(), meshes[i].vertices.begin(), meshes[i].vertices.end());
+    indices.insert(indices.end(), meshes[i].indices.begin(), meshes[i].indices.end());
+  }
+  r.vertices =
+      gpu_.create_buffer(vertices.size() * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  std::memcpy(r.vertices.mapped, vertices.data(), vertices.size() * sizeof(Vertex));
+  r.indices =
+      gpu_.create_buffer(indices.size() * sizeof(uint16_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+  std::memcpy(r.indices.mapped, indices.data(), indices.size() * sizeof(uint16_t));
+  r.globals = gpu_.create_buffer(sizeof(GpuGlobals), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+
+  // The font atlas, uploaded through a staging buffer.
+  const std::vector<uint8_t> atlas = font_atlas();
+  const uint32_t aw = kGlyphCells * kGlyphCellWidth, ah = kGlyphCellHeight;
+  r.font = gpu_.create_image(aw, ah, VK_FORMAT_R8_UNORM, VK_SAMPLE_COUNT_1_BIT,
+                             VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                             VK_IMAGE_ASPECT_COLOR_BIT);
+  GpuBuffer staging = gpu_.create_buffer(atlas.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+  std::memcpy(staging.mapped, atlas.data(), atlas.size());
+  const int shadow = settings_.shadow_map_size;
+  r.shadow_map = gpu_.create_image(
+      uint32_t(shadow), uint32_t(shadow), pipelines_->formats().shadow, VK_SAMPLE_COUNT_1_BIT,
+      VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+      VK_IMAGE_ASPECT_DEPTH_BIT);
+  gpu_.run_once([&](VkCommandBuffer cmd) {
+    image_barrier(cmd, r.font.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0, VK_ACCESS_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+    VkBufferImageCopy copy{};
+    copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    copy.imageExtent = {aw, ah, 1};
+    vkCmdCopyBufferToImage(cmd, staging.buffer, r.font.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                           1, &copy);
+    image_barrier(cmd, r.font.image, VK_IMAGE_ASPECT_COLOR_BIT,
+                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                  VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT,
+                  VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
+    // The shadow map starts in the layout the main pass samples it in (frames without shadows
+    // skip the shadow pass but still bind the map).
+    image_barrier(cmd, r.shadow_map.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                  VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL, 0, VK_ACCESS_SHADER_READ_BIT,
+                  VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
+  });
+  gpu_.destroy(staging);
+
+  VkFramebufferCreateInfo fb{};
+  fb.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
+  fb.renderPass = pipelines_->shadow_pass();
+  fb.attachmentCount = 1;
+  fb.pAttachments = &r.shadow_map.view;
+  fb.width = fb.height = uint32_t(shadow);
+  fb.layers = 1;
+  vk_check(vkCreateFramebuffer(d, &fb, nullptr, &r.shadow_framebuffer), "vkCreateFramebuffer");
+
+  VkSamplerCreateInfo s{};
+  s.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO;
+  s.magFilter = s.minFilter = VK_FILTER_NEAREST;
+  s.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  s.addressModeU = s.addressModeV = s.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  s.maxLod = 0.0f;
+  vk_check(vkCreateSampler(d, &s, nullptr, &r.font_sampler), "vkCreateSampler");
+  VkFormatProperties fp;
+  vkGetPhysicalDeviceFormatProperties(gpu_.physical_device(), pipelines_->formats().shadow, &fp);
+  const bool linear = fp.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
+  s.magFilter = s.minFilter = linear ? VK_FILTER_LINEAR : VK_FILTER_NEAREST;
+  s.compareEnable = VK_TRUE;
+  s.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+  s.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;
+  vk_check(vkCreateSampler(d, &s, nullptr, &r.shadow_sampler), "vkCreateSampler");
+
+  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
+                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}};
+  VkDescriptorPoolCreateInfo pool{};
+  pool.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
+  pool.maxSets = 1;
+  pool.poolSizeCount = 2;
+  pool.pPoolSizes = sizes;
+  vk_check(vkCreateDescriptorPool(d, &pool, nullptr, &r.pool), "vkCreateDescriptorPool");
+  VkDescriptorSetLayout layout = pipelines_->set_layout();
+  VkDescriptorSetAllocateInfo alloc{};
+  alloc.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
+  alloc.descriptorPool = r.pool;
+  alloc.descriptorSetCount = 1;
+  alloc.pSetLayouts = &layout;
+  vk_check(vkAllocateDescriptorSets(d, &alloc, &r.set), "vkAllocateDescriptorSets");
+  const VkDescriptorBufferInfo ubo{r.globals.buffer, 0, sizeof(GpuGlobals)};
+  const VkDescriptorImageInfo shadow_info{r.shadow_sampler, r.shadow_map.view,
+                                          VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL};
+  const VkDescriptorImageInfo font_info{r.font_sampler, r.font.view,
+                                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  std::array<VkWriteDescriptorSet, 3> w{};
+  for (int i = 0; i < 3; ++i) {
+    w[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+    w[i].dstSet = r.set;
+    w[i].dstBinding = uint32_t(i);
+    w[i].descriptorCount = 1;
+    w[i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  }
+  w[0].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+  w[0].pBufferInfo = &ubo;
+  w[1].pImageInfo = &shadow_info;
+  w[2].pImageInfo = &font_info;
+  vkUpdateDescriptorSets(d, 3, w.data(), 0, nullptr);
+  ensure_capacity(256, 256);
+}
+
+void Renderer::create_size_dependent() {
+  RenderResources& r = *res_;
+  const PipelineFormats& f = pipelines_->formats();
+  const uint32_t w = uint32_t(settings_.width), h = uint32_t(settings_.height);
+  const bool msaa = f.samples != VK_SAMPLE_COUNT_1_BIT;
+  r.resolved =
+      gpu_.create_image(w, h, f.colour, VK_SAMPLE_COUNT_1_BIT,
+                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                        VK_IMAGE_ASPECT_COLOR_BIT);
+  if (msaa) {
+    r.colour = gpu_.create_image(
+        w, h, f.colour, f.samples,
+        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
+        VK_IMAGE_ASPECT_COLOR_BIT);
+  }
+  r.depth = gpu_.create_image(
+      w, h, f.depth, f.samples,
+      VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
+      VK_IMAGE_ASPECT_DEPTH_BIT);
+  std::vector<VkImageView> views;
+  if (msaa) {
+    views = {r.colour.view, r.depth.view, r.resolved.view};
+  } else {
+    views = {r.resolved.view, r.depth.view};
+  }
+  VkFramebufferCreateInfo fb{};
+  fb.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
+  fb.renderPass = pipelines_->main_pass();
+  fb.attachmentCount = uint32_t(views.size());
+  fb.pAttachments = views.data();
+  fb.width = w;
+  fb.height = h;
+  fb.layers = 1;
+  vk_check(vkCreateFramebuffer(gpu_.device(), &fb, nullptr, &r.framebuffer), "vkCreateFramebuffer");
+  r.readback = gpu_.create_buffer(VkDeviceSize(w) * h * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+}
+
+void Renderer::destroy_size_dependent() {
+  RenderResources& r = *res_;
+  if (r.framebuffer) vkDestroyFramebuffer(gpu_.device(), r.framebuffer, nullptr);
+  r.framebuffer = VK_NULL_HANDLE;
+  gpu_.destroy(r.colour);
+  gpu_.destroy(r.depth);
+  gpu_.destroy(r.resolved);
+  gpu_.destroy(r.readback);
+}
+
+void Renderer::resize(int width, int height) {
+  if (width == settings_.width && height == settings_.height) return;
+  if (width < 16 || height < 16 || width > 8192 || height > 8192) {
+    throw Error("image size must lie in 16..8192 pixels per side");
+  }
+  vkDeviceWaitIdle(gpu_.device());
+  destroy_size_dependent();
+  settings_.width = width;
+  settings_.height = height;
+  create_size_dependent();
+}
+
+void Renderer::ensure_capacity(size_t instances, size_t glyphs) {
+  RenderResources& r = *res_;
+  if (instances > r.instance_capacity) {
+    gpu_.destroy(r.instances);
+    r.instance_capacity = std::max(instances, 2 * r.instance_capacity);
+    r.instances = gpu_.create_buffer(r.instance_capacity * sizeof(GpuInstance),
+                                     VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  }
+  if (glyphs > r.glyph_capacity) {
+    gpu_.destroy(r.glyphs);
+    r.glyph_capacity = std::max(glyphs, 2 * r.glyph_capacity);
+    r.glyphs =
+        gpu_.create_buffer(r.glyph_capacity * sizeof(GpuGlyph), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  }
+}
+
+void Renderer::prepare(const DrawList& list, const CameraView& view) {
+  RenderResources& r = *res_;
+  const FrameInstances inst = build_instances(list);
+  const std::vector<GpuGlyph> glyphs = build_overlay(list, view, settings_.width, settings_.height);
+  sphere_count_ = inst.spheres.size();
+  box_count_ = inst.boxes.size();
+  cylinder_count_ = inst.cylinders.size();
+  glyph_count_ = glyphs.size();
+  ensure_capacity(sphere_count_ + box_count_ + cylinder_count_, glyph_count_);
+  auto* dst = static_cast<GpuInstance*>(r.instances.mapped);
+  for (const auto* v : {&inst.spheres, &inst.boxes, &inst.cylinders}) {
+    if (!v->empty()) std::memcpy(dst, v->data(), v->size() * sizeof(GpuInstance));
+    dst += v->size();
+  }
+  if (!glyphs.empty())
+    std::memcpy(r.glyphs.mapped, glyphs.data(), glyphs.size() * sizeof(GpuGlyph));
+
+  draw_floor_ = list.floor;
+  draw_shadows_ = list.shadows && !inst.casters.empty();
+  GpuGlobals g{};
+  g.view_proj = view.view_proj;
+  g.light_view_proj = light_view_proj(inst.casters);
+  g.light_dir = glm::vec4(glm::vec3(light_direction()), 0.0f);
+  g.camera_pos = glm::vec4(glm::vec3(view.eye), 1.0f);
+  // The floor is centred on the nearest grid line below the middle of what is drawn.
+  const Vec3 c = inst.casters.empty() ? Vec3(0.0) : inst.casters.centre();
+  g.floor_area = glm::vec4(float(std::round(c.x)), float(std::round(c.z)), float(kFloorHalfSize),
+                           float(kGridSpacing));
+  g.sky = kSky;
+  g.viewport = glm::vec4(float(settings_.width), float(settings_.height), 1.0f / settings_.width,
+                         1.0f / settings_.height);
+  g.params =
+      glm::vec4(draw_shadows_ ? 1.0f : 0.0f, kAmbient, 1.0f / settings_.shadow_map_size, 0.0f);
+  std::memcpy(r.globals.mapped, &g, sizeof g);
+
+  const long long mesh_tris = (long long)sphere_count_ * r.sphere.index_count / 3 +
+                              (long long)box_count_ * r.cube.index_count / 3 +
+                              (long long)cylinder_count_ * r.cylinder.index_count / 3;
+  triangles_ =
+      mesh_tris * (draw_shadows_ ? 2 : 1) + (draw_floor_ ? 2 : 0) + 2 * (long long)glyph_count_;
+}
+
+void Renderer::record(VkCommandBuffer cmd) const {
+  const RenderResources& r = *res_;
+  const Pipelines& p = *pipelines_;
+  const VkDeviceSize zero = 0;
+  auto draw_meshes = [&](VkCommandBuffer c) {
+    vkCmdBindVertexBuffers(c, 0, 1, &r.vertices.buffer, &zero);
+    vkCmdBindVertexBuffers(c, 1, 1, &r.instances.buffer, &zero);
+    vkCmdBindIndexBuffer(c, r.indices.buffer, 0, VK_INDEX_TYPE_UINT16);
+    uint32_t first = 0;
+    const std::pair<const MeshRange*, size_t> draws[] = {
+        {&r.sphere, sphere_count_}, {&r.cube, box_count_}, {&r.cylinder, cylinder_count_}};
+    for (const auto& [mesh, count] : draws) {
+      if (count > 0) {
+        vkCmdDrawIndexed(c, mesh->index_count, uint32_t(count), mesh->first_index,
+                         mesh->vertex_offset, first);
+      }
+      first += uint32_t(count);
+    }
+  };
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout(), 0, 1, &r.set, 0,
+                          nullptr);
+  if (draw_shadows_) {
+    const uint32_t s = uint32_t(settings_.shadow_map_size);
+    VkClearValue clear{};
+    clear.depthStencil = {1.0f, 0};
+    VkRenderPassBeginInfo begin{};
+    begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
+    begin.renderPass = p.shadow_pass();
+    begin.framebuffer = r.shadow_framebuffer;
+    begin.renderArea = {{0, 0}, {s, s}};
+    begin.clearValueCount = 1;
+    begin.pClearValues = &clear;
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    const VkViewport vp{0.0f, 0.0f, float(s), float(s), 0.0f, 1.0f};
+    const VkRect2D sc{{0, 0}, {s, s}};
+    vkCmdSetViewport(cmd, 0, 1, &vp);
+    vkCmdSetScissor(cmd, 0, 1, &sc);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.shadow());
+    draw_meshes(cmd);
+    vkCmdEndRenderPass(cmd);
+  }
+  const uint32_t w = uint32_t(settings_.width), h = uint32_t(settings_.height);
+  std::array<VkClearValue, 3> clear{};
+  clear[0].color = {{kSky.r, kSky.g, kSky.b, 1.0f}};
+  clear[1].depthStencil = {1.0f, 0};
+  clear[2].color = clear[0].color;
+  VkRenderPassBeginInfo begin{};
+  begin.sType = VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO;
+  begin.renderPass = p.main_pass();
+  begin.framebuffer = r.framebuffer;
+  begin.renderArea = {{0, 0}, {w, h}};
+  begin.clearValueCount = p.formats().samples != VK_SAMPLE_COUNT_1_BIT ? 3 : 2;
+  begin.pClearValues = clear.data();
+  vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+  const VkViewport vp{0.0f, 0.0f, float(w), float(h), 0.0f, 1.0f};
+  const VkRect2D sc{{0, 0}, {w, h}};
+  vkCmdSetViewport(cmd, 0, 1, &vp);
+  vkCmdSetScissor(cmd, 0, 1, &sc);
+  // Shapes first, then the floor: the floor's fragments hidden behind figures fail the early
+  // depth test instead of being shaded.
+  if (sphere_count_ + box_count_ + cylinder_count_ > 0) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.mesh());
+    draw_meshes(cmd);
+  }
+  if (draw_floor_) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.floor());
+    vkCmdDraw(cmd, 6, 1, 0, 0);
+  }
+  if (glyph_count_ > 0) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.overlay());
+    vkCmdBindVertexBuffers(cmd, 0, 1, &r.glyphs.buffer, &zero);
+    vkCmdDraw(cmd, 6, uint32_t(glyph_count_), 0, 0);
+  }
+  vkCmdEndRenderPass(cmd);
+}
+
+VkImage Renderer::output_image() const { return res_->resolved.image; }
+
+Image Renderer::render(const DrawList& list, const Camera& camera) {
+  validate(list);
+  const CameraView view = resolve_camera(camera, camera_framing(camera, list),
+                                         double(settings_.width) / settings_.height);
+  return render(list, view);
+}
+
+Image Renderer::render(const DrawList& list, const CameraView& view) {
+  validate(list);
+  RenderResources& r = *res_;
+  prepare(list, view);
+  vk_check(vkResetCommandBuffer(r.cmd, 0), "vkResetCommandBuffer");
+  VkCommandBufferBeginInfo begin{};
+  begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  vk_check(vkBeginCommandBuffer(r.cmd, &begin), "vkBeginCommandBuffer");
+  record(r.cmd);
+  VkBufferImageCopy copy{};
+  copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  copy.imageExtent = {uint32_t(settings_.width), uint32_t(settings_.height), 1};
+  vkCmdCopyImageToBuffer(r.cmd, r.resolved.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                         r.readback.buffer, 1, &copy);
+  VkMemoryBarrier host{};
+  host.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER;
+  host.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+  vkCmdPipelineBarrier(r.cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1,
+                       &host, 0, nullptr, 0, nullptr);
+  vk_check(vkEndCommandBuffer(r.cmd), "vkEndCommandBuffer");
+  VkSubmitInfo submit{};
+  submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
+  submit.commandBufferCount = 1;
+  submit.pCommandBuffers = &r.cmd;
+  vk_check(vkQueueSubmit(gpu_.queue(), 1, &submit, r.fence), "vkQueueSubmit");
+  vk_check(vkWaitForFences(gpu_.device(), 1, &r.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+  vk_check(vkResetFences(gpu_.device(), 1, &r.fence), "vkResetFences");
+  Image out(settings_.width, settings_.height);
+  std::memcpy(out.rgba.data(), r.readback.mapped, out.rgba.size());
+  return out;
+}
+
+}  // namespace shaker::render

@@ -1,0 +1,10 @@
+# tests of the render module (lavapipe, with the Khronos validation layer on)
+shaker_test(render_golden_test
+  SOURCES render_fixture.cc golden_test.cc
+  DEPS shaker_render)
+# Regenerates tests/render/golden/*.png from the current renderer.
+add_custom_target(render_golden_update
+  COMMAND ${CMAKE_COMMAND} -E env SHAKER_UPDATE_GOLDEN=1 $<TARGET_FILE:render_golden_test>
+          --gtest_filter=Golden.RestPose:Golden.ArmRaised:Golden.SeveralActors:Golden.Shadows
+  DEPENDS render_golden_test
+  COMMENT "regenerating the render golden images in tests/render/golden/")
