@@ -13,17 +13,15 @@ g;
 layout(set = 0, binding = 1) uniform sampler2DShadow shadow_map;
 layout(set = 0, binding = 2) uniform sampler2D font_atlas;
 
-// Fraction of light reaching world point p: 2x2 hardware-filtered comparisons at 4 taps.
-float light_visibility(vec3 p) {
-  if (g.params.x < 0.5) return 1.0;
+// Where a world point falls in the shadow map (xy in 0..1, z its depth from the light). The
+// light's projection is orthographic, so this is affine and interpolates exactly as a varying.
+vec3 shadow_coord(vec3 p) {
   vec4 s = g.light_view_proj * vec4(p, 1.0);
-  vec3 c = s.xyz / s.w;
-  vec2 uv = c.xy * 0.5 + 0.5;
-  if (uv.x < 0.0 || uv.x > 1.0 || uv.y < 0.0 || uv.y > 1.0 || c.z > 1.0) return 1.0;
-  float o = 0.75 * g.params.z;
-  float v = texture(shadow_map, vec3(uv + vec2(-o, -o), c.z)) +
-            texture(shadow_map, vec3(uv + vec2(o, -o), c.z)) +
-            texture(shadow_map, vec3(uv + vec2(-o, o), c.z)) +
-            texture(shadow_map, vec3(uv + vec2(o, o), c.z));
-  return 0.25 * v;
+  return vec3(s.xy * 0.5 + 0.5, min(s.z, 1.0));
 }
+
+// Fraction of light reaching a point at shadow-map coordinate c: one comparison lookup, which
+// the sampler's linear filter turns into a 2x2 percentage-closer filter. No branches: outside the
+// map the sampler's white border (depth 1) reads as lit, and frames without shadows use a light
+// projection that puts everything outside.
+float light_visibility(vec3 c) { return texture(shadow_map, c); }

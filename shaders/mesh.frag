@@ -6,15 +6,18 @@
 layout(location = 0) in vec3 world_pos;
 layout(location = 1) in vec3 world_normal;
 layout(location = 2) in vec3 colour;
+layout(location = 3) in vec3 light_coord;
 layout(location = 0) out vec4 out_colour;
 
 void main() {
   vec3 n = normalize(world_normal);
   float diffuse = max(dot(n, g.light_dir.xyz), 0.0);
-  if (diffuse > 0.0) diffuse *= light_visibility(world_pos);
+  diffuse *= light_visibility(light_coord);
   float ambient = g.params.y * (0.75 + 0.25 * n.y);
   vec3 v = normalize(g.camera_pos.xyz - world_pos);
   vec3 h = normalize(v + g.light_dir.xyz);
-  float spec = diffuse > 0.0 ? 0.15 * pow(max(dot(n, h), 0.0), 24.0) : 0.0;
+  // (n.h)^24 by squaring: pow is costly on a CPU rasterizer.
+  float s1 = max(dot(n, h), 0.0), s2 = s1 * s1, s4 = s2 * s2, s8 = s4 * s4;
+  float spec = diffuse > 0.0 ? 0.15 * s8 * s8 * s8 : 0.0;
   out_colour = vec4(colour * (ambient + (1.0 - g.params.y) * diffuse) + vec3(spec), 1.0);
 }

@@ -9,12 +9,16 @@ namespace shaker::app {
 
 // One declaration and one table row per benchmark.
 int bench_clip(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int bench_render(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 
 namespace {
 
 const Benchmark kBenchmarks[] = {
     {"clip", "shaker bench clip — full-pose evaluation of a 10-operator clip expression",
      bench_clip},
+    {"render",
+     "shaker bench render [--device NAME] [--frames N] — floor vs full frame at 1280x720, 4x MSAA",
+     bench_render},
 };
 
 }  // namespace

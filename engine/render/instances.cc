@@ -79,6 +79,26 @@ FrameInstances build_instances(const DrawList& list) {
   return out;
 }
 
+std::vector<int> sphere_levels(const std::vector<GpuInstance>& spheres, const glm::mat4& view_proj,
+                               double pixels_per_unit) {
+  std::vector<int> out(spheres.size());
+  for (size_t i = 0; i < spheres.size(); ++i) {
+    const GpuInstance& g = spheres[i];
+    double r2 = 0.0;  // the largest semi-axis: the longest column of the 3x3 part
+    for (int c = 0; c < 3; ++c) {
+      const glm::dvec3 col(g.row[0][c], g.row[1][c], g.row[2][c]);
+      r2 = std::max(r2, glm::dot(col, col));
+    }
+    const glm::vec4 centre(g.row[0].w, g.row[1].w, g.row[2].w, 1.0f);
+    const double w = std::max(double((view_proj * centre).w), 1e-3);
+    const double px = std::sqrt(r2) * pixels_per_unit / w;
+    int l = 0;
+    while (l + 1 < kSphereLodCount && px > kSphereLods[l].max_radius_px) ++l;
+    out[i] = l;
+  }
+  return out;
+}
+
 Vec3 light_direction() { return glm::normalize(Vec3(-0.45, 1.0, 0.35)); }
 
 glm::mat4 light_view_proj(const Bounds& casters) {

@@ -21,6 +21,21 @@ struct FrameInstances {
 
 FrameInstances build_instances(const DrawList& list);
 
+// Sphere tessellations by projected size (triangles are what lavapipe pays for: spend them where
+// they show). Level l is used up to max_radius_px; its silhouette stays within about a pixel.
+struct SphereLod {
+  int slices, stacks;
+  double max_radius_px;
+};
+inline constexpr SphereLod kSphereLods[] = {
+    {8, 5, 20.0}, {12, 8, 40.0}, {20, 12, 100.0}, {32, 18, 1e30}};
+inline constexpr int kSphereLodCount = 4;
+
+// The level of each sphere instance seen through `view_proj` (perspective or orthographic),
+// where a unit length at clip-space w = 1 covers `pixels_per_unit` pixels.
+std::vector<int> sphere_levels(const std::vector<GpuInstance>& spheres, const glm::mat4& view_proj,
+                               double pixels_per_unit);
+
 // Unit vector towards the directional light: above, in front of the actors and to their right,
 // so shadows fall behind them and towards the default cameras' side.
 Vec3 light_direction();

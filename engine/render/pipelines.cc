@@ -43,7 +43,9 @@ struct PipelineDesc {
   std::vector<VkVertexInputBindingDescription> bindings;
   std::vector<VkVertexInputAttributeDescription> attributes;
   VkCullModeFlags cull = VK_CULL_MODE_NONE;
+  VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   bool depth_test = true;
+  bool depth_write = true;
   bool depth_bias = false;
   bool colour = true;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
@@ -59,7 +61,7 @@ VkPipeline make_pipeline(VkDevice device, VkPipelineLayout layout, const Pipelin
   vi.pVertexAttributeDescriptions = d.attributes.data();
   VkPipelineInputAssemblyStateCreateInfo ia{};
   ia.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
-  ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  ia.topology = d.topology;
   VkPipelineViewportStateCreateInfo vp{};
   vp.sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO;
   vp.viewportCount = 1;
@@ -81,8 +83,8 @@ VkPipeline make_pipeline(VkDevice device, VkPipelineLayout layout, const Pipelin
   VkPipelineDepthStencilStateCreateInfo ds{};
   ds.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO;
   ds.depthTestEnable = d.depth_test ? VK_TRUE : VK_FALSE;
-  ds.depthWriteEnable = d.depth_test ? VK_TRUE : VK_FALSE;
-  ds.depthCompareOp = VK_COMPARE_OP_LESS;
+  ds.depthWriteEnable = d.depth_test && d.depth_write ? VK_TRUE : VK_FALSE;
+  ds.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
   VkPipelineColorBlendAttachmentState blend{};
   blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                          VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
@@ -331,6 +333,9 @@ void Pipelines::create_pipelines() {
                   stage(VK_SHADER_STAGE_FRAGMENT_BIT, floor_f)};
   floor.samples = formats_.samples;
   floor.pass = main_pass_;
+  // Drawn first, without depth test or write: the shapes drawn over it test against the
+  // cleared depth, and the floor, most of the image, costs no per-sample depth traffic.
+  floor.depth_test = false;
   floor_ = make_pipeline(d, layout_, floor);
 
   PipelineDesc text;

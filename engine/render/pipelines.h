@@ -1,6 +1,7 @@
 // The render passes and graphics pipelines shared by the headless and windowed paths: a
 // depth-only shadow pass from the light, and the main pass (multisampled colour and depth,
-// resolved into a single-sampled RGBA8 image) drawing meshes, the floor and the text overlay.
+// resolved into a single-sampled RGBA8 image) drawing meshes, the floor and the text
+// overlay.
 #pragma once
 
 #include <vulkan/vulkan.h>

@@ -45,7 +45,8 @@ void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect
 struct RenderResources {
   // Static.
   GpuBuffer vertices, indices;
-  MeshRange sphere, cube, cylinder;
+  // Spheres by level of detail (kSphereLods), then the cube, then the cylinder.
+  std::vector<MeshRange> meshes;
   GpuImage font;
   GpuImage shadow_map;
   VkFramebuffer shadow_framebuffer = VK_NULL_HANDLE;
@@ -112,13 +113,15 @@ void Renderer::upload_static() {
   RenderResources& r = *res_;
   VkDevice d = gpu_.device();
   // Meshes: one vertex and one index buffer holding all three.
-  const Mesh meshes[3] = {make_sphere(14, 9), make_cube(), make_cylinder(14)};
-  MeshRange* ranges[3] = {&r.sphere, &r.cube, &r.cylinder};
+  std::vector<Mesh> meshes;
+  for (const SphereLod& l : kSphereLods) meshes.push_back(make_sphere(l.slices, l.stacks));
+  meshes.push_back(make_cube());
+  meshes.push_back(make_cylinder(14));
   std::vector<Vertex> vertices;
   std::vector<uint16_t> indices;
-  for (int i = 0; i < 3; ++i) {
-    *ranges[i] = {uint32_t(indices.size()), uint32_t(meshes[i].indices.size()),
-                  int32_t(vertices.size())};
+  for (size_t i = 0; i < meshes.size(); ++i) {
+    r.meshes.push_back(
+        {uint32_t(indices.size()), uint32_t(meshes[i].indices.size()), int32_t(vertices.size())});
     vertices.insert(vertices.end(), meshes[i].vertices.begin(), meshes[i].vertices.end());
     indices.insert(indices.end(), meshes[i].indices.begin(), meshes[i].indices.end());
   }
@@ -184,6 +187,8 @@ void Renderer::upload_static() {
   vkGetPhysicalDeviceFormatProperties(gpu_.physical_device(), pipelines_->formats().shadow, &fp);
   const bool linear = fp.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
   s.magFilter = s.minFilter = linear ? VK_FILTER_LINEAR : VK_FILTER_NEAREST;
+  // Outside the map the white border (depth 1) reads as lit, so the shaders need no branch.
+  s.addressModeU = s.addressModeV = s.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
   s.compareEnable = VK_TRUE;
   s.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
   s.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;
@@ -300,65 +305,98 @@ void Renderer::ensure_capacity(size_t instances, size_t glyphs) {
   }
 }
 
+namespace {
+
+// Pixels covered by a unit length at clip-space w = 1 along the image's height.
+double pixels_per_unit(const glm::mat4& view_proj, double pixels) {
+  const glm::vec3 row1(view_proj[0][1], view_proj[1][1], view_proj[2][1]);
+  return 0.5 * pixels * glm::length(row1);
+}
+
+}  // namespace
+
 void Renderer::prepare(const DrawList& list, const CameraView& view) {
   RenderResources& r = *res_;
   const FrameInstances inst = build_instances(list);
   const std::vector<GpuGlyph> glyphs = build_overlay(list, view, settings_.width, settings_.height);
-  sphere_count_ = inst.spheres.size();
-  box_count_ = inst.boxes.size();
-  cylinder_count_ = inst.cylinders.size();
-  glyph_count_ = glyphs.size();
-  ensure_capacity(sphere_count_ + box_count_ + cylinder_count_, glyph_count_);
-  auto* dst = static_cast<GpuInstance*>(r.instances.mapped);
-  for (const auto* v : {&inst.spheres, &inst.boxes, &inst.cylinders}) {
-    if (!v->empty()) std::memcpy(dst, v->data(), v->size() * sizeof(GpuInstance));
-    dst += v->size();
-  }
-  if (!glyphs.empty())
-    std::memcpy(r.glyphs.mapped, glyphs.data(), glyphs.size() * sizeof(GpuGlyph));
-
   draw_floor_ = list.floor;
   draw_shadows_ = list.shadows && !inst.casters.empty();
+  // Without shadows the light's projection sends every point outside the map, onto its lit
+  // border.
+  glm::mat4 light = light_view_proj(inst.casters);
+  if (!draw_shadows_) {
+    light = glm::mat4(0.0f);
+    light[3] = glm::vec4(3.0f, 3.0f, 0.0f, 1.0f);
+  }
+
+  // Instances of both passes in one buffer: per pass, spheres by level, boxes, cylinders.
+  std::vector<GpuInstance> all;
+  triangles_ = 0;
+  auto add_pass = [&](const glm::mat4& vp, double pixels, std::vector<ShapeDraw>& draws) {
+    draws.clear();
+    const std::vector<int> level = sphere_levels(inst.spheres, vp, pixels_per_unit(vp, pixels));
+    auto add = [&](int mesh, auto&& select, const std::vector<GpuInstance>& from) {
+      const uint32_t first = uint32_t(all.size());
+      for (size_t i = 0; i < from.size(); ++i) {
+        if (select(i)) all.push_back(from[i]);
+      }
+      const uint32_t n = uint32_t(all.size()) - first;
+      if (n > 0) draws.push_back({mesh, first, n});
+      triangles_ += (long long)n * r.meshes[mesh].index_count / 3;
+    };
+    for (int l = 0; l < kSphereLodCount; ++l) {
+      add(
+          l, [&](size_t i) { return level[i] == l; }, inst.spheres);
+    }
+    add(
+        kSphereLodCount, [](size_t) { return true; }, inst.boxes);
+    add(
+        kSphereLodCount + 1, [](size_t) { return true; }, inst.cylinders);
+  };
+  add_pass(view.view_proj, settings_.height, main_draws_);
+  if (draw_shadows_) {
+    // The shadow's outline is filtered and seen at a slant: half the detail suffices.
+    add_pass(light, 0.5 * settings_.shadow_map_size, shadow_draws_);
+  } else {
+    shadow_draws_.clear();
+  }
+  glyph_count_ = glyphs.size();
+  ensure_capacity(all.size(), glyph_count_);
+  if (!all.empty()) std::memcpy(r.instances.mapped, all.data(), all.size() * sizeof(GpuInstance));
+  if (!glyphs.empty()) {
+    std::memcpy(r.glyphs.mapped, glyphs.data(), glyphs.size() * sizeof(GpuGlyph));
+  }
+
   GpuGlobals g{};
   g.view_proj = view.view_proj;
-  g.light_view_proj = light_view_proj(inst.casters);
+  g.light_view_proj = light;
   g.light_dir = glm::vec4(glm::vec3(light_direction()), 0.0f);
   g.camera_pos = glm::vec4(glm::vec3(view.eye), 1.0f);
-  // The floor is centred on the nearest grid line below the middle of what is drawn.
+  // The floor is centred on the grid line nearest to the middle of what is drawn.
   const Vec3 c = inst.casters.empty() ? Vec3(0.0) : inst.casters.centre();
-  g.floor_area = glm::vec4(float(std::round(c.x)), float(std::round(c.z)), float(kFloorHalfSize),
-                           float(kGridSpacing));
+  g.floor_area = glm::vec4(float(std::round(c.x / kGridSpacing) * kGridSpacing),
+                           float(std::round(c.z / kGridSpacing) * kGridSpacing),
+                           float(kFloorHalfSize), float(kGridSpacing));
   g.sky = kSky;
   g.viewport = glm::vec4(float(settings_.width), float(settings_.height), 1.0f / settings_.width,
                          1.0f / settings_.height);
   g.params =
       glm::vec4(draw_shadows_ ? 1.0f : 0.0f, kAmbient, 1.0f / settings_.shadow_map_size, 0.0f);
   std::memcpy(r.globals.mapped, &g, sizeof g);
-
-  const long long mesh_tris = (long long)sphere_count_ * r.sphere.index_count / 3 +
-                              (long long)box_count_ * r.cube.index_count / 3 +
-                              (long long)cylinder_count_ * r.cylinder.index_count / 3;
-  triangles_ =
-      mesh_tris * (draw_shadows_ ? 2 : 1) + (draw_floor_ ? 2 : 0) + 2 * (long long)glyph_count_;
+  triangles_ += (draw_floor_ ? 2 : 0) + 2 * (long long)glyph_count_;
 }
 
 void Renderer::record(VkCommandBuffer cmd) const {
   const RenderResources& r = *res_;
   const Pipelines& p = *pipelines_;
   const VkDeviceSize zero = 0;
-  auto draw_meshes = [&](VkCommandBuffer c) {
+  auto draw_meshes = [&](VkCommandBuffer c, const std::vector<ShapeDraw>& draws) {
     vkCmdBindVertexBuffers(c, 0, 1, &r.vertices.buffer, &zero);
     vkCmdBindVertexBuffers(c, 1, 1, &r.instances.buffer, &zero);
     vkCmdBindIndexBuffer(c, r.indices.buffer, 0, VK_INDEX_TYPE_UINT16);
-    uint32_t first = 0;
-    const std::pair<const MeshRange*, size_t> draws[] = {
-        {&r.sphere, sphere_count_}, {&r.cube, box_count_}, {&r.cylinder, cylinder_count_}};
-    for (const auto& [mesh, count] : draws) {
-      if (count > 0) {
-        vkCmdDrawIndexed(c, mesh->index_count, uint32_t(count), mesh->first_index,
-                         mesh->vertex_offset, first);
-      }
-      first += uint32_t(count);
+    for (const ShapeDraw& d : draws) {
+      const MeshRange& m = r.meshes[d.mesh];
+      vkCmdDrawIndexed(c, m.index_count, d.count, m.first_index, m.vertex_offset, d.first_instance);
     }
   };
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout(), 0, 1, &r.set, 0,
@@ -380,7 +418,7 @@ void Renderer::record(VkCommandBuffer cmd) const {
     vkCmdSetViewport(cmd, 0, 1, &vp);
     vkCmdSetScissor(cmd, 0, 1, &sc);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.shadow());
-    draw_meshes(cmd);
+    draw_meshes(cmd, shadow_draws_);
     vkCmdEndRenderPass(cmd);
   }
   const uint32_t w = uint32_t(settings_.width), h = uint32_t(settings_.height);
@@ -400,15 +438,13 @@ void Renderer::record(VkCommandBuffer cmd) const {
   const VkRect2D sc{{0, 0}, {w, h}};
   vkCmdSetViewport(cmd, 0, 1, &vp);
   vkCmdSetScissor(cmd, 0, 1, &sc);
-  // Shapes first, then the floor: the floor's fragments hidden behind figures fail the early
-  // depth test instead of being shaded.
-  if (sphere_count_ + box_count_ + cylinder_count_ > 0) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.mesh());
-    draw_meshes(cmd);
-  }
   if (draw_floor_) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.floor());
     vkCmdDraw(cmd, 6, 1, 0, 0);
+  }
+  if (!main_draws_.empty()) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.mesh());
+    draw_meshes(cmd, main_draws_);
   }
   if (glyph_count_ > 0) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.overlay());

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "render/camera.h"
 #include "render/draw_list.h"
@@ -69,8 +70,14 @@ class Renderer {
   RenderSettings settings_;
   std::unique_ptr<Pipelines> pipelines_;
   std::unique_ptr<RenderResources> res_;
-  // What record() draws, from the last prepare().
-  size_t sphere_count_ = 0, box_count_ = 0, cylinder_count_ = 0, glyph_count_ = 0;
+  // What record() draws, from the last prepare(): instanced draws of the shapes (mesh index as
+  // in RenderResources::meshes) for the main and the shadow pass.
+  struct ShapeDraw {
+    int mesh;
+    uint32_t first_instance, count;
+  };
+  std::vector<ShapeDraw> main_draws_, shadow_draws_;
+  size_t glyph_count_ = 0;
   bool draw_floor_ = false, draw_shadows_ = false;
   long long triangles_ = 0;
 };
