@@ -9,7 +9,8 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/shaders ${PROJECT_BINARY_DIR}/shaders)
 
 shaker_module(render
   SOURCES validation.cc gpu_context.cc draw_list.cc camera.cc mesh.cc font.cc image.cc
-          pipelines.cc instances.cc renderer.cc
+          pipelines.cc instances.cc renderer.cc frame_sequence.cc contact_sheet.cc video.cc
+          frame_writer.cc
   DEPS shaker_skeleton Vulkan::Vulkan PNG::PNG glfw)
 add_dependencies(shaker_render shaker_shaders)
 target_include_directories(shaker_render PRIVATE ${SHAKER_SHADER_INCLUDE_DIR})

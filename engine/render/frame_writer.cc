@@ -1,0 +1,157 @@
+#include "render/frame_writer.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "core/error.h"
+#include "render/contact_sheet.h"
+#include "render/video.h"
+
+namespace shaker::render {
+
+namespace fs = std::filesystem;
+
+std::string frame_file_name(int frame) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "frame_%06d.png", frame);
+  return buf;
+}
+
+void prepare_output_dir(const std::string& dir) {
+  if (dir.empty()) throw Error("no output directory given");
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw Error("cannot write to output directory '" + dir + "': " + ec.message());
+  if (!fs::is_directory(dir)) {
+    throw Error("cannot write to output directory '" + dir + "': it is not a directory");
+  }
+  // access() answers for the real user; creating a file answers for what will actually happen.
+  const std::string probe = dir + "/.shaker-write-test-" + std::to_string(getpid());
+  FILE* f = std::fopen(probe.c_str(), "wb");
+  if (!f) {
+    throw Error("cannot write to output directory '" + dir + "': " + std::strerror(errno));
+  }
+  std::fclose(f);
+  std::remove(probe.c_str());
+}
+
+std::vector<int> select_frames(const FrameSequence& seq, int every, double from, double to) {
+  if (every < 1) throw Error("--every must be at least 1, found " + std::to_string(every));
+  if (!(from <= to))
+    throw Error("the time range is empty (from " + std::to_string(from) + " s to " +
+                std::to_string(to) + " s)");
+  std::vector<int> out;
+  for (int i = 0; i < seq.frame_count; i += every) {
+    const double t = i / seq.fps;
+    if (t >= from - 1e-9 && t <= to + 1e-9) out.push_back(i);
+  }
+  if (out.empty()) {
+    throw Error("no frame lies in the time range " + std::to_string(from) + " s to " +
+                std::to_string(to) + " s (the sequence lasts " +
+                std::to_string((seq.frame_count - 1) / seq.fps) + " s)");
+  }
+  return out;
+}
+
+namespace {
+
+void validate_cameras(const std::vector<Camera>& cameras) {
+  if (cameras.empty()) throw Error("no camera to render with");
+  std::set<std::string> names;
+  for (const Camera& c : cameras) {
+    if (c.name.empty() || c.name.find_first_of("/\\") != std::string::npos || c.name[0] == '.') {
+      throw Error("camera name '" + c.name + "' cannot name a folder");
+    }
+    if (!names.insert(c.name).second) throw Error("two cameras are named '" + c.name + "'");
+  }
+}
+
+// Removes the staging folders unless the run completed.
+struct Staging {
+  std::vector<fs::path> paths;
+  bool done = false;
+  ~Staging() {
+    if (done) return;
+    for (const fs::path& p : paths) {
+      std::error_code ec;
+      fs::remove_all(p, ec);
+    }
+  }
+};
+
+}  // namespace
+
+OutputReport write_frames(Renderer& renderer, const FrameSequence& seq, const OutputOptions& o) {
+  validate(seq);
+  validate_cameras(o.cameras);
+  if (o.contact_columns < 1 || o.contact_rows < 1) throw Error("bad contact sheet layout");
+  const std::vector<int> frames = select_frames(seq, o.every, o.from_time, o.to_time);
+  prepare_output_dir(o.dir);
+  const fs::path dir(o.dir);
+  const std::string ffmpeg = o.video ? find_ffmpeg() : "";
+
+  OutputReport report;
+  report.frames = frames;
+  if (!o.video) report.video_note = "video not asked for";
+  if (o.video && ffmpeg.empty()) report.video_note = "ffmpeg is not on the PATH: no video written";
+  Staging staging;
+  const std::string tag = ".shaker-staging-" + std::to_string(getpid()) + "-";
+  for (const Camera& c : o.cameras) {
+    staging.paths.push_back(dir / (tag + c.name));
+    fs::create_directories(staging.paths.back());
+  }
+  const std::vector<int> sheet_picks =
+      evenly_spaced(int(frames.size()), o.contact_columns * o.contact_rows);
+  const int total = int(frames.size() * o.cameras.size());
+  int done = 0;
+  for (size_t ci = 0; ci < o.cameras.size(); ++ci) {
+    const Camera& camera = o.cameras[ci];
+    const SequenceFraming framing(seq, camera);
+    ContactSheet sheet(renderer.width(), renderer.height(), o.contact_columns, o.contact_rows);
+    size_t next_pick = 0;
+    for (size_t k = 0; k < frames.size(); ++k) {
+      const DrawList list = frame_at(seq, frames[k]);
+      const CameraView view = resolve_camera(camera, framing.framing(list),
+                                             double(renderer.width()) / renderer.height());
+      const Image image = renderer.render(list, view);
+      write_png(image, (staging.paths[ci] / frame_file_name(frames[k])).string());
+      if (next_pick < sheet_picks.size() && sheet_picks[next_pick] == int(k)) {
+        sheet.add(image, frames[k]);
+        ++next_pick;
+      }
+      if (o.progress) o.progress(++done, total);
+    }
+    write_png(sheet.finish(), (staging.paths[ci] / "contact.png").string());
+    if (!ffmpeg.empty()) {
+      const fs::path video = dir / (tag + camera.name + ".mp4");
+      staging.paths.push_back(video);
+      encode_video(ffmpeg, staging.paths[ci].string(), seq.fps / o.every, video.string());
+    }
+  }
+  // Everything exists: move it into place, replacing the outputs of an earlier run.
+  for (size_t ci = 0; ci < o.cameras.size(); ++ci) {
+    const fs::path folder = dir / o.cameras[ci].name;
+    std::error_code ec;
+    fs::remove_all(folder, ec);
+    fs::rename(staging.paths[ci], folder, ec);
+    if (ec) throw Error("cannot move frames into '" + folder.string() + "': " + ec.message());
+    report.folders.push_back(folder.string());
+    if (!ffmpeg.empty()) {
+      const fs::path video = dir / (o.cameras[ci].name + ".mp4");
+      fs::rename(dir / (tag + o.cameras[ci].name + ".mp4"), video, ec);
+      if (ec) throw Error("cannot move the video to '" + video.string() + "': " + ec.message());
+      report.videos.push_back(video.string());
+    }
+  }
+  staging.done = true;
+  return report;
+}
+
+}  // namespace shaker::render
