@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libvulkan-dev mesa-vulkan-drivers glslang-tools vulkan-validationlayers vulkan-tools
-  libglfw3-dev libglm-dev libeigen3-dev libbullet-dev
+  libglfw3-dev libx11-dev libglm-dev libeigen3-dev libbullet-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   libpng-dev zlib1g-dev

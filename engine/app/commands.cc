@@ -10,6 +10,7 @@ int run_skeleton(std::span<const std::string> args, std::ostream& out, std::ostr
 int run_demo(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int run_bench(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int run_validate(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int run_preview(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 
 namespace {
 
@@ -34,6 +35,23 @@ const Command kCommands[] = {
      "joint limits, ordering, and its motion model's requirements where registered. Prints\n"
      "'FILE: ok (N base motions)' or each error as file:line:column; exits 1 on any error.\n",
      run_validate},
+    {"preview", "draw a style's base motions (or the built-in demo) into frames or a window",
+     "usage: shaker preview FILE [--out DIR | --window] [OPTIONS]\n\n"
+     "FILE is a .style file (its base motions one after another) or 'demo'. With --out DIR,\n"
+     "renders headless into DIR/<camera>/frame_NNNNNN.png, DIR/<camera>/contact.png and, when\n"
+     "ffmpeg is on the PATH, DIR/<camera>.mp4; with --window, opens the viewer.\n\n"
+     "  --cameras LIST   comma-separated: wide (all actors), close (follows the actor);\n"
+     "                   default wide\n"
+     "  --size WxH       image size, default 1280x720\n"
+     "  --every N        every Nth frame (--out)\n"
+     "  --from S --to S  a time range in seconds (--out)\n"
+     "  --no-video --no-names --no-shadows\n"
+     "  --device NAME    'lavapipe' or part of a device name; default: a GPU if present\n"
+     "  --validate       enable the Khronos validation layer and print its messages\n\n"
+     "Viewer keys: space play/pause, left/right step, [ ] one second, home/end, drag the\n"
+     "bottom strip (or shift-drag) to scrub, left-drag orbit, right-drag pan, wheel zoom,\n"
+     "tab/shift-tab next/previous actor, c next camera, f reset camera, escape quit.\n",
+     run_preview},
 };
 
 }  // namespace

@@ -5,12 +5,14 @@ find_package(PNG QUIET)
 shaker_require(PNG_FOUND libpng-dev "libpng")
 find_package(glfw3 3.3 CONFIG QUIET)
 shaker_require(glfw3_FOUND libglfw3-dev "GLFW 3")
+find_package(X11 QUIET)
+shaker_require(X11_FOUND libx11-dev "Xlib (the viewer's screenshots)")
 add_subdirectory(${PROJECT_SOURCE_DIR}/shaders ${PROJECT_BINARY_DIR}/shaders)
 
 shaker_module(render
   SOURCES validation.cc gpu_context.cc draw_list.cc camera.cc mesh.cc font.cc image.cc
           pipelines.cc instances.cc renderer.cc frame_sequence.cc contact_sheet.cc video.cc
-          frame_writer.cc
-  DEPS shaker_skeleton Vulkan::Vulkan PNG::PNG glfw)
+          frame_writer.cc viewer_state.cc swapchain.cc viewer.cc
+  DEPS shaker_skeleton Vulkan::Vulkan PNG::PNG glfw X11::X11)
 add_dependencies(shaker_render shaker_shaders)
 target_include_directories(shaker_render PRIVATE ${SHAKER_SHADER_INCLUDE_DIR})

@@ -43,6 +43,8 @@ struct DrawList {
   bool show_names = false;
   int frame_number = 0;
   double time = 0.0;  // seconds
+  // Further overlay lines under the frame number and time (the viewer's state and keys).
+  std::vector<std::string> notes;
 };
 
 // Checks every figure has a model and a finite pose, every box finite positive extents; throws

@@ -100,6 +100,12 @@ class GpuContext {
   VkCommandPool pool_ = VK_NULL_HANDLE;
 };
 
+// Records a layout transition of the first mip level and layer of `image`.
+void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
+                   VkImageLayout from, VkImageLayout to, VkAccessFlags src_access,
+                   VkAccessFlags dst_access, VkPipelineStageFlags src_stage,
+                   VkPipelineStageFlags dst_stage);
+
 // Throws shaker::Error "<what> failed: VK_ERROR_..." unless r is VK_SUCCESS.
 void vk_check(VkResult r, const char* what);
 const char* vk_result_name(VkResult r);

@@ -125,6 +125,10 @@ std::vector<GpuGlyph> build_overlay(const DrawList& list, const CameraView& view
   if (!list.overlay) return out;
   const float scale = float(std::max(1, height / 300));
   add_text(out, overlay_caption(list), 6.0f * scale, 6.0f * scale, scale, glm::vec4(1.0f));
+  for (size_t i = 0; i < list.notes.size(); ++i) {
+    add_text(out, list.notes[i], 6.0f * scale, (6.0f + (i + 1) * (kGlyphCellHeight + 2)) * scale,
+             scale, glm::vec4(0.95f, 0.95f, 0.80f, 1.0f));
+  }
   if (!list.show_names) return out;
   for (const Figure& f : list.actors) {
     if (f.name.empty()) continue;

@@ -5,6 +5,9 @@ shaker_test(render_golden_test
 shaker_test(render_output_test
   SOURCES render_fixture.cc frame_writer_test.cc
   DEPS shaker_render)
+shaker_test(render_viewer_test
+  SOURCES render_fixture.cc viewer_test.cc
+  DEPS shaker_render)
 # Regenerates tests/render/golden/*.png from the current renderer.
 add_custom_target(render_golden_update
   COMMAND ${CMAKE_COMMAND} -E env SHAKER_UPDATE_GOLDEN=1 $<TARGET_FILE:render_golden_test>

@@ -1,0 +1,199 @@
+// `shaker preview FILE [--out DIR | --window]`: draws what a file holds (a style's base motions
+// one after another, a BVH file, or the built-in demo) headless into DIR with the frame-output
+// layout, or in the viewer.
+#include <unistd.h>
+
+#include <cstdio>
+#include <ostream>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "app/preview_motions.h"
+#include "core/error.h"
+#include "render/frame_writer.h"
+#include "render/viewer.h"
+
+namespace shaker::app {
+
+namespace {
+
+struct PreviewOptions {
+  std::string file, out_dir, device;
+  bool window = false, names = true, shadows = true, video = true, validate = false;
+  int width = 1280, height = 720, every = 1;
+  double from = 0.0, to = 1e300;
+  std::vector<std::string> cameras = {"wide"};
+};
+
+int to_int(const std::string& opt, const std::string& v) {
+  try {
+    size_t n = 0;
+    const int x = std::stoi(v, &n);
+    if (n == v.size()) return x;
+  } catch (const std::exception&) {
+  }
+  throw Error(opt + " expects an integer, found '" + v + "'");
+}
+
+double to_double(const std::string& opt, const std::string& v) {
+  try {
+    size_t n = 0;
+    const double x = std::stod(v, &n);
+    if (n == v.size()) return x;
+  } catch (const std::exception&) {
+  }
+  throw Error(opt + " expects a number, found '" + v + "'");
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (true) {
+    const size_t c = s.find(',', start);
+    out.push_back(s.substr(start, c == std::string::npos ? std::string::npos : c - start));
+    if (c == std::string::npos) return out;
+    start = c + 1;
+  }
+}
+
+PreviewOptions parse(std::span<const std::string> args) {
+  PreviewOptions o;
+  const std::vector<std::string> known = {"--out",      "--window",     "--device",   "--size",
+                                          "--every",    "--from",       "--to",       "--cameras",
+                                          "--no-names", "--no-shadows", "--no-video", "--validate"};
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw Error("option " + a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--out") {
+      o.out_dir = value();
+    } else if (a == "--window") {
+      o.window = true;
+    } else if (a == "--device") {
+      o.device = value();
+    } else if (a == "--size") {
+      const std::string v = value();
+      const size_t x = v.find('x');
+      if (x == std::string::npos) throw Error("--size expects WIDTHxHEIGHT, found '" + v + "'");
+      o.width = to_int("--size", v.substr(0, x));
+      o.height = to_int("--size", v.substr(x + 1));
+    } else if (a == "--every") {
+      o.every = to_int(a, value());
+    } else if (a == "--from") {
+      o.from = to_double(a, value());
+    } else if (a == "--to") {
+      o.to = to_double(a, value());
+    } else if (a == "--cameras") {
+      o.cameras = split(value());
+    } else if (a == "--no-names") {
+      o.names = false;
+    } else if (a == "--no-shadows") {
+      o.shadows = false;
+    } else if (a == "--no-video") {
+      o.video = false;
+    } else if (a == "--validate") {
+      o.validate = true;
+    } else if (a.rfind("--", 0) == 0) {
+      throw Error("unknown option '" + a + "'" + did_you_mean(a, known));
+    } else if (o.file.empty()) {
+      o.file = a;
+    } else {
+      throw Error("unexpected argument '" + a + "' (preview takes one FILE)");
+    }
+  }
+  if (o.file.empty()) throw Error("usage: shaker preview FILE [--out DIR | --window] (see --help)");
+  if (o.window == !o.out_dir.empty()) {
+    throw Error("give exactly one of --out DIR (headless frames) or --window (the viewer)");
+  }
+  return o;
+}
+
+std::vector<render::Camera> make_cameras(const std::vector<std::string>& names) {
+  std::vector<render::Camera> out;
+  for (const std::string& n : names) {
+    render::Camera c;
+    c.name = n;
+    if (n == "wide") {
+      c.mode = render::CameraMode::kFrameAll;
+      c.margin = 1.3;
+    } else if (n == "close") {
+      c.mode = render::CameraMode::kFrameActor;
+      c.actor = 0;
+      c.direction = Vec3(0.3, 0.15, 1.0);
+      c.margin = 0.9;
+    } else {
+      throw Error("unknown camera '" + n + "' (preview offers wide and close)" +
+                  did_you_mean(n, {"wide", "close"}));
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+// "[#########...........]  45/120" on stderr, redrawn in place; only on a terminal.
+void progress_bar(std::ostream& err, int done, int total) {
+  const int width = 30, filled = total > 0 ? done * width / total : width;
+  err << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] " << done
+      << "/" << total << (done == total ? "\n" : "") << std::flush;
+}
+
+}  // namespace
+
+int run_preview(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
+  const PreviewOptions o = parse(args);
+  const std::vector<render::Camera> cameras = make_cameras(o.cameras);
+  // The output directory is checked before anything is loaded or rendered.
+  if (o.window) render::require_display();
+  if (!o.window) render::prepare_output_dir(o.out_dir);
+  const std::vector<PreviewMotion> motions = load_preview_motions(o.file);
+  render::FrameSequence seq = preview_sequence(motions, 30.0);
+  const auto frame = seq.frame;
+  seq.frame = [frame, o](int i) {
+    render::DrawList d = frame(i);
+    d.show_names = o.names;
+    d.shadows = o.shadows;
+    return d;
+  };
+  if (o.window) {
+    render::ViewerOptions v;
+    v.device = o.device;
+    v.validation = o.validate;
+    v.width = o.width;
+    v.height = o.height;
+    v.title = "shaker preview " + o.file;
+    out << "viewer: " << render::kViewerKeys << "\n";
+    render::run_viewer(seq, cameras, v);
+    return 0;
+  }
+  render::GpuOptions g;
+  g.device = o.device;
+  g.validation = o.validate;
+  render::GpuContext gpu(g);
+  render::Renderer renderer(gpu, render::RenderSettings{o.width, o.height, 1024});
+  render::OutputOptions w;
+  w.dir = o.out_dir;
+  w.cameras = cameras;
+  w.every = o.every;
+  w.from_time = o.from;
+  w.to_time = o.to;
+  w.video = o.video;
+  if (isatty(STDERR_FILENO)) w.progress = [&err](int d, int t) { progress_bar(err, d, t); };
+  const render::OutputReport r = render::write_frames(renderer, seq, w);
+  if (o.validate && gpu.validation_log()) {
+    for (const std::string& m : gpu.validation_log()->messages())
+      err << "validation: " << m << "\n";
+  }
+  out << "preview: " << motions.size() << " motion(s) from '" << o.file << "', " << r.frames.size()
+      << " frames at " << o.width << "x" << o.height << " on '" << gpu.device_name() << "'\n";
+  for (size_t i = 0; i < r.folders.size(); ++i) {
+    out << "  " << r.folders[i] << "/frame_*.png, " << r.folders[i] << "/contact.png\n";
+  }
+  for (const std::string& v : r.videos) out << "  " << v << "\n";
+  if (!r.video_note.empty()) out << "  (" << r.video_note << ")\n";
+  return 0;
+}
+
+}  // namespace shaker::app
