@@ -123,7 +123,7 @@ std::vector<render::Camera> make_cameras(const std::vector<std::string>& names) 
       c.mode = render::CameraMode::kFrameActor;
       c.actor = 0;
       c.direction = Vec3(0.3, 0.15, 1.0);
-      c.margin = 0.9;
+      c.margin = 1.0;  // the actor's bounding sphere just fits: head to feet in view
     } else {
       throw Error("unknown camera '" + n + "' (preview offers wide and close)" +
                   did_you_mean(n, {"wide", "close"}));

@@ -86,9 +86,14 @@ std::vector<PreviewMotion> load_preview_motions(const std::string& file) {
   if (file == "demo") return demo_motions();
   const std::string ext = std::filesystem::path(file).extension().string();
   if (ext == ".style") {
-    throw Error(file +
-                ": previewing style files needs the style module, which is not in this "
-                "build yet (try 'shaker preview demo')");
+    // load_style reports a missing file and every syntax or rule problem as file:line:column.
+    const Style style = load_style(file, humanoid());
+    if (style.base_motions.empty()) throw Error(file + ": the style has no base motions to show");
+    std::vector<PreviewMotion> out;
+    for (const BaseMotion& b : style.base_motions) {
+      out.push_back({style.name + "/" + b.name, base_motion_clip(b, humanoid())});
+    }
+    return out;
   }
   if (ext == ".bvh") {
     throw Error(file +

@@ -1,0 +1,104 @@
+// `shaker preview` as a user runs it: the output layout from a style file, the errors the issue
+// lists (unwritable output directory before any work, a window without a display), bad options.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandRun {
+  int status = -1;
+  std::string output;
+};
+
+// `env` is put in front of the command, e.g. "env -u DISPLAY".
+CommandRun run_shaker(const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + " " SHAKER_BINARY_DIR "/engine/app/shaker " + args + " 2>&1";
+  CommandRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::path(SHAKER_BINARY_DIR) / "preview_test_out" / name;
+  fs::remove_all(p);
+  return p;
+}
+
+const std::string kStyle = SHAKER_SOURCE_DIR "/styles/check-watch/default.style";
+
+TEST(PreviewCommand, StyleFileIntoTheFrameLayout) {
+  const fs::path dir = scratch("style") / "new" / "folder";  // created when missing
+  const CommandRun r = run_shaker("preview " + kStyle + " --out " + dir.string() +
+                                  " --size 160x96 --every 15 --cameras wide,close --validate");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("1 motion(s)"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("validation:"), std::string::npos) << r.output;
+  // check-watch's base motion lasts 3 s: frames 0, 15, ..., 90 at 30 fps.
+  for (const char* camera : {"wide", "close"}) {
+    for (int f = 0; f <= 90; f += 15) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%06d.png", f);
+      EXPECT_TRUE(fs::exists(dir / camera / name)) << camera << "/" << name;
+    }
+    EXPECT_FALSE(fs::exists(dir / camera / "frame_000001.png"));
+    EXPECT_TRUE(fs::exists(dir / camera / "contact.png"));
+  }
+  // No progress bar when stderr is not a terminal.
+  EXPECT_EQ(r.output.find("[###"), std::string::npos);
+}
+
+TEST(PreviewCommand, UnwritableOutputDirectoryFailsBeforeAnyWork) {
+  const fs::path base = scratch("unwritable");
+  fs::create_directories(base);
+  std::ofstream(base / "file") << "x";
+  // The style file does not even exist: the directory is checked first.
+  const CommandRun r =
+      run_shaker("preview no-such.style --out " + (base / "file" / "out").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("cannot write to output directory"), std::string::npos) << r.output;
+}
+
+TEST(PreviewCommand, WindowWithoutADisplaySuggestsHeadless) {
+  const CommandRun u = run_shaker("preview demo --window", "env -u DISPLAY");
+  EXPECT_EQ(u.status, 1);
+  EXPECT_NE(u.output.find("DISPLAY is not set"), std::string::npos) << u.output;
+  EXPECT_NE(u.output.find("--out DIR"), std::string::npos) << u.output;
+}
+
+TEST(PreviewCommand, BadInputIsAClearError) {
+  CommandRun r = run_shaker("preview demo --out /tmp/x --window");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("exactly one of --out DIR"), std::string::npos) << r.output;
+  r = run_shaker("preview demo --otu /tmp/x");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("did you mean '--out'?"), std::string::npos) << r.output;
+  r = run_shaker("preview demo --out " + scratch("badcam").string() + " --cameras wide,clsoe");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("did you mean 'close'?"), std::string::npos) << r.output;
+  r = run_shaker("preview demo --out " + scratch("badsize").string() + " --size 10x10");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("16..8192"), std::string::npos) << r.output;
+  r = run_shaker("preview notes.txt --out " + scratch("badext").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("no such file"), std::string::npos) << r.output;
+  const fs::path missing = scratch("missing");
+  r = run_shaker("preview missing.style --out " + missing.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("missing.style"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_empty(missing));  // created by the up-front check, nothing written
+}
+
+}  // namespace
