@@ -8,6 +8,7 @@ layout(set = 0, binding = 0) uniform Globals {
   vec4 sky;         // rgb: background colour
   vec4 viewport;    // width, height, 1/width, 1/height (pixels)
   vec4 params;      // x: shadows on (1) or off (0), y: ambient, z: 1 / shadow-map size
+  vec4 floor_shadow;  // x0, z0, x1, z1: the rectangle of the floor shadows can fall on
 }
 g;
 layout(set = 0, binding = 1) uniform sampler2DShadow shadow_map;

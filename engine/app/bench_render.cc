@@ -86,6 +86,7 @@ int bench_render(std::span<const std::string> args, std::ostream& out, std::ostr
   std::string device = "lavapipe";
   int frames = 30, width = 1280, height = 720, shadow = 1024;
   std::vector<std::string> without;  // parts left out of the full frame, to see what costs
+  std::string png;                   // where to write the full frame, to look at it
   for (size_t i = 0; i < args.size(); ++i) {
     auto value = [&]() -> std::string {
       if (i + 1 >= args.size()) throw Error("option " + args[i] + " needs a value");
@@ -99,10 +100,12 @@ int bench_render(std::span<const std::string> args, std::ostream& out, std::ostr
       without.push_back(value());
     } else if (args[i] == "--shadow-map") {
       shadow = std::stoi(value());
+    } else if (args[i] == "--png") {
+      png = value();
     } else {
-      throw Error(
-          "unexpected argument '" + args[i] +
-          "' (shaker bench render [--device NAME] [--frames N] [--shadow-map N] [--without PART])");
+      throw Error("unexpected argument '" + args[i] +
+                  "' (shaker bench render [--device NAME] [--frames N] [--shadow-map N] [--without "
+                  "PART] [--png FILE])");
     }
   }
   if (frames < 30) throw Error("--frames must be at least 30, found " + std::to_string(frames));
@@ -143,7 +146,8 @@ int bench_render(std::span<const std::string> args, std::ostream& out, std::ostr
   }
   const double floor_ms = floor_t.median(floor_t.wall_ms),
                frame_ms = frame_t.median(frame_t.wall_ms);
-  r.render(full, view);
+  const Image image = r.render(full, view);
+  if (!png.empty()) write_png(image, png);
   err << "bench render: device '" << gpu.device_name() << "', " << r.triangles()
       << " triangles per frame (shadow pass included), shadow map " << shadow << ", " << frames
       << " frames each, alternating; median CPU time per frame (all threads): floor "

@@ -13,8 +13,9 @@ struct GpuGlobals {
   glm::vec4 camera_pos;
   glm::vec4 floor_area;  // centre x, centre z, half size, grid spacing
   glm::vec4 sky;
-  glm::vec4 viewport;  // width, height, 1/width, 1/height
-  glm::vec4 params;    // shadows on, ambient, 1 / shadow-map size
+  glm::vec4 viewport;      // width, height, 1/width, 1/height
+  glm::vec4 params;        // shadows on, ambient, 1 / shadow-map size
+  glm::vec4 floor_shadow;  // x0, z0, x1, z1: the floor rectangle shadows can fall on
 };
 
 // One shape: rows of the 3x4 affine matrix mapping the unit mesh to the world, and its colour.

@@ -113,6 +113,24 @@ glm::mat4 light_view_proj(const Bounds& casters) {
   return glm::mat4(proj * view);
 }
 
+glm::vec4 shadow_footprint(const Bounds& casters) {
+  if (casters.empty()) return glm::vec4(0.0f);
+  const Vec3 l = light_direction();
+  double x0 = casters.min.x, z0 = casters.min.z, x1 = casters.max.x, z1 = casters.max.z;
+  // The box's top corners land furthest from it; the bottom ones (clamped to the floor) nearer.
+  for (double y : {std::max(casters.min.y, 0.0), std::max(casters.max.y, 0.0)}) {
+    for (double x : {casters.min.x, casters.max.x}) {
+      for (double z : {casters.min.z, casters.max.z}) {
+        const double px = x - l.x / l.y * y, pz = z - l.z / l.y * y;
+        x0 = std::min(x0, px), x1 = std::max(x1, px);
+        z0 = std::min(z0, pz), z1 = std::max(z1, pz);
+      }
+    }
+  }
+  const double m = 0.1;  // metres: the 2x2 filter and the depth bias reach a little beyond
+  return glm::vec4(float(x0 - m), float(z0 - m), float(x1 + m), float(z1 + m));
+}
+
 std::string overlay_caption(const DrawList& list) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "frame %d  t=%.3f s", list.frame_number, list.time);

@@ -43,6 +43,10 @@ Vec3 light_direction();
 // Orthographic view-projection of the light covering `casters` (Vulkan clip space).
 glm::mat4 light_view_proj(const Bounds& casters);
 
+// The rectangle of the floor (x0, z0, x1, z1) that shadows of `casters` can fall on: the
+// casters' box and its projection along the light onto y = 0, with a margin for the filter.
+glm::vec4 shadow_footprint(const Bounds& casters);
+
 // The text of the overlay: "frame N  t=S.SSS s" at the top left, and each actor's name centred
 // above it when the list asks for names.
 std::vector<GpuGlyph> build_overlay(const DrawList& list, const CameraView& view, int width,

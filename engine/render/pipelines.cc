@@ -151,7 +151,7 @@ Pipelines::Pipelines(const GpuContext& gpu, const PipelineFormats& formats)
 
 Pipelines::~Pipelines() {
   VkDevice d = gpu_.device();
-  for (VkPipeline p : {mesh_, shadow_, floor_, overlay_}) {
+  for (VkPipeline p : {mesh_, shadow_, floor_, floor_plain_, overlay_}) {
     if (p) vkDestroyPipeline(d, p, nullptr);
   }
   if (layout_) vkDestroyPipelineLayout(d, layout_, nullptr);
@@ -337,6 +337,15 @@ void Pipelines::create_pipelines() {
   // cleared depth, and the floor, most of the image, costs no per-sample depth traffic.
   floor.depth_test = false;
   floor_ = make_pipeline(d, layout_, floor);
+  const VkBool32 unshadowed = VK_FALSE;
+  const VkSpecializationMapEntry entry{0, 0, sizeof(VkBool32)};
+  VkSpecializationInfo spec{};
+  spec.mapEntryCount = 1;
+  spec.pMapEntries = &entry;
+  spec.dataSize = sizeof unshadowed;
+  spec.pData = &unshadowed;
+  floor.stages[1].pSpecializationInfo = &spec;
+  floor_plain_ = make_pipeline(d, layout_, floor);
 
   PipelineDesc text;
   text.stages = {stage(VK_SHADER_STAGE_VERTEX_BIT, text_v),

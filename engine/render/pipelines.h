@@ -35,7 +35,9 @@ class Pipelines {
   VkPipelineLayout layout() const { return layout_; }
   VkPipeline mesh() const { return mesh_; }
   VkPipeline shadow() const { return shadow_; }
+  // The floor's middle cell with the shadow lookup, and the cells around it without.
   VkPipeline floor() const { return floor_; }
+  VkPipeline floor_unshadowed() const { return floor_plain_; }
   VkPipeline overlay() const { return overlay_; }
 
  private:
@@ -52,6 +54,7 @@ class Pipelines {
   VkPipeline mesh_ = VK_NULL_HANDLE;
   VkPipeline shadow_ = VK_NULL_HANDLE;
   VkPipeline floor_ = VK_NULL_HANDLE;
+  VkPipeline floor_plain_ = VK_NULL_HANDLE;
   VkPipeline overlay_ = VK_NULL_HANDLE;
 };
 

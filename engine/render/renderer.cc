@@ -365,8 +365,9 @@ void Renderer::prepare(const DrawList& list, const CameraView& view) {
                          1.0f / settings_.height);
   g.params =
       glm::vec4(draw_shadows_ ? 1.0f : 0.0f, kAmbient, 1.0f / settings_.shadow_map_size, 0.0f);
+  g.floor_shadow = draw_shadows_ ? shadow_footprint(inst.casters) : glm::vec4(0.0f);
   std::memcpy(r.globals.mapped, &g, sizeof g);
-  triangles_ += (draw_floor_ ? 2 : 0) + 2 * (long long)glyph_count_;
+  triangles_ += (draw_floor_ ? 18 : 0) + 2 * (long long)glyph_count_;
 }
 
 void Renderer::record(VkCommandBuffer cmd) const {
@@ -422,8 +423,13 @@ void Renderer::record(VkCommandBuffer cmd) const {
   vkCmdSetViewport(cmd, 0, 1, &vp);
   vkCmdSetScissor(cmd, 0, 1, &sc);
   if (draw_floor_) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.floor());
-    vkCmdDraw(cmd, 6, 1, 0, 0);
+    // The middle cell (where shadows can fall) with the shadow lookup, the rest without.
+    if (draw_shadows_) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.floor());
+      vkCmdDraw(cmd, 6, 1, 0, 0);
+    }
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.floor_unshadowed());
+    vkCmdDraw(cmd, draw_shadows_ ? 48 : 54, 1, draw_shadows_ ? 6 : 0, 0);
   }
   if (!main_draws_.empty()) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.mesh());
