@@ -84,7 +84,7 @@ void time_frame(Renderer& r, const DrawList& list, const CameraView& view, Timin
 
 int bench_render(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
   std::string device = "lavapipe";
-  int frames = 30, width = 1280, height = 720, shadow = 1024;
+  int frames = 30, width = 1280, height = 720, shadow = RenderSettings{}.shadow_map_size;
   std::vector<std::string> without;  // parts left out of the full frame, to see what costs
   std::string png;                   // where to write the full frame, to look at it
   for (size_t i = 0; i < args.size(); ++i) {

@@ -172,7 +172,7 @@ int run_preview(std::span<const std::string> args, std::ostream& out, std::ostre
   g.device = o.device;
   g.validation = o.validate;
   render::GpuContext gpu(g);
-  render::Renderer renderer(gpu, render::RenderSettings{o.width, o.height, 1024});
+  render::Renderer renderer(gpu, render::RenderSettings{o.width, o.height});
   render::OutputOptions w;
   w.dir = o.out_dir;
   w.cameras = cameras;

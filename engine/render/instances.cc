@@ -109,7 +109,22 @@ glm::mat4 light_view_proj(const Bounds& casters) {
   // Far enough to reach the floor beneath the casters' sphere along the light.
   const double far = (r + 0.5) + r + (std::max(c.y, 0.0) + r) / l.y + 1.0;
   const glm::dmat4 view = glm::lookAtRH(eye, c, Vec3(0.0, 0.0, -1.0));
-  const glm::dmat4 proj = glm::orthoRH_ZO(-r, r, -r, r, 0.0, far);
+  // Fitted to the casters' box as the light sees it rather than to their bounding sphere: a
+  // row of actors fills the map instead of a band across it, so a smaller map does as well.
+  Vec3 lo(1e300), hi(-1e300);
+  for (int i = 0; i < 8 && !casters.empty(); ++i) {
+    const Vec3 corner((i & 1) ? casters.max.x : casters.min.x,
+                      (i & 2) ? casters.max.y : casters.min.y,
+                      (i & 4) ? casters.max.z : casters.min.z);
+    const Vec3 v = Vec3(view * glm::dvec4(corner, 1.0));
+    lo = glm::min(lo, v), hi = glm::max(hi, v);
+  }
+  if (casters.empty()) lo = Vec3(-r), hi = Vec3(r);
+  // Square texels (the depth bias is tuned for them): the larger side for both.
+  const double m = 0.05;  // metres, so the 2x2 filter never reads past the edge
+  const double half = 0.5 * std::max(hi.x - lo.x, hi.y - lo.y) + m;
+  const double cx = 0.5 * (lo.x + hi.x), cy = 0.5 * (lo.y + hi.y);
+  const glm::dmat4 proj = glm::orthoRH_ZO(cx - half, cx + half, cy - half, cy + half, 0.0, far);
   return glm::mat4(proj * view);
 }
 

@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 
@@ -14,8 +15,11 @@ namespace {
 // Colours of the world (linear values written to the image as is).
 constexpr glm::vec4 kSky(0.78f, 0.84f, 0.90f, 1.0f);
 constexpr float kAmbient = 0.38f;
-constexpr double kFloorHalfSize = 25.0;  // metres
-constexpr double kGridSpacing = 1.0;     // metres
+// The floor extends about three times the radius of what is drawn around its middle, at least
+// 10 m and at most 25 m, fading into the sky: a floor to the horizon would cost lavapipe the
+// shading of most of the image for grid lines too fine to see.
+constexpr double kFloorMinHalfSize = 10.0, kFloorMaxHalfSize = 25.0;  // metres
+constexpr double kGridSpacing = 1.0;                                  // metres
 
 struct MeshRange {
   uint32_t first_index = 0;
@@ -357,9 +361,11 @@ void Renderer::prepare(const DrawList& list, const CameraView& view) {
   g.camera_pos = glm::vec4(glm::vec3(view.eye), 1.0f);
   // The floor is centred on the grid line nearest to the middle of what is drawn.
   const Vec3 c = inst.casters.empty() ? Vec3(0.0) : inst.casters.centre();
-  g.floor_area = glm::vec4(float(std::round(c.x / kGridSpacing) * kGridSpacing),
-                           float(std::round(c.z / kGridSpacing) * kGridSpacing),
-                           float(kFloorHalfSize), float(kGridSpacing));
+  g.floor_area = glm::vec4(
+      float(std::round(c.x / kGridSpacing) * kGridSpacing),
+      float(std::round(c.z / kGridSpacing) * kGridSpacing),
+      float(std::clamp(3.0 * inst.casters.radius(), kFloorMinHalfSize, kFloorMaxHalfSize)),
+      float(kGridSpacing));
   g.sky = kSky;
   g.viewport = glm::vec4(float(settings_.width), float(settings_.height), 1.0f / settings_.width,
                          1.0f / settings_.height);
