@@ -487,8 +487,12 @@ Image Renderer::render(const DrawList& list, const CameraView& view) {
   vk_check(vkQueueSubmit(gpu_.queue(), 1, &submit, r.fence), "vkQueueSubmit");
   vk_check(vkWaitForFences(gpu_.device(), 1, &r.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
   vk_check(vkResetFences(gpu_.device(), 1, &r.fence), "vkResetFences");
-  Image out(settings_.width, settings_.height);
-  std::memcpy(out.rgba.data(), r.readback.mapped, out.rgba.size());
+  // Copied straight from the mapped buffer (no fill of a fresh image first).
+  Image out;
+  out.width = settings_.width;
+  out.height = settings_.height;
+  const uint8_t* bytes = static_cast<const uint8_t*>(r.readback.mapped);
+  out.rgba.assign(bytes, bytes + size_t(out.width) * out.height * 4);
   return out;
 }
 
