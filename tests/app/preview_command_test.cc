@@ -78,6 +78,20 @@ TEST(PreviewCommand, WindowWithoutADisplaySuggestsHeadless) {
   EXPECT_NE(u.output.find("--out DIR"), std::string::npos) << u.output;
 }
 
+TEST(PreviewCommand, NoVulkanDriverNamesThePackage) {
+  // The loader told to look for drivers where there are none.
+  const fs::path dir = scratch("nodriver");
+  const CommandRun r = run_shaker("preview demo --out " + dir.string(),
+                                  "env VK_ICD_FILENAMES=/nonexistent.json "
+                                  "VK_DRIVER_FILES=/nonexistent.json");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("no Vulkan driver found: install the Debian package "
+                          "'mesa-vulkan-drivers'"),
+            std::string::npos)
+      << r.output;
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
 TEST(PreviewCommand, BadInputIsAClearError) {
   CommandRun r = run_shaker("preview demo --out /tmp/x --window");
   EXPECT_EQ(r.status, 1);
