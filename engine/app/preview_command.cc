@@ -164,8 +164,10 @@ int run_preview(std::span<const std::string> args, std::ostream& out, std::ostre
     v.width = o.width;
     v.height = o.height;
     v.title = "shaker preview " + o.file;
-    out << "viewer: " << render::kViewerKeys << "\n";
-    render::run_viewer(seq, cameras, v);
+    render::Viewer viewer(seq, cameras, v);
+    out << "viewer: " << render::kViewerKeys << std::endl;
+    viewer.run();
+    for (const std::string& m : viewer.validation_messages()) err << "validation: " << m << "\n";
     return 0;
   }
   render::GpuOptions g;
