@@ -153,6 +153,24 @@ int bench_render(std::span<const std::string> args, std::ostream& out, std::ostr
       << " frames each, alternating; median CPU time per frame (all threads): floor "
       << floor_t.median(floor_t.cpu_ms) << " ms, full " << frame_t.median(frame_t.cpu_ms)
       << " ms\n";
+  // Instancing: one actor against twenty (the set and a second row behind it), same view.
+  DrawList one = benchmark_set(), twenty = benchmark_set();
+  one.actors.resize(1);
+  one.boxes.clear();
+  twenty.boxes.clear();
+  for (int i = 0; i < 10; ++i) {
+    Figure f = twenty.actors[i];
+    f.pose.root.z -= 2.6;
+    twenty.actors.push_back(f);
+  }
+  Timing one_t, twenty_t;
+  for (int i = 0; i < frames; ++i) {
+    time_frame(r, one, view, one_t);
+    time_frame(r, twenty, view, twenty_t);
+  }
+  err << "bench render: instancing, median wall time per frame: 1 actor "
+      << one_t.median(one_t.wall_ms) << " ms, 20 actors " << twenty_t.median(twenty_t.wall_ms)
+      << " ms\n";
   char line[160];
   std::snprintf(line, sizeof line,
                 "render: width=%d height=%d floor_ms=%.2f frame_ms=%.2f ratio=%.2f\n", width,
