@@ -28,8 +28,8 @@ struct SphereLod {
   double max_radius_px;
 };
 inline constexpr SphereLod kSphereLods[] = {
-    {8, 5, 20.0}, {12, 8, 40.0}, {20, 12, 100.0}, {32, 18, 1e30}};
-inline constexpr int kSphereLodCount = 4;
+    {6, 4, 10.0}, {8, 5, 20.0}, {12, 8, 40.0}, {20, 12, 100.0}, {32, 18, 1e30}};
+inline constexpr int kSphereLodCount = 5;
 
 // The level of each sphere instance seen through `view_proj` (perspective or orthographic),
 // where a unit length at clip-space w = 1 covers `pixels_per_unit` pixels.

@@ -319,9 +319,17 @@ void Renderer::prepare(const DrawList& list, const CameraView& view) {
   // Instances of both passes in one buffer: per pass, spheres by level, boxes, cylinders.
   std::vector<GpuInstance> all;
   triangles_ = 0;
+  std::vector<int> main_level;
   auto add_pass = [&](const glm::mat4& vp, double pixels, std::vector<ShapeDraw>& draws) {
     draws.clear();
-    const std::vector<int> level = sphere_levels(inst.spheres, vp, pixels_per_unit(vp, pixels));
+    std::vector<int> level = sphere_levels(inst.spheres, vp, pixels_per_unit(vp, pixels));
+    if (main_level.empty()) {
+      main_level = level;
+    } else {
+      // A caster finer than the surface it shades pokes out of it and shadows it in blotches:
+      // the shadow pass never uses more detail than the main pass.
+      for (size_t i = 0; i < level.size(); ++i) level[i] = std::min(level[i], main_level[i]);
+    }
     auto add = [&](int mesh, auto&& select, const std::vector<GpuInstance>& from) {
       const uint32_t first = uint32_t(all.size());
       for (size_t i = 0; i < from.size(); ++i) {
