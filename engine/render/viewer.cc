@@ -247,6 +247,11 @@ Viewer::~Viewer() = default;
 
 ViewerState& Viewer::state() { return impl_->state; }
 
+void Viewer::resize_window(int width, int height) {
+  glfwSetWindowSize(impl_->window, width, height);
+  glfwPollEvents();
+}
+
 bool Viewer::draw_frame() {
   Impl& m = *impl_;
   glfwPollEvents();

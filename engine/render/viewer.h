@@ -46,6 +46,9 @@ class Viewer {
   void run();
 
   ViewerState& state();
+  // Asks the window system for a new window size (as a user dragging its border would); the
+  // swapchain and the renderer follow on the next draw_frame().
+  void resize_window(int width, int height);
   // The window's contents as the X server holds them (what was presented), read with
   // XGetImage once the device is idle.
   Image screenshot() const;

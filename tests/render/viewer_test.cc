@@ -31,6 +31,7 @@ FrameSequence walk_sequence(int frames) {
     d.frame_number = 0;
     d.time = 0.0;
     d.show_names = true;
+    d.shadows = true;
     for (Figure& f : d.actors) f.pose.root.z += 0.05 * i;
     return d;
   };
@@ -326,7 +327,7 @@ TEST_F(ViewerWindow, ScreenshotMatchesTheHeadlessFrame) {
   ASSERT_EQ(shot.width, 320);
   ASSERT_EQ(shot.height, 240);
   const DrawList list = viewer.state().frame_list();
-  Renderer headless(test_gpu(), RenderSettings{320, 240, 1024});
+  Renderer headless(test_gpu(), RenderSettings{320, 240});
   const Image want = headless.render(list, viewer.state().view(list, 320.0 / 240.0));
   const ImageDifference d = compare_images(shot, want, kGoldenChannelTolerance);
   {  // For eyes: both images next to the build.
@@ -339,6 +340,18 @@ TEST_F(ViewerWindow, ScreenshotMatchesTheHeadlessFrame) {
       << "max channel difference " << d.max_channel_difference;
   // And it is a picture, not a blank window: the sky and the actors are both there.
   EXPECT_GT(compare_images(shot, Image(320, 240, 0xc7d6e5ffu), 8).differing_pixels, 5000);
+
+  // A resized window gets a new swapchain and a renderer of its size, and still matches.
+  viewer.resize_window(200, 150);
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(viewer.draw_frame());
+  const Image small = viewer.screenshot();
+  ASSERT_EQ(small.width, 200);
+  ASSERT_EQ(small.height, 150);
+  Renderer headless_small(test_gpu(), RenderSettings{200, 150});
+  const DrawList list2 = viewer.state().frame_list();
+  const Image want_small = headless_small.render(list2, viewer.state().view(list2, 200.0 / 150.0));
+  EXPECT_LE(compare_images(small, want_small, kGoldenChannelTolerance).differing_pixels,
+            kGoldenMaxDifferingPixels);
 
   // Keys reach the viewer through the X server: space starts playback, Escape closes.
   send_key(xvfb.display(), XK_space);
