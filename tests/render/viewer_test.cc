@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <vector>
 
 #include "core/error.h"
@@ -330,6 +331,8 @@ TEST_F(ViewerWindow, ScreenshotMatchesTheHeadlessFrame) {
   Renderer headless(test_gpu(), RenderSettings{320, 240});
   const Image want = headless.render(list, viewer.state().view(list, 320.0 / 240.0));
   const ImageDifference d = compare_images(shot, want, kGoldenChannelTolerance);
+  std::cout << "viewer screenshot against headless: " << d.differing_pixels
+            << " pixels differ, max channel difference " << d.max_channel_difference << "\n";
   {  // For eyes: both images next to the build.
     const std::filesystem::path dir = std::filesystem::path(SHAKER_BINARY_DIR) / "render_viewer";
     std::filesystem::create_directories(dir);
