@@ -42,6 +42,8 @@ const Command kCommands[] = {
      "ffmpeg is on the PATH, DIR/<camera>.mp4; with --window, opens the viewer.\n\n"
      "  --cameras LIST   comma-separated: wide (all actors), close (follows the actor);\n"
      "                   default wide\n"
+     "  --camera NAME:X,Y,Z:TX,TY,TZ[:FOV]  a fixed camera at X,Y,Z looking at TX,TY,TZ\n"
+     "                   (metres, +Y up; FOV vertical, degrees); repeatable\n"
      "  --size WxH       image size, default 1280x720\n"
      "  --every N        every Nth frame (--out)\n"
      "  --from S --to S  a time range in seconds (--out)\n"

@@ -24,6 +24,8 @@ struct PreviewOptions {
   int width = 1280, height = 720, every = 1;
   double from = 0.0, to = 1e300;
   std::vector<std::string> cameras = {"wide"};
+  bool cameras_given = false;
+  std::vector<render::Camera> fixed;  // --camera NAME:X,Y,Z:TX,TY,TZ[:FOV]
 };
 
 int to_int(const std::string& opt, const std::string& v) {
@@ -57,11 +59,40 @@ std::vector<std::string> split(const std::string& s) {
   }
 }
 
+Vec3 to_vec3(const std::string& opt, const std::string& v) {
+  const std::vector<std::string> parts = split(v);
+  if (parts.size() != 3) throw Error(opt + " expects a point X,Y,Z, found '" + v + "'");
+  return Vec3(to_double(opt, parts[0]), to_double(opt, parts[1]), to_double(opt, parts[2]));
+}
+
+// NAME:X,Y,Z:TX,TY,TZ[:FOV] — a camera at a position looking at a target (metres, degrees).
+render::Camera fixed_camera(const std::string& v) {
+  std::vector<std::string> parts;
+  for (size_t start = 0;;) {
+    const size_t c = v.find(':', start);
+    parts.push_back(v.substr(start, c == std::string::npos ? std::string::npos : c - start));
+    if (c == std::string::npos) break;
+    start = c + 1;
+  }
+  if (parts.size() < 3 || parts.size() > 4 || parts[0].empty()) {
+    throw Error("--camera expects NAME:X,Y,Z:TX,TY,TZ[:FOV], found '" + v + "'");
+  }
+  render::Camera c;
+  c.name = parts[0];
+  c.mode = render::CameraMode::kFixed;
+  c.position = to_vec3("--camera", parts[1]);
+  c.target = to_vec3("--camera", parts[2]);
+  if (parts.size() == 4) c.fov_deg = to_double("--camera", parts[3]);
+  // Checked now (fov, distinct points), before any work.
+  render::resolve_camera(c, render::Bounds{}, 16.0 / 9.0);
+  return c;
+}
+
 PreviewOptions parse(std::span<const std::string> args) {
   PreviewOptions o;
-  const std::vector<std::string> known = {"--out",      "--window",     "--device",   "--size",
-                                          "--every",    "--from",       "--to",       "--cameras",
-                                          "--no-names", "--no-shadows", "--no-video", "--validate"};
+  const std::vector<std::string> known = {
+      "--out",     "--window",   "--device",     "--size",     "--every",    "--from",  "--to",
+      "--cameras", "--no-names", "--no-shadows", "--no-video", "--validate", "--camera"};
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string& {
@@ -88,6 +119,9 @@ PreviewOptions parse(std::span<const std::string> args) {
       o.to = to_double(a, value());
     } else if (a == "--cameras") {
       o.cameras = split(value());
+      o.cameras_given = true;
+    } else if (a == "--camera") {
+      o.fixed.push_back(fixed_camera(value()));
     } else if (a == "--no-names") {
       o.names = false;
     } else if (a == "--no-shadows") {
@@ -144,7 +178,9 @@ void progress_bar(std::ostream& err, int done, int total) {
 
 int run_preview(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
   const PreviewOptions o = parse(args);
-  const std::vector<render::Camera> cameras = make_cameras(o.cameras);
+  std::vector<render::Camera> cameras =
+      o.cameras_given || o.fixed.empty() ? make_cameras(o.cameras) : std::vector<render::Camera>{};
+  cameras.insert(cameras.end(), o.fixed.begin(), o.fixed.end());
   // The output directory is checked before anything is loaded or rendered.
   if (o.window) render::require_display();
   if (!o.window) render::prepare_output_dir(o.out_dir);

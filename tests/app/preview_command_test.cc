@@ -60,6 +60,22 @@ TEST(PreviewCommand, StyleFileIntoTheFrameLayout) {
   EXPECT_EQ(r.output.find("[###"), std::string::npos);
 }
 
+TEST(PreviewCommand, FixedCameraFromTheCommandLine) {
+  const fs::path dir = scratch("fixed");
+  CommandRun r = run_shaker("preview demo --out " + dir.string() +
+                            " --size 64x48 --every 60 --no-video --camera side:4,1.2,0.5:0,1,0:35");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "side" / "frame_000060.png"));
+  EXPECT_FALSE(fs::exists(dir / "wide"));  // only the cameras asked for
+  r = run_shaker("preview demo --out " + dir.string() + " --camera side:4,1.2:0,1,0");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("expects a point X,Y,Z, found '4,1.2'"), std::string::npos) << r.output;
+  r = run_shaker("preview demo --out " + dir.string() + " --camera side:0,1,0:0,1,0");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("position and target must be finite and distinct"), std::string::npos)
+      << r.output;
+}
+
 TEST(PreviewCommand, UnwritableOutputDirectoryFailsBeforeAnyWork) {
   const fs::path base = scratch("unwritable");
   fs::create_directories(base);
