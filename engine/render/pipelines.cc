@@ -324,6 +324,10 @@ void Pipelines::create_pipelines() {
   shadow.bindings = {vertex_binding, instance_binding};
   shadow.attributes = {pos, rows[0], rows[1], rows[2]};
   shadow.depth_bias = true;
+  // The light's projection keeps y up, so CULL_BACK here drops the faces turned towards the
+  // light: half the shadow pass's rasterising, and the map stores the casters' far sides, which
+  // lit surfaces cannot self-shadow against (the faces it leaves exposed are dark by N.L).
+  shadow.cull = VK_CULL_MODE_BACK_BIT;
   shadow.colour = false;
   shadow.pass = shadow_pass_;
   shadow_ = make_pipeline(d, layout_, shadow);
