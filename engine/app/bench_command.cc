@@ -11,6 +11,7 @@ namespace shaker::app {
 int bench_clip(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_cleanup(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int bench_render(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 
 namespace {
 
@@ -21,6 +22,9 @@ const Benchmark kBenchmarks[] = {
      bench_ik},
     {"cleanup", "shaker bench cleanup — the constraint engine on a 60 s rough-cut, feet planted",
      bench_cleanup},
+    {"render",
+     "shaker bench render [--device NAME] [--frames N] — floor vs full frame at 1280x720, 4x MSAA",
+     bench_render},
 };
 
 }  // namespace

@@ -1,0 +1,181 @@
+#include "render/instances.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "render/font.h"
+#include "skeleton/forward_kinematics.h"
+
+namespace shaker::render {
+
+namespace {
+
+// The instance mapping the unit mesh through diag(scale), then `t`.
+GpuInstance instance(const Transform& t, const Vec3& scale, const Colour& c) {
+  const glm::dmat3 r = glm::mat3_cast(t.rotation);
+  GpuInstance g;
+  for (int row = 0; row < 3; ++row) {
+    g.row[row] = glm::vec4(float(r[0][row] * scale.x), float(r[1][row] * scale.y),
+                           float(r[2][row] * scale.z), float(t.translation[row]));
+  }
+  g.colour = glm::vec4(c, 1.0f);
+  return g;
+}
+
+void add_figure(const Figure& f, FrameInstances& out) {
+  Transform world[kMaxBodyparts];
+  const int n = f.model->bodypart_count();
+  world_transforms(*f.model, f.pose, std::span<Transform>(world, n));
+  for (int i = 0; i < n; ++i) {
+    const Shape& s = f.model->bodypart(i).shape;
+    const Transform at{world[i].apply(s.centre), world[i].rotation};
+    const Vec3 half = 0.5 * s.extent;
+    switch (s.kind) {
+      case ShapeKind::kEllipsoid:
+        out.spheres.push_back(instance(at, half, f.colour));
+        break;
+      case ShapeKind::kBox:
+        out.boxes.push_back(instance(at, half, f.colour));
+        break;
+      case ShapeKind::kCapsule: {
+        const double r = half.x, h = std::max(0.0, half.y - half.x);
+        out.cylinders.push_back(instance(at, Vec3(r, h, r), f.colour));
+        for (double side : {-1.0, 1.0}) {
+          const Transform cap{at.apply(Vec3(0.0, side * h, 0.0)), at.rotation};
+          out.spheres.push_back(instance(cap, Vec3(r), f.colour));
+        }
+        break;
+      }
+    }
+    out.casters.add(at.translation, glm::length(half));
+  }
+}
+
+void add_text(std::vector<GpuGlyph>& out, const std::string& text, float x, float y, float scale,
+              const glm::vec4& colour) {
+  // A one-pixel dark drop shadow keeps the text legible on the floor and on the sky.
+  for (int pass = 0; pass < 2; ++pass) {
+    const float off = pass == 0 ? scale : 0.0f;
+    const glm::vec4 c = pass == 0 ? glm::vec4(0.05f, 0.05f, 0.05f, 1.0f) : colour;
+    for (size_t k = 0; k < text.size(); ++k) {
+      const float gx = x + off + float(k) * kGlyphCellWidth * scale;
+      out.push_back({glm::vec4(gx, y + off, float(glyph_cell(text[k])), scale), c});
+    }
+  }
+}
+
+}  // namespace
+
+FrameInstances build_instances(const DrawList& list) {
+  FrameInstances out;
+  for (const Figure& f : list.actors) add_figure(f, out);
+  for (const Figure& f : list.bodies) add_figure(f, out);
+  for (const StaticBox& b : list.boxes) {
+    out.boxes.push_back(instance({b.centre, b.rotation}, 0.5 * b.extent, b.colour));
+    out.casters.add(b.centre, 0.5 * glm::length(b.extent));
+  }
+  return out;
+}
+
+std::vector<int> sphere_levels(const std::vector<GpuInstance>& spheres, const glm::mat4& view_proj,
+                               double pixels_per_unit) {
+  std::vector<int> out(spheres.size());
+  for (size_t i = 0; i < spheres.size(); ++i) {
+    const GpuInstance& g = spheres[i];
+    double r2 = 0.0;  // the largest semi-axis: the longest column of the 3x3 part
+    for (int c = 0; c < 3; ++c) {
+      const glm::dvec3 col(g.row[0][c], g.row[1][c], g.row[2][c]);
+      r2 = std::max(r2, glm::dot(col, col));
+    }
+    const glm::vec4 centre(g.row[0].w, g.row[1].w, g.row[2].w, 1.0f);
+    const double w = std::max(double((view_proj * centre).w), 1e-3);
+    const double px = std::sqrt(r2) * pixels_per_unit / w;
+    int l = 0;
+    while (l + 1 < kSphereLodCount && px > kSphereLods[l].max_radius_px) ++l;
+    out[i] = l;
+  }
+  return out;
+}
+
+Vec3 light_direction() { return glm::normalize(Vec3(-0.45, 1.0, 0.35)); }
+
+glm::mat4 light_view_proj(const Bounds& casters) {
+  const Vec3 c = casters.empty() ? Vec3(0.0) : casters.centre();
+  const double r = casters.empty() ? 1.0 : std::max(casters.radius(), 0.1);
+  const Vec3 l = light_direction();
+  const Vec3 eye = c + (r + 0.5) * l;
+  // Far enough to reach the floor beneath the casters' sphere along the light.
+  const double far = (r + 0.5) + r + (std::max(c.y, 0.0) + r) / l.y + 1.0;
+  const glm::dmat4 view = glm::lookAtRH(eye, c, Vec3(0.0, 0.0, -1.0));
+  // Fitted to the casters' box as the light sees it rather than to their bounding sphere: a
+  // row of actors fills the map instead of a band across it, so a smaller map does as well.
+  Vec3 lo(1e300), hi(-1e300);
+  for (int i = 0; i < 8 && !casters.empty(); ++i) {
+    const Vec3 corner((i & 1) ? casters.max.x : casters.min.x,
+                      (i & 2) ? casters.max.y : casters.min.y,
+                      (i & 4) ? casters.max.z : casters.min.z);
+    const Vec3 v = Vec3(view * glm::dvec4(corner, 1.0));
+    lo = glm::min(lo, v), hi = glm::max(hi, v);
+  }
+  if (casters.empty()) lo = Vec3(-r), hi = Vec3(r);
+  // Square texels (the depth bias is tuned for them): the larger side for both.
+  const double m = 0.05;  // metres, so the 2x2 filter never reads past the edge
+  const double half = 0.5 * std::max(hi.x - lo.x, hi.y - lo.y) + m;
+  const double cx = 0.5 * (lo.x + hi.x), cy = 0.5 * (lo.y + hi.y);
+  const glm::dmat4 proj = glm::orthoRH_ZO(cx - half, cx + half, cy - half, cy + half, 0.0, far);
+  return glm::mat4(proj * view);
+}
+
+glm::vec4 shadow_footprint(const Bounds& casters) {
+  if (casters.empty()) return glm::vec4(0.0f);
+  const Vec3 l = light_direction();
+  double x0 = casters.min.x, z0 = casters.min.z, x1 = casters.max.x, z1 = casters.max.z;
+  // The box's top corners land furthest from it; the bottom ones (clamped to the floor) nearer.
+  for (double y : {std::max(casters.min.y, 0.0), std::max(casters.max.y, 0.0)}) {
+    for (double x : {casters.min.x, casters.max.x}) {
+      for (double z : {casters.min.z, casters.max.z}) {
+        const double px = x - l.x / l.y * y, pz = z - l.z / l.y * y;
+        x0 = std::min(x0, px), x1 = std::max(x1, px);
+        z0 = std::min(z0, pz), z1 = std::max(z1, pz);
+      }
+    }
+  }
+  const double m = 0.1;  // metres: the 2x2 filter and the depth bias reach a little beyond
+  return glm::vec4(float(x0 - m), float(z0 - m), float(x1 + m), float(z1 + m));
+}
+
+std::string overlay_caption(const DrawList& list) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "frame %d  t=%.3f s", list.frame_number, list.time);
+  return buf;
+}
+
+std::vector<GpuGlyph> build_overlay(const DrawList& list, const CameraView& view, int width,
+                                    int height) {
+  std::vector<GpuGlyph> out;
+  if (!list.overlay) return out;
+  const float scale = float(std::max(1, height / 300));
+  add_text(out, overlay_caption(list), 6.0f * scale, 6.0f * scale, scale, glm::vec4(1.0f));
+  for (size_t i = 0; i < list.notes.size(); ++i) {
+    add_text(out, list.notes[i], 6.0f * scale, (6.0f + (i + 1) * (kGlyphCellHeight + 2)) * scale,
+             scale, glm::vec4(0.95f, 0.95f, 0.80f, 1.0f));
+  }
+  if (!list.show_names) return out;
+  for (const Figure& f : list.actors) {
+    if (f.name.empty()) continue;
+    const Bounds b = figure_bounds(f);
+    double x, y;
+    if (!project(view, Vec3(b.centre().x, b.max.y + 0.08, b.centre().z), width, height, x, y)) {
+      continue;
+    }
+    const float w = float(f.name.size()) * kGlyphCellWidth * scale;
+    add_text(out, f.name, float(std::floor(x - 0.5 * w)),
+             float(std::floor(y)) - kGlyphCellHeight * scale, scale,
+             glm::vec4(f.colour, 1.0f) * 0.5f + glm::vec4(0.5f));
+  }
+  return out;
+}
+
+}  // namespace shaker::render

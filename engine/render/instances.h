@@ -1,0 +1,57 @@
+// The CPU half of a frame: a DrawList turned into GPU instances of the unit meshes (every
+// bodypart's shape placed by forward kinematics), the light's shadow frustum fitted around the
+// shadow casters, and the overlay's characters.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "render/camera.h"
+#include "render/draw_list.h"
+#include "render/gpu_types.h"
+
+namespace shaker::render {
+
+struct FrameInstances {
+  std::vector<GpuInstance> spheres;    // ellipsoids and capsule caps
+  std::vector<GpuInstance> boxes;      // boxes and static boxes
+  std::vector<GpuInstance> cylinders;  // capsule bodies
+  Bounds casters;                      // everything that casts a shadow
+};
+
+FrameInstances build_instances(const DrawList& list);
+
+// Sphere tessellations by projected size (triangles are what lavapipe pays for: spend them where
+// they show). Level l is used up to max_radius_px; its silhouette stays within about a pixel.
+struct SphereLod {
+  int slices, stacks;
+  double max_radius_px;
+};
+inline constexpr SphereLod kSphereLods[] = {
+    {6, 4, 10.0}, {8, 5, 20.0}, {12, 8, 40.0}, {20, 12, 100.0}, {32, 18, 1e30}};
+inline constexpr int kSphereLodCount = 5;
+
+// The level of each sphere instance seen through `view_proj` (perspective or orthographic),
+// where a unit length at clip-space w = 1 covers `pixels_per_unit` pixels.
+std::vector<int> sphere_levels(const std::vector<GpuInstance>& spheres, const glm::mat4& view_proj,
+                               double pixels_per_unit);
+
+// Unit vector towards the directional light: above, in front of the actors and to their right,
+// so shadows fall behind them and towards the default cameras' side.
+Vec3 light_direction();
+
+// Orthographic view-projection of the light covering `casters` (Vulkan clip space).
+glm::mat4 light_view_proj(const Bounds& casters);
+
+// The rectangle of the floor (x0, z0, x1, z1) that shadows of `casters` can fall on: the
+// casters' box and its projection along the light onto y = 0, with a margin for the filter.
+glm::vec4 shadow_footprint(const Bounds& casters);
+
+// The text of the overlay: "frame N  t=S.SSS s" at the top left, and each actor's name centred
+// above it when the list asks for names.
+std::vector<GpuGlyph> build_overlay(const DrawList& list, const CameraView& view, int width,
+                                    int height);
+// The overlay's first line, e.g. "frame 12  t=0.400 s".
+std::string overlay_caption(const DrawList& list);
+
+}  // namespace shaker::render
