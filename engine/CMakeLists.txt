@@ -3,9 +3,10 @@ add_subdirectory(core)
 add_subdirectory(skeleton)
 add_subdirectory(clip)
 add_subdirectory(style)
+add_subdirectory(io)
 
 # Everything the app links: every module library.
 add_library(shaker_engine INTERFACE)
-target_link_libraries(shaker_engine INTERFACE shaker_clip shaker_skeleton shaker_core)
+target_link_libraries(shaker_engine INTERFACE shaker_io shaker_clip shaker_skeleton shaker_core)
 
 add_subdirectory(app)

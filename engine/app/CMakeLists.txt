@@ -1,6 +1,7 @@
 add_executable(shaker
   main.cc commands.cc skeleton_command.cc demo_command.cc
-  bench_command.cc bench_clip.cc)
+  bench_command.cc bench_clip.cc
+  import_bvh_command.cc export_mjcf_command.cc bench_import_bvh.cc)
 target_include_directories(shaker PRIVATE ${PROJECT_SOURCE_DIR}/engine)
 target_compile_definitions(shaker PRIVATE SHAKER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(shaker PRIVATE shaker_engine)

@@ -8,6 +8,7 @@
 namespace shaker::app {
 
 // One declaration and one table row per benchmark.
+int bench_import_bvh(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_clip(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 
 namespace {
@@ -15,6 +16,9 @@ namespace {
 const Benchmark kBenchmarks[] = {
     {"clip", "shaker bench clip — full-pose evaluation of a 10-operator clip expression",
      bench_clip},
+    {"import-bvh",
+     "shaker bench import-bvh FILE — parse + retarget + resample (to 30 fps) of one BVH file",
+     bench_import_bvh},
 };
 
 }  // namespace

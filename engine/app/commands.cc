@@ -8,6 +8,8 @@ namespace shaker::app {
 // One declaration and one table row per command; each lives in its own file.
 int run_skeleton(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int run_demo(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int run_import_bvh(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int run_export_mjcf(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int run_bench(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 
 namespace {
@@ -23,6 +25,21 @@ const Command kCommands[] = {
      "at 30 fps\n"
      "and prints a summary of the motion (the main job until scenes land).\n",
      run_demo},
+    {"import-bvh", "retarget a BVH motion capture file onto the humanoid",
+     "usage: shaker import-bvh FILE [--map MAP] [--fps N] [--source-fps N] [--clean] [--out OUT]\n\n"
+     "Reads a BVH file, recognises its joint naming (cgspeed MotionBuilder or 3dsMax, raw CMU\n"
+     "ASF, Daz/Poser, or shaker's own; --map FILE gives a map for any other skeleton), retargets\n"
+     "it onto the canonical humanoid (rest-pose alignment, leg-length scale, joint limits) and\n"
+     "annotates its footsteps. --fps N resamples the result to N fps; --source-fps N overrides\n"
+     "a wrong Frame Time in the header. --out X.bvh writes a BVH of the humanoid's hierarchy,\n"
+     "--out X.style style-file sampled frames with the footsteps. Prints a report.\n",
+     run_import_bvh},
+    {"export-mjcf", "write a character model as MuJoCo MJCF",
+     "usage: shaker export-mjcf [CHARACTER] --out FILE\n\n"
+     "Writes the character (default: the canonical humanoid; or a character table .tsv in\n"
+     "the humanoid.tsv layout) as MuJoCo XML: a free root, ball joints, hinges with limits,\n"
+     "masses and inertias.\n",
+     run_export_mjcf},
     {"bench", "run a benchmark and print its figures (shaker bench WHAT)",
      "usage: shaker bench WHAT [ARGS...]\n\nRuns one benchmark and prints its figures; run without "
      "WHAT for the list.\n",

@@ -1,0 +1,43 @@
+#include <chrono>
+#include <fstream>
+#include <ostream>
+#include <span>
+#include <sstream>
+#include <string>
+
+#include "core/error.h"
+#include "io/import_bvh.h"
+#include "skeleton/humanoid.h"
+
+namespace shaker::app {
+
+// Parse + retarget + resample of one file, from text in memory (the disk read is not timed);
+// the best of several runs, so a busy machine shows its real speed.
+int bench_import_bvh(std::span<const std::string> args, std::ostream& out, std::ostream&) {
+  if (args.size() != 1) throw Error("usage: shaker bench import-bvh FILE");
+  std::ifstream in(args[0], std::ios::binary);
+  if (!in) throw Error("cannot open BVH file '" + args[0] + "'");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  const CharacterModel& h = humanoid();
+  ImportOptions opt;
+  opt.fps = 30.0;
+  opt.footsteps = false;
+  double best = 1e300;
+  int frames = 0;
+  for (int run = 0; run < 5; ++run) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const BvhMotion m = parse_bvh(text, args[0]);
+    const ImportedMotion r = import_bvh(m, h, opt);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    best = std::min(best, ms);
+    frames = m.frame_count;
+    if (r.frames.frame_count < 1) throw Error("import produced no frames");
+  }
+  out << "import-bvh: frames=" << frames << " ms=" << best << "\n";
+  return 0;
+}
+
+}  // namespace shaker::app

@@ -1,0 +1,110 @@
+#include <cstdio>
+#include <ostream>
+#include <span>
+#include <string>
+
+#include "core/error.h"
+#include "io/bvh_writer.h"
+#include "io/import_bvh.h"
+#include "skeleton/humanoid.h"
+
+namespace shaker::app {
+
+namespace {
+
+double parse_positive(const std::string& option, const std::string& value) {
+  size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != value.size() || !(v > 0.0) || v > 10000.0)
+    throw Error(option + " expects a frame rate in fps (0 < N <= 10000), got '" + value + "'");
+  return v;
+}
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+std::string fixed(double v, int digits) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+void print_report(std::ostream& out, const std::string& file, const ImportedMotion& m,
+                  const CharacterModel& h) {
+  const RetargetReport& r = m.report;
+  out << "import-bvh: " << file << "\n";
+  out << "  joint map: " << r.map_name << (m.map_recognised ? " (recognised)" : " (map file)")
+      << "\n";
+  out << "  source: " << r.source_frames << " frames at " << fixed(r.source_fps, 3) << " fps"
+      << (r.dropped_first_frame ? ", synthetic T-pose frame 0 dropped" : "") << "\n";
+  out << "  scale: " << fixed(r.metres_per_unit, 5) << " m per unit (leg lengths); floor at "
+      << fixed(r.floor_height, 4) << " m moved to y = 0\n";
+  out << "  output: " << m.frames.frame_count << " frames at " << fixed(m.frames.fps, 3)
+      << " fps\n";
+  out << "  clamped to joint limits: " << r.clamped_joint_frames << " joint-frames, max "
+      << fixed(r.max_clamp_degrees, 2) << " deg\n";
+  for (int b = 0; b < h.bodypart_count(); ++b) {
+    const ClampStats& c = r.clamping[b];
+    if (c.frames == 0) continue;
+    out << "    " << h.bodypart(b).name << ": " << c.frames << " frames, max "
+        << fixed(c.max_degrees, 2) << " deg\n";
+  }
+  out << "  footsteps: " << m.footsteps.size() << "\n";
+  for (const std::string& w : r.warnings) out << "  warning: " << w << "\n";
+}
+
+}  // namespace
+
+int run_import_bvh(std::span<const std::string> args, std::ostream& out, std::ostream&) {
+  std::string file, outfile;
+  ImportOptions opt;
+  bool clean = false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw Error("option " + a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--map") {
+      opt.map_file = value();
+    } else if (a == "--fps") {
+      opt.fps = parse_positive(a, value());
+    } else if (a == "--source-fps") {
+      opt.source_fps = parse_positive(a, value());
+    } else if (a == "--out") {
+      outfile = value();
+    } else if (a == "--clean") {
+      clean = true;
+    } else if (!a.empty() && a[0] == '-') {
+      throw Error("unknown option '" + a + "'" +
+                  did_you_mean(a, {"--map", "--fps", "--source-fps", "--out", "--clean"}));
+    } else if (file.empty()) {
+      file = a;
+    } else {
+      throw Error("unexpected argument '" + a + "' (one BVH file at a time)");
+    }
+  }
+  if (file.empty()) throw Error("usage: shaker import-bvh FILE [--map MAP] [--fps N] [--out OUT]");
+  if (clean)
+    throw Error(
+        "--clean pins the detected plants through the constraint engine of the ik module, "
+        "which is not in this build yet; run without --clean");
+  if (!outfile.empty() && !ends_with(outfile, ".bvh") && !ends_with(outfile, ".style"))
+    throw Error("--out must end in .bvh or .style, got '" + outfile + "'");
+  const CharacterModel& h = humanoid();
+  const ImportedMotion m = import_bvh(read_bvh_file(file), h, opt);
+  if (ends_with(outfile, ".style"))
+    throw Error("writing .style files needs the style module's writer, not in this build yet");
+  if (!outfile.empty()) write_bvh_file(outfile, format_bvh(h, m.frames));
+  print_report(out, file, m, h);
+  if (!outfile.empty()) out << "  wrote " << outfile << "\n";
+  return 0;
+}
+
+}  // namespace shaker::app

@@ -1,0 +1,120 @@
+#include "io/bvh_writer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "clip/recorder.h"
+#include "core/error.h"
+
+namespace shaker {
+
+namespace {
+
+void number(std::string& s, double v) {
+  char buf[40];
+  if (std::abs(v) < 5e-7) v = 0.0;  // no "-0.000000"
+  std::snprintf(buf, sizeof buf, "%.6f", v);
+  s += buf;
+}
+
+void vec(std::string& s, const Vec3& v) {
+  for (int k = 0; k < 3; ++k) {
+    s += ' ';
+    number(s, v[k]);
+  }
+}
+
+void joint(std::string& s, const CharacterModel& m, int b, int depth) {
+  const std::string indent(depth, '\t');
+  const Bodypart& p = m.bodypart(b);
+  if (b == 0) {
+    s += "ROOT " + p.name + "\n{\n\tOFFSET 0.000000 0.000000 0.000000\n";
+    s += "\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n";
+  } else {
+    s += indent + "JOINT " + p.name + "\n" + indent + "{\n" + indent + "\tOFFSET";
+    vec(s, p.offset);
+    s += "\n" + indent + "\tCHANNELS 3 Zrotation Xrotation Yrotation\n";
+  }
+  bool leaf = true;
+  for (int c = b + 1; c < m.bodypart_count(); ++c) {
+    if (m.bodypart(c).parent != b) continue;
+    leaf = false;
+    joint(s, m, c, depth + 1);
+  }
+  if (leaf) {
+    // The retargeter reads a leaf's direction from its End Site; the solid's centre is the
+    // direction our own importer uses for leaves, so a round trip needs no alignment.
+    const Vec3 end = glm::length(p.shape.centre) > 1e-9 ? p.shape.centre : Vec3(0, 0.1, 0);
+    s += indent + "\tEnd Site\n" + indent + "\t{\n" + indent + "\t\tOFFSET";
+    vec(s, end);
+    s += "\n" + indent + "\t}\n";
+  }
+  s += indent + "}\n";
+}
+
+}  // namespace
+
+Vec3 euler_zxy(const Quat& q) {
+  const Mat3 r = glm::mat3_cast(glm::normalize(q));
+  auto at = [&](int row, int col) { return r[col][row]; };  // GLM is column-major
+  const double sx = std::clamp(at(2, 1), -1.0, 1.0);
+  const double x = std::asin(sx);
+  if (std::abs(sx) < 1.0 - 1e-12) {
+    return Vec3(x, std::atan2(-at(2, 0), at(2, 2)), std::atan2(-at(0, 1), at(1, 1)));
+  }
+  // Gimbal lock (x = +-90 degrees): only z + y or z - y is defined; put it all in z.
+  return Vec3(x, 0.0, std::atan2(at(1, 0), at(0, 0)));
+}
+
+std::string format_bvh(const CharacterModel& m, const SampledFrames& frames) {
+  const int n = m.bodypart_count();
+  if (frames.frame_count < 1 || int(frames.rotations.size()) != frames.frame_count * n ||
+      int(frames.root.size()) != frames.frame_count)
+    throw Error("BVH export: the frames do not match character '" + m.class_name() + "'");
+  std::string s = "HIERARCHY\n";
+  joint(s, m, 0, 0);
+  s += "MOTION\nFrames: " + std::to_string(frames.frame_count) + "\nFrame Time: ";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.9g", 1.0 / frames.fps);
+  s += buf;
+  s += "\n";
+  s.reserve(s.size() + size_t(frames.frame_count) * (n * 3 + 3) * 12);
+  for (int f = 0; f < frames.frame_count; ++f) {
+    const Vec3& root = frames.root[f];
+    number(s, root.x);
+    for (int k = 1; k < 3; ++k) {
+      s += ' ';
+      number(s, root[k]);
+    }
+    for (int b = 0; b < n; ++b) {
+      const Vec3 e = euler_zxy(quat_exp(frames.rotations[size_t(f) * n + b])) * kRadToDeg;
+      for (const double v : {e.z, e.x, e.y}) {
+        s += ' ';
+        number(s, v);
+      }
+    }
+    s += '\n';
+  }
+  return s;
+}
+
+std::string format_bvh(const Clip& clip, double fps) {
+  const TimeInterval span = clip.interval();
+  if (!(fps > 0.0) || !std::isfinite(span.duration()))
+    throw Error("BVH export needs a positive frame rate and a finite clip");
+  const int count = int(std::floor(span.duration() * fps + 1e-9)) + 1;
+  FrameRecorder rec(clip.model(), fps, span.start, count, clip.model().all_groups());
+  rec.record_clip(clip);
+  return format_bvh(clip.model(), rec.finish()->frames());
+}
+
+void write_bvh_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw Error("cannot write '" + path + "'");
+  out << text;
+  if (!out) throw Error("error writing '" + path + "'");
+}
+
+}  // namespace shaker

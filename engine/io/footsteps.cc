@@ -1,0 +1,116 @@
+#include "io/footsteps.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "skeleton/forward_kinematics.h"
+
+namespace shaker {
+
+std::vector<char> point_contacts(std::span<const Vec3> p, double fps, double floor,
+                                 const FootstepCriteria& c) {
+  const int n = int(p.size());
+  std::vector<char> out(n, 0);
+  for (int i = 0; i < n; ++i) {
+    const int a = std::max(0, i - 1), b = std::min(n - 1, i + 1);
+    const double speed = b > a ? glm::length(p[b] - p[a]) * fps / (b - a) : 0.0;
+    out[i] = p[i].y - floor <= c.max_height && speed < c.max_speed;
+  }
+  return out;
+}
+
+std::vector<Footstep> detect_footsteps(const std::array<std::vector<Vec3>, 2>& heel,
+                                       const std::array<std::vector<Vec3>, 2>& ball,
+                                       const std::array<double, 2>& heel_floor,
+                                       const std::array<double, 2>& ball_floor, double fps,
+                                       double start, const FootstepCriteria& c) {
+  std::vector<Footstep> steps;
+  for (int foot = 0; foot < 2; ++foot) {
+    const std::vector<char> h = point_contacts(heel[foot], fps, heel_floor[foot], c);
+    const std::vector<char> b = point_contacts(ball[foot], fps, ball_floor[foot], c);
+    const int n = int(std::min(h.size(), b.size()));
+    for (int i = 0; i < n;) {
+      if (!h[i] && !b[i]) {
+        ++i;
+        continue;
+      }
+      int j = i;
+      while (j + 1 < n && (h[j + 1] || b[j + 1])) ++j;
+      if ((j - i + 1) / fps >= c.min_duration) {
+        Footstep s{foot, i, j, 0, 0, 0};
+        int hs = i, ts = i;
+        while (hs <= j && !h[hs]) ++hs;
+        while (ts <= j && !b[ts]) ++ts;
+        s.heel_strike = start + (hs > j ? i : hs) / fps;
+        s.toe_strike = start + (ts > j ? i : ts) / fps;
+        s.lift_off = start + j / fps;
+        steps.push_back(s);
+      }
+      i = j + 1;
+    }
+  }
+  std::sort(steps.begin(), steps.end(), [](const Footstep& a, const Footstep& b) {
+    return a.first_frame != b.first_frame ? a.first_frame < b.first_frame : a.foot < b.foot;
+  });
+  return steps;
+}
+
+std::vector<Footstep> detect_footsteps(const CharacterModel& model, const SampledFrames& frames,
+                                       const FootstepCriteria& c) {
+  const char* const kSide[2] = {"L_Foot", "R_Foot"};
+  std::array<std::vector<Vec3>, 2> heel, ball;
+  const SampledPrimitive clip(model, frames);
+  Pose pose;
+  for (int f = 0; f < frames.frame_count; ++f) {
+    clip.pose(clip.frame_time(f), pose);
+    for (int s = 0; s < 2; ++s) {
+      heel[s].push_back(handle_position(model, pose, model.handle(std::string(kSide[s]) + ".heel")));
+      ball[s].push_back(handle_position(model, pose, model.handle(std::string(kSide[s]) + ".ball")));
+    }
+  }
+  return detect_footsteps(heel, ball, {0.0, 0.0}, {0.0, 0.0}, frames.fps, frames.start, c);
+}
+
+std::vector<char> planted_frames(const std::vector<Footstep>& steps, int foot, int frame_count) {
+  std::vector<char> out(frame_count, 0);
+  for (const Footstep& s : steps) {
+    if (s.foot != foot) continue;
+    for (int f = std::max(0, s.first_frame); f <= s.last_frame && f < frame_count; ++f) out[f] = 1;
+  }
+  return out;
+}
+
+double lowest_point(const Bodypart& part, const Transform& world) {
+  const Shape& s = part.shape;
+  const Vec3 centre = world.apply(s.centre);
+  const Mat3 r = glm::mat3_cast(world.rotation);
+  const Vec3 half = 0.5 * s.extent;
+  double reach = 0.0;  // how far the solid extends below its centre
+  for (int k = 0; k < 3; ++k) {
+    const double ry = r[k][1];  // world y of local axis k (column k)
+    if (s.kind == ShapeKind::kBox) {
+      reach += std::abs(ry) * half[k];
+    } else {
+      reach += ry * ry * half[k] * half[k];
+    }
+  }
+  if (s.kind != ShapeKind::kBox) reach = std::sqrt(reach);
+  return centre.y - reach;
+}
+
+double foot_lowest_point(const CharacterModel& model, std::span<const Transform> world, int foot) {
+  const std::string side = foot == 0 ? "L_" : "R_";
+  const int f = model.bodypart_index(side + "Foot"), t = model.bodypart_index(side + "Toes");
+  return std::min(lowest_point(model.bodypart(f), world[f]),
+                  lowest_point(model.bodypart(t), world[t]));
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) throw Error("percentile of no values");
+  std::sort(v.begin(), v.end());
+  const size_t i = std::min(v.size() - 1, size_t(p * double(v.size() - 1) + 0.5));
+  return v[i];
+}
+
+}  // namespace shaker

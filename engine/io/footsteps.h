@@ -1,0 +1,58 @@
+// Automatic footstep annotation: a foot is planted where its ball or heel is within 3 cm of the
+// floor and moving slower than 0.2 m/s; each planted interval gives a heel-strike, a toe-strike
+// and a lift-off time, the footsteps of a style's base motion (thesis 5.1.3).
+#pragma once
+
+#include <array>
+#include <span>
+#include <vector>
+
+#include "clip/sampled_primitive.h"
+#include "skeleton/character_model.h"
+
+namespace shaker {
+
+struct FootstepCriteria {
+  double max_height = 0.03;    // metres above the floor
+  double max_speed = 0.2;      // m/s
+  double min_duration = 0.05;  // shorter plants are noise, seconds
+};
+
+struct Footstep {
+  int foot = 0;  // 0 left, 1 right
+  int first_frame = 0, last_frame = 0;
+  double heel_strike = 0.0;  // first frame the heel touches (the plant's start if it never does)
+  double toe_strike = 0.0;   // first frame the ball touches (likewise)
+  double lift_off = 0.0;     // last planted frame
+};
+
+// Per frame: is the point within max_height of `floor` and slower than max_speed (central
+// differences, one-sided at the ends)?
+std::vector<char> point_contacts(std::span<const Vec3> p, double fps, double floor,
+                                 const FootstepCriteria& c = {});
+
+// Footsteps from heel and ball trajectories of both feet ([0] left, [1] right) with each point's
+// floor height; times are start + frame / fps. Sorted by time, then foot.
+std::vector<Footstep> detect_footsteps(const std::array<std::vector<Vec3>, 2>& heel,
+                                       const std::array<std::vector<Vec3>, 2>& ball,
+                                       const std::array<double, 2>& heel_floor,
+                                       const std::array<double, 2>& ball_floor, double fps,
+                                       double start, const FootstepCriteria& c = {});
+
+// The footsteps of frames of a model with "L_Foot.heel", "L_Foot.ball" (and R_) handles, the
+// floor at y = 0.
+std::vector<Footstep> detect_footsteps(const CharacterModel& model, const SampledFrames& frames,
+                                       const FootstepCriteria& c = {});
+
+// Per-frame planted flags of one foot from its footsteps.
+std::vector<char> planted_frames(const std::vector<Footstep>& steps, int foot, int frame_count);
+
+// The lowest world y of a bodypart's solid (box corners, or the ellipsoid's exact lowest point).
+double lowest_point(const Bodypart& part, const Transform& world);
+// The lowest y of the foot and toes solids of one side (0 left, 1 right) of the humanoid.
+double foot_lowest_point(const CharacterModel& model, std::span<const Transform> world, int foot);
+
+// A low percentile (0..1) of the values, by sorting a copy (deterministic).
+double percentile(std::vector<double> values, double p);
+
+}  // namespace shaker

@@ -1,0 +1,46 @@
+#include "io/import_bvh.h"
+
+#include <cmath>
+
+#include "io/resample.h"
+
+namespace shaker {
+
+ImportedMotion import_bvh(const BvhMotion& motion, const CharacterModel& target,
+                          const ImportOptions& options) {
+  ImportedMotion out;
+  const JointMap map = options.map_file.empty() ? recognise_joint_map(motion)
+                                                : read_joint_map_file(options.map_file);
+  out.map_recognised = options.map_file.empty();
+  RetargetOptions ro;
+  ro.source_fps = options.source_fps;
+  Retargeted r = retarget(motion, bind_joint_map(map, motion, target), target, ro);
+  out.report = std::move(r.report);
+  // amc2bvh writes 30 fps unless told otherwise, while CMU captured at 120 (16_01.bvh).
+  if (options.source_fps <= 0.0 && std::abs(motion.frame_time - 0.033333) < 1e-6)
+    out.report.warnings.push_back(
+        "Frame Time 0.033333 is amc2bvh's default; CMU captures run at 120 fps "
+        "(--source-fps 120 if this is one)");
+  if (options.fps > 0.0 && std::abs(options.fps - r.frames.fps) > 1e-9) {
+    out.frames = resample(target, r.frames, options.fps);
+  } else {
+    out.frames = std::move(r.frames);
+  }
+  if (options.footsteps) {
+    out.footsteps = detect_footsteps(target, out.frames);
+    // The source's points have their own contact heights: each one's low percentile.
+    std::array<double, 2> heel_floor{}, ball_floor{};
+    for (int s = 0; s < 2; ++s) {
+      std::vector<double> h, b;
+      for (const Vec3& p : r.source_heel[s]) h.push_back(p.y);
+      for (const Vec3& p : r.source_ball[s]) b.push_back(p.y);
+      heel_floor[s] = percentile(h, 0.05);
+      ball_floor[s] = percentile(b, 0.05);
+    }
+    out.source_footsteps = detect_footsteps(r.source_heel, r.source_ball, heel_floor, ball_floor,
+                                            out.report.source_fps, 0.0);
+  }
+  return out;
+}
+
+}  // namespace shaker

@@ -1,0 +1,56 @@
+// Retargeting a BVH motion onto a character model (the canonical humanoid): rest-pose
+// alignment, scaling by the ratio of leg lengths, joint-map folding, conversion into each target
+// joint's native DOFs with clamping to its limits, root translation in metres in our axes, the
+// floor put at y = 0, and the cgspeed conversion's synthetic T-pose first frame dropped.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "clip/sampled_primitive.h"
+#include "io/bvh.h"
+#include "io/joint_map.h"
+
+namespace shaker {
+
+struct RetargetOptions {
+  double source_fps = 0.0;  // > 0 overrides the header's Frame Time
+};
+
+// How much one bodypart had to be clamped to its joint limits.
+struct ClampStats {
+  int frames = 0;          // frames in which the limits moved the rotation
+  double max_degrees = 0;  // the largest such move
+};
+
+struct RetargetReport {
+  std::string map_name;
+  double metres_per_unit = 0.0;  // the leg-length scale
+  double source_fps = 0.0;
+  int source_frames = 0;        // frames in the file
+  bool dropped_first_frame = false;
+  double floor_height = 0.0;  // source floor in our metres, subtracted from the root
+  std::vector<ClampStats> clamping;  // per target bodypart
+  int clamped_joint_frames = 0;      // sum over bodyparts
+  double max_clamp_degrees = 0.0;
+  std::vector<std::string> warnings;
+};
+
+struct Retargeted {
+  SampledFrames frames;  // at the source frame rate, every group defined
+  // The source's own foot points (ankle as heel, toe joint as ball), metres in our axes, per
+  // frame, [0] left and [1] right: where the source's feet were planted.
+  std::array<std::vector<Vec3>, 2> source_heel, source_ball;
+  RetargetReport report;
+};
+
+// True when frame 0 is the synthetic T-pose the cgspeed converter adds: whole-degree rotations,
+// a zero root rotation and the root exactly where frame 1 has it.
+bool has_synthetic_first_frame(const BvhMotion& motion);
+
+// Requires the target's "L_Foot"/"R_Foot" bodyparts and the map bound to `target`.
+Retargeted retarget(const BvhMotion& motion, const BoundJointMap& map,
+                    const CharacterModel& target, const RetargetOptions& options = {});
+
+}  // namespace shaker
