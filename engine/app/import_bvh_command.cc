@@ -45,6 +45,7 @@ void print_report(std::ostream& out, const std::string& file, const ImportedMoti
       << (r.dropped_first_frame ? ", synthetic T-pose frame 0 dropped" : "") << "\n";
   out << "  scale: " << fixed(r.metres_per_unit, 5) << " m per unit (leg lengths); floor at "
       << fixed(r.floor_height, 4) << " m moved to y = 0\n";
+  out << "  floor tilt levelled: " << fixed(r.floor_tilt_degrees, 2) << " deg\n";
   out << "  output: " << m.frames.frame_count << " frames at " << fixed(m.frames.fps, 3)
       << " fps\n";
   out << "  clamped to joint limits: " << r.clamped_joint_frames << " joint-frames, max "

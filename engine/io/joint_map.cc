@@ -18,21 +18,25 @@ const char* const kParts[] = {"Waist",      "Abdomen",   "Chest",     "Neck",   
                               "R_Toes"};
 constexpr int kPartCount = sizeof(kParts) / sizeof(kParts[0]);
 
+// The forearm's twist lives in the CMU wrist joint (ASF lwrist = cgspeed LeftHand, a zero-length
+// bone at the forearm's end), so our forearm (bend + twist) follows the wrist joint and our hand
+// the joint after it (ASF lhand = cgspeed LeftFingerBase); the elbow's rotation reaches the
+// forearm through the chain.
 // The spine's lowest zero-length joint (LowerBack, lowerback) and the hip joints (LHipJoint) are
 // left out: they are folded into the mapped joints above them.
 const char* const kMotionBuilder[kPartCount] = {
     "Hips",         "Spine",    "Spine1",      "Neck",      "Head",        "LeftShoulder",
-    "LeftArm",      "LeftForeArm", "LeftHand", "RightShoulder", "RightArm", "RightForeArm",
-    "RightHand",    "LeftUpLeg", "LeftLeg",    "LeftFoot",  "LeftToeBase", "RightUpLeg",
+    "LeftArm",      "LeftHand", "LeftFingerBase", "RightShoulder", "RightArm", "RightHand",
+    "RightFingerBase",    "LeftUpLeg", "LeftLeg",    "LeftFoot",  "LeftToeBase", "RightUpLeg",
     "RightLeg",     "RightFoot", "RightToeBase"};
 const char* const k3dsMax[kPartCount] = {
     "Hips",      "Chest",         "Chest2",       "lowerneck",  "Head",       "LeftCollar",
-    "LeftShoulder", "LeftElbow",  "LeftWrist",    "RightCollar", "RightShoulder", "RightElbow",
-    "RightWrist", "LeftHip",      "LeftKnee",     "LeftAnkle",  "LeftToe",    "RightHip",
+    "LeftShoulder", "LeftWrist",  "lhand",    "RightCollar", "RightShoulder", "RightWrist",
+    "rhand", "LeftHip",      "LeftKnee",     "LeftAnkle",  "LeftToe",    "RightHip",
     "RightKnee", "RightAnkle",    "RightToe"};
 const char* const kAsf[kPartCount] = {
     "hip",     "upperback", "thorax",  "lowerneck", "head",   "lclavicle", "lhumerus",
-    "lradius", "lwrist",    "rclavicle", "rhumerus", "rradius", "rwrist",  "lfemur",
+    "lwrist", "lhand",    "rclavicle", "rhumerus", "rwrist", "rhand",  "lfemur",
     "ltibia",  "lfoot",     "ltoes",   "rfemur",    "rtibia", "rfoot",    "rtoes"};
 // The Daz/Poser skeleton has no toe joints; the buttocks fold into the pelvis.
 const char* const kDaz[kPartCount] = {

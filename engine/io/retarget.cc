@@ -49,6 +49,8 @@ Vec3 descendant_direction(const BvhMotion& m, const std::vector<Vec3>& rest, int
   return Vec3(0.0);
 }
 
+int part_parent(const CharacterModel& t, int b) { return t.bodypart(b).parent; }
+
 // A[b]: rotates bodypart b's rest direction (ours) onto its source segment's rest direction, so
 // that W_b = G_source * A_b points our segment where the source's points (its rest is the
 // zero-rotation pose of its offsets, a T-pose for the CMU skeletons).
@@ -59,7 +61,10 @@ std::vector<Quat> rest_alignment(const BvhMotion& m, const BoundJointMap& map,
   std::vector<Quat> align(n, identity_quat());
   for (int b = 1; b < n; ++b) {
     const int s = map.source[b];
-    if (s < 0) continue;
+    if (s < 0) {
+      align[b] = align[part_parent(target, b)];
+      continue;
+    }
     int child = -1, mapped_child = -1;
     for (int c = b + 1; c < n; ++c) {
       if (target.bodypart(c).parent != b) continue;
@@ -68,10 +73,24 @@ std::vector<Quat> rest_alignment(const BvhMotion& m, const BoundJointMap& map,
     }
     if (mapped_child >= 0) child = mapped_child;
     Vec3 ours = child >= 0 ? target.bodypart(child).offset : target.bodypart(b).shape.centre;
-    Vec3 theirs = mapped_child >= 0 ? rest[map.source[mapped_child]] - rest[s]
-                                    : descendant_direction(m, rest, s);
+    Vec3 theirs(0.0);
+    if (mapped_child >= 0) {
+      // From the source joint, or from its nearest ancestor away from it when the joint is a
+      // zero-length bone at the segment's far end (the CMU wrist driving our forearm).
+      const Vec3 end = rest[map.source[mapped_child]];
+      for (int a = s; a >= 0 && glm::length(theirs) < 1e-9; a = m.joints[a].parent)
+        theirs = end - rest[a];
+    } else {
+      theirs = descendant_direction(m, rest, s);
+    }
+    // Start from the parent's alignment and add the smallest turn that points our segment
+    // along theirs: a twist or roll the rest poses share stays (the CMU zero pose rolls the
+    // whole leg, foot included, 20 degrees outwards; the foot's own direction cannot show it).
+    const Quat base = align[part_parent(target, b)];
+    align[b] = base;
     if (glm::length(ours) < 1e-9 || glm::length(theirs) < 1e-9) continue;
-    align[b] = rotation_between(glm::normalize(ours), glm::normalize(theirs));
+    align[b] =
+        glm::normalize(rotation_between(glm::normalize(base * ours), glm::normalize(theirs)) * base);
   }
   return align;
 }
@@ -97,6 +116,97 @@ double target_leg_length(const CharacterModel& t) {
            glm::length(t.bodypart(t.bodypart_index(s + "Foot")).offset);
   }
   return 0.5 * sum;
+}
+
+// The floor of the capture: CMU's is often tilted against the file's Y axis (the stance feet of
+// 07_01.bvh climb 6 cm over a 3.7 m walk). A plane y = a + b x + c z is fitted to the lowest foot
+// points of the frames where a foot is slow (least squares, twice, the second time without the
+// points more than 2 cm off the first plane); the motion is rotated so the plane is level and
+// shifted so it is y = 0.
+void level_floor(const CharacterModel& target, Retargeted& r) {
+  SampledFrames& sf = r.frames;
+  const int n = target.bodypart_count(), frames = sf.frame_count;
+  auto collect = [&](std::vector<Vec3>& contacts, std::vector<double>& lows) {
+    contacts.clear();
+    lows.assign(frames, 0.0);
+    const SampledPrimitive clip(target, sf);
+    Pose pose;
+    std::vector<Transform> world(n);
+    std::array<std::vector<Vec3>, 2> foot;
+    for (int f = 0; f < frames; ++f) {
+      clip.pose(clip.frame_time(f), pose);
+      world_transforms(target, pose, world);
+      double low = 1e300;
+      for (int s = 0; s < 2; ++s) {
+        const int fb = target.bodypart_index(s == 0 ? "L_Foot" : "R_Foot");
+        const double y = foot_lowest_point(target, world, s);
+        foot[s].push_back(Vec3(world[fb].translation.x, y, world[fb].translation.z));
+        low = std::min(low, y);
+      }
+      lows[f] = low;
+    }
+    for (int s = 0; s < 2; ++s) {
+      for (int f = 0; f < frames; ++f) {
+        const int a = std::max(0, f - 1), b = std::min(frames - 1, f + 1);
+        const Vec3 d = foot[s][b] - foot[s][a];
+        const double speed = b > a ? std::hypot(d.x, d.z) * sf.fps / (b - a) : 0.0;
+        if (speed < 0.2) contacts.push_back(foot[s][f]);
+      }
+    }
+  };
+  std::vector<Vec3> contacts;
+  std::vector<double> lows;
+  collect(contacts, lows);
+  double xmin = 1e300, xmax = -1e300, zmin = 1e300, zmax = -1e300;
+  for (const Vec3& c : contacts) {
+    xmin = std::min(xmin, c.x), xmax = std::max(xmax, c.x);
+    zmin = std::min(zmin, c.z), zmax = std::max(zmax, c.z);
+  }
+  Vec3 plane(0.0);  // a, b, c
+  const bool spread = contacts.size() >= 20 && std::max(xmax - xmin, zmax - zmin) > 1.0;
+  if (spread) {
+    std::vector<char> keep(contacts.size(), 1);
+    for (int pass = 0; pass < 2; ++pass) {
+      Mat3 ata(0.0);
+      Vec3 atb(0.0);
+      for (size_t i = 0; i < contacts.size(); ++i) {
+        if (!keep[i]) continue;
+        const Vec3 row(1.0, contacts[i].x, contacts[i].z);
+        ata += glm::outerProduct(row, row);
+        atb += row * contacts[i].y;
+      }
+      if (std::abs(glm::determinant(ata)) < 1e-9) break;
+      plane = glm::inverse(ata) * atb;
+      for (size_t i = 0; i < contacts.size(); ++i)
+        keep[i] = std::abs(contacts[i].y - (plane.x + plane.y * contacts[i].x +
+                                            plane.z * contacts[i].z)) < 0.02;
+    }
+    // A capture floor is level to a few degrees; a steeper fit means the points were not floor.
+    if (std::hypot(plane.y, plane.z) > 0.1) plane = Vec3(0.0);
+  }
+  if (plane.y != 0.0 || plane.z != 0.0) {
+    const Quat level = rotation_between(glm::normalize(Vec3(-plane.y, 1.0, -plane.z)),
+                                        Vec3(0, 1, 0));
+    for (int f = 0; f < frames; ++f) {
+      sf.root[f] = level * sf.root[f];
+      Vec3& r0 = sf.rotations[size_t(f) * n];
+      r0 = quat_log(level * quat_exp(r0));
+    }
+    for (int s = 0; s < 2; ++s) {
+      for (Vec3& p : r.source_heel[s]) p = level * p;
+      for (Vec3& p : r.source_ball[s]) p = level * p;
+    }
+    collect(contacts, lows);
+  }
+  r.report.floor_tilt_degrees =
+      std::atan(std::hypot(plane.y, plane.z)) * kRadToDeg;
+  // The floor height: the median lowest point of the slow feet (a foot at rest stands on the
+  // floor), or with no slow foot at all a low percentile of every frame's lowest point.
+  std::vector<double> contact_y;
+  for (const Vec3& c : contacts) contact_y.push_back(c.y);
+  r.report.floor_height =
+      contact_y.size() >= 10 ? percentile(contact_y, 0.5) : percentile(lows, 0.05);
+  for (Vec3& p : sf.root) p.y -= r.report.floor_height;
 }
 
 bool is_whole(double v) { return v == std::floor(v); }
@@ -222,21 +332,7 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
     rep.max_clamp_degrees = std::max(rep.max_clamp_degrees, cs.max_degrees);
   }
 
-  // The floor: where the feet are lowest in most frames (a low percentile, robust to a foot
-  // that sinks in a frame or two and to flight phases), moved to y = 0.
-  std::vector<double> lows(frames);
-  {
-    const SampledPrimitive clip(target, sf);
-    Pose pose;
-    std::vector<Transform> world(n);
-    for (int f = 0; f < frames; ++f) {
-      clip.pose(clip.frame_time(f), pose);
-      world_transforms(target, pose, world);
-      lows[f] = std::min(foot_lowest_point(target, world, 0), foot_lowest_point(target, world, 1));
-    }
-  }
-  rep.floor_height = percentile(lows, 0.05);
-  for (Vec3& r : sf.root) r.y -= rep.floor_height;
+  level_floor(target, out);
   return out;
 }
 

@@ -31,6 +31,7 @@ struct RetargetReport {
   int source_frames = 0;        // frames in the file
   bool dropped_first_frame = false;
   double floor_height = 0.0;  // source floor in our metres, subtracted from the root
+  double floor_tilt_degrees = 0.0;  // the capture floor's tilt, levelled
   std::vector<ClampStats> clamping;  // per target bodypart
   int clamped_joint_frames = 0;      // sum over bodyparts
   double max_clamp_degrees = 0.0;
