@@ -1,2 +1,3 @@
 # tests of the io module
 shaker_test(io_bvh_parser_test SOURCES bvh_parser_test.cc DEPS shaker_io)
+shaker_test(io_retarget_test SOURCES retarget_test.cc DEPS shaker_io)

@@ -1,0 +1,258 @@
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/error.h"
+#include "io/bvh_writer.h"
+#include "io/footsteps.h"
+#include "io/import_bvh.h"
+#include "io/resample.h"
+#include "skeleton/dofs.h"
+#include "skeleton/forward_kinematics.h"
+#include "skeleton/humanoid.h"
+
+namespace shaker {
+namespace {
+
+const std::string kFixtures = std::string(SHAKER_SOURCE_DIR) + "/tests/io/fixtures/";
+
+std::string error_of(auto&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+Pose frame_pose(const SampledFrames& f, int frame) {
+  Pose p;
+  const int n = humanoid().bodypart_count();
+  p.root = f.root[frame];
+  for (int b = 0; b < n; ++b) p.rotations[b] = quat_exp(f.rotations[size_t(frame) * n + b]);
+  return p;
+}
+
+// A rotation of `deg` about the source thigh's x axis, projected onto our knee hinge: the
+// fixture's thigh is splayed atan(2.5 / 6.9) from the vertical.
+double knee_projection(double deg) {
+  const double splay = std::atan2(2.5, 6.9), half = 0.5 * deg * kDegToRad;
+  return 2.0 * std::atan2(std::sin(half) * std::cos(splay), std::cos(half));
+}
+
+TEST(JointMap, RecognisesTheFixtureAsCgspeedMotionBuilder) {
+  const BvhMotion m = read_bvh_file(kFixtures + "cgspeed_small.bvh");
+  EXPECT_EQ(recognise_joint_map(m).name, "cgspeed-motionbuilder");
+  EXPECT_EQ(shipped_joint_maps().size(), 5u);
+}
+
+TEST(JointMap, UnknownSkeletonNamesWhatEachMapLacks) {
+  const BvhMotion m = parse_bvh(
+      "HIERARCHY\nROOT pelvis\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n}\nMOTION\nFrames: 1\nFrame Time: 1\n0\n",
+      "x.bvh");
+  const std::string e = error_of([&] { recognise_joint_map(m); });
+  EXPECT_NE(e.find("x.bvh: no shipped joint map fits this skeleton (root 'pelvis')"),
+            std::string::npos);
+  EXPECT_NE(e.find("cgspeed-motionbuilder lacks 21 joints (Hips, Spine, Spine1, Neck, ...)"),
+            std::string::npos);
+}
+
+TEST(JointMap, ParsesUserMapFiles) {
+  const JointMap m = parse_joint_map("# mine\nname my-rig\nWaist Hips  # pelvis\n\nL_Thigh LUp\n",
+                                     "m.map");
+  EXPECT_EQ(m.name, "my-rig");
+  ASSERT_EQ(m.entries.size(), 2u);
+  EXPECT_EQ(m.entries[1].first, "L_Thigh");
+  EXPECT_EQ(m.entries[1].second, "LUp");
+  EXPECT_EQ(error_of([] { parse_joint_map("Waist\n", "m.map"); }),
+            "m.map:1:1: expected 'BODYPART SOURCE_JOINT' (or 'name MAP_NAME'), found 1 words");
+  EXPECT_EQ(error_of([] { parse_joint_map("# nothing\n", "m.map"); }),
+            "m.map: the map has no entries");
+}
+
+TEST(JointMap, BindingValidatesBothSkeletons) {
+  const BvhMotion m = read_bvh_file(kFixtures + "cgspeed_small.bvh");
+  const CharacterModel& h = humanoid();
+  JointMap map = recognise_joint_map(m);
+  auto with = [&](const std::string& part, const std::string& joint) {
+    JointMap c = map;
+    for (auto& e : c.entries)
+      if (e.first == part) e.second = joint;
+    return c;
+  };
+  EXPECT_EQ(error_of([&] { bind_joint_map(with("L_Thigh", "LeftUpLge"), m, h); }),
+            "cgspeed-motionbuilder: bodypart L_Thigh: the BVH file has no joint 'LeftUpLge', did "
+            "you mean 'LeftUpLeg'?");
+  EXPECT_EQ(error_of([&] { bind_joint_map(with("L_Thigh", "RightUpLeg"), m, h); }),
+            "cgspeed-motionbuilder: joint 'RightUpLeg' drives both L_Thigh and R_Thigh");
+  EXPECT_EQ(error_of([&] { bind_joint_map(with("L_Shin", "Spine"), m, h); }),
+            "cgspeed-motionbuilder: joint 'Spine' drives both Abdomen and L_Shin");
+  JointMap bad = map;
+  bad.entries.emplace_back("L_Thig", "Hips");
+  EXPECT_EQ(error_of([&] { bind_joint_map(bad, m, h); }),
+            "cgspeed-motionbuilder: unknown bodypart 'L_Thig' of humanoid, did you mean 'L_Thigh'?");
+  JointMap no_leg = map;
+  std::erase_if(no_leg.entries, [](const auto& e) { return e.first == "R_Foot"; });
+  EXPECT_EQ(error_of([&] { bind_joint_map(no_leg, m, h); }),
+            "cgspeed-motionbuilder: bodypart R_Foot is not mapped (the legs set the scale and the "
+            "footsteps)");
+  // A mapped joint must lie below its mapped parent's joint.
+  JointMap swapped = with("L_Shin", "LeftToeBase");
+  for (auto& e : swapped.entries)
+    if (e.first == "L_Toes") e.second = "LeftLeg";
+  EXPECT_EQ(error_of([&] { bind_joint_map(swapped, m, h); }),
+            "cgspeed-motionbuilder: joint 'LeftFoot' (for L_Foot) is not below joint "
+            "'LeftToeBase' (for L_Shin) in the BVH hierarchy");
+}
+
+TEST(Retarget, DropsSyntheticTPoseAndAlignsTheRestPose) {
+  const BvhMotion m = read_bvh_file(kFixtures + "cgspeed_small.bvh");
+  EXPECT_TRUE(has_synthetic_first_frame(m));
+  const CharacterModel& h = humanoid();
+  const Retargeted r = retarget(m, bind_joint_map(recognise_joint_map(m), m, h), h);
+  EXPECT_TRUE(r.report.dropped_first_frame);
+  EXPECT_EQ(r.frames.frame_count, 2);
+  EXPECT_DOUBLE_EQ(r.frames.fps, 1.0 / 0.0083333);
+  // Leg length: 2 * (|(2.5,-6.9,0)| + |(2.6,-7.2,0)|) / 2 units against our 0.86 m.
+  const double units = std::hypot(2.5, 6.9) + std::hypot(2.6, 7.2);
+  EXPECT_NEAR(r.report.metres_per_unit, 0.86 / units, 1e-12);
+  // Frame 0 is the source's zero pose, a T-pose: our arms point sideways (+X for the left),
+  // our legs along the source's splayed legs.
+  const Pose p = frame_pose(r.frames, 0);
+  const Vec3 shoulder = world_point(h, p, kLBicep, Vec3(0.0));
+  const Vec3 elbow = world_point(h, p, kLForearm, Vec3(0.0));
+  const Vec3 arm = glm::normalize(elbow - shoulder);
+  EXPECT_NEAR(arm.x, 1.0, 1e-9);
+  const Vec3 r_arm = glm::normalize(world_point(h, p, kRForearm, Vec3(0.0)) -
+                                    world_point(h, p, kRBicep, Vec3(0.0)));
+  EXPECT_NEAR(r_arm.x, -1.0, 1e-9);
+  const Vec3 thigh = glm::normalize(world_point(h, p, kLShin, Vec3(0.0)) -
+                                    world_point(h, p, kLThigh, Vec3(0.0)));
+  const Vec3 src_thigh = glm::normalize(Vec3(2.5, -6.9, 0));
+  EXPECT_NEAR(glm::dot(thigh, src_thigh), 1.0, 1e-9);
+  // Frame 1: the source knee bends 40 degrees about its x axis, which the splayed rest leg
+  // tilts by the splay against our knee's axis; our hinge keeps the part about its own axis.
+  double d[1];
+  joint_from_quat(h.bodypart(kLShin).joint, frame_pose(r.frames, 1).rotations[kLShin], d);
+  EXPECT_NEAR(d[0], knee_projection(40.0), 2e-4);  // the shin is splayed 0.1 deg less
+  // The root: metres, source units times the scale, our axes (no flip).
+  EXPECT_NEAR(r.frames.root[1].x - r.frames.root[0].x, 0.5 * r.report.metres_per_unit, 1e-12);
+  EXPECT_NEAR(r.frames.root[1].z - r.frames.root[0].z, 1.0 * r.report.metres_per_unit, 1e-12);
+}
+
+TEST(Retarget, ClampsToJointLimitsAndCountsIt) {
+  BvhMotion m = read_bvh_file(kFixtures + "cgspeed_small.bvh");
+  const CharacterModel& h = humanoid();
+  // Bend the left knee the wrong way (-30 degrees about x) in the last frame.
+  const int leg = m.find_joint("LeftLeg");
+  m.values[size_t(2) * m.channel_count + m.joints[leg].first_channel + 2] = -30.0;
+  const Retargeted r = retarget(m, bind_joint_map(recognise_joint_map(m), m, h), h);
+  EXPECT_EQ(r.report.clamping[kLShin].frames, 1);
+  EXPECT_NEAR(r.report.clamping[kLShin].max_degrees, -knee_projection(-30.0) * kRadToDeg, 0.01);
+  EXPECT_GE(r.report.clamped_joint_frames, 1);
+  EXPECT_TRUE(pose_within_limits(h, frame_pose(r.frames, 1), 1e-9));
+}
+
+TEST(Retarget, HeaderFrameTimeCanBeOverridden) {
+  const BvhMotion m = read_bvh_file(kFixtures + "cgspeed_small.bvh");
+  const CharacterModel& h = humanoid();
+  RetargetOptions o;
+  o.source_fps = 30.0;
+  const Retargeted r = retarget(m, bind_joint_map(recognise_joint_map(m), m, h), h, o);
+  EXPECT_EQ(r.frames.fps, 30.0);
+}
+
+TEST(Resample, InterpolatesAndKeepsTheInterval) {
+  const CharacterModel& h = humanoid();
+  SampledFrames f;
+  f.fps = 10.0;
+  f.frame_count = 11;
+  f.groups = h.all_groups();
+  f.root.resize(11);
+  f.rotations.assign(size_t(11) * h.bodypart_count(), Vec3(0.0));
+  for (int i = 0; i < 11; ++i) {
+    f.root[i] = Vec3(0.1 * i, 1.0, 0.0);
+    f.rotations[size_t(i) * h.bodypart_count() + kLShin] = Vec3(0.1 * i, 0, 0);
+  }
+  const SampledFrames r = resample(h, f, 25.0);
+  EXPECT_EQ(r.frame_count, 26);
+  EXPECT_NEAR(r.root[5].x, 0.2, 1e-12);  // t = 0.2 s
+  EXPECT_NEAR(r.rotations[size_t(5) * h.bodypart_count() + kLShin].x, 0.2, 1e-12);
+  EXPECT_EQ(error_of([&] { resample(h, f, 0.0); }),
+            "frame rate must be between 0 and 10000 fps, got 0.000000");
+}
+
+TEST(Footsteps, DetectsPlantsStrikesAndLiftOff) {
+  // Left foot: heel down at frames 10..30, ball down at 14..40, moving fast otherwise.
+  std::array<std::vector<Vec3>, 2> heel, ball;
+  for (int s = 0; s < 2; ++s) {
+    for (int f = 0; f < 60; ++f) {
+      const bool hdown = s == 0 && f >= 10 && f <= 30, bdown = s == 0 && f >= 14 && f <= 40;
+      heel[s].push_back(hdown ? Vec3(0, 0.02, 0) : Vec3(0.1 * f, 0.2, 0));
+      ball[s].push_back(bdown ? Vec3(0, 0.01, 0.2) : Vec3(0.1 * f, 0.2, 0.2));
+    }
+  }
+  const std::vector<Footstep> steps =
+      detect_footsteps(heel, ball, {0.0, 0.0}, {0.0, 0.0}, 30.0, 1.0);
+  ASSERT_EQ(steps.size(), 1u);
+  EXPECT_EQ(steps[0].foot, 0);
+  EXPECT_EQ(steps[0].first_frame, 11);  // frame 10's central difference still sees the swing
+  EXPECT_EQ(steps[0].last_frame, 39);
+  EXPECT_NEAR(steps[0].heel_strike, 1.0 + 11 / 30.0, 1e-12);
+  EXPECT_NEAR(steps[0].toe_strike, 1.0 + 15 / 30.0, 1e-12);
+  EXPECT_NEAR(steps[0].lift_off, 1.0 + 39 / 30.0, 1e-12);
+  const std::vector<char> planted = planted_frames(steps, 0, 60);
+  EXPECT_EQ(planted[20], 1);
+  EXPECT_EQ(planted[45], 0);
+}
+
+TEST(Footsteps, RestPoseStandsOnTheFloor) {
+  const CharacterModel& h = humanoid();
+  std::vector<Transform> w(h.bodypart_count());
+  world_transforms(h, h.rest_pose(), w);
+  EXPECT_NEAR(foot_lowest_point(h, w, 0), 0.0, 1e-12);  // the Foot box's sole
+  EXPECT_NEAR(lowest_point(h.bodypart(kLToes), w[kLToes]), 0.005, 1e-12);
+  EXPECT_NEAR(lowest_point(h.bodypart(kHead), w[kHead]), 1.62 + 0.09 - 0.115, 1e-12);
+}
+
+TEST(BvhWriter, EulerAnglesReproduceTheRotation) {
+  for (const Vec3 v : {Vec3(0.3, -1.2, 2.0), Vec3(kPi / 2, 0.4, 0.1), Vec3(-kPi / 2, 0.0, 1.0),
+                       Vec3(0.0, 3.0, 0.0)}) {
+    const Quat q = axis_angle(Vec3(0, 0, 1), v.z) * axis_angle(Vec3(1, 0, 0), v.x) *
+                   axis_angle(Vec3(0, 1, 0), v.y);
+    const Vec3 e = euler_zxy(q);
+    const Quat back = axis_angle(Vec3(0, 0, 1), e.z) * axis_angle(Vec3(1, 0, 0), e.x) *
+                      axis_angle(Vec3(0, 1, 0), e.y);
+    EXPECT_LT(angle_between(q, back), 1e-7);
+  }
+}
+
+TEST(BvhWriter, RoundTripThroughOurOwnHierarchy) {
+  const CharacterModel& h = humanoid();
+  const ImportedMotion a = import_bvh(read_bvh_file(kFixtures + "cgspeed_small.bvh"), h);
+  const std::string text = format_bvh(h, a.frames);
+  const BvhMotion written = parse_bvh(text, "ours.bvh");
+  EXPECT_EQ(written.joints.size(), 21u + 5u);  // + End Sites at Head, both Hands and Toes
+  EXPECT_EQ(recognise_joint_map(written).name, "shaker");
+  const ImportedMotion b = import_bvh(written, h);
+  ASSERT_EQ(b.frames.frame_count, a.frames.frame_count);
+  EXPECT_NEAR(b.report.metres_per_unit, 1.0, 1e-12);
+  for (int f = 0; f < a.frames.frame_count; ++f) {
+    const Pose pa = frame_pose(a.frames, f), pb = frame_pose(b.frames, f);
+    for (int j = 0; j < h.bodypart_count(); ++j)
+      EXPECT_LT(angle_between(pa.rotations[j], pb.rotations[j]) * kRadToDeg, 0.01);
+    EXPECT_LT(glm::length(pa.root - pb.root), 1e-5);
+  }
+}
+
+TEST(BvhWriter, RejectsFramesOfAnotherCharacter) {
+  SampledFrames f;
+  f.frame_count = 1;
+  f.root.resize(1);
+  f.rotations.resize(3);
+  EXPECT_EQ(error_of([&] { format_bvh(humanoid(), f); }),
+            "BVH export: the frames do not match character 'humanoid'");
+}
+
+}  // namespace
+}  // namespace shaker
