@@ -14,6 +14,7 @@ ImportedMotion import_bvh(const BvhMotion& motion, const CharacterModel& target,
   out.map_recognised = options.map_file.empty();
   RetargetOptions ro;
   ro.source_fps = options.source_fps;
+  ro.level_floor = map.name != "shaker";
   Retargeted r = retarget(motion, bind_joint_map(map, motion, target), target, ro);
   out.report = std::move(r.report);
   // amc2bvh writes 30 fps unless told otherwise, while CMU captured at 120 (16_01.bvh).

@@ -4,14 +4,17 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "io/floor_level.h"
 #include "io/footsteps.h"
+#include "io/leg_fit.h"
 #include "skeleton/forward_kinematics.h"
 
 namespace shaker {
 
 namespace {
 
-// The smallest rotation taking unit vector u to unit vector v.
+}  // namespace
+
 Quat rotation_between(const Vec3& u, const Vec3& v) {
   const double d = glm::dot(u, v);
   if (d < -1.0 + 1e-12) {
@@ -22,6 +25,8 @@ Quat rotation_between(const Vec3& u, const Vec3& v) {
   const Vec3 c = glm::cross(u, v);
   return glm::normalize(Quat(1.0 + d, c.x, c.y, c.z));
 }
+
+namespace {
 
 // The mean direction of the nearest descendants of joint j that are not at j itself (End Sites
 // included): where a leaf segment of the source points at rest.
@@ -118,97 +123,6 @@ double target_leg_length(const CharacterModel& t) {
   return 0.5 * sum;
 }
 
-// The floor of the capture: CMU's is often tilted against the file's Y axis (the stance feet of
-// 07_01.bvh climb 6 cm over a 3.7 m walk). A plane y = a + b x + c z is fitted to the lowest foot
-// points of the frames where a foot is slow (least squares, twice, the second time without the
-// points more than 2 cm off the first plane); the motion is rotated so the plane is level and
-// shifted so it is y = 0.
-void level_floor(const CharacterModel& target, Retargeted& r) {
-  SampledFrames& sf = r.frames;
-  const int n = target.bodypart_count(), frames = sf.frame_count;
-  auto collect = [&](std::vector<Vec3>& contacts, std::vector<double>& lows) {
-    contacts.clear();
-    lows.assign(frames, 0.0);
-    const SampledPrimitive clip(target, sf);
-    Pose pose;
-    std::vector<Transform> world(n);
-    std::array<std::vector<Vec3>, 2> foot;
-    for (int f = 0; f < frames; ++f) {
-      clip.pose(clip.frame_time(f), pose);
-      world_transforms(target, pose, world);
-      double low = 1e300;
-      for (int s = 0; s < 2; ++s) {
-        const int fb = target.bodypart_index(s == 0 ? "L_Foot" : "R_Foot");
-        const double y = foot_lowest_point(target, world, s);
-        foot[s].push_back(Vec3(world[fb].translation.x, y, world[fb].translation.z));
-        low = std::min(low, y);
-      }
-      lows[f] = low;
-    }
-    for (int s = 0; s < 2; ++s) {
-      for (int f = 0; f < frames; ++f) {
-        const int a = std::max(0, f - 1), b = std::min(frames - 1, f + 1);
-        const Vec3 d = foot[s][b] - foot[s][a];
-        const double speed = b > a ? std::hypot(d.x, d.z) * sf.fps / (b - a) : 0.0;
-        if (speed < 0.2) contacts.push_back(foot[s][f]);
-      }
-    }
-  };
-  std::vector<Vec3> contacts;
-  std::vector<double> lows;
-  collect(contacts, lows);
-  double xmin = 1e300, xmax = -1e300, zmin = 1e300, zmax = -1e300;
-  for (const Vec3& c : contacts) {
-    xmin = std::min(xmin, c.x), xmax = std::max(xmax, c.x);
-    zmin = std::min(zmin, c.z), zmax = std::max(zmax, c.z);
-  }
-  Vec3 plane(0.0);  // a, b, c
-  const bool spread = contacts.size() >= 20 && std::max(xmax - xmin, zmax - zmin) > 1.0;
-  if (spread) {
-    std::vector<char> keep(contacts.size(), 1);
-    for (int pass = 0; pass < 2; ++pass) {
-      Mat3 ata(0.0);
-      Vec3 atb(0.0);
-      for (size_t i = 0; i < contacts.size(); ++i) {
-        if (!keep[i]) continue;
-        const Vec3 row(1.0, contacts[i].x, contacts[i].z);
-        ata += glm::outerProduct(row, row);
-        atb += row * contacts[i].y;
-      }
-      if (std::abs(glm::determinant(ata)) < 1e-9) break;
-      plane = glm::inverse(ata) * atb;
-      for (size_t i = 0; i < contacts.size(); ++i)
-        keep[i] = std::abs(contacts[i].y - (plane.x + plane.y * contacts[i].x +
-                                            plane.z * contacts[i].z)) < 0.02;
-    }
-    // A capture floor is level to a few degrees; a steeper fit means the points were not floor.
-    if (std::hypot(plane.y, plane.z) > 0.1) plane = Vec3(0.0);
-  }
-  if (plane.y != 0.0 || plane.z != 0.0) {
-    const Quat level = rotation_between(glm::normalize(Vec3(-plane.y, 1.0, -plane.z)),
-                                        Vec3(0, 1, 0));
-    for (int f = 0; f < frames; ++f) {
-      sf.root[f] = level * sf.root[f];
-      Vec3& r0 = sf.rotations[size_t(f) * n];
-      r0 = quat_log(level * quat_exp(r0));
-    }
-    for (int s = 0; s < 2; ++s) {
-      for (Vec3& p : r.source_heel[s]) p = level * p;
-      for (Vec3& p : r.source_ball[s]) p = level * p;
-    }
-    collect(contacts, lows);
-  }
-  r.report.floor_tilt_degrees =
-      std::atan(std::hypot(plane.y, plane.z)) * kRadToDeg;
-  // The floor height: the median lowest point of the slow feet (a foot at rest stands on the
-  // floor), or with no slow foot at all a low percentile of every frame's lowest point.
-  std::vector<double> contact_y;
-  for (const Vec3& c : contacts) contact_y.push_back(c.y);
-  r.report.floor_height =
-      contact_y.size() >= 10 ? percentile(contact_y, 0.5) : percentile(lows, 0.05);
-  for (Vec3& p : sf.root) p.y -= r.report.floor_height;
-}
-
 bool is_whole(double v) { return v == std::floor(v); }
 
 }  // namespace
@@ -285,7 +199,37 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
     out.source_ball[s].resize(frames);
   }
 
+  // Legs are fitted so our ankles land on the source's (scaled) ankles; the rest of the body
+  // follows the source's segment directions.
+  std::array<int, 2> thigh{}, shin{}, foot{};
+  for (int s = 0; s < 2; ++s) {
+    const std::string side = s == 0 ? "L_" : "R_";
+    thigh[s] = target.bodypart_index(side + "Thigh");
+    shin[s] = target.bodypart_index(side + "Shin");
+    foot[s] = target.bodypart_index(side + "Foot");
+    if (target.bodypart(shin[s]).parent != thigh[s] ||
+        target.bodypart(foot[s]).parent != shin[s] ||
+        target.bodypart(shin[s]).joint.type != JointType::kHinge)
+      throw Error("retarget: " + side + "Thigh, Shin (a hinge) and Foot must form a chain");
+  }
   std::vector<Quat> achieved(n);
+  std::vector<Vec3> at(n);  // world positions of our joint centres
+  auto place = [&](int b, const Quat& wanted_local) {
+    const Bodypart& part = target.bodypart(b);
+    double d[3];
+    joint_from_quat(part.joint, wanted_local, d);
+    const Quat projected = joint_to_quat(part.joint, d);
+    Quat local = projected;
+    if (joint_clamp(part.joint, d)) {
+      local = joint_to_quat(part.joint, d);
+      ClampStats& cs = rep.clamping[b];
+      ++cs.frames;
+      cs.max_degrees = std::max(cs.max_degrees, angle_between(projected, local) * kRadToDeg);
+    }
+    achieved[b] = achieved[part.parent] * local;
+    at[b] = at[part.parent] + achieved[part.parent] * part.offset;
+    return local;
+  };
   for (int f = 0; f < frames; ++f) {
     const int src = f + first;
     for (int j = 0; j < J; ++j) {
@@ -301,30 +245,29 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
     }
     Vec3* rot = sf.rotations.data() + size_t(f) * n;
     achieved[0] = glm::normalize(global[map.source[0]] * align[0]);
+    at[0] = sf.root[f] = scale * position[map.source[0]];
     rot[0] = quat_log(achieved[0]);
-    sf.root[f] = scale * position[map.source[0]];
     for (int b = 1; b < n; ++b) {
       const Bodypart& part = target.bodypart(b);
       const int s = map.source[b];
-      Quat local = identity_quat();
-      if (s >= 0) {
-        const Quat wanted = global[s] * align[b];
-        local = glm::normalize(glm::inverse(achieved[part.parent]) * wanted);
-        double d[3];
-        joint_from_quat(part.joint, local, d);
-        const Quat projected = joint_to_quat(part.joint, d);
-        if (joint_clamp(part.joint, d)) {
-          local = joint_to_quat(part.joint, d);
-          const double deg = angle_between(projected, local) * kRadToDeg;
-          ClampStats& cs = rep.clamping[b];
-          ++cs.frames;
-          cs.max_degrees = std::max(cs.max_degrees, deg);
-        } else {
-          local = projected;
-        }
+      if (b == shin[0] || b == shin[1]) continue;  // placed with its thigh
+      if (b == thigh[0] || b == thigh[1]) {
+        const int side = b == thigh[0] ? 0 : 1;
+        const Vec3 hip = at[part.parent] + achieved[part.parent] * part.offset;
+        const LegFit fit = fit_leg(global[s] * align[b], hip,
+                                   scale * position[map.source[foot[side]]],
+                                   target.bodypart(shin[side]).offset,
+                                   target.bodypart(foot[side]).offset,
+                                   target.bodypart(shin[side]).joint);
+        rot[b] = quat_log(place(b, glm::inverse(achieved[part.parent]) * fit.thigh_world));
+        const int k = shin[side];
+        rot[k] = quat_log(
+            place(k, axis_angle(unit_axis(target.bodypart(k).joint.axes[0]), fit.knee)));
+        continue;
       }
-      achieved[b] = achieved[part.parent] * local;
-      rot[b] = quat_log(local);
+      const Quat wanted = s >= 0 ? glm::normalize(global[s] * align[b])
+                                 : achieved[part.parent];  // unmapped: rest rotation
+      rot[b] = quat_log(place(b, glm::normalize(glm::inverse(achieved[part.parent]) * wanted)));
     }
   }
   for (const ClampStats& cs : rep.clamping) {
@@ -332,7 +275,7 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
     rep.max_clamp_degrees = std::max(rep.max_clamp_degrees, cs.max_degrees);
   }
 
-  level_floor(target, out);
+  if (options.level_floor) level_floor(target, out);
   return out;
 }
 

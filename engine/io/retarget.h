@@ -16,6 +16,9 @@ namespace shaker {
 
 struct RetargetOptions {
   double source_fps = 0.0;  // > 0 overrides the header's Frame Time
+  // Level a tilted capture floor and put it at y = 0. Off for our own BVH files, whose floor is
+  // y = 0 by construction (so a round trip changes nothing).
+  bool level_floor = true;
 };
 
 // How much one bodypart had to be clamped to its joint limits.
@@ -45,6 +48,9 @@ struct Retargeted {
   std::array<std::vector<Vec3>, 2> source_heel, source_ball;
   RetargetReport report;
 };
+
+// The smallest rotation taking unit vector u to unit vector v.
+Quat rotation_between(const Vec3& u, const Vec3& v);
 
 // True when frame 0 is the synthetic T-pose the cgspeed converter adds: whole-degree rotations,
 // a zero root rotation and the root exactly where frame 1 has it.

@@ -1,0 +1,30 @@
+#include "io/leg_fit.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "io/retarget.h"
+
+namespace shaker {
+
+LegFit fit_leg(const Quat& wanted_thigh, const Vec3& hip, const Vec3& ankle,
+               const Vec3& knee_offset, const Vec3& ankle_offset, const Joint& knee) {
+  const Vec3 axis = unit_axis(knee.axes[0]);
+  const double l1 = glm::length(knee_offset), l2 = glm::length(ankle_offset);
+  const double reach = glm::length(ankle - hip);
+  // |K + R(theta) a|^2 = l1^2 + l2^2 + 2 l1 l2 cos(theta) for a leg straight at theta = 0.
+  const double c = std::clamp((reach * reach - l1 * l1 - l2 * l2) / (2.0 * l1 * l2), -1.0, 1.0);
+  const Range& lim = knee.limits[0];
+  double theta = std::acos(c);
+  if (lim.max <= 0.0) theta = -theta;  // a knee that bends the other way
+  theta = std::clamp(theta, lim.min, lim.max);
+  LegFit fit{wanted_thigh, theta};
+  const Vec3 to_ankle = knee_offset + axis_angle(axis, theta) * ankle_offset;
+  const Vec3 have = wanted_thigh * to_ankle, want = ankle - hip;
+  if (glm::length(have) < 1e-12 || glm::length(want) < 1e-12) return fit;
+  fit.thigh_world = glm::normalize(
+      rotation_between(glm::normalize(have), glm::normalize(want)) * wanted_thigh);
+  return fit;
+}
+
+}  // namespace shaker

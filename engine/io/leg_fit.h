@@ -1,0 +1,25 @@
+// Fitting a leg (hip ball, knee hinge) so its ankle lands where the source's ankle is: the
+// analytic two-bone solution. Direction matching alone cannot do it when the source's knee
+// bends where ours cannot (the CMU skeletons stand with knees hyperextended by up to 16 degrees
+// against their own thigh axes), and the feet are what a retargeted motion must keep.
+#pragma once
+
+#include "core/math.h"
+#include "skeleton/joint.h"
+
+namespace shaker {
+
+struct LegFit {
+  Quat thigh_world;  // the thigh's world rotation
+  double knee = 0.0;  // the knee hinge's angle, radians, within its limits
+};
+
+// `wanted_thigh` (world) gives the knee's plane and the thigh's twist; `hip` and `ankle` are
+// world positions; `knee_offset` is the shin's offset in the thigh frame and `ankle_offset` the
+// foot's in the shin frame; the knee bends about its hinge axis toward the side its limits
+// allow. An ankle out of reach straightens (or folds) the leg as far as the limits allow and
+// points it at the ankle.
+LegFit fit_leg(const Quat& wanted_thigh, const Vec3& hip, const Vec3& ankle,
+               const Vec3& knee_offset, const Vec3& ankle_offset, const Joint& knee);
+
+}  // namespace shaker
