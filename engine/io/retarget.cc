@@ -212,6 +212,7 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
         target.bodypart(shin[s]).joint.type != JointType::kHinge)
       throw Error("retarget: " + side + "Thigh, Shin (a hinge) and Foot must form a chain");
   }
+  const Vec3 hip_mid = 0.5 * (target.bodypart(thigh[0]).offset + target.bodypart(thigh[1]).offset);
   std::vector<Quat> achieved(n);
   std::vector<Vec3> at(n);  // world positions of our joint centres
   auto place = [&](int b, const Quat& wanted_local) {
@@ -245,7 +246,11 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
     }
     Vec3* rot = sf.rotations.data() + size_t(f) * n;
     achieved[0] = glm::normalize(global[map.source[0]] * align[0]);
-    at[0] = sf.root[f] = scale * position[map.source[0]];
+    // The root where our hips land on the source's (the mid-points of the hip joints): the legs
+    // then reach the source's ankles however the pelvis proportions differ.
+    at[0] = sf.root[f] = scale * 0.5 * (position[map.source[thigh[0]]] +
+                                        position[map.source[thigh[1]]]) -
+                         achieved[0] * hip_mid;
     rot[0] = quat_log(achieved[0]);
     for (int b = 1; b < n; ++b) {
       const Bodypart& part = target.bodypart(b);

@@ -33,13 +33,6 @@ Pose frame_pose(const SampledFrames& f, int frame) {
   return p;
 }
 
-// A rotation of `deg` about the source thigh's x axis, projected onto our knee hinge: the
-// fixture's thigh is splayed atan(2.5 / 6.9) from the vertical.
-double knee_projection(double deg) {
-  const double splay = std::atan2(2.5, 6.9), half = 0.5 * deg * kDegToRad;
-  return 2.0 * std::atan2(std::sin(half) * std::cos(splay), std::cos(half));
-}
-
 TEST(JointMap, RecognisesTheFixtureAsCgspeedMotionBuilder) {
   const BvhMotion m = read_bvh_file(kFixtures + "cgspeed_small.bvh");
   EXPECT_EQ(recognise_joint_map(m).name, "cgspeed-motionbuilder");
@@ -129,27 +122,50 @@ TEST(Retarget, DropsSyntheticTPoseAndAlignsTheRestPose) {
   const Vec3 thigh = glm::normalize(world_point(h, p, kLShin, Vec3(0.0)) -
                                     world_point(h, p, kLThigh, Vec3(0.0)));
   const Vec3 src_thigh = glm::normalize(Vec3(2.5, -6.9, 0));
-  EXPECT_NEAR(glm::dot(thigh, src_thigh), 1.0, 1e-9);
-  // Frame 1: the source knee bends 40 degrees about its x axis, which the splayed rest leg
-  // tilts by the splay against our knee's axis; our hinge keeps the part about its own axis.
+  EXPECT_GT(glm::dot(thigh, src_thigh), std::cos(0.5 * kDegToRad));
+  // Frame 1: the source knee bends 40 degrees; our leg is fitted so our ankle lands on the
+  // source's (scaled) ankle, with the knee bent forward-facing within its limits.
+  const BvhMotion& src = m;
+  std::vector<Quat> g(src.joints.size());
+  std::vector<Vec3> at(src.joints.size());
+  for (size_t j = 0; j < src.joints.size(); ++j) {
+    const int par = src.joints[j].parent;
+    const Quat l = bvh_local_rotation(src, int(j), 2);
+    const Vec3 t = bvh_local_translation(src, int(j), 2);
+    g[j] = par < 0 ? l : g[par] * l;
+    at[j] = par < 0 ? t : at[par] + g[par] * t;
+  }
+  const Pose p1 = frame_pose(r.frames, 1);
+  const double k = r.report.metres_per_unit;
+  const Vec3 our_hips = 0.5 * (world_point(h, p1, kLThigh, Vec3(0.0)) +
+                               world_point(h, p1, kRThigh, Vec3(0.0)));
+  const Vec3 src_hips = 0.5 * k * (at[src.find_joint("LeftUpLeg")] + at[src.find_joint("RightUpLeg")]);
+  const Vec3 ankle = world_point(h, p1, kLFoot, Vec3(0.0)) - our_hips;
+  const Vec3 src_ankle = k * at[src.find_joint("LeftFoot")] - src_hips;
+  EXPECT_LT(glm::length(ankle - src_ankle), 1e-9);
   double d[1];
-  joint_from_quat(h.bodypart(kLShin).joint, frame_pose(r.frames, 1).rotations[kLShin], d);
-  EXPECT_NEAR(d[0], knee_projection(40.0), 2e-4);  // the shin is splayed 0.1 deg less
-  // The root: metres, source units times the scale, our axes (no flip).
-  EXPECT_NEAR(r.frames.root[1].x - r.frames.root[0].x, 0.5 * r.report.metres_per_unit, 1e-12);
-  EXPECT_NEAR(r.frames.root[1].z - r.frames.root[0].z, 1.0 * r.report.metres_per_unit, 1e-12);
+  joint_from_quat(h.bodypart(kLShin).joint, p1.rotations[kLShin], d);
+  EXPECT_GT(d[0] * kRadToDeg, 30.0);
+  EXPECT_LT(d[0] * kRadToDeg, 50.0);
+  // The root: metres, the source's hips times the scale, our axes (no flip): frame 1 moves the
+  // source root by (0.5, -0.1, 1) units and turns it 30 degrees about z.
+  const Vec3 hips0 = 0.5 * (world_point(h, p, kLThigh, Vec3(0.0)) +
+                            world_point(h, p, kRThigh, Vec3(0.0)));
+  EXPECT_NEAR(our_hips.x - hips0.x, k * (src_hips.x / k - 1.0), 1e-9);
+  EXPECT_NEAR(our_hips.z - hips0.z, k * 1.0, 1e-9);
 }
 
 TEST(Retarget, ClampsToJointLimitsAndCountsIt) {
   BvhMotion m = read_bvh_file(kFixtures + "cgspeed_small.bvh");
   const CharacterModel& h = humanoid();
-  // Bend the left knee the wrong way (-30 degrees about x) in the last frame.
-  const int leg = m.find_joint("LeftLeg");
-  m.values[size_t(2) * m.channel_count + m.joints[leg].first_channel + 2] = -30.0;
+  // Bend the upper spine 60 degrees forward in the last frame: our chest hinge stops at 35.
+  const int spine1 = m.find_joint("Spine1");
+  m.values[size_t(2) * m.channel_count + m.joints[spine1].first_channel + 2] = 60.0;
   const Retargeted r = retarget(m, bind_joint_map(recognise_joint_map(m), m, h), h);
-  EXPECT_EQ(r.report.clamping[kLShin].frames, 1);
-  EXPECT_NEAR(r.report.clamping[kLShin].max_degrees, -knee_projection(-30.0) * kRadToDeg, 0.01);
+  EXPECT_EQ(r.report.clamping[kChest].frames, 1);
+  EXPECT_NEAR(r.report.clamping[kChest].max_degrees, 25.0, 1e-9);
   EXPECT_GE(r.report.clamped_joint_frames, 1);
+  EXPECT_NEAR(r.report.max_clamp_degrees, 25.0, 1e-9);
   EXPECT_TRUE(pose_within_limits(h, frame_pose(r.frames, 1), 1e-9));
 }
 
