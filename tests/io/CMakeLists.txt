@@ -2,3 +2,31 @@
 shaker_test(io_bvh_parser_test SOURCES bvh_parser_test.cc DEPS shaker_io)
 shaker_test(io_retarget_test SOURCES retarget_test.cc DEPS shaker_io)
 shaker_test(io_cmu_files_test SOURCES cmu_files_test.cc DEPS shaker_io)
+
+# MuJoCo (Debian's libmujoco-dev) loads the MJCF export. Its CMake package names a qhull include
+# folder Debian does not ship, so the header and library are found directly.
+find_path(SHAKER_MUJOCO_INCLUDE mujoco/mujoco.h)
+find_library(SHAKER_MUJOCO_LIBRARY mujoco)
+if(SHAKER_MUJOCO_INCLUDE AND SHAKER_MUJOCO_LIBRARY)
+  shaker_test(io_mjcf_test SOURCES mjcf_test.cc DEPS shaker_io ${SHAKER_MUJOCO_LIBRARY})
+  target_include_directories(io_mjcf_test PRIVATE ${SHAKER_MUJOCO_INCLUDE})
+else()
+  message(STATUS "Shaker: MuJoCo not found; io_mjcf_test reports a skip (install 'libmujoco-dev')")
+  add_test(NAME io_mjcf_test COMMAND ${CMAKE_COMMAND} -E echo "MuJoCo not found: skipped")
+  set_tests_properties(io_mjcf_test PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+endif()
+
+# three.js's BVHLoader reads our BVH export under Node: the setup test installs the npm package
+# `three` into the build tree (Node and npm from the PATH; scripts/install-deps.sh installs them).
+find_program(SHAKER_NPM npm)
+if(SHAKER_NPM)
+  add_test(NAME io_three_setup
+    COMMAND ${SHAKER_NPM} install three@0.187.0 --prefix ${CMAKE_CURRENT_BINARY_DIR}/node
+            --no-save --no-audit --no-fund --loglevel=error)
+  set_tests_properties(io_three_setup PROPERTIES FIXTURES_SETUP three TIMEOUT 300)
+  shaker_test(io_three_test SOURCES three_bvh_test.cc DEPS shaker_io
+    PROPERTIES FIXTURES_REQUIRED three)
+else()
+  add_test(NAME io_three_test COMMAND ${CMAKE_COMMAND} -E echo "npm not found: skipped")
+  set_tests_properties(io_three_test PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+endif()
