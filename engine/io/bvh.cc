@@ -114,12 +114,24 @@ std::string quoted(std::string_view s) {
   return "'" + q + (s.size() > 40 ? "...'" : "'");
 }
 
-// Finite decimal numbers as BVH writers produce them ("0", "-0.0000", ".0083333", "1e-5").
+// Decimal numbers as BVH writers produce them ("0", "-0.0000", ".0083333", "1e-5"), finite and
+// no larger than kBvhMaxMagnitude.
 bool parse_number(std::string_view s, double& v) {
   if (!s.empty() && s[0] == '+') s.remove_prefix(1);
   if (s.empty()) return false;
   const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(v);
+  return r.ec == std::errc() && r.ptr == s.data() + s.size() && std::abs(v) <= kBvhMaxMagnitude;
+}
+
+// What to say about a token parse_number refused.
+std::string expected_number(std::string_view s) {
+  double v = 0.0;
+  if (!s.empty() && s[0] == '+') s.remove_prefix(1);
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (!s.empty() && r.ptr == s.data() + s.size() && (r.ec == std::errc::result_out_of_range ||
+                                                     (r.ec == std::errc() && !(std::abs(v) <= 1.0))))
+    return "expected a finite number of magnitude at most 1e9";
+  return "expected a number";
 }
 
 class Parser {
@@ -148,7 +160,7 @@ class Parser {
   double number(const char* what) {
     const Token t = lex_.next();
     double v = 0.0;
-    if (!parse_number(t.text, v)) fail(t, std::string("expected a number (") + what + ")");
+    if (!parse_number(t.text, v)) fail(t, expected_number(t.text) + " (" + what + ")");
     return v;
   }
 
@@ -224,7 +236,9 @@ class Parser {
     const Token frames = expect_word("Frames:");
     const Token count = lex_.next();
     double n = 0.0;
-    if (!parse_number(count.text, n) || n != std::floor(n) || n < 1)
+    const auto r = std::from_chars(count.text.data(), count.text.data() + count.text.size(), n);
+    if (r.ec != std::errc() || r.ptr != count.text.data() + count.text.size() ||
+        n != std::floor(n) || n < 1)
       fail(count, "expected a positive whole frame count after 'Frames:'");
     if (n * std::max(1, m_.channel_count) > double(kBvhMaxValues))
       fail(count, "absurd frame count (more than " + std::to_string(kBvhMaxValues) +
@@ -261,7 +275,8 @@ class Parser {
         while (p < s.size() && !is_space(s[p])) ++p;
         const Token v{s.substr(start, p - start), line.line, line.column + int(start)};
         double x = 0.0;
-        if (!parse_number(v.text, x)) fail(v, "expected a number in frame " + std::to_string(f));
+        if (!parse_number(v.text, x))
+          fail(v, expected_number(v.text) + " in frame " + std::to_string(f));
         if (k >= c)
           fail(v, "frame " + std::to_string(f) + " has more values than the " +
                       std::to_string(c) + " channels of the hierarchy");

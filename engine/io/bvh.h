@@ -44,6 +44,8 @@ struct BvhMotion {
 inline constexpr int kBvhMaxJoints = 4096;
 inline constexpr int kBvhMaxDepth = 256;
 inline constexpr long long kBvhMaxValues = 200'000'000;
+// Offsets, positions and angles beyond this are corrupt data, not motion.
+inline constexpr double kBvhMaxMagnitude = 1e9;
 
 BvhMotion parse_bvh(std::string_view text, const std::string& source);
 // Reads and parses a file; errors name the path.

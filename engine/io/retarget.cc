@@ -160,7 +160,9 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
   rep.source_fps = options.source_fps > 0.0 ? options.source_fps : 1.0 / m.frame_time;
   rep.dropped_first_frame = has_synthetic_first_frame(m);
   const double units = leg_length_units(m, map, target);
-  if (!(units > 1e-9)) throw Error(SourceLocation{m.source, 0, 0}, "the source legs have no length");
+  if (!(units > 1e-6))
+    throw Error(SourceLocation{m.source, 0, 0}, "the source's legs (" + map.name +
+                                                   " map) have no length");
   const double scale = target_leg_length(target) / units;
   rep.metres_per_unit = scale;
   rep.clamping.assign(n, {});

@@ -30,3 +30,33 @@ else()
   add_test(NAME io_three_test COMMAND ${CMAKE_COMMAND} -E echo "npm not found: skipped")
   set_tests_properties(io_three_test PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
 endif()
+
+# The BVH parser's libFuzzer target, built with clang (the default build uses g++) over the
+# sources of the modules it runs, and a bounded run of it as a test; a skip without clang.
+if(SHAKER_CLANGXX)
+  set(_fuzz_sources ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/bvh_fuzzer.cc)
+  foreach(_lib shaker_io shaker_clip shaker_skeleton shaker_core)
+    get_target_property(_srcs ${_lib} SOURCES)
+    get_target_property(_dir ${_lib} SOURCE_DIR)
+    foreach(_s ${_srcs})
+      list(APPEND _fuzz_sources ${_dir}/${_s})
+    endforeach()
+  endforeach()
+  set(_fuzzer ${CMAKE_CURRENT_BINARY_DIR}/bvh_fuzzer)
+  add_custom_command(OUTPUT ${_fuzzer}
+    COMMAND ${SHAKER_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined
+            -fno-sanitize-recover=undefined -I${PROJECT_SOURCE_DIR}/engine ${_fuzz_sources}
+            -o ${_fuzzer}
+    DEPENDS ${_fuzz_sources}
+    COMMENT "Building the BVH fuzzer with ${SHAKER_CLANGXX}"
+    VERBATIM)
+  add_custom_target(io_bvh_fuzzer ALL DEPENDS ${_fuzzer})
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
+  add_test(NAME io_bvh_fuzz
+    COMMAND ${_fuzzer} -runs=30000 -max_len=4096 -timeout=10 -seed=1
+            ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds)
+  set_tests_properties(io_bvh_fuzz PROPERTIES TIMEOUT 120)
+else()
+  add_test(NAME io_bvh_fuzz COMMAND ${CMAKE_COMMAND} -E echo "clang++ not found: fuzzing skipped")
+  set_tests_properties(io_bvh_fuzz PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+endif()

@@ -103,7 +103,10 @@ TEST(BvhParser, ErrorsCarryFileLineAndColumn) {
   EXPECT_EQ(error_of(frames + "1 2 3\n1 zwei 3\n"),
             "t.bvh:11:3: expected a number in frame 1, found 'zwei'");
   EXPECT_EQ(error_of(frames + "1 2 3\nnan 2 3\n"),
-            "t.bvh:11:1: expected a number in frame 1, found 'nan'");
+            "t.bvh:11:1: expected a finite number of magnitude at most 1e9 in frame 1, found 'nan'");
+  EXPECT_EQ(error_of(frames + "1 2 3\n1 2e10 3\n"),
+            "t.bvh:11:3: expected a finite number of magnitude at most 1e9 in frame 1, found "
+            "'2e10'");
   EXPECT_EQ(error_of(frames + "1 2 3\n"),
             "t.bvh:11:1: the header (line 8) promises 2 frames, the file ends after 1");
   EXPECT_EQ(error_of(frames + "1 2 3\n4 5 6\n7 8 9\n"),
