@@ -17,13 +17,12 @@ void collect(const CharacterModel& target, const SampledFrames& sf, std::vector<
   const int n = target.bodypart_count(), frames = sf.frame_count;
   contacts.clear();
   lows.assign(frames, 0.0);
-  const SampledPrimitive clip(target, sf);
   Pose pose;
   std::vector<Transform> world(n);
   std::array<std::vector<Vec3>, 2> foot;
   const int fb[2] = {target.bodypart_index("L_Foot"), target.bodypart_index("R_Foot")};
   for (int f = 0; f < frames; ++f) {
-    clip.pose(clip.frame_time(f), pose);
+    sampled_pose(sf, f, n, pose);
     world_transforms(target, pose, world);
     double low = 1e300;
     for (int s = 0; s < 2; ++s) {

@@ -60,10 +60,9 @@ std::vector<Footstep> detect_footsteps(const CharacterModel& model, const Sample
                                        const FootstepCriteria& c) {
   const char* const kSide[2] = {"L_Foot", "R_Foot"};
   std::array<std::vector<Vec3>, 2> heel, ball;
-  const SampledPrimitive clip(model, frames);
   Pose pose;
   for (int f = 0; f < frames.frame_count; ++f) {
-    clip.pose(clip.frame_time(f), pose);
+    sampled_pose(frames, f, model.bodypart_count(), pose);
     for (int s = 0; s < 2; ++s) {
       heel[s].push_back(handle_position(model, pose, model.handle(std::string(kSide[s]) + ".heel")));
       ball[s].push_back(handle_position(model, pose, model.handle(std::string(kSide[s]) + ".ball")));
@@ -104,6 +103,12 @@ double foot_lowest_point(const CharacterModel& model, std::span<const Transform>
   const int f = model.bodypart_index(side + "Foot"), t = model.bodypart_index(side + "Toes");
   return std::min(lowest_point(model.bodypart(f), world[f]),
                   lowest_point(model.bodypart(t), world[t]));
+}
+
+void sampled_pose(const SampledFrames& frames, int frame, int n, Pose& out) {
+  out.root = frames.root[frame];
+  const Vec3* r = frames.rotations.data() + size_t(frame) * n;
+  for (int b = 0; b < n; ++b) out.rotations[b] = quat_exp(r[b]);
 }
 
 double percentile(std::vector<double> v, double p) {

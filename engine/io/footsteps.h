@@ -52,6 +52,10 @@ double lowest_point(const Bodypart& part, const Transform& world);
 // The lowest y of the foot and toes solids of one side (0 left, 1 right) of the humanoid.
 double foot_lowest_point(const CharacterModel& model, std::span<const Transform> world, int foot);
 
+// Frame `frame` of sampled frames as a pose of a model with n bodyparts (no copy of the frames,
+// unlike building a SampledPrimitive).
+void sampled_pose(const SampledFrames& frames, int frame, int n, Pose& out);
+
 // A low percentile (0..1) of the values, by sorting a copy (deterministic).
 double percentile(std::vector<double> values, double p);
 

@@ -1,5 +1,5 @@
 // Resampling sampled frames to another frame rate: slerp between the surrounding source frames
-// (the SampledPrimitive's own evaluation), then each joint projected back onto its DOFs and
+// (as a SampledPrimitive evaluates, without copying the frames into one), then each joint projected back onto its DOFs and
 // limits, since slerp between two limited rotations can leave a pivot's plane.
 #pragma once
 

@@ -214,6 +214,19 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
         target.bodypart(shin[s]).joint.type != JointType::kHinge)
       throw Error("retarget: " + side + "Thigh, Shin (a hinge) and Foot must form a chain");
   }
+  // Only the joints that drive something, and their ancestors (not the fingers, say).
+  std::vector<int> needed;
+  {
+    std::vector<char> mark(J, 0);
+    auto up = [&](int j) {
+      for (; j >= 0 && !mark[j]; j = m.joints[j].parent) mark[j] = 1;
+    };
+    for (int b = 0; b < n; ++b)
+      if (map.source[b] >= 0) up(map.source[b]);
+    for (int s = 0; s < 2; ++s) up(ball_joint[s]);
+    for (int j = 0; j < J; ++j)
+      if (mark[j]) needed.push_back(j);
+  }
   const Vec3 hip_mid = 0.5 * (target.bodypart(thigh[0]).offset + target.bodypart(thigh[1]).offset);
   std::vector<Quat> achieved(n);
   std::vector<Vec3> at(n);  // world positions of our joint centres
@@ -235,7 +248,7 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
   };
   for (int f = 0; f < frames; ++f) {
     const int src = f + first;
-    for (int j = 0; j < J; ++j) {
+    for (const int j : needed) {
       const int p = m.joints[j].parent;
       const Quat local = bvh_local_rotation(m, j, src);
       const Vec3 t = bvh_local_translation(m, j, src);
