@@ -128,8 +128,8 @@ std::string expected_number(std::string_view s) {
   double v = 0.0;
   if (!s.empty() && s[0] == '+') s.remove_prefix(1);
   const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (!s.empty() && r.ptr == s.data() + s.size() && (r.ec == std::errc::result_out_of_range ||
-                                                     (r.ec == std::errc() && !(std::abs(v) <= 1.0))))
+  if (!s.empty() && r.ptr == s.data() + s.size() &&
+      (r.ec == std::errc::result_out_of_range || (r.ec == std::errc() && !(std::abs(v) <= 1.0))))
     return "expected a finite number of magnitude at most 1e9";
   return "expected a number";
 }
@@ -166,8 +166,8 @@ class Parser {
 
   void parse_joint(int parent, bool end_site, int depth) {
     if (depth >= kBvhMaxDepth)
-      throw Error(lex_.where(lex_.next()), "hierarchy nested deeper than " +
-                                               std::to_string(kBvhMaxDepth) + " joints");
+      throw Error(lex_.where(lex_.next()),
+                  "hierarchy nested deeper than " + std::to_string(kBvhMaxDepth) + " joints");
     if (int(m_.joints.size()) >= kBvhMaxJoints)
       throw Error(lex_.where(lex_.next()),
                   "more than " + std::to_string(kBvhMaxJoints) + " joints in the hierarchy");
@@ -241,8 +241,8 @@ class Parser {
         n != std::floor(n) || n < 1)
       fail(count, "expected a positive whole frame count after 'Frames:'");
     if (n * std::max(1, m_.channel_count) > double(kBvhMaxValues))
-      fail(count, "absurd frame count (more than " + std::to_string(kBvhMaxValues) +
-                      " values in all)");
+      fail(count,
+           "absurd frame count (more than " + std::to_string(kBvhMaxValues) + " values in all)");
     m_.frame_count = int(n);
     expect_word("Frame");
     expect_word("Time:");
@@ -278,8 +278,8 @@ class Parser {
         if (!parse_number(v.text, x))
           fail(v, expected_number(v.text) + " in frame " + std::to_string(f));
         if (k >= c)
-          fail(v, "frame " + std::to_string(f) + " has more values than the " +
-                      std::to_string(c) + " channels of the hierarchy");
+          fail(v, "frame " + std::to_string(f) + " has more values than the " + std::to_string(c) +
+                      " channels of the hierarchy");
         m_.values.push_back(x);
         ++k;
       }

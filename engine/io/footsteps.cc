@@ -64,8 +64,10 @@ std::vector<Footstep> detect_footsteps(const CharacterModel& model, const Sample
   for (int f = 0; f < frames.frame_count; ++f) {
     sampled_pose(frames, f, model.bodypart_count(), pose);
     for (int s = 0; s < 2; ++s) {
-      heel[s].push_back(handle_position(model, pose, model.handle(std::string(kSide[s]) + ".heel")));
-      ball[s].push_back(handle_position(model, pose, model.handle(std::string(kSide[s]) + ".ball")));
+      heel[s].push_back(
+          handle_position(model, pose, model.handle(std::string(kSide[s]) + ".heel")));
+      ball[s].push_back(
+          handle_position(model, pose, model.handle(std::string(kSide[s]) + ".ball")));
     }
   }
   return detect_footsteps(heel, ball, {0.0, 0.0}, {0.0, 0.0}, frames.fps, frames.start, c);

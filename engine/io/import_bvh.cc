@@ -17,6 +17,7 @@ ImportedMotion import_bvh(const BvhMotion& motion, const CharacterModel& target,
   ro.level_floor = map.name != "shaker";
   Retargeted r = retarget(motion, bind_joint_map(map, motion, target), target, ro);
   out.report = std::move(r.report);
+  out.source_clamped = std::move(r.clamped);
   // amc2bvh writes 30 fps unless told otherwise, while CMU captured at 120 (16_01.bvh).
   if (options.source_fps <= 0.0 && std::abs(motion.frame_time - 0.033333) < 1e-6)
     out.report.warnings.push_back(

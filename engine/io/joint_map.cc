@@ -11,11 +11,10 @@ namespace shaker {
 namespace {
 
 // Target bodyparts in humanoid order, then the source names of each convention.
-const char* const kParts[] = {"Waist",      "Abdomen",   "Chest",     "Neck",    "Head",
-                              "L_Shoulder", "L_Bicep",   "L_Forearm", "L_Hand",  "R_Shoulder",
-                              "R_Bicep",    "R_Forearm", "R_Hand",    "L_Thigh", "L_Shin",
-                              "L_Foot",     "L_Toes",    "R_Thigh",   "R_Shin",  "R_Foot",
-                              "R_Toes"};
+const char* const kParts[] = {
+    "Waist",     "Abdomen", "Chest",      "Neck",    "Head",      "L_Shoulder", "L_Bicep",
+    "L_Forearm", "L_Hand",  "R_Shoulder", "R_Bicep", "R_Forearm", "R_Hand",     "L_Thigh",
+    "L_Shin",    "L_Foot",  "L_Toes",     "R_Thigh", "R_Shin",    "R_Foot",     "R_Toes"};
 constexpr int kPartCount = sizeof(kParts) / sizeof(kParts[0]);
 
 // The forearm's twist lives in the CMU wrist joint (ASF lwrist = cgspeed LeftHand, a zero-length
@@ -25,24 +24,25 @@ constexpr int kPartCount = sizeof(kParts) / sizeof(kParts[0]);
 // The spine's lowest zero-length joint (LowerBack, lowerback) and the hip joints (LHipJoint) are
 // left out: they are folded into the mapped joints above them.
 const char* const kMotionBuilder[kPartCount] = {
-    "Hips",         "Spine",    "Spine1",      "Neck",      "Head",        "LeftShoulder",
-    "LeftArm",      "LeftHand", "LeftFingerBase", "RightShoulder", "RightArm", "RightHand",
-    "RightFingerBase",    "LeftUpLeg", "LeftLeg",    "LeftFoot",  "LeftToeBase", "RightUpLeg",
-    "RightLeg",     "RightFoot", "RightToeBase"};
+    "Hips",         "Spine",       "Spine1",          "Neck",           "Head",
+    "LeftShoulder", "LeftArm",     "LeftHand",        "LeftFingerBase", "RightShoulder",
+    "RightArm",     "RightHand",   "RightFingerBase", "LeftUpLeg",      "LeftLeg",
+    "LeftFoot",     "LeftToeBase", "RightUpLeg",      "RightLeg",       "RightFoot",
+    "RightToeBase"};
 const char* const k3dsMax[kPartCount] = {
-    "Hips",      "Chest",         "Chest2",       "lowerneck",  "Head",       "LeftCollar",
+    "Hips",         "Chest",      "Chest2",   "lowerneck",   "Head",          "LeftCollar",
     "LeftShoulder", "LeftWrist",  "lhand",    "RightCollar", "RightShoulder", "RightWrist",
-    "rhand", "LeftHip",      "LeftKnee",     "LeftAnkle",  "LeftToe",    "RightHip",
-    "RightKnee", "RightAnkle",    "RightToe"};
+    "rhand",        "LeftHip",    "LeftKnee", "LeftAnkle",   "LeftToe",       "RightHip",
+    "RightKnee",    "RightAnkle", "RightToe"};
 const char* const kAsf[kPartCount] = {
-    "hip",     "upperback", "thorax",  "lowerneck", "head",   "lclavicle", "lhumerus",
-    "lwrist", "lhand",    "rclavicle", "rhumerus", "rwrist", "rhand",  "lfemur",
-    "ltibia",  "lfoot",     "ltoes",   "rfemur",    "rtibia", "rfoot",    "rtoes"};
+    "hip",    "upperback", "thorax",    "lowerneck", "head",   "lclavicle", "lhumerus",
+    "lwrist", "lhand",     "rclavicle", "rhumerus",  "rwrist", "rhand",     "lfemur",
+    "ltibia", "lfoot",     "ltoes",     "rfemur",    "rtibia", "rfoot",     "rtoes"};
 // The Daz/Poser skeleton has no toe joints; the buttocks fold into the pelvis.
 const char* const kDaz[kPartCount] = {
-    "hip",   "abdomen", "chest", "neck",   "head",  "lCollar", "lShldr", "lForeArm", "lHand",
-    "rCollar", "rShldr", "rForeArm", "rHand", "lThigh", "lShin", "lFoot", nullptr,  "rThigh",
-    "rShin", "rFoot",   nullptr};
+    "hip",      "abdomen", "chest",   "neck",   "head",     "lCollar", "lShldr",
+    "lForeArm", "lHand",   "rCollar", "rShldr", "rForeArm", "rHand",   "lThigh",
+    "lShin",    "lFoot",   nullptr,   "rThigh", "rShin",    "rFoot",   nullptr};
 
 JointMap make_map(const char* name, const char* const (&names)[kPartCount]) {
   JointMap m{name, {}};

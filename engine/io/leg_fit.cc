@@ -22,9 +22,25 @@ LegFit fit_leg(const Quat& wanted_thigh, const Vec3& hip, const Vec3& ankle,
   const Vec3 to_ankle = knee_offset + axis_angle(axis, theta) * ankle_offset;
   const Vec3 have = wanted_thigh * to_ankle, want = ankle - hip;
   if (glm::length(have) < 1e-12 || glm::length(want) < 1e-12) return fit;
-  fit.thigh_world = glm::normalize(
-      rotation_between(glm::normalize(have), glm::normalize(want)) * wanted_thigh);
+  fit.thigh_world =
+      glm::normalize(rotation_between(glm::normalize(have), glm::normalize(want)) * wanted_thigh);
   return fit;
+}
+
+Quat pitch_foot(const Quat& foot_world, const Vec3& ankle, const Vec3& ball_offset,
+                double ball_height) {
+  const Vec3 k = foot_world * Vec3(1, 0, 0), v = foot_world * ball_offset;
+  // Rodrigues: the height of R(k, phi) v is a cos(phi) + b sin(phi) + c.
+  const double kv = glm::dot(k, v);
+  const double a = v.y - k.y * kv, b = glm::cross(k, v).y, c = k.y * kv;
+  const double r = std::hypot(a, b);
+  if (r < 1e-12) return foot_world;
+  const double delta = std::atan2(b, a);
+  const double spread = std::acos(std::clamp((ball_height - ankle.y - c) / r, -1.0, 1.0));
+  auto wrap = [](double x) { return std::remainder(x, 2.0 * kPi); };
+  const double p1 = wrap(delta + spread), p2 = wrap(delta - spread);
+  const double phi = std::abs(p1) < std::abs(p2) ? p1 : p2;
+  return glm::normalize(axis_angle(k, phi) * foot_world);
 }
 
 }  // namespace shaker

@@ -10,7 +10,7 @@
 namespace shaker {
 
 struct LegFit {
-  Quat thigh_world;  // the thigh's world rotation
+  Quat thigh_world;   // the thigh's world rotation
   double knee = 0.0;  // the knee hinge's angle, radians, within its limits
 };
 
@@ -21,5 +21,12 @@ struct LegFit {
 // points it at the ankle.
 LegFit fit_leg(const Quat& wanted_thigh, const Vec3& hip, const Vec3& ankle,
                const Vec3& knee_offset, const Vec3& ankle_offset, const Joint& knee);
+
+// Pitches the foot about its own x axis (through the ankle) so the point `ball_offset` of the
+// foot frame is at world height `ball_height`: the turn nearest to none, or the closest height
+// the foot can reach. Our feet are longer than the CMU subjects' (scaled by leg length), so the
+// source's foot angles alone would push our toes through the floor when the heel is up.
+Quat pitch_foot(const Quat& foot_world, const Vec3& ankle, const Vec3& ball_offset,
+                double ball_height);
 
 }  // namespace shaker

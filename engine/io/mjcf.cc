@@ -39,8 +39,7 @@ void body(std::string& s, const CharacterModel& m, int b, int depth) {
       for (int d = 0; d < dof_count(j.type); ++d) {
         s += in + "  <joint name=\"" + mjcf_joint_name(m, b, d) + "\" type=\"hinge\" axis=\"" +
              vec(unit_axis(j.axes[d])) + "\" limited=\"true\" range=\"" +
-             num(j.limits[d].min * kRadToDeg) + " " + num(j.limits[d].max * kRadToDeg) +
-             "\"/>\n";
+             num(j.limits[d].min * kRadToDeg) + " " + num(j.limits[d].max * kRadToDeg) + "\"/>\n";
       }
   }
   const Mat3 I = inertia_tensor(p.shape, p.mass);

@@ -1,6 +1,7 @@
 // Resampling sampled frames to another frame rate: slerp between the surrounding source frames
-// (as a SampledPrimitive evaluates, without copying the frames into one), then each joint projected back onto its DOFs and
-// limits, since slerp between two limited rotations can leave a pivot's plane.
+// (as a SampledPrimitive evaluates, without copying the frames into one), then each joint projected
+// back onto its DOFs and limits, since slerp between two limited rotations can leave a pivot's
+// plane.
 #pragma once
 
 #include "clip/sampled_primitive.h"

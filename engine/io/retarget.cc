@@ -11,9 +11,7 @@
 
 namespace shaker {
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 Quat rotation_between(const Vec3& u, const Vec3& v) {
   const double d = glm::dot(u, v);
@@ -94,8 +92,8 @@ std::vector<Quat> rest_alignment(const BvhMotion& m, const BoundJointMap& map,
     const Quat base = align[part_parent(target, b)];
     align[b] = base;
     if (glm::length(ours) < 1e-9 || glm::length(theirs) < 1e-9) continue;
-    align[b] =
-        glm::normalize(rotation_between(glm::normalize(base * ours), glm::normalize(theirs)) * base);
+    align[b] = glm::normalize(
+        rotation_between(glm::normalize(base * ours), glm::normalize(theirs)) * base);
   }
   return align;
 }
@@ -161,8 +159,8 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
   rep.dropped_first_frame = has_synthetic_first_frame(m);
   const double units = leg_length_units(m, map, target);
   if (!(units > 1e-6))
-    throw Error(SourceLocation{m.source, 0, 0}, "the source's legs (" + map.name +
-                                                   " map) have no length");
+    throw Error(SourceLocation{m.source, 0, 0},
+                "the source's legs (" + map.name + " map) have no length");
   const double scale = target_leg_length(target) / units;
   rep.metres_per_unit = scale;
   rep.clamping.assign(n, {});
@@ -209,8 +207,7 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
     thigh[s] = target.bodypart_index(side + "Thigh");
     shin[s] = target.bodypart_index(side + "Shin");
     foot[s] = target.bodypart_index(side + "Foot");
-    if (target.bodypart(shin[s]).parent != thigh[s] ||
-        target.bodypart(foot[s]).parent != shin[s] ||
+    if (target.bodypart(shin[s]).parent != thigh[s] || target.bodypart(foot[s]).parent != shin[s] ||
         target.bodypart(shin[s]).joint.type != JointType::kHinge)
       throw Error("retarget: " + side + "Thigh, Shin (a hinge) and Foot must form a chain");
   }
@@ -227,20 +224,32 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
     for (int j = 0; j < J; ++j)
       if (mark[j]) needed.push_back(j);
   }
+  // Our ball in the foot frame: the toes joint (or, without toes, the foot's solid's front).
+  std::array<Vec3, 2> ball_local{};
+  for (int s = 0; s < 2; ++s) {
+    const int toes = target.find_bodypart(s == 0 ? "L_Toes" : "R_Toes");
+    const Shape& sh = target.bodypart(foot[s]).shape;
+    ball_local[s] = toes >= 0 && target.bodypart(toes).parent == foot[s]
+                        ? target.bodypart(toes).offset
+                        : sh.centre + Vec3(0.0, 0.0, 0.5 * sh.extent.z);
+  }
   const Vec3 hip_mid = 0.5 * (target.bodypart(thigh[0]).offset + target.bodypart(thigh[1]).offset);
   std::vector<Quat> achieved(n);
   std::vector<Vec3> at(n);  // world positions of our joint centres
+  out.clamped.assign(frames, 0);
+  // Per frame, how far the limits moved each bodypart (< 0: not at all); a leg placed again
+  // overwrites its first try, so only the placement kept is counted.
+  std::vector<double> moved(n);
   auto place = [&](int b, const Quat& wanted_local) {
     const Bodypart& part = target.bodypart(b);
     double d[3];
     joint_from_quat(part.joint, wanted_local, d);
     const Quat projected = joint_to_quat(part.joint, d);
     Quat local = projected;
+    moved[b] = -1.0;
     if (joint_clamp(part.joint, d)) {
       local = joint_to_quat(part.joint, d);
-      ClampStats& cs = rep.clamping[b];
-      ++cs.frames;
-      cs.max_degrees = std::max(cs.max_degrees, angle_between(projected, local) * kRadToDeg);
+      moved[b] = angle_between(projected, local) * kRadToDeg;
     }
     achieved[b] = achieved[part.parent] * local;
     at[b] = at[part.parent] + achieved[part.parent] * part.offset;
@@ -248,6 +257,7 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
   };
   for (int f = 0; f < frames; ++f) {
     const int src = f + first;
+    std::fill(moved.begin(), moved.end(), -1.0);
     for (const int j : needed) {
       const int p = m.joints[j].parent;
       const Quat local = bvh_local_rotation(m, j, src);
@@ -263,31 +273,52 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
     achieved[0] = glm::normalize(global[map.source[0]] * align[0]);
     // The root where our hips land on the source's (the mid-points of the hip joints): the legs
     // then reach the source's ankles however the pelvis proportions differ.
-    at[0] = sf.root[f] = scale * 0.5 * (position[map.source[thigh[0]]] +
-                                        position[map.source[thigh[1]]]) -
-                         achieved[0] * hip_mid;
+    at[0] = sf.root[f] =
+        scale * 0.5 * (position[map.source[thigh[0]]] + position[map.source[thigh[1]]]) -
+        achieved[0] * hip_mid;
     rot[0] = quat_log(achieved[0]);
     for (int b = 1; b < n; ++b) {
       const Bodypart& part = target.bodypart(b);
       const int s = map.source[b];
-      if (b == shin[0] || b == shin[1]) continue;  // placed with its thigh
+      if (b == shin[0] || b == shin[1] || b == foot[0] || b == foot[1])
+        continue;  // placed with its thigh
       if (b == thigh[0] || b == thigh[1]) {
         const int side = b == thigh[0] ? 0 : 1;
+        const int k = shin[side], ft = foot[side];
         const Vec3 hip = at[part.parent] + achieved[part.parent] * part.offset;
-        const LegFit fit = fit_leg(global[s] * align[b], hip,
-                                   scale * position[map.source[foot[side]]],
-                                   target.bodypart(shin[side]).offset,
-                                   target.bodypart(foot[side]).offset,
-                                   target.bodypart(shin[side]).joint);
-        rot[b] = quat_log(place(b, glm::inverse(achieved[part.parent]) * fit.thigh_world));
-        const int k = shin[side];
-        rot[k] = quat_log(
-            place(k, axis_angle(unit_axis(target.bodypart(k).joint.axes[0]), fit.knee)));
+        const double ball_height = scale * position[ball_joint[side]].y;
+        // The ankle goes to the source's; when the ankle's limits keep our foot from pitching
+        // as far as the source's (a deep squat with the heel down), the ankle is raised until
+        // our ball is as high as the source's, so the toes stay out of the floor.
+        Vec3 ankle_goal = scale * position[map.source[ft]];
+        for (int pass = 0; pass < 3; ++pass) {
+          const LegFit fit =
+              fit_leg(global[s] * align[b], hip, ankle_goal, target.bodypart(k).offset,
+                      target.bodypart(ft).offset, target.bodypart(k).joint);
+          rot[b] = quat_log(place(b, glm::inverse(achieved[part.parent]) * fit.thigh_world));
+          rot[k] =
+              quat_log(place(k, axis_angle(unit_axis(target.bodypart(k).joint.axes[0]), fit.knee)));
+          // The foot keeps the source's heading and roll; its pitch puts our ball at the
+          // height of the source's.
+          const Quat foot_world = pitch_foot(glm::normalize(global[map.source[ft]] * align[ft]),
+                                             at[k] + achieved[k] * target.bodypart(ft).offset,
+                                             ball_local[side], ball_height);
+          rot[ft] = quat_log(place(ft, glm::normalize(glm::inverse(achieved[k]) * foot_world)));
+          const double low = ball_height - (at[ft] + achieved[ft] * ball_local[side]).y;
+          if (low < 1e-4) break;
+          ankle_goal.y += low;
+        }
         continue;
       }
       const Quat wanted = s >= 0 ? glm::normalize(global[s] * align[b])
                                  : achieved[part.parent];  // unmapped: rest rotation
       rot[b] = quat_log(place(b, glm::normalize(glm::inverse(achieved[part.parent]) * wanted)));
+    }
+    for (int b = 0; b < n; ++b) {
+      if (moved[b] < 0.0) continue;
+      out.clamped[f] |= uint64_t(1) << b;
+      ++rep.clamping[b].frames;
+      rep.clamping[b].max_degrees = std::max(rep.clamping[b].max_degrees, moved[b]);
     }
   }
   for (const ClampStats& cs : rep.clamping) {

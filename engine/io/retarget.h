@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -31,10 +32,10 @@ struct RetargetReport {
   std::string map_name;
   double metres_per_unit = 0.0;  // the leg-length scale
   double source_fps = 0.0;
-  int source_frames = 0;        // frames in the file
+  int source_frames = 0;  // frames in the file
   bool dropped_first_frame = false;
-  double floor_height = 0.0;  // source floor in our metres, subtracted from the root
-  double floor_tilt_degrees = 0.0;  // the capture floor's tilt, levelled
+  double floor_height = 0.0;         // source floor in our metres, subtracted from the root
+  double floor_tilt_degrees = 0.0;   // the capture floor's tilt, levelled
   std::vector<ClampStats> clamping;  // per target bodypart
   int clamped_joint_frames = 0;      // sum over bodyparts
   double max_clamp_degrees = 0.0;
@@ -46,6 +47,8 @@ struct Retargeted {
   // The source's own foot points (ankle as heel, toe joint as ball), metres in our axes, per
   // frame, [0] left and [1] right: where the source's feet were planted.
   std::array<std::vector<Vec3>, 2> source_heel, source_ball;
+  // Per frame, bit b set when the limits moved bodypart b (kMaxBodyparts <= 64).
+  std::vector<uint64_t> clamped;
   RetargetReport report;
 };
 
@@ -57,7 +60,7 @@ Quat rotation_between(const Vec3& u, const Vec3& v);
 bool has_synthetic_first_frame(const BvhMotion& motion);
 
 // Requires the target's "L_Foot"/"R_Foot" bodyparts and the map bound to `target`.
-Retargeted retarget(const BvhMotion& motion, const BoundJointMap& map,
-                    const CharacterModel& target, const RetargetOptions& options = {});
+Retargeted retarget(const BvhMotion& motion, const BoundJointMap& map, const CharacterModel& target,
+                    const RetargetOptions& options = {});
 
 }  // namespace shaker
