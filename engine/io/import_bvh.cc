@@ -30,16 +30,9 @@ ImportedMotion import_bvh(const BvhMotion& motion, const CharacterModel& target,
   }
   if (options.footsteps) {
     out.footsteps = detect_footsteps(target, out.frames);
-    // The source's points have their own contact heights: each one's low percentile.
-    std::array<double, 2> heel_floor{}, ball_floor{};
-    for (int s = 0; s < 2; ++s) {
-      std::vector<double> h, b;
-      for (const Vec3& p : r.source_heel[s]) h.push_back(p.y);
-      for (const Vec3& p : r.source_ball[s]) b.push_back(p.y);
-      heel_floor[s] = percentile(h, 0.05);
-      ball_floor[s] = percentile(b, 0.05);
-    }
-    out.source_footsteps = detect_footsteps(r.source_heel, r.source_ball, heel_floor, ball_floor,
+    // The source's points have their own contact heights, the same for both feet.
+    const double hf = out.report.source_heel_height, bf = out.report.source_ball_height;
+    out.source_footsteps = detect_footsteps(r.source_heel, r.source_ball, {hf, hf}, {bf, bf},
                                             out.report.source_fps, 0.0);
   }
   return out;

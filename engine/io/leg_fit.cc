@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "io/footsteps.h"
 #include "io/retarget.h"
 
 namespace shaker {
@@ -41,6 +42,24 @@ Quat pitch_foot(const Quat& foot_world, const Vec3& ankle, const Vec3& ball_offs
   const double p1 = wrap(delta + spread), p2 = wrap(delta - spread);
   const double phi = std::abs(p1) < std::abs(p2) ? p1 : p2;
   return glm::normalize(axis_angle(k, phi) * foot_world);
+}
+
+double toes_above_floor(const Bodypart& toes, const Transform& foot_world, double angle) {
+  const Vec3 axis = unit_axis(toes.joint.axes[0]);
+  auto low = [&](double a) {
+    return lowest_point(
+        toes, Transform{foot_world.apply(toes.offset), foot_world.rotation * axis_angle(axis, a)});
+  };
+  if (low(angle) >= 0.0) return angle;
+  const Range& lim = toes.joint.limits[0];
+  const double lift = low(lim.min) > low(lim.max) ? lim.min : lim.max;
+  if (low(lift) <= 0.0) return lift;
+  double in = angle, out = lift;  // low(in) < 0 <= low(out)
+  for (int i = 0; i < 40; ++i) {
+    const double mid = 0.5 * (in + out);
+    (low(mid) < 0.0 ? in : out) = mid;
+  }
+  return out;
 }
 
 }  // namespace shaker

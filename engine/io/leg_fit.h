@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/math.h"
+#include "skeleton/character_model.h"
 #include "skeleton/joint.h"
 
 namespace shaker {
@@ -28,5 +29,11 @@ LegFit fit_leg(const Quat& wanted_thigh, const Vec3& hip, const Vec3& ankle,
 // source's foot angles alone would push our toes through the floor when the heel is up.
 Quat pitch_foot(const Quat& foot_world, const Vec3& ankle, const Vec3& ball_offset,
                 double ball_height);
+
+// The hinge angle of the toes nearest to `angle` that keeps their solid out of the floor
+// (y >= 0) below a foot placed at `foot_world`, searched towards the limit that lifts them:
+// `angle` when it already does, that limit when no angle does. The CMU toe joints bend down as
+// the heel rises, and our longer feet would push the toes through the floor.
+double toes_above_floor(const Bodypart& toes, const Transform& foot_world, double angle);
 
 }  // namespace shaker

@@ -224,6 +224,14 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
     for (int j = 0; j < J; ++j)
       if (mark[j]) needed.push_back(j);
   }
+  // Toes hinged to the feet, kept out of the floor.
+  std::array<int, 2> toes{-1, -1};
+  for (int s = 0; s < 2; ++s) {
+    const int t = target.find_bodypart(s == 0 ? "L_Toes" : "R_Toes");
+    if (t >= 0 && target.bodypart(t).parent == foot[s] &&
+        target.bodypart(t).joint.type == JointType::kHinge)
+      toes[s] = t;
+  }
   // Our ball in the foot frame: the toes joint (or, without toes, the foot's solid's front).
   std::array<Vec3, 2> ball_local{};
   for (int s = 0; s < 2; ++s) {
@@ -255,27 +263,58 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
     at[b] = at[part.parent] + achieved[part.parent] * part.offset;
     return local;
   };
-  for (int f = 0; f < frames; ++f) {
-    const int src = f + first;
-    std::fill(moved.begin(), moved.end(), -1.0);
+  // The source's world frame in our metres, its floor levelled, and raised by `lift` so its
+  // ankles stand as high above the floor as ours.
+  Quat level = identity_quat();
+  Vec3 lift(0.0);
+  auto source_pose = [&](int src) {
     for (const int j : needed) {
       const int p = m.joints[j].parent;
       const Quat local = bvh_local_rotation(m, j, src);
-      const Vec3 t = bvh_local_translation(m, j, src);
-      global[j] = p < 0 ? local : global[p] * local;
-      position[j] = p < 0 ? t : position[p] + global[p] * t;
+      const Vec3 t = scale * bvh_local_translation(m, j, src);
+      global[j] = p < 0 ? level * local : global[p] * local;
+      position[j] = p < 0 ? level * t + lift : position[p] + global[p] * t;
     }
+  };
+  // Our heel and ball heights with the foot flat on the floor (the foot's solid at rest).
+  const double our_heel = -lowest_point(target.bodypart(foot[0]), Transform{});
+  const double our_ball = our_heel + ball_local[0].y;
+  double ball_lift = 0.0;  // our ball goal is the source's ball raised by this much
+  if (options.level_floor) {
+    std::array<std::vector<Vec3>, 2> heel, ball;
+    for (int f = 0; f < frames; ++f) {
+      source_pose(f + first);
+      for (int s = 0; s < 2; ++s) {
+        heel[s].push_back(position[heel_joint[s]]);
+        ball[s].push_back(position[ball_joint[s]]);
+      }
+    }
+    const SourceFloor floor = fit_source_floor(heel, ball, rep.source_fps);
+    level = floor.level;
+    lift.y = our_heel - floor.heel_height;
+    ball_lift = our_ball - floor.ball_height - lift.y;
+    rep.floor_tilt_degrees = floor.tilt_degrees;
+    rep.floor_height = -lift.y;
+    rep.source_heel_height = floor.heel_height + lift.y;
+    rep.source_ball_height = floor.ball_height + lift.y;
+  } else {
+    rep.source_heel_height = our_heel;
+    rep.source_ball_height = our_ball;
+  }
+  for (int f = 0; f < frames; ++f) {
+    const int src = f + first;
+    std::fill(moved.begin(), moved.end(), -1.0);
+    source_pose(src);
     for (int s = 0; s < 2; ++s) {
-      out.source_heel[s][f] = scale * position[heel_joint[s]];
-      out.source_ball[s][f] = scale * position[ball_joint[s]];
+      out.source_heel[s][f] = position[heel_joint[s]];
+      out.source_ball[s][f] = position[ball_joint[s]];
     }
     Vec3* rot = sf.rotations.data() + size_t(f) * n;
     achieved[0] = glm::normalize(global[map.source[0]] * align[0]);
     // The root where our hips land on the source's (the mid-points of the hip joints): the legs
     // then reach the source's ankles however the pelvis proportions differ.
-    at[0] = sf.root[f] =
-        scale * 0.5 * (position[map.source[thigh[0]]] + position[map.source[thigh[1]]]) -
-        achieved[0] * hip_mid;
+    at[0] = sf.root[f] = 0.5 * (position[map.source[thigh[0]]] + position[map.source[thigh[1]]]) -
+                         achieved[0] * hip_mid;
     rot[0] = quat_log(achieved[0]);
     for (int b = 1; b < n; ++b) {
       const Bodypart& part = target.bodypart(b);
@@ -286,11 +325,13 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
         const int side = b == thigh[0] ? 0 : 1;
         const int k = shin[side], ft = foot[side];
         const Vec3 hip = at[part.parent] + achieved[part.parent] * part.offset;
-        const double ball_height = scale * position[ball_joint[side]].y;
+        // A captured ball below the floor (marker noise) is put on it.
+        double ball_height = position[ball_joint[side]].y + ball_lift;
+        if (options.level_floor) ball_height = std::max(ball_height, our_ball);
         // The ankle goes to the source's; when the ankle's limits keep our foot from pitching
-        // as far as the source's (a deep squat with the heel down), the ankle is raised until
-        // our ball is as high as the source's, so the toes stay out of the floor.
-        Vec3 ankle_goal = scale * position[map.source[ft]];
+        // as far as the source's (a deep squat with the heel down) and so push our toes into
+        // the floor, the ankle is raised until they are out of it.
+        Vec3 ankle_goal = position[map.source[ft]];
         for (int pass = 0; pass < 3; ++pass) {
           const LegFit fit =
               fit_leg(global[s] * align[b], hip, ankle_goal, target.bodypart(k).offset,
@@ -304,7 +345,8 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
                                              at[k] + achieved[k] * target.bodypart(ft).offset,
                                              ball_local[side], ball_height);
           rot[ft] = quat_log(place(ft, glm::normalize(glm::inverse(achieved[k]) * foot_world)));
-          const double low = ball_height - (at[ft] + achieved[ft] * ball_local[side]).y;
+          const double low =
+              std::min(ball_height, our_ball) - (at[ft] + achieved[ft] * ball_local[side]).y;
           if (low < 1e-4) break;
           ankle_goal.y += low;
         }
@@ -313,6 +355,17 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
       const Quat wanted = s >= 0 ? glm::normalize(global[s] * align[b])
                                  : achieved[part.parent];  // unmapped: rest rotation
       rot[b] = quat_log(place(b, glm::normalize(glm::inverse(achieved[part.parent]) * wanted)));
+      // The toes' solid in the floor: bent up until it is not (the limits' report unchanged).
+      if ((b == toes[0] || b == toes[1]) &&
+          lowest_point(part, Transform{at[b], achieved[b]}) < -1e-4) {
+        const Transform foot_world{at[part.parent], achieved[part.parent]};
+        const double clamped = moved[b];
+        const Vec3 axis = unit_axis(part.joint.axes[0]);
+        double d[1];
+        joint_from_quat(part.joint, quat_exp(rot[b]), d);
+        rot[b] = quat_log(place(b, axis_angle(axis, toes_above_floor(part, foot_world, d[0]))));
+        moved[b] = clamped;
+      }
     }
     for (int b = 0; b < n; ++b) {
       if (moved[b] < 0.0) continue;
@@ -326,7 +379,6 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
     rep.max_clamp_degrees = std::max(rep.max_clamp_degrees, cs.max_degrees);
   }
 
-  if (options.level_floor) level_floor(target, out);
   return out;
 }
 

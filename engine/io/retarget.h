@@ -17,8 +17,9 @@ namespace shaker {
 
 struct RetargetOptions {
   double source_fps = 0.0;  // > 0 overrides the header's Frame Time
-  // Level a tilted capture floor and put it at y = 0. Off for our own BVH files, whose floor is
-  // y = 0 by construction (so a round trip changes nothing).
+  // Level a tilted capture floor and raise or lower the source so its ankles and toes stand as
+  // high above the floor (y = 0) as ours. Off for our own BVH files, whose floor is y = 0 by
+  // construction (so a round trip changes nothing).
   bool level_floor = true;
 };
 
@@ -34,7 +35,10 @@ struct RetargetReport {
   double source_fps = 0.0;
   int source_frames = 0;  // frames in the file
   bool dropped_first_frame = false;
-  double floor_height = 0.0;         // source floor in our metres, subtracted from the root
+  double floor_height = 0.0;  // source floor in our metres, subtracted from the root
+  // Where the source's heel (ankle joint) and ball (toe joint) rest on the floor, in the frame
+  // of Retargeted::source_heel and source_ball: the floors of its footsteps.
+  double source_heel_height = 0.0, source_ball_height = 0.0;
   double floor_tilt_degrees = 0.0;   // the capture floor's tilt, levelled
   std::vector<ClampStats> clamping;  // per target bodypart
   int clamped_joint_frames = 0;      // sum over bodyparts
@@ -44,8 +48,9 @@ struct RetargetReport {
 
 struct Retargeted {
   SampledFrames frames;  // at the source frame rate, every group defined
-  // The source's own foot points (ankle as heel, toe joint as ball), metres in our axes, per
-  // frame, [0] left and [1] right: where the source's feet were planted.
+  // The source's own foot points (ankle as heel, toe joint as ball), metres in our axes with
+  // its floor levelled and moved like the root, per frame, [0] left and [1] right: where the
+  // source's feet were planted.
   std::array<std::vector<Vec3>, 2> source_heel, source_ball;
   // Per frame, bit b set when the limits moved bodypart b (kMaxBodyparts <= 64).
   std::vector<uint64_t> clamped;
