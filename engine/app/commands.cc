@@ -26,12 +26,14 @@ const Command kCommands[] = {
      "and prints a summary of the motion (the main job until scenes land).\n",
      run_demo},
     {"import-bvh", "retarget a BVH motion capture file onto the humanoid",
-     "usage: shaker import-bvh FILE [--map MAP] [--fps N] [--source-fps N] [--clean] [--out OUT]\n\n"
+     "usage: shaker import-bvh FILE [--map MAP] [--fps N] [--resample N] [--clean] [--out OUT]\n\n"
      "Reads a BVH file, recognises its joint naming (cgspeed MotionBuilder or 3dsMax, raw CMU\n"
      "ASF, Daz/Poser, or shaker's own; --map FILE gives a map for any other skeleton), retargets\n"
      "it onto the canonical humanoid (rest-pose alignment, leg-length scale, joint limits) and\n"
-     "annotates its footsteps. --fps N resamples the result to N fps; --source-fps N overrides\n"
-     "a wrong Frame Time in the header. --out X.bvh writes a BVH of the humanoid's hierarchy,\n"
+     "annotates its footsteps. --fps N overrides a wrong Frame Time in the header (the source\n"
+     "runs at N fps); --resample N resamples the result to N fps. --clean (pinning the plants\n"
+     "through the ik module's constraint engine) is not in this build yet and is refused.\n"
+     "--out X.bvh writes a BVH of the humanoid's hierarchy,\n"
      "--out X.style style-file sampled frames with the footsteps. Prints a report.\n",
      run_import_bvh},
     {"export-mjcf", "write a character model as MuJoCo MJCF",

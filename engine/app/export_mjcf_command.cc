@@ -39,17 +39,16 @@ int run_export_mjcf(std::span<const std::string> args, std::ostream& out, std::o
     CharacterTable t = parse_character_table(ss.str(), character);
     std::string name = character.substr(character.find_last_of('/') + 1);
     name = name.substr(0, name.find('.'));
-    table_model = std::make_unique<CharacterModel>(name, t.bodyparts, t.group_names,
-                                                   std::vector<Handle>{});
+    table_model =
+        std::make_unique<CharacterModel>(name, t.bodyparts, t.group_names, std::vector<Handle>{});
     model = table_model.get();
   }
   std::ofstream f(outfile, std::ios::binary);
   if (!f) throw Error("cannot write '" + outfile + "'");
   f << format_mjcf(*model);
   if (!f) throw Error("error writing '" + outfile + "'");
-  out << "export-mjcf: " << model->class_name() << " (" << model->bodypart_count()
-      << " bodies, " << model->dof_count() << " DOFs, " << model->total_mass() << " kg) -> "
-      << outfile << "\n";
+  out << "export-mjcf: " << model->class_name() << " (" << model->bodypart_count() << " bodies, "
+      << model->dof_count() << " DOFs, " << model->total_mass() << " kg) -> " << outfile << "\n";
   return 0;
 }
 

@@ -42,6 +42,7 @@ void print_report(std::ostream& out, const std::string& file, const ImportedMoti
   out << "  joint map: " << r.map_name << (m.map_recognised ? " (recognised)" : " (map file)")
       << "\n";
   out << "  source: " << r.source_frames << " frames at " << fixed(r.source_fps, 3) << " fps"
+      << (m.source_fps_given ? " (--fps)" : " (Frame Time)")
       << (r.dropped_first_frame ? ", synthetic T-pose frame 0 dropped" : "") << "\n";
   out << "  scale: " << fixed(r.metres_per_unit, 5) << " m per unit (leg lengths); floor at "
       << fixed(r.floor_height, 4) << " m moved to y = 0\n";
@@ -56,7 +57,13 @@ void print_report(std::ostream& out, const std::string& file, const ImportedMoti
     out << "    " << h.bodypart(b).name << ": " << c.frames << " frames, max "
         << fixed(c.max_degrees, 2) << " deg\n";
   }
-  out << "  footsteps: " << m.footsteps.size() << "\n";
+  out << "  footsteps: " << m.footsteps.size() << " planted intervals\n";
+  const std::string lines =
+      format_style_footsteps(m.footsteps, m.frames.frame_count, m.frames.start);
+  for (size_t a = 0, b; a < lines.size(); a = b + 1) {
+    b = lines.find('\n', a);
+    out << "    " << lines.substr(a, b - a) << "\n";
+  }
   for (const std::string& w : r.warnings) out << "  warning: " << w << "\n";
 }
 
@@ -75,23 +82,25 @@ int run_import_bvh(std::span<const std::string> args, std::ostream& out, std::os
     if (a == "--map") {
       opt.map_file = value();
     } else if (a == "--fps") {
-      opt.fps = parse_positive(a, value());
-    } else if (a == "--source-fps") {
       opt.source_fps = parse_positive(a, value());
+    } else if (a == "--resample") {
+      opt.fps = parse_positive(a, value());
     } else if (a == "--out") {
       outfile = value();
     } else if (a == "--clean") {
       clean = true;
     } else if (!a.empty() && a[0] == '-') {
       throw Error("unknown option '" + a + "'" +
-                  did_you_mean(a, {"--map", "--fps", "--source-fps", "--out", "--clean"}));
+                  did_you_mean(a, {"--map", "--fps", "--resample", "--out", "--clean"}));
     } else if (file.empty()) {
       file = a;
     } else {
       throw Error("unexpected argument '" + a + "' (one BVH file at a time)");
     }
   }
-  if (file.empty()) throw Error("usage: shaker import-bvh FILE [--map MAP] [--fps N] [--out OUT]");
+  if (file.empty())
+    throw Error(
+        "usage: shaker import-bvh FILE [--map MAP] [--fps N] [--resample N] [--clean] [--out OUT]");
   if (clean)
     throw Error(
         "--clean pins the detected plants through the constraint engine of the ik module, "

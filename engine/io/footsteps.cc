@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/error.h"
 #include "skeleton/forward_kinematics.h"
@@ -118,6 +119,39 @@ double percentile(std::vector<double> v, double p) {
   std::sort(v.begin(), v.end());
   const size_t i = std::min(v.size() - 1, size_t(p * double(v.size() - 1) + 0.5));
   return v[i];
+}
+
+std::string format_style_footsteps(const std::vector<Footstep>& steps, int frame_count,
+                                   double start) {
+  auto time = [](double t) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4f", t);
+    return std::string(buf);
+  };
+  std::string out;
+  for (int foot = 0; foot < 2; ++foot) {
+    std::vector<const Footstep*> plants;
+    for (const Footstep& s : steps)
+      if (s.foot == foot) plants.push_back(&s);
+    const std::string head = std::string("footstep ") + (foot == 0 ? "L_Foot" : "R_Foot");
+    auto strikes = [&](const Footstep* p) {
+      return p ? " heel-strike " + time(p->heel_strike) + " toe-strike " + time(p->toe_strike)
+               : std::string(" heel-strike none toe-strike none");
+    };
+    for (size_t i = 0; i < plants.size(); ++i) {
+      const Footstep* p = plants[i];
+      if (i == 0 && p->first_frame > 0) out += head + " lift-off none" + strikes(p) + "\n";
+      if (p->last_frame >= frame_count - 1) {
+        if (i == 0 && p->first_frame == 0)
+          out += head + " lift-off none heel-strike " + time(start) + " toe-strike " + time(start) +
+                 "\n";
+        continue;
+      }
+      out += head + " lift-off " + time(p->lift_off) +
+             strikes(i + 1 < plants.size() ? plants[i + 1] : nullptr) + "\n";
+    }
+  }
+  return out;
 }
 
 }  // namespace shaker

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "clip/sampled_primitive.h"
@@ -58,5 +59,13 @@ void sampled_pose(const SampledFrames& frames, int frame, int n, Pose& out);
 
 // A low percentile (0..1) of the values, by sorting a copy (deterministic).
 double percentile(std::vector<double> values, double p);
+
+// The footsteps as style-file lines, `footstep L_Foot lift-off T heel-strike T toe-strike T`
+// (docs/style-format.md, thesis 5.3): a style footstep is a lift-off and the strikes that end
+// the flight after it, so each planted interval's strikes go with the previous one's lift-off
+// (`none` where there is none: a motion starting in the air, or ending in it). A foot planted
+// throughout is `lift-off none heel-strike 0 toe-strike 0`. Times in seconds, from `start`.
+std::string format_style_footsteps(const std::vector<Footstep>& steps, int frame_count,
+                                   double start);
 
 }  // namespace shaker

@@ -12,6 +12,7 @@ ImportedMotion import_bvh(const BvhMotion& motion, const CharacterModel& target,
   const JointMap map = options.map_file.empty() ? recognise_joint_map(motion)
                                                 : read_joint_map_file(options.map_file);
   out.map_recognised = options.map_file.empty();
+  out.source_fps_given = options.source_fps > 0.0;
   RetargetOptions ro;
   ro.source_fps = options.source_fps;
   ro.level_floor = map.name != "shaker";
@@ -22,7 +23,7 @@ ImportedMotion import_bvh(const BvhMotion& motion, const CharacterModel& target,
   if (options.source_fps <= 0.0 && std::abs(motion.frame_time - 0.033333) < 1e-6)
     out.report.warnings.push_back(
         "Frame Time 0.033333 is amc2bvh's default; CMU captures run at 120 fps "
-        "(--source-fps 120 if this is one)");
+        "(--fps 120 if this is one)");
   if (options.fps > 0.0 && std::abs(options.fps - r.frames.fps) > 1e-9) {
     out.frames = resample(target, r.frames, options.fps);
   } else {

@@ -267,8 +267,8 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
   // ankles stand as high above the floor as ours.
   Quat level = identity_quat();
   Vec3 lift(0.0);
-  auto source_pose = [&](int src) {
-    for (const int j : needed) {
+  auto source_pose = [&](int src, const std::vector<int>& joints) {
+    for (const int j : joints) {
       const int p = m.joints[j].parent;
       const Quat local = bvh_local_rotation(m, j, src);
       const Vec3 t = scale * bvh_local_translation(m, j, src);
@@ -282,8 +282,19 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
   double ball_lift = 0.0;  // our ball goal is the source's ball raised by this much
   if (options.level_floor) {
     std::array<std::vector<Vec3>, 2> heel, ball;
+    // Only the joints above the feet.
+    std::vector<int> feet;
+    {
+      std::vector<char> mark(J, 0);
+      for (int s = 0; s < 2; ++s)
+        for (int j = ball_joint[s]; j >= 0 && !mark[j]; j = m.joints[j].parent) mark[j] = 1;
+      for (int s = 0; s < 2; ++s)
+        for (int j = heel_joint[s]; j >= 0 && !mark[j]; j = m.joints[j].parent) mark[j] = 1;
+      for (int j = 0; j < J; ++j)
+        if (mark[j]) feet.push_back(j);
+    }
     for (int f = 0; f < frames; ++f) {
-      source_pose(f + first);
+      source_pose(f + first, feet);
       for (int s = 0; s < 2; ++s) {
         heel[s].push_back(position[heel_joint[s]]);
         ball[s].push_back(position[ball_joint[s]]);
@@ -304,7 +315,7 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
   for (int f = 0; f < frames; ++f) {
     const int src = f + first;
     std::fill(moved.begin(), moved.end(), -1.0);
-    source_pose(src);
+    source_pose(src, needed);
     for (int s = 0; s < 2; ++s) {
       out.source_heel[s][f] = position[heel_joint[s]];
       out.source_ball[s][f] = position[ball_joint[s]];

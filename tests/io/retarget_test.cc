@@ -41,7 +41,8 @@ TEST(JointMap, RecognisesTheFixtureAsCgspeedMotionBuilder) {
 
 TEST(JointMap, UnknownSkeletonNamesWhatEachMapLacks) {
   const BvhMotion m = parse_bvh(
-      "HIERARCHY\nROOT pelvis\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n}\nMOTION\nFrames: 1\nFrame Time: 1\n0\n",
+      "HIERARCHY\nROOT pelvis\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n}\nMOTION\nFrames: 1\nFrame "
+      "Time: 1\n0\n",
       "x.bvh");
   const std::string e = error_of([&] { recognise_joint_map(m); });
   EXPECT_NE(e.find("x.bvh: no shipped joint map fits this skeleton (root 'pelvis')"),
@@ -51,8 +52,8 @@ TEST(JointMap, UnknownSkeletonNamesWhatEachMapLacks) {
 }
 
 TEST(JointMap, ParsesUserMapFiles) {
-  const JointMap m = parse_joint_map("# mine\nname my-rig\nWaist Hips  # pelvis\n\nL_Thigh LUp\n",
-                                     "m.map");
+  const JointMap m =
+      parse_joint_map("# mine\nname my-rig\nWaist Hips  # pelvis\n\nL_Thigh LUp\n", "m.map");
   EXPECT_EQ(m.name, "my-rig");
   ASSERT_EQ(m.entries.size(), 2u);
   EXPECT_EQ(m.entries[1].first, "L_Thigh");
@@ -82,8 +83,9 @@ TEST(JointMap, BindingValidatesBothSkeletons) {
             "cgspeed-motionbuilder: joint 'Spine' drives both Abdomen and L_Shin");
   JointMap bad = map;
   bad.entries.emplace_back("L_Thig", "Hips");
-  EXPECT_EQ(error_of([&] { bind_joint_map(bad, m, h); }),
-            "cgspeed-motionbuilder: unknown bodypart 'L_Thig' of humanoid, did you mean 'L_Thigh'?");
+  EXPECT_EQ(
+      error_of([&] { bind_joint_map(bad, m, h); }),
+      "cgspeed-motionbuilder: unknown bodypart 'L_Thig' of humanoid, did you mean 'L_Thigh'?");
   JointMap no_leg = map;
   std::erase_if(no_leg.entries, [](const auto& e) { return e.first == "R_Foot"; });
   EXPECT_EQ(error_of([&] { bind_joint_map(no_leg, m, h); }),
@@ -119,8 +121,8 @@ TEST(Retarget, DropsSyntheticTPoseAndAlignsTheRestPose) {
   const Vec3 r_arm = glm::normalize(world_point(h, p, kRForearm, Vec3(0.0)) -
                                     world_point(h, p, kRBicep, Vec3(0.0)));
   EXPECT_NEAR(r_arm.x, -1.0, 1e-9);
-  const Vec3 thigh = glm::normalize(world_point(h, p, kLShin, Vec3(0.0)) -
-                                    world_point(h, p, kLThigh, Vec3(0.0)));
+  const Vec3 thigh =
+      glm::normalize(world_point(h, p, kLShin, Vec3(0.0)) - world_point(h, p, kLThigh, Vec3(0.0)));
   const Vec3 src_thigh = glm::normalize(Vec3(2.5, -6.9, 0));
   EXPECT_GT(glm::dot(thigh, src_thigh), std::cos(0.5 * kDegToRad));
   // Frame 1: the source knee bends 40 degrees; our leg is fitted so our ankle lands on the
@@ -137,9 +139,10 @@ TEST(Retarget, DropsSyntheticTPoseAndAlignsTheRestPose) {
   }
   const Pose p1 = frame_pose(r.frames, 1);
   const double k = r.report.metres_per_unit;
-  const Vec3 our_hips = 0.5 * (world_point(h, p1, kLThigh, Vec3(0.0)) +
-                               world_point(h, p1, kRThigh, Vec3(0.0)));
-  const Vec3 src_hips = 0.5 * k * (at[src.find_joint("LeftUpLeg")] + at[src.find_joint("RightUpLeg")]);
+  const Vec3 our_hips =
+      0.5 * (world_point(h, p1, kLThigh, Vec3(0.0)) + world_point(h, p1, kRThigh, Vec3(0.0)));
+  const Vec3 src_hips =
+      0.5 * k * (at[src.find_joint("LeftUpLeg")] + at[src.find_joint("RightUpLeg")]);
   const Vec3 ankle = world_point(h, p1, kLFoot, Vec3(0.0)) - our_hips;
   const Vec3 src_ankle = k * at[src.find_joint("LeftFoot")] - src_hips;
   EXPECT_LT(glm::length(ankle - src_ankle), 1e-9);
@@ -149,8 +152,8 @@ TEST(Retarget, DropsSyntheticTPoseAndAlignsTheRestPose) {
   EXPECT_LT(d[0] * kRadToDeg, 50.0);
   // The root: metres, the source's hips times the scale, our axes (no flip): frame 1 moves the
   // source root by (0.5, -0.1, 1) units and turns it 30 degrees about z.
-  const Vec3 hips0 = 0.5 * (world_point(h, p, kLThigh, Vec3(0.0)) +
-                            world_point(h, p, kRThigh, Vec3(0.0)));
+  const Vec3 hips0 =
+      0.5 * (world_point(h, p, kLThigh, Vec3(0.0)) + world_point(h, p, kRThigh, Vec3(0.0)));
   EXPECT_NEAR(our_hips.x - hips0.x, k * (src_hips.x / k - 1.0), 1e-9);
   EXPECT_NEAR(our_hips.z - hips0.z, k * 1.0, 1e-9);
 }
@@ -220,6 +223,23 @@ TEST(Footsteps, DetectsPlantsStrikesAndLiftOff) {
   const std::vector<char> planted = planted_frames(steps, 0, 60);
   EXPECT_EQ(planted[20], 1);
   EXPECT_EQ(planted[45], 0);
+}
+
+TEST(Footsteps, StyleLinesPairEachLiftOffWithTheNextStrikes) {
+  // Left: planted 0..9, then 20..29 (heel first), then 40..59 to the end. Right: in the air
+  // until 5, planted 5..14 and never again. 30 fps from t = 0.
+  const std::vector<Footstep> steps = {{0, 0, 9, 0.0, 0.0, 0.3},
+                                       {1, 5, 14, 5 / 30.0, 6 / 30.0, 14 / 30.0},
+                                       {0, 20, 29, 20 / 30.0, 22 / 30.0, 29 / 30.0},
+                                       {0, 40, 59, 40 / 30.0, 40 / 30.0, 59 / 30.0}};
+  EXPECT_EQ(format_style_footsteps(steps, 60, 0.0),
+            "footstep L_Foot lift-off 0.3000 heel-strike 0.6667 toe-strike 0.7333\n"
+            "footstep L_Foot lift-off 0.9667 heel-strike 1.3333 toe-strike 1.3333\n"
+            "footstep R_Foot lift-off none heel-strike 0.1667 toe-strike 0.2000\n"
+            "footstep R_Foot lift-off 0.4667 heel-strike none toe-strike none\n");
+  EXPECT_EQ(format_style_footsteps({{0, 0, 59, 0.0, 0.0, 59 / 30.0}}, 60, 0.0),
+            "footstep L_Foot lift-off none heel-strike 0.0000 toe-strike 0.0000\n");
+  EXPECT_EQ(format_style_footsteps({}, 60, 0.0), "");
 }
 
 TEST(Footsteps, RestPoseStandsOnTheFloor) {
