@@ -1,5 +1,5 @@
 shaker_test(app_test
-  SOURCES cli_test.cc run_command.cc
+  SOURCES cli_test.cc io_cli_test.cc run_command.cc
   DEPS shaker_core)
 target_compile_definitions(app_test PRIVATE SHAKER_EXE="$<TARGET_FILE:shaker>")
 add_dependencies(app_test shaker)

@@ -1,0 +1,138 @@
+// shaker import-bvh and export-mjcf end to end: the report, the options, and every refusal
+// (clear message, exit status 1, no output file).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "run_command.h"
+
+namespace shaker::test {
+namespace {
+
+const std::string kFixture =
+    std::string(SHAKER_SOURCE_DIR) + "/tests/io/fixtures/cgspeed_small.bvh";
+
+// A fresh scratch folder for one test's files.
+std::string scratch(const std::string& name) {
+  const std::filesystem::path d = std::filesystem::path(SHAKER_BINARY_DIR) / "io_cli" / name;
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d.string();
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST(ImportBvhCli, ReportsTheRecognisedMapTheDroppedTPoseAndTheClamping) {
+  const CommandResult r = run_shaker("import-bvh " + kFixture);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "joint map: cgspeed-motionbuilder (recognised)")) << r.out;
+  EXPECT_TRUE(has(r.out,
+                  "source: 3 frames at 120.000 fps (Frame Time), synthetic T-pose frame 0 "
+                  "dropped"))
+      << r.out;
+  EXPECT_TRUE(has(r.out, "output: 2 frames at 120.000 fps")) << r.out;
+  EXPECT_TRUE(has(r.out, "clamped to joint limits: ")) << r.out;
+}
+
+TEST(ImportBvhCli, FpsOverridesTheHeaderAndResampleChangesTheOutputRate) {
+  const CommandResult r = run_shaker("import-bvh " + kFixture + " --fps 30");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "source: 3 frames at 30.000 fps (--fps)")) << r.out;
+  EXPECT_TRUE(has(r.out, "output: 2 frames at 30.000 fps")) << r.out;
+  const CommandResult s = run_shaker("import-bvh " + kFixture + " --fps 30 --resample 60");
+  ASSERT_EQ(s.status, 0) << s.err;
+  EXPECT_TRUE(has(s.out, "output: 3 frames at 60.000 fps")) << s.out;
+}
+
+TEST(ImportBvhCli, WritesOurBvhWhichImportsBackWithOurMap) {
+  const std::string dir = scratch("bvh");
+  const CommandResult r = run_shaker("import-bvh " + kFixture + " --out " + dir + "/ours.bvh");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "wrote " + dir + "/ours.bvh"));
+  EXPECT_TRUE(has(slurp(dir + "/ours.bvh"), "ROOT Waist"));
+  const CommandResult back = run_shaker("import-bvh " + dir + "/ours.bvh");
+  ASSERT_EQ(back.status, 0) << back.err;
+  EXPECT_TRUE(has(back.out, "joint map: shaker (recognised)")) << back.out;
+  EXPECT_TRUE(has(back.out, "source: 2 frames")) << back.out;
+}
+
+TEST(ImportBvhCli, UserMapFile) {
+  const std::string dir = scratch("map");
+  // The fixture's own joints under a map of the user's, with a typo on line 3.
+  std::ofstream(dir + "/rig.map") << "name my-rig\nWaist Hips\nL_Thigh LeftUpLge\n";
+  const CommandResult bad = run_shaker("import-bvh " + kFixture + " --map " + dir + "/rig.map");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_TRUE(has(bad.err, "the BVH file has no joint 'LeftUpLge', did you mean 'LeftUpLeg'?"))
+      << bad.err;
+  std::ofstream(dir + "/rig.map") << "name my-rig\n"
+                                  << "Waist Hips\nL_Thigh LeftUpLeg\nL_Shin LeftLeg\n"
+                                  << "L_Foot LeftFoot\nR_Thigh RightUpLeg\nR_Shin RightLeg\n"
+                                  << "R_Foot RightFoot\n";
+  const CommandResult r = run_shaker("import-bvh " + kFixture + " --map " + dir + "/rig.map");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "joint map: my-rig (map file)")) << r.out;
+}
+
+TEST(ImportBvhCli, RefusesCleanUntilTheConstraintEngineExists) {
+  const std::string dir = scratch("clean");
+  const CommandResult r = run_shaker("import-bvh " + kFixture + " --clean --out " + dir + "/x.bvh");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(has(r.err, "--clean pins the detected plants through the constraint engine"))
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/x.bvh"));
+}
+
+TEST(ImportBvhCli, BadInputIsAClearErrorAndWritesNothing) {
+  const std::string dir = scratch("bad");
+  std::ofstream(dir + "/broken.bvh") << "HIERARCHY\nROOT a\n{\n OFFSET 0 x 0\n";
+  CommandResult r = run_shaker("import-bvh " + dir + "/broken.bvh --out " + dir + "/x.bvh");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(has(r.err, dir + "/broken.bvh:4:11: expected a number (OFFSET y), found 'x'"))
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/x.bvh"));
+  r = run_shaker("import-bvh " + kFixture + " --resampel 30");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(has(r.err, "unknown option '--resampel', did you mean '--resample'?")) << r.err;
+  r = run_shaker("import-bvh " + kFixture + " --fps -2");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(has(r.err, "--fps expects a frame rate in fps")) << r.err;
+  r = run_shaker("import-bvh " + kFixture + " --out " + dir + "/x.txt");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(has(r.err, "--out must end in .bvh or .style")) << r.err;
+  r = run_shaker("import-bvh " + dir + "/missing.bvh");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(has(r.err, "missing.bvh")) << r.err;
+  r = run_shaker("import-bvh");
+  EXPECT_NE(r.status, 0);
+  EXPECT_TRUE(has(r.err, "usage: shaker import-bvh FILE")) << r.err;
+}
+
+TEST(ExportMjcfCli, WritesTheHumanoidAndRefusesBadArguments) {
+  const std::string dir = scratch("mjcf");
+  CommandResult r = run_shaker("export-mjcf --out " + dir + "/h.xml");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "export-mjcf: humanoid (21 bodies, 49 DOFs")) << r.out;
+  EXPECT_TRUE(has(slurp(dir + "/h.xml"), "<mujoco"));
+  r = run_shaker("export-mjcf");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(has(r.err, "usage: shaker export-mjcf [CHARACTER] --out FILE")) << r.err;
+  r = run_shaker("export-mjcf robot --out " + dir + "/r.xml");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(has(r.err, "unknown character 'robot'")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/r.xml"));
+}
+
+}  // namespace
+}  // namespace shaker::test
