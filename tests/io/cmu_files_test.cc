@@ -5,6 +5,10 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -35,6 +39,39 @@ Pose frame_pose(const SampledFrames& f, int frame) {
   return p;
 }
 
+// MANIFEST.tsv's rows by file name: column -> value.
+std::map<std::string, std::map<std::string, std::string>> manifest() {
+  std::map<std::string, std::map<std::string, std::string>> rows;
+  std::ifstream in(kDir / "MANIFEST.tsv");
+  std::string line;
+  std::vector<std::string> header;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> cells;
+    std::stringstream ss(l);
+    for (std::string c; std::getline(ss, c, '\t');) cells.push_back(c);
+    return cells;
+  };
+  if (std::getline(in, line)) header = split(line);
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = split(line);
+    for (size_t i = 0; i < cells.size() && i < header.size(); ++i)
+      rows[cells[0]][header[i]] = cells[i];
+  }
+  return rows;
+}
+
+// The shipped map each conversion of the manifest must be recognised as, and whether it has
+// the cgspeed converter's synthetic T-pose frame 0 (shared/mocap/README.md).
+std::string expected_map(const std::string& conversion) {
+  if (conversion.find("3dsMax") != std::string::npos) return "cgspeed-3dsmax";
+  if (conversion.find("Daz") != std::string::npos) return "daz";
+  if (conversion.find("ASF") != std::string::npos) return "cmu-asf";
+  return "cgspeed-motionbuilder";  // the MotionBuilder release and its re-export (16_11)
+}
+bool expected_tpose(const std::string& conversion) {
+  return conversion.rfind("cgspeed MotionBuilder-friendly", 0) == 0;
+}
+
 ImportOptions options_for(const std::string& file) {
   ImportOptions o;
   // The one file whose header is wrong (shared/mocap/README.md): amc2bvh's default 30 fps.
@@ -54,6 +91,13 @@ TEST_P(CmuFile, ImportsWithFeetOnTheFloorWhereTheSourceIsPlanted) {
   const std::string path = (kDir / GetParam()).string();
   const ImportedMotion m = import_bvh(read_bvh_file(path), h, options_for(GetParam()));
   ASSERT_GT(m.frames.frame_count, 100);
+  const auto rows = manifest();
+  ASSERT_TRUE(rows.count(GetParam())) << GetParam() << " is not in MANIFEST.tsv";
+  const auto& row = rows.at(GetParam());
+  EXPECT_TRUE(m.map_recognised);
+  EXPECT_EQ(m.report.map_name, expected_map(row.at("conversion"))) << GetParam();
+  EXPECT_EQ(m.report.dropped_first_frame, expected_tpose(row.at("conversion"))) << GetParam();
+  EXPECT_EQ(m.report.source_frames, std::stoi(row.at("frames"))) << GetParam();
   ASSERT_FALSE(m.source_footsteps.empty()) << "the source never plants a foot";
   std::vector<Transform> world(h.bodypart_count());
   int planted = 0;
@@ -68,6 +112,10 @@ TEST_P(CmuFile, ImportsWithFeetOnTheFloorWhereTheSourceIsPlanted) {
     }
   }
   RecordProperty("planted_frames", planted);
+  std::cout << "[ figures  ] " << GetParam() << ": map " << m.report.map_name << ", "
+            << m.report.source_frames << " frames, planted foot-frames " << planted
+            << ", worst lowest point " << worst << " m, clamped joint-frames "
+            << m.report.clamped_joint_frames << "\n";
   EXPECT_GT(planted, 0);
   EXPECT_LE(worst, 0.03) << GetParam() << ": a planted foot's lowest point is " << worst
                          << " m from the floor";
@@ -87,8 +135,16 @@ TEST_P(CmuFile, RoundTripThroughOurBvhChangesNoJointByMoreThanAHundredthOfADegre
       worst = std::max(worst, angle_between(pa.rotations[j], pb.rotations[j]) * kRadToDeg);
     worst_root = std::max(worst_root, glm::length(pa.root - pb.root));
   }
+  std::cout << "[ figures  ] " << GetParam() << ": round trip worst joint " << worst
+            << " deg, root " << worst_root << " m\n";
   EXPECT_LT(worst, 0.01) << GetParam();
   EXPECT_LT(worst_root, 1e-5) << GetParam();
+}
+
+// The third check, foot skate under 1 mm per planted frame with --clean, needs the ik
+// module's constraint engine, which this build does not have: reported as a skip, not a pass.
+TEST_P(CmuFile, WithCleanPlantedFeetSkateUnderAMillimetre) {
+  GTEST_SKIP() << "--clean needs the ik module's constraint engine (not in this build)";
 }
 
 std::vector<std::string> params() {
@@ -100,7 +156,8 @@ std::vector<std::string> params() {
 INSTANTIATE_TEST_SUITE_P(Shared, CmuFile, testing::ValuesIn(params()),
                          [](const testing::TestParamInfo<std::string>& i) {
                            std::string n = i.param.empty() ? "absent" : i.param;
-                           std::replace_if(n.begin(), n.end(), [](char c) { return !std::isalnum(c); }, '_');
+                           std::replace_if(
+                               n.begin(), n.end(), [](char c) { return !std::isalnum(c); }, '_');
                            return n;
                          });
 
