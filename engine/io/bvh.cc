@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -116,9 +117,39 @@ std::string quoted(std::string_view s) {
 
 // Decimal numbers as BVH writers produce them ("0", "-0.0000", ".0083333", "1e-5"), finite and
 // no larger than kBvhMaxMagnitude.
+// Plain decimals ("-12.3456", what every BVH writer emits) without from_chars: a mantissa
+// below 2^53 over a power of ten up to 1e22 are both exact, so their quotient is the correctly
+// rounded value from_chars would give (Clinger's fast path). Anything else takes from_chars.
+bool parse_plain_decimal(std::string_view s, double& v) {
+  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                      1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                      1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  size_t i = 0;
+  const bool negative = !s.empty() && s[0] == '-';
+  if (negative) ++i;
+  uint64_t m = 0;
+  int digits = 0, fraction = -1;  // fraction: digits after the point, -1 before it
+  for (; i < s.size(); ++i) {
+    const char c = s[i];
+    if (c == '.' && fraction < 0) {
+      fraction = 0;
+      continue;
+    }
+    if (c < '0' || c > '9' || digits >= 18) return false;
+    m = m * 10 + uint64_t(c - '0');
+    ++digits;
+    if (fraction >= 0) ++fraction;
+  }
+  if (digits == 0 || m >= (uint64_t(1) << 53) || fraction > 22) return false;
+  const double x = double(m) / kPow10[fraction < 0 ? 0 : fraction];
+  v = negative ? -x : x;
+  return true;
+}
+
 bool parse_number(std::string_view s, double& v) {
   if (!s.empty() && s[0] == '+') s.remove_prefix(1);
   if (s.empty()) return false;
+  if (parse_plain_decimal(s, v)) return std::abs(v) <= kBvhMaxMagnitude;
   const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
   return r.ec == std::errc() && r.ptr == s.data() + s.size() && std::abs(v) <= kBvhMaxMagnitude;
 }

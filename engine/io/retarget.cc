@@ -252,7 +252,10 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
     const Bodypart& part = target.bodypart(b);
     double d[3];
     joint_from_quat(part.joint, wanted_local, d);
-    const Quat projected = joint_to_quat(part.joint, d);
+    // A ball joint expresses every rotation: only the other joints lose something.
+    const Quat projected = part.joint.type == JointType::kBallSocket
+                               ? canonical(glm::normalize(wanted_local))
+                               : joint_to_quat(part.joint, d);
     Quat local = projected;
     moved[b] = -1.0;
     if (joint_clamp(part.joint, d)) {

@@ -1,6 +1,15 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <random>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "core/error.h"
 #include "io/bvh.h"
@@ -70,14 +79,17 @@ TEST(BvhParser, ReadsMixedLineEndsTabsAndTrailingSpaces) {
 }
 
 TEST(BvhParser, ErrorsCarryFileLineAndColumn) {
-  const std::string head = "HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 3 Xrotation Yrotation Zrotation\n";
+  const std::string head =
+      "HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 3 Xrotation Yrotation Zrotation\n";
   EXPECT_EQ(error_of(""), "t.bvh:1:1: expected 'HIERARCHY', found the end of the file");
-  EXPECT_EQ(error_of("HIERARCHY\nJOINT a"), "t.bvh:2:1: expected 'ROOT' after HIERARCHY, found 'JOINT'");
+  EXPECT_EQ(error_of("HIERARCHY\nJOINT a"),
+            "t.bvh:2:1: expected 'ROOT' after HIERARCHY, found 'JOINT'");
   // Missing closing brace: MOTION inside the joint.
   EXPECT_EQ(error_of(head + "MOTION\n"),
             "t.bvh:6:1: expected 'JOINT', 'End Site' or '}' in joint 'a', found 'MOTION'");
   // Missing opening brace.
-  EXPECT_EQ(error_of("HIERARCHY\nROOT a\n OFFSET 0 0 0\n"), "t.bvh:3:2: expected '{', found 'OFFSET'");
+  EXPECT_EQ(error_of("HIERARCHY\nROOT a\n OFFSET 0 0 0\n"),
+            "t.bvh:3:2: expected '{', found 'OFFSET'");
   EXPECT_EQ(error_of("HIERARCHY\nROOT a\n{\n OFFSET 0 x 0\n"),
             "t.bvh:4:11: expected a number (OFFSET y), found 'x'");
   EXPECT_EQ(error_of("HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 7\n"),
@@ -90,10 +102,12 @@ TEST(BvhParser, ErrorsCarryFileLineAndColumn) {
   const std::string motion = head + "}\nMOTION\n";
   EXPECT_EQ(error_of(motion + "Frames: 0\n"),
             "t.bvh:8:9: expected a positive whole frame count after 'Frames:', found '0'");
-  EXPECT_EQ(error_of(motion + "Frames: 99999999999\n"),
-            "t.bvh:8:9: absurd frame count (more than 200000000 values in all), found '99999999999'");
-  EXPECT_EQ(error_of(motion + "Frames: 1\nFrame Time: 0\n"),
-            "t.bvh:9:13: expected a frame time in seconds (0 < t <= 60) after 'Frame Time:', found '0'");
+  EXPECT_EQ(
+      error_of(motion + "Frames: 99999999999\n"),
+      "t.bvh:8:9: absurd frame count (more than 200000000 values in all), found '99999999999'");
+  EXPECT_EQ(
+      error_of(motion + "Frames: 1\nFrame Time: 0\n"),
+      "t.bvh:9:13: expected a frame time in seconds (0 < t <= 60) after 'Frame Time:', found '0'");
   const std::string frames = motion + "Frames: 2\nFrame Time: 0.1\n";
   // A frame line with fewer values than channels, one with more, a non-numeric value, NaN.
   EXPECT_EQ(error_of(frames + "1 2\n"),
@@ -102,8 +116,9 @@ TEST(BvhParser, ErrorsCarryFileLineAndColumn) {
             "t.bvh:10:7: frame 0 has more values than the 3 channels of the hierarchy, found '4'");
   EXPECT_EQ(error_of(frames + "1 2 3\n1 zwei 3\n"),
             "t.bvh:11:3: expected a number in frame 1, found 'zwei'");
-  EXPECT_EQ(error_of(frames + "1 2 3\nnan 2 3\n"),
-            "t.bvh:11:1: expected a finite number of magnitude at most 1e9 in frame 1, found 'nan'");
+  EXPECT_EQ(
+      error_of(frames + "1 2 3\nnan 2 3\n"),
+      "t.bvh:11:1: expected a finite number of magnitude at most 1e9 in frame 1, found 'nan'");
   EXPECT_EQ(error_of(frames + "1 2 3\n1 2e10 3\n"),
             "t.bvh:11:3: expected a finite number of magnitude at most 1e9 in frame 1, found "
             "'2e10'");
@@ -112,7 +127,8 @@ TEST(BvhParser, ErrorsCarryFileLineAndColumn) {
   EXPECT_EQ(error_of(frames + "1 2 3\n4 5 6\n7 8 9\n"),
             "t.bvh:12:1: expected the end of the file after 2 frames (the header's 'Frames:' "
             "count), found '7'");
-  EXPECT_EQ(error_of("HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 0\n End Site\n {\n OFFSET 0 1 0\n JOINT b\n"),
+  EXPECT_EQ(error_of("HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 0\n End Site\n {\n OFFSET 0 1 "
+                     "0\n JOINT b\n"),
             "t.bvh:9:2: expected '}' closing the End Site, found 'JOINT'");
 }
 
@@ -121,6 +137,41 @@ TEST(BvhParser, RejectsHostileNesting) {
   for (int i = 1; i < 300; ++i)
     deep += "JOINT j" + std::to_string(i) + "\n{\nOFFSET 0 0 0\nCHANNELS 0\n";
   EXPECT_NE(error_of(deep).find("hierarchy nested deeper than 256 joints"), std::string::npos);
+}
+
+TEST(BvhParser, ReadsEveryDecimalExactlyAsFromChars) {
+  // The parser's fast path for plain decimals against the correctly rounded from_chars, over
+  // the forms BVH writers use (signs, "-0.0000", no integer part, long mantissas) and beyond.
+  std::vector<std::string> words = {"0",
+                                    "-0.0000",
+                                    "1.",
+                                    ".5",
+                                    "-.25",
+                                    "+3.5",
+                                    "12345678.9012345678",
+                                    "987654321",
+                                    "1e3",
+                                    "-2.5E-2",
+                                    "0.1000000000000000055511151231257827"};
+  std::mt19937_64 rng(7);
+  for (int i = 0; i < 3000; ++i) {
+    char buf[64];
+    const double x = std::ldexp(double(rng() >> 11), -int(rng() % 80)) * (i % 2 ? -1 : 1);
+    std::snprintf(buf, sizeof buf, "%.*f", int(rng() % 17),
+                  std::min(std::abs(x), 1e8) * (x < 0 ? -1 : 1));
+    words.push_back(buf);
+  }
+  std::string text = "HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 1 Xrotation\n}\nMOTION\n";
+  text += "Frames: " + std::to_string(words.size()) + "\nFrame Time: 0.1\n";
+  for (const std::string& w : words) text += w + "\n";
+  const BvhMotion m = parse_bvh(text, "t.bvh");
+  for (size_t i = 0; i < words.size(); ++i) {
+    std::string_view w = words[i];
+    if (w[0] == '+') w.remove_prefix(1);
+    double want = 0.0;
+    std::from_chars(w.data(), w.data() + w.size(), want);
+    EXPECT_EQ(std::bit_cast<uint64_t>(m.values[i]), std::bit_cast<uint64_t>(want)) << words[i];
+  }
 }
 
 TEST(BvhParser, MissingFileIsAnError) {

@@ -143,7 +143,7 @@ TEST_P(CmuFile, RoundTripThroughOurBvhChangesNoJointByMoreThanAHundredthOfADegre
 
 // The third check, foot skate under 1 mm per planted frame with --clean, needs the ik
 // module's constraint engine, which this build does not have: reported as a skip, not a pass.
-TEST_P(CmuFile, WithCleanPlantedFeetSkateUnderAMillimetre) {
+TEST(CmuFiles, WithCleanPlantedFeetSkateUnderAMillimetre) {
   GTEST_SKIP() << "--clean needs the ik module's constraint engine (not in this build)";
 }
 
