@@ -45,7 +45,7 @@ const char* const kDaz[kPartCount] = {
     "lShin",    "lFoot",   nullptr,   "rThigh", "rShin",    "rFoot",   nullptr};
 
 JointMap make_map(const char* name, const char* const (&names)[kPartCount]) {
-  JointMap m{name, {}};
+  JointMap m{name, {}, {}};
   for (int i = 0; i < kPartCount; ++i) {
     if (names[i]) m.entries.emplace_back(kParts[i], names[i]);
   }
@@ -74,7 +74,7 @@ const std::vector<JointMap>& shipped_joint_maps() {
 }
 
 JointMap parse_joint_map(std::string_view text, const std::string& source) {
-  JointMap map{source, {}};
+  JointMap map{source, {}, {}};
   int line_no = 0;
   size_t pos = 0;
   while (pos <= text.size()) {
@@ -101,6 +101,8 @@ JointMap parse_joint_map(std::string_view text, const std::string& source) {
       map.name = words[1].first;
     } else {
       map.entries.emplace_back(words[0].first, words[1].first);
+      map.locations.emplace_back(SourceLocation{source, line_no, words[0].second},
+                                 SourceLocation{source, line_no, words[1].second});
     }
   }
   if (map.entries.empty()) throw Error(SourceLocation{source, 0, 0}, "the map has no entries");
@@ -147,19 +149,23 @@ BoundJointMap bind_joint_map(const JointMap& map, const BvhMotion& motion,
   const std::vector<std::string> joint_names = motion.joint_names();
   std::vector<int> used_by(motion.joints.size(), -1);
   const SourceLocation where{map.name, 0, 0};
-  for (const auto& [part, joint] : map.entries) {
+  for (size_t e = 0; e < map.entries.size(); ++e) {
+    const auto& [part, joint] = map.entries[e];
+    const bool located = e < map.locations.size();
+    const SourceLocation& at_part = located ? map.locations[e].first : where;
+    const SourceLocation& at_joint = located ? map.locations[e].second : where;
     const int b = target.find_bodypart(part);
     if (b < 0)
-      throw Error(where, "unknown bodypart '" + part + "' of " + target.class_name() +
-                             did_you_mean(part, target.bodypart_names()));
+      throw Error(at_part, "unknown bodypart '" + part + "' of " + target.class_name() +
+                               did_you_mean(part, target.bodypart_names()));
     const int j = motion.find_joint(joint);
     if (j < 0)
-      throw Error(where, "bodypart " + part + ": the BVH file has no joint '" + joint + "'" +
-                             did_you_mean(joint, joint_names));
-    if (bound.source[b] >= 0) throw Error(where, "bodypart " + part + " is mapped twice");
+      throw Error(at_joint, "bodypart " + part + ": the BVH file has no joint '" + joint + "'" +
+                                did_you_mean(joint, joint_names));
+    if (bound.source[b] >= 0) throw Error(at_part, "bodypart " + part + " is mapped twice");
     if (used_by[j] >= 0)
-      throw Error(where, "joint '" + joint + "' drives both " + target.bodypart(used_by[j]).name +
-                             " and " + part);
+      throw Error(at_joint, "joint '" + joint + "' drives both " +
+                                target.bodypart(used_by[j]).name + " and " + part);
     bound.source[b] = j;
     used_by[j] = b;
   }

@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/error.h"
 #include "io/bvh.h"
 #include "skeleton/character_model.h"
 
@@ -23,6 +24,9 @@ struct JointMap {
   std::string name;
   // (target bodypart, source joint) pairs in the order written.
   std::vector<std::pair<std::string, std::string>> entries;
+  // For a map file, where each entry's bodypart and source joint words are (parallel to
+  // entries), so binding errors point into the file; empty for the shipped maps.
+  std::vector<std::pair<SourceLocation, SourceLocation>> locations;
 };
 
 // "cgspeed-motionbuilder", "cgspeed-3dsmax", "cmu-asf", "daz", "shaker" (our own hierarchy as

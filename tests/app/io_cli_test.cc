@@ -74,7 +74,8 @@ TEST(ImportBvhCli, UserMapFile) {
   std::ofstream(dir + "/rig.map") << "name my-rig\nWaist Hips\nL_Thigh LeftUpLge\n";
   const CommandResult bad = run_shaker("import-bvh " + kFixture + " --map " + dir + "/rig.map");
   EXPECT_EQ(bad.status, 1);
-  EXPECT_TRUE(has(bad.err, "the BVH file has no joint 'LeftUpLge', did you mean 'LeftUpLeg'?"))
+  EXPECT_TRUE(has(bad.err, dir + "/rig.map:3:9: bodypart L_Thigh: the BVH file has no joint "
+                                 "'LeftUpLge', did you mean 'LeftUpLeg'?"))
       << bad.err;
   std::ofstream(dir + "/rig.map") << "name my-rig\n"
                                   << "Waist Hips\nL_Thigh LeftUpLeg\nL_Shin LeftLeg\n"
