@@ -2,6 +2,7 @@
 shaker_test(io_bvh_parser_test SOURCES bvh_parser_test.cc DEPS shaker_io)
 shaker_test(io_retarget_test SOURCES retarget_test.cc DEPS shaker_io)
 shaker_test(io_cmu_files_test SOURCES cmu_files_test.cc DEPS shaker_io)
+shaker_test(io_feet_test SOURCES feet_test.cc DEPS shaker_io)
 
 # MuJoCo (Debian's libmujoco-dev) loads the MJCF export. Its CMake package names a qhull include
 # folder Debian does not ship, so the header and library are found directly.
