@@ -55,7 +55,7 @@ double toes_above_floor(const Bodypart& toes, const Transform& foot_world, doubl
   const double lift = low(lim.min) > low(lim.max) ? lim.min : lim.max;
   if (low(lift) <= 0.0) return lift;
   double in = angle, out = lift;  // low(in) < 0 <= low(out)
-  for (int i = 0; i < 40; ++i) {
+  for (int i = 0; i < 30; ++i) {  // to 1.5e-9 rad
     const double mid = 0.5 * (in + out);
     (low(mid) < 0.0 ? in : out) = mid;
   }

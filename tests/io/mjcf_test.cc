@@ -1,5 +1,7 @@
 // The MJCF export loaded by MuJoCo itself: body and DOF counts, the mass, and MuJoCo's forward
 // kinematics of random in-limit poses against ours.
+#include "io/mjcf.h"
+
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -9,7 +11,6 @@
 #include <random>
 #include <string>
 
-#include "io/mjcf.h"
 #include "skeleton/dofs.h"
 #include "skeleton/forward_kinematics.h"
 #include "skeleton/humanoid.h"
@@ -54,7 +55,8 @@ TEST(Mjcf, MujocoLoadsTheHumanoidWithItsBodiesDofsAndMass) {
   // diagonal in the bodypart's frame already, so the same three values.
   const Mat3 I = inertia_tensor(h.bodypart(kLThigh).shape, 7.5);
   std::vector<double> ours = {I[0][0], I[1][1], I[2][2]};
-  std::vector<double> theirs(l.model->body_inertia + 3 * thigh, l.model->body_inertia + 3 * thigh + 3);
+  std::vector<double> theirs(l.model->body_inertia + 3 * thigh,
+                             l.model->body_inertia + 3 * thigh + 3);
   std::sort(ours.begin(), ours.end());
   std::sort(theirs.begin(), theirs.end());
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(theirs[k], ours[k], 1e-9);

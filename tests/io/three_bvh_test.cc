@@ -65,9 +65,8 @@ TEST(ThreeBvhLoader, ReadsOurExportAsWeWroteIt) {
   const SampledFrames motion = random_motion();
   const std::string path = kBuild + "/three_export.bvh";
   write_bvh_file(path, format_bvh(h, motion));
-  const std::string out =
-      run("node " + std::string(SHAKER_SOURCE_DIR) + "/tests/io/three_bvh.mjs " + three + " " +
-          path + " 2>&1");
+  const std::string out = run("node " + std::string(SHAKER_SOURCE_DIR) +
+                              "/tests/io/three_bvh.mjs " + three + " " + path + " 2>&1");
   std::istringstream in(out);
   std::string word;
   int bones = -1, joints = -1, frames = -1, compared = 0;
