@@ -1,5 +1,6 @@
 #include "io/bvh.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -70,7 +71,7 @@ class Lexer {
   Token rest_of_line() {
     Token t{{}, line_, column()};
     const size_t start = pos_;
-    while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
+    pos_ = std::min(text_.find('\n', pos_), text_.size());
     size_t end = pos_;
     if (end > start && text_[end - 1] == '\r') --end;
     t.text = text_.substr(start, end - start);
