@@ -1,4 +1,5 @@
 #include <chrono>
+#include <ctime>
 #include <fstream>
 #include <ostream>
 #include <span>
@@ -12,7 +13,8 @@
 namespace shaker::app {
 
 // Parse + retarget + resample of one file, from text in memory (the disk read is not timed);
-// the best of several runs, so a busy machine shows its real speed.
+// the best of several runs, so a busy machine shows its real speed. cpu_ms is the process's
+// CPU time of that run: on a machine shared with other jobs it is what the work itself took.
 int bench_import_bvh(std::span<const std::string> args, std::ostream& out, std::ostream&) {
   if (args.size() != 1) throw Error("usage: shaker bench import-bvh FILE");
   std::ifstream in(args[0], std::ios::binary);
@@ -24,19 +26,28 @@ int bench_import_bvh(std::span<const std::string> args, std::ostream& out, std::
   ImportOptions opt;
   opt.fps = 30.0;
   opt.footsteps = false;
-  double best = 1e300;
+  auto cpu_ms = [] {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+  };
+  double best = 1e300, best_cpu = 0.0;
   int frames = 0;
-  for (int run = 0; run < 5; ++run) {
+  for (int run = 0; run < 10; ++run) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpu_ms();
     const BvhMotion m = parse_bvh(text, args[0]);
     const ImportedMotion r = import_bvh(m, h, opt);
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    best = std::min(best, ms);
+    if (ms < best) {
+      best = ms;
+      best_cpu = cpu_ms() - c0;
+    }
     frames = m.frame_count;
     if (r.frames.frame_count < 1) throw Error("import produced no frames");
   }
-  out << "import-bvh: frames=" << frames << " ms=" << best << "\n";
+  out << "import-bvh: frames=" << frames << " ms=" << best << " cpu_ms=" << best_cpu << "\n";
   return 0;
 }
 

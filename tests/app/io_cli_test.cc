@@ -120,6 +120,14 @@ TEST(ImportBvhCli, BadInputIsAClearErrorAndWritesNothing) {
   EXPECT_TRUE(has(r.err, "usage: shaker import-bvh FILE")) << r.err;
 }
 
+TEST(BenchImportBvhCli, PrintsFramesAndMilliseconds) {
+  const CommandResult r = run_shaker("bench import-bvh " + kFixture);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("import-bvh: frames=3 ms=", 0), 0u) << r.out;
+  EXPECT_TRUE(has(r.out, " cpu_ms=")) << r.out;
+  EXPECT_EQ(run_shaker("bench import-bvh").status, 1);
+}
+
 TEST(ExportMjcfCli, WritesTheHumanoidAndRefusesBadArguments) {
   const std::string dir = scratch("mjcf");
   CommandResult r = run_shaker("export-mjcf --out " + dir + "/h.xml");
