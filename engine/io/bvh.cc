@@ -121,7 +121,9 @@ std::string quoted(std::string_view s) {
 // Plain decimals ("-12.3456", what every BVH writer emits) without from_chars: a mantissa
 // below 2^53 over a power of ten up to 1e22 are both exact, so their quotient is the correctly
 // rounded value from_chars would give (Clinger's fast path). Anything else takes from_chars.
-bool parse_plain_decimal(std::string_view s, double& v) {
+// The length of the plain decimal at the start of s, its value in v; 0 when s does not start
+// with one the fast path can take exactly.
+size_t plain_decimal_prefix(std::string_view s, double& v) {
   static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                       1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
                                       1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
@@ -136,21 +138,22 @@ bool parse_plain_decimal(std::string_view s, double& v) {
       fraction = 0;
       continue;
     }
-    if (c < '0' || c > '9' || digits >= 18) return false;
+    if (c < '0' || c > '9') break;
+    if (digits >= 18) return 0;
     m = m * 10 + uint64_t(c - '0');
     ++digits;
     if (fraction >= 0) ++fraction;
   }
-  if (digits == 0 || m >= (uint64_t(1) << 53) || fraction > 22) return false;
+  if (digits == 0 || m >= (uint64_t(1) << 53) || fraction > 22) return 0;
   const double x = double(m) / kPow10[fraction < 0 ? 0 : fraction];
   v = negative ? -x : x;
-  return true;
+  return i;
 }
 
 bool parse_number(std::string_view s, double& v) {
   if (!s.empty() && s[0] == '+') s.remove_prefix(1);
   if (s.empty()) return false;
-  if (parse_plain_decimal(s, v)) return std::abs(v) <= kBvhMaxMagnitude;
+  if (plain_decimal_prefix(s, v) == s.size()) return std::abs(v) <= kBvhMaxMagnitude;
   const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
   return r.ec == std::errc() && r.ptr == s.data() + s.size() && std::abs(v) <= kBvhMaxMagnitude;
 }
@@ -304,14 +307,24 @@ class Parser {
         while (p < s.size() && is_space(s[p])) ++p;
         if (p >= s.size()) break;
         const size_t start = p;
-        while (p < s.size() && !is_space(s[p])) ++p;
-        const Token v{s.substr(start, p - start), line.line, line.column + int(start)};
         double x = 0.0;
-        if (!parse_number(v.text, x))
-          fail(v, expected_number(v.text) + " in frame " + std::to_string(f));
+        // Most values are plain decimals, read in the same pass that finds their end.
+        const size_t used = plain_decimal_prefix(s.substr(start), x);
+        const bool plain = used > 0 && (start + used == s.size() || is_space(s[start + used])) &&
+                           std::abs(x) <= kBvhMaxMagnitude;
+        if (plain) {
+          p = start + used;
+        } else {
+          while (p < s.size() && !is_space(s[p])) ++p;
+        }
+        auto token = [&] {
+          return Token{s.substr(start, p - start), line.line, line.column + int(start)};
+        };
+        if (!plain && !parse_number(token().text, x))
+          fail(token(), expected_number(token().text) + " in frame " + std::to_string(f));
         if (k >= c)
-          fail(v, "frame " + std::to_string(f) + " has more values than the " + std::to_string(c) +
-                      " channels of the hierarchy");
+          fail(token(), "frame " + std::to_string(f) + " has more values than the " +
+                            std::to_string(c) + " channels of the hierarchy");
         m_.values.push_back(x);
         ++k;
       }
