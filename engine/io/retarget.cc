@@ -235,11 +235,9 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
   // Our ball in the foot frame: the toes joint (or, without toes, the foot's solid's front).
   std::array<Vec3, 2> ball_local{};
   for (int s = 0; s < 2; ++s) {
-    const int toes = target.find_bodypart(s == 0 ? "L_Toes" : "R_Toes");
     const Shape& sh = target.bodypart(foot[s]).shape;
-    ball_local[s] = toes >= 0 && target.bodypart(toes).parent == foot[s]
-                        ? target.bodypart(toes).offset
-                        : sh.centre + Vec3(0.0, 0.0, 0.5 * sh.extent.z);
+    ball_local[s] = toes[s] >= 0 ? target.bodypart(toes[s]).offset
+                                 : sh.centre + Vec3(0.0, 0.0, 0.5 * sh.extent.z);
   }
   const Vec3 hip_mid = 0.5 * (target.bodypart(thigh[0]).offset + target.bodypart(thigh[1]).offset);
   std::vector<Quat> achieved(n);
