@@ -22,8 +22,10 @@ SampledFrames resample(const CharacterModel& model, const SampledFrames& frames,
   out.root.resize(out.frame_count);
   out.rotations.resize(size_t(out.frame_count) * n);
   for (int f = 0; f < out.frame_count; ++f) {
-    // Between source frames i and i + 1 at fraction u, as SampledPrimitive evaluates.
-    const double x = std::min(double(last), f / fps * frames.fps);
+    // Between source frames i and i + 1 at fraction u, as SampledPrimitive evaluates; a time
+    // within 1e-9 frames of a source frame is that frame (120 to 30 fps picks every fourth).
+    double x = std::min(double(last), f * frames.fps / fps);
+    if (std::abs(x - std::round(x)) < 1e-9) x = std::round(x);
     const int i = std::min(last, int(std::floor(x)));
     const double u = x - i;
     const int j = u > 0.0 ? i + 1 : i;
