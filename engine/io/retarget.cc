@@ -268,10 +268,23 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
   // ankles stand as high above the floor as ours.
   Quat level = identity_quat();
   Vec3 lift(0.0);
-  auto source_pose = [&](int src, const std::vector<int>& joints) {
+  // The floor pass's local rotations of the joints above the feet, frame-major, kept for the
+  // main pass (slot[j] is joint j's place in a frame, -1 for the others).
+  std::vector<Quat> kept;
+  std::vector<int> slot(J, -1);
+  int slots = 0;
+  auto source_pose = [&](int f, const std::vector<int>& joints, bool keep) {
+    const int src = f + first;
     for (const int j : joints) {
       const int p = m.joints[j].parent;
-      const Quat local = bvh_local_rotation(m, j, src);
+      Quat local;
+      if (keep) {
+        local = kept[size_t(f) * slots + slot[j]] = bvh_local_rotation(m, j, src);
+      } else if (slot[j] >= 0) {
+        local = kept[size_t(f) * slots + slot[j]];
+      } else {
+        local = bvh_local_rotation(m, j, src);
+      }
       const Vec3 t = scale * bvh_local_translation(m, j, src);
       global[j] = p < 0 ? level * local : global[p] * local;
       position[j] = p < 0 ? level * t + lift : position[p] + global[p] * t;
@@ -292,10 +305,14 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
       for (int s = 0; s < 2; ++s)
         for (int j = heel_joint[s]; j >= 0 && !mark[j]; j = m.joints[j].parent) mark[j] = 1;
       for (int j = 0; j < J; ++j)
-        if (mark[j]) feet.push_back(j);
+        if (mark[j]) {
+          slot[j] = slots++;
+          feet.push_back(j);
+        }
     }
+    kept.resize(size_t(frames) * slots);
     for (int f = 0; f < frames; ++f) {
-      source_pose(f + first, feet);
+      source_pose(f, feet, true);
       for (int s = 0; s < 2; ++s) {
         heel[s].push_back(position[heel_joint[s]]);
         ball[s].push_back(position[ball_joint[s]]);
@@ -314,9 +331,8 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
     rep.source_ball_height = our_ball;
   }
   for (int f = 0; f < frames; ++f) {
-    const int src = f + first;
     std::fill(moved.begin(), moved.end(), -1.0);
-    source_pose(src, needed);
+    source_pose(f, needed, false);
     for (int s = 0; s < 2; ++s) {
       out.source_heel[s][f] = position[heel_joint[s]];
       out.source_ball[s][f] = position[ball_joint[s]];
