@@ -52,10 +52,11 @@ if(SHAKER_CLANGXX)
     COMMENT "Building the BVH fuzzer with ${SHAKER_CLANGXX}"
     VERBATIM)
   add_custom_target(io_bvh_fuzzer ALL DEPENDS ${_fuzzer})
-  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
+  # libFuzzer adds what it finds to the first corpus folder: emptied before each run, so every
+  # run starts from the seeds alone and does the same work.
+  set(_corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
   add_test(NAME io_bvh_fuzz
-    COMMAND ${_fuzzer} -runs=30000 -max_len=4096 -timeout=10 -seed=1
-            ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds)
+    COMMAND sh -c "rm -rf '${_corpus}' && mkdir -p '${_corpus}' && exec '${_fuzzer}' -runs=30000 -max_len=4096 -timeout=10 -seed=1 '${_corpus}' '${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds'")
   set_tests_properties(io_bvh_fuzz PROPERTIES TIMEOUT 120)
 else()
   add_test(NAME io_bvh_fuzz COMMAND ${CMAKE_COMMAND} -E echo "clang++ not found: fuzzing skipped")
