@@ -8,6 +8,7 @@
 namespace shaker::app {
 
 // One declaration and one table row per benchmark.
+int bench_import_bvh(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_clip(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_cleanup(std::span<const std::string> args, std::ostream& out, std::ostream& err);
@@ -25,6 +26,9 @@ const Benchmark kBenchmarks[] = {
     {"render",
      "shaker bench render [--device NAME] [--frames N] — floor vs full frame at 1280x720, 4x MSAA",
      bench_render},
+    {"import-bvh",
+     "shaker bench import-bvh FILE — parse + retarget + resample (to 30 fps) of one BVH file",
+     bench_import_bvh},
 };
 
 }  // namespace

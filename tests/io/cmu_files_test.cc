@@ -1,0 +1,165 @@
+// The importer over every real CMU file in SHAKER_SHARED_DIR/mocap/cmu (read in place, never
+// copied): no error, the feet on the floor where the source's feet are planted, and a round trip
+// through our own BVH that changes no joint by more than 0.01 degrees.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "io/bvh_writer.h"
+#include "io/import_bvh.h"
+#include "skeleton/forward_kinematics.h"
+#include "skeleton/humanoid.h"
+
+namespace shaker {
+namespace {
+
+const std::filesystem::path kDir = std::filesystem::path(SHAKER_SHARED_DIR) / "mocap" / "cmu";
+
+std::vector<std::string> cmu_files() {
+  std::vector<std::string> files;
+  if (!std::filesystem::is_directory(kDir)) return files;
+  for (const auto& e : std::filesystem::directory_iterator(kDir))
+    if (e.path().extension() == ".bvh") files.push_back(e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+Pose frame_pose(const SampledFrames& f, int frame) {
+  Pose p;
+  const int n = humanoid().bodypart_count();
+  p.root = f.root[frame];
+  for (int b = 0; b < n; ++b) p.rotations[b] = quat_exp(f.rotations[size_t(frame) * n + b]);
+  return p;
+}
+
+// MANIFEST.tsv's rows by file name: column -> value.
+std::map<std::string, std::map<std::string, std::string>> manifest() {
+  std::map<std::string, std::map<std::string, std::string>> rows;
+  std::ifstream in(kDir / "MANIFEST.tsv");
+  std::string line;
+  std::vector<std::string> header;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> cells;
+    std::stringstream ss(l);
+    for (std::string c; std::getline(ss, c, '\t');) cells.push_back(c);
+    return cells;
+  };
+  if (std::getline(in, line)) header = split(line);
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = split(line);
+    for (size_t i = 0; i < cells.size() && i < header.size(); ++i)
+      rows[cells[0]][header[i]] = cells[i];
+  }
+  return rows;
+}
+
+// The shipped map each conversion of the manifest must be recognised as, and whether it has
+// the cgspeed converter's synthetic T-pose frame 0 (shared/mocap/README.md).
+std::string expected_map(const std::string& conversion) {
+  if (conversion.find("3dsMax") != std::string::npos) return "cgspeed-3dsmax";
+  if (conversion.find("Daz") != std::string::npos) return "daz";
+  if (conversion.find("ASF") != std::string::npos) return "cmu-asf";
+  return "cgspeed-motionbuilder";  // the MotionBuilder release and its re-export (16_11)
+}
+bool expected_tpose(const std::string& conversion) {
+  return conversion.rfind("cgspeed MotionBuilder-friendly", 0) == 0;
+}
+
+ImportOptions options_for(const std::string& file) {
+  ImportOptions o;
+  // The one file whose header is wrong (shared/mocap/README.md): amc2bvh's default 30 fps.
+  if (file == "16_01.bvh") o.source_fps = 120.0;
+  return o;
+}
+
+class CmuFile : public testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    if (GetParam().empty()) GTEST_SKIP() << "no CMU files: " << kDir << " is absent";
+  }
+};
+
+TEST_P(CmuFile, ImportsWithFeetOnTheFloorWhereTheSourceIsPlanted) {
+  const CharacterModel& h = humanoid();
+  const std::string path = (kDir / GetParam()).string();
+  const ImportedMotion m = import_bvh(read_bvh_file(path), h, options_for(GetParam()));
+  ASSERT_GT(m.frames.frame_count, 100);
+  const auto rows = manifest();
+  ASSERT_TRUE(rows.count(GetParam())) << GetParam() << " is not in MANIFEST.tsv";
+  const auto& row = rows.at(GetParam());
+  EXPECT_TRUE(m.map_recognised);
+  EXPECT_EQ(m.report.map_name, expected_map(row.at("conversion"))) << GetParam();
+  EXPECT_EQ(m.report.dropped_first_frame, expected_tpose(row.at("conversion"))) << GetParam();
+  EXPECT_EQ(m.report.source_frames, std::stoi(row.at("frames"))) << GetParam();
+  ASSERT_FALSE(m.source_footsteps.empty()) << "the source never plants a foot";
+  std::vector<Transform> world(h.bodypart_count());
+  int planted = 0;
+  double worst = 0.0;
+  for (int foot = 0; foot < 2; ++foot) {
+    const std::vector<char> on = planted_frames(m.source_footsteps, foot, m.frames.frame_count);
+    for (int f = 0; f < m.frames.frame_count; ++f) {
+      if (!on[f]) continue;
+      world_transforms(h, frame_pose(m.frames, f), world);
+      worst = std::max(worst, std::abs(foot_lowest_point(h, world, foot)));
+      ++planted;
+    }
+  }
+  RecordProperty("planted_frames", planted);
+  std::cout << "[ figures  ] " << GetParam() << ": map " << m.report.map_name << ", "
+            << m.report.source_frames << " frames, planted foot-frames " << planted
+            << ", worst lowest point " << worst << " m, clamped joint-frames "
+            << m.report.clamped_joint_frames << "\n";
+  EXPECT_GT(planted, 0);
+  EXPECT_LE(worst, 0.03) << GetParam() << ": a planted foot's lowest point is " << worst
+                         << " m from the floor";
+}
+
+TEST_P(CmuFile, RoundTripThroughOurBvhChangesNoJointByMoreThanAHundredthOfADegree) {
+  const CharacterModel& h = humanoid();
+  const std::string path = (kDir / GetParam()).string();
+  const ImportedMotion a = import_bvh(read_bvh_file(path), h, options_for(GetParam()));
+  const ImportedMotion b = import_bvh(parse_bvh(format_bvh(h, a.frames), "export.bvh"), h);
+  EXPECT_EQ(b.report.map_name, "shaker");
+  ASSERT_EQ(b.frames.frame_count, a.frames.frame_count);
+  double worst = 0.0, worst_root = 0.0;
+  for (int f = 0; f < a.frames.frame_count; ++f) {
+    const Pose pa = frame_pose(a.frames, f), pb = frame_pose(b.frames, f);
+    for (int j = 0; j < h.bodypart_count(); ++j)
+      worst = std::max(worst, angle_between(pa.rotations[j], pb.rotations[j]) * kRadToDeg);
+    worst_root = std::max(worst_root, glm::length(pa.root - pb.root));
+  }
+  std::cout << "[ figures  ] " << GetParam() << ": round trip worst joint " << worst
+            << " deg, root " << worst_root << " m\n";
+  EXPECT_LT(worst, 0.01) << GetParam();
+  EXPECT_LT(worst_root, 1e-5) << GetParam();
+}
+
+// The third check, foot skate under 1 mm per planted frame with --clean, needs the ik
+// module's constraint engine, which this build does not have: reported as a skip, not a pass.
+TEST(CmuFiles, WithCleanPlantedFeetSkateUnderAMillimetre) {
+  GTEST_SKIP() << "--clean needs the ik module's constraint engine (not in this build)";
+}
+
+std::vector<std::string> params() {
+  std::vector<std::string> f = cmu_files();
+  if (f.empty()) f.push_back("");  // one skipped instance reports the absence
+  return f;
+}
+
+INSTANTIATE_TEST_SUITE_P(Shared, CmuFile, testing::ValuesIn(params()),
+                         [](const testing::TestParamInfo<std::string>& i) {
+                           std::string n = i.param.empty() ? "absent" : i.param;
+                           std::replace_if(
+                               n.begin(), n.end(), [](char c) { return !std::isalnum(c); }, '_');
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace shaker
