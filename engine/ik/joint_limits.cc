@@ -1,5 +1,6 @@
 #include "ik/joint_limits.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "ik/solver.h"
@@ -94,6 +95,28 @@ void clamp_dofs(const CharacterModel& model, std::span<double> dofs) {
     }
     joint_clamp(j, std::span<double>(d, dof_count(j.type)));
   }
+}
+
+bool leave_straight_limbs(const CharacterModel& m, const std::vector<char>& live, double margin,
+                          std::span<double> dofs) {
+  bool moved = false;
+  if (!(margin > 0.0)) return moved;
+  for (int b = 1; b < m.bodypart_count(); ++b) {
+    const Joint& j = m.bodypart(b).joint;
+    if (j.type != JointType::kHinge && j.type != JointType::kElbow) continue;
+    const int d = m.first_dof(b);
+    if (!live.empty() && !live[d]) continue;
+    const Range& r = j.limits[0];
+    const double inset = std::min(margin, 0.5 * (r.max - r.min));
+    if (dofs[d] <= r.min) {
+      dofs[d] = r.min + inset;
+      moved = true;
+    } else if (dofs[d] >= r.max) {
+      dofs[d] = r.max - inset;
+      moved = true;
+    }
+  }
+  return moved;
 }
 
 }  // namespace shaker::ik

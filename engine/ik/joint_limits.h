@@ -40,4 +40,11 @@ bool activate_limits(const CharacterModel& model, LimitActivation& s);
 // within the principal range (|v| <= pi).
 void clamp_dofs(const CharacterModel& model, std::span<double> dofs);
 
+// Moves live hinges and elbow bends that sit on a limit `margin` inside it (or to mid-range
+// for a narrower range); returns true if any moved. The straight knee or elbow is a singular
+// configuration (4.3.6.4) in which the limb cannot shorten to first order. `live` is per native
+// DOF (empty: every DOF live).
+bool leave_straight_limbs(const CharacterModel& model, const std::vector<char>& live, double margin,
+                          std::span<double> dofs);
+
 }  // namespace shaker::ik

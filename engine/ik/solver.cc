@@ -7,82 +7,11 @@
 #include "core/error.h"
 #include "ik/joint_limits.h"
 #include "ik/mass_matrix.h"
+#include "ik/prioritized_solve.h"
+#include "ik/subproblem.h"
 #include "skeleton/dofs.h"
 
 namespace shaker::ik {
-
-namespace {
-
-// In-place Cholesky of the leading k×k block (lower triangle used); returns the smallest and
-// largest pivot (the squared diagonal of L). A non-positive pivot stops the factorisation.
-bool cholesky(Eigen::Ref<Eigen::MatrixXd> g, int k, double& min_pivot, double& max_pivot) {
-  min_pivot = HUGE_VAL;
-  max_pivot = 0.0;
-  for (int j = 0; j < k; ++j) {
-    double d = g(j, j);
-    for (int p = 0; p < j; ++p) d -= g(j, p) * g(j, p);
-    min_pivot = std::min(min_pivot, d);
-    max_pivot = std::max(max_pivot, d);
-    if (!(d > 0.0)) return false;
-    const double l = std::sqrt(d);
-    g(j, j) = l;
-    for (int i = j + 1; i < k; ++i) {
-      double s = g(i, j);
-      for (int p = 0; p < j; ++p) s -= g(i, p) * g(j, p);
-      g(i, j) = s / l;
-    }
-  }
-  return true;
-}
-
-void cholesky_solve(const Eigen::Ref<const Eigen::MatrixXd>& l, int k,
-                    Eigen::Ref<Eigen::VectorXd> b) {
-  for (int i = 0; i < k; ++i) {
-    double s = b(i);
-    for (int p = 0; p < i; ++p) s -= l(i, p) * b(p);
-    b(i) = s / l(i, i);
-  }
-  for (int i = k - 1; i >= 0; --i) {
-    double s = b(i);
-    for (int p = i + 1; p < k; ++p) s -= l(p, i) * b(p);
-    b(i) = s / l(i, i);
-  }
-}
-
-using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-// A free variable of the reduced sub-problem: q̇[c0] += u0 ξ, q̇[c1] += u1 ξ (a single DOF has
-// c1 = c0 and u1 = 0).
-struct FreeVar {
-  int c0 = 0, c1 = -1;
-  double u0 = 1.0, u1 = 0.0;
-};
-
-// Moves live hinges and elbow bends that sit on a limit `margin` inside it (or to mid-range
-// for a narrower range); returns true if any moved.
-bool leave_straight_limbs(const CharacterModel& m, const std::vector<char>& live, double margin,
-                          std::vector<double>& dofs) {
-  bool moved = false;
-  if (!(margin > 0.0)) return moved;
-  for (int b = 1; b < m.bodypart_count(); ++b) {
-    const Joint& j = m.bodypart(b).joint;
-    if (j.type != JointType::kHinge && j.type != JointType::kElbow) continue;
-    const int d = m.first_dof(b);
-    if (!live.empty() && !live[d]) continue;
-    const Range& r = j.limits[0];
-    const double inset = std::min(margin, 0.5 * (r.max - r.min));
-    if (dofs[d] <= r.min) {
-      dofs[d] = r.min + inset;
-      moved = true;
-    } else if (dofs[d] >= r.max) {
-      dofs[d] = r.max - inset;
-      moved = true;
-    }
-  }
-  return moved;
-}
-
-}  // namespace
 
 std::vector<char> live_dofs(const CharacterModel& model, GroupSet groups) {
   std::vector<char> live(size_t(model.dof_count()), 0);
@@ -111,22 +40,16 @@ struct Solver::Workspace {
   // Constraints in priority order and their first rows; level boundaries.
   std::vector<int> order, first_row, level_start;
   std::vector<double> jac, c, tol;
-  std::vector<double> mass, qref, qdot, qtop, q0dot, xi_c, isw, trial;
+  std::vector<double> mass, qref, qdot, qtop, q0dot;
   std::vector<char> fixed;
   std::vector<int> tangent_of;  // per column: index into tangents, or -1
-  std::vector<int> trial_nz;    // columns where the base step is non-zero
   std::vector<Tangent> tangents;
-  std::vector<FreeVar> vars;
-  std::vector<int> vc0, vc1;
-  std::vector<double> vu0, vu1;
   std::vector<char> colnz;  // per column: some constraint row depends on it
   std::vector<ActiveLimit> active;
-  // A and its projections are row-major: every product below is a dot product of rows.
-  RowMatrix a, p, aq, qrows;
-  Eigen::MatrixXd g, gsave, proj, mfull, h, t;
-  std::vector<std::pair<int, int>> done;
-  std::vector<int> width;
-  Eigen::VectorXd rhs, y, y_top, yref, res, res2, z;
+  Eigen::MatrixXd mfull;
+  Subproblem sub;
+  PrioritizedSolve levels;
+  Eigen::VectorXd y, y_top;
 };
 
 Solver::Solver(SolverOptions options) : options_(options), ws_(std::make_unique<Workspace>()) {}
@@ -215,15 +138,11 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
     const Constraint& con = *constraints[w.order[i]];
     if (i == 0 || con.priority() != constraints[w.order[i - 1]]->priority())
       w.level_start.push_back(k);
-    w.done.resize(w.level_start.size());
-    w.width.resize(w.level_start.size());
     w.first_row[i] = k;
     k += con.rows();
   }
   w.first_row[nc] = k;
   w.level_start.push_back(k);
-  w.done.resize(w.level_start.size());
-  w.width.resize(w.level_start.size());
   w.jac.assign(size_t(k) * std::max(n, 1), 0.0);
   w.c.assign(k, 0.0);
   w.tol.assign(k, 0.0);
@@ -238,32 +157,12 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
   w.q0dot.assign(n, 0.0);
   w.fixed.assign(n, 0);
   w.colnz.assign(n, 0);
-  w.vc0.resize(n);
-  w.vc1.resize(n);
-  w.vu0.resize(n);
-  w.vu1.resize(n);
   w.tangent_of.assign(n, -1);
-  if (w.a.rows() != k || w.a.cols() != n) {
-    w.a.resize(k, n);
-    w.p.resize(k, n);
-    w.qrows.resize(k, n);
-    w.g.resize(k, k);
-    w.gsave.resize(k, k);
-    w.res2.resize(k);
-    w.y_top.resize(n);
-    w.yref.resize(n);
-    w.proj.resize(k, k);
-    w.aq.resize(std::max(k, 1), k);
-    w.rhs.resize(k);
-    w.res.resize(k);
-    w.z.resize(k);
-    w.y.resize(n);
-  }
-  if (o.mass_matrix == MassMatrixKind::kFull && w.mfull.rows() != n) {
-    w.mfull.resize(n, n);
-    w.h.resize(n, n);
-    w.t.resize(n, n);
-  }
+  w.sub.reserve(k, n);
+  w.levels.reserve(k, n, int(w.level_start.size()));
+  w.y.resize(n);
+  w.y_top.resize(n);
+  if (o.mass_matrix == MassMatrixKind::kFull && w.mfull.rows() != n) w.mfull.resize(n, n);
 
   const EvalContext ctx{w.kin_ptr, w.col_ptr, time};
   IkResult result;
@@ -397,6 +296,7 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
     }
 
     // ---- Active-set rounds of the sub-problem (4.3.6.5).
+    const Eigen::MatrixXd* full = o.mass_matrix == MassMatrixKind::kFull ? &w.mfull : nullptr;
     std::fill(w.fixed.begin(), w.fixed.end(), 0);
     std::fill(w.tangent_of.begin(), w.tangent_of.end(), -1);
     std::fill(w.q0dot.begin(), w.q0dot.end(), 0.0);
@@ -404,218 +304,21 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
     w.active.clear();
     for (int round = 0;; ++round) {
       ++result.solves;
-      // Free variables.
-      w.vars.clear();
-      // A DOF no constraint moves stays put (its minimum-norm velocity is zero) unless a
-      // reference pose pulls it; leaving it out keeps the dense solve small.
-      // The variables the top level depends on come first, so that its rows (and the
-      // projections onto their null space) only span the leading m_top columns.
-      int m_top = 0;
-      for (int pass = 0; pass < 2; ++pass) {
-        for (int c = 0; c < n; ++c) {
-          if (w.fixed[c] || w.tangent_of[c] >= 0 || (!any_reference && !w.colnz[c])) continue;
-          if ((w.colnz[c] == 2) == (pass == 0)) w.vars.push_back({c, c, 1.0, 0.0});
-        }
-        for (const Tangent& t : w.tangents) {
-          if ((w.colnz[t.c0] == 2 || w.colnz[t.c1] == 2) == (pass == 0))
-            w.vars.push_back({t.c0, t.c1, t.u0, t.u1});
-        }
-        if (pass == 0) m_top = int(w.vars.size());
-      }
-      const int mv = int(w.vars.size());
-      w.xi_c.assign(mv, 0.0);
-      w.isw.assign(mv, 0.0);
-      // base = q̇0 + T ξ_c: the objective's unconstrained optimum within the active set.
-      w.trial.assign(w.q0dot.begin(), w.q0dot.end());
-      auto jt = [&](int r, const FreeVar& v) {
-        const double* row = w.jac.data() + size_t(r) * n;
-        return row[v.c0] * v.u0 + row[v.c1] * v.u1;
-      };
-      if (o.mass_matrix == MassMatrixKind::kDiagonal) {
-        for (int j = 0; j < mv; ++j) {
-          const FreeVar& v = w.vars[j];
-          double wj = v.u0 * v.u0 * w.mass[v.c0], g = -v.u0 * w.mass[v.c0] * w.q0dot[v.c0];
-          double gr = v.u0 * w.mass[v.c0] * w.qref[v.c0];
-          if (v.c1 >= 0) {
-            wj += v.u1 * v.u1 * w.mass[v.c1];
-            g -= v.u1 * w.mass[v.c1] * w.q0dot[v.c1];
-            gr += v.u1 * w.mass[v.c1] * w.qref[v.c1];
-          }
-          w.xi_c[j] = g / wj;
-          w.isw[j] = 1.0 / std::sqrt(wj);
-          w.yref(j) = gr * w.isw[j];
-          w.trial[v.c0] += v.u0 * w.xi_c[j];
-          if (v.c1 >= 0) w.trial[v.c1] += v.u1 * w.xi_c[j];
-        }
-        for (int j = 0; j < mv; ++j) {
-          w.vc0[j] = w.vars[j].c0;
-          w.vc1[j] = w.vars[j].c1;
-          w.vu0[j] = w.vars[j].u0 * w.isw[j];
-          w.vu1[j] = w.vars[j].u1 * w.isw[j];
-        }
-        for (int r = 0; r < k; ++r) {
-          const double* row = w.jac.data() + size_t(r) * n;
-          double* ar = &w.a(r, 0);
-          for (int j = 0; j < mv; ++j) ar[j] = row[w.vc0[j]] * w.vu0[j] + row[w.vc1[j]] * w.vu1[j];
-        }
-      } else {
-        // Full: H = T^T M T = L L^T, ξ = ξ_c + L^-T y, A = J T L^-T.
-        auto tm = w.t.topLeftCorner(n, mv);
-        tm.setZero();
-        for (int j = 0; j < mv; ++j) {
-          tm(w.vars[j].c0, j) = w.vars[j].u0;
-          tm(w.vars[j].c1, j) += w.vars[j].u1;
-        }
-        auto hm = w.h.topLeftCorner(mv, mv);
-        hm.noalias() = tm.transpose() * w.mfull * tm;
-        Eigen::VectorXd e(n);
-        for (int c = 0; c < n; ++c) e(c) = -w.q0dot[c];
-        const Eigen::VectorXd gv = tm.transpose() * (w.mfull * e);
-        for (int c = 0; c < n; ++c) e(c) = w.qref[c];
-        w.yref.head(mv) = tm.transpose() * (w.mfull * e);
-        double mn, mx;
-        if (!cholesky(hm, mv, mn, mx))
-          throw Error("IK solve: mass matrix is not positive definite");
-        Eigen::VectorXd xc = gv;
-        cholesky_solve(hm, mv, xc);
-        for (int i = 0; i < mv; ++i) {  // y_ref = L^-1 T^T M q̇_ref
-          double acc = w.yref(i);
-          for (int p = 0; p < i; ++p) acc -= hm(i, p) * w.yref(p);
-          w.yref(i) = acc / hm(i, i);
-        }
-        for (int j = 0; j < mv; ++j) {
-          w.xi_c[j] = xc(j);
-          w.trial[w.vars[j].c0] += w.vars[j].u0 * xc(j);
-          if (w.vars[j].c1 >= 0) w.trial[w.vars[j].c1] += w.vars[j].u1 * xc(j);
-        }
-        for (int r = 0; r < k; ++r) {
-          // Row r of J T, then solve x L^T = row, i.e. L x^T = row^T (forward substitution).
-          for (int j = 0; j < mv; ++j) {
-            double s = jt(r, w.vars[j]);
-            for (int p = 0; p < j; ++p) s -= hm(j, p) * w.a(r, p);
-            w.a(r, j) = s / hm(j, j);
-          }
-        }
-      }
-      // The base step is zero but for the columns the active limits touch.
-      w.trial_nz.clear();
-      for (int c = 0; c < n; ++c)
-        if (w.trial[c] != 0.0) w.trial_nz.push_back(c);
-      for (int r = 0; r < k; ++r) {
-        const double* row = w.jac.data() + size_t(r) * n;
-        double s = 0.0;
-        for (int c : w.trial_nz) s += row[c] * w.trial[c];
-        w.rhs(r) = -o.alpha * w.c[r] - s;
-      }
-
-      // ---- Prioritised minimum-norm solve of A y = rhs, level by level. Level l's rows are
-      // projected onto the null space of the levels above: P_l = A_l − Σ_j (A_l P_j^T) G_j^-1 P_j
-      // with G_j = P_j P_j^T (the P_j are mutually orthogonal), each G_j kept as its Cholesky
-      // factor (lightly regularised so a rank-deficient level still projects).
+      const SubproblemInput in{
+          w.jac.data(), k,          n,       w.c,    o.alpha, w.colnz, any_reference, w.fixed,
+          w.tangent_of, w.tangents, w.q0dot, w.mass, full,    w.qref};
+      w.sub.build(in);
+      const int mv = w.sub.variables();
       auto y = w.y.head(mv);
-      y.setZero();
-      int done = 0;  // levels projected so far, as (first row, rows) in w.done
-      auto project = [&](Eigen::Ref<RowMatrix> x, int rows) {
-        for (int d = 0; d < done; ++d) {
-          const int q0 = w.done[d].first, kq = w.done[d].second, wq = w.width[d];
-          const auto qd = w.qrows.block(q0, 0, kq, wq);  // orthonormal rows
-          auto t = w.aq.topLeftCorner(rows, kq);
-          t.noalias() = x.leftCols(wq).lazyProduct(qd.transpose());
-          x.leftCols(wq).noalias() -= t.lazyProduct(qd);
-        }
-      };
-      for (size_t lv = 0; lv + 1 < w.level_start.size(); ++lv) {
-        const int r0 = w.level_start[lv], kl = w.level_start[lv + 1] - r0;
-        if (lv == 1) w.y_top.head(mv) = y;
-        if (kl == 0 || mv == 0) continue;
-        const auto al = w.a.block(r0, 0, kl, mv);
-        auto res = w.res.head(kl);
-        res.noalias() = w.rhs.segment(r0, kl) - al.lazyProduct(y);
-        const int width = lv == 0 ? m_top : mv;
-        auto pfull = w.p.block(r0, 0, kl, mv);
-        pfull = al;
-        project(pfull, kl);
-        const auto pl = w.p.block(r0, 0, kl, width);
-        auto gs = w.gsave.topLeftCorner(kl, kl);
-        gs.noalias() = pl.lazyProduct(pl.transpose());
-        const double scale = gs.diagonal().maxCoeff();
-        if (!(scale > 0.0)) continue;  // nothing this level can move
-        auto gl = w.g.topLeftCorner(kl, kl);
-        gl = gs;
-        double mn, mx;
-        const bool ok = cholesky(gl, kl, mn, mx);
-        const double ratio = ok ? mn / mx : 0.0;
-        // The projector's factor: G itself when well-conditioned.
-        auto lp = w.proj.block(r0, r0, kl, kl);
-        if (ok && ratio > 1e-10) {
-          lp = gl;
-        } else {
-          lp = gs;
-          lp.diagonal().array() += 1e-10 * scale;
-          cholesky(lp, kl, mn, mx);
-        }
-        // Orthonormal rows spanning this level: Q = L^-1 P (Q Q^T = I).
-        for (int i = 0; i < kl; ++i) {
-          auto qi = w.qrows.row(r0 + i).head(width);
-          qi = pl.row(i);
-          for (int p = 0; p < i; ++p) qi -= lp(i, p) * w.qrows.row(r0 + p).head(width);
-          qi /= lp(i, i);
-        }
-        w.width[done] = width;
-        w.done[done++] = {r0, kl};
-        double mu = 0.0;
-        if (ratio < o.relax_ratio) {
-          // Near-singular (the pivot ratio bounds the condition number from below): damp this
-          // level only.
-          mu = o.damping * scale * (1.0 - ratio / o.relax_ratio);
-          result.relaxed = true;
-        }
-        auto z = w.z.head(kl);
-        auto solve_damped = [&](double m2) {
-          gl = gs;
-          gl.diagonal().array() += m2;
-          double a, b;
-          cholesky(gl, kl, a, b);
-          z = res;
-          cholesky_solve(gl, kl, z);
-        };
-        if (mu > 0.0 || !ok) {
-          solve_damped(mu);
-        } else {
-          z = res;
-          cholesky_solve(gl, kl, z);
-        }
-        if (lv > 0 && o.trust_radius > 0.0) {
-          // Goals move at most `radius` in the mass-weighted metric (|y| = |q̇|_M) per
-          // sub-problem: find the damping mu with |y(mu)| = radius by Newton's method on
-          // 1/|y| (Moré & Sorensen), so a goal that is far, or nearly singular, is approached
-          // along a well-conditioned path instead of a huge thrashing step.
-          auto ynorm = [&] { return std::sqrt(std::max(0.0, z.dot(gs * z))); };
-          double yn = ynorm();
-          if (yn > radius) {
-            result.relaxed = true;
-            for (int it = 0; it < 8 && std::fabs(yn - radius) > 0.05 * radius; ++it) {
-              auto wv = w.res2.head(kl);
-              wv = z;
-              cholesky_solve(gl, kl, wv);
-              const double dphi = z.dot(gs * wv) / (yn * yn * yn);
-              if (!(dphi > 0.0)) break;
-              mu = std::max(0.0, mu - (1.0 / yn - 1.0 / radius) / dphi);
-              solve_damped(mu);
-              yn = ynorm();
-            }
-          }
-        }
-        y.head(width).noalias() += pl.transpose().lazyProduct(z);
-      }
-
-      if (w.level_start.size() <= 2) w.y_top.head(mv) = y;
+      const PrioritizedOptions po{o.relax_ratio, o.damping, o.trust_radius > 0.0 ? radius : 0.0};
+      result.relaxed |= w.levels.solve(w.sub.a(), w.sub.rhs(), w.level_start, mv,
+                                       w.sub.top_variables(), po, y, w.y_top.head(mv));
       if (any_reference) {
         // Minimal deviation (4.4.1): the pull towards the reference pose acts in the null space
         // of every constraint, i.e. argmin |y − y_ref| subject to the levels' equations.
-        auto yr = w.yref.head(mv);
+        auto yr = w.sub.yref().head(mv);
         Eigen::Map<RowMatrix> yrow(yr.data(), 1, mv);
-        project(yrow, 1);
+        w.levels.project(yrow, 1);
         // Within the goals' trust region too: the linear null space is only locally null.
         const double nr = yr.norm();
         yr *= (nr > radius ? radius / nr : 1.0) * pull;
@@ -623,35 +326,11 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
       }
 
       // ---- q̇ = base + T ξ, from the top level alone and from every level.
-      auto to_qdot = [&](const Eigen::Ref<const Eigen::VectorXd>& yv, std::vector<double>& out) {
-        out.assign(w.trial.begin(), w.trial.end());
-        if (o.mass_matrix == MassMatrixKind::kDiagonal) {
-          for (int j = 0; j < mv; ++j) {
-            const FreeVar& v = w.vars[j];
-            const double dx = yv(j) * w.isw[j];
-            out[v.c0] += v.u0 * dx;
-            if (v.c1 >= 0) out[v.c1] += v.u1 * dx;
-          }
-          return;
-        }
-        // ξ − ξ_c = L^-T y by back substitution.
-        Eigen::VectorXd x = yv;
-        const auto hm = w.h.topLeftCorner(mv, mv);
-        for (int i = mv - 1; i >= 0; --i) {
-          double acc = x(i);
-          for (int p = i + 1; p < mv; ++p) acc -= hm(p, i) * x(p);
-          x(i) = acc / hm(i, i);
-        }
-        for (int j = 0; j < mv; ++j) {
-          out[w.vars[j].c0] += w.vars[j].u0 * x(j);
-          if (w.vars[j].c1 >= 0) out[w.vars[j].c1] += w.vars[j].u1 * x(j);
-        }
-      };
-      to_qdot(w.y_top.head(mv), w.qtop);
+      w.sub.to_qdot(w.y_top.head(mv), w.qtop);
       if (polishing)
         w.qdot = w.qtop;
       else
-        to_qdot(y, w.qdot);
+        w.sub.to_qdot(y, w.qdot);
       // Bounded joint velocities: the lower levels' share of the step shrinks first, so the
       // top level (planted feet) is still met exactly; only a top-level step beyond the bound
       // scales everything.

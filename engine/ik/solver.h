@@ -22,6 +22,9 @@
 // the goals have stalled with the top level off (linearisation error of a stretched body), a few
 // steps for the top level alone restore it, so planted feet are held whatever the goals do. A
 // start pose that already satisfies every constraint is returned unchanged.
+//
+// The parts: ik/subproblem.h (the substitution within the active set), ik/prioritized_solve.h
+// (the level-by-level solve), ik/joint_limits.h (the active set), ik/cholesky.h.
 #pragma once
 
 #include <memory>

@@ -1,0 +1,55 @@
+// The prioritised minimum-norm least-squares solve of one IK sub-problem (thesis 4.3.6.2 and
+// 4.3.6.4): A y = rhs with the rows grouped in priority levels, each level solved as well as it
+// can be in the null space of the levels above it, so a lower-priority goal never disturbs a
+// higher one (planted feet are held exactly while hands and gaze get as close as they can).
+//
+// Level l's rows are projected onto the null space of the levels above:
+// P_l = A_l − Σ_j (A_l P_j^T) G_j^-1 P_j with G_j = P_j P_j^T (the P_j are mutually orthogonal),
+// each level kept as orthonormal rows Q_j = L_j^-1 P_j (lightly regularised so a rank-deficient
+// level still projects). Ill-conditioning is detected per level from the pivots of G_l's
+// Cholesky factor (max/min pivot, a lower bound on the condition number like LSQR's estimate),
+// and only that level is relaxed, by damping. The levels below the top move at most a trust
+// radius per sub-problem.
+#pragma once
+
+#include <Eigen/Core>
+#include <span>
+#include <utility>
+#include <vector>
+
+namespace shaker::ik {
+
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+struct PrioritizedOptions {
+  double relax_ratio = 1e-4;  // min/max pivot below which a level is damped
+  double damping = 1e-3;      // damping at full relaxation, relative to the largest pivot
+  double trust_radius = 0.0;  // |y| bound of the levels below the top; 0: none
+};
+
+class PrioritizedSolve {
+ public:
+  // Room for `rows` constraint rows, `cols` unknowns and `levels` priority levels.
+  void reserve(int rows, int cols, int levels);
+
+  // Solves the leading mv columns of `a` (rows grouped by level_start, the top level depending
+  // only on the first m_top columns) for y; y_top gets the top level's part of y alone.
+  // Returns true if some level was relaxed (damped or trust-bounded).
+  bool solve(const RowMatrix& a, const Eigen::VectorXd& rhs, std::span<const int> level_start,
+             int mv, int m_top, const PrioritizedOptions& options, Eigen::Ref<Eigen::VectorXd> y,
+             Eigen::Ref<Eigen::VectorXd> y_top);
+
+  // Projects the rows of x onto the null space of every level of the last solve.
+  void project(Eigen::Ref<RowMatrix> x, int rows);
+
+ private:
+  // A and its projections are row-major: every product is a dot product of rows.
+  RowMatrix p_, aq_, qrows_;
+  Eigen::MatrixXd g_, gsave_, proj_;
+  Eigen::VectorXd res_, res2_, z_;
+  std::vector<std::pair<int, int>> done_;  // levels projected: (first row, rows)
+  std::vector<int> width_;                 // and the columns their rows span
+  int done_count_ = 0;
+};
+
+}  // namespace shaker::ik
