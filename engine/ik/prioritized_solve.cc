@@ -7,30 +7,90 @@
 
 namespace shaker::ik {
 
+namespace {
+
+// Four partial sums in a fixed order: independent add chains (the rows are a few dozen long,
+// so latency, not arithmetic, bounds the sum), and the same result on every run.
+double dot(const double* a, const double* b, int n) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  int i = 0;
+  for (; i + 4 <= n; i += 4) {
+    s0 += a[i] * b[i];
+    s1 += a[i + 1] * b[i + 1];
+    s2 += a[i + 2] * b[i + 2];
+    s3 += a[i + 3] * b[i + 3];
+  }
+  for (; i < n; ++i) s0 += a[i] * b[i];
+  return (s0 + s1) + (s2 + s3);
+}
+
+// x[c] += Σ_p w[p] rows[p][c] over `count` rows of `stride` and `width` columns, four rows a
+// pass so that x is loaded and stored a quarter as often.
+void add_rows(double* __restrict x, const double* __restrict rows, int stride,
+              const double* __restrict w, int count, int width) {
+  int p = 0;
+  for (; p + 4 <= count; p += 4) {
+    const double* r0 = rows + size_t(p) * stride;
+    const double* r1 = r0 + stride;
+    const double* r2 = r1 + stride;
+    const double* r3 = r2 + stride;
+    const double w0 = w[p], w1 = w[p + 1], w2 = w[p + 2], w3 = w[p + 3];
+    for (int c = 0; c < width; ++c) x[c] += (w0 * r0[c] + w1 * r1[c]) + (w2 * r2[c] + w3 * r3[c]);
+  }
+  for (; p < count; ++p) {
+    const double* r = rows + size_t(p) * stride;
+    const double wp = w[p];
+    for (int c = 0; c < width; ++c) x[c] += wp * r[c];
+  }
+}
+
+// z^T G z for the symmetric kl × kl matrix g.
+double quad(const Eigen::MatrixXd& g, const Eigen::VectorXd& z, int kl) {
+  double s = 0.0;
+  for (int i = 0; i < kl; ++i) {
+    double r = 0.0;
+    for (int j = 0; j < kl; ++j) r += g(i, j) * z(j);
+    s += z(i) * r;
+  }
+  return s;
+}
+
+}  // namespace
+
 void PrioritizedSolve::reserve(int rows, int cols, int levels) {
-  if (p_.rows() != rows || p_.cols() != cols) {
-    p_.resize(rows, cols);
-    qrows_.resize(rows, cols);
+  if (stride_ != cols || int(p_.size()) != rows * cols) {
+    stride_ = cols;
+    p_.assign(size_t(rows) * cols, 0.0);
+    q_.assign(size_t(rows) * cols, 0.0);
+    t_.assign(size_t(std::max(rows, 1)) * std::max(rows, 1), 0.0);
     g_.resize(rows, rows);
     gsave_.resize(rows, rows);
-    res2_.resize(rows);
-    proj_.resize(rows, rows);
-    aq_.resize(std::max(rows, 1), rows);
+    lp_.resize(rows, rows);
     res_.resize(rows);
+    res2_.resize(rows);
     z_.resize(rows);
   }
   done_.resize(levels);
   width_.resize(levels);
 }
 
-void PrioritizedSolve::project(Eigen::Ref<RowMatrix> x, int rows) {
+void PrioritizedSolve::project_rows(double* x, int rows) {
+  const int s = stride_;
   for (int d = 0; d < done_count_; ++d) {
     const int q0 = done_[d].first, kq = done_[d].second, wq = width_[d];
-    const auto qd = qrows_.block(q0, 0, kq, wq);  // orthonormal rows
-    auto t = aq_.topLeftCorner(rows, kq);
-    t.noalias() = x.leftCols(wq).lazyProduct(qd.transpose());
-    x.leftCols(wq).noalias() -= t.lazyProduct(qd);
+    const double* qd = q_.data() + size_t(q0) * s;  // orthonormal rows
+    for (int i = 0; i < rows; ++i) {
+      double* xi = x + size_t(i) * s;
+      double* t = t_.data();
+      for (int p = 0; p < kq; ++p) t[p] = -dot(xi, qd + size_t(p) * s, wq);
+      add_rows(xi, qd, s, t, kq, wq);
+    }
   }
+}
+
+void PrioritizedSolve::project(std::span<double> x) {
+  // Every level's rows span at most the solve's mv columns, so one row of x is enough.
+  project_rows(x.data(), 1);
 }
 
 bool PrioritizedSolve::solve(const RowMatrix& a, const Eigen::VectorXd& rhs,
@@ -39,22 +99,32 @@ bool PrioritizedSolve::solve(const RowMatrix& a, const Eigen::VectorXd& rhs,
                              Eigen::Ref<Eigen::VectorXd> y_top) {
   bool relaxed = false;
   const double radius = o.trust_radius;
+  const int s = stride_;
   y.setZero();
+  bool y_zero = true;
   done_count_ = 0;
-  for (size_t lv = 0; lv + 1 < level_start.size(); ++lv) {
+  const int levels = int(level_start.size()) - 1;
+  for (int lv = 0; lv < levels; ++lv) {
     const int r0 = level_start[lv], kl = level_start[lv + 1] - r0;
     if (lv == 1) y_top = y;
     if (kl == 0 || mv == 0) continue;
-    const auto al = a.block(r0, 0, kl, mv);
-    auto res = res_.head(kl);
-    res.noalias() = rhs.segment(r0, kl) - al.lazyProduct(y);
     const int width = lv == 0 ? m_top : mv;
-    auto pfull = p_.block(r0, 0, kl, mv);
-    pfull = al;
-    project(pfull, kl);
-    const auto pl = p_.block(r0, 0, kl, width);
+    // The residual this level leaves after the levels above, and its rows projected onto their
+    // null space (the top level's rows vanish beyond m_top).
+    double* pl = p_.data() + size_t(r0) * s;
+    for (int i = 0; i < kl; ++i) {
+      const double* ar = a.data() + size_t(r0 + i) * a.cols();
+      res_(i) = y_zero ? rhs(r0 + i) : rhs(r0 + i) - dot(ar, y.data(), mv);
+      std::copy(ar, ar + width, pl + size_t(i) * s);
+    }
+    project_rows(pl, kl);
     auto gs = gsave_.topLeftCorner(kl, kl);
-    gs.noalias() = pl.lazyProduct(pl.transpose());
+    for (int i = 0; i < kl; ++i) {
+      for (int j = 0; j <= i; ++j) {
+        gs(i, j) = dot(pl + size_t(i) * s, pl + size_t(j) * s, width);
+        gs(j, i) = gs(i, j);
+      }
+    }
     const double scale = gs.diagonal().maxCoeff();
     if (!(scale > 0.0)) continue;  // nothing this level can move
     auto gl = g_.topLeftCorner(kl, kl);
@@ -62,24 +132,30 @@ bool PrioritizedSolve::solve(const RowMatrix& a, const Eigen::VectorXd& rhs,
     double mn, mx;
     const bool ok = cholesky(gl, kl, mn, mx);
     const double ratio = ok ? mn / mx : 0.0;
-    // The projector's factor: G itself when well-conditioned.
-    auto lp = proj_.block(r0, r0, kl, kl);
-    if (ok && ratio > 1e-10) {
-      lp = gl;
-    } else {
-      lp = gs;
-      lp.diagonal().array() += 1e-10 * scale;
-      cholesky(lp, kl, mn, mx);
+    if (lv + 1 < levels || o.keep_null_space) {
+      // Orthonormal rows spanning this level: Q = L^-1 P (Q Q^T = I), with the factor of G
+      // itself when well-conditioned, else lightly regularised.
+      const Eigen::MatrixXd* lf = &g_;
+      if (!(ok && ratio > 1e-10)) {
+        auto lp = lp_.topLeftCorner(kl, kl);
+        lp = gs;
+        lp.diagonal().array() += 1e-10 * scale;
+        cholesky(lp, kl, mn, mx);
+        lf = &lp_;
+      }
+      double* ql = q_.data() + size_t(r0) * s;
+      double* w = t_.data();
+      for (int i = 0; i < kl; ++i) {
+        double* qi = ql + size_t(i) * s;
+        std::copy(pl + size_t(i) * s, pl + size_t(i) * s + width, qi);
+        for (int p = 0; p < i; ++p) w[p] = -(*lf)(i, p);
+        add_rows(qi, ql, s, w, i, width);
+        const double inv = 1.0 / (*lf)(i, i);
+        for (int c = 0; c < width; ++c) qi[c] *= inv;
+      }
+      width_[done_count_] = width;
+      done_[done_count_++] = {r0, kl};
     }
-    // Orthonormal rows spanning this level: Q = L^-1 P (Q Q^T = I).
-    for (int i = 0; i < kl; ++i) {
-      auto qi = qrows_.row(r0 + i).head(width);
-      qi = pl.row(i);
-      for (int p = 0; p < i; ++p) qi -= lp(i, p) * qrows_.row(r0 + p).head(width);
-      qi /= lp(i, i);
-    }
-    width_[done_count_] = width;
-    done_[done_count_++] = {r0, kl};
     double mu = 0.0;
     if (ratio < o.relax_ratio) {
       // Near-singular (the pivot ratio bounds the condition number from below): damp this
@@ -93,13 +169,13 @@ bool PrioritizedSolve::solve(const RowMatrix& a, const Eigen::VectorXd& rhs,
       gl.diagonal().array() += m2;
       double a, b;
       cholesky(gl, kl, a, b);
-      z = res;
+      z = res_.head(kl);
       cholesky_solve(gl, kl, z);
     };
     if (mu > 0.0 || !ok) {
       solve_damped(mu);
     } else {
-      z = res;
+      z = res_.head(kl);
       cholesky_solve(gl, kl, z);
     }
     if (lv > 0 && radius > 0.0) {
@@ -107,7 +183,7 @@ bool PrioritizedSolve::solve(const RowMatrix& a, const Eigen::VectorXd& rhs,
       // sub-problem: find the damping mu with |y(mu)| = radius by Newton's method on 1/|y|
       // (Moré & Sorensen), so a goal that is far, or nearly singular, is approached along a
       // well-conditioned path instead of a huge thrashing step.
-      auto ynorm = [&] { return std::sqrt(std::max(0.0, z.dot(gs * z))); };
+      auto ynorm = [&] { return std::sqrt(std::max(0.0, quad(gsave_, z_, kl))); };
       double yn = ynorm();
       if (yn > radius) {
         relaxed = true;
@@ -115,7 +191,9 @@ bool PrioritizedSolve::solve(const RowMatrix& a, const Eigen::VectorXd& rhs,
           auto wv = res2_.head(kl);
           wv = z;
           cholesky_solve(gl, kl, wv);
-          const double dphi = z.dot(gs * wv) / (yn * yn * yn);
+          double zgw = 0.0;
+          for (int i = 0; i < kl; ++i) zgw += z(i) * gs.row(i).dot(wv);
+          const double dphi = zgw / (yn * yn * yn);
           if (!(dphi > 0.0)) break;
           mu = std::max(0.0, mu - (1.0 / yn - 1.0 / radius) / dphi);
           solve_damped(mu);
@@ -123,7 +201,8 @@ bool PrioritizedSolve::solve(const RowMatrix& a, const Eigen::VectorXd& rhs,
         }
       }
     }
-    y.head(width).noalias() += pl.transpose().lazyProduct(z);
+    add_rows(y.data(), pl, s, z.data(), kl, width);
+    y_zero = false;
   }
   if (level_start.size() <= 2) y_top = y;
   return relaxed;

@@ -22,9 +22,10 @@ namespace shaker::ik {
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 struct PrioritizedOptions {
-  double relax_ratio = 1e-4;  // min/max pivot below which a level is damped
-  double damping = 1e-3;      // damping at full relaxation, relative to the largest pivot
-  double trust_radius = 0.0;  // |y| bound of the levels below the top; 0: none
+  double relax_ratio = 1e-4;     // min/max pivot below which a level is damped
+  double damping = 1e-3;         // damping at full relaxation, relative to the largest pivot
+  double trust_radius = 0.0;     // |y| bound of the levels below the top; 0: none
+  bool keep_null_space = false;  // project() will be called after the solve
 };
 
 class PrioritizedSolve {
@@ -39,13 +40,19 @@ class PrioritizedSolve {
              int mv, int m_top, const PrioritizedOptions& options, Eigen::Ref<Eigen::VectorXd> y,
              Eigen::Ref<Eigen::VectorXd> y_top);
 
-  // Projects the rows of x onto the null space of every level of the last solve.
-  void project(Eigen::Ref<RowMatrix> x, int rows);
+  // Projects the vector x (the solve's mv unknowns) onto the null space of every level of the
+  // last solve (which must have kept it).
+  void project(std::span<double> x);
 
  private:
-  // A and its projections are row-major: every product is a dot product of rows.
-  RowMatrix p_, aq_, qrows_;
-  Eigen::MatrixXd g_, gsave_, proj_;
+  // Projects `rows` rows of stride stride_ at x onto the null space of the levels done so far.
+  void project_rows(double* x, int rows);
+
+  // P (the levels' rows in the null space of those above) and Q (orthonormal rows spanning
+  // each level), row-major with stride_: every product is a dot product of rows.
+  std::vector<double> p_, q_, t_;
+  int stride_ = 0;
+  Eigen::MatrixXd g_, gsave_, lp_;
   Eigen::VectorXd res_, res2_, z_;
   std::vector<std::pair<int, int>> done_;  // levels projected: (first row, rows)
   std::vector<int> width_;                 // and the columns their rows span

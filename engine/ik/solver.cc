@@ -255,13 +255,13 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
       if (moved) continue;
     }
     ++result.iterations;
-    // Per column: 2 if a top-level row depends on it, 1 if only lower levels do, 0 if none.
+    // Per column: bit 2 if a top-level row depends on it, bit 1 if a lower level does.
     std::fill(w.colnz.begin(), w.colnz.end(), 0);
     for (int r = 0; r < k; ++r) {
       const double* row = w.jac.data() + size_t(r) * n;
       const char mark = r < (w.level_start.size() > 1 ? w.level_start[1] : k) ? 2 : 1;
-      for (int c = 0; c < n; ++c)
-        if (row[c] != 0.0) w.colnz[c] = std::max(w.colnz[c], mark);
+      char* nz = w.colnz.data();
+      for (int c = 0; c < n; ++c) nz[c] |= row[c] != 0.0 ? mark : 0;
     }
 
     // ---- Objective: mass matrix and centre q̇_ref.
@@ -296,6 +296,7 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
     }
 
     // ---- Active-set rounds of the sub-problem (4.3.6.5).
+    const int top_rows = w.level_start.size() > 1 ? w.level_start[1] : k;
     const Eigen::MatrixXd* full = o.mass_matrix == MassMatrixKind::kFull ? &w.mfull : nullptr;
     std::fill(w.fixed.begin(), w.fixed.end(), 0);
     std::fill(w.tangent_of.begin(), w.tangent_of.end(), -1);
@@ -304,21 +305,33 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
     w.active.clear();
     for (int round = 0;; ++round) {
       ++result.solves;
-      const SubproblemInput in{
-          w.jac.data(), k,          n,       w.c,    o.alpha, w.colnz, any_reference, w.fixed,
-          w.tangent_of, w.tangents, w.q0dot, w.mass, full,    w.qref};
+      const SubproblemInput in{w.jac.data(),
+                               k,
+                               n,
+                               top_rows,
+                               w.c,
+                               o.alpha,
+                               w.colnz,
+                               any_reference,
+                               w.fixed,
+                               w.tangent_of,
+                               w.tangents,
+                               w.q0dot,
+                               w.mass,
+                               full,
+                               w.qref};
       w.sub.build(in);
       const int mv = w.sub.variables();
       auto y = w.y.head(mv);
-      const PrioritizedOptions po{o.relax_ratio, o.damping, o.trust_radius > 0.0 ? radius : 0.0};
+      const PrioritizedOptions po{o.relax_ratio, o.damping, o.trust_radius > 0.0 ? radius : 0.0,
+                                  any_reference};
       result.relaxed |= w.levels.solve(w.sub.a(), w.sub.rhs(), w.level_start, mv,
                                        w.sub.top_variables(), po, y, w.y_top.head(mv));
       if (any_reference) {
         // Minimal deviation (4.4.1): the pull towards the reference pose acts in the null space
         // of every constraint, i.e. argmin |y − y_ref| subject to the levels' equations.
         auto yr = w.sub.yref().head(mv);
-        Eigen::Map<RowMatrix> yrow(yr.data(), 1, mv);
-        w.levels.project(yrow, 1);
+        w.levels.project(std::span<double>(yr.data(), mv));
         // Within the goals' trust region too: the linear null space is only locally null.
         const double nr = yr.norm();
         yr *= (nr > radius ? radius / nr : 1.0) * pull;

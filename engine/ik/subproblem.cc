@@ -27,14 +27,15 @@ void Subproblem::build(const SubproblemInput& in) {
   // the top level depends on come first, so that its rows (and the projections onto their null
   // space) only span the leading m_top columns.
   vars_.clear();
+  vars_.reserve(n);
   m_top_ = 0;
   for (int pass = 0; pass < 2; ++pass) {
     for (int c = 0; c < n; ++c) {
       if (in.fixed[c] || in.tangent_of[c] >= 0 || (!in.any_reference && !in.colnz[c])) continue;
-      if ((in.colnz[c] == 2) == (pass == 0)) vars_.push_back({c, c, 1.0, 0.0});
+      if (bool(in.colnz[c] & 2) == (pass == 0)) vars_.push_back({c, c, 1.0, 0.0});
     }
     for (const Tangent& t : in.tangents) {
-      if ((in.colnz[t.c0] == 2 || in.colnz[t.c1] == 2) == (pass == 0))
+      if (bool((in.colnz[t.c0] | in.colnz[t.c1]) & 2) == (pass == 0))
         vars_.push_back({t.c0, t.c1, t.u0, t.u1});
     }
     if (pass == 0) m_top_ = int(vars_.size());
@@ -65,16 +66,23 @@ void Subproblem::build(const SubproblemInput& in) {
       trial_[v.c0] += v.u0 * xi_c_[j];
       if (v.c1 >= 0) trial_[v.c1] += v.u1 * xi_c_[j];
     }
+    tangent_vars_.clear();
     for (int j = 0; j < mv; ++j) {
       vc0_[j] = vars_[j].c0;
       vc1_[j] = vars_[j].c1;
       vu0_[j] = vars_[j].u0 * isw_[j];
       vu1_[j] = vars_[j].u1 * isw_[j];
+      if (vars_[j].c1 != vars_[j].c0) tangent_vars_.push_back(j);
     }
+    // The top level's rows vanish beyond its m_top variables.
+    const int top_rows = in.top_rows;
     for (int r = 0; r < k; ++r) {
       const double* row = in.jac + size_t(r) * n;
       double* ar = &a_(r, 0);
-      for (int j = 0; j < mv; ++j) ar[j] = row[vc0_[j]] * vu0_[j] + row[vc1_[j]] * vu1_[j];
+      const int width = r < top_rows ? m_top_ : mv;
+      for (int j = 0; j < width; ++j) ar[j] = row[vc0_[j]] * vu0_[j];
+      for (int j = width; j < mv; ++j) ar[j] = 0.0;
+      for (int j : tangent_vars_) ar[j] += row[vc1_[j]] * vu1_[j];
     }
   } else {
     // Full: H = T^T M T = L L^T, ξ = ξ_c + L^-T y, A = J T L^-T.

@@ -26,11 +26,12 @@ struct FreeVar {
 struct SubproblemInput {
   const double* jac = nullptr;  // J, k × n row-major
   int rows = 0, cols = 0;
-  std::span<const double> c;        // C per row
-  double alpha = 1.0;               // eq. 4.1
-  std::span<const char> colnz;      // 2: a top-level row depends on the column, 1: a lower one
-  bool any_reference = false;       // a reference pose pulls every live DOF
-  std::span<const char> fixed;      // held on a limit: q̇ = q̇0
+  int top_rows = 0;             // rows of the top priority level (the first ones)
+  std::span<const double> c;    // C per row
+  double alpha = 1.0;           // eq. 4.1
+  std::span<const char> colnz;  // bit 2: a top-level row depends on the column, bit 1: a lower one
+  bool any_reference = false;   // a reference pose pulls every live DOF
+  std::span<const char> fixed;  // held on a limit: q̇ = q̇0
   std::span<const int> tangent_of;  // >= 0: moves along tangents[i]
   std::span<const Tangent> tangents;
   std::span<const double> q0dot;          // the known part of the step
@@ -60,7 +61,7 @@ class Subproblem {
   int m_top_ = 0;
   bool full_ = false;
   std::vector<double> xi_c_, isw_, trial_;
-  std::vector<int> vc0_, vc1_, trial_nz_;
+  std::vector<int> vc0_, vc1_, trial_nz_, tangent_vars_;
   std::vector<double> vu0_, vu1_;
   RowMatrix a_;
   Eigen::MatrixXd h_, t_;
