@@ -72,6 +72,39 @@ void PrioritizedSolve::reserve(int rows, int cols, int levels) {
   }
   done_.resize(levels);
   width_.resize(levels);
+  top_rows_ = -1;  // the saved top level's rows may be gone
+}
+
+bool PrioritizedSolve::top_same(const RowMatrix& a, const Eigen::VectorXd& rhs, int kl, int width,
+                                const PrioritizedOptions& o, bool need_q) const {
+  if (kl != top_rows_ || width != top_width_ || o.relax_ratio != top_relax_ ||
+      o.damping != top_damping_ || (need_q && !top_projected_))
+    return false;
+  const double* in = top_in_.data();
+  for (int i = 0; i < kl; ++i, in += width) {
+    const double* ar = a.data() + size_t(i) * a.cols();
+    if (!std::equal(ar, ar + width, in)) return false;
+  }
+  return std::equal(rhs.data(), rhs.data() + kl, in);
+}
+
+void PrioritizedSolve::top_save(const RowMatrix& a, const Eigen::VectorXd& rhs, int kl, int width,
+                                const PrioritizedOptions& o, bool projected, bool relaxed,
+                                const double* y) {
+  top_in_.resize(size_t(kl) * width + kl);
+  double* in = top_in_.data();
+  for (int i = 0; i < kl; ++i, in += width) {
+    const double* ar = a.data() + size_t(i) * a.cols();
+    std::copy(ar, ar + width, in);
+  }
+  std::copy(rhs.data(), rhs.data() + kl, in);
+  top_y_.assign(y, y + width);
+  top_rows_ = kl;
+  top_width_ = width;
+  top_relax_ = o.relax_ratio;
+  top_damping_ = o.damping;
+  top_projected_ = projected;
+  top_relaxed_ = relaxed;
 }
 
 void PrioritizedSolve::project_rows(double* x, int rows) {
@@ -109,6 +142,20 @@ bool PrioritizedSolve::solve(const RowMatrix& a, const Eigen::VectorXd& rhs,
     if (lv == 1) y_top = y;
     if (kl == 0 || mv == 0) continue;
     const int width = lv == 0 ? m_top : mv;
+    const bool need_q = lv + 1 < levels || o.keep_null_space;
+    if (lv == 0 && top_same(a, rhs, kl, width, o, need_q)) {
+      // The top level as last time: its rows (P = A, Q) are still in place.
+      std::copy(top_y_.begin(), top_y_.end(), y.data());
+      relaxed |= top_relaxed_;
+      y_zero = false;
+      if (top_projected_) {
+        width_[0] = width;
+        done_[0] = {r0, kl};
+        done_count_ = 1;
+      }
+      continue;
+    }
+    const bool relaxed_before = relaxed;
     // The residual this level leaves after the levels above, and its rows projected onto their
     // null space (the top level's rows vanish beyond m_top).
     double* pl = p_.data() + size_t(r0) * s;
@@ -126,13 +173,16 @@ bool PrioritizedSolve::solve(const RowMatrix& a, const Eigen::VectorXd& rhs,
       }
     }
     const double scale = gs.diagonal().maxCoeff();
-    if (!(scale > 0.0)) continue;  // nothing this level can move
+    if (!(scale > 0.0)) {  // nothing this level can move
+      if (lv == 0) top_save(a, rhs, kl, width, o, false, false, y.data());
+      continue;
+    }
     auto gl = g_.topLeftCorner(kl, kl);
     gl = gs;
     double mn, mx;
     const bool ok = cholesky(gl, kl, mn, mx);
     const double ratio = ok ? mn / mx : 0.0;
-    if (lv + 1 < levels || o.keep_null_space) {
+    if (need_q) {
       // Orthonormal rows spanning this level: Q = L^-1 P (Q Q^T = I), with the factor of G
       // itself when well-conditioned, else lightly regularised.
       const Eigen::MatrixXd* lf = &g_;
@@ -203,6 +253,7 @@ bool PrioritizedSolve::solve(const RowMatrix& a, const Eigen::VectorXd& rhs,
     }
     add_rows(y.data(), pl, s, z.data(), kl, width);
     y_zero = false;
+    if (lv == 0) top_save(a, rhs, kl, width, o, need_q, relaxed && !relaxed_before, y.data());
   }
   if (level_start.size() <= 2) y_top = y;
   return relaxed;

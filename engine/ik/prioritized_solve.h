@@ -57,6 +57,18 @@ class PrioritizedSolve {
   std::vector<std::pair<int, int>> done_;  // levels projected: (first row, rows)
   std::vector<int> width_;                 // and the columns their rows span
   int done_count_ = 0;
+
+  // The top level of the last solve (its rows, right-hand side and options) and what it gave:
+  // an active-set round that only fixes DOFs the top level does not depend on leaves all of it
+  // unchanged, and the level (its Gram matrix, factor and null-space rows) is not redone.
+  bool top_same(const RowMatrix& a, const Eigen::VectorXd& rhs, int kl, int width,
+                const PrioritizedOptions& o, bool need_q) const;
+  void top_save(const RowMatrix& a, const Eigen::VectorXd& rhs, int kl, int width,
+                const PrioritizedOptions& o, bool projected, bool relaxed, const double* y);
+  std::vector<double> top_in_, top_y_;
+  int top_rows_ = -1, top_width_ = -1;
+  double top_relax_ = 0.0, top_damping_ = 0.0;
+  bool top_projected_ = false, top_relaxed_ = false;
 };
 
 }  // namespace shaker::ik
