@@ -14,6 +14,24 @@ Mat3 cross_matrix(const Vec3& v) {
   return Mat3(Vec3(0, v.z, -v.y), Vec3(-v.z, 0, v.x), Vec3(v.y, -v.x, 0));
 }
 
+// exp(v) as a quaternion (as quat_exp) and the left Jacobian of the exponential map at v, from
+// one sincos of the half angle: FK of a ball joint is otherwise trig-bound.
+Quat exp_and_left_jacobian(const Vec3& v, Mat3& jl) {
+  const double t2 = glm::dot(v, v), t = std::sqrt(t2);
+  if (t < 1e-4) {
+    jl = exp_map_left_jacobian(v);
+    return quat_exp(v);
+  }
+  double s, c;
+  ::sincos(0.5 * t, &s, &c);
+  // 1 - cos t = 2 sin²(t/2), sin t = 2 sin(t/2) cos(t/2).
+  const double a = 2.0 * s * s / t2, b = (t - 2.0 * s * c) / (t2 * t);
+  const Mat3 k = cross_matrix(v);
+  jl = Mat3(1.0) + a * k + b * (k * k);
+  const double h = s / t;
+  return Quat(c, h * v.x, h * v.y, h * v.z);
+}
+
 }  // namespace
 
 Mat3 exp_map_left_jacobian(const Vec3& v) {
@@ -52,8 +70,8 @@ void Kinematics::update(std::span<const double> dofs, bool moments) {
     if (j.type == JointType::kRigidBody) {
       const Vec3 v(d[3], d[4], d[5]);
       pose_.root = Vec3(d[0], d[1], d[2]);
-      q = quat_exp(v);
-      const Mat3 jl = exp_map_left_jacobian(v);
+      Mat3 jl;
+      q = exp_and_left_jacobian(v, jl);
       for (int k = 0; k < 3; ++k) {
         ax[k] = {unit_axis(k), pose_.root, true};
         ax[3 + k] = {jl[k], pose_.root, false};
@@ -81,9 +99,9 @@ void Kinematics::update(std::span<const double> dofs, bool moments) {
         case JointType::kBallSocket: {
           // DOFs (twist, sx, sz): q = exp(sx, 0, sz) * R(Y, twist).
           const Vec3 s(d[1], 0.0, d[2]);
-          const Quat swing = quat_exp(s);
+          Mat3 jl;
+          const Quat swing = exp_and_left_jacobian(s, jl);
           q = swing * axis_angle(Vec3(0, 1, 0), d[0]);
-          const Mat3 jl = exp_map_left_jacobian(s);
           ax[0] = {parent.rotation * (swing * Vec3(0, 1, 0)), o, false};
           ax[1] = {parent.rotation * jl[0], o, false};
           ax[2] = {parent.rotation * jl[2], o, false};

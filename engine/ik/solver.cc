@@ -260,8 +260,8 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
     for (int r = 0; r < k; ++r) {
       const double* row = w.jac.data() + size_t(r) * n;
       const char mark = r < (w.level_start.size() > 1 ? w.level_start[1] : k) ? 2 : 1;
-      char* nz = w.colnz.data();
-      for (int c = 0; c < n; ++c) nz[c] |= row[c] != 0.0 ? mark : 0;
+      char* __restrict nz = w.colnz.data();
+      for (int c = 0; c < n; ++c) nz[c] |= char(mark & -char(row[c] != 0.0));
     }
 
     // ---- Objective: mass matrix and centre q̇_ref.
@@ -294,6 +294,8 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
         }
       }
     }
+
+    if (o.mass_matrix == MassMatrixKind::kDiagonal) w.sub.set_mass(w.mass, w.qref);
 
     // ---- Active-set rounds of the sub-problem (4.3.6.5).
     const int top_rows = w.level_start.size() > 1 ? w.level_start[1] : k;

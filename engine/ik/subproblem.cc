@@ -19,6 +19,15 @@ void Subproblem::reserve(int rows, int cols) {
   }
 }
 
+void Subproblem::set_mass(std::span<const double> mass, std::span<const double> qref) {
+  col_isw_.resize(mass.size());
+  col_yref_.resize(mass.size());
+  for (size_t c = 0; c < mass.size(); ++c) {
+    col_isw_[c] = 1.0 / std::sqrt(mass[c]);
+    col_yref_[c] = mass[c] * qref[c] * col_isw_[c];
+  }
+}
+
 void Subproblem::build(const SubproblemInput& in) {
   const int n = in.cols, k = in.rows;
   full_ = in.full != nullptr;
@@ -26,21 +35,21 @@ void Subproblem::build(const SubproblemInput& in) {
   // unless a reference pose pulls it; leaving it out keeps the dense solve small. The variables
   // the top level depends on come first, so that its rows (and the projections onto their null
   // space) only span the leading m_top columns.
-  vars_.clear();
-  vars_.reserve(n);
+  vars_.resize(size_t(n) + in.tangents.size());
+  int mv = 0;
   m_top_ = 0;
   for (int pass = 0; pass < 2; ++pass) {
     for (int c = 0; c < n; ++c) {
       if (in.fixed[c] || in.tangent_of[c] >= 0 || (!in.any_reference && !in.colnz[c])) continue;
-      if (bool(in.colnz[c] & 2) == (pass == 0)) vars_.push_back({c, c, 1.0, 0.0});
+      if (bool(in.colnz[c] & 2) == (pass == 0)) vars_[mv++] = {c, c, 1.0, 0.0};
     }
     for (const Tangent& t : in.tangents) {
       if (bool((in.colnz[t.c0] | in.colnz[t.c1]) & 2) == (pass == 0))
-        vars_.push_back({t.c0, t.c1, t.u0, t.u1});
+        vars_[mv++] = {t.c0, t.c1, t.u0, t.u1};
     }
-    if (pass == 0) m_top_ = int(vars_.size());
+    if (pass == 0) m_top_ = mv;
   }
-  const int mv = int(vars_.size());
+  vars_.resize(mv);
   xi_c_.assign(mv, 0.0);
   isw_.assign(mv, 0.0);
   // base = q̇0 + T ξ_c: the objective's unconstrained optimum within the active set.
@@ -51,28 +60,33 @@ void Subproblem::build(const SubproblemInput& in) {
   };
   if (!full_) {
     const std::span<const double> mass = in.mass;
+    tangent_vars_.clear();
     for (int j = 0; j < mv; ++j) {
       const FreeVar& v = vars_[j];
+      vc0_[j] = v.c0;
+      vc1_[j] = v.c1;
+      if (v.c1 == v.c0) {
+        // A single free DOF: q̇0 is zero there, so ξ_c is too, and its weight is the
+        // iteration's (set_mass).
+        isw_[j] = col_isw_[v.c0];
+        yref_(j) = col_yref_[v.c0];
+        vu0_[j] = isw_[j];
+        vu1_[j] = 0.0;
+        continue;
+      }
       double wj = v.u0 * v.u0 * mass[v.c0], g = -v.u0 * mass[v.c0] * in.q0dot[v.c0];
       double gr = v.u0 * mass[v.c0] * in.qref[v.c0];
-      if (v.c1 >= 0) {
-        wj += v.u1 * v.u1 * mass[v.c1];
-        g -= v.u1 * mass[v.c1] * in.q0dot[v.c1];
-        gr += v.u1 * mass[v.c1] * in.qref[v.c1];
-      }
+      wj += v.u1 * v.u1 * mass[v.c1];
+      g -= v.u1 * mass[v.c1] * in.q0dot[v.c1];
+      gr += v.u1 * mass[v.c1] * in.qref[v.c1];
       xi_c_[j] = g / wj;
       isw_[j] = 1.0 / std::sqrt(wj);
       yref_(j) = gr * isw_[j];
       trial_[v.c0] += v.u0 * xi_c_[j];
-      if (v.c1 >= 0) trial_[v.c1] += v.u1 * xi_c_[j];
-    }
-    tangent_vars_.clear();
-    for (int j = 0; j < mv; ++j) {
-      vc0_[j] = vars_[j].c0;
-      vc1_[j] = vars_[j].c1;
-      vu0_[j] = vars_[j].u0 * isw_[j];
-      vu1_[j] = vars_[j].u1 * isw_[j];
-      if (vars_[j].c1 != vars_[j].c0) tangent_vars_.push_back(j);
+      trial_[v.c1] += v.u1 * xi_c_[j];
+      vu0_[j] = v.u0 * isw_[j];
+      vu1_[j] = v.u1 * isw_[j];
+      tangent_vars_.push_back(j);
     }
     // The top level's rows vanish beyond its m_top variables.
     const int top_rows = in.top_rows;

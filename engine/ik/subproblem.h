@@ -43,6 +43,10 @@ struct SubproblemInput {
 class Subproblem {
  public:
   void reserve(int rows, int cols);
+  // The diagonal mass matrix and the objective's centre per column, once per iteration (before
+  // its builds; unused with the full matrix).
+  void set_mass(std::span<const double> mass, std::span<const double> qref);
+  // Builds the sub-problem (in.mass and in.qref as given to set_mass).
   void build(const SubproblemInput& in);
 
   int variables() const { return int(vars_.size()); }
@@ -60,7 +64,7 @@ class Subproblem {
   std::vector<FreeVar> vars_;
   int m_top_ = 0;
   bool full_ = false;
-  std::vector<double> xi_c_, isw_, trial_;
+  std::vector<double> xi_c_, isw_, trial_, col_isw_, col_yref_;
   std::vector<int> vc0_, vc1_, trial_nz_, tangent_vars_;
   std::vector<double> vu0_, vu1_;
   RowMatrix a_;
