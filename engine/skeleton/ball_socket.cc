@@ -30,8 +30,10 @@ namespace {
 
 double half_axis(double v, double lo, double hi) { return v >= 0.0 ? hi : -lo; }
 
-// Nearest point on the ellipse (x/a)^2 + (y/b)^2 = 1 to (x, y) in the first quadrant, by
-// bisection on the Lagrange parameter (robust for any aspect ratio; Eberly's method).
+// Nearest point on the ellipse (x/a)^2 + (y/b)^2 = 1 to (x, y) in the first quadrant: the root
+// t > 0 of the Lagrange condition f(t) = (ax/(t+a²))² + (by/(t+b²))² − 1 = 0 (Eberly). f is
+// convex and decreasing there, so Newton's method from a point left of the root climbs to it
+// monotonically without overshooting (a few steps where bisection took fifty).
 void nearest_on_ellipse(double a, double b, double x, double y, double& ox, double& oy) {
   // Called only for points outside the ellipse, so on an axis the nearest point is the vertex.
   if (y <= 0.0) {
@@ -44,17 +46,18 @@ void nearest_on_ellipse(double a, double b, double x, double y, double& ox, doub
     oy = b;
     return;
   }
-  auto f = [&](double t) {
-    const double u = a * x / (t + a * a), v = b * y / (t + b * b);
-    return u * u + v * v - 1.0;
-  };
-  // Outside the ellipse the root lies at t > 0; f falls monotonically to -1 as t grows.
-  double lo = 0.0, hi = 2.0 * std::max(a * x, b * y);
-  for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (f(mid) > 0.0 ? lo : hi) = mid;
+  const double a2 = a * a, b2 = b * b, ax = a * x, by = b * y;
+  // The root lies beyond both ax − a² and by − b² (each term of f is at most 1 there).
+  double t = std::max({0.0, ax - a2, by - b2});
+  for (int i = 0; i < 100; ++i) {
+    const double u = ax / (t + a2), v = by / (t + b2);
+    const double f = u * u + v * v - 1.0;
+    if (!(f > 0.0)) break;
+    const double df = -2.0 * (u * u / (t + a2) + v * v / (t + b2));
+    const double step = -f / df;
+    if (!(step > 1e-16 * (t + std::min(a2, b2)))) break;
+    t += step;
   }
-  const double t = 0.5 * (lo + hi);
   ox = a * a * x / (t + a * a);
   oy = b * b * y / (t + b * b);
   // Land exactly on or inside the boundary despite rounding.

@@ -112,6 +112,27 @@ TEST(Joint, BallSwingClampsToTheNearestPointOfItsEllipseQuadrant) {
   }
 }
 
+TEST(Joint, BallSwingJustOutsideItsEllipseMovesNoFurtherThanTheRadialProjection) {
+  // IK steps along the cone's tangent leave the swing just outside: the nearest point is then
+  // within the (never nearer) radial projection's distance, and on the boundary.
+  const Joint& shoulder = humanoid().bodypart(kRBicep).joint;  // very uneven quadrants
+  const SwingBounds b{shoulder.limits[1].min, shoulder.limits[1].max, shoulder.limits[2].min,
+                      shoulder.limits[2].max};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle(0.0, 2.0 * kPi), excess(1e-9, 1e-2);
+  for (int k = 0; k < 300; ++k) {
+    const double a = angle(rng), x = std::cos(a), z = std::sin(a);
+    const double px = x * (x >= 0 ? b.sx_max : -b.sx_min), pz = z * (z >= 0 ? b.sz_max : -b.sz_min);
+    const double e = 1.0 + excess(rng);
+    double sx = px * e, sz = pz * e;
+    clamp_swing(b, sx, sz);
+    EXPECT_NEAR(swing_ellipse_measure(b, sx, sz), 1.0, 1e-9);
+    EXPECT_LE(swing_ellipse_measure(b, sx, sz), 1.0 + 1e-12);
+    EXPECT_LE(std::hypot(sx - px * e, sz - pz * e),
+              std::hypot(px * (e - 1.0), pz * (e - 1.0)) + 1e-12);
+  }
+}
+
 TEST(Joint, ClampRotationKeepsInLimitRotations) {
   const Joint& head = humanoid().bodypart(kHead).joint;
   const double d[3] = {0.2, 0.1, -0.1};
