@@ -114,7 +114,12 @@ void Kinematics::update(std::span<const double> dofs, bool moments) {
     }
     pose_.rotations[i] = q;
   }
-  if (!moments) return;
+  if (moments) update_moments();
+}
+
+void Kinematics::update_moments() {
+  const CharacterModel& m = *model_;
+  const int n = m.bodypart_count();
   for (int i = 0; i < n; ++i) {
     const Bodypart& b = m.bodypart(i);
     const Transform& w = world_[i];

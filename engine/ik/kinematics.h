@@ -39,6 +39,8 @@ class Kinematics {
   // FK at `dofs` (the character's native DOF vector, skeleton/dofs.h layout). Subtree moments
   // are computed only when asked for (centre-of-mass constraints, mass matrix, pose distance).
   void update(std::span<const double> dofs, bool moments);
+  // The subtree moments of the last update, when it was made without them.
+  void update_moments();
 
   const CharacterModel& model() const { return *model_; }
   const Pose& pose() const { return pose_; }

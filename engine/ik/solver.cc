@@ -121,11 +121,14 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
   bool any_reference = false;
   for (int a = 0; a < na; ++a) any_reference |= !w.ref[a].empty();
   const int nc = int(constraints.size());
-  bool moments = true;  // the mass matrix always needs them
+  // Subtree moments for the constraints that read them at every evaluation; the mass matrix
+  // needs them only when another sub-problem follows.
+  bool moments = false;
   w.order.resize(nc);
   for (int i = 0; i < nc; ++i) {
     if (!constraints[i]) throw Error("IK solve: constraint " + std::to_string(i) + " is null");
     constraints[i]->validate(w.models);
+    moments |= constraints[i]->needs_moments();
     w.order[i] = i;
   }
   std::stable_sort(w.order.begin(), w.order.end(), [&](int x, int y) {
@@ -265,6 +268,8 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
     }
 
     // ---- Objective: mass matrix and centre q̇_ref.
+    if (!moments)
+      for (int a = 0; a < na; ++a) w.kin[a].update_moments();
     for (int a = 0; a < na; ++a) {
       const CharacterModel& m = *w.models[a];
       double diag[kMaxActorDofs];
