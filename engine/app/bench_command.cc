@@ -27,7 +27,8 @@ const Benchmark kBenchmarks[] = {
      "shaker bench render [--device NAME] [--frames N] — floor vs full frame at 1280x720, 4x MSAA",
      bench_render},
     {"import-bvh",
-     "shaker bench import-bvh FILE — parse + retarget + resample (to 30 fps) of one BVH file",
+     "shaker bench import-bvh FILE — parse + retarget + resample (to 30 fps) of one BVH file, "
+     "then --clean on the result",
      bench_import_bvh},
 };
 

@@ -8,11 +8,13 @@
 
 #include "core/error.h"
 #include "io/import_bvh.h"
+#include "io/pin_plants.h"
 #include "skeleton/humanoid.h"
 
 namespace shaker::app {
 
 // Parse + retarget + resample of one file, from text in memory (the disk read is not timed);
+// then a line for --clean on the result.
 // the best of several runs, so a busy machine shows its real speed. cpu_ms is the process's
 // CPU time of that run: on a machine shared with other jobs it is what the work itself took.
 int bench_import_bvh(std::span<const std::string> args, std::ostream& out, std::ostream&) {
@@ -48,6 +50,20 @@ int bench_import_bvh(std::span<const std::string> args, std::ostream& out, std::
     if (r.frames.frame_count < 1) throw Error("import produced no frames");
   }
   out << "import-bvh: frames=" << frames << " ms=" << best << " cpu_ms=" << best_cpu << "\n";
+  // --clean on the same 30 fps result: footstep detection and the plants pinned through the
+  // constraint engine, one run on one thread (CPU time of this thread).
+  opt.footsteps = true;
+  ImportedMotion m = import_bvh(parse_bvh(text, args[0]), h, opt);
+  timespec t0{}, t1{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
+  const PinnedPlants p = pin_plants(h, m.frames, m.footsteps, 1);
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
+  const double clean_ms =
+      double(t1.tv_sec - t0.tv_sec) * 1e3 + double(t1.tv_nsec - t0.tv_nsec) * 1e-6;
+  out << "import-bvh-clean: frames=" << m.frames.frame_count << " plants=" << m.footsteps.size()
+      << " solved_frames=" << p.constrained_frames << " unsolved=" << p.unsolved_frames.size()
+      << " skate_mm=" << 1000.0 * max_plant_skate(h, m.frames, m.footsteps) << "->"
+      << 1000.0 * max_plant_skate(h, p.frames, m.footsteps) << " ms=" << clean_ms << "\n";
   return 0;
 }
 

@@ -35,10 +35,10 @@ const Command kCommands[] = {
      "ASF, Daz/Poser, or shaker's own; --map FILE gives a map for any other skeleton), retargets\n"
      "it onto the canonical humanoid (rest-pose alignment, leg-length scale, joint limits) and\n"
      "annotates its footsteps. --fps N overrides a wrong Frame Time in the header (the source\n"
-     "runs at N fps); --resample N resamples the result to N fps. --clean (pinning the plants\n"
-     "through the ik module's constraint engine) is not in this build yet and is refused.\n"
-     "--out X.bvh writes a BVH of the humanoid's hierarchy,\n"
-     "--out X.style style-file sampled frames with the footsteps. Prints a report.\n",
+     "runs at N fps); --resample N resamples the result to N fps. --clean pins each detected\n"
+     "plant (heel and ball) through the constraint engine so the feet do not skate. --out X.bvh\n"
+     "writes a BVH of the humanoid's hierarchy, --out X.style a style whose one base motion\n"
+     "holds the frames and the footsteps (motion model 'imported'). Prints a report.\n",
      run_import_bvh},
     {"export-mjcf", "write a character model as MuJoCo MJCF",
      "usage: shaker export-mjcf [CHARACTER] --out FILE\n\n"
@@ -56,9 +56,11 @@ const Command kCommands[] = {
      "joint limits, ordering, and its motion model's requirements where registered. Prints\n"
      "'FILE: ok (N base motions)' or each error as file:line:column; exits 1 on any error.\n",
      run_validate},
-    {"preview", "draw a style's base motions (or the built-in demo) into frames or a window",
+    {"preview", "draw a style's base motions, a BVH file or the demo into frames or a window",
      "usage: shaker preview FILE [--out DIR | --window] [OPTIONS]\n\n"
-     "FILE is a .style file (its base motions one after another) or 'demo'. With --out DIR,\n"
+     "FILE is a .style file (its base motions one after another), a .bvh file (our own\n"
+     "hierarchy as import-bvh --out writes it, or any other skeleton retargeted as import-bvh\n"
+     "does) or 'demo'. With --out DIR,\n"
      "renders headless into DIR/<camera>/frame_NNNNNN.png, DIR/<camera>/contact.png and, when\n"
      "ffmpeg is on the PATH, DIR/<camera>.mp4; with --window, opens the viewer.\n\n"
      "  --cameras LIST   comma-separated: wide (all actors), close (follows the actor);\n"

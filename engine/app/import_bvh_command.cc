@@ -1,4 +1,6 @@
 #include <cstdio>
+#include <filesystem>
+#include <optional>
 #include <ostream>
 #include <span>
 #include <string>
@@ -6,7 +8,10 @@
 #include "core/error.h"
 #include "io/bvh_writer.h"
 #include "io/import_bvh.h"
+#include "io/pin_plants.h"
+#include "io/style_export.h"
 #include "skeleton/humanoid.h"
+#include "style/style_writer.h"
 
 namespace shaker::app {
 
@@ -36,7 +41,8 @@ std::string fixed(double v, int digits) {
 }
 
 void print_report(std::ostream& out, const std::string& file, const ImportedMotion& m,
-                  const CharacterModel& h) {
+                  const CharacterModel& h, const std::optional<PinnedPlants>& pinned,
+                  double skate_before) {
   const RetargetReport& r = m.report;
   out << "import-bvh: " << file << "\n";
   out << "  joint map: " << r.map_name << (m.map_recognised ? " (recognised)" : " (map file)")
@@ -58,11 +64,18 @@ void print_report(std::ostream& out, const std::string& file, const ImportedMoti
         << fixed(c.max_degrees, 2) << " deg\n";
   }
   out << "  footsteps: " << m.footsteps.size() << " planted intervals\n";
-  const std::string lines =
-      format_style_footsteps(m.footsteps, m.frames.frame_count, m.frames.start);
+  const std::string lines = format_style_footsteps(h, style_footsteps(h, m.footsteps, m.frames));
   for (size_t a = 0, b; a < lines.size(); a = b + 1) {
     b = lines.find('\n', a);
     out << "    " << lines.substr(a, b - a) << "\n";
+  }
+  if (pinned) {
+    out << "  --clean: " << pinned->nails << " nails (heel and ball of each plant), "
+        << pinned->warp_keys << " warp keys, " << pinned->constrained_frames << " frames solved, "
+        << pinned->unsolved_frames.size() << " unsolved, worst residual "
+        << fixed(1000.0 * pinned->max_residual, 4) << " mm\n";
+    out << "  foot skate: " << fixed(1000.0 * skate_before, 3) << " mm per planted frame before, "
+        << fixed(1000.0 * max_plant_skate(h, m.frames, m.footsteps), 4) << " mm after\n";
   }
   for (const std::string& w : r.warnings) out << "  warning: " << w << "\n";
 }
@@ -101,18 +114,24 @@ int run_import_bvh(std::span<const std::string> args, std::ostream& out, std::os
   if (file.empty())
     throw Error(
         "usage: shaker import-bvh FILE [--map MAP] [--fps N] [--resample N] [--clean] [--out OUT]");
-  if (clean)
-    throw Error(
-        "--clean pins the detected plants through the constraint engine of the ik module, "
-        "which is not in this build yet; run without --clean");
   if (!outfile.empty() && !ends_with(outfile, ".bvh") && !ends_with(outfile, ".style"))
     throw Error("--out must end in .bvh or .style, got '" + outfile + "'");
   const CharacterModel& h = humanoid();
-  const ImportedMotion m = import_bvh(read_bvh_file(file), h, opt);
-  if (ends_with(outfile, ".style"))
-    throw Error("writing .style files needs the style module's writer, not in this build yet");
-  if (!outfile.empty()) write_bvh_file(outfile, format_bvh(h, m.frames));
-  print_report(out, file, m, h);
+  ImportedMotion m = import_bvh(read_bvh_file(file), h, opt);
+  std::optional<PinnedPlants> pinned;
+  double skate_before = 0.0;
+  if (clean) {
+    skate_before = max_plant_skate(h, m.frames, m.footsteps);
+    pinned = pin_plants(h, m.frames, m.footsteps, 0);
+    m.frames = pinned->frames;  // the footsteps stay the plants just pinned
+  }
+  if (ends_with(outfile, ".style")) {
+    const std::string name = style_name_from(std::filesystem::path(file).stem().string());
+    save_style(outfile, imported_style(h, m.frames, m.footsteps, name), h);
+  } else if (!outfile.empty()) {
+    write_bvh_file(outfile, format_bvh(h, m.frames));
+  }
+  print_report(out, file, m, h, pinned, skate_before);
   if (!outfile.empty()) out << "  wrote " << outfile << "\n";
   return 0;
 }

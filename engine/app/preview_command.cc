@@ -226,6 +226,8 @@ int run_preview(std::span<const std::string> args, std::ostream& out, std::ostre
   }
   out << "preview: " << motions.size() << " motion(s) from '" << o.file << "', " << r.frames.size()
       << " frames at " << o.width << "x" << o.height << " on '" << gpu.device_name() << "'\n";
+  for (const PreviewMotion& m : motions)
+    out << "  motion '" << m.name << "': " << m.clip->interval().duration() << " s\n";
   for (size_t i = 0; i < r.folders.size(); ++i) {
     out << "  " << r.folders[i] << "/frame_*.png, " << r.folders[i] << "/contact.png\n";
   }

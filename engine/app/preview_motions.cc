@@ -4,7 +4,9 @@
 #include <filesystem>
 
 #include "clip/keyframed_primitive.h"
+#include "clip/sampled_primitive.h"
 #include "core/error.h"
+#include "io/import_bvh.h"
 #include "skeleton/humanoid.h"
 #include "style/base_motion_clip.h"
 #include "style/style_parser.h"
@@ -96,9 +98,13 @@ std::vector<PreviewMotion> load_preview_motions(const std::string& file) {
     return out;
   }
   if (ext == ".bvh") {
-    throw Error(file +
-                ": previewing BVH files needs the io module's BVH reader, which is not in "
-                "this build yet (try 'shaker preview demo')");
+    // Our own hierarchy (as the BVH writer exports it) is recognised as the "shaker" map and
+    // read back unchanged; any other skeleton goes through the importer's retargeting.
+    ImportOptions o;
+    o.footsteps = false;
+    ImportedMotion m = import_bvh(read_bvh_file(file), humanoid(), o);
+    return {{std::filesystem::path(file).stem().string() + " (" + m.report.map_name + ")",
+             std::make_shared<SampledPrimitive>(humanoid(), std::move(m.frames))}};
   }
   if (!std::filesystem::exists(file)) {
     throw Error("cannot read '" + file +

@@ -1,6 +1,7 @@
 // What `shaker preview` draws: a list of named motions (clips on one character) played one after
-// another. A style file contributes its base motions in order; a BVH file its one motion once
-// the io module's reader is in this build; "demo" is a built-in stand-in needing no file.
+// another. A style file contributes its base motions in order; a BVH file its one motion (our
+// own hierarchy as exported, or any other skeleton retargeted onto the humanoid by the
+// importer); "demo" is a built-in stand-in needing no file.
 #pragma once
 
 #include <string>
@@ -16,7 +17,8 @@ struct PreviewMotion {
   ClipPtr clip;
 };
 
-// "demo" is the built-in demo motion; FILE.style a style's base motions; FILE.bvh a BVH file.
+// "demo" is the built-in demo motion; FILE.style a style's base motions; FILE.bvh a BVH file,
+// named "STEM (JOINT MAP)".
 std::vector<PreviewMotion> load_preview_motions(const std::string& file);
 
 // The built-in demo: three short motions on the canonical humanoid (a wave, a squat, a look

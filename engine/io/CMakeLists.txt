@@ -4,3 +4,9 @@ shaker_module(io
   SOURCES bvh.cc joint_map.cc retarget.cc floor_level.cc leg_fit.cc resample.cc footsteps.cc import_bvh.cc bvh_writer.cc
           mjcf.cc
   DEPS shaker_clip shaker_skeleton shaker_core)
+# What makes an import engine material, kept apart so that the BVH fuzzer's build needs neither
+# the ik module (Eigen) nor the style module: --clean's plant pinning through the constraint
+# engine, and the style export.
+shaker_module(io_adopt
+  SOURCES pin_plants.cc style_export.cc
+  DEPS shaker_io shaker_ik shaker_style)

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -67,13 +68,20 @@ class Lexer {
     return t;
   }
 
-  // The rest of the current line (without its line end), then moves to the next line.
+  // The rest of the current line (without its line end), then moves to the next line. A line
+  // ends at LF, CRLF or a lone CR (old Mac files, and mixtures of all three).
   Token rest_of_line() {
     Token t{{}, line_, column()};
     const size_t start = pos_;
-    pos_ = std::min(text_.find('\n', pos_), text_.size());
-    size_t end = pos_;
-    if (end > start && text_[end - 1] == '\r') --end;
+    // memchr-fast: the LF first, then a CR before it (rare but for CRLF's own).
+    const size_t lf = std::min(text_.find('\n', pos_), text_.size());
+    const void* cr = std::memchr(text_.data() + start, '\r', lf - start);
+    size_t end = lf;
+    pos_ = lf;
+    if (cr) {
+      end = size_t(static_cast<const char*>(cr) - text_.data());
+      if (end + 1 < lf) pos_ = end;  // a lone CR ends the line; CRLF ends at the LF
+    }
     t.text = text_.substr(start, end - start);
     if (pos_ < text_.size()) advance_line();
     return t;
@@ -94,8 +102,9 @@ class Lexer {
   }
   void skip_space() {
     while (pos_ < text_.size() && is_space(text_[pos_])) {
-      if (text_[pos_] == '\n') {
-        advance_line();
+      if (text_[pos_] == '\n' ||
+          (text_[pos_] == '\r' && (pos_ + 1 >= text_.size() || text_[pos_ + 1] != '\n'))) {
+        advance_line();  // LF, or a lone CR (CRLF's CR is skipped, its LF breaks the line)
       } else {
         ++pos_;
       }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "core/error.h"
 #include "skeleton/forward_kinematics.h"
@@ -21,12 +20,12 @@ std::vector<char> point_contacts(std::span<const Vec3> p, double fps, double flo
   return out;
 }
 
-std::vector<Footstep> detect_footsteps(const std::array<std::vector<Vec3>, 2>& heel,
-                                       const std::array<std::vector<Vec3>, 2>& ball,
-                                       const std::array<double, 2>& heel_floor,
-                                       const std::array<double, 2>& ball_floor, double fps,
-                                       double start, const FootstepCriteria& c) {
-  std::vector<Footstep> steps;
+std::vector<FootPlant> detect_footsteps(const std::array<std::vector<Vec3>, 2>& heel,
+                                        const std::array<std::vector<Vec3>, 2>& ball,
+                                        const std::array<double, 2>& heel_floor,
+                                        const std::array<double, 2>& ball_floor, double fps,
+                                        double start, const FootstepCriteria& c) {
+  std::vector<FootPlant> steps;
   for (int foot = 0; foot < 2; ++foot) {
     const std::vector<char> h = point_contacts(heel[foot], fps, heel_floor[foot], c);
     const std::vector<char> b = point_contacts(ball[foot], fps, ball_floor[foot], c);
@@ -39,7 +38,7 @@ std::vector<Footstep> detect_footsteps(const std::array<std::vector<Vec3>, 2>& h
       int j = i;
       while (j + 1 < n && (h[j + 1] || b[j + 1])) ++j;
       if ((j - i + 1) / fps >= c.min_duration) {
-        Footstep s{foot, i, j, 0, 0, 0};
+        FootPlant s{foot, i, j, 0, 0, 0};
         int hs = i, ts = i;
         while (hs <= j && !h[hs]) ++hs;
         while (ts <= j && !b[ts]) ++ts;
@@ -51,14 +50,14 @@ std::vector<Footstep> detect_footsteps(const std::array<std::vector<Vec3>, 2>& h
       i = j + 1;
     }
   }
-  std::sort(steps.begin(), steps.end(), [](const Footstep& a, const Footstep& b) {
+  std::sort(steps.begin(), steps.end(), [](const FootPlant& a, const FootPlant& b) {
     return a.first_frame != b.first_frame ? a.first_frame < b.first_frame : a.foot < b.foot;
   });
   return steps;
 }
 
-std::vector<Footstep> detect_footsteps(const CharacterModel& model, const SampledFrames& frames,
-                                       const FootstepCriteria& c) {
+std::vector<FootPlant> detect_footsteps(const CharacterModel& model, const SampledFrames& frames,
+                                        const FootstepCriteria& c) {
   const char* const kSide[2] = {"L_Foot", "R_Foot"};
   std::array<std::vector<Vec3>, 2> heel, ball;
   Pose pose;
@@ -74,13 +73,39 @@ std::vector<Footstep> detect_footsteps(const CharacterModel& model, const Sample
   return detect_footsteps(heel, ball, {0.0, 0.0}, {0.0, 0.0}, frames.fps, frames.start, c);
 }
 
-std::vector<char> planted_frames(const std::vector<Footstep>& steps, int foot, int frame_count) {
+std::vector<char> planted_frames(const std::vector<FootPlant>& steps, int foot, int frame_count) {
   std::vector<char> out(frame_count, 0);
-  for (const Footstep& s : steps) {
+  for (const FootPlant& s : steps) {
     if (s.foot != foot) continue;
     for (int f = std::max(0, s.first_frame); f <= s.last_frame && f < frame_count; ++f) out[f] = 1;
   }
   return out;
+}
+
+double max_plant_skate(const CharacterModel& model, const SampledFrames& frames,
+                       const std::vector<FootPlant>& plants) {
+  const char* const kSide[2] = {"L_Foot", "R_Foot"};
+  const int n = model.bodypart_count();
+  double worst = 0.0;
+  Pose pose;
+  for (const FootPlant& s : plants) {
+    if (s.foot < 0 || s.foot > 1 || s.first_frame < 0 || s.last_frame >= frames.frame_count)
+      throw Error("max_plant_skate: plant of frames " + std::to_string(s.first_frame) + ".." +
+                  std::to_string(s.last_frame) + " lies outside the " +
+                  std::to_string(frames.frame_count) + " frames");
+    const Handle& heel = model.handle(std::string(kSide[s.foot]) + ".heel");
+    const Handle& ball = model.handle(std::string(kSide[s.foot]) + ".ball");
+    Vec3 last_heel{0.0}, last_ball{0.0};
+    for (int f = s.first_frame; f <= s.last_frame; ++f) {
+      sampled_pose(frames, f, n, pose);
+      const Vec3 h = handle_position(model, pose, heel), b = handle_position(model, pose, ball);
+      if (f > s.first_frame)
+        worst = std::max({worst, glm::length(h - last_heel), glm::length(b - last_ball)});
+      last_heel = h;
+      last_ball = b;
+    }
+  }
+  return worst;
 }
 
 double lowest_point(const Bodypart& part, const Transform& world) {
@@ -119,39 +144,6 @@ double percentile(std::vector<double> v, double p) {
   std::sort(v.begin(), v.end());
   const size_t i = std::min(v.size() - 1, size_t(p * double(v.size() - 1) + 0.5));
   return v[i];
-}
-
-std::string format_style_footsteps(const std::vector<Footstep>& steps, int frame_count,
-                                   double start) {
-  auto time = [](double t) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.4f", t);
-    return std::string(buf);
-  };
-  std::string out;
-  for (int foot = 0; foot < 2; ++foot) {
-    std::vector<const Footstep*> plants;
-    for (const Footstep& s : steps)
-      if (s.foot == foot) plants.push_back(&s);
-    const std::string head = std::string("footstep ") + (foot == 0 ? "L_Foot" : "R_Foot");
-    auto strikes = [&](const Footstep* p) {
-      return p ? " heel-strike " + time(p->heel_strike) + " toe-strike " + time(p->toe_strike)
-               : std::string(" heel-strike none toe-strike none");
-    };
-    for (size_t i = 0; i < plants.size(); ++i) {
-      const Footstep* p = plants[i];
-      if (i == 0 && p->first_frame > 0) out += head + " lift-off none" + strikes(p) + "\n";
-      if (p->last_frame >= frame_count - 1) {
-        if (i == 0 && p->first_frame == 0)
-          out += head + " lift-off none heel-strike " + time(start) + " toe-strike " + time(start) +
-                 "\n";
-        continue;
-      }
-      out += head + " lift-off " + time(p->lift_off) +
-             strikes(i + 1 < plants.size() ? plants[i + 1] : nullptr) + "\n";
-    }
-  }
-  return out;
 }
 
 }  // namespace shaker

@@ -19,7 +19,9 @@ struct FootstepCriteria {
   double min_duration = 0.05;  // shorter plants are noise, seconds
 };
 
-struct Footstep {
+// One planted interval of one foot (the style's footsteps pair each plant's strikes with the
+// previous plant's lift-off: io/style_export.h).
+struct FootPlant {
   int foot = 0;  // 0 left, 1 right
   int first_frame = 0, last_frame = 0;
   double heel_strike = 0.0;  // first frame the heel touches (the plant's start if it never does)
@@ -34,19 +36,24 @@ std::vector<char> point_contacts(std::span<const Vec3> p, double fps, double flo
 
 // Footsteps from heel and ball trajectories of both feet ([0] left, [1] right) with each point's
 // floor height; times are start + frame / fps. Sorted by time, then foot.
-std::vector<Footstep> detect_footsteps(const std::array<std::vector<Vec3>, 2>& heel,
-                                       const std::array<std::vector<Vec3>, 2>& ball,
-                                       const std::array<double, 2>& heel_floor,
-                                       const std::array<double, 2>& ball_floor, double fps,
-                                       double start, const FootstepCriteria& c = {});
+std::vector<FootPlant> detect_footsteps(const std::array<std::vector<Vec3>, 2>& heel,
+                                        const std::array<std::vector<Vec3>, 2>& ball,
+                                        const std::array<double, 2>& heel_floor,
+                                        const std::array<double, 2>& ball_floor, double fps,
+                                        double start, const FootstepCriteria& c = {});
 
 // The footsteps of frames of a model with "L_Foot.heel", "L_Foot.ball" (and R_) handles, the
 // floor at y = 0.
-std::vector<Footstep> detect_footsteps(const CharacterModel& model, const SampledFrames& frames,
-                                       const FootstepCriteria& c = {});
+std::vector<FootPlant> detect_footsteps(const CharacterModel& model, const SampledFrames& frames,
+                                        const FootstepCriteria& c = {});
 
-// Per-frame planted flags of one foot from its footsteps.
-std::vector<char> planted_frames(const std::vector<Footstep>& steps, int foot, int frame_count);
+// Per-frame planted flags of one foot from its plants.
+std::vector<char> planted_frames(const std::vector<FootPlant>& steps, int foot, int frame_count);
+
+// Foot skate: the largest distance a foot's heel or ball handle moves from one frame to the
+// next inside one of its plants, in metres (0 without plants of two frames or more).
+double max_plant_skate(const CharacterModel& model, const SampledFrames& frames,
+                       const std::vector<FootPlant>& plants);
 
 // The lowest world y of a bodypart's solid (box corners, or the ellipsoid's exact lowest point).
 double lowest_point(const Bodypart& part, const Transform& world);
@@ -59,13 +66,5 @@ void sampled_pose(const SampledFrames& frames, int frame, int n, Pose& out);
 
 // A low percentile (0..1) of the values, by sorting a copy (deterministic).
 double percentile(std::vector<double> values, double p);
-
-// The footsteps as style-file lines, `footstep L_Foot lift-off T heel-strike T toe-strike T`
-// (docs/style-format.md, thesis 5.3): a style footstep is a lift-off and the strikes that end
-// the flight after it, so each planted interval's strikes go with the previous one's lift-off
-// (`none` where there is none: a motion starting in the air, or ending in it). A foot planted
-// throughout is `lift-off none heel-strike 0 toe-strike 0`. Times in seconds, from `start`.
-std::string format_style_footsteps(const std::vector<Footstep>& steps, int frame_count,
-                                   double start);
 
 }  // namespace shaker

@@ -19,12 +19,12 @@ struct ImportOptions {
 };
 
 struct ImportedMotion {
-  SampledFrames frames;                    // the retargeted motion at the output rate
-  std::vector<Footstep> footsteps;         // of the retargeted motion
-  std::vector<Footstep> source_footsteps;  // of the source's feet, at the source rate
-  bool map_recognised = false;             // true when no map file was given
-  bool source_fps_given = false;           // the header's Frame Time overridden
-  std::vector<uint64_t> source_clamped;    // Retargeted::clamped, at the source rate
+  SampledFrames frames;                     // the retargeted motion at the output rate
+  std::vector<FootPlant> footsteps;         // of the retargeted motion
+  std::vector<FootPlant> source_footsteps;  // of the source's feet, at the source rate
+  bool map_recognised = false;              // true when no map file was given
+  bool source_fps_given = false;            // the header's Frame Time overridden
+  std::vector<uint64_t> source_clamped;     // Retargeted::clamped, at the source rate
   RetargetReport report;
 };
 

@@ -86,13 +86,40 @@ TEST(ImportBvhCli, UserMapFile) {
   EXPECT_TRUE(has(r.out, "joint map: my-rig (map file)")) << r.out;
 }
 
-TEST(ImportBvhCli, RefusesCleanUntilTheConstraintEngineExists) {
+TEST(ImportBvhCli, WritesAStyleThatValidates) {
+  const std::string dir = scratch("style");
+  const CommandResult r = run_shaker("import-bvh " + kFixture + " --out " + dir + "/take.style");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "wrote " + dir + "/take.style")) << r.out;
+  const std::string text = slurp(dir + "/take.style");
+  EXPECT_EQ(text.rfind("style cgspeed_small\n", 0), 0u) << text;
+  EXPECT_TRUE(has(text, "motion-model imported\n"));
+  EXPECT_TRUE(has(text, "  key-times start 0 end 0.008333333333333333\n")) << text;
+  const CommandResult v = run_shaker("validate " + dir + "/take.style");
+  EXPECT_EQ(v.status, 0) << v.out << v.err;
+  EXPECT_TRUE(has(v.out, "take.style: ok (1 base motions)")) << v.out;
+}
+
+// A real walk when the shared folder has it: the plants pinned, the report's skate figures,
+// and the style of the cleaned motion valid with the footsteps the report lists.
+TEST(ImportBvhCli, CleanPinsThePlantsOfARealWalk) {
+  const std::string walk = std::string(SHAKER_SHARED_DIR) + "/mocap/cmu/07_01.bvh";
+  if (!std::filesystem::exists(walk)) GTEST_SKIP() << walk << " is absent";
   const std::string dir = scratch("clean");
-  const CommandResult r = run_shaker("import-bvh " + kFixture + " --clean --out " + dir + "/x.bvh");
-  EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(has(r.err, "--clean pins the detected plants through the constraint engine"))
-      << r.err;
-  EXPECT_FALSE(std::filesystem::exists(dir + "/x.bvh"));
+  const CommandResult r =
+      run_shaker("import-bvh " + walk + " --resample 30 --clean --out " + dir + "/walk.style");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(has(r.out, " unsolved, worst residual ")) << r.out;
+  const size_t at = r.out.find("mm per planted frame before, ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const double after = std::stod(r.out.substr(at + 29));
+  EXPECT_LT(after, 1.0) << r.out;
+  EXPECT_TRUE(has(r.out, "    footstep L_Foot lift-off ")) << r.out;
+  const std::string text = slurp(dir + "/walk.style");
+  EXPECT_TRUE(has(text, "  footstep L_Foot lift-off ")) << text;
+  EXPECT_TRUE(has(text, "  footstep R_Foot lift-off ")) << text;
+  const CommandResult v = run_shaker("validate " + dir + "/walk.style");
+  EXPECT_EQ(v.status, 0) << v.out << v.err;
 }
 
 TEST(ImportBvhCli, BadInputIsAClearErrorAndWritesNothing) {
@@ -112,6 +139,11 @@ TEST(ImportBvhCli, BadInputIsAClearErrorAndWritesNothing) {
   r = run_shaker("import-bvh " + kFixture + " --out " + dir + "/x.txt");
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(has(r.err, "--out must end in .bvh or .style")) << r.err;
+  // A style needs a frame rate it can hold (at most 1000 fps): refused, nothing written.
+  r = run_shaker("import-bvh " + kFixture + " --resample 2000 --out " + dir + "/x.style");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(has(r.err, "fps")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/x.style"));
   r = run_shaker("import-bvh " + dir + "/missing.bvh");
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(has(r.err, "missing.bvh")) << r.err;

@@ -60,6 +60,47 @@ TEST(PreviewCommand, StyleFileIntoTheFrameLayout) {
   EXPECT_EQ(r.output.find("[###"), std::string::npos);
 }
 
+TEST(PreviewCommand, BvhFilesOfOurHierarchyAndOfOthers) {
+  const fs::path dir = scratch("bvh");
+  fs::create_directories(dir);
+  const std::string fixture = SHAKER_SOURCE_DIR "/tests/io/fixtures/cgspeed_small.bvh";
+  // Our own hierarchy, as import-bvh exports it: read back with the "shaker" map.
+  CommandRun r = run_shaker("import-bvh " + fixture + " --out " + (dir / "ours.bvh").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = run_shaker("preview " + (dir / "ours.bvh").string() + " --out " + (dir / "ours").string() +
+                 " --size 64x48 --no-video");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("preview: 1 motion(s)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("motion 'ours (shaker)'"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "ours" / "wide" / "frame_000000.png"));
+  // Another skeleton goes through the importer's retargeting.
+  r = run_shaker("preview " + fixture + " --out " + (dir / "cgspeed").string() +
+                 " --size 64x48 --no-video");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("motion 'cgspeed_small (cgspeed-motionbuilder)'"), std::string::npos)
+      << r.output;
+  EXPECT_TRUE(fs::exists(dir / "cgspeed" / "wide" / "contact.png"));
+  // A real capture, when the shared folder has it: one second of it, every 15th frame.
+  const fs::path cmu = fs::path(SHAKER_SHARED_DIR) / "mocap" / "cmu" / "07_01.bvh";
+  if (fs::exists(cmu)) {
+    r = run_shaker("preview " + cmu.string() + " --out " + (dir / "cmu").string() +
+                   " --size 64x48 --no-video --every 15 --to 1");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("motion '07_01 (cgspeed-motionbuilder)'"), std::string::npos)
+        << r.output;
+    EXPECT_TRUE(fs::exists(dir / "cmu" / "wide" / "frame_000030.png"));
+  }
+  // A broken BVH is the reader's error, file:line:column, before anything is drawn.
+  std::ofstream(dir / "broken.bvh") << "HIERARCHY\nROOT a\n{\n OFFSET 0 x 0\n";
+  r = run_shaker("preview " + (dir / "broken.bvh").string() + " --out " +
+                 (dir / "broken").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("broken.bvh:4:11: expected a number (OFFSET y), found 'x'"),
+            std::string::npos)
+      << r.output;
+  EXPECT_TRUE(fs::is_empty(dir / "broken"));
+}
+
 TEST(PreviewCommand, FixedCameraFromTheCommandLine) {
   const fs::path dir = scratch("fixed");
   CommandRun r = run_shaker("preview demo --out " + dir.string() +

@@ -1,7 +1,8 @@
 # tests of the io module
 shaker_test(io_bvh_parser_test SOURCES bvh_parser_test.cc DEPS shaker_io)
-shaker_test(io_retarget_test SOURCES retarget_test.cc DEPS shaker_io)
-shaker_test(io_cmu_files_test SOURCES cmu_files_test.cc DEPS shaker_io)
+shaker_test(io_retarget_test SOURCES retarget_test.cc DEPS shaker_io_adopt)
+shaker_test(io_pin_plants_test SOURCES pin_plants_test.cc DEPS shaker_io_adopt)
+shaker_test(io_cmu_files_test SOURCES cmu_files_test.cc DEPS shaker_io_adopt)
 shaker_test(io_feet_test SOURCES feet_test.cc DEPS shaker_io)
 
 # MuJoCo (Debian's libmujoco-dev) loads the MJCF export. Its CMake package names a qhull include

@@ -78,6 +78,48 @@ TEST(BvhParser, ReadsMixedLineEndsTabsAndTrailingSpaces) {
   EXPECT_EQ(m.frame(2)[3], 30.0);
 }
 
+// Line ends as LF, CRLF and lone CR, in turn line by line (and all CR, as old Mac files).
+std::string with_line_ends(const std::string& text, bool only_cr) {
+  const char* const kEnds[3] = {"\n", "\r\n", "\r"};
+  std::string out;
+  int k = 0;
+  for (char c : text) {
+    if (c == '\n') {
+      out += only_cr ? "\r" : kEnds[k++ % 3];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+TEST(BvhParser, LoneCarriageReturnBreaksALine) {
+  const BvhMotion lf = parse_bvh(kSmall, "small.bvh");
+  for (bool only_cr : {true, false}) {
+    const std::string text = with_line_ends(kSmall, only_cr);
+    ASSERT_NE(text.find('\r'), std::string::npos);
+    const BvhMotion m = parse_bvh(text, "small.bvh");
+    ASSERT_EQ(m.joints.size(), lf.joints.size());
+    EXPECT_EQ(m.joints[1].name, "abdomen");
+    EXPECT_EQ(m.frame_count, 2);
+    EXPECT_EQ(m.values, lf.values);
+  }
+  // Lines are counted across every kind of line end, in the hierarchy and in the frames.
+  const std::string head =
+      "HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 3 Xrotation Yrotation Zrotation\n}\n"
+      "MOTION\nFrames: 2\nFrame Time: 0.1\n";
+  EXPECT_EQ(error_of(with_line_ends("HIERARCHY\nROOT a\n{\n OFFSET 0 x 0\n", true)),
+            "t.bvh:4:11: expected a number (OFFSET y), found 'x'");
+  EXPECT_EQ(error_of(with_line_ends(head + "1 2 3\n1 zwei 3\n", true)),
+            "t.bvh:11:3: expected a number in frame 1, found 'zwei'");
+  EXPECT_EQ(error_of(with_line_ends(head + "1 2 3\n1 zwei 3\n", false)),
+            "t.bvh:11:3: expected a number in frame 1, found 'zwei'");
+  // A frame split by a lone CR is two short lines, not one.
+  EXPECT_EQ(error_of(head + "1 2\r3\n4 5 6\n"),
+            "t.bvh:10: frame 0 has 2 values, the hierarchy declares 3 channels");
+  EXPECT_EQ(error_of(head + "1 2 3\r\r\n4 5 6\r"), "no error");
+}
+
 TEST(BvhParser, ErrorsCarryFileLineAndColumn) {
   const std::string head =
       "HIERARCHY\nROOT a\n{\n OFFSET 0 0 0\n CHANNELS 3 Xrotation Yrotation Zrotation\n";

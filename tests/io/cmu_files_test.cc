@@ -1,6 +1,7 @@
 // The importer over every real CMU file in SHAKER_SHARED_DIR/mocap/cmu (read in place, never
-// copied): no error, the feet on the floor where the source's feet are planted, and a round trip
-// through our own BVH that changes no joint by more than 0.01 degrees.
+// copied): no error, the feet on the floor where the source's feet are planted, a round trip
+// through our own BVH that changes no joint by more than 0.01 degrees, and with --clean no foot
+// skate over 1 mm per planted frame.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,8 +15,12 @@
 
 #include "io/bvh_writer.h"
 #include "io/import_bvh.h"
+#include "io/pin_plants.h"
+#include "io/style_export.h"
 #include "skeleton/forward_kinematics.h"
 #include "skeleton/humanoid.h"
+#include "style/style_parser.h"
+#include "style/style_writer.h"
 
 namespace shaker {
 namespace {
@@ -141,10 +146,29 @@ TEST_P(CmuFile, RoundTripThroughOurBvhChangesNoJointByMoreThanAHundredthOfADegre
   EXPECT_LT(worst_root, 1e-5) << GetParam();
 }
 
-// The third check, foot skate under 1 mm per planted frame with --clean, needs the ik
-// module's constraint engine, which this build does not have: reported as a skip, not a pass.
-TEST(CmuFiles, WithCleanPlantedFeetSkateUnderAMillimetre) {
-  GTEST_SKIP() << "--clean needs the ik module's constraint engine (not in this build)";
+// --clean: every plant the importer detects pinned through the constraint engine; then no
+// heel or ball moves more than 1 mm from one planted frame to the next. The cleaned motion,
+// written as a style and parsed back, keeps its frames and footsteps.
+TEST_P(CmuFile, WithCleanPlantedFeetSkateUnderAMillimetre) {
+  const CharacterModel& h = humanoid();
+  const std::string path = (kDir / GetParam()).string();
+  const ImportedMotion m = import_bvh(read_bvh_file(path), h, options_for(GetParam()));
+  ASSERT_FALSE(m.footsteps.empty());
+  const double before = max_plant_skate(h, m.frames, m.footsteps);
+  const PinnedPlants p = pin_plants(h, m.frames, m.footsteps);
+  const double after = max_plant_skate(h, p.frames, m.footsteps);
+  std::cout << "[ figures  ] " << GetParam() << ": " << m.frames.frame_count << " frames, "
+            << m.footsteps.size() << " plants, skate " << 1000.0 * before << " -> "
+            << 1000.0 * after << " mm per planted frame, " << p.unsolved_frames.size()
+            << " unsolved frames, worst residual " << 1000.0 * p.max_residual << " mm\n";
+  EXPECT_LT(after, 1e-3) << GetParam();
+  const Style s = imported_style(h, p.frames, m.footsteps, style_name_from(GetParam()));
+  const Style back = parse_style(write_style(s, h), GetParam() + ".style", h);
+  ASSERT_EQ(back.base_motions.size(), 1u);
+  EXPECT_EQ(back.base_motions[0].sampled.frames.size(), size_t(p.frames.frame_count));
+  EXPECT_EQ(back.base_motions[0].footsteps, style_footsteps(h, m.footsteps, p.frames));
+  EXPECT_FALSE(back.base_motions[0].footsteps.empty());
+  EXPECT_EQ(back, s);
 }
 
 std::vector<std::string> params() {

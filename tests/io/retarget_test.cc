@@ -7,9 +7,11 @@
 #include "io/footsteps.h"
 #include "io/import_bvh.h"
 #include "io/resample.h"
+#include "io/style_export.h"
 #include "skeleton/dofs.h"
 #include "skeleton/forward_kinematics.h"
 #include "skeleton/humanoid.h"
+#include "style/style_validator.h"
 
 namespace shaker {
 namespace {
@@ -211,7 +213,7 @@ TEST(Footsteps, DetectsPlantsStrikesAndLiftOff) {
       ball[s].push_back(bdown ? Vec3(0, 0.01, 0.2) : Vec3(0.1 * f, 0.2, 0.2));
     }
   }
-  const std::vector<Footstep> steps =
+  const std::vector<FootPlant> steps =
       detect_footsteps(heel, ball, {0.0, 0.0}, {0.0, 0.0}, 30.0, 1.0);
   ASSERT_EQ(steps.size(), 1u);
   EXPECT_EQ(steps[0].foot, 0);
@@ -228,18 +230,51 @@ TEST(Footsteps, DetectsPlantsStrikesAndLiftOff) {
 TEST(Footsteps, StyleLinesPairEachLiftOffWithTheNextStrikes) {
   // Left: planted 0..9, then 20..29 (heel first), then 40..59 to the end. Right: in the air
   // until 5, planted 5..14 and never again. 30 fps from t = 0.
-  const std::vector<Footstep> steps = {{0, 0, 9, 0.0, 0.0, 0.3},
-                                       {1, 5, 14, 5 / 30.0, 6 / 30.0, 14 / 30.0},
-                                       {0, 20, 29, 20 / 30.0, 22 / 30.0, 29 / 30.0},
-                                       {0, 40, 59, 40 / 30.0, 40 / 30.0, 59 / 30.0}};
-  EXPECT_EQ(format_style_footsteps(steps, 60, 0.0),
+  const CharacterModel& h = humanoid();
+  SampledFrames frames;
+  frames.fps = 30.0;
+  frames.frame_count = 60;
+  const std::vector<FootPlant> steps = {{0, 0, 9, 0.0, 0.0, 0.3},
+                                        {1, 5, 14, 5 / 30.0, 6 / 30.0, 14 / 30.0},
+                                        {0, 20, 29, 20 / 30.0, 22 / 30.0, 29 / 30.0},
+                                        {0, 40, 59, 40 / 30.0, 40 / 30.0, 59 / 30.0}};
+  EXPECT_EQ(format_style_footsteps(h, style_footsteps(h, steps, frames)),
             "footstep L_Foot lift-off 0.3000 heel-strike 0.6667 toe-strike 0.7333\n"
             "footstep L_Foot lift-off 0.9667 heel-strike 1.3333 toe-strike 1.3333\n"
             "footstep R_Foot lift-off none heel-strike 0.1667 toe-strike 0.2000\n"
             "footstep R_Foot lift-off 0.4667 heel-strike none toe-strike none\n");
-  EXPECT_EQ(format_style_footsteps({{0, 0, 59, 0.0, 0.0, 59 / 30.0}}, 60, 0.0),
-            "footstep L_Foot lift-off none heel-strike 0.0000 toe-strike 0.0000\n");
-  EXPECT_EQ(format_style_footsteps({}, 60, 0.0), "");
+  const std::vector<Footstep> throughout =
+      style_footsteps(h, {{0, 0, 59, 0.0, 0.0, 59 / 30.0}}, frames);
+  ASSERT_EQ(throughout.size(), 1u);
+  EXPECT_EQ(throughout[0], (Footstep{kLFoot, std::nullopt, 0.0, 0.0}));
+  EXPECT_TRUE(style_footsteps(h, {}, frames).empty());
+}
+
+TEST(Footsteps, StyleFootstepsFollowEachOtherStrictly) {
+  // A ball that only touches on the plant's last frame: its toe-strike moves to the frame
+  // before the lift-off, so the next footstep (that lift-off) starts after it. A one-frame
+  // plant (frame 30) is left out. Frames from t = 2 s: style times count from frame 0.
+  const CharacterModel& h = humanoid();
+  SampledFrames frames;
+  frames.fps = 10.0;
+  frames.start = 2.0;
+  frames.frame_count = 50;
+  const std::vector<FootPlant> steps = {{1, 10, 14, 3.0, 3.4, 3.4}, {1, 30, 30, 5.0, 5.0, 5.0}};
+  const std::vector<Footstep> s = style_footsteps(h, steps, frames);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0], (Footstep{kRFoot, std::nullopt, 1.0, 1.3}));
+  EXPECT_EQ(s[1], (Footstep{kRFoot, 1.4, std::nullopt, std::nullopt}));
+  Style style = imported_style(
+      h,
+      [&] {
+        SampledFrames f = frames;
+        f.groups = h.all_groups();
+        f.root.assign(50, Vec3(0, 1, 0));
+        f.rotations.assign(50 * size_t(h.bodypart_count()), Vec3(0.0));
+        return f;
+      }(),
+      steps, "take");
+  EXPECT_TRUE(validate_style(style, h).empty());
 }
 
 TEST(Footsteps, RestPoseStandsOnTheFloor) {

@@ -1,0 +1,30 @@
+// `shaker import-bvh --clean`: the detected foot plants pinned through the constraint engine
+// (thesis 7.3.2), so the retargeted feet do not skate. Each plant nails its foot's heel and ball
+// handles where they are at the plant's flattest frame (the one whose higher handle is lowest:
+// foot flat, neither rolling onto the heel nor onto the toes) for the whole plant; the engine
+// space-warps the motion into the nails where they switch on and off and solves every planted
+// frame with minimal deviation from the warped motion.
+#pragma once
+
+#include <vector>
+
+#include "io/footsteps.h"
+
+namespace shaker {
+
+struct PinnedPlants {
+  SampledFrames frames;  // the final-cut, as many frames as the input at the same rate
+  int nails = 0;         // two per plant
+  int warp_keys = 0;
+  int constrained_frames = 0;        // frames solved by IK
+  std::vector<int> unsolved_frames;  // frames where some nail was not met (the solver's tolerance)
+  double max_residual = 0.0;         // metres, worst nail row over every solved frame
+};
+
+// Requires "L_Foot.heel", "L_Foot.ball" (and R_) handles on the feet of `model`, frames that
+// define every group, and plants within the frames. threads as ConstraintEngineOptions (0:
+// every hardware thread); the result is the same for any thread count.
+PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames,
+                        const std::vector<FootPlant>& plants, int threads = 1);
+
+}  // namespace shaker

@@ -1,0 +1,151 @@
+// --clean's plant pinning and the style export on a motion built in code: a stance that drifts
+// forward (both feet skating 3.3 mm a frame, slow enough to count as planted) while the left
+// leg takes one step in place.
+#include "io/pin_plants.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+#include "io/style_export.h"
+#include "skeleton/forward_kinematics.h"
+#include "skeleton/humanoid.h"
+#include "style/base_motion_clip.h"
+#include "style/style_parser.h"
+#include "style/style_writer.h"
+
+namespace shaker {
+namespace {
+
+constexpr int kFrames = 45;
+constexpr double kFps = 30.0;
+
+SampledFrames drifting_step() {
+  const CharacterModel& h = humanoid();
+  const int n = h.bodypart_count();
+  SampledFrames f;
+  f.fps = kFps;
+  f.frame_count = kFrames;
+  f.groups = h.all_groups();
+  f.rotations.assign(size_t(kFrames) * n, Vec3(0.0));
+  for (int i = 0; i < kFrames; ++i) {
+    f.root.push_back(h.rest_pose().root + Vec3(0.1 * i / kFps, 0.0, 0.0));
+    if (i >= 15 && i <= 27) {
+      const double s = std::sin(kPi * (i - 15) / 12.0);
+      f.rotations[size_t(i) * n + kLThigh] = Vec3(-0.6 * s, 0.0, 0.0);
+      f.rotations[size_t(i) * n + kLShin] = Vec3(1.0 * s, 0.0, 0.0);
+    }
+  }
+  return f;
+}
+
+std::string error_of(auto&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(PinPlants, NailsBothFeetWhereTheyPlantAndKeepsTheSwing) {
+  const CharacterModel& h = humanoid();
+  const SampledFrames in = drifting_step();
+  const std::vector<FootPlant> plants = detect_footsteps(h, in);
+  // Right foot planted throughout, the left before and after its step.
+  ASSERT_EQ(plants.size(), 3u);
+  EXPECT_EQ(plants[0].foot, 0);
+  EXPECT_EQ(plants[0].first_frame, 0);
+  EXPECT_EQ(plants[1].foot, 1);
+  EXPECT_EQ(plants[1].last_frame, kFrames - 1);
+  EXPECT_EQ(plants[2].last_frame, kFrames - 1);
+  EXPECT_NEAR(max_plant_skate(h, in, plants), 0.1 / kFps, 1e-9);
+
+  const PinnedPlants out = pin_plants(h, in, plants);
+  EXPECT_EQ(out.nails, 6);
+  EXPECT_TRUE(out.unsolved_frames.empty());
+  EXPECT_LT(out.max_residual, 1e-4);
+  ASSERT_EQ(out.frames.frame_count, kFrames);
+  const double skate = max_plant_skate(h, out.frames, plants);
+  std::cout << "[ figures  ] skate " << 1000.0 * skate << " mm (from " << 100.0 / kFps
+            << "), residual " << 1000.0 * out.max_residual << " mm, warp keys " << out.warp_keys
+            << "\n";
+  EXPECT_LT(skate, 1e-4);
+  // The left foot still lifts in the middle of its step.
+  Pose p;
+  sampled_pose(out.frames, 21, h.bodypart_count(), p);
+  EXPECT_GT(handle_position(h, p, h.handle("L_Foot.heel")).y, 0.1);
+  // The same on two threads, bit for bit.
+  const PinnedPlants two = pin_plants(h, in, plants, 2);
+  EXPECT_EQ(two.frames.rotations, out.frames.rotations);
+  EXPECT_EQ(two.frames.root, out.frames.root);
+}
+
+TEST(PinPlants, RefusesPlantsOutsideTheFrames) {
+  const CharacterModel& h = humanoid();
+  const SampledFrames in = drifting_step();
+  EXPECT_EQ(error_of([&] {
+              pin_plants(h, in, {{0, 40, 45, 0.0, 0.0, 0.0}});
+            }),
+            "pin plants: plant of foot 0 over frames 40..45 does not lie within the 45 frames");
+  EXPECT_EQ(error_of([&] {
+              pin_plants(h, in, {{2, 0, 4, 0.0, 0.0, 0.0}});
+            }),
+            "pin plants: plant of foot 2 over frames 0..4 does not lie within the 45 frames");
+  EXPECT_EQ(error_of([&] {
+              max_plant_skate(h, in, {{0, -1, 4, 0.0, 0.0, 0.0}});
+            }),
+            "max_plant_skate: plant of frames -1..4 lies outside the 45 frames");
+}
+
+TEST(StyleExport, WrittenStyleLoadsBackWithTheFramesAndFootsteps) {
+  const CharacterModel& h = humanoid();
+  const SampledFrames in = drifting_step();
+  const std::vector<FootPlant> plants = detect_footsteps(h, in);
+  const Style s = imported_style(h, in, plants, style_name_from("02_04"));
+  EXPECT_EQ(s.name, "bvh_02_04");
+  const std::string text = write_style(s, h);
+  EXPECT_NE(text.find("  key-times start 0 end 1.4666666666666666\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("  footstep R_Foot lift-off none heel-strike 0 toe-strike 0\n"),
+            std::string::npos);
+  const Style back = parse_style(text, "written.style", h);
+  EXPECT_EQ(back, s);
+  ASSERT_EQ(back.base_motions.size(), 1u);
+  const BaseMotion& b = back.base_motions[0];
+  EXPECT_EQ(b.sampled.frames.size(), size_t(kFrames));
+  // Left foot: lifts at frame 14 or so, strikes again at 28 or so.
+  ASSERT_EQ(b.footsteps.size(), 2u);
+  EXPECT_EQ(b.footsteps[0].foot, kLFoot);
+  EXPECT_EQ(b.footsteps[0].lift_off, plants[0].last_frame / kFps);
+  EXPECT_EQ(b.footsteps[0].heel_strike, plants[2].first_frame / kFps);
+  EXPECT_GT(*b.footsteps[0].heel_strike - *b.footsteps[0].lift_off, 0.3);
+  // The loaded base motion poses the body where the frames do.
+  const ClipPtr clip = base_motion_clip(b, h);
+  double worst = 0.0, worst_root = 0.0;
+  Pose a, c;
+  for (int f = 0; f < kFrames; ++f) {
+    sampled_pose(in, f, h.bodypart_count(), a);
+    clip->pose(f / kFps, c);
+    for (int j = 0; j < h.bodypart_count(); ++j)
+      worst = std::max(worst, angle_between(a.rotations[j], c.rotations[j]));
+    worst_root = std::max(worst_root, double(glm::length(a.root - c.root)));
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(worst_root, 1e-12);
+}
+
+TEST(StyleExport, NamesFromFileStems) {
+  EXPECT_EQ(style_name_from("walk-01"), "walk-01");
+  EXPECT_EQ(style_name_from("13_26"), "bvh_13_26");
+  EXPECT_EQ(style_name_from("my take.v2"), "my_take_v2");
+  EXPECT_EQ(style_name_from(""), "bvh_");
+  EXPECT_EQ(style_name_from(std::string(100, 'a')).size(), 64u);
+  const CharacterModel& h = humanoid();
+  EXPECT_EQ(error_of([&] { imported_style(h, drifting_step(), {}, "1st"); }),
+            "imported style: expected a style name, found '1st'");
+}
+
+}  // namespace
+}  // namespace shaker
