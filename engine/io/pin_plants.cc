@@ -23,6 +23,11 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
                   " does not lie within the " + std::to_string(frames.frame_count) + " frames");
   }
   PinnedPlants out;
+  // Nothing to pin, or one frame, which every nail at its own position already holds.
+  if (plants.empty() || frames.frame_count < 2) {
+    out.frames = frames;
+    return out;
+  }
   auto rough = std::make_shared<SampledPrimitive>(model, frames);
   std::vector<ik::TimedConstraint> nails;
   Pose pose;

@@ -23,7 +23,8 @@ struct PinnedPlants {
 
 // Requires "L_Foot.heel", "L_Foot.ball" (and R_) handles on the feet of `model`, frames that
 // define every group, and plants within the frames. threads as ConstraintEngineOptions (0:
-// every hardware thread); the result is the same for any thread count.
+// every hardware thread); the result is the same for any thread count. Without plants, or with
+// a single frame, the frames come back unchanged.
 PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames,
                         const std::vector<FootPlant>& plants, int threads = 1);
 

@@ -94,10 +94,10 @@ TEST(ImportBvhCli, WritesAStyleThatValidates) {
   const std::string text = slurp(dir + "/take.style");
   EXPECT_EQ(text.rfind("style cgspeed_small\n", 0), 0u) << text;
   EXPECT_TRUE(has(text, "motion-model imported\n"));
-  EXPECT_TRUE(has(text, "  key-times start 0 end 0.008333333333333333\n")) << text;
+  EXPECT_TRUE(has(text, "  key-times start 0 end 0.0083333\n")) << text;
   const CommandResult v = run_shaker("validate " + dir + "/take.style");
   EXPECT_EQ(v.status, 0) << v.out << v.err;
-  EXPECT_TRUE(has(v.out, "take.style: ok (1 base motions)")) << v.out;
+  EXPECT_TRUE(has(v.out, "take.style: ok (1 base motion)")) << v.out;
 }
 
 // A real walk when the shared folder has it: the plants pinned, the report's skate figures,
@@ -142,7 +142,7 @@ TEST(ImportBvhCli, BadInputIsAClearErrorAndWritesNothing) {
   // A style needs a frame rate it can hold (at most 1000 fps): refused, nothing written.
   r = run_shaker("import-bvh " + kFixture + " --resample 2000 --out " + dir + "/x.style");
   EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(has(r.err, "fps")) << r.err;
+  EXPECT_TRUE(has(r.err, "at most 1000 frames per second, found 2000")) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/x.style"));
   r = run_shaker("import-bvh " + dir + "/missing.bvh");
   EXPECT_EQ(r.status, 1);

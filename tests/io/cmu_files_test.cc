@@ -162,6 +162,21 @@ TEST_P(CmuFile, WithCleanPlantedFeetSkateUnderAMillimetre) {
             << 1000.0 * after << " mm per planted frame, " << p.unsolved_frames.size()
             << " unsolved frames, worst residual " << 1000.0 * p.max_residual << " mm\n";
   EXPECT_LT(after, 1e-3) << GetParam();
+  EXPECT_TRUE(p.unsolved_frames.empty()) << GetParam();
+  // How far the pinning moved the body: the root, and the largest joint change.
+  double root_moved = 0.0, joint_moved = 0.0;
+  for (int f = 0; f < m.frames.frame_count; ++f) {
+    const Pose a = frame_pose(m.frames, f), b = frame_pose(p.frames, f);
+    root_moved = std::max(root_moved, double(glm::length(a.root - b.root)));
+    for (int j = 0; j < h.bodypart_count(); ++j)
+      joint_moved = std::max(joint_moved, angle_between(a.rotations[j], b.rotations[j]));
+  }
+  std::cout << "[ figures  ] " << GetParam() << ": root moved up to " << 1000.0 * root_moved
+            << " mm, joints up to " << joint_moved * kRadToDeg << " deg\n";
+  // Heel and ball are both held over the whole plant, so heel-off before lift-off is flattened
+  // and the body bends to keep the heel down (up to 18 cm of root and 39 degrees of joint on
+  // these files): a bound on that, not a goal.
+  EXPECT_LT(root_moved, 0.25) << GetParam();
   const Style s = imported_style(h, p.frames, m.footsteps, style_name_from(GetParam()));
   const Style back = parse_style(write_style(s, h), GetParam() + ".style", h);
   ASSERT_EQ(back.base_motions.size(), 1u);

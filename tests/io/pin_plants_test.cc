@@ -83,6 +83,20 @@ TEST(PinPlants, NailsBothFeetWhereTheyPlantAndKeepsTheSwing) {
   EXPECT_EQ(two.frames.root, out.frames.root);
 }
 
+TEST(PinPlants, WithoutPlantsOrWithOneFrameTheFramesStay) {
+  const CharacterModel& h = humanoid();
+  const SampledFrames in = drifting_step();
+  const PinnedPlants none = pin_plants(h, in, {});
+  EXPECT_EQ(none.nails, 0);
+  EXPECT_EQ(none.frames.rotations, in.rotations);
+  EXPECT_EQ(none.frames.root, in.root);
+  SampledFrames one = in;
+  one.frame_count = 1;
+  one.root.resize(1);
+  one.rotations.resize(h.bodypart_count());
+  EXPECT_EQ(pin_plants(h, one, {{0, 0, 0, 0.0, 0.0, 0.0}}).frames.root, one.root);
+}
+
 TEST(PinPlants, RefusesPlantsOutsideTheFrames) {
   const CharacterModel& h = humanoid();
   const SampledFrames in = drifting_step();
