@@ -5,6 +5,14 @@
 get_filename_component(_shaker_default_shared "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
 set(SHAKER_SHARED_DIR "${_shaker_default_shared}" CACHE PATH "The shared/ folder beside the project")
 
+# In the sanitizer build, leaks that system drivers keep for the process' life are suppressed
+# (tests/sanitizers/lsan.supp); every test and every process a test starts inherits this.
+set(SHAKER_TEST_ENVIRONMENT "")
+if(SHAKER_SANITIZE)
+  set(SHAKER_TEST_ENVIRONMENT ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0")
+endif()
+
 # shaker_module(NAME SOURCES... DEPS ...): a static library shaker_<NAME> whose headers are
 # included as "<module>/<file>.h" from engine/.
 function(shaker_module name)
@@ -27,5 +35,5 @@ function(shaker_test name)
   include(GoogleTest)
   # A GTEST_SKIP() shows as skipped in CTest, never as passed.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" ${T_PROPERTIES})
+    PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" ${SHAKER_TEST_ENVIRONMENT} ${T_PROPERTIES})
 endfunction()

@@ -32,7 +32,7 @@ void add_body_jacobian(const EvalContext& ctx, int actor, int bodypart, const Ve
   }
 }
 
-BodyPoint body_point(const CharacterModel& model, std::string_view handle, int actor) {
+ActorPoint actor_point(const CharacterModel& model, std::string_view handle, int actor) {
   const Handle& h = model.handle(handle);
   return {actor, h.bodypart, h.point};
 }

@@ -36,13 +36,14 @@ struct JacobianRows {
 void add_body_jacobian(const EvalContext& ctx, int actor, int bodypart, const Vec3& x,
                        const Vec3* lin, const Vec3* ang, int k, JacobianRows j);
 
-// A body point: a bodypart of an actor and a point in the bodypart's frame.
-struct BodyPoint {
+// A point of an actor: a bodypart of that actor and a point in the bodypart's frame (style.h's
+// BodyPoint names a point of a character, with no actor).
+struct ActorPoint {
   int actor = 0;
   int bodypart = 0;
   Vec3 local{0.0};
 };
-BodyPoint body_point(const CharacterModel& model, std::string_view handle, int actor = 0);
+ActorPoint actor_point(const CharacterModel& model, std::string_view handle, int actor = 0);
 
 class Constraint {
  public:

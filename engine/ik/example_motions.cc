@@ -78,7 +78,7 @@ ExampleScene example_planted_scene(const CharacterModel& h, double seconds, doub
   world_transforms(h, h.rest_pose(), std::span<Transform>(w, h.bodypart_count()));
   const TimeInterval all = s.rough_cut->interval();
   for (const char* foot : {"L_Foot", "R_Foot"}) {
-    const BodyPoint ball = body_point(h, std::string(foot) + ".ball");
+    const ActorPoint ball = actor_point(h, std::string(foot) + ".ball");
     const GroupSet g = chain_groups(h, ball.bodypart);
     s.constraints.push_back(
         {std::make_shared<NailConstraint>(ball, w[ball.bodypart].apply(ball.local)), all, g});
@@ -86,7 +86,7 @@ ExampleScene example_planted_scene(const CharacterModel& h, double seconds, doub
                                                                      w[ball.bodypart].rotation),
                              all, g});
   }
-  const BodyPoint palm = body_point(h, "R_Hand.palm");
+  const ActorPoint palm = actor_point(h, "R_Hand.palm");
   Pose p = h.rest_pose();
   for (int k = 0; k + 1 <= int(seconds); ++k) {
     // Up to 8 cm from where the sway puts the palm half-way through the second.

@@ -52,13 +52,13 @@ void OrientationConstraint::validate(std::span<const CharacterModel* const> mode
   if (other_) check_body(models, other_->actor, other_->bodypart, "orientation constraint");
 }
 
-AimConstraint::AimConstraint(BodyPoint origin, Vec3 axis, Vec3 target, int priority)
+AimConstraint::AimConstraint(ActorPoint origin, Vec3 axis, Vec3 target, int priority)
     : Constraint(priority), origin_(origin), target_(target) {
   if (!is_finite(target)) throw Error("aim constraint: target is not finite");
   init_axis(axis);
 }
 
-AimConstraint::AimConstraint(BodyPoint origin, Vec3 axis, BodyPoint target, int priority)
+AimConstraint::AimConstraint(ActorPoint origin, Vec3 axis, ActorPoint target, int priority)
     : Constraint(priority), origin_(origin), target_point_(target) {
   init_axis(axis);
 }

@@ -41,8 +41,8 @@ class OrientationConstraint final : public Constraint {
 // start from poses facing their targets.)
 class AimConstraint final : public Constraint {
  public:
-  AimConstraint(BodyPoint origin, Vec3 axis, Vec3 target, int priority = 0);
-  AimConstraint(BodyPoint origin, Vec3 axis, BodyPoint target, int priority = 0);
+  AimConstraint(ActorPoint origin, Vec3 axis, Vec3 target, int priority = 0);
+  AimConstraint(ActorPoint origin, Vec3 axis, ActorPoint target, int priority = 0);
 
   int rows() const override { return 2; }
   std::string describe() const override { return "aim"; }
@@ -53,10 +53,10 @@ class AimConstraint final : public Constraint {
  private:
   void init_axis(Vec3 axis);
 
-  BodyPoint origin_;
+  ActorPoint origin_;
   Vec3 axis_, b1_, b2_;
   Vec3 target_{0.0};
-  std::optional<BodyPoint> target_point_;
+  std::optional<ActorPoint> target_point_;
 };
 
 }  // namespace shaker::ik

@@ -11,7 +11,7 @@ namespace {
 const Vec3 kIdentityRows[3] = {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
 const Vec3 kNegIdentityRows[3] = {Vec3(-1, 0, 0), Vec3(0, -1, 0), Vec3(0, 0, -1)};
 
-Vec3 world(const EvalContext& ctx, const BodyPoint& p) {
+Vec3 world(const EvalContext& ctx, const ActorPoint& p) {
   return ctx.actors[p.actor]->point(p.bodypart, p.local);
 }
 
@@ -21,12 +21,12 @@ void check_finite(const Vec3& v, const char* what) {
 
 }  // namespace
 
-NailConstraint::NailConstraint(BodyPoint point, Vec3 target, int priority)
+NailConstraint::NailConstraint(ActorPoint point, Vec3 target, int priority)
     : Constraint(priority), point_(point), target_(target) {
   check_finite(target, "nail constraint");
 }
 
-NailConstraint::NailConstraint(BodyPoint point, std::function<Vec3(double)> trajectory,
+NailConstraint::NailConstraint(ActorPoint point, std::function<Vec3(double)> trajectory,
                                int priority)
     : Constraint(priority), point_(point), target_(0.0), trajectory_(std::move(trajectory)) {
   if (!trajectory_) throw Error("nail constraint: empty trajectory");
@@ -44,7 +44,7 @@ void NailConstraint::validate(std::span<const CharacterModel* const> models) con
   check_body(models, point_.actor, point_.bodypart, "nail constraint");
 }
 
-PointToPointConstraint::PointToPointConstraint(BodyPoint a, BodyPoint b, int priority)
+PointToPointConstraint::PointToPointConstraint(ActorPoint a, ActorPoint b, int priority)
     : Constraint(priority), a_(a), b_(b) {}
 
 void PointToPointConstraint::evaluate(const EvalContext& ctx, std::span<double> c,
@@ -60,7 +60,7 @@ void PointToPointConstraint::validate(std::span<const CharacterModel* const> mod
   check_body(models, b_.actor, b_.bodypart, "point-to-point constraint");
 }
 
-HalfPlaneConstraint::HalfPlaneConstraint(BodyPoint point, Vec3 normal, double offset, int priority,
+HalfPlaneConstraint::HalfPlaneConstraint(ActorPoint point, Vec3 normal, double offset, int priority,
                                          double margin)
     : Constraint(priority), point_(point), offset_(offset), margin_(margin) {
   const double len = glm::length(normal);

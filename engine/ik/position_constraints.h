@@ -10,20 +10,20 @@ namespace shaker::ik {
 // C = x(q) − target(t), 3 rows.
 class NailConstraint final : public Constraint {
  public:
-  NailConstraint(BodyPoint point, Vec3 target, int priority = 0);
+  NailConstraint(ActorPoint point, Vec3 target, int priority = 0);
   // A time-varying target: `trajectory(t)` at the solve's time.
-  NailConstraint(BodyPoint point, std::function<Vec3(double)> trajectory, int priority = 0);
+  NailConstraint(ActorPoint point, std::function<Vec3(double)> trajectory, int priority = 0);
 
   int rows() const override { return 3; }
   std::string describe() const override { return "nail"; }
   void evaluate(const EvalContext& ctx, std::span<double> c, JacobianRows j) const override;
   void validate(std::span<const CharacterModel* const> models) const override;
 
-  const BodyPoint& point() const { return point_; }
+  const ActorPoint& point() const { return point_; }
   Vec3 target(double t) const { return trajectory_ ? trajectory_(t) : target_; }
 
  private:
-  BodyPoint point_;
+  ActorPoint point_;
   Vec3 target_;
   std::function<Vec3(double)> trajectory_;
 };
@@ -31,14 +31,14 @@ class NailConstraint final : public Constraint {
 // C = x_a(q) − x_b(q), 3 rows; either side may be a different actor.
 class PointToPointConstraint final : public Constraint {
  public:
-  PointToPointConstraint(BodyPoint a, BodyPoint b, int priority = 0);
+  PointToPointConstraint(ActorPoint a, ActorPoint b, int priority = 0);
   int rows() const override { return 3; }
   std::string describe() const override { return "point-to-point"; }
   void evaluate(const EvalContext& ctx, std::span<double> c, JacobianRows j) const override;
   void validate(std::span<const CharacterModel* const> models) const override;
 
  private:
-  BodyPoint a_, b_;
+  ActorPoint a_, b_;
 };
 
 // n · x(q) − offset >= 0 (n unit): an inequality, 1 row, active only while the point is below
@@ -46,7 +46,7 @@ class PointToPointConstraint final : public Constraint {
 // the plane and may not approach it further.
 class HalfPlaneConstraint final : public Constraint {
  public:
-  HalfPlaneConstraint(BodyPoint point, Vec3 normal, double offset, int priority = 0,
+  HalfPlaneConstraint(ActorPoint point, Vec3 normal, double offset, int priority = 0,
                       double margin = 1e-3);
   int rows() const override { return 1; }
   std::string describe() const override { return "half-plane"; }
@@ -54,7 +54,7 @@ class HalfPlaneConstraint final : public Constraint {
   void validate(std::span<const CharacterModel* const> models) const override;
 
  private:
-  BodyPoint point_;
+  ActorPoint point_;
   Vec3 normal_;
   double offset_, margin_;
 };

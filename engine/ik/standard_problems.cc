@@ -108,16 +108,16 @@ std::vector<ConstraintPtr> standard_constraints(const CharacterModel& m,
   Transform world[kMaxBodyparts];
   world_transforms(m, rest, std::span<Transform>(world, m.bodypart_count()));
   for (const char* foot : kFeet) {
-    const BodyPoint ball = body_point(m, std::string(foot) + ".ball");
+    const ActorPoint ball = actor_point(m, std::string(foot) + ".ball");
     cs.push_back(std::make_shared<NailConstraint>(ball, world[ball.bodypart].apply(ball.local), 0));
     cs.push_back(std::make_shared<OrientationConstraint>(BodyFrame{0, ball.bodypart},
                                                          world[ball.bodypart].rotation, 0));
   }
   for (const HandleGoal& g : problem.handles) {
-    cs.push_back(std::make_shared<NailConstraint>(body_point(m, g.handle), g.target, 1));
+    cs.push_back(std::make_shared<NailConstraint>(actor_point(m, g.handle), g.target, 1));
   }
   if (problem.has_gaze) {
-    cs.push_back(std::make_shared<AimConstraint>(body_point(m, "Head.eyes"), Vec3(0, 0, 1),
+    cs.push_back(std::make_shared<AimConstraint>(actor_point(m, "Head.eyes"), Vec3(0, 0, 1),
                                                  problem.gaze, 1));
   }
   return cs;

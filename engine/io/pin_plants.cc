@@ -33,8 +33,8 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
   Pose pose;
   for (const FootPlant& p : plants) {
     const std::string side = kSide[p.foot];
-    const ik::BodyPoint heel = ik::body_point(model, side + ".heel");
-    const ik::BodyPoint ball = ik::body_point(model, side + ".ball");
+    const ik::ActorPoint heel = ik::actor_point(model, side + ".heel");
+    const ik::ActorPoint ball = ik::actor_point(model, side + ".ball");
     // The flattest frame: both handles as low as they get together.
     double best_height = HUGE_VAL;
     Vec3 heel_at{0.0}, ball_at{0.0};

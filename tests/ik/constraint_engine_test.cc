@@ -22,7 +22,7 @@ namespace {
 
 const CharacterModel& H() { return humanoid(); }
 
-Vec3 handle_at(const Clip& clip, const BodyPoint& p, double t) {
+Vec3 handle_at(const Clip& clip, const ActorPoint& p, double t) {
   Pose pose = H().rest_pose();
   clip.pose(t, pose);
   Transform w[kMaxBodyparts];
@@ -39,10 +39,10 @@ double largest_step(const std::vector<Vec3>& path) {
 // Thesis 7.3.1: the reach's target moves 0.15 m further away at the goal frame.
 TEST(ConstraintEngine, ReachExampleHasNoLeapAndMeetsTheTarget) {
   const ClipPtr rough = example_reach(H());
-  const BodyPoint palm = body_point(H(), "R_Hand.palm");
+  const ActorPoint palm = actor_point(H(), "R_Hand.palm");
   const double fps = 30.0;
   const Vec3 p0 = handle_at(*rough, palm, kReachGoal);
-  const Vec3 shoulder = handle_at(*rough, BodyPoint{0, kRBicep, Vec3(0.0)}, kReachGoal);
+  const Vec3 shoulder = handle_at(*rough, ActorPoint{0, kRBicep, Vec3(0.0)}, kReachGoal);
   Vec3 away = p0 - shoulder;
   away.y = 0.0;
   const Vec3 target = p0 + 0.15 * glm::normalize(away);
@@ -133,7 +133,7 @@ TEST(ConstraintEngine, MultiThreadedFinalCutIsBitIdentical) {
 
 TEST(ConstraintEngine, RejectsBadInput) {
   const ClipPtr rough = example_reach(H());
-  const BodyPoint palm = body_point(H(), "R_Hand.palm");
+  const ActorPoint palm = actor_point(H(), "R_Hand.palm");
   const GroupSet arm = chain_groups(H(), kRHand);
   const auto nail = std::make_shared<NailConstraint>(palm, Vec3(0, 1, 0.5));
   auto run = [&](TimedConstraint c, BracketKey k, ConstraintEngineOptions o = {}) {
@@ -147,7 +147,7 @@ TEST(ConstraintEngine, RejectsBadInput) {
   EXPECT_THROW(run({nail, {5, 6}, arm}, ok_key), Error);  // after the rough-cut's end
   EXPECT_THROW(run({nail, {1, 1}, kNoGroups}, ok_key), Error);
   EXPECT_THROW(run({nail, {1, 1}, GroupSet(1) << 20}, ok_key), Error);
-  EXPECT_THROW(run({std::make_shared<NailConstraint>(BodyPoint{1, kRHand, Vec3(0.0)}, Vec3(0.0)),
+  EXPECT_THROW(run({std::make_shared<NailConstraint>(ActorPoint{1, kRHand, Vec3(0.0)}, Vec3(0.0)),
                     {1, 1},
                     arm},
                    ok_key),

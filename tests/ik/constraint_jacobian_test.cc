@@ -47,12 +47,12 @@ const CharacterModel& H() { return humanoid(); }
 
 TEST(ConstraintJacobian, NailMatchesFiniteDifferences) {
   std::mt19937 rng(1);
-  const NailConstraint c(body_point(H(), "R_Hand.palm"), Vec3(0.3, 1.2, 0.4));
+  const NailConstraint c(actor_point(H(), "R_Hand.palm"), Vec3(0.3, 1.2, 0.4));
   for (int trial = 0; trial < 10; ++trial) EXPECT_LT(jacobian_error(c, rng), 1e-6);
 }
 
 TEST(ConstraintJacobian, NailOnTrajectoryUsesTheTime) {
-  const NailConstraint c(body_point(H(), "L_Foot.heel"),
+  const NailConstraint c(actor_point(H(), "L_Foot.heel"),
                          std::function<Vec3(double)>([](double t) { return Vec3(t, 0, 0); }));
   SingleActor sa(H());
   sa.kin.update(std::vector<double>(H().dof_count(), 0.0), true);
@@ -69,7 +69,7 @@ TEST(ConstraintJacobian, NailOnTrajectoryUsesTheTime) {
 
 TEST(ConstraintJacobian, PointToPointMatchesFiniteDifferences) {
   std::mt19937 rng(3);
-  const PointToPointConstraint c(body_point(H(), "R_Hand.palm"), body_point(H(), "L_Hand.palm"));
+  const PointToPointConstraint c(actor_point(H(), "R_Hand.palm"), actor_point(H(), "L_Hand.palm"));
   for (int trial = 0; trial < 10; ++trial) EXPECT_LT(jacobian_error(c, rng), 1e-6);
 }
 
@@ -88,26 +88,26 @@ TEST(ConstraintJacobian, OrientationToBodypartMatchesFiniteDifferences) {
 
 TEST(ConstraintJacobian, AimAtPointMatchesFiniteDifferences) {
   std::mt19937 rng(6);
-  const AimConstraint c(body_point(H(), "Head.eyes"), Vec3(0, 0, 1), Vec3(0.2, 1.5, 2.0));
+  const AimConstraint c(actor_point(H(), "Head.eyes"), Vec3(0, 0, 1), Vec3(0.2, 1.5, 2.0));
   for (int trial = 0; trial < 10; ++trial) EXPECT_LT(jacobian_error(c, rng, 0.5), 1e-6);
 }
 
 TEST(ConstraintJacobian, AimAtHandleMatchesFiniteDifferences) {
   std::mt19937 rng(7);
-  const AimConstraint c(body_point(H(), "Head.eyes"), Vec3(0, 0, 1),
-                        body_point(H(), "R_Hand.fingertip"));
+  const AimConstraint c(actor_point(H(), "Head.eyes"), Vec3(0, 0, 1),
+                        actor_point(H(), "R_Hand.fingertip"));
   for (int trial = 0; trial < 10; ++trial) EXPECT_LT(jacobian_error(c, rng, 0.5), 1e-6);
 }
 
 TEST(ConstraintJacobian, HalfPlaneMatchesFiniteDifferencesWhenActive) {
   std::mt19937 rng(8);
   // A plane well above the hand: always violated, so always active.
-  const HalfPlaneConstraint c(body_point(H(), "R_Hand.palm"), Vec3(0, 1, 0), 3.0);
+  const HalfPlaneConstraint c(actor_point(H(), "R_Hand.palm"), Vec3(0, 1, 0), 3.0);
   for (int trial = 0; trial < 10; ++trial) EXPECT_LT(jacobian_error(c, rng), 1e-6);
 }
 
 TEST(ConstraintJacobian, HalfPlaneIsInactiveAboveTheMargin) {
-  const HalfPlaneConstraint c(body_point(H(), "R_Hand.palm"), Vec3(0, 1, 0), 0.0);
+  const HalfPlaneConstraint c(actor_point(H(), "R_Hand.palm"), Vec3(0, 1, 0), 0.0);
   SingleActor sa(H());
   std::vector<double> q(H().dof_count(), 0.0), v, j;
   q[1] = 1.0;
@@ -186,10 +186,10 @@ double two_actor_jacobian_error(const Constraint& c, std::mt19937& rng) {
 
 TEST(ConstraintJacobian, TwoActorConstraintsMatchFiniteDifferences) {
   std::mt19937 rng(14);
-  const PointToPointConstraint p2p(body_point(H(), "R_Hand.palm", 0),
-                                   body_point(H(), "L_Hand.palm", 1));
-  const AimConstraint aim(body_point(H(), "Head.eyes", 0), Vec3(0, 0, 1),
-                          body_point(H(), "Head.eyes", 1));
+  const PointToPointConstraint p2p(actor_point(H(), "R_Hand.palm", 0),
+                                   actor_point(H(), "L_Hand.palm", 1));
+  const AimConstraint aim(actor_point(H(), "Head.eyes", 0), Vec3(0, 0, 1),
+                          actor_point(H(), "Head.eyes", 1));
   const OrientationConstraint orient(BodyFrame{0, kRHand}, BodyFrame{1, kLHand},
                                      quat_exp(Vec3(0.1, -0.2, 0.3)));
   for (int trial = 0; trial < 5; ++trial) {
@@ -213,17 +213,17 @@ TEST(ConstraintJacobian, ExpMapLeftJacobianMatchesFiniteDifferences) {
 }
 
 TEST(ConstraintValidation, RejectsBadInput) {
-  EXPECT_THROW(NailConstraint(BodyPoint{}, Vec3(NAN, 0, 0)), Error);
-  EXPECT_THROW(NailConstraint(BodyPoint{}, std::function<Vec3(double)>()), Error);
-  EXPECT_THROW(HalfPlaneConstraint(BodyPoint{}, Vec3(0.0), 0.0), Error);
+  EXPECT_THROW(NailConstraint(ActorPoint{}, Vec3(NAN, 0, 0)), Error);
+  EXPECT_THROW(NailConstraint(ActorPoint{}, std::function<Vec3(double)>()), Error);
+  EXPECT_THROW(HalfPlaneConstraint(ActorPoint{}, Vec3(0.0), 0.0), Error);
   EXPECT_THROW(OrientationConstraint(BodyFrame{}, Quat(2, 0, 0, 0)), Error);
-  EXPECT_THROW(AimConstraint(BodyPoint{}, Vec3(0.0), Vec3(1, 0, 0)), Error);
+  EXPECT_THROW(AimConstraint(ActorPoint{}, Vec3(0.0), Vec3(1, 0, 0)), Error);
   EXPECT_THROW(JointValueConstraint(0, 0, INFINITY), Error);
   EXPECT_THROW(JointValueConstraint(H(), 0, 99, identity_quat()), Error);
-  EXPECT_THROW(body_point(H(), "R_Hand.plam"), Error);
+  EXPECT_THROW(actor_point(H(), "R_Hand.plam"), Error);
   const CharacterModel* models[] = {&H()};
-  EXPECT_THROW(NailConstraint(BodyPoint{1, 0, Vec3(0.0)}, Vec3(0.0)).validate(models), Error);
-  EXPECT_THROW(NailConstraint(BodyPoint{0, 40, Vec3(0.0)}, Vec3(0.0)).validate(models), Error);
+  EXPECT_THROW(NailConstraint(ActorPoint{1, 0, Vec3(0.0)}, Vec3(0.0)).validate(models), Error);
+  EXPECT_THROW(NailConstraint(ActorPoint{0, 40, Vec3(0.0)}, Vec3(0.0)).validate(models), Error);
   EXPECT_THROW(JointValueConstraint(0, 49, 0.0).validate(models), Error);
 }
 

@@ -30,7 +30,7 @@ Pose pose_of(const std::vector<double>& dofs) {
   return p;
 }
 
-Vec3 point(const Pose& p, const BodyPoint& b) {
+Vec3 point(const Pose& p, const ActorPoint& b) {
   Transform w[kMaxBodyparts];
   world_transforms(H(), p, std::span<Transform>(w, H().bodypart_count()));
   return w[b.bodypart].apply(b.local);
@@ -48,7 +48,7 @@ std::vector<ConstraintPtr> planted_feet(const Pose& p, int actor = 0) {
   Transform w[kMaxBodyparts];
   world_transforms(H(), p, std::span<Transform>(w, H().bodypart_count()));
   for (const char* foot : {"L_Foot.ball", "R_Foot.ball"}) {
-    const BodyPoint b = body_point(H(), foot, actor);
+    const ActorPoint b = actor_point(H(), foot, actor);
     cs.push_back(std::make_shared<NailConstraint>(b, w[b.bodypart].apply(b.local), 0));
     cs.push_back(std::make_shared<OrientationConstraint>(BodyFrame{actor, b.bodypart},
                                                          w[b.bodypart].rotation, 0));
@@ -60,7 +60,7 @@ std::vector<ConstraintPtr> planted_feet(const Pose& p, int actor = 0) {
 // them, with both mass matrices.
 TEST(Solver, ConvergesOnReachableTargetsFromRandomStarts) {
   std::mt19937 rng(11);
-  const BodyPoint palm = body_point(H(), "R_Hand.palm"), lpalm = body_point(H(), "L_Hand.palm");
+  const ActorPoint palm = actor_point(H(), "R_Hand.palm"), lpalm = actor_point(H(), "L_Hand.palm");
   for (MassMatrixKind kind : {MassMatrixKind::kDiagonal, MassMatrixKind::kFull}) {
     SolverOptions o;
     o.mass_matrix = kind;
@@ -100,8 +100,8 @@ TEST(Solver, NeverViolatesLimits) {
   std::mt19937 rng(12);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Solver solver;
-  const BodyPoint palm = body_point(H(), "R_Hand.palm");
-  const BodyPoint eyes = body_point(H(), "Head.eyes");
+  const ActorPoint palm = actor_point(H(), "R_Hand.palm");
+  const ActorPoint eyes = actor_point(H(), "Head.eyes");
   int on_a_limit = 0;
   for (int trial = 0; trial < 40; ++trial) {
     std::vector<double> d = testing::random_dofs(H(), rng, 1.0);
@@ -117,7 +117,7 @@ TEST(Solver, NeverViolatesLimits) {
       ASSERT_TRUE(joint_within_limits(j, std::span<const double>(b, 3), 1e-9));
     }
     const Pose start = pose_of(d);
-    const Vec3 shoulder = point(start, BodyPoint{0, kRBicep, Vec3(0.0)});
+    const Vec3 shoulder = point(start, ActorPoint{0, kRBicep, Vec3(0.0)});
     const Vec3 target =
         shoulder + (0.4 + 0.6 * (u(rng) + 1.0)) * glm::normalize(Vec3(u(rng), u(rng), u(rng)));
     std::vector<ConstraintPtr> cs = planted_feet(start);
@@ -140,7 +140,7 @@ TEST(Solver, OutOfReachTargetEndsUnsolvedWithBoundedSteps) {
   SolverOptions o;
   Solver solver(o);
   const Pose rest = H().rest_pose();
-  const BodyPoint palm = body_point(H(), "R_Hand.palm");
+  const ActorPoint palm = actor_point(H(), "R_Hand.palm");
   std::vector<ConstraintPtr> cs = planted_feet(rest);
   const Vec3 target(-0.5, 1.4, 3.0);
   cs.push_back(std::make_shared<NailConstraint>(palm, target, 1));
@@ -173,8 +173,8 @@ TEST(Solver, TwoActorPointToPointWithOneOrBothSidesLive) {
   Pose other = rest;
   other.root = Vec3(0.2, 1.0, 0.9);
   other.rotations[kWaist] = axis_angle(Vec3(0, 1, 0), 3.14159265);  // facing actor 0
-  const BodyPoint mine = body_point(H(), "R_Hand.palm", 0);
-  const BodyPoint theirs = body_point(H(), "R_Hand.palm", 1);
+  const ActorPoint mine = actor_point(H(), "R_Hand.palm", 0);
+  const ActorPoint theirs = actor_point(H(), "R_Hand.palm", 1);
   for (bool both : {false, true}) {
     std::vector<ConstraintPtr> cs = planted_feet(rest, 0);
     for (const ConstraintPtr& c : planted_feet(other, 1)) cs.push_back(c);
@@ -229,7 +229,7 @@ TEST(Solver, SatisfiedStartPoseIsReturnedUnchanged) {
 TEST(Solver, ReferencePosePullsTheSolutionTowardsIt) {
   std::mt19937 rng(13);
   const Pose rest = H().rest_pose();
-  const BodyPoint palm = body_point(H(), "R_Hand.palm");
+  const ActorPoint palm = actor_point(H(), "R_Hand.palm");
   for (int trial = 0; trial < 4; ++trial) {
     Pose start = pose_of(testing::random_dofs(H(), rng, 0.5));
     start.root = rest.root;
@@ -256,8 +256,8 @@ TEST(Solver, ReferencePosePullsTheSolutionTowardsIt) {
 // finite, within the limits, reported unsolved, as close as the straight arm gets.
 TEST(Solver, RelaxesNearASingularStraightArm) {
   const Pose rest = H().rest_pose();
-  const BodyPoint palm = body_point(H(), "R_Hand.palm");
-  const Vec3 shoulder = point(rest, BodyPoint{0, kRBicep, Vec3(0.0)});
+  const ActorPoint palm = actor_point(H(), "R_Hand.palm");
+  const Vec3 shoulder = point(rest, ActorPoint{0, kRBicep, Vec3(0.0)});
   const double length = glm::length(point(rest, palm) - shoulder);
   IkActor a;
   a.model = &H();
@@ -301,7 +301,7 @@ TEST(Solver, RejectsBadInput) {
   const std::vector<ConstraintPtr> null_one = {nullptr};
   EXPECT_THROW(solver.solve(std::span(&a, 1), null_one), Error);
   const std::vector<ConstraintPtr> other_actor = {
-      std::make_shared<NailConstraint>(BodyPoint{1, kRHand, Vec3(0.0)}, Vec3(0.0))};
+      std::make_shared<NailConstraint>(ActorPoint{1, kRHand, Vec3(0.0)}, Vec3(0.0))};
   EXPECT_THROW(solver.solve(std::span(&a, 1), other_actor), Error);
 }
 
