@@ -5,8 +5,9 @@
 // shadow lookup; the eight around it (vertices 6..53) are drawn without.
 #include "globals.glsl"
 
-layout(location = 0) out vec2 floor_xz;
+layout(location = 0) out vec2 grid_pos;
 layout(location = 1) out vec3 light_coord;
+layout(location = 2) out vec2 edge_pos;
 
 void main() {
   const vec2 corners[6] =
@@ -19,7 +20,10 @@ void main() {
   vec2 a = clamp(g.floor_shadow.xy, lo, hi), b = clamp(g.floor_shadow.zw, lo, hi);
   vec2 edges0[3] = vec2[](lo, a, b), edges1[3] = vec2[](a, b, hi);
   vec2 p0 = vec2(edges0[cell.x].x, edges0[cell.y].y), p1 = vec2(edges1[cell.x].x, edges1[cell.y].y);
-  floor_xz = mix(p0, p1, c);
+  vec2 floor_xz = mix(p0, p1, c);
+  // Half a cell off, so that the fragment shader finds the lines at fract() = 0.5.
+  grid_pos = floor_xz / g.floor_area.w - 0.5;
+  edge_pos = (floor_xz - g.floor_area.xy) / g.floor_area.z;
   vec3 world_pos = vec3(floor_xz.x, 0.0, floor_xz.y);
   light_coord = shadow_coord(world_pos);
   gl_Position = g.view_proj * vec4(world_pos, 1.0);
