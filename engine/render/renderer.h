@@ -22,7 +22,7 @@ namespace shaker::render {
 struct RenderSettings {
   int width = 1280;
   int height = 720;
-  int shadow_map_size = 768;  // texels per side (the light's view is fitted to the casters)
+  int shadow_map_size = 512;  // texels per side (the light's view is fitted to the casters)
 };
 
 // The resources of the renderer that do not change per frame (meshes, font, shadow map,
