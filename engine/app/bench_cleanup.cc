@@ -6,36 +6,13 @@
 #include <string>
 #include <thread>
 
+#include "app/bench_timing.h"
 #include "core/error.h"
 #include "ik/constraint_engine.h"
 #include "ik/example_motions.h"
 #include "skeleton/humanoid.h"
 
 namespace shaker::app {
-
-namespace {
-
-double thread_seconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
-double wall_seconds() {
-  timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
-std::string fmt(double v, int digits) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
-
-}  // namespace
 
 // `shaker bench cleanup`: the constraint engine (thesis 7.3.2) on a 60 s, 30 fps rough-cut with
 // both feet planted and a right-hand goal switching every second. The summary line's ms is the
@@ -49,9 +26,9 @@ int bench_cleanup(std::span<const std::string> args, std::ostream& out, std::ost
   double best = HUGE_VAL;
   ik::ConstraintEngineResult r;
   for (int run = 0; run < 3; ++run) {
-    const double t0 = thread_seconds();
+    const double t0 = thread_cpu_seconds();
     r = ik::run_constraint_engine(scene.rough_cut, scene.constraints, {}, one);
-    best = std::min(best, thread_seconds() - t0);
+    best = std::min(best, thread_cpu_seconds() - t0);
   }
   ik::ConstraintEngineOptions all;
   all.threads = 0;
@@ -63,17 +40,17 @@ int bench_cleanup(std::span<const std::string> args, std::ostream& out, std::ost
   out << "cleanup-detail: constraints=" << scene.constraints.size() << " warp_keys=" << r.warp_keys
       << " constrained_frames=" << r.constrained_frames
       << " unsolved_frames=" << r.unsolved_frames.size()
-      << " max_residual_mm=" << fmt(1000.0 * r.max_residual, 4) << " iterations_per_frame="
-      << fmt(double(r.iterations) / std::max(1, r.constrained_frames), 2)
-      << " us_per_frame=" << fmt(1e6 * best / frames, 1)
+      << " max_residual_mm=" << fixed(1000.0 * r.max_residual, 4) << " iterations_per_frame="
+      << fixed(double(r.iterations) / std::max(1, r.constrained_frames), 2)
+      << " us_per_frame=" << fixed(1e6 * best / frames, 1)
       << " threads=" << std::max(1u, std::thread::hardware_concurrency())
-      << " wall_ms_all_threads=" << fmt(1000.0 * wall, 1) << " same_as_one_thread="
+      << " wall_ms_all_threads=" << fixed(1000.0 * wall, 1) << " same_as_one_thread="
       << (ra.final_cut->frames().rotations == r.final_cut->frames().rotations &&
                   ra.final_cut->frames().root == r.final_cut->frames().root
               ? "yes"
               : "no")
       << "\n";
-  out << "cleanup: frames=" << frames << " ms=" << fmt(1000.0 * best, 1) << "\n";
+  out << "cleanup: frames=" << frames << " ms=" << fixed(1000.0 * best, 1) << "\n";
   return 0;
 }
 

@@ -1,10 +1,10 @@
 #include <algorithm>
-#include <ctime>
 #include <ostream>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "app/bench_timing.h"
 #include "clip/example_throw.h"
 #include "core/error.h"
 #include "skeleton/humanoid.h"
@@ -12,14 +12,6 @@
 namespace shaker::app {
 
 namespace {
-
-// This thread's CPU time in microseconds: the machine is shared, so wall time would count the
-// other processes' slices.
-double cpu_us() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e6 + ts.tv_nsec * 1e-3;
-}
 
 // Median over repeated runs of the mean CPU time of one full-pose evaluation, in microseconds;
 // times sweep the clip's interval.
@@ -30,12 +22,12 @@ double pose_us(const Clip& clip) {
   std::vector<double> us;
   double sink = 0.0;
   for (int r = 0; r < runs; ++r) {
-    const double t0 = cpu_us();
+    const double t0 = (thread_cpu_seconds() * 1e6);
     for (int i = 0; i < per_run; ++i) {
       clip.pose(iv.start + iv.duration() * ((i % 997) / 996.0), pose);
       sink += pose.root.x;
     }
-    us.push_back((cpu_us() - t0) / per_run);
+    us.push_back(((thread_cpu_seconds() * 1e6) - t0) / per_run);
   }
   std::sort(us.begin(), us.end());
   return us[us.size() / 2] + 0.0 * sink;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/bench_timing.h"
 #include "core/error.h"
 #include "ik/solver.h"
 #include "ik/standard_problems.h"
@@ -26,29 +27,6 @@ struct KindStats {
   std::vector<double> us;
   double max_mm = 0.0, max_deg = 0.0;
 };
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const size_t i = std::min(v.size() - 1, size_t(p * double(v.size() - 1) + 0.5));
-  return v[i];
-}
-
-std::string fmt(double v, int digits) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
-
-// CPU time of this thread: the solve's cost on one core, without the time other processes on
-// a shared machine take from it.
-double thread_seconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
 
 }  // namespace
 
@@ -82,10 +60,10 @@ int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream&
       actors[0].model = &h;
       actors[0].pose = rest;
       actors[0].reference = nullptr;
-      const double t0 = thread_seconds();
+      const double t0 = thread_cpu_seconds();
       const auto constraints = ik::standard_constraints(h, p);
       r = solver.solve(actors, constraints);
-      us = std::min(us, 1e6 * (thread_seconds() - t0));
+      us = std::min(us, 1e6 * (thread_cpu_seconds() - t0));
     }
     const ik::StandardErrors e = ik::standard_errors(h, p, actors[0].pose);
     if (!kinds.count(p.kind)) kind_order.push_back(p.kind);
@@ -106,9 +84,9 @@ int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream&
       for (const ik::ActiveLimit& l : r.active_limits) {
         binds += (binds.empty() ? "" : ", ") + ik::describe(h, l);
       }
-      unsolved.push_back("  unsolved " + std::to_string(p.id) + " " + p.kind +
-                         ": palm_mm=" + fmt(e.handle_mm, 1) + " gaze_deg=" + fmt(e.gaze_deg, 3) +
-                         " foot_mm=" + fmt(e.foot_mm, 3) + " foot_deg=" + fmt(e.foot_deg, 3) +
+      unsolved.push_back("  unsolved " + std::to_string(p.id) + " " + p.kind + ": palm_mm=" +
+                         fixed(e.handle_mm, 1) + " gaze_deg=" + fixed(e.gaze_deg, 3) +
+                         " foot_mm=" + fixed(e.foot_mm, 3) + " foot_deg=" + fixed(e.foot_deg, 3) +
                          (e.within_limits ? "" : " LIMIT VIOLATED") +
                          " iterations=" + std::to_string(r.iterations) +
                          " binding: " + (binds.empty() ? "none" : binds));
@@ -117,17 +95,18 @@ int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream&
   for (const std::string& name : kind_order) {
     const KindStats& k = kinds[name];
     out << name << ": problems=" << k.problems << " solved=" << k.solved
-        << " median_us=" << fmt(percentile(k.us, 0.5), 1)
-        << " p99_us=" << fmt(percentile(k.us, 0.99), 1) << " max_residual_mm=" << fmt(k.max_mm, 3)
-        << " max_gaze_deg=" << fmt(k.max_deg, 4)
-        << " iterations=" << fmt(double(k.iterations) / k.problems, 1)
-        << " solves=" << fmt(double(k.solves) / k.problems, 1) << "\n";
+        << " median_us=" << fixed(percentile(k.us, 0.5), 1)
+        << " p99_us=" << fixed(percentile(k.us, 0.99), 1)
+        << " max_residual_mm=" << fixed(k.max_mm, 3) << " max_gaze_deg=" << fixed(k.max_deg, 4)
+        << " iterations=" << fixed(double(k.iterations) / k.problems, 1)
+        << " solves=" << fixed(double(k.solves) / k.problems, 1) << "\n";
   }
   for (const std::string& u : unsolved) out << u << "\n";
   out << "ik: problems=" << all.problems << " solved=" << all.solved
-      << " median_us=" << fmt(percentile(all.us, 0.5), 1)
-      << " p99_us=" << fmt(percentile(all.us, 0.99), 1) << " max_residual_mm=" << fmt(all.max_mm, 3)
-      << " max_gaze_deg=" << fmt(all.max_deg, 4) << "\n";
+      << " median_us=" << fixed(percentile(all.us, 0.5), 1)
+      << " p99_us=" << fixed(percentile(all.us, 0.99), 1)
+      << " max_residual_mm=" << fixed(all.max_mm, 3) << " max_gaze_deg=" << fixed(all.max_deg, 4)
+      << "\n";
   return 0;
 }
 

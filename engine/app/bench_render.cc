@@ -2,7 +2,6 @@
 // same colour and depth targets, resolve and readback: everything but the draws) and a full
 // frame of the built-in benchmark set (10 humanoids in varied poses, 5 boxes, the floor grid,
 // shadows on), each the median of N frames after warm-up.
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -12,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/bench_timing.h"
 #include "core/error.h"
 #include "render/renderer.h"
 #include "skeleton/humanoid.h"
@@ -56,13 +56,6 @@ DrawList benchmark_set() {
   return d;
 }
 
-double process_cpu_ms() {
-  rusage u;
-  getrusage(RUSAGE_SELF, &u);
-  return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 +
-         (u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
-}
-
 struct Timing {
   std::vector<double> wall_ms, cpu_ms;  // per frame; cpu: the process's CPU time, all threads
   double median(std::vector<double> v) const {
@@ -72,12 +65,12 @@ struct Timing {
 };
 
 void time_frame(Renderer& r, const DrawList& list, const CameraView& view, Timing& t) {
-  const double cpu0 = process_cpu_ms();
+  const double cpu0 = (process_cpu_seconds() * 1e3);
   const auto t0 = std::chrono::steady_clock::now();
   r.render(list, view);
   t.wall_ms.push_back(
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  t.cpu_ms.push_back(process_cpu_ms() - cpu0);
+  t.cpu_ms.push_back((process_cpu_seconds() * 1e3) - cpu0);
 }
 
 }  // namespace
