@@ -54,6 +54,7 @@ int bench_import_bvh(std::span<const std::string> args, std::ostream& out, std::
   // constraint engine, one run on one thread (CPU time of this thread).
   opt.footsteps = true;
   ImportedMotion m = import_bvh(parse_bvh(text, args[0]), h, opt);
+  const HandleContacts touch = handle_contacts(h, m.frames);
   timespec t0{}, t1{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
   const PinnedPlants p = pin_plants(h, m.frames, m.footsteps, 1);
@@ -62,8 +63,8 @@ int bench_import_bvh(std::span<const std::string> args, std::ostream& out, std::
       double(t1.tv_sec - t0.tv_sec) * 1e3 + double(t1.tv_nsec - t0.tv_nsec) * 1e-6;
   out << "import-bvh-clean: frames=" << m.frames.frame_count << " plants=" << m.footsteps.size()
       << " solved_frames=" << p.constrained_frames << " unsolved=" << p.unsolved_frames.size()
-      << " skate_mm=" << 1000.0 * max_plant_skate(h, m.frames, m.footsteps) << "->"
-      << 1000.0 * max_plant_skate(h, p.frames, m.footsteps) << " ms=" << clean_ms << "\n";
+      << " skate_mm=" << 1000.0 * max_plant_skate(h, m.frames, m.footsteps, touch) << "->"
+      << 1000.0 * max_plant_skate(h, p.frames, m.footsteps, touch) << " ms=" << clean_ms << "\n";
   return 0;
 }
 

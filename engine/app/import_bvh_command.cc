@@ -42,7 +42,7 @@ std::string fixed(double v, int digits) {
 
 void print_report(std::ostream& out, const std::string& file, const ImportedMotion& m,
                   const CharacterModel& h, const std::optional<PinnedPlants>& pinned,
-                  double skate_before) {
+                  double skate_before, double skate_after) {
   const RetargetReport& r = m.report;
   out << "import-bvh: " << file << "\n";
   out << "  joint map: " << r.map_name << (m.map_recognised ? " (recognised)" : " (map file)")
@@ -70,12 +70,12 @@ void print_report(std::ostream& out, const std::string& file, const ImportedMoti
     out << "    " << lines.substr(a, b - a) << "\n";
   }
   if (pinned) {
-    out << "  --clean: " << pinned->nails << " nails (heel and ball of each plant), "
+    out << "  --clean: " << pinned->nails << " nails (heel and ball while each touches), "
         << pinned->warp_keys << " warp keys, " << pinned->constrained_frames << " frames solved, "
         << pinned->unsolved_frames.size() << " unsolved, worst residual "
         << fixed(1000.0 * pinned->max_residual, 4) << " mm\n";
     out << "  foot skate: " << fixed(1000.0 * skate_before, 3) << " mm per planted frame before, "
-        << fixed(1000.0 * max_plant_skate(h, m.frames, m.footsteps), 4) << " mm after\n";
+        << fixed(1000.0 * skate_after, 4) << " mm after\n";
   }
   for (const std::string& w : r.warnings) out << "  warning: " << w << "\n";
 }
@@ -119,10 +119,13 @@ int run_import_bvh(std::span<const std::string> args, std::ostream& out, std::os
   const CharacterModel& h = humanoid();
   ImportedMotion m = import_bvh(read_bvh_file(file), h, opt);
   std::optional<PinnedPlants> pinned;
-  double skate_before = 0.0;
+  double skate_before = 0.0, skate_after = 0.0;
   if (clean) {
-    skate_before = max_plant_skate(h, m.frames, m.footsteps);
+    // Skate where the imported motion's heels and balls touch, before and after.
+    const HandleContacts touch = handle_contacts(h, m.frames);
+    skate_before = max_plant_skate(h, m.frames, m.footsteps, touch);
     pinned = pin_plants(h, m.frames, m.footsteps, 0);
+    skate_after = max_plant_skate(h, pinned->frames, m.footsteps, touch);
     m.frames = pinned->frames;  // the footsteps stay the plants just pinned
   }
   if (ends_with(outfile, ".style")) {
@@ -131,7 +134,7 @@ int run_import_bvh(std::span<const std::string> args, std::ostream& out, std::os
   } else if (!outfile.empty()) {
     write_bvh_file(outfile, format_bvh(h, m.frames));
   }
-  print_report(out, file, m, h, pinned, skate_before);
+  print_report(out, file, m, h, pinned, skate_before, skate_after);
   if (!outfile.empty()) out << "  wrote " << outfile << "\n";
   return 0;
 }

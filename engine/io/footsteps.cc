@@ -82,10 +82,35 @@ std::vector<char> planted_frames(const std::vector<FootPlant>& steps, int foot, 
   return out;
 }
 
+HandleContacts handle_contacts(const CharacterModel& model, const SampledFrames& frames,
+                               const FootstepCriteria& c) {
+  const char* const kSide[2] = {"L_Foot", "R_Foot"};
+  HandleContacts out;
+  Pose pose;
+  for (int s = 0; s < 2; ++s) {
+    const Handle& heel = model.handle(std::string(kSide[s]) + ".heel");
+    const Handle& ball = model.handle(std::string(kSide[s]) + ".ball");
+    std::vector<Vec3> h, b;
+    for (int f = 0; f < frames.frame_count; ++f) {
+      sampled_pose(frames, f, model.bodypart_count(), pose);
+      h.push_back(handle_position(model, pose, heel));
+      b.push_back(handle_position(model, pose, ball));
+    }
+    out.heel[s] = point_contacts(h, frames.fps, 0.0, c);
+    out.ball[s] = point_contacts(b, frames.fps, 0.0, c);
+  }
+  return out;
+}
+
 double max_plant_skate(const CharacterModel& model, const SampledFrames& frames,
-                       const std::vector<FootPlant>& plants) {
+                       const std::vector<FootPlant>& plants, const HandleContacts& contacts) {
   const char* const kSide[2] = {"L_Foot", "R_Foot"};
   const int n = model.bodypart_count();
+  for (int s = 0; s < 2; ++s)
+    if (int(contacts.heel[s].size()) != frames.frame_count ||
+        int(contacts.ball[s].size()) != frames.frame_count)
+      throw Error("max_plant_skate: contacts of " + std::to_string(contacts.heel[s].size()) +
+                  " frames for a motion of " + std::to_string(frames.frame_count));
   double worst = 0.0;
   Pose pose;
   for (const FootPlant& s : plants) {
@@ -95,17 +120,26 @@ double max_plant_skate(const CharacterModel& model, const SampledFrames& frames,
                   std::to_string(frames.frame_count) + " frames");
     const Handle& heel = model.handle(std::string(kSide[s.foot]) + ".heel");
     const Handle& ball = model.handle(std::string(kSide[s.foot]) + ".ball");
+    const std::vector<char>& hc = contacts.heel[s.foot];
+    const std::vector<char>& bc = contacts.ball[s.foot];
     Vec3 last_heel{0.0}, last_ball{0.0};
     for (int f = s.first_frame; f <= s.last_frame; ++f) {
       sampled_pose(frames, f, n, pose);
       const Vec3 h = handle_position(model, pose, heel), b = handle_position(model, pose, ball);
-      if (f > s.first_frame)
-        worst = std::max({worst, glm::length(h - last_heel), glm::length(b - last_ball)});
+      if (f > s.first_frame && hc[f - 1] && hc[f])
+        worst = std::max(worst, double(glm::length(h - last_heel)));
+      if (f > s.first_frame && bc[f - 1] && bc[f])
+        worst = std::max(worst, double(glm::length(b - last_ball)));
       last_heel = h;
       last_ball = b;
     }
   }
   return worst;
+}
+
+double max_plant_skate(const CharacterModel& model, const SampledFrames& frames,
+                       const std::vector<FootPlant>& plants) {
+  return max_plant_skate(model, frames, plants, handle_contacts(model, frames));
 }
 
 double lowest_point(const Bodypart& part, const Transform& world) {

@@ -50,8 +50,21 @@ std::vector<FootPlant> detect_footsteps(const CharacterModel& model, const Sampl
 // Per-frame planted flags of one foot from its plants.
 std::vector<char> planted_frames(const std::vector<FootPlant>& steps, int foot, int frame_count);
 
+// Per frame, per foot ([0] left, [1] right): is its heel / ball handle in contact
+// (point_contacts with the floor at y = 0)?
+struct HandleContacts {
+  std::array<std::vector<char>, 2> heel, ball;
+};
+HandleContacts handle_contacts(const CharacterModel& model, const SampledFrames& frames,
+                               const FootstepCriteria& c = {});
+
 // Foot skate: the largest distance a foot's heel or ball handle moves from one frame to the
-// next inside one of its plants, in metres (0 without plants of two frames or more).
+// next inside one of its plants while that handle is in contact in both frames, in metres (0
+// without such a pair). `contacts` says where each handle touches (those of the motion the
+// plants were detected on, so the cleaned motion is measured on the same frames); the second
+// form takes the contacts of `frames` itself.
+double max_plant_skate(const CharacterModel& model, const SampledFrames& frames,
+                       const std::vector<FootPlant>& plants, const HandleContacts& contacts);
 double max_plant_skate(const CharacterModel& model, const SampledFrames& frames,
                        const std::vector<FootPlant>& plants);
 

@@ -23,38 +23,73 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
                   " does not lie within the " + std::to_string(frames.frame_count) + " frames");
   }
   PinnedPlants out;
-  // Nothing to pin, or one frame, which every nail at its own position already holds.
+  // Nothing to pin, or one frame, which has no skate.
   if (plants.empty() || frames.frame_count < 2) {
     out.frames = frames;
     return out;
   }
   auto rough = std::make_shared<SampledPrimitive>(model, frames);
+  const HandleContacts contacts = handle_contacts(model, frames);
   std::vector<ik::TimedConstraint> nails;
   Pose pose;
+  const int n = model.bodypart_count();
+  auto at = [&](const ik::ActorPoint& point, int frame) {
+    sampled_pose(frames, frame, n, pose);
+    return world_point(model, pose, point.bodypart, point.local);
+  };
+  // One nail per run of contact frames of one handle inside a plant: the heel from heel-strike
+  // until it rises, the ball from toe-strike until lift-off, so the heel still peels off before
+  // toe-off and the body is left alone. Heel and ball are on one rigid foot, so where both touch
+  // their nails must agree: every nail of a plant takes its handle where it is at the plant's
+  // flattest frame with both touching (the one whose higher handle is lowest); a plant where
+  // they never touch together nails each run at the handle's mean position over it.
+  auto nail_runs = [&](const FootPlant& p, const ik::ActorPoint& point,
+                       const std::vector<char>& touch, int flat) {
+    const GroupSet groups = ik::chain_groups(model, point.bodypart);
+    for (int f = p.first_frame; f <= p.last_frame;) {
+      if (!touch[f]) {
+        ++f;
+        continue;
+      }
+      int last = f;
+      while (last + 1 <= p.last_frame && touch[last + 1]) ++last;
+      // A single frame has no skate to remove.
+      if (last > f) {
+        Vec3 target = flat >= 0 ? at(point, flat) : Vec3(0.0);
+        if (flat < 0) {
+          for (int g = f; g <= last; ++g) target += at(point, g);
+          target /= double(last - f + 1);
+        }
+        const TimeInterval active{rough->frame_time(f), rough->frame_time(last)};
+        nails.push_back({std::make_shared<ik::NailConstraint>(point, target), active, groups});
+      }
+      f = last + 1;
+    }
+  };
   for (const FootPlant& p : plants) {
     const std::string side = kSide[p.foot];
     const ik::ActorPoint heel = ik::actor_point(model, side + ".heel");
     const ik::ActorPoint ball = ik::actor_point(model, side + ".ball");
-    // The flattest frame: both handles as low as they get together.
-    double best_height = HUGE_VAL;
-    Vec3 heel_at{0.0}, ball_at{0.0};
+    const std::vector<char>& hc = contacts.heel[p.foot];
+    const std::vector<char>& bc = contacts.ball[p.foot];
+    int flat = -1;
+    double flat_height = HUGE_VAL;
     for (int f = p.first_frame; f <= p.last_frame; ++f) {
-      sampled_pose(frames, f, model.bodypart_count(), pose);
-      const Vec3 h = world_point(model, pose, heel.bodypart, heel.local);
-      const Vec3 b = world_point(model, pose, ball.bodypart, ball.local);
-      if (std::max(h.y, b.y) < best_height) {
-        best_height = std::max(h.y, b.y);
-        heel_at = h;
-        ball_at = b;
+      if (!hc[f] || !bc[f]) continue;
+      const double y = std::max(at(heel, f).y, at(ball, f).y);
+      if (y < flat_height) {
+        flat_height = y;
+        flat = f;
       }
     }
-    const TimeInterval active{rough->frame_time(p.first_frame), rough->frame_time(p.last_frame)};
-    const GroupSet groups =
-        ik::chain_groups(model, heel.bodypart) | ik::chain_groups(model, ball.bodypart);
-    nails.push_back({std::make_shared<ik::NailConstraint>(heel, heel_at), active, groups});
-    nails.push_back({std::make_shared<ik::NailConstraint>(ball, ball_at), active, groups});
+    nail_runs(p, heel, hc, flat);
+    nail_runs(p, ball, bc, flat);
   }
   out.nails = int(nails.size());
+  if (nails.empty()) {
+    out.frames = frames;
+    return out;
+  }
   ik::ConstraintEngineOptions options;
   options.fps = frames.fps;
   options.threads = threads;

@@ -1,9 +1,9 @@
 // `shaker import-bvh --clean`: the detected foot plants pinned through the constraint engine
-// (thesis 7.3.2), so the retargeted feet do not skate. Each plant nails its foot's heel and ball
-// handles where they are at the plant's flattest frame (the one whose higher handle is lowest:
-// foot flat, neither rolling onto the heel nor onto the toes) for the whole plant; the engine
-// space-warps the motion into the nails where they switch on and off and solves every planted
-// frame with minimal deviation from the warped motion.
+// (thesis 7.3.2), so the retargeted feet do not skate. Inside each plant, each handle (heel,
+// ball) is nailed only over its own contact frames (io/footsteps.h point_contacts: heel from
+// heel-strike until it leaves the floor, ball from toe-strike until lift-off), at its mean
+// position over them; the engine space-warps the motion into the nails where they switch on and
+// off and solves every nailed frame with minimal deviation from the warped motion.
 #pragma once
 
 #include <vector>
@@ -14,7 +14,7 @@ namespace shaker {
 
 struct PinnedPlants {
   SampledFrames frames;  // the final-cut, as many frames as the input at the same rate
-  int nails = 0;         // two per plant
+  int nails = 0;         // one per run of contact frames of a handle inside a plant
   int warp_keys = 0;
   int constrained_frames = 0;        // frames solved by IK
   std::vector<int> unsolved_frames;  // frames where some nail was not met (the solver's tolerance)

@@ -147,16 +147,19 @@ TEST_P(CmuFile, RoundTripThroughOurBvhChangesNoJointByMoreThanAHundredthOfADegre
 }
 
 // --clean: every plant the importer detects pinned through the constraint engine; then no
-// heel or ball moves more than 1 mm from one planted frame to the next. The cleaned motion,
+// heel or ball moves more than 1 mm from one frame to the next while it touches the floor, and
+// the body moves little (the root a few centimetres at most). The cleaned motion,
 // written as a style and parsed back, keeps its frames and footsteps.
 TEST_P(CmuFile, WithCleanPlantedFeetSkateUnderAMillimetre) {
   const CharacterModel& h = humanoid();
   const std::string path = (kDir / GetParam()).string();
   const ImportedMotion m = import_bvh(read_bvh_file(path), h, options_for(GetParam()));
   ASSERT_FALSE(m.footsteps.empty());
-  const double before = max_plant_skate(h, m.frames, m.footsteps);
+  // Skate measured where each handle touches in the imported motion (the importer's contacts).
+  const HandleContacts touch = handle_contacts(h, m.frames);
+  const double before = max_plant_skate(h, m.frames, m.footsteps, touch);
   const PinnedPlants p = pin_plants(h, m.frames, m.footsteps);
-  const double after = max_plant_skate(h, p.frames, m.footsteps);
+  const double after = max_plant_skate(h, p.frames, m.footsteps, touch);
   std::cout << "[ figures  ] " << GetParam() << ": " << m.frames.frame_count << " frames, "
             << m.footsteps.size() << " plants, skate " << 1000.0 * before << " -> "
             << 1000.0 * after << " mm per planted frame, " << p.unsolved_frames.size()
@@ -165,18 +168,26 @@ TEST_P(CmuFile, WithCleanPlantedFeetSkateUnderAMillimetre) {
   EXPECT_TRUE(p.unsolved_frames.empty()) << GetParam();
   // How far the pinning moved the body: the root, and the largest joint change.
   double root_moved = 0.0, joint_moved = 0.0;
+  int worst_joint = 0, worst_frame = 0;
   for (int f = 0; f < m.frames.frame_count; ++f) {
     const Pose a = frame_pose(m.frames, f), b = frame_pose(p.frames, f);
     root_moved = std::max(root_moved, double(glm::length(a.root - b.root)));
-    for (int j = 0; j < h.bodypart_count(); ++j)
-      joint_moved = std::max(joint_moved, angle_between(a.rotations[j], b.rotations[j]));
+    for (int j = 0; j < h.bodypart_count(); ++j) {
+      const double turn = angle_between(a.rotations[j], b.rotations[j]);
+      if (turn > joint_moved) {
+        joint_moved = turn;
+        worst_joint = j;
+        worst_frame = f;
+      }
+    }
   }
   std::cout << "[ figures  ] " << GetParam() << ": root moved up to " << 1000.0 * root_moved
-            << " mm, joints up to " << joint_moved * kRadToDeg << " deg\n";
-  // Heel and ball are both held over the whole plant, so heel-off before lift-off is flattened
-  // and the body bends to keep the heel down (up to 18 cm of root and 39 degrees of joint on
-  // these files): a bound on that, not a goal.
-  EXPECT_LT(root_moved, 0.25) << GetParam();
+            << " mm, joints up to " << joint_moved * kRadToDeg << " deg ("
+            << h.bodypart(worst_joint).name << ", frame " << worst_frame << ")\n";
+  // Each handle is held only while it touches, so the heel still peels off before toe-off and
+  // the body barely bends: on these files the root moves at most 23 mm (held over the whole
+  // plant instead, up to 177 mm).
+  EXPECT_LT(root_moved, 0.03) << GetParam();
   const Style s = imported_style(h, p.frames, m.footsteps, style_name_from(GetParam()));
   const Style back = parse_style(write_style(s, h), GetParam() + ".style", h);
   ASSERT_EQ(back.base_motions.size(), 1u);
