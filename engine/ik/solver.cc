@@ -12,6 +12,29 @@
 #include "skeleton/dofs.h"
 
 namespace shaker::ik {
+namespace {
+
+// A free root's rotation vector and its alternative v·(1 − 2π/|v|) are the same rotation.
+// clamp_dofs keeps the current pose's at most π long, so near π it can flip to the other side
+// while the reference stays where it was; their difference is then nearly 2π and the minimal-
+// deviation pull would turn the body the long way round (20° leaps at single frames of CMU
+// files facing −Z). The reference is re-expressed on the current pose's side.
+void nearest_root_branch(const CharacterModel& model, std::span<const double> dofs,
+                         std::span<double> ref) {
+  for (int b = 0; b < model.bodypart_count(); ++b) {
+    if (model.bodypart(b).joint.type != JointType::kRigidBody) continue;
+    const int d = model.first_dof(b) + 3;
+    const Vec3 cur(dofs[d], dofs[d + 1], dofs[d + 2]), r(ref[d], ref[d + 1], ref[d + 2]);
+    const double len = glm::length(r);
+    if (len < 1e-9) continue;
+    const Vec3 alt = r * (1.0 - 2.0 * kPi / len);
+    if (glm::length(cur - alt) < glm::length(cur - r)) {
+      ref[d] = alt.x, ref[d + 1] = alt.y, ref[d + 2] = alt.z;
+    }
+  }
+}
+
+}  // namespace
 
 std::vector<char> live_dofs(const CharacterModel& model, GroupSet groups) {
   std::vector<char> live(size_t(model.dof_count()), 0);
@@ -275,6 +298,7 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
       double diag[kMaxActorDofs];
       diagonal_mass_matrix(w.kin[a], std::span<double>(diag, m.dof_count()));
       const bool refd = !w.ref[a].empty();
+      if (refd) nearest_root_branch(m, w.dofs[a], w.ref[a]);
       for (int d = 0; d < m.dof_count(); ++d) {
         const int c = w.cols[a][d];
         if (c < 0) continue;

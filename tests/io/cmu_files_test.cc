@@ -185,9 +185,10 @@ TEST_P(CmuFile, WithCleanPlantedFeetSkateUnderAMillimetre) {
             << " mm, joints up to " << joint_moved * kRadToDeg << " deg ("
             << h.bodypart(worst_joint).name << ", frame " << worst_frame << ")\n";
   // Each handle is held only while it touches, so the heel still peels off before toe-off and
-  // the body barely bends: on these files the root moves at most 23 mm (held over the whole
-  // plant instead, up to 177 mm).
+  // the body barely bends: on these files the root moves at most 23 mm and no joint more than
+  // 8.1 degrees (held over the whole plant instead, up to 177 mm and 39 degrees).
   EXPECT_LT(root_moved, 0.03) << GetParam();
+  EXPECT_LT(joint_moved * kRadToDeg, 10.0) << GetParam();
   const Style s = imported_style(h, p.frames, m.footsteps, style_name_from(GetParam()));
   const Style back = parse_style(write_style(s, h), GetParam() + ".style", h);
   ASSERT_EQ(back.base_motions.size(), 1u);
