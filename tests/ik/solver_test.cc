@@ -251,6 +251,27 @@ TEST(Solver, ReferencePosePullsTheSolutionTowardsIt) {
   }
 }
 
+// A body facing -Z has its root rotation vector near length pi, where the same orientation has
+// two rotation vectors pointing opposite ways. The reference 1 degree of yaw past the wrap from
+// the start is 1 degree away, not nearly 360: the solution stays beside both.
+TEST(Solver, ReferenceAcrossThePiWrapIsTheNearbyOrientation) {
+  const Pose rest = H().rest_pose();
+  Pose start = rest, reference = rest;
+  start.rotations[kWaist] = glm::angleAxis(kPi - 0.5 * kDegToRad, Vec3(0, 1, 0));
+  reference.rotations[kWaist] = glm::angleAxis(kPi + 0.5 * kDegToRad, Vec3(0, 1, 0));
+  const ActorPoint palm = actor_point(H(), "R_Hand.palm");
+  const std::vector<ConstraintPtr> cs = {
+      std::make_shared<NailConstraint>(palm, point(start, palm) + Vec3(0.05, 0.05, 0.05))};
+  IkActor a;
+  a.model = &H();
+  a.pose = start;
+  a.reference = &reference;
+  Solver solver;
+  EXPECT_TRUE(solver.solve(std::span(&a, 1), cs).solved);
+  EXPECT_LT(angle_between(a.pose.rotations[kWaist], start.rotations[kWaist]) * kRadToDeg, 3.0);
+  EXPECT_LT(angle_between(a.pose.rotations[kWaist], reference.rotations[kWaist]) * kRadToDeg, 3.0);
+}
+
 // The arm driven straight towards a point just beyond its length (a singular configuration,
 // 4.3.6.4): the solver detects the ill-conditioning and relaxes instead of thrashing, and ends
 // finite, within the limits, reported unsolved, as close as the straight arm gets.
