@@ -106,11 +106,15 @@ double max_plant_skate(const CharacterModel& model, const SampledFrames& frames,
                        const std::vector<FootPlant>& plants, const HandleContacts& contacts) {
   const char* const kSide[2] = {"L_Foot", "R_Foot"};
   const int n = model.bodypart_count();
-  for (int s = 0; s < 2; ++s)
-    if (int(contacts.heel[s].size()) != frames.frame_count ||
-        int(contacts.ball[s].size()) != frames.frame_count)
-      throw Error("max_plant_skate: contacts of " + std::to_string(contacts.heel[s].size()) +
-                  " frames for a motion of " + std::to_string(frames.frame_count));
+  for (int s = 0; s < 2; ++s) {
+    for (const std::vector<char>* c : {&contacts.heel[s], &contacts.ball[s]}) {
+      if (int(c->size()) != frames.frame_count)
+        throw Error(std::string("max_plant_skate: ") + (s ? "right " : "left ") +
+                    (c == &contacts.heel[s] ? "heel" : "ball") + " contacts of " +
+                    std::to_string(c->size()) + " frames for a motion of " +
+                    std::to_string(frames.frame_count));
+    }
+  }
   double worst = 0.0;
   Pose pose;
   for (const FootPlant& s : plants) {

@@ -83,6 +83,29 @@ TEST(PinPlants, NailsBothFeetWhereTheyPlantAndKeepsTheSwing) {
   EXPECT_EQ(two.frames.root, out.frames.root);
 }
 
+// Skate counts a handle's move only between frames where it touches in the given contacts.
+TEST(PinPlants, SkateIsMeasuredWhereAHandleTouches) {
+  const CharacterModel& h = humanoid();
+  const SampledFrames in = drifting_step();
+  const std::vector<FootPlant> plants = detect_footsteps(h, in);
+  HandleContacts touch = handle_contacts(h, in);
+  ASSERT_EQ(touch.heel[1].size(), size_t(kFrames));
+  EXPECT_TRUE(touch.heel[1][0] && touch.ball[1][kFrames - 1]);
+  EXPECT_FALSE(touch.heel[0][21]);  // the left foot in the air
+  EXPECT_NEAR(max_plant_skate(h, in, plants, touch), 0.1 / kFps, 1e-9);
+  for (int s = 0; s < 2; ++s) {
+    touch.heel[s].assign(kFrames, 0);
+    touch.ball[s].assign(kFrames, 0);
+  }
+  EXPECT_EQ(max_plant_skate(h, in, plants, touch), 0.0);
+  // One frame touching at a time has no move to count either.
+  for (int f = 0; f < kFrames; f += 2) touch.ball[1][f] = 1;
+  EXPECT_EQ(max_plant_skate(h, in, plants, touch), 0.0);
+  touch.ball[1].resize(kFrames - 1);
+  EXPECT_EQ(error_of([&] { max_plant_skate(h, in, plants, touch); }),
+            "max_plant_skate: right ball contacts of 44 frames for a motion of 45");
+}
+
 TEST(PinPlants, WithoutPlantsOrWithOneFrameTheFramesStay) {
   const CharacterModel& h = humanoid();
   const SampledFrames in = drifting_step();
