@@ -4,7 +4,16 @@ shaker_test(app_test
 target_compile_definitions(app_test PRIVATE SHAKER_EXE="$<TARGET_FILE:shaker>")
 add_dependencies(app_test shaker)
 # tests of the app (the shaker command line, run as a user runs it)
+# In the sanitizer build, `shaker preview` ends by destroying its Vulkan instance, and the loader
+# then unloads lavapipe: LSan can no longer name the module of lavapipe's leftover allocations,
+# so tests/sanitizers/lsan.supp cannot match them. Leak checks stay on for the in-process render
+# tests (golden images, frame writer), which cover the same renderer code.
+set(_preview_env "")
+if(SHAKER_SANITIZE)
+  set(_preview_env PROPERTIES ENVIRONMENT "LSAN_OPTIONS=detect_leaks=0")
+endif()
 shaker_test(app_preview_test
   SOURCES preview_command_test.cc
-  DEPS)
+  DEPS
+  ${_preview_env})
 add_dependencies(app_preview_test shaker)
