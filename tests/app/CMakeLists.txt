@@ -1,7 +1,12 @@
+# Runs the shaker binary from a test (tests/app, tests/style).
+add_library(shaker_cli_runner STATIC run_command.cc)
+target_include_directories(shaker_cli_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(shaker_cli_runner PRIVATE SHAKER_EXE="$<TARGET_FILE:shaker>")
+add_dependencies(shaker_cli_runner shaker)
+
 shaker_test(app_test
-  SOURCES cli_test.cc io_cli_test.cc run_command.cc
-  DEPS shaker_core)
-target_compile_definitions(app_test PRIVATE SHAKER_EXE="$<TARGET_FILE:shaker>")
+  SOURCES cli_test.cc io_cli_test.cc
+  DEPS shaker_core shaker_cli_runner)
 add_dependencies(app_test shaker)
 # tests of the app (the shaker command line, run as a user runs it)
 # In the sanitizer build, `shaker preview` ends by destroying its Vulkan instance, and the loader
@@ -14,6 +19,6 @@ if(SHAKER_SANITIZE)
 endif()
 shaker_test(app_preview_test
   SOURCES preview_command_test.cc
-  DEPS
+  DEPS shaker_cli_runner
   ${_preview_env})
 add_dependencies(app_preview_test shaker)

@@ -1,35 +1,20 @@
 // `shaker preview` as a user runs it: the output layout from a style file, the errors the issue
 // lists (unwritable output directory before any work, a window without a display), bad options.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "run_command.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int status = -1;
-  std::string output;
-};
-
-// `env` is put in front of the command, e.g. "env -u DISPLAY".
-CommandRun run_shaker(const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + " " SHAKER_BINARY_DIR "/engine/app/shaker " + args + " 2>&1";
-  CommandRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using CommandRun = shaker::test::MergedResult;
+using shaker::test::run_shaker_merged;
 
 fs::path scratch(const std::string& name) {
   const fs::path p = fs::path(SHAKER_BINARY_DIR) / "preview_test_out" / name;
@@ -41,8 +26,9 @@ const std::string kStyle = SHAKER_SOURCE_DIR "/styles/check-watch/default.style"
 
 TEST(PreviewCommand, StyleFileIntoTheFrameLayout) {
   const fs::path dir = scratch("style") / "new" / "folder";  // created when missing
-  const CommandRun r = run_shaker("preview " + kStyle + " --out " + dir.string() +
-                                  " --size 160x96 --every 15 --cameras wide,close --validate");
+  const CommandRun r =
+      run_shaker_merged("preview " + kStyle + " --out " + dir.string() +
+                        " --size 160x96 --every 15 --cameras wide,close --validate");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("1 motion(s)"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("validation:"), std::string::npos) << r.output;
@@ -65,17 +51,18 @@ TEST(PreviewCommand, BvhFilesOfOurHierarchyAndOfOthers) {
   fs::create_directories(dir);
   const std::string fixture = SHAKER_SOURCE_DIR "/tests/io/fixtures/cgspeed_small.bvh";
   // Our own hierarchy, as import-bvh exports it: read back with the "shaker" map.
-  CommandRun r = run_shaker("import-bvh " + fixture + " --out " + (dir / "ours.bvh").string());
+  CommandRun r =
+      run_shaker_merged("import-bvh " + fixture + " --out " + (dir / "ours.bvh").string());
   ASSERT_EQ(r.status, 0) << r.output;
-  r = run_shaker("preview " + (dir / "ours.bvh").string() + " --out " + (dir / "ours").string() +
-                 " --size 64x48 --no-video");
+  r = run_shaker_merged("preview " + (dir / "ours.bvh").string() + " --out " +
+                        (dir / "ours").string() + " --size 64x48 --no-video");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("preview: 1 motion(s)"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("motion 'ours (shaker)'"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(dir / "ours" / "wide" / "frame_000000.png"));
   // Another skeleton goes through the importer's retargeting.
-  r = run_shaker("preview " + fixture + " --out " + (dir / "cgspeed").string() +
-                 " --size 64x48 --no-video");
+  r = run_shaker_merged("preview " + fixture + " --out " + (dir / "cgspeed").string() +
+                        " --size 64x48 --no-video");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("motion 'cgspeed_small (cgspeed-motionbuilder)'"), std::string::npos)
       << r.output;
@@ -83,8 +70,8 @@ TEST(PreviewCommand, BvhFilesOfOurHierarchyAndOfOthers) {
   // A real capture, when the shared folder has it: one second of it, every 15th frame.
   const fs::path cmu = fs::path(SHAKER_SHARED_DIR) / "mocap" / "cmu" / "07_01.bvh";
   if (fs::exists(cmu)) {
-    r = run_shaker("preview " + cmu.string() + " --out " + (dir / "cmu").string() +
-                   " --size 64x48 --no-video --every 15 --to 1");
+    r = run_shaker_merged("preview " + cmu.string() + " --out " + (dir / "cmu").string() +
+                          " --size 64x48 --no-video --every 15 --to 1");
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("motion '07_01 (cgspeed-motionbuilder)'"), std::string::npos)
         << r.output;
@@ -92,8 +79,8 @@ TEST(PreviewCommand, BvhFilesOfOurHierarchyAndOfOthers) {
   }
   // A broken BVH is the reader's error, file:line:column, before anything is drawn.
   std::ofstream(dir / "broken.bvh") << "HIERARCHY\nROOT a\n{\n OFFSET 0 x 0\n";
-  r = run_shaker("preview " + (dir / "broken.bvh").string() + " --out " +
-                 (dir / "broken").string());
+  r = run_shaker_merged("preview " + (dir / "broken.bvh").string() + " --out " +
+                        (dir / "broken").string());
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("broken.bvh:4:11: expected a number (OFFSET y), found 'x'"),
             std::string::npos)
@@ -103,15 +90,16 @@ TEST(PreviewCommand, BvhFilesOfOurHierarchyAndOfOthers) {
 
 TEST(PreviewCommand, FixedCameraFromTheCommandLine) {
   const fs::path dir = scratch("fixed");
-  CommandRun r = run_shaker("preview demo --out " + dir.string() +
-                            " --size 64x48 --every 60 --no-video --camera side:4,1.2,0.5:0,1,0:35");
+  CommandRun r =
+      run_shaker_merged("preview demo --out " + dir.string() +
+                        " --size 64x48 --every 60 --no-video --camera side:4,1.2,0.5:0,1,0:35");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir / "side" / "frame_000060.png"));
   EXPECT_FALSE(fs::exists(dir / "wide"));  // only the cameras asked for
-  r = run_shaker("preview demo --out " + dir.string() + " --camera side:4,1.2:0,1,0");
+  r = run_shaker_merged("preview demo --out " + dir.string() + " --camera side:4,1.2:0,1,0");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("expects a point X,Y,Z, found '4,1.2'"), std::string::npos) << r.output;
-  r = run_shaker("preview demo --out " + dir.string() + " --camera side:0,1,0:0,1,0");
+  r = run_shaker_merged("preview demo --out " + dir.string() + " --camera side:0,1,0:0,1,0");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("position and target must be finite and distinct"), std::string::npos)
       << r.output;
@@ -123,13 +111,13 @@ TEST(PreviewCommand, UnwritableOutputDirectoryFailsBeforeAnyWork) {
   std::ofstream(base / "file") << "x";
   // The style file does not even exist: the directory is checked first.
   const CommandRun r =
-      run_shaker("preview no-such.style --out " + (base / "file" / "out").string());
+      run_shaker_merged("preview no-such.style --out " + (base / "file" / "out").string());
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("cannot write to output directory"), std::string::npos) << r.output;
 }
 
 TEST(PreviewCommand, WindowWithoutADisplaySuggestsHeadless) {
-  const CommandRun u = run_shaker("preview demo --window", "env -u DISPLAY");
+  const CommandRun u = run_shaker_merged("preview demo --window", "env -u DISPLAY");
   EXPECT_EQ(u.status, 1);
   EXPECT_NE(u.output.find("DISPLAY is not set"), std::string::npos) << u.output;
   EXPECT_NE(u.output.find("--out DIR"), std::string::npos) << u.output;
@@ -138,9 +126,9 @@ TEST(PreviewCommand, WindowWithoutADisplaySuggestsHeadless) {
 TEST(PreviewCommand, NoVulkanDriverNamesThePackage) {
   // The loader told to look for drivers where there are none.
   const fs::path dir = scratch("nodriver");
-  const CommandRun r = run_shaker("preview demo --out " + dir.string(),
-                                  "env VK_ICD_FILENAMES=/nonexistent.json "
-                                  "VK_DRIVER_FILES=/nonexistent.json");
+  const CommandRun r = run_shaker_merged("preview demo --out " + dir.string(),
+                                         "env VK_ICD_FILENAMES=/nonexistent.json "
+                                         "VK_DRIVER_FILES=/nonexistent.json");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("no Vulkan driver found: install the Debian package "
                           "'mesa-vulkan-drivers'"),
@@ -150,23 +138,24 @@ TEST(PreviewCommand, NoVulkanDriverNamesThePackage) {
 }
 
 TEST(PreviewCommand, BadInputIsAClearError) {
-  CommandRun r = run_shaker("preview demo --out /tmp/x --window");
+  CommandRun r = run_shaker_merged("preview demo --out /tmp/x --window");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("exactly one of --out DIR"), std::string::npos) << r.output;
-  r = run_shaker("preview demo --otu /tmp/x");
+  r = run_shaker_merged("preview demo --otu /tmp/x");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("did you mean '--out'?"), std::string::npos) << r.output;
-  r = run_shaker("preview demo --out " + scratch("badcam").string() + " --cameras wide,clsoe");
+  r = run_shaker_merged("preview demo --out " + scratch("badcam").string() +
+                        " --cameras wide,clsoe");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("did you mean 'close'?"), std::string::npos) << r.output;
-  r = run_shaker("preview demo --out " + scratch("badsize").string() + " --size 10x10");
+  r = run_shaker_merged("preview demo --out " + scratch("badsize").string() + " --size 10x10");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("16..8192"), std::string::npos) << r.output;
-  r = run_shaker("preview notes.txt --out " + scratch("badext").string());
+  r = run_shaker_merged("preview notes.txt --out " + scratch("badext").string());
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("no such file"), std::string::npos) << r.output;
   const fs::path missing = scratch("missing");
-  r = run_shaker("preview missing.style --out " + missing.string());
+  r = run_shaker_merged("preview missing.style --out " + missing.string());
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("missing.style"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::is_empty(missing));  // created by the up-front check, nothing written

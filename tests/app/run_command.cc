@@ -36,4 +36,17 @@ CommandResult run_shaker(const std::string& args) {
   return r;
 }
 
+MergedResult run_shaker_merged(const std::string& args, const std::string& env) {
+  const std::string cmd = env + " " + std::string(SHAKER_EXE) + " " + args + " 2>&1";
+  MergedResult r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
 }  // namespace shaker::test

@@ -3,7 +3,7 @@ shaker_test(style_test
   SOURCES style_parser_test.cc style_validator_test.cc style_writer_test.cc
           canonical_time_test.cc base_motion_clip_test.cc check_watch_style_test.cc
           validate_command_test.cc
-  DEPS shaker_style)
+  DEPS shaker_style shaker_cli_runner)
 add_dependencies(style_test shaker)  # validate_command_test runs the CLI
 
 # `shaker validate` over every shipped style (styles/CMakeLists.txt collects them).

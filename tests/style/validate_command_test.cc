@@ -1,34 +1,19 @@
 // `shaker validate FILE...` as a user runs it, and the rule that styles live under
 // styles/<motion-model>/.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
+#include "run_command.h"
 #include "style_test_util.h"
 
 namespace shaker {
 namespace {
 
-struct CommandRun {
-  int status = -1;
-  std::string output;
-};
-
-CommandRun run_shaker(const std::string& args) {
-  const std::string cmd = SHAKER_BINARY_DIR "/engine/app/shaker " + args + " 2>&1";
-  CommandRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using CommandRun = shaker::test::MergedResult;
+using shaker::test::run_shaker_merged;
 
 std::string write_file(const std::string& name, const std::string& text) {
   const std::string path = SHAKER_BINARY_DIR "/" + name;
@@ -41,22 +26,22 @@ TEST(ValidateCommand, ReportsOkPerFileAndEveryErrorWithItsLocation) {
   auto t = testing::small_style();
   t[10] = "    L_Bicap 0 0 90";
   const std::string bad = write_file("validate_command_bad.style", testing::join(t));
-  CommandRun r = run_shaker("validate " + good);
+  CommandRun r = run_shaker_merged("validate " + good);
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(r.output, good + ": ok (1 base motion)\n");
-  r = run_shaker("validate " + good + " " + bad);
+  r = run_shaker_merged("validate " + good + " " + bad);
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.output, good + ": ok (1 base motion)\n" + bad +
                           ":11:5: expected a bodypart name or 'end', found 'L_Bicap', did you mean "
                           "'L_Bicep'?\n");
-  r = run_shaker("validate " + std::string(SHAKER_BINARY_DIR) + "/no-such.style");
+  r = run_shaker_merged("validate " + std::string(SHAKER_BINARY_DIR) + "/no-such.style");
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.output,
             std::string(SHAKER_BINARY_DIR) + "/no-such.style: cannot open the style file\n");
-  r = run_shaker("validate");
+  r = run_shaker_merged("validate");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("expected one or more .style files"), std::string::npos);
-  r = run_shaker("validate --help");
+  r = run_shaker_merged("validate --help");
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(r.output.rfind("usage: shaker validate FILE...", 0), 0u);
   std::remove(bad.c_str());
