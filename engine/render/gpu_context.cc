@@ -274,6 +274,17 @@ uint32_t GpuContext::memory_type(uint32_t bits, VkMemoryPropertyFlags flags) con
   throw Error("no Vulkan memory type with the properties the renderer needs");
 }
 
+VkDeviceMemory GpuContext::allocate(const VkMemoryRequirements& req,
+                                    VkMemoryPropertyFlags flags) const {
+  VkMemoryAllocateInfo alloc{};
+  alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
+  alloc.allocationSize = req.size;
+  alloc.memoryTypeIndex = memory_type(req.memoryTypeBits, flags);
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  vk_check(vkAllocateMemory(device_, &alloc, nullptr, &memory), "vkAllocateMemory");
+  return memory;
+}
+
 GpuBuffer GpuContext::create_buffer(VkDeviceSize size, VkBufferUsageFlags usage) const {
   GpuBuffer b;
   b.size = size;
@@ -285,12 +296,8 @@ GpuBuffer GpuContext::create_buffer(VkDeviceSize size, VkBufferUsageFlags usage)
   vk_check(vkCreateBuffer(device_, &info, nullptr, &b.buffer), "vkCreateBuffer");
   VkMemoryRequirements req;
   vkGetBufferMemoryRequirements(device_, b.buffer, &req);
-  VkMemoryAllocateInfo alloc{};
-  alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
-  alloc.allocationSize = req.size;
-  alloc.memoryTypeIndex = memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
-                                                              VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-  vk_check(vkAllocateMemory(device_, &alloc, nullptr, &b.memory), "vkAllocateMemory");
+  b.memory =
+      allocate(req, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
   vk_check(vkBindBufferMemory(device_, b.buffer, b.memory, 0), "vkBindBufferMemory");
   vk_check(vkMapMemory(device_, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped), "vkMapMemory");
   return b;
@@ -322,11 +329,7 @@ GpuImage GpuContext::create_image(uint32_t width, uint32_t height, VkFormat form
   vk_check(vkCreateImage(device_, &info, nullptr, &im.image), "vkCreateImage");
   VkMemoryRequirements req;
   vkGetImageMemoryRequirements(device_, im.image, &req);
-  VkMemoryAllocateInfo alloc{};
-  alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
-  alloc.allocationSize = req.size;
-  alloc.memoryTypeIndex = memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  vk_check(vkAllocateMemory(device_, &alloc, nullptr, &im.memory), "vkAllocateMemory");
+  im.memory = allocate(req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   vk_check(vkBindImageMemory(device_, im.image, im.memory, 0), "vkBindImageMemory");
   VkImageViewCreateInfo view{};
   view.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO;

@@ -86,6 +86,8 @@ class GpuContext {
   void create_device();
   void release();
   uint32_t memory_type(uint32_t type_bits, VkMemoryPropertyFlags flags) const;
+  // Device memory of a type with `flags` that meets `req` (buffers and images alike).
+  VkDeviceMemory allocate(const VkMemoryRequirements& req, VkMemoryPropertyFlags flags) const;
 
   std::unique_ptr<ValidationLog> validation_;
   VkInstance instance_ = VK_NULL_HANDLE;
