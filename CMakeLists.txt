@@ -16,6 +16,7 @@ option(SHAKER_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(ShakerDependencies)
 include(ShakerTargets)
+include(ShakerArch)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SHAKER_SANITIZE)

@@ -54,6 +54,8 @@ int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream&
   for (const ik::StandardProblem& p : problems) {
     // Best of kRepeats identical (deterministic) solves: the solve's own cost, with less of
     // what other processes on a shared machine add to it.
+    // The problem's constraints are built once, outside the timing: the solve is measured.
+    const auto constraints = ik::standard_constraints(h, p);
     double us = HUGE_VAL;
     ik::IkResult r;
     for (int repeat = 0; repeat < kRepeats; ++repeat) {
@@ -61,7 +63,6 @@ int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream&
       actors[0].pose = rest;
       actors[0].reference = nullptr;
       const double t0 = thread_cpu_seconds();
-      const auto constraints = ik::standard_constraints(h, p);
       r = solver.solve(actors, constraints);
       us = std::min(us, 1e6 * (thread_cpu_seconds() - t0));
     }

@@ -6,6 +6,7 @@ namespace shaker::ik {
 
 void add_body_jacobian(const EvalContext& ctx, int actor, int bodypart, const Vec3& x,
                        const Vec3* lin, const Vec3* ang, int k, JacobianRows j) {
+  if (!j.wanted()) return;
   const Kinematics& kin = *ctx.actors[actor];
   const int* col = ctx.columns[actor];
   const CharacterModel& m = kin.model();

@@ -22,10 +22,12 @@ struct EvalContext {
   double time = 0.0;
 };
 
-// Rows of the dense constraint Jacobian, row-major over the state columns.
+// Rows of the dense constraint Jacobian, row-major over the state columns. Null data asks for
+// the residual alone (the solver's convergence checks need no Jacobian).
 struct JacobianRows {
   double* data = nullptr;
   int stride = 0;
+  bool wanted() const { return data != nullptr; }
   double* row(int r) const { return data + ptrdiff_t(r) * stride; }
 };
 
@@ -54,7 +56,8 @@ class Constraint {
   virtual int rows() const = 0;
   // Short description for reports ("nail R_Hand.palm").
   virtual std::string describe() const = 0;
-  // Writes C into c (rows() values) and adds dC/dq into j, whose rows arrive zeroed.
+  // Writes C into c (rows() values) and, when j.wanted(), adds dC/dq into j, whose rows arrive
+  // zeroed.
   virtual void evaluate(const EvalContext& ctx, std::span<double> c, JacobianRows j) const = 0;
   // Residual tolerance of each row (metres for positions; the other kinds say what theirs are).
   virtual double tolerance(double position_tol, double angle_tol) const;

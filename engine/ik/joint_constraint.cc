@@ -35,7 +35,7 @@ void JointValueConstraint::evaluate(const EvalContext& ctx, std::span<double> c,
   for (int i = 0; i < count_; ++i) {
     const int d = first_ + i;
     c[i] = k.dof(d) - value_[i];
-    if (col[d] >= 0) j.row(i)[col[d]] += 1.0;
+    if (col[d] >= 0 && j.wanted()) j.row(i)[col[d]] += 1.0;
   }
 }
 

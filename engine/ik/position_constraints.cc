@@ -102,6 +102,7 @@ void CentreOfMassConstraint::evaluate(const EvalContext& ctx, std::span<double> 
   const int* comp = vertical_line_ ? kLine : kAll;
   const int k = rows();
   for (int i = 0; i < k; ++i) c[i] = com[comp[i]];
+  if (!j.wanted()) return;
   // d com / dq_s = w_s × (F_b − M_b o_s) / M over the subtree b the DOF moves.
   for (int b = 0; b < m.bodypart_count(); ++b) {
     const SubtreeMoments& st = kin.subtree(b);

@@ -195,16 +195,16 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
   result.residuals.assign(nc, 0.0);
   result.satisfied.assign(nc, 0);
 
-  // Evaluates every constraint at the current state; returns the scaled squared residual.
+  // Evaluates every constraint at the current state (FK first); returns the scaled squared
+  // residual. The Jacobian is built separately, only for a state that is stepped from.
   auto evaluate = [&]() {
     for (int a = 0; a < na; ++a) w.kin[a].update(w.dofs[a], moments);
-    std::fill(w.jac.begin(), w.jac.end(), 0.0);
     double rho = 0.0;
     bool all = true;
     for (int i = 0; i < nc; ++i) {
       const int r0 = w.first_row[i], rows = w.first_row[i + 1] - r0;
       constraints[w.order[i]]->evaluate(ctx, std::span<double>(w.c.data() + r0, rows),
-                                        JacobianRows{w.jac.data() + size_t(r0) * n, n});
+                                        JacobianRows{});
       double worst = 0.0;
       for (int r = r0; r < r0 + rows; ++r) {
         worst = std::max(worst, std::fabs(w.c[r]));
@@ -217,6 +217,15 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
     }
     result.solved = all;
     return rho;
+  };
+  // The Jacobian at the state of the last evaluate() (whose residuals it rewrites unchanged).
+  auto evaluate_jacobian = [&]() {
+    std::fill(w.jac.begin(), w.jac.end(), 0.0);
+    for (int i = 0; i < nc; ++i) {
+      const int r0 = w.first_row[i], rows = w.first_row[i + 1] - r0;
+      constraints[w.order[i]]->evaluate(ctx, std::span<double>(w.c.data() + r0, rows),
+                                        JacobianRows{w.jac.data() + size_t(r0) * n, n});
+    }
   };
 
   double best = HUGE_VAL;
@@ -281,6 +290,7 @@ IkResult Solver::solve(std::span<IkActor> actors, std::span<const ConstraintPtr>
       if (moved) continue;
     }
     ++result.iterations;
+    evaluate_jacobian();
     // Per column: bit 2 if a top-level row depends on it, bit 1 if a lower level does.
     std::fill(w.colnz.begin(), w.colnz.end(), 0);
     for (int r = 0; r < k; ++r) {
