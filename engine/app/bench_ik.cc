@@ -20,6 +20,9 @@ namespace shaker::app {
 namespace {
 
 constexpr int kRepeats = 3;
+// Solves per timed trial: the thread CPU clock is a system call here (about a microsecond on
+// this machine class's VMs), so a trial times a few identical solves and takes their mean.
+constexpr int kBatch = 4;
 
 struct KindStats {
   int problems = 0, solved = 0;
@@ -31,8 +34,8 @@ struct KindStats {
 }  // namespace
 
 // `shaker bench ik FILE`: every standard problem solved from the rest pose (feet held, palm and
-// gaze goals), each timed as the best of kRepeats identical solves, one line per kind, the unsolved
-// ones with the limits that bind, then the summary line of the issue.
+// gaze goals), each timed as the best of kRepeats trials of kBatch identical solves, one line per
+// kind, the unsolved ones with the limits that bind, then the summary line of the issue.
 int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream&) {
   if (args.size() != 1)
     throw Error("usage: shaker bench ik FILE (e.g. ../shared/bench/ik_problems.tsv)");
@@ -59,12 +62,14 @@ int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream&
     double us = HUGE_VAL;
     ik::IkResult r;
     for (int repeat = 0; repeat < kRepeats; ++repeat) {
-      actors[0].model = &h;
-      actors[0].pose = rest;
-      actors[0].reference = nullptr;
       const double t0 = thread_cpu_seconds();
-      r = solver.solve(actors, constraints);
-      us = std::min(us, 1e6 * (thread_cpu_seconds() - t0));
+      for (int b = 0; b < kBatch; ++b) {
+        actors[0].model = &h;
+        actors[0].pose = rest;
+        actors[0].reference = nullptr;
+        r = solver.solve(actors, constraints);
+      }
+      us = std::min(us, 1e6 * (thread_cpu_seconds() - t0) / kBatch);
     }
     const ik::StandardErrors e = ik::standard_errors(h, p, actors[0].pose);
     if (!kinds.count(p.kind)) kind_order.push_back(p.kind);
