@@ -4,8 +4,9 @@
 # baseline x86-64 build. It is used only when the build machine itself runs it (checked at
 # configure time), so a build on an older CPU still works; -DSHAKER_ARCH= forces the baseline.
 # Floating-point contraction stays off: a fused multiply-add rounds once where the source rounds
-# twice, so it would change results between instruction sets and break exact identities the clip
-# language keeps (a blend at weight 0 or 1 reproduces its operand bit for bit).
+# twice, which breaks exact identities the clip language keeps (a blend at weight 0 or 1
+# reproduces its operand bit for bit). A build is bit-deterministic; builds for different
+# instruction sets may still differ in the last bits (Eigen's vectorised reductions).
 include(CheckCXXSourceRuns)
 
 if(NOT DEFINED SHAKER_ARCH)
