@@ -55,13 +55,18 @@ double quad(const Eigen::MatrixXd& g, const Eigen::VectorXd& z, int kl) {
   return s;
 }
 
+// Widths rounded up to whole 4-double vectors: the rows in p_ and q_ are zero beyond their
+// width, so their products need no scalar remainder loops.
+int padded(int width) { return (width + 3) & ~3; }
+
 }  // namespace
 
 void PrioritizedSolve::reserve(int rows, int cols, int levels) {
-  if (stride_ != cols || int(p_.size()) != rows * cols) {
-    stride_ = cols;
-    p_.assign(size_t(rows) * cols, 0.0);
-    q_.assign(size_t(rows) * cols, 0.0);
+  if (cols_ != cols || int(p_.size()) != rows * padded(cols)) {
+    cols_ = cols;
+    stride_ = padded(cols);
+    p_.assign(size_t(rows) * stride_, 0.0);
+    q_.assign(size_t(rows) * stride_, 0.0);
     t_.assign(size_t(std::max(rows, 1)) * std::max(rows, 1), 0.0);
     g_.resize(rows, rows);
     gsave_.resize(rows, rows);
@@ -107,10 +112,11 @@ void PrioritizedSolve::top_save(const RowMatrix& a, const Eigen::VectorXd& rhs, 
   top_relaxed_ = relaxed;
 }
 
-void PrioritizedSolve::project_rows(double* x, int rows) {
+void PrioritizedSolve::project_rows(double* x, int rows, bool pad) {
   const int s = stride_;
   for (int d = 0; d < done_count_; ++d) {
-    const int q0 = done_[d].first, kq = done_[d].second, wq = width_[d];
+    const int q0 = done_[d].first, kq = done_[d].second;
+    const int wq = pad ? padded(width_[d]) : width_[d];
     const double* qd = q_.data() + size_t(q0) * s;  // orthonormal rows
     for (int i = 0; i < rows; ++i) {
       double* xi = x + size_t(i) * s;
@@ -123,7 +129,7 @@ void PrioritizedSolve::project_rows(double* x, int rows) {
 
 void PrioritizedSolve::project(std::span<double> x) {
   // Every level's rows span at most the solve's mv columns, so one row of x is enough.
-  project_rows(x.data(), 1);
+  project_rows(x.data(), 1, false);
 }
 
 bool PrioritizedSolve::solve(const RowMatrix& a, const Eigen::VectorXd& rhs,
@@ -158,17 +164,19 @@ bool PrioritizedSolve::solve(const RowMatrix& a, const Eigen::VectorXd& rhs,
     const bool relaxed_before = relaxed;
     // The residual this level leaves after the levels above, and its rows projected onto their
     // null space (the top level's rows vanish beyond m_top).
+    const int wp = padded(width);
     double* pl = p_.data() + size_t(r0) * s;
     for (int i = 0; i < kl; ++i) {
       const double* ar = a.data() + size_t(r0 + i) * a.cols();
       res_(i) = y_zero ? rhs(r0 + i) : rhs(r0 + i) - dot(ar, y.data(), mv);
       std::copy(ar, ar + width, pl + size_t(i) * s);
+      std::fill(pl + size_t(i) * s + width, pl + size_t(i) * s + wp, 0.0);
     }
-    project_rows(pl, kl);
+    project_rows(pl, kl, true);
     auto gs = gsave_.topLeftCorner(kl, kl);
     for (int i = 0; i < kl; ++i) {
       for (int j = 0; j <= i; ++j) {
-        gs(i, j) = dot(pl + size_t(i) * s, pl + size_t(j) * s, width);
+        gs(i, j) = dot(pl + size_t(i) * s, pl + size_t(j) * s, wp);
         gs(j, i) = gs(i, j);
       }
     }
@@ -197,11 +205,11 @@ bool PrioritizedSolve::solve(const RowMatrix& a, const Eigen::VectorXd& rhs,
       double* w = t_.data();
       for (int i = 0; i < kl; ++i) {
         double* qi = ql + size_t(i) * s;
-        std::copy(pl + size_t(i) * s, pl + size_t(i) * s + width, qi);
+        std::copy(pl + size_t(i) * s, pl + size_t(i) * s + wp, qi);
         for (int p = 0; p < i; ++p) w[p] = -(*lf)(i, p);
-        add_rows(qi, ql, s, w, i, width);
+        add_rows(qi, ql, s, w, i, wp);
         const double inv = 1.0 / (*lf)(i, i);
-        for (int c = 0; c < width; ++c) qi[c] *= inv;
+        for (int c = 0; c < wp; ++c) qi[c] *= inv;
       }
       width_[done_count_] = width;
       done_[done_count_++] = {r0, kl};

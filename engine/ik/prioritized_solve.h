@@ -45,13 +45,14 @@ class PrioritizedSolve {
   void project(std::span<double> x);
 
  private:
-  // Projects `rows` rows of stride stride_ at x onto the null space of the levels done so far.
-  void project_rows(double* x, int rows);
+  // Projects `rows` rows of stride stride_ at x onto the null space of the levels done so far
+  // (`pad`: rows of p_, zero up to the padded widths).
+  void project_rows(double* x, int rows, bool pad);
 
   // P (the levels' rows in the null space of those above) and Q (orthonormal rows spanning
   // each level), row-major with stride_: every product is a dot product of rows.
   std::vector<double> p_, q_, t_;
-  int stride_ = 0;
+  int stride_ = 0, cols_ = -1;
   Eigen::MatrixXd g_, gsave_, lp_;
   Eigen::VectorXd res_, res2_, z_;
   std::vector<std::pair<int, int>> done_;  // levels projected: (first row, rows)
