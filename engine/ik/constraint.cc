@@ -21,13 +21,13 @@ void add_body_jacobian(const EvalContext& ctx, int actor, int bodypart, const Ve
           for (int i = 0; i < k; ++i) j.row(i)[c] += glm::dot(lin[i], a.axis);
         continue;
       }
-      // lin · (w × r) = w · (r × lin).
-      const Vec3 r = x - a.origin;
+      // The point's velocity w × (x − o) once per DOF, then each row's components of it.
+      const Vec3 v = glm::cross(a.axis, x - a.origin);
       for (int i = 0; i < k; ++i) {
-        Vec3 g(0.0);
-        if (lin) g += glm::cross(r, lin[i]);
-        if (ang) g += ang[i];
-        j.row(i)[c] += glm::dot(a.axis, g);
+        double g = 0.0;
+        if (lin) g += glm::dot(lin[i], v);
+        if (ang) g += glm::dot(ang[i], a.axis);
+        j.row(i)[c] += g;
       }
     }
   }
