@@ -23,12 +23,13 @@ FrameInstances build_instances(const DrawList& list);
 
 // Sphere tessellations by projected size (triangles are what lavapipe pays for: spend them where
 // they show). Level l is used up to max_radius_px; its silhouette stays within about a pixel.
+// Slices 0 is the icosahedron (make_icosahedron), the rest make_sphere(slices, stacks).
 struct SphereLod {
   int slices, stacks;
   double max_radius_px;
 };
 inline constexpr SphereLod kSphereLods[] = {
-    {6, 4, 10.0}, {8, 5, 20.0}, {12, 8, 40.0}, {20, 12, 100.0}, {32, 18, 1e30}};
+    {0, 0, 10.0}, {8, 5, 20.0}, {12, 8, 40.0}, {20, 12, 100.0}, {32, 18, 1e30}};
 inline constexpr int kSphereLodCount = 5;
 
 // The level of each sphere instance seen through `view_proj` (perspective or orthographic),

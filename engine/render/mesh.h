@@ -21,6 +21,10 @@ struct Mesh {
 
 // slices around Y (>= 3), stacks from pole to pole (>= 2).
 Mesh make_sphere(int slices, int stacks);
+// The icosahedron inscribed in the unit sphere, two vertices on the Y poles: 20 triangles whose
+// silhouette strays 0.15 radii at most, less than the 36 of make_sphere(6, 4) (0.18 on its
+// slanted edges), so the coarsest level costs little more than half.
+Mesh make_icosahedron();
 Mesh make_cube();
 Mesh make_cylinder(int slices);
 

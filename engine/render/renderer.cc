@@ -101,7 +101,9 @@ void Renderer::upload_static() {
   VkDevice d = gpu_.device();
   // Meshes: one vertex and one index buffer holding all three.
   std::vector<Mesh> meshes;
-  for (const SphereLod& l : kSphereLods) meshes.push_back(make_sphere(l.slices, l.stacks));
+  for (const SphereLod& l : kSphereLods) {
+    meshes.push_back(l.slices == 0 ? make_icosahedron() : make_sphere(l.slices, l.stacks));
+  }
   meshes.push_back(make_cube());
   meshes.push_back(make_cylinder(14));
   std::vector<Vertex> vertices;
