@@ -10,7 +10,7 @@ shaker_require(X11_FOUND libx11-dev "Xlib (the viewer's screenshots)")
 add_subdirectory(${PROJECT_SOURCE_DIR}/shaders ${PROJECT_BINARY_DIR}/shaders)
 
 shaker_module(render
-  SOURCES validation.cc gpu_context.cc draw_list.cc camera.cc mesh.cc font.cc image.cc
+  SOURCES validation.cc gpu_context.cc draw_list.cc camera.cc mesh.cc sphere_mesh.cc font.cc image.cc
           pipelines.cc instances.cc renderer.cc frame_sequence.cc contact_sheet.cc video.cc
           frame_writer.cc viewer_state.cc swapchain.cc viewer.cc
   DEPS shaker_skeleton Vulkan::Vulkan PNG::PNG glfw X11::X11)

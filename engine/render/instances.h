@@ -21,16 +21,18 @@ struct FrameInstances {
 
 FrameInstances build_instances(const DrawList& list);
 
-// Sphere tessellations by projected size (triangles are what lavapipe pays for: spend them where
-// they show). Level l is used up to max_radius_px; its silhouette stays within about a pixel.
-// Slices 0 is the icosahedron (make_icosahedron), the rest make_sphere(slices, stacks).
+// Sphere meshes by projected size (triangles are what lavapipe pays for: spend them where they
+// show). Level l is used up to max_radius_px (the largest semi-axis, in pixels), where its
+// silhouette strays 1.5 pixels at most (silhouette_error * max_radius_px <= 1.5): at 2 a head
+// of 12 pixels already shows corners. Frequency 0 is the pentakis dodecahedron, the others geodesic
+// spheres (sphere_mesh.h).
 struct SphereLod {
-  int slices, stacks;
+  int frequency;
   double max_radius_px;
 };
-inline constexpr SphereLod kSphereLods[] = {
-    {0, 0, 10.0}, {8, 5, 20.0}, {12, 8, 40.0}, {20, 12, 100.0}, {32, 18, 1e30}};
-inline constexpr int kSphereLodCount = 5;
+inline constexpr SphereLod kSphereLods[] = {{1, 10.0},  {0, 22.7},  {2, 30.6}, {3, 69.7},
+                                            {4, 112.8}, {6, 254.8}, {8, 1e30}};
+inline constexpr int kSphereLodCount = 7;
 
 // The level of each sphere instance seen through `view_proj` (perspective or orthographic),
 // where a unit length at clip-space w = 1 covers `pixels_per_unit` pixels.

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "render/font.h"
 #include "render/mesh.h"
+#include "render/sphere_mesh.h"
 
 namespace shaker::render {
 
@@ -102,7 +103,7 @@ void Renderer::upload_static() {
   // Meshes: one vertex and one index buffer holding all three.
   std::vector<Mesh> meshes;
   for (const SphereLod& l : kSphereLods) {
-    meshes.push_back(l.slices == 0 ? make_icosahedron() : make_sphere(l.slices, l.stacks));
+    meshes.push_back(l.frequency == 0 ? make_pentakis_sphere() : make_geodesic_sphere(l.frequency));
   }
   meshes.push_back(make_cube());
   meshes.push_back(make_cylinder(14));

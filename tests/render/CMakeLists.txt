@@ -2,6 +2,9 @@
 shaker_test(render_golden_test
   SOURCES render_fixture.cc golden_test.cc
   DEPS shaker_render)
+shaker_test(render_sphere_mesh_test
+  SOURCES sphere_mesh_test.cc
+  DEPS shaker_render)
 shaker_test(render_output_test
   SOURCES render_fixture.cc frame_writer_test.cc
   DEPS shaker_render)
