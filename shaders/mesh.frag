@@ -6,12 +6,13 @@
 layout(location = 0) in vec3 world_pos;
 layout(location = 1) in vec3 world_normal;
 layout(location = 2) flat in vec3 colour;
+layout(location = 3) in vec3 light_coord;
 layout(location = 0) out vec4 out_colour;
 
 void main() {
   vec3 n = normalize(world_normal);
   float diffuse = max(dot(n, g.light_dir.xyz), 0.0);
-  diffuse *= light_visibility(shadow_coord(world_pos));
+  diffuse *= light_visibility(light_coord);
   float ambient = g.params.y * (0.75 + 0.25 * n.y);
   vec3 v = normalize(g.camera_pos.xyz - world_pos);
   vec3 h = normalize(v + g.light_dir.xyz);

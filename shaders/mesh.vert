@@ -12,9 +12,11 @@ layout(location = 5) in vec4 in_colour;
 
 layout(location = 0) out vec3 world_pos;
 layout(location = 1) out vec3 world_normal;
-// Few varyings: lavapipe sets up every one per triangle, and the shapes are many small triangles
-// over few pixels, so the shadow coordinate is found per pixel instead.
 layout(location = 2) flat out vec3 colour;
+// The shadow-map coordinate is affine in the world position (the light's projection is
+// orthographic), so interpolating it is exact; on lavapipe the extra varying costs less than
+// the matrix product per pixel (bench ratio 1.78 -> 1.75).
+layout(location = 3) out vec3 light_coord;
 
 void main() {
   mat4x3 m = transpose(mat3x4(row0, row1, row2));
@@ -24,5 +26,6 @@ void main() {
   vec3 inv_sq = vec3(1.0 / dot(a[0], a[0]), 1.0 / dot(a[1], a[1]), 1.0 / dot(a[2], a[2]));
   world_normal = a * (in_normal * inv_sq);
   colour = in_colour.rgb;
+  light_coord = shadow_coord(world_pos);
   gl_Position = g.view_proj * vec4(world_pos, 1.0);
 }
