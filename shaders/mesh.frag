@@ -3,7 +3,7 @@
 // Lambert lighting from one directional light with a shadow map, plus hemispheric ambient.
 #include "globals.glsl"
 
-layout(location = 0) in vec3 world_pos;
+layout(location = 0) in vec3 half_vector;
 layout(location = 1) in vec3 world_normal;
 layout(location = 2) flat in vec3 colour;
 layout(location = 3) in vec3 light_coord;
@@ -14,8 +14,7 @@ void main() {
   float diffuse = max(dot(n, g.light_dir.xyz), 0.0);
   diffuse *= light_visibility(light_coord);
   float ambient = g.params.y * (0.75 + 0.25 * n.y);
-  vec3 v = normalize(g.camera_pos.xyz - world_pos);
-  vec3 h = normalize(v + g.light_dir.xyz);
+  vec3 h = normalize(half_vector);
   // (n.h)^24 by squaring: pow is costly on a CPU rasterizer.
   float s1 = max(dot(n, h), 0.0), s2 = s1 * s1, s4 = s2 * s2, s8 = s4 * s4;
   float spec = diffuse > 0.0 ? 0.15 * s8 * s8 * s8 : 0.0;

@@ -10,7 +10,9 @@ layout(location = 3) in vec4 row1;
 layout(location = 4) in vec4 row2;
 layout(location = 5) in vec4 in_colour;
 
-layout(location = 0) out vec3 world_pos;
+// Blinn's half vector between the view and the light: it turns slowly over a shape a few metres
+// from the camera, so it comes interpolated rather than found per pixel from the position.
+layout(location = 0) out vec3 half_vector;
 layout(location = 1) out vec3 world_normal;
 layout(location = 2) flat out vec3 colour;
 // The shadow-map coordinate is affine in the world position (the light's projection is
@@ -21,11 +23,12 @@ layout(location = 3) out vec3 light_coord;
 void main() {
   mat4x3 m = transpose(mat3x4(row0, row1, row2));
   mat3 a = mat3(m);
-  world_pos = m * vec4(in_pos, 1.0);
+  vec3 world_pos = m * vec4(in_pos, 1.0);
   // The matrix is rotation * scale, so its inverse transpose is a * diag(1 / |column|^2).
   vec3 inv_sq = vec3(1.0 / dot(a[0], a[0]), 1.0 / dot(a[1], a[1]), 1.0 / dot(a[2], a[2]));
   world_normal = a * (in_normal * inv_sq);
   colour = in_colour.rgb;
   light_coord = shadow_coord(world_pos);
+  half_vector = normalize(normalize(g.camera_pos.xyz - world_pos) + g.light_dir.xyz);
   gl_Position = g.view_proj * vec4(world_pos, 1.0);
 }
