@@ -142,8 +142,9 @@ PipelineFormats choose_formats(const GpuContext& gpu) {
   return f;
 }
 
-Pipelines::Pipelines(const GpuContext& gpu, const PipelineFormats& formats)
-    : gpu_(gpu), formats_(formats) {
+Pipelines::Pipelines(const GpuContext& gpu, const PipelineFormats& formats,
+                     const FloorLighting& floor)
+    : gpu_(gpu), formats_(formats), floor_lighting_(floor) {
   create_passes();
   create_layout();
   create_pipelines();
@@ -340,15 +341,24 @@ void Pipelines::create_pipelines() {
   // Drawn first, without depth test or write: the shapes drawn over it test against the
   // cleared depth, and the floor, most of the image, costs no per-sample depth traffic.
   floor.depth_test = false;
-  floor_ = make_pipeline(d, layout_, floor);
-  const VkBool32 unshadowed = VK_FALSE;
-  const VkSpecializationMapEntry entry{0, 0, sizeof(VkBool32)};
+  // Specialisation constants of floor.frag: shadowed or not, then FloorLighting.
+  struct {
+    VkBool32 shadowed;
+    float ambient, lit, sky[3];
+  } constants{VK_TRUE,
+              floor_lighting_.ambient,
+              floor_lighting_.lit,
+              {floor_lighting_.sky.r, floor_lighting_.sky.g, floor_lighting_.sky.b}};
+  std::array<VkSpecializationMapEntry, 6> entries{};
+  for (uint32_t i = 0; i < entries.size(); ++i) entries[i] = {i, 4 * i, 4};
   VkSpecializationInfo spec{};
-  spec.mapEntryCount = 1;
-  spec.pMapEntries = &entry;
-  spec.dataSize = sizeof unshadowed;
-  spec.pData = &unshadowed;
+  spec.mapEntryCount = uint32_t(entries.size());
+  spec.pMapEntries = entries.data();
+  spec.dataSize = sizeof constants;
+  spec.pData = &constants;
   floor.stages[1].pSpecializationInfo = &spec;
+  floor_ = make_pipeline(d, layout_, floor);
+  constants.shadowed = VK_FALSE;
   floor_plain_ = make_pipeline(d, layout_, floor);
 
   PipelineDesc text;
