@@ -7,14 +7,6 @@
 // the floor's middle cell, where shadows can fall.
 #include "globals.glsl"
 
-// Set by the renderer (FloorLighting in engine/render/pipelines.h).
-layout(constant_id = 0) const bool kShadowed = true;
-layout(constant_id = 1) const float kAmbient = 0.4;  // the light in shadow
-layout(constant_id = 2) const float kLit = 1.0;      // ambient plus the light at the floor
-layout(constant_id = 3) const float kSkyR = 0.8;
-layout(constant_id = 4) const float kSkyG = 0.8;
-layout(constant_id = 5) const float kSkyB = 0.9;
-
 layout(location = 0) in vec2 grid_pos;  // in grid cells, lines at the integers
 layout(location = 1) in vec3 light_coord;
 layout(location = 2) in vec2 edge_pos;  // -1..1 from the floor's centre to its edges
@@ -24,9 +16,9 @@ void main() {
   vec2 d = abs(fract(grid_pos) - 0.5) / fwidth(grid_pos);
   float line = clamp(min(d.x, d.y) - 0.5, 0.0, 1.0);
   float visible = kShadowed ? light_visibility(light_coord) : 1.0;
-  float lit = kAmbient + (kLit - kAmbient) * visible;
+  float lit = kAmbient + (1.0 - kAmbient) * kLightDir.y * visible;
   vec2 r = abs(edge_pos);
   float fade = smoothstep(0.6, 1.0, max(r.x, r.y));
   vec3 base = mix(vec3(0.36, 0.37, 0.36), vec3(0.62, 0.63, 0.60), line);
-  out_colour = vec4(mix(base * lit, vec3(kSkyR, kSkyG, kSkyB), fade), 1.0);
+  out_colour = vec4(mix(base * lit, kSky, fade), 1.0);
 }

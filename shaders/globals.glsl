@@ -11,6 +11,20 @@ layout(set = 0, binding = 0) uniform Globals {
   vec4 floor_shadow;  // x0, z0, x1, z1: the rectangle of the floor shadows can fall on
 }
 g;
+// The lighting (Lighting in engine/render/pipelines.h), compiled in as specialisation constants:
+// on lavapipe arithmetic on uniforms costs per pixel.
+layout(constant_id = 0) const float kAmbient = 0.4;  // the light in shadow
+layout(constant_id = 1) const float kLightX = 0.0;   // unit vector towards the light
+layout(constant_id = 2) const float kLightY = 1.0;
+layout(constant_id = 3) const float kLightZ = 0.0;
+layout(constant_id = 4) const float kSkyR = 0.8;  // the background colour
+layout(constant_id = 5) const float kSkyG = 0.8;
+layout(constant_id = 6) const float kSkyB = 0.9;
+// Whether the floor's cell takes the shadow lookup (floor.frag).
+layout(constant_id = 7) const bool kShadowed = true;
+const vec3 kLightDir = vec3(kLightX, kLightY, kLightZ);
+const vec3 kSky = vec3(kSkyR, kSkyG, kSkyB);
+
 layout(set = 0, binding = 1) uniform sampler2DShadow shadow_map;
 layout(set = 0, binding = 2) uniform sampler2D font_atlas;
 

@@ -11,12 +11,12 @@ layout(location = 0) out vec4 out_colour;
 
 void main() {
   vec3 n = normalize(world_normal);
-  float diffuse = max(dot(n, g.light_dir.xyz), 0.0);
+  float diffuse = max(dot(n, kLightDir), 0.0);
   diffuse *= light_visibility(light_coord);
-  float ambient = g.params.y * (0.75 + 0.25 * n.y);
+  float ambient = kAmbient * (0.75 + 0.25 * n.y);
   vec3 h = normalize(half_vector);
   // (n.h)^24 by squaring: pow is costly on a CPU rasterizer.
   float s1 = max(dot(n, h), 0.0), s2 = s1 * s1, s4 = s2 * s2, s8 = s4 * s4;
   float spec = diffuse > 0.0 ? 0.15 * s8 * s8 * s8 : 0.0;
-  out_colour = vec4(colour * (ambient + (1.0 - g.params.y) * diffuse) + vec3(spec), 1.0);
+  out_colour = vec4(colour * (ambient + (1.0 - kAmbient) * diffuse) + vec3(spec), 1.0);
 }

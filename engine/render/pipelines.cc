@@ -143,8 +143,8 @@ PipelineFormats choose_formats(const GpuContext& gpu) {
 }
 
 Pipelines::Pipelines(const GpuContext& gpu, const PipelineFormats& formats,
-                     const FloorLighting& floor)
-    : gpu_(gpu), formats_(formats), floor_lighting_(floor) {
+                     const Lighting& lighting)
+    : gpu_(gpu), formats_(formats), lighting_(lighting) {
   create_passes();
   create_layout();
   create_pipelines();
@@ -298,6 +298,22 @@ void Pipelines::create_pipelines() {
   const VkShaderModule floor_f = make_module(d, kSpirv_floor_frag);
   const VkShaderModule text_v = make_module(d, kSpirv_overlay_vert);
   const VkShaderModule text_f = make_module(d, kSpirv_overlay_frag);
+  // The fragment shaders' specialisation constants (shaders/globals.glsl): the lighting, then
+  // whether the floor takes the shadow lookup.
+  struct {
+    float ambient, light[3], sky[3];
+    VkBool32 floor_shadowed;
+  } constants{lighting_.ambient,
+              {lighting_.light_dir.x, lighting_.light_dir.y, lighting_.light_dir.z},
+              {lighting_.sky.r, lighting_.sky.g, lighting_.sky.b},
+              VK_TRUE};
+  std::array<VkSpecializationMapEntry, 8> entries{};
+  for (uint32_t i = 0; i < entries.size(); ++i) entries[i] = {i, 4 * i, 4};
+  VkSpecializationInfo spec{};
+  spec.mapEntryCount = uint32_t(entries.size());
+  spec.pMapEntries = entries.data();
+  spec.dataSize = sizeof constants;
+  spec.pData = &constants;
 
   const VkVertexInputBindingDescription vertex_binding{0, sizeof(Vertex),
                                                        VK_VERTEX_INPUT_RATE_VERTEX};
@@ -313,6 +329,7 @@ void Pipelines::create_pipelines() {
   PipelineDesc mesh;
   mesh.stages = {stage(VK_SHADER_STAGE_VERTEX_BIT, mesh_v),
                  stage(VK_SHADER_STAGE_FRAGMENT_BIT, mesh_f)};
+  mesh.stages[1].pSpecializationInfo = &spec;
   mesh.bindings = {vertex_binding, instance_binding};
   mesh.attributes = {pos, normal, rows[0], rows[1], rows[2], colour};
   mesh.cull = VK_CULL_MODE_BACK_BIT;
@@ -341,24 +358,9 @@ void Pipelines::create_pipelines() {
   // Drawn first, without depth test or write: the shapes drawn over it test against the
   // cleared depth, and the floor, most of the image, costs no per-sample depth traffic.
   floor.depth_test = false;
-  // Specialisation constants of floor.frag: shadowed or not, then FloorLighting.
-  struct {
-    VkBool32 shadowed;
-    float ambient, lit, sky[3];
-  } constants{VK_TRUE,
-              floor_lighting_.ambient,
-              floor_lighting_.lit,
-              {floor_lighting_.sky.r, floor_lighting_.sky.g, floor_lighting_.sky.b}};
-  std::array<VkSpecializationMapEntry, 6> entries{};
-  for (uint32_t i = 0; i < entries.size(); ++i) entries[i] = {i, 4 * i, 4};
-  VkSpecializationInfo spec{};
-  spec.mapEntryCount = uint32_t(entries.size());
-  spec.pMapEntries = entries.data();
-  spec.dataSize = sizeof constants;
-  spec.pData = &constants;
   floor.stages[1].pSpecializationInfo = &spec;
   floor_ = make_pipeline(d, layout_, floor);
-  constants.shadowed = VK_FALSE;
+  constants.floor_shadowed = VK_FALSE;
   floor_plain_ = make_pipeline(d, layout_, floor);
 
   PipelineDesc text;

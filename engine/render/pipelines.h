@@ -23,18 +23,19 @@ struct PipelineFormats {
 // from what the device reports; throws when no depth format is usable.
 PipelineFormats choose_formats(const GpuContext& gpu);
 
-// The floor's lighting, fixed for the renderer's life and compiled into the floor's shader as
-// specialisation constants: that shader runs for most pixels of the image, and on lavapipe
-// every operation on uniforms there costs (bench ratio -0.02).
-struct FloorLighting {
-  float ambient = 0.0f;  // the ambient's share of the light in shadow
-  float lit = 1.0f;      // ambient plus the directional light at the floor's slant
-  glm::vec3 sky{0.0f};   // the colour the floor fades into
+// The lighting, fixed for the renderer's life and compiled into the fragment shaders as
+// specialisation constants (shaders/globals.glsl): the floor's runs for most pixels of the
+// image and the meshes' for many small triangles, and on lavapipe every operation on uniforms
+// there costs (bench ratio -0.02 for each shader).
+struct Lighting {
+  float ambient = 0.0f;                   // the light in shadow
+  glm::vec3 light_dir{0.0f, 1.0f, 0.0f};  // unit vector towards the directional light
+  glm::vec3 sky{0.0f};                    // the colour the floor fades into
 };
 
 class Pipelines {
  public:
-  Pipelines(const GpuContext& gpu, const PipelineFormats& formats, const FloorLighting& floor);
+  Pipelines(const GpuContext& gpu, const PipelineFormats& formats, const Lighting& lighting);
   ~Pipelines();
   Pipelines(const Pipelines&) = delete;
   Pipelines& operator=(const Pipelines&) = delete;
@@ -58,7 +59,7 @@ class Pipelines {
 
   const GpuContext& gpu_;
   PipelineFormats formats_;
-  FloorLighting floor_lighting_;
+  Lighting lighting_;
   VkRenderPass main_pass_ = VK_NULL_HANDLE;
   VkRenderPass shadow_pass_ = VK_NULL_HANDLE;
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;

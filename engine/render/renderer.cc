@@ -65,11 +65,11 @@ Renderer::Renderer(GpuContext& gpu, const RenderSettings& settings)
     throw Error("shadow map size must lie in 256..8192, found " +
                 std::to_string(settings.shadow_map_size));
   }
-  FloorLighting floor;
-  floor.ambient = kAmbient;
-  floor.lit = kAmbient + (1.0f - kAmbient) * float(light_direction().y);
-  floor.sky = glm::vec3(kSky);
-  pipelines_ = std::make_unique<Pipelines>(gpu, choose_formats(gpu), floor);
+  Lighting lighting;
+  lighting.ambient = kAmbient;
+  lighting.light_dir = glm::vec3(light_direction());
+  lighting.sky = glm::vec3(kSky);
+  pipelines_ = std::make_unique<Pipelines>(gpu, choose_formats(gpu), lighting);
   upload_static();
   create_size_dependent();
   VkCommandBufferAllocateInfo alloc{};
