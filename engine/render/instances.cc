@@ -60,6 +60,7 @@ void add_text(std::vector<GpuGlyph>& out, const std::string& text, float x, floa
     const float off = pass == 0 ? scale : 0.0f;
     const glm::vec4 c = pass == 0 ? glm::vec4(0.05f, 0.05f, 0.05f, 1.0f) : colour;
     for (size_t k = 0; k < text.size(); ++k) {
+      if (text[k] == ' ') continue;  // no pixels: a quad that would only discard
       const float gx = x + off + float(k) * kGlyphCellWidth * scale;
       out.push_back({glm::vec4(gx, y + off, float(glyph_cell(text[k])), scale), c});
     }
