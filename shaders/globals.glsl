@@ -5,9 +5,7 @@ layout(set = 0, binding = 0) uniform Globals {
   vec4 light_dir;   // xyz: unit vector towards the light
   vec4 camera_pos;  // xyz
   vec4 floor_area;  // centre x, centre z, half size, grid spacing (metres)
-  vec4 sky;         // rgb: background colour
   vec4 viewport;    // width, height, 1/width, 1/height (pixels)
-  vec4 params;      // x: shadows on (1) or off (0), y: ambient, z: 1 / shadow-map size
   vec4 floor_shadow;  // x0, z0, x1, z1: the rectangle of the floor shadows can fall on
 }
 g;

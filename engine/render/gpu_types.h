@@ -11,10 +11,8 @@ struct GpuGlobals {
   glm::mat4 light_view_proj;
   glm::vec4 light_dir;
   glm::vec4 camera_pos;
-  glm::vec4 floor_area;  // centre x, centre z, half size, grid spacing
-  glm::vec4 sky;
+  glm::vec4 floor_area;    // centre x, centre z, half size, grid spacing
   glm::vec4 viewport;      // width, height, 1/width, 1/height
-  glm::vec4 params;        // shadows on, ambient, 1 / shadow-map size
   glm::vec4 floor_shadow;  // x0, z0, x1, z1: the floor rectangle shadows can fall on
 };
 

@@ -381,11 +381,8 @@ void Renderer::prepare(const DrawList& list, const CameraView& view) {
       float(std::round(c.z / kGridSpacing) * kGridSpacing),
       float(std::clamp(3.0 * inst.casters.radius(), kFloorMinHalfSize, kFloorMaxHalfSize)),
       float(kGridSpacing));
-  g.sky = kSky;
   g.viewport = glm::vec4(float(settings_.width), float(settings_.height), 1.0f / settings_.width,
                          1.0f / settings_.height);
-  g.params =
-      glm::vec4(draw_shadows_ ? 1.0f : 0.0f, kAmbient, 1.0f / settings_.shadow_map_size, 0.0f);
   g.floor_shadow = draw_shadows_ ? shadow_footprint(inst.casters) : glm::vec4(0.0f);
   std::memcpy(r.globals.mapped, &g, sizeof g);
   triangles_ += (draw_floor_ ? 18 : 0) + 2 * (long long)glyph_count_;
