@@ -7,8 +7,6 @@
 // the floor's middle cell, where shadows can fall.
 #include "globals.glsl"
 
-layout(constant_id = 0) const bool kShadowed = true;
-
 layout(location = 0) in vec2 grid_pos;  // in grid cells, lines at the integers
 layout(location = 1) in vec3 light_coord;
 layout(location = 2) in vec2 edge_pos;  // -1..1 from the floor's centre to its edges
@@ -18,9 +16,9 @@ void main() {
   vec2 d = abs(fract(grid_pos) - 0.5) / fwidth(grid_pos);
   float line = clamp(min(d.x, d.y) - 0.5, 0.0, 1.0);
   float visible = kShadowed ? light_visibility(light_coord) : 1.0;
-  float lit = g.params.y + (1.0 - g.params.y) * g.light_dir.y * visible;
+  float lit = kAmbient + (1.0 - kAmbient) * kLightDir.y * visible;
   vec2 r = abs(edge_pos);
   float fade = smoothstep(0.6, 1.0, max(r.x, r.y));
   vec3 base = mix(vec3(0.36, 0.37, 0.36), vec3(0.62, 0.63, 0.60), line);
-  out_colour = vec4(mix(base * lit, g.sky.rgb, fade), 1.0);
+  out_colour = vec4(mix(base * lit, kSky, fade), 1.0);
 }

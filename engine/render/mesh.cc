@@ -7,31 +7,6 @@
 
 namespace shaker::render {
 
-Mesh make_sphere(int slices, int stacks) {
-  if (slices < 3 || stacks < 2) throw Error("make_sphere: needs slices >= 3 and stacks >= 2");
-  Mesh m;
-  for (int j = 0; j <= stacks; ++j) {
-    const double phi = kPi * j / stacks;  // from the +Y pole
-    for (int i = 0; i <= slices; ++i) {
-      const double theta = 2.0 * kPi * i / slices;
-      const float x = float(std::sin(phi) * std::sin(theta));
-      const float y = float(std::cos(phi));
-      const float z = float(std::sin(phi) * std::cos(theta));
-      m.vertices.push_back({{x, y, z}, {x, y, z}});
-    }
-  }
-  const int row = slices + 1;
-  for (int j = 0; j < stacks; ++j) {
-    for (int i = 0; i < slices; ++i) {
-      const uint16_t a = uint16_t(j * row + i), b = uint16_t(a + row);
-      // Counter-clockwise seen from outside; the pole rows would give degenerate triangles.
-      if (j != 0) m.indices.insert(m.indices.end(), {a, b, uint16_t(a + 1)});
-      if (j != stacks - 1) m.indices.insert(m.indices.end(), {uint16_t(a + 1), b, uint16_t(b + 1)});
-    }
-  }
-  return m;
-}
-
 Mesh make_cube() {
   Mesh m;
   // For each axis and sign: the face's normal and two in-plane axes with u x v = normal.

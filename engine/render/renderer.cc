@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "render/font.h"
 #include "render/mesh.h"
+#include "render/sphere_mesh.h"
 
 namespace shaker::render {
 
@@ -64,7 +65,11 @@ Renderer::Renderer(GpuContext& gpu, const RenderSettings& settings)
     throw Error("shadow map size must lie in 256..8192, found " +
                 std::to_string(settings.shadow_map_size));
   }
-  pipelines_ = std::make_unique<Pipelines>(gpu, choose_formats(gpu));
+  Lighting lighting;
+  lighting.ambient = kAmbient;
+  lighting.light_dir = glm::vec3(light_direction());
+  lighting.sky = glm::vec3(kSky);
+  pipelines_ = std::make_unique<Pipelines>(gpu, choose_formats(gpu), lighting);
   upload_static();
   create_size_dependent();
   VkCommandBufferAllocateInfo alloc{};
@@ -101,7 +106,9 @@ void Renderer::upload_static() {
   VkDevice d = gpu_.device();
   // Meshes: one vertex and one index buffer holding all three.
   std::vector<Mesh> meshes;
-  for (const SphereLod& l : kSphereLods) meshes.push_back(make_sphere(l.slices, l.stacks));
+  for (const SphereLod& l : kSphereLods) {
+    meshes.push_back(l.frequency == 0 ? make_pentakis_sphere() : make_geodesic_sphere(l.frequency));
+  }
   meshes.push_back(make_cube());
   meshes.push_back(make_cylinder(14));
   std::vector<Vertex> vertices;
@@ -374,11 +381,8 @@ void Renderer::prepare(const DrawList& list, const CameraView& view) {
       float(std::round(c.z / kGridSpacing) * kGridSpacing),
       float(std::clamp(3.0 * inst.casters.radius(), kFloorMinHalfSize, kFloorMaxHalfSize)),
       float(kGridSpacing));
-  g.sky = kSky;
   g.viewport = glm::vec4(float(settings_.width), float(settings_.height), 1.0f / settings_.width,
                          1.0f / settings_.height);
-  g.params =
-      glm::vec4(draw_shadows_ ? 1.0f : 0.0f, kAmbient, 1.0f / settings_.shadow_map_size, 0.0f);
   g.floor_shadow = draw_shadows_ ? shadow_footprint(inst.casters) : glm::vec4(0.0f);
   std::memcpy(r.globals.mapped, &g, sizeof g);
   triangles_ += (draw_floor_ ? 18 : 0) + 2 * (long long)glyph_count_;
