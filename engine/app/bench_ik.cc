@@ -11,6 +11,7 @@
 
 #include "app/bench_timing.h"
 #include "core/error.h"
+#include "core/statistics.h"
 #include "ik/solver.h"
 #include "ik/standard_problems.h"
 #include "skeleton/humanoid.h"
@@ -55,9 +56,9 @@ int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream&
   KindStats all;
   std::vector<std::string> unsolved;
   for (const ik::StandardProblem& p : problems) {
-    // Best of kRepeats identical (deterministic) solves: the solve's own cost, with less of
-    // what other processes on a shared machine add to it.
-    // The problem's constraints are built once, outside the timing: the solve is measured.
+    // The best of kRepeats trials of identical (deterministic) solves: the solve's own cost, with
+    // less of what other processes on a shared machine add to it. The constraints are built
+    // once, outside the timing.
     const auto constraints = ik::standard_constraints(h, p);
     double us = HUGE_VAL;
     ik::IkResult r;

@@ -2,7 +2,6 @@
 
 #include <time.h>
 
-#include <algorithm>
 #include <sstream>
 
 namespace shaker::app {
@@ -26,13 +25,6 @@ std::string fixed(double v, int digits) {
   s.precision(digits);
   s << v;
   return s.str();
-}
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const size_t i = std::min(v.size() - 1, size_t(p * double(v.size() - 1) + 0.5));
-  return v[i];
 }
 
 }  // namespace shaker::app

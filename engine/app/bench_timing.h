@@ -4,7 +4,6 @@
 #pragma once
 
 #include <string>
-#include <vector>
 
 namespace shaker::app {
 
@@ -14,8 +13,5 @@ double wall_seconds();         // a monotonic clock
 
 // v with `digits` digits after the point ("12.50").
 std::string fixed(double v, int digits);
-
-// The p-quantile of v (p in [0, 1]) by nearest rank; 0 for an empty v.
-double percentile(std::vector<double> v, double p);
 
 }  // namespace shaker::app

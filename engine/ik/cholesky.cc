@@ -5,10 +5,6 @@
 
 namespace shaker::ik {
 
-namespace {
-constexpr int kMaxCholesky = 64;
-}  // namespace
-
 bool cholesky(Eigen::Ref<Eigen::MatrixXd> g, int k, double& min_pivot, double& max_pivot) {
   min_pivot = HUGE_VAL;
   max_pivot = 0.0;
@@ -31,22 +27,19 @@ bool cholesky(Eigen::Ref<Eigen::MatrixXd> g, int k, double& min_pivot, double& m
 
 void cholesky_solve(const Eigen::Ref<const Eigen::MatrixXd>& l, int k,
                     Eigen::Ref<Eigen::VectorXd> b) {
-  // The reciprocal pivots first: the substitutions are serial chains, and a division in the
-  // chain costs several multiplications' latency.
-  double inv[kMaxCholesky];
-  const bool small = k <= kMaxCholesky;
-  if (small)
-    for (int i = 0; i < k; ++i) inv[i] = 1.0 / l(i, i);
-  auto pivot = [&](int i, double s) { return small ? s * inv[i] : s / l(i, i); };
+  // The substitutions are serial chains: each pivot's reciprocal depends on L alone, so it is
+  // computed beside the chain, which then pays a multiplication instead of a division.
   for (int i = 0; i < k; ++i) {
+    const double inv = 1.0 / l(i, i);
     double s = b(i);
     for (int p = 0; p < i; ++p) s -= l(i, p) * b(p);
-    b(i) = pivot(i, s);
+    b(i) = s * inv;
   }
   for (int i = k - 1; i >= 0; --i) {
+    const double inv = 1.0 / l(i, i);
     double s = b(i);
     for (int p = i + 1; p < k; ++p) s -= l(p, i) * b(p);
-    b(i) = pivot(i, s);
+    b(i) = s * inv;
   }
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/statistics.h"
 #include "io/footsteps.h"
 #include "io/retarget.h"
 

@@ -177,11 +177,4 @@ void sampled_pose(const SampledFrames& frames, int frame, int n, Pose& out) {
   for (int b = 0; b < n; ++b) out.rotations[b] = quat_exp(r[b]);
 }
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) throw Error("percentile of no values");
-  std::sort(v.begin(), v.end());
-  const size_t i = std::min(v.size() - 1, size_t(p * double(v.size() - 1) + 0.5));
-  return v[i];
-}
-
 }  // namespace shaker

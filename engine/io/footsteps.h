@@ -77,7 +77,4 @@ double foot_lowest_point(const CharacterModel& model, std::span<const Transform>
 // unlike building a SampledPrimitive).
 void sampled_pose(const SampledFrames& frames, int frame, int n, Pose& out);
 
-// A low percentile (0..1) of the values, by sorting a copy (deterministic).
-double percentile(std::vector<double> values, double p);
-
 }  // namespace shaker

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "io/bvh_writer.h"
+#include "io/footsteps.h"
 #include "io/import_bvh.h"
 #include "io/pin_plants.h"
 #include "io/style_export.h"
@@ -38,9 +39,7 @@ std::vector<std::string> cmu_files() {
 
 Pose frame_pose(const SampledFrames& f, int frame) {
   Pose p;
-  const int n = humanoid().bodypart_count();
-  p.root = f.root[frame];
-  for (int b = 0; b < n; ++b) p.rotations[b] = quat_exp(f.rotations[size_t(frame) * n + b]);
+  sampled_pose(f, frame, humanoid().bodypart_count(), p);
   return p;
 }
 

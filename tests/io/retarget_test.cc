@@ -29,9 +29,7 @@ std::string error_of(auto&& f) {
 
 Pose frame_pose(const SampledFrames& f, int frame) {
   Pose p;
-  const int n = humanoid().bodypart_count();
-  p.root = f.root[frame];
-  for (int b = 0; b < n; ++b) p.rotations[b] = quat_exp(f.rotations[size_t(frame) * n + b]);
+  sampled_pose(f, frame, humanoid().bodypart_count(), p);
   return p;
 }
 
