@@ -1,0 +1,45 @@
+#include "motion/gesture.h"
+
+#include "clip/mirror.h"
+#include "clip/pivot.h"
+#include "core/error.h"
+#include "motion/base_motion_blend.h"
+
+namespace shaker::motion {
+
+std::vector<KeyTime> shifted_key_times(const BaseMotion& b, double start_time) {
+  std::vector<KeyTime> out = b.key_times;
+  const double shift = start_time - b.key_times.front().seconds;
+  for (KeyTime& k : out) k.seconds += shift;
+  return out;
+}
+
+ClipPtr place_in_frame(const ClipPtr& clip, const ActorFrame& frame) {
+  if (frame.origin == Vec3(0.0) && frame.facing == 0.0) return clip;
+  return make_pivot(clip, Vec3(0.0), frame.rotation(), frame.origin);
+}
+
+Handedness performed_hand(const BaseMotion& b) {
+  return b.handedness == Handedness::kNone ? Handedness::kRight : b.handedness;
+}
+
+GestureMotion gesture_motion(const PreparedStyle& style, const ActionStart& start, Handedness hand,
+                             std::span<const KeyTime> key_times) {
+  if (style.base_motions().empty()) throw Error(style.path() + ": no base motion");
+  const PreparedBaseMotion& base = style.base_motions().front();
+  const BaseMotion& b = *base.source;
+  if (key_times.size() != b.key_times.size()) {
+    throw Error("gesture: " + std::to_string(key_times.size()) +
+                " key-times for a base motion with " + std::to_string(b.key_times.size()));
+  }
+  GestureMotion g;
+  g.mirrored = hand != Handedness::kNone && hand != performed_hand(b);
+  ClipPtr clip = g.mirrored ? make_mirror(base.clip) : base.clip;
+  g.key_times.assign(key_times.begin(), key_times.end());
+  g.motion = place_in_frame(retime(clip, b.key_times, g.key_times), start.frame);
+  g.phases = foot_phases(b);
+  if (g.mirrored) g.phases = mirror_phases(style.model(), g.phases);
+  return g;
+}
+
+}  // namespace shaker::motion

@@ -1,0 +1,37 @@
+// The gesture specialisation of motion models with one base motion (thesis appendix B:
+// check-watch, shrug, head-shake...): no blending; the base motion is mirrored when the action's
+// hand is not the one it was performed with, retimed so that its key-times fall where the
+// model's timing parameters put them, and placed in the actor's frame. Its footsteps and the
+// style's invariants come along, mirrored with it.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "motion/action.h"
+#include "motion/footsteps.h"
+
+namespace shaker::motion {
+
+struct GestureMotion {
+  ClipPtr motion;                  // world
+  std::vector<KeyTime> key_times;  // seconds of animation time
+  std::vector<FootPhase> phases;   // canonical time
+  bool mirrored = false;
+};
+
+// The base motion's key-times, shifted so that the first plays at `start_time`.
+std::vector<KeyTime> shifted_key_times(const BaseMotion& base_motion, double start_time);
+
+// A clip in the actor's frame at the origin, placed in the world frame `frame`.
+ClipPtr place_in_frame(const ClipPtr& clip, const ActorFrame& frame);
+
+// `key_times` as from shifted_key_times, possibly stretched by the model. Throws shaker::Error
+// when the style has no base motion or the key-times do not fit it.
+GestureMotion gesture_motion(const PreparedStyle& style, const ActionStart& start, Handedness hand,
+                             std::span<const KeyTime> key_times);
+
+// The handedness a base motion is performed with, `kRight` when the style says none.
+Handedness performed_hand(const BaseMotion& base_motion);
+
+}  // namespace shaker::motion

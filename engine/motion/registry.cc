@@ -1,0 +1,16 @@
+// The table of motion models: one row per model, each defined in its own file under
+// motion/models/ (the way app/commands.cc lists commands).
+#include "motion/models/models.h"
+#include "motion/motion_model.h"
+
+namespace shaker::motion {
+
+std::span<const MotionModelEntry> motion_models() {
+  static const std::vector<MotionModelEntry> table = {
+      reach_model(),
+      check_watch_model(),
+  };
+  return table;
+}
+
+}  // namespace shaker::motion

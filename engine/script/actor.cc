@@ -1,0 +1,71 @@
+#include "script/actor.h"
+
+#include "core/error.h"
+#include "style/canonical_time.h"
+
+namespace shaker::script {
+
+Pose start_pose(const ActorModel& actor) {
+  Pose p = actor.character->rest_pose();
+  const Quat r = actor.start.rotation();
+  p.root = actor.start.origin + r * p.root;
+  p.rotations[0] = r * p.rotations[0];
+  return p;
+}
+
+motion::ActionStart action_start(const ActorModel& actor, const ActorState& state) {
+  motion::ActionStart s;
+  if (state.actions.empty()) {
+    s.frame = actor.start;
+    s.pose = start_pose(actor);
+    s.time = 0.0;
+    return s;
+  }
+  s.time = state.rough_cut->interval().end;
+  state.rough_cut->pose(s.time, s.pose);
+  s.frame = motion::frame_of_pose(s.pose, actor.start.origin.y);
+  return s;
+}
+
+void perform(const ActorModel& actor, ActorState& state, const Action& action,
+             motion::StyleLibrary& styles, const motion::WorldView& world) {
+  if (!actor.character) throw Error("actor '" + actor.name + "' has no character model");
+  const motion::MotionModelEntry& entry = motion::motion_model_entry(action.motion_model);
+  PerformedAction done;
+  done.action = action;
+  done.entry = &entry;
+  done.style = styles.load(entry, action.style);
+  done.start = action_start(actor, state);
+  motion::ActionInputs in{actor.character, done.style.get(), action.settings, done.start, &world};
+  done.output = entry.factory()->execute(in);
+  done.interval = {done.output.key_times.front().seconds, done.output.key_times.back().seconds};
+  if (!state.actions.empty()) {
+    // Sequencing without transitions comes with the segues issue (clip-composite segments).
+    throw Error("actor '" + actor.name + "': only one action per actor until segues land");
+  }
+  state.rough_cut = done.output.motion;
+  state.actions.push_back(std::move(done));
+}
+
+FinalCut solve_final_cut(const ActorModel& actor, const ActorState& state,
+                         const FinalCutOptions& options) {
+  if (!state.rough_cut) throw Error("actor '" + actor.name + "' has performed no action");
+  FinalCut out;
+  std::vector<ik::BracketKey> brackets;
+  for (const PerformedAction& a : state.actions) {
+    const std::vector<ik::TimedConstraint> c =
+        motion::to_timed_constraints(*actor.character, a.output.invariants, a.output.key_times);
+    out.constraints.insert(out.constraints.end(), c.begin(), c.end());
+    for (const motion::BracketTime& b : a.output.brackets) {
+      brackets.push_back({canonical_to_seconds(a.output.key_times, b.canonical), b.groups});
+    }
+  }
+  ik::ConstraintEngineOptions engine;
+  engine.fps = options.fps;
+  engine.threads = options.threads;
+  out.engine = ik::run_constraint_engine(state.rough_cut, out.constraints, brackets, engine);
+  out.clip = out.engine.final_cut;
+  return out;
+}
+
+}  // namespace shaker::script

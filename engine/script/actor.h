@@ -1,0 +1,75 @@
+// The actor (thesis 7.1): its static model — a name, a character model, where it starts — kept
+// apart from what running its script computes — the actions performed so far, the rough-cut
+// into which their motions are assembled, and the final-cut the constraint engine makes of it
+// (MuJoCo's mjModel / mjData split). Short named stages go from one to the other:
+// action_start (where the next action begins), perform (a motion model executes and its motion
+// joins the rough-cut), solve_final_cut (invariants enforced over the whole animation).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "clip/sampled_primitive.h"
+#include "ik/constraint_engine.h"
+#include "motion/motion_model.h"
+#include "motion/style_library.h"
+
+namespace shaker::script {
+
+// One action of a script: a motion model, a style and the parameters set explicitly.
+struct Action {
+  std::string motion_model;
+  std::string style = "default";
+  std::vector<motion::ParameterSetting> settings;
+};
+
+struct ActorModel {
+  std::string name = "actor";
+  const CharacterModel* character = nullptr;
+  motion::ActorFrame start;  // standing at rest here
+};
+
+struct PerformedAction {
+  Action action;
+  const motion::MotionModelEntry* entry = nullptr;
+  motion::PreparedStylePtr style;
+  motion::ActionStart start;
+  motion::MotionModelOutput output;
+  TimeInterval interval;  // animation time the action's motion occupies in the rough-cut
+};
+
+struct ActorState {
+  std::vector<PerformedAction> actions;
+  ClipPtr rough_cut;  // every action's motion, in sequence
+};
+
+// The actor's rest pose at its start frame.
+Pose start_pose(const ActorModel& actor);
+
+// Where the next action begins: at rest at the start frame, or where the last action ends.
+motion::ActionStart action_start(const ActorModel& actor, const ActorState& state);
+
+// Executes the action's motion model from action_start and appends its motion to the rough-cut.
+// Throws shaker::Error (motion model or style unknown, every validation finding) and leaves
+// `state` unchanged then.
+void perform(const ActorModel& actor, ActorState& state, const Action& action,
+             motion::StyleLibrary& styles, const motion::WorldView& world);
+
+struct FinalCutOptions {
+  double fps = 30.0;
+  int threads = 1;
+};
+
+struct FinalCut {
+  std::shared_ptr<const SampledPrimitive> clip;
+  ik::ConstraintEngineResult engine;
+  std::vector<ik::TimedConstraint> constraints;  // what was enforced, in seconds
+};
+
+// Every action's invariants through the bridge (motion/invariant.h) and its bracketing keys,
+// then the constraint engine over the rough-cut (thesis 7.3.2).
+FinalCut solve_final_cut(const ActorModel& actor, const ActorState& state,
+                         const FinalCutOptions& options = {});
+
+}  // namespace shaker::script

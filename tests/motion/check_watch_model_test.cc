@@ -1,0 +1,154 @@
+// check-watch through the whole pipeline: validation findings first, one invalid input at a
+// time, then the action end to end (parameters -> clip -> rough-cut -> invariants -> final-cut)
+// measured in metres and degrees.
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "motion/models/models.h"
+#include "script/actor.h"
+#include "skeleton/forward_kinematics.h"
+#include "skeleton/humanoid.h"
+#include "style/canonical_time.h"
+
+namespace shaker::motion {
+namespace {
+
+struct Fixture {
+  StyleLibrary styles{std::string(SHAKER_SOURCE_DIR) + "/styles", humanoid()};
+  EmptyWorld world;
+  const MotionModelEntry& entry = motion_model_entry("check-watch");
+  std::unique_ptr<MotionModel> model = entry.factory();
+  PreparedStylePtr style = styles.load(entry, "default");
+
+  ActionInputs inputs(std::vector<ParameterSetting> settings = {}) {
+    script::ActorModel a{"a", &humanoid(), {}};
+    return {&humanoid(), style.get(), std::move(settings), script::action_start(a, {}), &world};
+  }
+};
+
+ParameterSetting set(const std::string& name, const std::string& text) {
+  const ParameterDecl* d = find_decl(motion_model_entry("check-watch").parameters, name);
+  if (!d) return {name, {}};
+  return {name, parse_value(*d, text, humanoid())};
+}
+
+std::string errors(const std::vector<Finding>& f) {
+  std::string s;
+  for (const Finding& x : f) s += (x.error ? "error: " : "note: ") + x.message + "\n";
+  return s;
+}
+
+TEST(CheckWatchModel, FindingsOneInvalidInputAtATime) {
+  Fixture f;
+  EXPECT_EQ(errors(f.model->validate(f.inputs())), "");
+  EXPECT_EQ(errors(f.model->validate(f.inputs({set("hold-duraton", "1")}))),
+            "error: motion model 'check-watch' has no parameter 'hold-duraton', did you mean "
+            "'hold-duration'?\n");
+  EXPECT_EQ(errors(f.model->validate(f.inputs({set("hold-duration", "12")}))),
+            "note: parameter 'hold-duration' = 12 is outside its legal range 0..10 s; clamped "
+            "to 10\n");
+  EXPECT_EQ(errors(f.model->validate(f.inputs({set("hand", "left"), set("hand", "right")}))),
+            "error: parameter 'hand' is set twice\n");
+  ActionInputs no_style = f.inputs();
+  no_style.style = nullptr;
+  EXPECT_EQ(errors(f.model->validate(no_style)), "error: no style\n");
+  ActionInputs no_world = f.inputs();
+  no_world.world = nullptr;
+  EXPECT_EQ(errors(f.model->validate(no_world)), "error: no world view\n");
+  ActionInputs bad_start = f.inputs();
+  bad_start.start.pose.root.x = std::nan("");
+  EXPECT_EQ(errors(f.model->validate(bad_start)),
+            "error: the actor's starting state is not finite\n");
+  EXPECT_THROW(f.model->execute(no_style), Error);
+}
+
+// The angle between the eyes' gaze (+Z of the Head) and the direction to the watch face.
+double gaze_error_deg(const CharacterModel& m, const Pose& p, const BodyPoint& watch) {
+  std::vector<Transform> w(size_t(m.bodypart_count()));
+  world_transforms(m, p, w);
+  const Handle& eyes = m.handle("Head.eyes");
+  const Vec3 from = w[eyes.bodypart].apply(eyes.point);
+  const Vec3 to = w[watch.bodypart].apply(watch.point);
+  const Vec3 axis = w[eyes.bodypart].rotation * Vec3(0, 0, 1);
+  return std::acos(std::clamp(glm::dot(axis, glm::normalize(to - from)), -1.0, 1.0)) * kRadToDeg;
+}
+
+struct Performed {
+  script::ActorState state;
+  script::FinalCut cut;
+};
+
+Performed perform(std::vector<ParameterSetting> settings) {
+  Fixture f;
+  script::ActorModel actor{"a", &humanoid(), {}};
+  Performed p;
+  script::perform(actor, p.state, {"check-watch", "default", std::move(settings)}, f.styles,
+                  f.world);
+  p.cut = script::solve_final_cut(actor, p.state);
+  return p;
+}
+
+TEST(CheckWatchModel, BothHandsLookAtTheWatchWithFeetPlanted) {
+  const CharacterModel& m = humanoid();
+  for (const char* hand : {"left", "right"}) {
+    SCOPED_TRACE(hand);
+    const Performed p = perform({set("hand", hand)});
+    const MotionModelOutput& out = p.state.actions[0].output;
+    EXPECT_TRUE(p.cut.engine.unsolved_frames.empty());
+    ASSERT_EQ(out.goals.size(), 1u);
+    const BodyPoint watch = *out.goals[0].target_point;
+    EXPECT_EQ(m.bodypart(watch.bodypart).name,
+              std::string(hand) == "left" ? "L_Forearm" : "R_Forearm");
+    // Every frame of the hold (look .. lower) keeps the eyes on the watch.
+    const double look = out.key_times[2].seconds, lower = out.key_times[3].seconds;
+    for (double t = look; t <= lower; t += 1.0 / 30.0) {
+      Pose pose;
+      p.cut.clip->pose(t, pose);
+      EXPECT_LT(gaze_error_deg(m, pose, watch), 0.5) << t;
+    }
+    // Balls stay within half a millimetre of where they started; heels do not slide, and may
+    // only rise a little (the flat foot's heel is kept above the floor, not nailed).
+    Pose first;
+    p.cut.clip->pose(0.0, first);
+    for (const char* h : {"L_Foot.ball", "R_Foot.ball", "L_Foot.heel", "R_Foot.heel"}) {
+      const Vec3 start = handle_position(m, first, m.handle(h));
+      for (int i = 0; i < p.cut.clip->frames().frame_count; ++i) {
+        Pose pose;
+        p.cut.clip->pose(p.cut.clip->frame_time(i), pose);
+        const Vec3 d = handle_position(m, pose, m.handle(h)) - start;
+        const bool heel = std::string(h).ends_with("heel");
+        EXPECT_LT(glm::length(heel ? Vec3(d.x, 0, d.z) : d), 5e-4) << h << " " << i;
+        if (heel) EXPECT_GE(d.y, -1e-6) << h << " " << i;
+        if (heel) EXPECT_LT(d.y, 2e-3) << h << " " << i;
+      }
+    }
+  }
+}
+
+TEST(CheckWatchModel, HoldDurationStretchesTheHold) {
+  for (double hold : {0.3, 1.2, 2.5}) {
+    const Performed p = perform({set("hold-duration", std::to_string(hold))});
+    const std::vector<KeyTime>& k = p.state.actions[0].output.key_times;
+    EXPECT_NEAR(k[3].seconds - k[2].seconds, hold, 1e-12);
+    EXPECT_NEAR(p.state.rough_cut->interval().end, k.back().seconds, 1e-9);
+  }
+}
+
+TEST(CheckWatchModel, DefaultsComeFromTheStyle) {
+  Fixture f;
+  const std::vector<BoundParameter> b = f.model->bind(f.inputs());
+  EXPECT_EQ(bound(b, "hold-duration").value.number, 1.2);  // the style's `defaults`
+  EXPECT_EQ(bound(b, "hold-duration").source, ValueSource::kStyle);
+  EXPECT_EQ(bound(b, "hand").value.word, "left");  // the base motion's handedness
+  EXPECT_EQ(bound(b, "hand").source, ValueSource::kModel);
+  EXPECT_TRUE(bound(b, "look").value.flag);
+}
+
+TEST(CheckWatchModel, DeterministicFinalCut) {
+  const Performed a = perform({set("hand", "right")}), b = perform({set("hand", "right")});
+  EXPECT_EQ(a.cut.clip->frames().rotations, b.cut.clip->frames().rotations);
+  EXPECT_EQ(a.cut.clip->frames().root, b.cut.clip->frames().root);
+}
+
+}  // namespace
+}  // namespace shaker::motion
