@@ -116,14 +116,12 @@ std::vector<ActionInvariant> footstep_invariants(const CharacterModel& m, const 
                                                  std::span<const FootPhase> phases,
                                                  std::span<const PlantOverride> first) {
   std::vector<ActionInvariant> out;
-  std::vector<int> seen;
   for (const FootPhase& ph : phases) {
     if (ph.state == FootState::kFree) continue;
-    const bool is_first = std::find(seen.begin(), seen.end(), ph.foot) == seen.end();
-    seen.push_back(ph.foot);
+    // An override places the plant the motion opens with (canonical time 0).
     const PlantOverride* o = nullptr;
     for (const PlantOverride& c : first) {
-      if (is_first && c.foot == ph.foot) o = &c;
+      if (ph.from <= 0.0 && c.foot == ph.foot) o = &c;
     }
     Pose p;
     motion.pose(canonical_to_seconds(key_times, ph.from), p);

@@ -39,8 +39,8 @@ std::vector<FootPhase> mirror_phases(const CharacterModel& model,
 // The invariants of the planted phases, their values read from `motion` (world) at the start
 // of each phase: heel-lock nails the heel; flat nails the ball, the toes' heading (the toes
 // flat on the floor) and keeps the heel above the floor. Positions are put on the floor at the
-// handle's height in the rest pose, so a plant neither sinks nor floats. `positions` may give a
-// foot's ball position for its first phase (the stance analyser's real stance); -1 foot ignored.
+// handle's height in the rest pose, so a plant neither sinks nor floats. `first` may place a
+// foot's plant at canonical time 0 elsewhere (the stance analyser's real stance).
 struct PlantOverride {
   int foot = -1;
   Vec3 ball{0.0};

@@ -37,8 +37,13 @@ GestureMotion gesture_motion(const PreparedStyle& style, const ActionStart& star
   ClipPtr clip = g.mirrored ? make_mirror(base.clip) : base.clip;
   g.key_times.assign(key_times.begin(), key_times.end());
   g.motion = place_in_frame(retime(clip, b.key_times, g.key_times), start.frame);
-  g.phases = foot_phases(b);
-  if (g.mirrored) g.phases = mirror_phases(style.model(), g.phases);
+  std::vector<FootPhase> phases = foot_phases(b);
+  if (g.mirrored) phases = mirror_phases(style.model(), phases);
+  StanceFit fit = fit_stance(g.motion, g.key_times, phases, start.pose);
+  g.motion = fit.motion;
+  g.phases = std::move(fit.phases);
+  g.overrides = std::move(fit.overrides);
+  g.notes = std::move(fit.notes);
   return g;
 }
 

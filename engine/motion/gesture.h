@@ -1,8 +1,9 @@
 // The gesture specialisation of motion models with one base motion (thesis appendix B:
 // check-watch, shrug, head-shake...): no blending; the base motion is mirrored when the action's
 // hand is not the one it was performed with, retimed so that its key-times fall where the
-// model's timing parameters put them, and placed in the actor's frame. Its footsteps and the
-// style's invariants come along, mirrored with it.
+// model's timing parameters put them, placed in the actor's frame, and its footsteps fitted to
+// the stance the actor is really in (motion/stance.h). The style's invariants come along,
+// mirrored with it.
 #pragma once
 
 #include <span>
@@ -10,13 +11,16 @@
 
 #include "motion/action.h"
 #include "motion/footsteps.h"
+#include "motion/stance.h"
 
 namespace shaker::motion {
 
 struct GestureMotion {
   ClipPtr motion;                  // world
   std::vector<KeyTime> key_times;  // seconds of animation time
-  std::vector<FootPhase> phases;   // canonical time
+  std::vector<FootPhase> phases;   // canonical time, fitted to the actor's real stance
+  std::vector<PlantOverride> overrides;
+  std::vector<std::string> notes;  // what the stance analyser changed
   bool mirrored = false;
 };
 

@@ -6,6 +6,7 @@
 namespace shaker::script {
 
 Pose start_pose(const ActorModel& actor) {
+  if (actor.pose) return *actor.pose;
   Pose p = actor.character->rest_pose();
   const Quat r = actor.start.rotation();
   p.root = actor.start.origin + r * p.root;

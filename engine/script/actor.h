@@ -7,6 +7,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,8 @@ struct Action {
 struct ActorModel {
   std::string name = "actor";
   const CharacterModel* character = nullptr;
-  motion::ActorFrame start;  // standing at rest here
+  motion::ActorFrame start;  // standing here
+  std::optional<Pose> pose;  // its world pose at time 0; the rest pose at `start` when empty
 };
 
 struct PerformedAction {
@@ -44,7 +46,7 @@ struct ActorState {
   ClipPtr rough_cut;  // every action's motion, in sequence
 };
 
-// The actor's rest pose at its start frame.
+// The actor's pose at time 0: `pose`, else the rest pose at its start frame.
 Pose start_pose(const ActorModel& actor);
 
 // Where the next action begins: at rest at the start frame, or where the last action ends.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "ik/position_constraints.h"
 #include "motion/models/models.h"
 #include "script/actor.h"
 #include "skeleton/forward_kinematics.h"
@@ -148,6 +149,55 @@ TEST(CheckWatchModel, DeterministicFinalCut) {
   const Performed a = perform({set("hand", "right")}), b = perform({set("hand", "right")});
   EXPECT_EQ(a.cut.clip->frames().rotations, b.cut.clip->frames().rotations);
   EXPECT_EQ(a.cut.clip->frames().root, b.cut.clip->frames().root);
+}
+
+}  // namespace
+}  // namespace shaker::motion
+
+namespace shaker::motion {
+namespace {
+
+// The rest pose with the left foot `forward` metres ahead, both feet flat (IK, root free).
+Pose staggered(double forward) {
+  const CharacterModel& m = humanoid();
+  Pose rest = m.rest_pose();
+  std::vector<ik::ConstraintPtr> c;
+  for (const char* h : {"L_Foot.ball", "L_Foot.heel", "R_Foot.ball", "R_Foot.heel"}) {
+    Vec3 at = handle_position(m, rest, m.handle(h));
+    if (h[0] == 'L') at.z += forward;
+    c.push_back(std::make_shared<ik::NailConstraint>(ik::actor_point(m, h), at, 0));
+  }
+  ik::IkActor a{&m, rest, &rest, {}};
+  ik::Solver solver;
+  EXPECT_TRUE(solver.solve(std::span(&a, 1), c).solved);
+  return a.pose;
+}
+
+TEST(CheckWatchModel, StanceAnalyserInsertsAStepFromAStaggeredStance) {
+  const CharacterModel& m = humanoid();
+  Fixture f;
+  script::ActorModel actor{"a", &m, {}, staggered(0.15)};
+  script::ActorState state;
+  script::perform(actor, state, {"check-watch", "default", {}}, f.styles, f.world);
+  const script::FinalCut cut = script::solve_final_cut(actor, state);
+  const MotionModelOutput& out = state.actions[0].output;
+  ASSERT_EQ(out.reports.size(), 1u);
+  EXPECT_EQ(out.reports[0], "L_Foot: step inserted from where the foot stands");
+  EXPECT_TRUE(cut.engine.unsolved_frames.empty());
+  // The left ball starts where the actor stood, lifts, and lands where the style plants it.
+  const Handle& ball = m.handle("L_Foot.ball");
+  Pose first, mid, last;
+  cut.clip->pose(0.0, first);
+  cut.clip->pose(0.2, mid);
+  cut.clip->pose(cut.clip->interval().end, last);
+  const Vec3 rest_ball = handle_position(m, m.rest_pose(), ball);
+  EXPECT_NEAR(handle_position(m, first, ball).z, rest_ball.z + 0.15, 1e-3);
+  EXPECT_GT(handle_position(m, mid, ball).y, rest_ball.y + 0.03);
+  EXPECT_NEAR(glm::length(handle_position(m, last, ball) - rest_ball), 0.0, 1e-3);
+  // The right foot, already where the style puts it, never moves.
+  const Handle& right = m.handle("R_Foot.ball");
+  EXPECT_NEAR(glm::length(handle_position(m, last, right) - handle_position(m, first, right)), 0.0,
+              5e-4);
 }
 
 }  // namespace

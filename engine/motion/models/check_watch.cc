@@ -52,7 +52,8 @@ class CheckWatch final : public MotionModel {
     MotionModelOutput out;
     out.motion = g.motion;
     out.key_times = g.key_times;
-    out.invariants = footstep_invariants(m, *g.motion, g.key_times, g.phases);
+    out.invariants = footstep_invariants(m, *g.motion, g.key_times, g.phases, g.overrides);
+    out.reports = g.notes;
     if (bound(params, "look").value.flag) {
       for (ActionInvariant& inv :
            style_invariants(m, in.style->style(), *g.motion, g.key_times, g.mirrored)) {

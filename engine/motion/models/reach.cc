@@ -13,6 +13,7 @@
 #include "motion/gesture.h"
 #include "motion/goal_warp.h"
 #include "motion/models/models.h"
+#include "motion/stance.h"
 #include "motion/style_invariants.h"
 
 namespace shaker::motion {
@@ -182,7 +183,12 @@ MotionModelOutput Reach::run(const ActionInputs& in, std::vector<BoundParameter>
                          (times[kRelease].seconds - times[kTouch].seconds);
   for (size_t k = kRelease; k < times.size(); ++k) times[k].seconds += stretch;
   const BlendedMotion blended = blend_base_motions(inputs, times);
-  const ClipPtr placed = place_in_frame(blended.clip, in.start.frame);
+  std::vector<FootPhase> phases = foot_phases(*dominant.source);
+  if (dominant.mirrored) phases = mirror_phases(m, phases);
+  StanceFit stance =
+      fit_stance(place_in_frame(blended.clip, in.start.frame), times, phases, in.start.pose);
+  const ClipPtr placed = stance.motion;
+  out.reports.insert(out.reports.end(), stance.notes.begin(), stance.notes.end());
 
   const std::string palm = hand == Handedness::kLeft ? "L_Hand.palm" : "R_Hand.palm";
   const ik::ActorPoint palm_point = ik::actor_point(m, palm);
@@ -200,9 +206,7 @@ MotionModelOutput Reach::run(const ActionInputs& in, std::vector<BoundParameter>
 
   out.motion = warped.clip;
   out.key_times = times;
-  std::vector<FootPhase> phases = foot_phases(*dominant.source);
-  if (dominant.mirrored) phases = mirror_phases(m, phases);
-  out.invariants = footstep_invariants(m, *out.motion, times, phases);
+  out.invariants = footstep_invariants(m, *out.motion, times, stance.phases, stance.overrides);
   ActionInvariant contact;
   contact.name = palm + " on target";
   contact.kind = InvariantKind::kNail;
