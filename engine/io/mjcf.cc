@@ -61,6 +61,10 @@ void body(std::string& s, const CharacterModel& m, int b, int depth) {
       break;
   }
   s += in + "  <geom name=\"" + p.name + "\" " + geom + " pos=\"" + vec(p.shape.centre) + "\"/>\n";
+  for (const Handle& h : m.handles()) {
+    if (h.bodypart == b)
+      s += in + "  <site name=\"" + h.name + "\" pos=\"" + vec(h.point) + "\"/>\n";
+  }
   for (int c = b + 1; c < m.bodypart_count(); ++c) {
     if (m.bodypart(c).parent == b) body(s, m, c, depth + 1);
   }

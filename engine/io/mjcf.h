@@ -3,7 +3,7 @@
 // a cone at the largest swing bound, since MuJoCo cannot express swing-twist ellipses), hinges
 // as one hinge and pivots and elbows as two hinges in the order of their axes (MuJoCo applies a
 // body's joints in order, R = R(a) * R(b), as ours), masses and inertias from humanoid.md's mass
-// model. Y is up, so gravity is -Y.
+// model, and a site at each of the model's handles ("L_Foot.heel"). Y is up, so gravity is -Y.
 #pragma once
 
 #include <string>
