@@ -1,8 +1,9 @@
 # The io module: BVH import (parser, joint maps, retargeting, resampling, footsteps), BVH and
-# MJCF export.
+# MJCF export, and motion as MuJoCo joint trajectories (qpos/qvel as CSV or NPY, contact labels).
 shaker_module(io
   SOURCES bvh.cc joint_map.cc retarget.cc floor_level.cc leg_fit.cc resample.cc footsteps.cc import_bvh.cc bvh_writer.cc
-          mjcf.cc
+          mjcf.cc mjcf_layout.cc joint_trajectory.cc contact_labels.cc number_text.cc npy.cc
+          output_files.cc motion_export.cc
   DEPS shaker_clip shaker_skeleton shaker_core)
 # What makes an import engine material, kept apart so that the BVH fuzzer's build needs neither
 # the ik module (Eigen) nor the style module: --clean's plant pinning through the constraint

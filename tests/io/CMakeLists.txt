@@ -4,6 +4,8 @@ shaker_test(io_retarget_test SOURCES retarget_test.cc DEPS shaker_io_adopt)
 shaker_test(io_pin_plants_test SOURCES pin_plants_test.cc DEPS shaker_io_adopt)
 shaker_test(io_cmu_files_test SOURCES cmu_files_test.cc DEPS shaker_io_adopt)
 shaker_test(io_feet_test SOURCES feet_test.cc DEPS shaker_io)
+shaker_test(io_motion_export_test SOURCES motion_export_test.cc trajectory_files.cc
+  DEPS shaker_io_adopt)
 
 # MuJoCo (Debian's libmujoco-dev) loads the MJCF export. Its CMake package names a qhull include
 # folder Debian does not ship, so the header and library are found directly.
@@ -12,10 +14,16 @@ find_library(SHAKER_MUJOCO_LIBRARY mujoco)
 if(SHAKER_MUJOCO_INCLUDE AND SHAKER_MUJOCO_LIBRARY)
   shaker_test(io_mjcf_test SOURCES mjcf_test.cc DEPS shaker_io ${SHAKER_MUJOCO_LIBRARY})
   target_include_directories(io_mjcf_test PRIVATE ${SHAKER_MUJOCO_INCLUDE})
+  # export-motion's trajectories played in MuJoCo.
+  shaker_test(io_motion_mujoco_test SOURCES motion_mujoco_test.cc trajectory_files.cc
+    DEPS shaker_io ${SHAKER_MUJOCO_LIBRARY})
+  target_include_directories(io_motion_mujoco_test PRIVATE ${SHAKER_MUJOCO_INCLUDE})
 else()
-  message(STATUS "Shaker: MuJoCo not found; io_mjcf_test reports a skip (install 'libmujoco-dev')")
-  add_test(NAME io_mjcf_test COMMAND ${CMAKE_COMMAND} -E echo "MuJoCo not found: skipped")
-  set_tests_properties(io_mjcf_test PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+  message(STATUS "Shaker: MuJoCo not found; io_mjcf_test and io_motion_mujoco_test report a skip (install 'libmujoco-dev')")
+  foreach(_t io_mjcf_test io_motion_mujoco_test)
+    add_test(NAME ${_t} COMMAND ${CMAKE_COMMAND} -E echo "MuJoCo not found: skipped")
+    set_tests_properties(${_t} PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+  endforeach()
 endif()
 
 # three.js's BVHLoader reads our BVH export under Node: the setup test installs the npm package
