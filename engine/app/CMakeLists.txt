@@ -2,7 +2,8 @@ add_executable(shaker
   main.cc commands.cc skeleton_command.cc demo_command.cc
   bench_command.cc bench_timing.cc bench_clip.cc bench_ik.cc bench_cleanup.cc bench_render.cc
   bench_import_bvh.cc validate_command.cc preview_command.cc preview_motions.cc
-  import_bvh_command.cc export_mjcf_command.cc)
+  import_bvh_command.cc export_mjcf_command.cc export_motion_command.cc cli_options.cc
+  bench_export_motion.cc)
 target_include_directories(shaker PRIVATE ${PROJECT_SOURCE_DIR}/engine)
 target_compile_definitions(shaker PRIVATE SHAKER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(shaker PRIVATE shaker_engine)

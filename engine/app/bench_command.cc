@@ -13,6 +13,7 @@ int bench_clip(std::span<const std::string> args, std::ostream& out, std::ostrea
 int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_cleanup(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_render(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int bench_export_motion(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 
 namespace {
 
@@ -30,6 +31,10 @@ const Benchmark kBenchmarks[] = {
      "shaker bench import-bvh FILE — parse + retarget + resample (to 30 fps) of one BVH file, "
      "then --clean on the result",
      bench_import_bvh},
+    {"export-motion",
+     "shaker bench export-motion FILE — one BVH file at 120 fps to MuJoCo qpos, contact labels "
+     "and NPY bytes, beyond the import",
+     bench_export_motion},
 };
 
 }  // namespace

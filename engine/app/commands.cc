@@ -10,6 +10,7 @@ int run_skeleton(std::span<const std::string> args, std::ostream& out, std::ostr
 int run_demo(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int run_import_bvh(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int run_export_mjcf(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int run_export_motion(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int run_bench(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int run_validate(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int run_preview(std::span<const std::string> args, std::ostream& out, std::ostream& err);
@@ -46,6 +47,25 @@ const Command kCommands[] = {
      "the humanoid.tsv layout) as MuJoCo XML: a free root, ball joints, hinges with limits,\n"
      "masses and inertias.\n",
      run_export_mjcf},
+    {"export-motion", "write a BVH motion as MuJoCo joint trajectories (qpos) with contacts",
+     "usage: shaker export-motion FILE.bvh --out X.csv|X.npy [--fps N] [--velocities]\n"
+     "                            [--mjcf MODEL.xml] [--map MAP] [--source-fps N]\n\n"
+     "Imports FILE as import-bvh does (any skeleton it recognises, retargeted onto the\n"
+     "humanoid, or our own hierarchy: import-bvh --out and final-cuts) and writes each frame's\n"
+     "generalised coordinates in the joint order of the MJCF export-mjcf writes: the free\n"
+     "root's position and quaternion (w, x, y, z), each ball joint's quaternion, each hinge's\n"
+     "angle in radians. Beside X: X.json (joint names, types, qpos and qvel addresses, shapes),\n"
+     "X.contacts.csv (per frame, whether each foot's heel and ball is planted) and, with\n"
+     "--velocities, X.qvel.csv or X.qvel.npy (MuJoCo's qvel layout, central differences).\n"
+     "CSV: a header, a time column, one row a frame. NPY: float64, frames x nq.\n"
+     "Layouts and a Python example: docs/motion-export.md.\n\n"
+     "  --fps N          resample to N fps (default: the source's rate)\n"
+     "  --velocities     write the qvel trajectory too\n"
+     "  --mjcf MODEL.xml write the humanoid's MJCF beside it (the bytes of export-mjcf)\n"
+     "  --map MAP        a joint map file for a skeleton import-bvh does not recognise\n"
+     "  --source-fps N   the source runs at N fps (a wrong Frame Time in the header)\n\n"
+     "Nothing is written unless every file can be: a bad option, path or BVH file exits 1.\n",
+     run_export_motion},
     {"bench", "run a benchmark and print its figures (shaker bench WHAT)",
      "usage: shaker bench WHAT [ARGS...]\n\nRuns one benchmark and prints its figures; run without "
      "WHAT for the list.\n",

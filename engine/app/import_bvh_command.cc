@@ -5,6 +5,7 @@
 #include <span>
 #include <string>
 
+#include "app/cli_options.h"
 #include "core/error.h"
 #include "io/bvh_writer.h"
 #include "io/import_bvh.h"
@@ -16,23 +17,6 @@
 namespace shaker::app {
 
 namespace {
-
-double parse_positive(const std::string& option, const std::string& value) {
-  size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != value.size() || !(v > 0.0) || v > 10000.0)
-    throw Error(option + " expects a frame rate in fps (0 < N <= 10000), got '" + value + "'");
-  return v;
-}
-
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
 
 std::string fixed(double v, int digits) {
   char buf[40];
@@ -88,16 +72,13 @@ int run_import_bvh(std::span<const std::string> args, std::ostream& out, std::os
   bool clean = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw Error("option " + a + " needs a value");
-      return args[++i];
-    };
+    auto value = [&]() -> const std::string& { return option_value(args, i); };
     if (a == "--map") {
       opt.map_file = value();
     } else if (a == "--fps") {
-      opt.source_fps = parse_positive(a, value());
+      opt.source_fps = parse_frame_rate(a, value());
     } else if (a == "--resample") {
-      opt.fps = parse_positive(a, value());
+      opt.fps = parse_frame_rate(a, value());
     } else if (a == "--out") {
       outfile = value();
     } else if (a == "--clean") {
@@ -114,7 +95,7 @@ int run_import_bvh(std::span<const std::string> args, std::ostream& out, std::os
   if (file.empty())
     throw Error(
         "usage: shaker import-bvh FILE [--map MAP] [--fps N] [--resample N] [--clean] [--out OUT]");
-  if (!outfile.empty() && !ends_with(outfile, ".bvh") && !ends_with(outfile, ".style"))
+  if (!outfile.empty() && !outfile.ends_with(".bvh") && !outfile.ends_with(".style"))
     throw Error("--out must end in .bvh or .style, got '" + outfile + "'");
   const CharacterModel& h = humanoid();
   ImportedMotion m = import_bvh(read_bvh_file(file), h, opt);
@@ -128,7 +109,7 @@ int run_import_bvh(std::span<const std::string> args, std::ostream& out, std::os
     skate_after = max_plant_skate(h, pinned->frames, m.footsteps, touch);
     m.frames = pinned->frames;  // the footsteps stay the plants just pinned
   }
-  if (ends_with(outfile, ".style")) {
+  if (outfile.ends_with(".style")) {
     const std::string name = style_name_from(std::filesystem::path(file).stem().string());
     save_style(outfile, imported_style(h, m.frames, m.footsteps, name), h);
   } else if (!outfile.empty()) {

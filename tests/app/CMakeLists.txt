@@ -1,11 +1,12 @@
 # Runs the shaker binary from a test (tests/app, tests/style).
-add_library(shaker_cli_runner STATIC run_command.cc)
+add_library(shaker_cli_runner STATIC run_command.cc cli_files.cc)
 target_include_directories(shaker_cli_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(shaker_cli_runner PRIVATE SHAKER_EXE="$<TARGET_FILE:shaker>")
+target_compile_definitions(shaker_cli_runner PRIVATE SHAKER_EXE="$<TARGET_FILE:shaker>"
+  SHAKER_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(shaker_cli_runner shaker)
 
 shaker_test(app_test
-  SOURCES cli_test.cc io_cli_test.cc
+  SOURCES cli_test.cc io_cli_test.cc export_motion_cli_test.cc
   DEPS shaker_core shaker_cli_runner)
 add_dependencies(app_test shaker)
 # tests of the app (the shaker command line, run as a user runs it)

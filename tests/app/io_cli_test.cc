@@ -4,9 +4,9 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
+#include "cli_files.h"
 #include "run_command.h"
 
 namespace shaker::test {
@@ -16,23 +16,7 @@ const std::string kFixture =
     std::string(SHAKER_SOURCE_DIR) + "/tests/io/fixtures/cgspeed_small.bvh";
 
 // A fresh scratch folder for one test's files.
-std::string scratch(const std::string& name) {
-  const std::filesystem::path d = std::filesystem::path(SHAKER_BINARY_DIR) / "io_cli" / name;
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d.string();
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+std::string scratch(const std::string& name) { return scratch_folder("io_cli", name); }
 
 TEST(ImportBvhCli, ReportsTheRecognisedMapTheDroppedTPoseAndTheClamping) {
   const CommandResult r = run_shaker("import-bvh " + kFixture);

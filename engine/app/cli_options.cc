@@ -1,0 +1,27 @@
+#include "app/cli_options.h"
+
+#include <exception>
+
+#include "core/error.h"
+
+namespace shaker::app {
+
+double parse_frame_rate(const std::string& option, const std::string& value) {
+  size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != value.size() || !(v > 0.0) || v > 10000.0)
+    throw Error(option + " expects a frame rate in fps (0 < N <= 10000), got '" + value + "'");
+  return v;
+}
+
+const std::string& option_value(std::span<const std::string> args, size_t& i) {
+  if (i + 1 >= args.size()) throw Error("option " + args[i] + " needs a value");
+  return args[++i];
+}
+
+}  // namespace shaker::app

@@ -1,0 +1,16 @@
+// Option values the commands share.
+#pragma once
+
+#include <span>
+#include <string>
+
+namespace shaker::app {
+
+// A frame rate given to `option`: a number with 0 < N <= 10000, or shaker::Error saying so.
+double parse_frame_rate(const std::string& option, const std::string& value);
+
+// The value of the option at args[i], moving i onto it; shaker::Error "option X needs a value"
+// when args ends first.
+const std::string& option_value(std::span<const std::string> args, size_t& i);
+
+}  // namespace shaker::app
