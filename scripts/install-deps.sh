@@ -12,7 +12,7 @@ packages=(
   clang libclang-rt-14-dev
   libpng-dev zlib1g-dev
   xvfb xauth
-  libmujoco-dev
+  libmujoco-dev python3-numpy
   ffmpeg
 )
 
