@@ -147,21 +147,7 @@ double max_plant_skate(const CharacterModel& model, const SampledFrames& frames,
 }
 
 double lowest_point(const Bodypart& part, const Transform& world) {
-  const Shape& s = part.shape;
-  const Vec3 centre = world.apply(s.centre);
-  const Mat3 r = glm::mat3_cast(world.rotation);
-  const Vec3 half = 0.5 * s.extent;
-  double reach = 0.0;  // how far the solid extends below its centre
-  for (int k = 0; k < 3; ++k) {
-    const double ry = r[k][1];  // world y of local axis k (column k)
-    if (s.kind == ShapeKind::kBox) {
-      reach += std::abs(ry) * half[k];
-    } else {
-      reach += ry * ry * half[k] * half[k];
-    }
-  }
-  if (s.kind != ShapeKind::kBox) reach = std::sqrt(reach);
-  return centre.y - reach;
+  return lowest_point(part.shape, world);
 }
 
 double foot_lowest_point(const CharacterModel& model, std::span<const Transform> world, int foot) {

@@ -68,7 +68,7 @@ double max_plant_skate(const CharacterModel& model, const SampledFrames& frames,
 double max_plant_skate(const CharacterModel& model, const SampledFrames& frames,
                        const std::vector<FootPlant>& plants);
 
-// The lowest world y of a bodypart's solid (box corners, or the ellipsoid's exact lowest point).
+// The lowest world y of a bodypart's solid (skeleton/shape.h lowest_point of its shape).
 double lowest_point(const Bodypart& part, const Transform& world);
 // The lowest y of the foot and toes solids of one side (0 left, 1 right) of the humanoid.
 double foot_lowest_point(const CharacterModel& model, std::span<const Transform> world, int foot);

@@ -1,5 +1,8 @@
 #include "skeleton/shape.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace shaker {
 
 const char* shape_kind_name(ShapeKind kind) {
@@ -45,6 +48,28 @@ Mat3 inertia_tensor(const Shape& s, double mass) {
   const Mat3 S = normalised_second_moment(s);
   const double tr = S[0][0] + S[1][1] + S[2][2];
   return mass * (Mat3(tr) - S);
+}
+
+double lowest_point(const Shape& s, const Transform& world) {
+  const Vec3 centre = world.apply(s.centre);
+  const Mat3 r = glm::mat3_cast(world.rotation);
+  const Vec3 half = 0.5 * s.extent;
+  // How far the solid reaches below its centre; r[k][1] is the world y of local axis k.
+  switch (s.kind) {
+    case ShapeKind::kBox:
+      return centre.y -
+             (std::abs(r[0][1]) * half.x + std::abs(r[1][1]) * half.y + std::abs(r[2][1]) * half.z);
+    case ShapeKind::kEllipsoid: {
+      double reach2 = 0.0;
+      for (int k = 0; k < 3; ++k) reach2 += r[k][1] * r[k][1] * half[k] * half[k];
+      return centre.y - std::sqrt(reach2);
+    }
+    case ShapeKind::kCapsule: {
+      const double radius = half.x, segment = std::max(0.0, half.y - radius);
+      return centre.y - std::abs(r[1][1]) * segment - radius;
+    }
+  }
+  return centre.y;
 }
 
 }  // namespace shaker

@@ -26,4 +26,9 @@ Mat3 mass_tensor(const Shape& shape, double mass);
 // The inertia tensor about the centre of mass: m (tr(S) I - S).
 Mat3 inertia_tensor(const Shape& shape, double mass);
 
+// The lowest world y of the solid, exactly from its geometry: `world` maps the bodypart's frame
+// to the world (box: its lowest corner; ellipsoid: the support point along -Y; capsule: the
+// lower end of its axis segment, less the radius).
+double lowest_point(const Shape& shape, const Transform& world);
+
 }  // namespace shaker

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/error.h"
 #include "skeleton/humanoid.h"
 #include "skeleton/rigid_body.h"
@@ -67,6 +70,54 @@ TEST(Shape, InertiaOfABallAndABox) {
   const Mat3 box = inertia_tensor({ShapeKind::kBox, Vec3(1, 2, 3), Vec3(0.0)}, 6.0);
   EXPECT_NEAR(box[0][0], 6.0 * (4 + 9) / 12.0, 1e-12);
   EXPECT_NEAR(box[2][2], 6.0 * (1 + 4) / 12.0, 1e-12);
+}
+
+// The lowest world y over points sampled on the solid's surface (a check of the closed form).
+double sampled_lowest(const Shape& s, const Transform& world, int n) {
+  const Vec3 half = 0.5 * s.extent;
+  double lowest = 1e300;
+  for (int i = 0; i <= n; ++i) {
+    for (int j = 0; j <= 2 * n; ++j) {
+      const double polar = kPi * i / n, azimuth = kPi * j / n;
+      const Vec3 u(std::sin(polar) * std::cos(azimuth), std::cos(polar),
+                   std::sin(polar) * std::sin(azimuth));
+      Vec3 p;
+      if (s.kind == ShapeKind::kEllipsoid) {
+        p = u * half;
+      } else if (s.kind == ShapeKind::kCapsule) {
+        const double r = half.x, segment = half.y - r;
+        p = r * u + Vec3(0.0, u.y >= 0.0 ? segment : -segment, 0.0);
+      } else {
+        p = Vec3(u.x < 0 ? -half.x : half.x, u.y < 0 ? -half.y : half.y,
+                 u.z < 0 ? -half.z : half.z);  // the corners
+      }
+      lowest = std::min(lowest, world.apply(s.centre + p).y);
+    }
+  }
+  return lowest;
+}
+
+TEST(Shape, LowestPointOfEachKindMatchesItsSurface) {
+  const Transform world{Vec3(0.3, 1.2, -0.4),
+                        axis_angle(glm::normalize(Vec3(0.4, -1.0, 0.7)), 1.1)};
+  for (const Shape& s : {Shape{ShapeKind::kBox, Vec3(0.34, 0.26, 0.21), Vec3(0, 0.13, 0)},
+                         Shape{ShapeKind::kEllipsoid, Vec3(0.17, 0.23, 0.20), Vec3(0, 0.09, 0.01)},
+                         Shape{ShapeKind::kCapsule, Vec3(0.06, 0.86, 0.06), Vec3(0, -0.4, 0)}}) {
+    const double exact = lowest_point(s, world);
+    EXPECT_LE(exact, sampled_lowest(s, world, 200) + 1e-12) << shape_kind_name(s.kind);
+    EXPECT_NEAR(exact, sampled_lowest(s, world, 200), 2e-5) << shape_kind_name(s.kind);
+  }
+}
+
+TEST(Shape, LowestPointAtRest) {
+  // The humanoid's Foot box at rest: its sole on the floor under the ankle 7 cm up.
+  const Shape& foot = humanoid().bodypart(kLFoot).shape;
+  EXPECT_NEAR(lowest_point(foot, Transform{Vec3(0.09, 0.07, 0.0)}), 0.0, 1e-15);
+  // A capsule lying along x (its Y axis turned to the horizontal) reaches a radius down.
+  const Shape bat{ShapeKind::kCapsule, Vec3(0.06, 0.86, 0.06), Vec3(0.0)};
+  EXPECT_NEAR(lowest_point(bat, Transform{Vec3(0, 1, 0), axis_angle(Vec3(0, 0, 1), kPi / 2)}), 0.97,
+              1e-15);
+  EXPECT_NEAR(lowest_point(bat, Transform{Vec3(0, 1, 0)}), 1.0 - 0.43, 1e-15);
 }
 
 TEST(RigidBody, BallBoxAndCapsule) {
