@@ -13,6 +13,7 @@ int bench_clip(std::span<const std::string> args, std::ostream& out, std::ostrea
 int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_cleanup(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_render(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int bench_act(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_export_motion(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 
 namespace {
@@ -20,6 +21,10 @@ namespace {
 const Benchmark kBenchmarks[] = {
     {"clip", "shaker bench clip — full-pose evaluation of a 10-operator clip expression",
      bench_clip},
+    {"act",
+     "shaker bench act [MODEL] — parameters to final-cut of each model's default action, one "
+     "thread",
+     bench_act},
     {"ik", "shaker bench ik FILE — the standard whole-body IK problems (../shared/bench)",
      bench_ik},
     {"cleanup", "shaker bench cleanup — the constraint engine on a 60 s rough-cut, feet planted",

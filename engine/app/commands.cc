@@ -14,10 +14,33 @@ int run_export_motion(std::span<const std::string> args, std::ostream& out, std:
 int run_bench(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int run_validate(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int run_preview(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int run_act(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int run_describe(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int run_list(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 
 namespace {
 
 const Command kCommands[] = {
+    {"act", "perform one action of a motion model and measure it (shaker act MODEL NAME=VALUE...)",
+     "usage: shaker act MODEL [--style S] [NAME=VALUE ...] [--out DIR] [--no-render]\n\n"
+     "One action of motion model MODEL (shaker list) by an actor standing at rest at the origin\n"
+     "facing +Z: parameters -> clip expression -> rough-cut -> invariants -> constraint engine\n"
+     "-> final-cut. S is a style name under styles/MODEL/ or a path (default 'default');\n"
+     "NAME=VALUE sets a parameter as `shaker describe MODEL` lists them, in the units a scene\n"
+     "file writes: target=0.35,1.1,0.45 (metres, actor frame: x left, y up, z forward),\n"
+     "hand=left, durations in seconds, angles in degrees. Prints one line of the quality\n"
+     "metrics (docs/metrics.md); notes (clamped values) go to stderr. With --out DIR writes\n"
+     "DIR/actor.bvh (the final-cut), DIR/metrics.json and, unless --no-render, the frames\n"
+     "(DIR/wide/frame_NNNNNN.png, contact.png, wide.mp4 when ffmpeg is present).\n",
+     run_act},
+    {"describe", "a motion model's parameters, goals, key-times and styles (shaker describe MODEL)",
+     "usage: shaker describe MODEL\n\nPrints the model's key-times, each parameter with its type, "
+     "unit, legal range, the\npolicy outside it and its default in the default style, each goal "
+     "with its tolerance,\nand the styles shipped for it.\n",
+     run_describe},
+    {"list", "the motion models and their styles",
+     "usage: shaker list\n\nOne line per motion model: its name and the styles shipped for it.\n",
+     run_list},
     {"skeleton", "print the canonical humanoid in the humanoid.tsv layout",
      "usage: shaker skeleton\n\nPrints the project's definition of the canonical humanoid (21 "
      "bodyparts, 7\n"

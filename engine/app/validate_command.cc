@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "motion/motion_model.h"
 #include "skeleton/humanoid.h"
 #include "style/style_parser.h"
 #include "style/style_validator.h"
@@ -15,6 +16,7 @@ namespace shaker::app {
 int run_validate(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
   if (args.empty())
     throw Error("expected one or more .style files (usage: shaker validate FILE...)");
+  motion::register_style_requirements();
   int failed = 0;
   for (const std::string& path : args) {
     std::vector<Error> errors;

@@ -46,7 +46,7 @@ KeyframedPrimitive::KeyframedPrimitive(const CharacterModel& model, KeyframedCur
   }
   span_of(r.times);
   for (size_t i = 0; i < r.times.size(); ++i) {
-    root_tangents_.push_back(catmull_rom_tangent<Vec3>(r.times, r.values, i));
+    root_tangents_.push_back(clamped_tangent<Vec3>(r.times, r.values, i));
   }
   segments_.resize(n);
   for (int b = 0; b < n; ++b) {

@@ -1,7 +1,7 @@
 // Clip-primitive from keyframed curves (thesis 4.3.1, A.2): each bodypart's rotation is a C1
 // spherical cubic through its keys (core/spherical_curve.h, one exponential map per evaluation),
-// the root translation a Catmull-Rom Hermite spline. Curves may have different key times; a
-// bodypart of a defined group with no keys stays at rest.
+// the root translation a Hermite spline (tangents clamped so that neither overshoots a key). Curves
+// may have different key times; a bodypart of a defined group with no keys stays at rest.
 #pragma once
 
 #include <vector>

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <span>
+#include <type_traits>
 
 #include "core/math.h"
 
@@ -41,6 +42,27 @@ T catmull_rom_tangent(std::span<const double> times, std::span<const T> values, 
   const size_t a = i == 0 ? 0 : i - 1;
   const size_t b = i + 1 >= n ? n - 1 : i + 1;
   return (values[b] - values[a]) / (times[b] - times[a]);
+}
+
+// A key tangent that does not overshoot (Fritsch and Carlson's monotone condition, per
+// component): zero where the values turn or hold on either side of the key, else the
+// Catmull-Rom chord limited to three times the smaller adjacent slope, so a held value stays
+// still. One-sided at the ends, as catmull_rom_tangent (two keys: a straight line).
+double clamped_tangent(double slope_before, double slope_after, double chord);
+template <typename T>
+T clamped_tangent(std::span<const double> times, std::span<const T> values, size_t i) {
+  const size_t n = times.size();
+  if (i == 0 || i + 1 >= n) return catmull_rom_tangent(times, values, i);
+  const T before = (values[i] - values[i - 1]) / (times[i] - times[i - 1]);
+  const T after = (values[i + 1] - values[i]) / (times[i + 1] - times[i]);
+  const T chord = catmull_rom_tangent(times, values, i);
+  if constexpr (std::is_same_v<T, double>) {
+    return clamped_tangent(before, after, chord);
+  } else {
+    T m = chord;
+    for (int c = 0; c < 3; ++c) m[c] = clamped_tangent(before[c], after[c], chord[c]);
+    return m;
+  }
 }
 
 // Index k of the segment [times[k], times[k+1]] holding t (clamped to the first/last segment);

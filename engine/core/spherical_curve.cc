@@ -4,6 +4,13 @@
 
 namespace shaker {
 
+namespace {
+
+// Slower than this (rad/s) a segment between two keys is a hold.
+constexpr double kHoldSpeed = 1e-9;
+
+}  // namespace
+
 std::vector<Quat> align_hemispheres(std::span<const Quat> keys) {
   std::vector<Quat> q(keys.begin(), keys.end());
   for (size_t i = 1; i < q.size(); ++i) {
@@ -16,6 +23,13 @@ std::vector<Vec3> key_angular_velocities(std::span<const double> times, std::spa
   const size_t n = q.size();
   std::vector<Vec3> w(n, Vec3(0.0));
   for (size_t i = 1; i + 1 < n; ++i) {
+    // The angular velocities of the segments either side (each rotation's axis is the same in
+    // key i's frame as in its neighbour's).
+    const Vec3 before = quat_log(glm::conjugate(q[i - 1]) * q[i]) / (times[i] - times[i - 1]);
+    const Vec3 after = quat_log(glm::conjugate(q[i]) * q[i + 1]) / (times[i + 1] - times[i]);
+    // A key beside a hold is a rest point: a non-zero tangent there would overshoot into the
+    // hold (a held arm rising before it lowers).
+    if (glm::length(before) <= kHoldSpeed || glm::length(after) <= kHoldSpeed) continue;
     const Vec3 chord = quat_log(glm::conjugate(q[i - 1]) * q[i + 1]);
     // The chord's rotation expressed in key i's frame.
     const Vec3 in_i = glm::conjugate(glm::conjugate(q[i - 1]) * q[i]) * chord;

@@ -14,7 +14,8 @@
 namespace shaker {
 
 // Body-frame angular velocity at each key (q_i * exp(w dt) ~ q(t_i + dt)): the chord through
-// its neighbours, zero at the ends so a curve starts and ends at rest only when the keys do.
+// its neighbours, zero at the ends and beside a hold (equal keys), so that a held pose stays
+// still instead of drifting out of its hold and back (a held arm rising before it lowers).
 // `keys` must already be hemisphere-consistent (see align_hemispheres).
 std::vector<Vec3> key_angular_velocities(std::span<const double> times, std::span<const Quat> keys);
 

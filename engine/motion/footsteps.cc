@@ -136,11 +136,16 @@ std::vector<ActionInvariant> footstep_invariants(const CharacterModel& m, const 
       out.push_back(inv);
       continue;
     }
-    ActionInvariant nail =
-        base_invariant(ball.handle + " plant", InvariantKind::kNail, ball, ph, true);
-    nail.point = o ? o->ball : world_point(m, p, ball.bodypart, ball.point);
-    nail.point.y = rest_height(m, ball);
-    out.push_back(nail);
+    // Flat: heel and ball both nailed where the foot is (a standing foot neither slides nor
+    // rocks), the toes flat on the floor.
+    for (const BodyPoint* point : {&ball, &heel}) {
+      ActionInvariant nail =
+          base_invariant(point->handle + " plant", InvariantKind::kNail, *point, ph, true);
+      const Vec3 real = point == &ball ? (o ? o->ball : Vec3(0.0)) : (o ? o->heel : Vec3(0.0));
+      nail.point = o ? real : world_point(m, p, point->bodypart, point->point);
+      nail.point.y = rest_height(m, *point);
+      out.push_back(nail);
+    }
     const int toes = toes_of(m, ph.foot);
     std::vector<Transform> world(size_t(m.bodypart_count()));
     world_transforms(m, p, world);
@@ -148,10 +153,6 @@ std::vector<ActionInvariant> footstep_invariants(const CharacterModel& m, const 
                                           {"", toes, Vec3(0.0)}, ph, false);
     flat.orientation = axis_angle({0.0, 1.0, 0.0}, o ? o->heading : heading(world[toes].rotation));
     out.push_back(flat);
-    ActionInvariant above =
-        base_invariant(heel.handle + " above floor", InvariantKind::kAboveFloor, heel, ph, false);
-    above.point = Vec3(0.0, rest_height(m, heel), 0.0);
-    out.push_back(above);
   }
   return out;
 }

@@ -1,8 +1,10 @@
 // Footsteps (thesis 5.1.1.2, 5.3.1): the phases a style's footstep annotations give each foot —
-// free (in the air), heel-lock (from heel-strike: the heel nailed where it struck) and flat
-// (from toe-strike: the ball nailed in position, the toes in orientation, the heel kept on its
-// half-plane above the floor so that it may rise but not sink) — and the invariants that enforce
-// them, planted where the feet really are in the motion.
+// free (in the air), heel-lock (from heel-strike: the heel nailed where it struck, the foot free
+// to roll down onto it) and flat (from toe-strike until lift-off: heel and ball nailed, the toes
+// flat on the floor) — and the invariants that enforce them, planted where the feet really are
+// in the motion. (A toe-lock phase — the ball nailed, the heel only kept above the floor so it
+// may rise before lift-off — needs a heel-off event the style format does not have yet; walking
+// will add it.)
 #pragma once
 
 #include <span>
@@ -37,8 +39,7 @@ std::vector<FootPhase> mirror_phases(const CharacterModel& model,
                                      std::span<const FootPhase> phases);
 
 // The invariants of the planted phases, their values read from `motion` (world) at the start
-// of each phase: heel-lock nails the heel; flat nails the ball, the toes' heading (the toes
-// flat on the floor) and keeps the heel above the floor. Positions are put on the floor at the
+// of each phase: heel-lock nails the heel; flat nails heel and ball and the toes' heading. Positions are put on the floor at the
 // handle's height in the rest pose, so a plant neither sinks nor floats. `first` may place a
 // foot's plant at canonical time 0 elsewhere (the stance analyser's real stance).
 struct PlantOverride {

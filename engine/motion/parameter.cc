@@ -133,6 +133,15 @@ std::string point_text(const Vec3& v) {
 
 }  // namespace
 
+ParameterDecl declare(std::string name, ParameterType type, std::string unit, std::string summary) {
+  ParameterDecl d;
+  d.name = std::move(name);
+  d.type = type;
+  d.unit = std::move(unit);
+  d.summary = std::move(summary);
+  return d;
+}
+
 const char* parameter_type_name(ParameterType type) { return row(type).name; }
 
 const char* range_policy_name(RangePolicy policy) {

@@ -69,6 +69,9 @@ struct ParameterDecl {
   RangePolicy policy = RangePolicy::kClamp;
 };
 
+// A declaration with its name, type, unit and summary; the range and choices are set after.
+ParameterDecl declare(std::string name, ParameterType type, std::string unit, std::string summary);
+
 const char* parameter_type_name(ParameterType type);
 const char* range_policy_name(RangePolicy policy);
 

@@ -25,13 +25,6 @@ bool same_place(const FootPlacement& a, const FootPlacement& b, const StanceOpti
          heading_difference(a.heading, b.heading) <= o.heading_tolerance;
 }
 
-const FootPlacement* placement_of(std::span<const FootPlacement> s, int foot) {
-  for (const FootPlacement& p : s) {
-    if (p.foot == foot) return &p;
-  }
-  return nullptr;
-}
-
 // The phases of one foot, in time order.
 std::vector<size_t> phases_of(std::span<const FootPhase> phases, int foot) {
   std::vector<size_t> out;

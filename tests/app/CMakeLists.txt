@@ -6,7 +6,7 @@ target_compile_definitions(shaker_cli_runner PRIVATE SHAKER_EXE="$<TARGET_FILE:s
 add_dependencies(shaker_cli_runner shaker)
 
 shaker_test(app_test
-  SOURCES cli_test.cc io_cli_test.cc export_motion_cli_test.cc
+  SOURCES cli_test.cc io_cli_test.cc export_motion_cli_test.cc act_command_test.cc
   DEPS shaker_core shaker_cli_runner)
 add_dependencies(app_test shaker)
 # tests of the app (the shaker command line, run as a user runs it)

@@ -2,4 +2,4 @@
 shaker_test(motion_test
   SOURCES parameter_test.cc base_motion_weights_test.cc base_motion_blend_test.cc
           invariant_test.cc footsteps_test.cc check_watch_model_test.cc
-  DEPS shaker_script shaker_motion)
+  DEPS shaker_quality shaker_script shaker_motion)

@@ -22,7 +22,7 @@ struct Fixture {
   PreparedStylePtr style = styles.load(entry, "default");
 
   ActionInputs inputs(std::vector<ParameterSetting> settings = {}) {
-    script::ActorModel a{"a", &humanoid(), {}};
+    script::ActorModel a{"a", &humanoid(), {}, std::nullopt};
     return {&humanoid(), style.get(), std::move(settings), script::action_start(a, {}), &world};
   }
 };
@@ -81,7 +81,7 @@ struct Performed {
 
 Performed perform(std::vector<ParameterSetting> settings) {
   Fixture f;
-  script::ActorModel actor{"a", &humanoid(), {}};
+  script::ActorModel actor{"a", &humanoid(), {}, std::nullopt};
   Performed p;
   script::perform(actor, p.state, {"check-watch", "default", std::move(settings)}, f.styles,
                   f.world);
@@ -107,8 +107,7 @@ TEST(CheckWatchModel, BothHandsLookAtTheWatchWithFeetPlanted) {
       p.cut.clip->pose(t, pose);
       EXPECT_LT(gaze_error_deg(m, pose, watch), 0.5) << t;
     }
-    // Balls stay within half a millimetre of where they started; heels do not slide, and may
-    // only rise a little (the flat foot's heel is kept above the floor, not nailed).
+    // Balls and heels stay within half a millimetre of where they started.
     Pose first;
     p.cut.clip->pose(0.0, first);
     for (const char* h : {"L_Foot.ball", "R_Foot.ball", "L_Foot.heel", "R_Foot.heel"}) {
@@ -117,10 +116,7 @@ TEST(CheckWatchModel, BothHandsLookAtTheWatchWithFeetPlanted) {
         Pose pose;
         p.cut.clip->pose(p.cut.clip->frame_time(i), pose);
         const Vec3 d = handle_position(m, pose, m.handle(h)) - start;
-        const bool heel = std::string(h).ends_with("heel");
-        EXPECT_LT(glm::length(heel ? Vec3(d.x, 0, d.z) : d), 5e-4) << h << " " << i;
-        if (heel) EXPECT_GE(d.y, -1e-6) << h << " " << i;
-        if (heel) EXPECT_LT(d.y, 2e-3) << h << " " << i;
+        EXPECT_LT(glm::length(d), 5e-4) << h << " " << i;
       }
     }
   }

@@ -41,7 +41,7 @@ TEST(Footsteps, PlantsAreOnTheFloorWhereTheFeetAre) {
   const ClipPtr c = base_motion_clip(b, m);
   const std::vector<FootPhase> p = foot_phases(b);
   const std::vector<ActionInvariant> inv = footstep_invariants(m, *c, b.key_times, p);
-  // Flat: ball nail + toes flat + heel above floor; heel-lock: heel nail. Three flat phases, one
+  // Flat: ball nail + heel nail + toes flat; heel-lock: heel nail. Three flat phases, one
   // heel-lock.
   ASSERT_EQ(inv.size(), 3u * 3u + 1u);
   EXPECT_EQ(inv[0].name, "L_Foot.ball plant");
@@ -49,9 +49,10 @@ TEST(Footsteps, PlantsAreOnTheFloorWhereTheFeetAre) {
   EXPECT_NEAR(inv[0].point.x, 0.09, 1e-12);
   EXPECT_NEAR(inv[0].point.y, 0.02, 1e-12);
   EXPECT_NEAR(inv[0].point.z, 0.14, 1e-12);
-  EXPECT_EQ(inv[1].kind, InvariantKind::kOrientation);
-  EXPECT_EQ(inv[2].kind, InvariantKind::kAboveFloor);
-  EXPECT_NEAR(inv[2].point.y, 0.02, 1e-12);
+  EXPECT_EQ(inv[1].name, "L_Foot.heel plant");
+  EXPECT_NEAR(inv[1].point.y, 0.02, 1e-12);
+  EXPECT_NEAR(inv[1].point.z, -0.05, 1e-12);
+  EXPECT_EQ(inv[2].kind, InvariantKind::kOrientation);
   EXPECT_EQ(inv[3].name, "L_Foot.heel plant");
   EXPECT_EQ(inv[3].kind, InvariantKind::kNail);
   EXPECT_DOUBLE_EQ(inv[3].from, 2.0);
@@ -66,13 +67,14 @@ TEST(Footsteps, StanceOverridePlantsTheFirstPhaseWhereTheActorStands) {
   const PlantOverride o[] = {{m.bodypart_index("R_Foot"), {-0.2, 0.5, 0.3}, {-0.2, 0.5, 0.1}, 0.3}};
   const std::vector<ActionInvariant> inv =
       footstep_invariants(m, *c, b.key_times, foot_phases(b), o);
-  const ActionInvariant& right =
-      inv.back().kind == InvariantKind::kAboveFloor ? inv[inv.size() - 3] : inv.back();
+  // The right foot's one flat phase comes last: ball, heel, toes.
+  const ActionInvariant& right = inv[inv.size() - 3];
   EXPECT_EQ(right.name, "R_Foot.ball plant");
   EXPECT_EQ(right.point.x, -0.2);
   EXPECT_NEAR(right.point.y, 0.02, 1e-12);  // put on the floor
   EXPECT_EQ(right.point.z, 0.3);
-  EXPECT_NEAR(rotation_angle(inv[inv.size() - 2].orientation), 0.3, 1e-12);
+  EXPECT_EQ(inv[inv.size() - 2].point.z, 0.1);
+  EXPECT_NEAR(rotation_angle(inv.back().orientation), 0.3, 1e-12);
 }
 
 }  // namespace

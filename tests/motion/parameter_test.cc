@@ -9,7 +9,7 @@ namespace shaker::motion {
 namespace {
 
 ParameterDecl scalar(RangePolicy p) {
-  ParameterDecl d{"speed", ParameterType::kScalar, "deg", "how fast"};
+  ParameterDecl d = declare("speed", ParameterType::kScalar, "deg", "how fast");
   d.min = 10.0;
   d.max = 90.0;
   d.policy = p;
@@ -17,7 +17,7 @@ ParameterDecl scalar(RangePolicy p) {
 }
 
 ParameterDecl target() {
-  ParameterDecl d{"target", ParameterType::kTarget, "m", "where"};
+  ParameterDecl d = declare("target", ParameterType::kTarget, "m", "where");
   d.min_point = {-0.5, 0.0, 0.0};
   d.max_point = {0.5, 2.0, 1.0};
   return d;
@@ -41,15 +41,15 @@ TEST(Parameter, ParsesEveryType) {
   EXPECT_EQ(other.target.entity, "bob");
   EXPECT_EQ(other.target.handle, "R_Hand.palm");
   EXPECT_EQ(parse_value(target(), "body:ball", m).target.kind, TargetRef::Kind::kRigidBody);
-  ParameterDecl dir{"facing", ParameterType::kDirection};
+  ParameterDecl dir = declare("facing", ParameterType::kDirection, "", "");
   EXPECT_NEAR(glm::length(parse_value(dir, "3,0,4", m).vector - Vec3(0.6, 0, 0.8)), 0.0, 1e-15);
-  ParameterDecl flag{"look", ParameterType::kBoolean};
+  ParameterDecl flag = declare("look", ParameterType::kBoolean, "", "");
   EXPECT_TRUE(parse_value(flag, "true", m).flag);
   EXPECT_FALSE(parse_value(flag, "false", m).flag);
-  ParameterDecl hand{"hand", ParameterType::kEnumeration};
+  ParameterDecl hand = declare("hand", ParameterType::kEnumeration, "", "");
   hand.choices = {"left", "right"};
   EXPECT_EQ(parse_value(hand, "right", m).word, "right");
-  ParameterDecl h{"grip", ParameterType::kHandle};
+  ParameterDecl h = declare("grip", ParameterType::kHandle, "", "");
   EXPECT_EQ(parse_value(h, "L_Hand.palm", m).handle.bodypart, m.bodypart_index("L_Hand"));
   const ParameterValue p = parse_value(h, "Head:0,0.1,0.05", m);
   EXPECT_EQ(p.handle.bodypart, m.bodypart_index("Head"));
@@ -64,17 +64,17 @@ TEST(Parameter, RejectsMalformedValuesNamingTheParameter) {
             "parameter 'speed': expected a number, found 'nan'");
   EXPECT_EQ(error_of([&] { parse_value(target(), "1,2", m); }),
             "parameter 'target': expected X,Y,Z in metres, ACTOR:HANDLE or body:NAME, found '1,2'");
-  ParameterDecl hand{"hand", ParameterType::kEnumeration};
+  ParameterDecl hand = declare("hand", ParameterType::kEnumeration, "", "");
   hand.choices = {"left", "right"};
   EXPECT_EQ(error_of([&] { parse_value(hand, "rigth", m); }),
             "parameter 'hand': expected one of left|right, found 'rigth', did you mean 'right'?");
-  ParameterDecl flag{"look", ParameterType::kBoolean};
+  ParameterDecl flag = declare("look", ParameterType::kBoolean, "", "");
   EXPECT_EQ(error_of([&] { parse_value(flag, "yes", m); }),
             "parameter 'look': expected 'true' or 'false', found 'yes'");
-  ParameterDecl dir{"facing", ParameterType::kDirection};
+  ParameterDecl dir = declare("facing", ParameterType::kDirection, "", "");
   EXPECT_EQ(error_of([&] { parse_value(dir, "0,0,0", m); }),
             "parameter 'facing': expected a non-zero direction, found '0,0,0'");
-  ParameterDecl h{"grip", ParameterType::kHandle};
+  ParameterDecl h = declare("grip", ParameterType::kHandle, "", "");
   EXPECT_EQ(error_of([&] { parse_value(h, "L_Hand.plam", m); }),
             "parameter 'grip': expected a handle name, found 'L_Hand.plam', did you mean "
             "'L_Hand.palm'?");
@@ -117,7 +117,7 @@ TEST(Parameter, StyleDefaults) {
   EXPECT_EQ(value_from_default(target(), three).target.point, Vec3(0.1, 1.2, 0.3));
   EXPECT_EQ(error_of([&] { value_from_default(target(), d); }),
             "style default 'target': expected 3 numbers (a point) (a target parameter)");
-  ParameterDecl flag{"look", ParameterType::kBoolean};
+  ParameterDecl flag = declare("look", ParameterType::kBoolean, "", "");
   EXPECT_TRUE(value_from_default(flag, {"look", {}, "true"}).flag);
   EXPECT_EQ(error_of([&] {
               value_from_default(flag, {"look", {}, "maybe"});

@@ -85,14 +85,15 @@ MotionModelEntry make_entry() {
   e.requirements.key_times.assign(std::begin(kKeyTimes), std::end(kKeyTimes));
   e.requirements.annotations = {{"watch", AnnotationShape::kPoint}};
   e.requirements.handedness = true;
-  ParameterDecl hand{"hand", ParameterType::kEnumeration, "", "the arm that wears the watch"};
+  ParameterDecl hand =
+      declare("hand", ParameterType::kEnumeration, "", "the arm that wears the watch");
   hand.choices = {"left", "right"};
-  ParameterDecl hold{"hold-duration", ParameterType::kDuration, "s",
-                     "seconds the eyes stay on the watch, from look to lower"};
+  ParameterDecl hold = declare("hold-duration", ParameterType::kDuration, "s",
+                               "seconds the eyes stay on the watch, from look to lower");
   hold.min = 0.0;
   hold.max = 10.0;
-  ParameterDecl look{"look", ParameterType::kBoolean, "",
-                     "the eyes follow the watch (the style's gaze invariants)"};
+  ParameterDecl look = declare("look", ParameterType::kBoolean, "",
+                               "the eyes follow the watch (the style's gaze invariants)");
   e.parameters = {hand, hold, look};
   e.goals = {{"gaze", GoalKind::kDirection, "Head.eyes +Z points at the watch face", "look",
               2.0 * kDegToRad}};

@@ -243,19 +243,20 @@ MotionModelEntry make_entry() {
   e.requirements.key_times.assign(std::begin(kKeyTimes), std::end(kKeyTimes));
   e.requirements.annotations = {{"target", AnnotationShape::kVector}};
   e.requirements.handedness = true;
-  ParameterDecl target{"target", ParameterType::kTarget, "m",
-                       "the point the palm touches (actor frame), ACTOR:HANDLE or body:NAME"};
+  ParameterDecl target =
+      declare("target", ParameterType::kTarget, "m",
+              "the point the palm touches (actor frame), ACTOR:HANDLE or body:NAME");
   target.min_point = {-0.9, 0.0, -0.2};
   target.max_point = {0.9, 2.3, 1.0};
-  ParameterDecl hand{"hand", ParameterType::kEnumeration, "",
-                     "the reaching hand; by default the one on the target's side"};
+  ParameterDecl hand = declare("hand", ParameterType::kEnumeration, "",
+                               "the reaching hand; by default the one on the target's side");
   hand.choices = {"left", "right"};
-  ParameterDecl hold{"hold-duration", ParameterType::kDuration, "s",
-                     "seconds the palm stays on the target, from touch to release"};
+  ParameterDecl hold = declare("hold-duration", ParameterType::kDuration, "s",
+                               "seconds the palm stays on the target, from touch to release");
   hold.min = 0.0;
   hold.max = 10.0;
-  ParameterDecl look{"look", ParameterType::kBoolean, "",
-                     "the eyes follow the hand (the style's gaze invariants)"};
+  ParameterDecl look = declare("look", ParameterType::kBoolean, "",
+                               "the eyes follow the hand (the style's gaze invariants)");
   e.parameters = {target, hand, hold, look};
   e.goals = {
       {"palm", GoalKind::kPosition, "the reaching palm on the target", "touch", kPalmTolerance}};

@@ -1,0 +1,53 @@
+#include <algorithm>
+#include <cmath>
+#include <ostream>
+#include <span>
+#include <string>
+
+#include "app/bench_timing.h"
+#include "app/data_paths.h"
+#include "core/error.h"
+#include "script/actor.h"
+#include "skeleton/humanoid.h"
+
+namespace shaker::app {
+
+namespace {
+
+// One line per model: parameters to final-cut (execute the model, assemble the rough-cut, the
+// constraint engine), one thread, best of 10; the style is loaded and aligned before the timing,
+// as an interactive edit has it cached.
+void bench_model(const std::string& model, std::ostream& out) {
+  motion::StyleLibrary styles(styles_dir(), humanoid());
+  const motion::MotionModelEntry& entry = motion::motion_model_entry(model);
+  styles.load(entry, "default");
+  const motion::EmptyWorld world;
+  const script::ActorModel actor{"actor", &humanoid(), {}, std::nullopt};
+  double best = HUGE_VAL;
+  int frames = 0;
+  for (int run = 0; run < 10; ++run) {
+    const double t0 = thread_cpu_seconds();
+    script::ActorState state;
+    script::perform(actor, state, {model, "default", {}}, styles, world);
+    const script::FinalCut cut = script::solve_final_cut(actor, state);
+    best = std::min(best, thread_cpu_seconds() - t0);
+    frames = cut.clip->frames().frame_count;
+  }
+  out << "act-bench: model=" << model << " frames=" << frames << " ms=" << fixed(1000.0 * best, 2)
+      << "\n";
+}
+
+}  // namespace
+
+// `shaker bench act [MODEL]`: every motion model's default action, or one.
+int bench_act(std::span<const std::string> args, std::ostream& out, std::ostream&) {
+  if (args.size() > 1) throw Error("usage: shaker bench act [MODEL]");
+  if (args.size() == 1) {
+    bench_model(args[0], out);
+    return 0;
+  }
+  for (const motion::MotionModelEntry& e : motion::motion_models()) bench_model(e.name, out);
+  return 0;
+}
+
+}  // namespace shaker::app

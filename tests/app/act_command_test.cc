@@ -1,0 +1,118 @@
+// `shaker act`, `shaker describe`, `shaker list` and `shaker bench act` as a user runs them.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "cli_files.h"
+#include "run_command.h"
+
+namespace shaker::test {
+namespace {
+
+const std::regex kActLine(
+    "act: model=check-watch style=default frames=\\d+ goal_error_mm=none "
+    "goal_error_deg=\\d+\\.\\d+ skate_mm=\\d+\\.\\d+ skate_p95_mm=\\d+\\.\\d+ "
+    "penetration_mm=\\d+\\.\\d+ float_mm=\\d+\\.\\d+ limit_violations=0 pop_ratio=\\d+\\.\\d+ "
+    "com_outside_frames=0\n");
+
+TEST(ActCommand, PrintsOneMeasuredLine) {
+  const CommandResult r = run_shaker("act check-watch hand=right hold-duration=0.8");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(std::regex_match(r.out, kActLine)) << r.out;
+}
+
+TEST(ActCommand, WritesTheRunLayoutWithIdenticalBytesTwice) {
+  const std::string a = scratch_folder("act", "twice_a"), b = scratch_folder("act", "twice_b");
+  const CommandResult ra = run_shaker("act check-watch --no-render --out " + a);
+  const CommandResult rb = run_shaker("act check-watch --no-render --out " + b);
+  ASSERT_EQ(ra.status, 0) << ra.err;
+  ASSERT_EQ(rb.status, 0) << rb.err;
+  EXPECT_EQ(ra.out, rb.out);
+  EXPECT_EQ(files_in(a), (std::vector<std::string>{"actor.bvh", "metrics.json"}));
+  EXPECT_EQ(slurp(a + "/actor.bvh"), slurp(b + "/actor.bvh"));
+  EXPECT_EQ(slurp(a + "/metrics.json"), slurp(b + "/metrics.json"));
+  EXPECT_TRUE(has(slurp(a + "/actor.bvh"), "HIERARCHY\nROOT Waist"));
+  EXPECT_TRUE(has(slurp(a + "/metrics.json"), "\"limit_violations\": 0"));
+}
+
+TEST(ActCommand, RendersFramesThroughTheFrameWriter) {
+  const std::string d = scratch_folder("act", "render");
+  const CommandResult r = run_shaker("act check-watch --style impatient --out " + d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<std::string> files = files_in(d + "/wide");
+  EXPECT_GT(files.size(), 30u);
+  EXPECT_EQ(files.front(), "contact.png");
+  EXPECT_EQ(files[1], "frame_000000.png");
+  EXPECT_TRUE(has(r.out, "style=impatient"));
+}
+
+TEST(ActCommand, BadInputNamesWhatIsWrongAndWritesNothing) {
+  const std::string d = scratch_folder("act", "bad");
+  struct Case {
+    std::string args, message;
+  };
+  const Case cases[] = {
+      {"act chek-watch", "unknown motion model 'chek-watch', did you mean 'check-watch'?"},
+      {"act check-watch hold=1", "has no parameter 'hold'"},
+      {"act check-watch hand=rigth",
+       "expected one of left|right, found 'rigth', did you mean 'right'?"},
+      {"act check-watch hold-duration=soon",
+       "parameter 'hold-duration': expected a duration in seconds"},
+      {"act check-watch --style nosuch", "has no style 'nosuch'"},
+      {"act check-watch --stlye impatient", "unknown option '--stlye', did you mean '--style'?"},
+      {"act check-watch --out ''", "--out needs a directory"},
+      {"act check-watch hand", "expected NAME=VALUE, found 'hand'"},
+  };
+  for (const Case& c : cases) {
+    const CommandResult r = run_shaker(c.args + " --out " + d);
+    EXPECT_NE(r.status, 0) << c.args;
+    EXPECT_TRUE(has(r.err, c.message)) << c.args << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.args;
+  }
+  EXPECT_TRUE(files_in(d).empty());
+}
+
+TEST(ActCommand, ClampedValuesAreReported) {
+  const CommandResult r = run_shaker("act check-watch hold-duration=30 --no-render");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(has(r.err,
+                  "note: parameter 'hold-duration' = 30 is outside its legal range 0..10 s; "
+                  "clamped to 10"))
+      << r.err;
+}
+
+TEST(DescribeCommand, MatchesTheDeclarations) {
+  const CommandResult r = run_shaker("describe check-watch");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(
+      has(r.out, "key-times: start raise look lower end (achieve-goal look, release-goal lower)"));
+  EXPECT_TRUE(has(
+      r.out, "  hold-duration  duration (s)  range 0..10 s, outside: clamp  default 1.2 (style)"));
+  EXPECT_TRUE(
+      has(r.out, "  hand  enumeration  range left|right, outside: clamp  default left (model)"));
+  EXPECT_TRUE(has(r.out, "  gaze  at look, within 2 deg"));
+  EXPECT_TRUE(has(r.out, "styles: default impatient"));
+  EXPECT_NE(run_shaker("describe nosuch").status, 0);
+}
+
+TEST(ListCommand, ListsModelsAndStyles) {
+  const CommandResult r = run_shaker("list");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "check-watch: default impatient\n"));
+  EXPECT_TRUE(has(r.out, "reach: default eager\n"));
+}
+
+TEST(ActCommand, WorksFromAnyDirectory) {
+  // The styles are found through the source tree (or $SHAKER_DATA_DIR), not the working folder.
+  const MergedResult r = run_shaker_merged("act check-watch --no-render", "cd / &&");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(has(r.output, "act: model=check-watch")) << r.output;
+  const MergedResult moved =
+      run_shaker_merged("act check-watch --no-render", "cd / && SHAKER_DATA_DIR=/nonexistent");
+  EXPECT_NE(moved.status, 0);
+  EXPECT_TRUE(has(moved.output, "has no style 'default' (in /nonexistent/styles/check-watch)"))
+      << moved.output;
+}
+
+}  // namespace
+}  // namespace shaker::test
