@@ -122,26 +122,26 @@ void parse_frames(Cursor& c, const StyleLine& open, SampledCurves& s, BaseMotion
 void parse_footstep(const Cursor& c, const StyleLine& l, BaseMotion& b,
                     BaseMotionLocations& where) {
   Footstep f;
+  FootstepLocations loc;
   f.foot = c.bodypart(l, 1);
-  where.footsteps.push_back(c.at(l, 1));
-  std::array<SourceLocation, 3> times;
-  int event_column[3] = {0, 0, 0};
+  loc.foot = c.at(l, 1);
+  std::vector<std::pair<const FootstepEvent*, int>> event_columns;  // each event given, once
   size_t i = 2;
   if (i >= l.tokens.size()) c.expected(l, i, "'lift-off', 'heel-strike' or 'toe-strike'");
   while (i < l.tokens.size()) {
-    const int k = c.word(l, i, {"lift-off", "heel-strike", "toe-strike"}, "a footstep event");
-    if (event_column[k] > 0) {
-      c.expected(l, i, "each footstep event once",
-                 " (the first is at column " + std::to_string(event_column[k]) + ")");
+    const FootstepEvent& e = c.keyword(l, i, kFootstepEvents, "a footstep event");
+    for (const auto& [seen, column] : event_columns) {
+      if (seen == &e) {
+        c.expected(l, i, "each footstep event once",
+                   " (the first is at column " + std::to_string(column) + ")");
+      }
     }
-    event_column[k] = l.tokens[i].column;
-    const std::string event(l.tokens[i].text);
-    std::optional<double>& t = k == 0 ? f.lift_off : k == 1 ? f.heel_strike : f.toe_strike;
-    t = c.number_or_none(l, i + 1, "the " + event + " time");
-    times[k] = c.at(l, i + 1);
+    event_columns.emplace_back(&e, l.tokens[i].column);
+    f.*e.time = c.number_or_none(l, i + 1, "the " + std::string(e.word) + " time");
+    loc.*e.where = c.at(l, i + 1);
     i += 2;
   }
-  where.footstep_times.push_back(times);
+  where.footsteps.push_back(loc);
   b.footsteps.push_back(f);
 }
 
@@ -171,6 +171,71 @@ void parse_annotation(const Cursor& c, const StyleLine& l, BaseMotion& b,
   b.annotations.push_back(std::move(a));
 }
 
+enum class BaseMotionKey {
+  kFps,
+  kKeyTimes,
+  kFootstep,
+  kHandedness,
+  kAnnotation,
+  kKey,
+  kFrames,
+  kEnd
+};
+constexpr Keyword<BaseMotionKey> kBaseMotionKeys[] = {
+    {"fps", BaseMotionKey::kFps},
+    {"key-times", BaseMotionKey::kKeyTimes},
+    {"footstep", BaseMotionKey::kFootstep},
+    {"handedness", BaseMotionKey::kHandedness},
+    {"annotation", BaseMotionKey::kAnnotation},
+    {"key", BaseMotionKey::kKey},
+    {"frames", BaseMotionKey::kFrames},
+    {"end", BaseMotionKey::kEnd},
+};
+
+void parse_key_times(const Cursor& c, const StyleLine& l, BaseMotion& b,
+                     BaseMotionLocations& where) {
+  if (l.tokens.size() < 2) c.expected(l, 1, "a key-time name");
+  for (size_t i = 1; i < l.tokens.size(); i += 2) {
+    KeyTime kt;
+    kt.name = c.name(l, i, "a key-time name");
+    kt.seconds =
+        c.number(l, i + 1, [&] { return "the time of key-time '" + kt.name + "' in seconds"; });
+    where.key_time_names.push_back(c.at(l, i));
+    where.key_times.push_back(c.at(l, i + 1));
+    b.key_times.push_back(std::move(kt));
+  }
+}
+
+// Keys and frames exclude each other; frames come in one block.
+void check_curves_line(const Cursor& c, const StyleLine& l, BaseMotionKey key,
+                       const BaseMotionLocations& where) {
+  const int frames = where.frames.line;
+  if (key == BaseMotionKey::kKey && frames > 0) {
+    c.expected(l, 0, "no 'key' in a base motion given as frames",
+               " ('frames' is at line " + std::to_string(frames) + ")");
+  }
+  if (key == BaseMotionKey::kFrames && frames > 0) {
+    c.expected(l, 0, "a single 'frames' block",
+               " (the first is at line " + std::to_string(frames) + ")");
+  }
+  if (key == BaseMotionKey::kFrames && !where.keys.empty()) {
+    c.expected(l, 0, "no 'frames' in a base motion given as keys",
+               " (a key is at line " + std::to_string(where.keys.back().line) + ")");
+  }
+}
+
+void finish_base_motion(const Cursor& c, const StyleLine& l, const BaseMotion& b,
+                        const FirstSeen<BaseMotionKey>& seen, BaseMotionLocations& where) {
+  c.expect_end(l, 1, "'end'");
+  where.end = c.at(l, 0);
+  if (!seen.has(BaseMotionKey::kKeyTimes)) {
+    c.expected(l, 0, "a 'key-times' line in base motion '" + b.name + "'");
+  }
+  if (b.keys.empty() && !b.is_sampled()) {
+    c.expected(l, 0, "'key' or 'frames' blocks in base motion '" + b.name + "'");
+  }
+}
+
 }  // namespace
 
 BaseMotion parse_base_motion(Cursor& c, const StyleLine& header, BaseMotionLocations& where) {
@@ -178,81 +243,42 @@ BaseMotion parse_base_motion(Cursor& c, const StyleLine& header, BaseMotionLocat
   b.name = c.name(header, 1, "a base-motion name");
   where.header = c.at(header, 1);
   c.expect_end(header, 2, "the base motion's name");
-  SourceLocation seen_key_times, seen_handedness, seen_key;
+  FirstSeen<BaseMotionKey> seen;
   while (!c.at_end()) {
     const StyleLine& l = c.next();
-    const int k = c.word(
-        l, 0, {"fps", "key-times", "footstep", "handedness", "annotation", "key", "frames", "end"},
-        "a base-motion key");
-    switch (k) {
-      case 0:
-        if (where.fps.line > 0)
-          c.expected(l, 0, "a single 'fps' line",
-                     " (the first is at line " + std::to_string(where.fps.line) + ")");
+    const BaseMotionKey key = c.keyword(l, 0, kBaseMotionKeys, "a base-motion key").value;
+    switch (key) {
+      case BaseMotionKey::kFps:
+        seen.once(c, l, key);
         b.fps = c.number(l, 1, "the frame rate in frames per second");
         where.fps = c.at(l, 1);
         c.expect_end(l, 2, "the frame rate");
         break;
-      case 1:
-        if (seen_key_times.line > 0) {
-          c.expected(l, 0, "a single 'key-times' line",
-                     " (the first is at line " + std::to_string(seen_key_times.line) + ")");
-        }
-        seen_key_times = c.at(l, 0);
-        if (l.tokens.size() < 2) c.expected(l, 1, "a key-time name");
-        for (size_t i = 1; i < l.tokens.size(); i += 2) {
-          KeyTime kt;
-          kt.name = c.name(l, i, "a key-time name");
-          kt.seconds = c.number(
-              l, i + 1, [&] { return "the time of key-time '" + kt.name + "' in seconds"; });
-          where.key_time_names.push_back(c.at(l, i));
-          where.key_times.push_back(c.at(l, i + 1));
-          b.key_times.push_back(std::move(kt));
-        }
+      case BaseMotionKey::kKeyTimes:
+        seen.once(c, l, key);
+        parse_key_times(c, l, b, where);
         break;
-      case 2:
+      case BaseMotionKey::kFootstep:
         parse_footstep(c, l, b, where);
         break;
-      case 3:
-        if (seen_handedness.line > 0) {
-          c.expected(l, 0, "a single 'handedness' line",
-                     " (the first is at line " + std::to_string(seen_handedness.line) + ")");
-        }
-        seen_handedness = c.at(l, 0);
-        b.handedness = Handedness(c.word(l, 1, {"none", "left", "right"}, "a handedness"));
+      case BaseMotionKey::kHandedness:
+        seen.once(c, l, key);
+        b.handedness = c.keyword(l, 1, kHandednessWords, "a handedness").value;
         c.expect_end(l, 2, "the handedness");
         break;
-      case 4:
+      case BaseMotionKey::kAnnotation:
         parse_annotation(c, l, b, where);
         break;
-      case 5:
-        if (where.frames.line > 0) {
-          c.expected(l, 0, "no 'key' in a base motion given as frames",
-                     " ('frames' is at line " + std::to_string(where.frames.line) + ")");
-        }
-        seen_key = c.at(l, 0);
+      case BaseMotionKey::kKey:
+        check_curves_line(c, l, key, where);
         b.keys.push_back(parse_key(c, l, where));
         break;
-      case 6:
-        if (where.frames.line > 0) {
-          c.expected(l, 0, "a single 'frames' block",
-                     " (the first is at line " + std::to_string(where.frames.line) + ")");
-        }
-        if (seen_key.line > 0) {
-          c.expected(l, 0, "no 'frames' in a base motion given as keys",
-                     " (a key is at line " + std::to_string(seen_key.line) + ")");
-        }
+      case BaseMotionKey::kFrames:
+        check_curves_line(c, l, key, where);
         parse_frames(c, l, b.sampled, where);
         break;
-      case 7:
-        c.expect_end(l, 1, "'end'");
-        where.end = c.at(l, 0);
-        if (seen_key_times.line == 0) {
-          c.expected(l, 0, "a 'key-times' line in base motion '" + b.name + "'");
-        }
-        if (b.keys.empty() && !b.is_sampled()) {
-          c.expected(l, 0, "'key' or 'frames' blocks in base motion '" + b.name + "'");
-        }
+      case BaseMotionKey::kEnd:
+        finish_base_motion(c, l, b, seen, where);
         return b;
     }
   }

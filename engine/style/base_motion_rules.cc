@@ -3,7 +3,9 @@
 #include <cctype>
 #include <cmath>
 #include <limits>
+#include <utility>
 
+#include "style/style_keywords.h"
 #include "style/style_validator.h"
 #include "style/validation_report.h"
 
@@ -182,15 +184,45 @@ void check_frames(const BaseMotion& b, const CharacterModel& m, const BaseMotion
   }
 }
 
+// The time span a footstep covers: its first and last given event.
+std::pair<double, double> footstep_span(const Footstep& f) {
+  double first = std::numeric_limits<double>::infinity();
+  double last = -std::numeric_limits<double>::infinity();
+  for (const FootstepEvent& e : kFootstepEvents) {
+    if (const std::optional<double>& t = f.*e.time) {
+      first = std::min(first, *t);
+      last = std::max(last, *t);
+    }
+  }
+  return {first, last};
+}
+
+void check_footstep_times(const Footstep& f, double lo, double hi, const SourceLocation* at,
+                          const FootstepLocations* fl, const std::string& fpath, Report& r) {
+  for (const FootstepEvent& e : kFootstepEvents) {
+    const std::optional<double>& t = f.*e.time;
+    if (!t) continue;
+    const SourceLocation* et = fl && (fl->*e.where).line > 0 ? &(fl->*e.where) : at;
+    if (!(*t >= lo - 1e-9 && *t <= hi + 1e-9)) {
+      r.add(et, fpath,
+            std::string("expected the ") + e.word + " within the key-times (" + show(lo) + " to " +
+                show(hi) + " s), found " + show(*t) + " s");
+    } else if (e.time != &Footstep::lift_off && f.lift_off && !(*t > *f.lift_off)) {
+      r.add(et, fpath,
+            std::string("expected the ") + e.word + " after the lift-off (" + show(*f.lift_off) +
+                " s), found " + show(*t) + " s");
+    }
+  }
+}
+
 void check_footsteps(const BaseMotion& b, const CharacterModel& m, const BaseMotionLocations* w,
                      const std::string& path, Report& r) {
-  static const char* const kEvent[] = {"lift-off", "heel-strike", "toe-strike"};
   const double lo = b.key_times.empty() ? 0.0 : b.key_times.front().seconds;
   const double hi = b.key_times.empty() ? 0.0 : b.key_times.back().seconds;
   for (size_t i = 0; i < b.footsteps.size(); ++i) {
     const Footstep& f = b.footsteps[i];
-    const SourceLocation* at = w ? item(&w->footsteps, i) : nullptr;
-    const std::array<SourceLocation, 3>* times = w ? item(&w->footstep_times, i) : nullptr;
+    const FootstepLocations* fl = w ? item(&w->footsteps, i) : nullptr;
+    const SourceLocation* at = fl ? &fl->foot : nullptr;
     const std::string fpath = path + ", footstep " + std::to_string(i + 1);
     if (f.foot < 0 || f.foot >= m.bodypart_count() || !is_foot(m, f.foot)) {
       r.add(at, fpath,
@@ -199,38 +231,18 @@ void check_footsteps(const BaseMotion& b, const CharacterModel& m, const BaseMot
                                                             : "an unknown bodypart"));
       continue;
     }
-    const std::optional<double> t[3] = {f.lift_off, f.heel_strike, f.toe_strike};
-    if (!t[0] && !t[1] && !t[2]) {
+    if (!f.lift_off && !f.heel_strike && !f.toe_strike) {
       r.add(at, fpath,
             "expected a time for at least one of lift-off, heel-strike, toe-strike, "
             "found none for all three");
       continue;
     }
-    for (int e = 0; e < 3; ++e) {
-      if (!t[e]) continue;
-      const SourceLocation* et = times && (*times)[e].line > 0 ? &(*times)[e] : at;
-      if (!(*t[e] >= lo - 1e-9 && *t[e] <= hi + 1e-9)) {
-        r.add(et, fpath,
-              std::string("expected the ") + kEvent[e] + " within the key-times (" + show(lo) +
-                  " to " + show(hi) + " s), found " + show(*t[e]) + " s");
-      } else if (e > 0 && t[0] && !(*t[e] > *t[0])) {
-        r.add(et, fpath,
-              std::string("expected the ") + kEvent[e] + " after the lift-off (" + show(*t[0]) +
-                  " s), found " + show(*t[e]) + " s");
-      }
-    }
+    check_footstep_times(f, lo, hi, at, fl, fpath, r);
     // Footsteps of one foot follow each other: this one starts after the previous one ends.
     for (size_t j = i; j-- > 0;) {
-      const Footstep& p = b.footsteps[j];
-      if (p.foot != f.foot) continue;
-      double prev_end = -std::numeric_limits<double>::infinity();
-      for (const auto& e : {p.lift_off, p.heel_strike, p.toe_strike}) {
-        if (e) prev_end = std::max(prev_end, *e);
-      }
-      double start = std::numeric_limits<double>::infinity();
-      for (const auto& e : {f.lift_off, f.heel_strike, f.toe_strike}) {
-        if (e) start = std::min(start, *e);
-      }
+      if (b.footsteps[j].foot != f.foot) continue;
+      const double prev_end = footstep_span(b.footsteps[j]).second;
+      const double start = footstep_span(f).first;
       if (!(start > prev_end)) {
         r.add(at, fpath,
               "expected this " + m.bodypart(f.foot).name +

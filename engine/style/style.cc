@@ -1,5 +1,7 @@
 #include "style/style.h"
 
+#include "style/style_keywords.h"
+
 namespace shaker {
 
 const Annotation* BaseMotion::find_annotation(std::string_view n) const {
@@ -16,54 +18,18 @@ const BaseMotion* Style::find_base_motion(std::string_view n) const {
   return nullptr;
 }
 
-const char* handedness_name(Handedness h) {
-  switch (h) {
-    case Handedness::kNone:
-      return "none";
-    case Handedness::kLeft:
-      return "left";
-    case Handedness::kRight:
-      return "right";
-  }
-  return "?";
-}
+const char* handedness_name(Handedness h) { return keyword_of(kHandednessWords, h, "?"); }
 
-const char* invariant_kind_name(InvariantKind k) {
-  switch (k) {
-    case InvariantKind::kPosition:
-      return "position";
-    case InvariantKind::kOrientation:
-      return "orientation";
-    case InvariantKind::kAim:
-      return "aim";
-  }
-  return "?";
-}
+const char* invariant_kind_name(InvariantKind k) { return keyword_of(kInvariantKindWords, k, "?"); }
 
 const char* transition_duration_name(TransitionDuration d) {
-  switch (d) {
-    case TransitionDuration::kUnspecified:
-      return "unspecified";
-    case TransitionDuration::kConstant:
-      return "constant";
-    case TransitionDuration::kFastAsPossible:
-      return "fast-as-possible";
-    case TransitionDuration::kProportional:
-      return "proportional";
-  }
-  return "?";
+  return d == TransitionDuration::kUnspecified ? "unspecified"
+                                               : keyword_of(kTransitionDurationWords, d, "?");
 }
 
 const char* transition_geometry_name(TransitionGeometry g) {
-  switch (g) {
-    case TransitionGeometry::kUnspecified:
-      return "unspecified";
-    case TransitionGeometry::kBlend:
-      return "blend";
-    case TransitionGeometry::kPoseToPose:
-      return "pose-to-pose";
-  }
-  return "?";
+  return g == TransitionGeometry::kUnspecified ? "unspecified"
+                                               : keyword_of(kTransitionGeometryWords, g, "?");
 }
 
 }  // namespace shaker

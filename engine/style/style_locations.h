@@ -3,7 +3,6 @@
 // has none, and the validator then names elements by path instead.
 #pragma once
 
-#include <array>
 #include <vector>
 
 #include "core/error.h"
@@ -23,17 +22,21 @@ struct ValuesLocation {
   }
 };
 
+// A footstep line: its foot and the time of each event it gives (style_keywords.h's table).
+struct FootstepLocations {
+  SourceLocation foot, lift_off, heel_strike, toe_strike;
+};
+
 struct BaseMotionLocations {
   SourceLocation header;  // the base motion's name
   SourceLocation fps;
   std::vector<SourceLocation> key_time_names;
-  std::vector<SourceLocation> key_times;                      // each key-time's time
-  std::vector<SourceLocation> footsteps;                      // each footstep's foot
-  std::vector<std::array<SourceLocation, 3>> footstep_times;  // lift-off, heel-, toe-strike
-  std::vector<SourceLocation> annotations;                    // each annotation's name
-  std::vector<SourceLocation> keys;                           // each key's time
-  std::vector<std::vector<ValuesLocation>> joints;            // per key, per joint line
-  SourceLocation frames;                                      // the `frames` line
+  std::vector<SourceLocation> key_times;  // each key-time's time
+  std::vector<FootstepLocations> footsteps;
+  std::vector<SourceLocation> annotations;          // each annotation's name
+  std::vector<SourceLocation> keys;                 // each key's time
+  std::vector<std::vector<ValuesLocation>> joints;  // per key, per joint line
+  SourceLocation frames;                            // the `frames` line
   std::vector<SourceLocation> channels;
   std::vector<ValuesLocation> frame_lines;
   SourceLocation end;  // the block's `end`

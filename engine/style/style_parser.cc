@@ -11,40 +11,44 @@ namespace shaker {
 namespace {
 
 using style_syntax::Cursor;
+using style_syntax::FirstSeen;
 
-// A single-valued line (`style`, `fps`, ...) given twice.
-[[noreturn]] void duplicate_line(const Cursor& c, const StyleLine& l, const std::string& key,
-                                 const SourceLocation& first) {
-  c.expected(l, 0, "a single '" + key + "' line",
-             " (the first is at line " + std::to_string(first.line) + ")");
-}
+enum class TransitionKey { kDuration, kGeometry, kTime, kEnd };
+constexpr Keyword<TransitionKey> kTransitionKeys[] = {
+    {"duration", TransitionKey::kDuration}, {"geometry", TransitionKey::kGeometry},
+    {"enter", TransitionKey::kTime},        {"exit", TransitionKey::kTime},
+    {"end", TransitionKey::kEnd},
+};
 
 void parse_transition(Cursor& c, const StyleLine& open, TransitionPreferences& t,
                       StyleLocations& where) {
   c.expect_end(open, 1, "'transition'");
-  SourceLocation seen[4];
+  FirstSeen<std::string_view> seen;  // enter and exit share a key, so key by the word
   while (!c.at_end()) {
     const StyleLine& l = c.next();
-    const int k =
-        c.word(l, 0, {"duration", "geometry", "enter", "exit", "end"}, "a transition key");
-    if (k == 4) {
+    const Keyword<TransitionKey>& k = c.keyword(l, 0, kTransitionKeys, "a transition key");
+    if (k.value == TransitionKey::kEnd) {
       c.expect_end(l, 1, "'end'");
       return;
     }
-    if (seen[k].line > 0) duplicate_line(c, l, std::string(l.tokens[0].text), seen[k]);
-    seen[k] = c.at(l, 0);
-    if (k == 0) {
-      t.duration = TransitionDuration(
-          1 + c.word(l, 1, {"constant", "fast-as-possible", "proportional"}, "a duration method"));
-    } else if (k == 1) {
-      t.geometry =
-          TransitionGeometry(1 + c.word(l, 1, {"blend", "pose-to-pose"}, "a geometry method"));
-    } else {
-      const double v = c.number(l, 1, "a canonical time");
-      (k == 2 ? t.enter : t.exit) = v;
-      (k == 2 ? where.transition_enter : where.transition_exit) = c.at(l, 1);
+    seen.once(c, l, k.word);
+    switch (k.value) {
+      case TransitionKey::kDuration:
+        t.duration = c.keyword(l, 1, kTransitionDurationWords, "a duration method").value;
+        break;
+      case TransitionKey::kGeometry:
+        t.geometry = c.keyword(l, 1, kTransitionGeometryWords, "a geometry method").value;
+        break;
+      case TransitionKey::kTime:
+        if (const TransitionTime* time = find_keyword(kTransitionTimes, k.word)) {
+          (t.*time->value).emplace(c.number(l, 1, "a canonical time"));
+          where.*time->where = c.at(l, 1);
+        }
+        break;
+      case TransitionKey::kEnd:
+        break;
     }
-    c.expect_end(l, 2, "the " + std::string(l.tokens[0].text) + " value");
+    c.expect_end(l, 2, "the " + std::string(k.word) + " value");
   }
   c.expected_at_end_of_file("'end' closing 'transition' (line " + std::to_string(open.number) +
                             ")");
@@ -79,6 +83,56 @@ void parse_defaults(Cursor& c, const StyleLine& open, std::vector<ParameterDefau
   c.expected_at_end_of_file("'end' closing 'defaults' (line " + std::to_string(open.number) + ")");
 }
 
+enum class InvariantKey { kKind, kHandle, kTarget, kAxis, kDuring, kEnd };
+constexpr Keyword<InvariantKey> kInvariantKeys[] = {
+    {"kind", InvariantKey::kKind},     {"handle", InvariantKey::kHandle},
+    {"target", InvariantKey::kTarget}, {"axis", InvariantKey::kAxis},
+    {"during", InvariantKey::kDuring}, {"end", InvariantKey::kEnd},
+};
+
+// The `end` of an invariant: the lines it cannot do without.
+void finish_invariant(const Cursor& c, const StyleLine& l, const Invariant& inv,
+                      const FirstSeen<InvariantKey>& seen) {
+  c.expect_end(l, 1, "'end'");
+  const char* missing = !seen.has(InvariantKey::kKind)     ? "a 'kind' line"
+                        : !seen.has(InvariantKey::kHandle) ? "a 'handle' line"
+                        : !seen.has(InvariantKey::kDuring) ? "a 'during FROM TO' line"
+                        : (inv.kind == InvariantKind::kAim && !inv.target) ? "a 'target' line"
+                                                                           : nullptr;
+  if (missing) c.expected(l, 0, std::string(missing) + " in invariant '" + inv.name + "'");
+}
+
+// One line of an invariant block; returns the index just past its values.
+size_t parse_invariant_line(const Cursor& c, const StyleLine& l, InvariantKey key, Invariant& inv,
+                            InvariantLocations& loc) {
+  size_t i = 1;
+  switch (key) {
+    case InvariantKey::kKind:
+      inv.kind = c.keyword(l, 1, kInvariantKindWords, "an invariant kind").value;
+      return 2;
+    case InvariantKey::kHandle:
+      loc.handle = c.at(l, 1);
+      inv.handle = c.body_point(l, i);
+      return i;
+    case InvariantKey::kTarget:
+      loc.target = c.at(l, 1);
+      inv.target = c.body_point(l, i);
+      return i;
+    case InvariantKey::kAxis:
+      inv.axis = c.vec3(l, 1, "the aim axis");
+      return 4;
+    case InvariantKey::kDuring:
+      inv.from = c.number(l, 1, "the canonical time the invariant starts");
+      inv.to = c.number(l, 2, "the canonical time the invariant ends");
+      loc.from = c.at(l, 1);
+      loc.to = c.at(l, 2);
+      return 3;
+    case InvariantKey::kEnd:
+      break;
+  }
+  return i;
+}
+
 void parse_invariant(Cursor& c, const StyleLine& open, std::vector<Invariant>& out,
                      StyleLocations& where) {
   Invariant inv;
@@ -86,58 +140,66 @@ void parse_invariant(Cursor& c, const StyleLine& open, std::vector<Invariant>& o
   inv.name = c.name(open, 1, "an invariant name");
   loc.header = c.at(open, 1);
   c.expect_end(open, 2, "the invariant's name");
-  SourceLocation seen[5];
+  FirstSeen<InvariantKey> seen;
   while (!c.at_end()) {
     const StyleLine& l = c.next();
-    const int k =
-        c.word(l, 0, {"kind", "handle", "target", "axis", "during", "end"}, "an invariant key");
-    if (k == 5) {
-      c.expect_end(l, 1, "'end'");
-      const char* missing = seen[0].line == 0   ? "a 'kind' line"
-                            : seen[1].line == 0 ? "a 'handle' line"
-                            : seen[4].line == 0 ? "a 'during FROM TO' line"
-                            : (inv.kind == InvariantKind::kAim && !inv.target) ? "a 'target' line"
-                                                                               : nullptr;
-      if (missing) {
-        c.expected(l, 0, std::string(missing) + " in invariant '" + inv.name + "'");
-      }
+    const Keyword<InvariantKey>& k = c.keyword(l, 0, kInvariantKeys, "an invariant key");
+    if (k.value == InvariantKey::kEnd) {
+      finish_invariant(c, l, inv, seen);
       where.invariants.push_back(loc);
       out.push_back(std::move(inv));
       return;
     }
-    if (seen[k].line > 0) duplicate_line(c, l, std::string(l.tokens[0].text), seen[k]);
-    seen[k] = c.at(l, 0);
-    size_t i = 1;
-    switch (k) {
-      case 0:
-        inv.kind =
-            InvariantKind(c.word(l, 1, {"position", "orientation", "aim"}, "an invariant kind"));
-        i = 2;
-        break;
-      case 1:
-        loc.handle = c.at(l, 1);
-        inv.handle = c.body_point(l, i);
-        break;
-      case 2:
-        loc.target = c.at(l, 1);
-        inv.target = c.body_point(l, i);
-        break;
-      case 3:
-        inv.axis = c.vec3(l, 1, "the aim axis");
-        i = 4;
-        break;
-      case 4:
-        inv.from = c.number(l, 1, "the canonical time the invariant starts");
-        inv.to = c.number(l, 2, "the canonical time the invariant ends");
-        loc.from = c.at(l, 1);
-        loc.to = c.at(l, 2);
-        i = 3;
-        break;
-    }
-    c.expect_end(l, i, "the " + std::string(l.tokens[0].text) + " value");
+    seen.once(c, l, k.value);
+    const size_t i = parse_invariant_line(c, l, k.value, inv, loc);
+    c.expect_end(l, i, "the " + std::string(k.word) + " value");
   }
   c.expected_at_end_of_file("'end' closing invariant '" + inv.name + "' (line " +
                             std::to_string(open.number) + ")");
+}
+
+enum class StyleKey {
+  kName,  // style, motion-model, character: one name each (kNameLines)
+  kTransition,
+  kDefaults,
+  kInvariant,
+  kBaseMotion,
+};
+constexpr Keyword<StyleKey> kStyleKeys[] = {
+    {"style", StyleKey::kName},
+    {"motion-model", StyleKey::kName},
+    {"character", StyleKey::kName},
+    {"transition", StyleKey::kTransition},
+    {"defaults", StyleKey::kDefaults},
+    {"invariant", StyleKey::kInvariant},
+    {"base-motion", StyleKey::kBaseMotion},
+};
+
+// The top-level lines that give one name, each required: the field they set, where the file
+// gave it, and how messages call it and the line.
+struct NameLine {
+  const char* word;
+  std::string Style::*field;
+  SourceLocation StyleLocations::*where;
+  const char* what;
+  const char* form;
+};
+constexpr NameLine kNameLines[] = {
+    {"style", &Style::name, &StyleLocations::name, "a style name", "style NAME"},
+    {"motion-model", &Style::motion_model, &StyleLocations::motion_model, "a motion-model name",
+     "motion-model NAME"},
+    {"character", &Style::character, &StyleLocations::character, "a character class",
+     "character CLASS"},
+};
+
+void parse_name_line(const Cursor& c, const StyleLine& l, const NameLine& n, ParsedStyle& out) {
+  std::string& field = out.style.*n.field;
+  field = c.name(l, 1, n.what);
+  out.where.*n.where = c.at(l, 1);
+  c.expect_end(l, 2, "the name");
+  if (n.field == &Style::character && field != c.model().class_name()) {
+    c.expected(l, 1, "character class '" + c.model().class_name() + "'");
+  }
 }
 
 }  // namespace
@@ -150,53 +212,37 @@ ParsedStyle parse_style_syntax(std::string_view text, const std::string& file,
   StyleLocations& where = out.where;
   where.start = {file, 1, 1};
   s.character.clear();
-  SourceLocation seen_transition, seen_defaults;
+  FirstSeen<std::string_view> seen;  // the lines a style gives once, by keyword
   while (!c.at_end()) {
     const StyleLine& l = c.next();
-    const int k = c.word(l, 0,
-                         {"style", "motion-model", "character", "transition", "defaults",
-                          "invariant", "base-motion"},
-                         "a style key");
-    switch (k) {
-      case 0:
-      case 1:
-      case 2: {
-        SourceLocation& loc = k == 0 ? where.name : k == 1 ? where.motion_model : where.character;
-        if (loc.line > 0) duplicate_line(c, l, std::string(l.tokens[0].text), loc);
-        std::string& field = k == 0 ? s.name : k == 1 ? s.motion_model : s.character;
-        field = c.name(l, 1,
-                       k == 0   ? "a style name"
-                       : k == 1 ? "a motion-model name"
-                                : "a character class");
-        loc = c.at(l, 1);
-        c.expect_end(l, 2, "the name");
-        if (k == 2 && s.character != model.class_name()) {
-          c.expected(l, 1, "character class '" + model.class_name() + "'");
-        }
+    const Keyword<StyleKey>& k = c.keyword(l, 0, kStyleKeys, "a style key");
+    switch (k.value) {
+      case StyleKey::kName:
+        seen.once(c, l, k.word);
+        parse_name_line(c, l, *find_keyword(kNameLines, k.word), out);
         break;
-      }
-      case 3:
-        if (seen_transition.line > 0) duplicate_line(c, l, "transition", seen_transition);
-        seen_transition = c.at(l, 0);
+      case StyleKey::kTransition:
+        seen.once(c, l, k.word);
         parse_transition(c, l, s.transition, where);
         break;
-      case 4:
-        if (seen_defaults.line > 0) duplicate_line(c, l, "defaults", seen_defaults);
-        seen_defaults = c.at(l, 0);
+      case StyleKey::kDefaults:
+        seen.once(c, l, k.word);
         parse_defaults(c, l, s.defaults, where);
         break;
-      case 5:
+      case StyleKey::kInvariant:
         parse_invariant(c, l, s.invariants, where);
         break;
-      case 6:
+      case StyleKey::kBaseMotion:
         where.base_motions.emplace_back();
         s.base_motions.push_back(style_syntax::parse_base_motion(c, l, where.base_motions.back()));
         break;
     }
   }
-  if (where.name.line == 0) c.expected_at_end_of_file("a 'style NAME' line");
-  if (where.motion_model.line == 0) c.expected_at_end_of_file("a 'motion-model NAME' line");
-  if (where.character.line == 0) c.expected_at_end_of_file("a 'character CLASS' line");
+  for (const NameLine& n : kNameLines) {
+    if (!seen.has(n.word)) {
+      c.expected_at_end_of_file("a '" + std::string(n.form) + "' line");
+    }
+  }
   if (s.base_motions.empty()) c.expected_at_end_of_file("at least one 'base-motion NAME' block");
   return out;
 }

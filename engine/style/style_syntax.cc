@@ -80,18 +80,12 @@ int Cursor::bodypart(const StyleLine& l, size_t i) const {
   return b;
 }
 
-int Cursor::word(const StyleLine& l, size_t i, std::initializer_list<const char*> words,
-                 const char* what) const {
-  int k = 0;
-  for (const char* w : words) {
-    if (i < l.tokens.size() && l.tokens[i].text == w) return k;
-    ++k;
-  }
-  std::vector<std::string> names(words.begin(), words.end());
+void Cursor::unknown_keyword(const StyleLine& l, size_t i, const std::vector<std::string>& words,
+                             const char* what) const {
   std::string list;
-  for (const std::string& w : names) list += (list.empty() ? "" : ", ") + w;
+  for (const std::string& w : words) list += (list.empty() ? "" : ", ") + w;
   expected(l, i, std::string(what) + " (" + list + ")",
-           i < l.tokens.size() ? did_you_mean(l.tokens[i].text, names) : std::string());
+           i < l.tokens.size() ? did_you_mean(l.tokens[i].text, words) : std::string());
 }
 
 BodyPoint Cursor::body_point(const StyleLine& l, size_t& i) const {

@@ -2,16 +2,17 @@
 // shares, each throwing "file:line:column: expected X, found Y".
 #pragma once
 
-#include <initializer_list>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "core/error.h"
 #include "skeleton/character_model.h"
 #include "style/style.h"
+#include "style/style_keywords.h"
 #include "style/style_lexer.h"
 #include "style/style_locations.h"
 
@@ -63,9 +64,17 @@ class Cursor {
   // A letter, then letters, digits, '-' or '_'; at most kMaxNameLength bytes.
   std::string name(const StyleLine& l, size_t i, const std::string& what) const;
   int bodypart(const StyleLine& l, size_t i) const;
-  // One of `words`, with a did-you-mean suggestion otherwise; returns its index.
-  int word(const StyleLine& l, size_t i, std::initializer_list<const char*> words,
-           const char* what) const;
+  // The row of `table` (rows with a `word`, style_keywords.h) that token i spells; otherwise
+  // "expected WHAT (w1, w2, ...)" with a did-you-mean suggestion.
+  template <typename Row, size_t N>
+  const Row& keyword(const StyleLine& l, size_t i, const Row (&table)[N], const char* what) const {
+    if (i < l.tokens.size()) {
+      if (const Row* r = find_keyword(table, l.tokens[i].text)) return *r;
+    }
+    std::vector<std::string> words;
+    for (const Row& r : table) words.emplace_back(r.word);
+    unknown_keyword(l, i, words, what);
+  }
   // A handle name ("L_Hand.palm") or BODYPART x y z; advances i past it.
   BodyPoint body_point(const StyleLine& l, size_t& i) const;
   // Exactly three numbers from token i on.
@@ -80,6 +89,8 @@ class Cursor {
       return std::string(what);
     }
   }
+  [[noreturn]] void unknown_keyword(const StyleLine& l, size_t i,
+                                    const std::vector<std::string>& words, const char* what) const;
   // nullptr on success, else what was wrong: " (a number)", " (a finite number)", ...
   const char* read_number(const StyleLine& l, size_t i, double& v) const;
 
@@ -87,6 +98,31 @@ class Cursor {
   size_t pos_ = 0;
   std::string file_;
   const CharacterModel* model_;
+};
+
+// Where each keyword a block allows once was first given, keyed by the keyword's value.
+template <typename K>
+class FirstSeen {
+ public:
+  const SourceLocation* find(K key) const {
+    for (const auto& [k, at] : seen_) {
+      if (k == key) return &at;
+    }
+    return nullptr;
+  }
+  bool has(K key) const { return find(key) != nullptr; }
+  // Records line l's keyword (token 0) as `key`; a second one is "expected a single 'WORD'
+  // line, found 'WORD' (the first is at line N)".
+  void once(const Cursor& c, const StyleLine& l, K key) {
+    if (const SourceLocation* first = find(key)) {
+      c.expected(l, 0, "a single '" + std::string(l.tokens[0].text) + "' line",
+                 " (the first is at line " + std::to_string(first->line) + ")");
+    }
+    seen_.emplace_back(key, c.at(l, 0));
+  }
+
+ private:
+  std::vector<std::pair<K, SourceLocation>> seen_;
 };
 
 // Block parsers; each is called after its opening line and consumes up to its `end`.

@@ -5,6 +5,7 @@
 #include <map>
 #include <mutex>
 
+#include "style/style_keywords.h"
 #include "style/validation_report.h"
 
 namespace shaker {
@@ -60,15 +61,12 @@ void check_invariants(const Style& s, const CharacterModel& m, double last_canon
 
 void check_transition(const TransitionPreferences& t, double last_canonical,
                       const StyleLocations* w, Report& r) {
-  const std::optional<double>* v[2] = {&t.enter, &t.exit};
-  const char* names[2] = {"enter", "exit"};
-  for (int k = 0; k < 2; ++k) {
-    if (!*v[k]) continue;
-    const double c = **v[k];
-    if (!(c >= 0.0 && c <= last_canonical)) {
-      r.add(w ? (k == 0 ? &w->transition_enter : &w->transition_exit) : nullptr, "transition",
-            std::string("expected the ") + names[k] + " time in canonical time 0 to " +
-                show(last_canonical) + ", found " + show(c));
+  for (const TransitionTime& time : kTransitionTimes) {
+    const std::optional<double>& v = t.*time.value;
+    if (v && !(*v >= 0.0 && *v <= last_canonical)) {
+      r.add(w ? &(w->*time.where) : nullptr, "transition",
+            std::string("expected the ") + time.word + " time in canonical time 0 to " +
+                show(last_canonical) + ", found " + show(*v));
     }
   }
   if (t.enter && t.exit && !(*t.exit >= *t.enter)) {

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "style/style_keywords.h"
 #include "style/style_validator.h"
 
 namespace shaker {
@@ -56,8 +57,7 @@ void write_base_motion(Writer& w, const BaseMotion& b) {
   }
   for (const Footstep& f : b.footsteps) {
     w.line(1).word("footstep").part(f.foot);
-    w.word("lift-off").time(f.lift_off).word("heel-strike").time(f.heel_strike);
-    w.word("toe-strike").time(f.toe_strike);
+    for (const FootstepEvent& e : kFootstepEvents) w.word(e.word).time(f.*e.time);
   }
   for (const Annotation& a : b.annotations) {
     w.line(1).word("annotation").word(a.name);
@@ -102,8 +102,9 @@ std::string write_style(const Style& s, const CharacterModel& m) {
     if (t.geometry != TransitionGeometry::kUnspecified) {
       w.line(1).word("geometry").word(transition_geometry_name(t.geometry));
     }
-    if (t.enter) w.line(1).word("enter").num(*t.enter);
-    if (t.exit) w.line(1).word("exit").num(*t.exit);
+    for (const TransitionTime& c : kTransitionTimes) {
+      if (t.*c.value) w.line(1).word(c.word).num(*(t.*c.value));
+    }
     w.line(0).word("end");
   }
   if (!s.defaults.empty()) {

@@ -11,12 +11,7 @@ namespace {
 using testing::join;
 using testing::parse_error;
 using testing::small_style;
-
-std::vector<std::string> with(std::vector<std::string> t, size_t at,
-                              std::initializer_list<std::string> lines) {
-  t.insert(t.begin() + at, lines);
-  return t;
-}
+using testing::with;
 
 TEST(StyleParser, SmallStyleParses) {
   const Style s = parse_style(join(small_style()), "t.style", humanoid());

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,13 @@ inline std::vector<std::string> small_style() {
       "  end",                               // 12
       "end",                                 // 13
   };
+}
+
+// `t` with `lines` inserted before element `at` (so the first becomes line at + 1).
+inline std::vector<std::string> with(std::vector<std::string> t, size_t at,
+                                     std::initializer_list<std::string> lines) {
+  t.insert(t.begin() + at, lines);
+  return t;
 }
 
 inline std::string join(const std::vector<std::string>& lines) {
