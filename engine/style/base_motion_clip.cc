@@ -76,6 +76,11 @@ ClipPtr base_motion_clip(const BaseMotion& b, const CharacterModel& m) {
   if (b.is_sampled() == !b.keys.empty()) {
     throw Error("base motion '" + b.name + "': expected keys or frames (exactly one of them)");
   }
+  if (b.has_goals()) {
+    throw Error("base motion '" + b.name +
+                "': expected joint values only, found key goals (resolve them first with "
+                "ik::resolve_key_goals)");
+  }
   return b.is_sampled() ? sampled_clip(b, m) : keyframed_clip(b, m);
 }
 

@@ -12,8 +12,9 @@
 
 namespace shaker {
 
-// Throws shaker::Error when the base motion does not fit the model (bodyparts, DOF counts);
-// the clip constructors reject non-finite or misordered times.
+// Throws shaker::Error when the base motion does not fit the model (bodyparts, DOF counts) or
+// still has key goals (ik/key_goals.h turns them into joint values); the clip constructors
+// reject non-finite or misordered times.
 ClipPtr base_motion_clip(const BaseMotion& base_motion, const CharacterModel& model);
 
 // The rotation of one bodypart from its native DOFs in file units (degrees; for the root the

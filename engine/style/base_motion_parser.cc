@@ -43,11 +43,17 @@ PoseKey parse_key(Cursor& c, const StyleLine& open, BaseMotionLocations& where) 
   where.keys.push_back(c.at(open, 1));
   c.expect_end(open, 2, "the key's time");
   where.joints.emplace_back();
+  where.goals.emplace_back();
   while (!c.at_end()) {
     const StyleLine& l = c.next();
     if (l.tokens[0].text == "end") {
       c.expect_end(l, 1, "'end'");
       return k;
+    }
+    if (l.tokens[0].text == "goal") {
+      where.goals.back().emplace_back();
+      k.goals.push_back(parse_key_goal(c, l, where.goals.back().back()));
+      continue;
     }
     if (c.model().find_bodypart(l.tokens[0].text) < 0) {
       c.expected(l, 0, "a bodypart name or 'end'",

@@ -115,7 +115,10 @@ void check_keys(const BaseMotion& b, const CharacterModel& m, const BaseMotionLo
             "expected a key time after the previous key's " + show(b.keys[k - 1].time) +
                 " s, found " + show(key.time) + " s");
     }
-    if (key.joints.empty()) r.add(at, key_path(path, k), "expected a bodypart line in the key");
+    if (key.joints.empty() && key.goals.empty()) {
+      r.add(at, key_path(path, k), "expected a bodypart or goal line in the key");
+    }
+    check_key_goals(key, m, w ? item(&w->goals, k) : nullptr, key_path(path, k), r);
     for (size_t j = 0; j < key.joints.size(); ++j) {
       const JointValue& v = key.joints[j];
       const ValuesLocation* vl = item(joints, j);

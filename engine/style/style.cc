@@ -11,6 +11,20 @@ const Annotation* BaseMotion::find_annotation(std::string_view n) const {
   return nullptr;
 }
 
+bool BaseMotion::has_goals() const {
+  for (const PoseKey& k : keys) {
+    if (!k.goals.empty()) return true;
+  }
+  return false;
+}
+
+bool Style::has_goals() const {
+  for (const BaseMotion& b : base_motions) {
+    if (b.has_goals()) return true;
+  }
+  return false;
+}
+
 const BaseMotion* Style::find_base_motion(std::string_view n) const {
   for (const BaseMotion& b : base_motions) {
     if (b.name == n) return &b;
@@ -21,6 +35,10 @@ const BaseMotion* Style::find_base_motion(std::string_view n) const {
 const char* handedness_name(Handedness h) { return keyword_of(kHandednessWords, h, "?"); }
 
 const char* invariant_kind_name(InvariantKind k) { return keyword_of(kInvariantKindWords, k, "?"); }
+
+const char* key_goal_kind_name(KeyGoalKind k) {
+  return k == KeyGoalKind::kPosition ? "position" : keyword_of(kKeyGoalKindWords, k, "?");
+}
 
 const char* transition_duration_name(TransitionDuration d) {
   return d == TransitionDuration::kUnspecified ? "unspecified"

@@ -58,11 +58,37 @@ struct JointValue {
   bool operator==(const JointValue&) const = default;
 };
 
-// A key of a keyframed base motion: some bodyparts posed at one time. Each bodypart's curve runs
-// through the keys that mention it.
+// A point on the character: a named handle ("L_Hand.palm") or a point in a bodypart's frame.
+struct BodyPoint {
+  std::string handle;  // the handle's name when given by name, else empty
+  int bodypart = 0;
+  Vec3 point{0.0};
+  bool operator==(const BodyPoint&) const = default;
+};
+
+enum class KeyGoalKind {
+  kPosition,  // the handle is at `target`
+  kAim,       // `axis` of the handle's bodypart, from the handle, points at `target`
+};
+
+// A handle goal in a key, given instead of joint angles: solved once by the IK when the style
+// loads (ik/key_goals.h), which turns it into joint values of the bodyparts on the handle's chain
+// that the key does not give (key_goal_chain in style_validator.h).
+struct KeyGoal {
+  KeyGoalKind kind = KeyGoalKind::kPosition;
+  BodyPoint handle;          // a named handle
+  Vec3 target{0.0};          // metres in the actor's frame (origin on the floor under the root)
+  Vec3 axis{0.0, 0.0, 1.0};  // kAim only, in the handle's bodypart frame (+Z: Head.eyes' gaze)
+  bool operator==(const KeyGoal&) const = default;
+};
+
+// A key of a keyframed base motion: some bodyparts posed at one time, and handle goals for
+// others. Each bodypart's curve runs through the keys that mention it; goals mention none until
+// they are resolved.
 struct PoseKey {
   double time = 0.0;
   std::vector<JointValue> joints;
+  std::vector<KeyGoal> goals;
   bool operator==(const PoseKey&) const = default;
 };
 
@@ -87,16 +113,9 @@ struct BaseMotion {
   SampledCurves sampled;      // sampled curves; empty when keyframed
 
   bool is_sampled() const { return !sampled.channels.empty(); }
+  bool has_goals() const;
   const Annotation* find_annotation(std::string_view name) const;
   bool operator==(const BaseMotion&) const = default;
-};
-
-// A point on the character: a named handle ("L_Hand.palm") or a point in a bodypart's frame.
-struct BodyPoint {
-  std::string handle;  // the handle's name when given by name, else empty
-  int bodypart = 0;
-  Vec3 point{0.0};
-  bool operator==(const BodyPoint&) const = default;
 };
 
 enum class InvariantKind {
@@ -150,11 +169,13 @@ struct Style {
   std::vector<BaseMotion> base_motions;
 
   const BaseMotion* find_base_motion(std::string_view name) const;
+  bool has_goals() const;  // some key of some base motion gives a goal
   bool operator==(const Style&) const = default;
 };
 
 const char* handedness_name(Handedness h);
 const char* invariant_kind_name(InvariantKind k);
+const char* key_goal_kind_name(KeyGoalKind k);
 const char* transition_duration_name(TransitionDuration d);
 const char* transition_geometry_name(TransitionGeometry g);
 

@@ -49,6 +49,11 @@ inline constexpr Keyword<InvariantKind> kInvariantKindWords[] = {
     {"aim", InvariantKind::kAim},
 };
 
+// A goal line names its kind only when it is not a position: `goal Head.eyes aim X Y Z`.
+inline constexpr Keyword<KeyGoalKind> kKeyGoalKindWords[] = {
+    {"aim", KeyGoalKind::kAim},
+};
+
 // kUnspecified has no word: it is a missing `duration` or `geometry` line.
 inline constexpr Keyword<TransitionDuration> kTransitionDurationWords[] = {
     {"constant", TransitionDuration::kConstant},

@@ -27,16 +27,23 @@ struct FootstepLocations {
   SourceLocation foot, lift_off, heel_strike, toe_strike;
 };
 
+// A key's goal line: its `goal` keyword, the handle, the target's first number and the axis's
+// (when given).
+struct KeyGoalLocations {
+  SourceLocation goal, handle, target, axis;
+};
+
 struct BaseMotionLocations {
   SourceLocation header;  // the base motion's name
   SourceLocation fps;
   std::vector<SourceLocation> key_time_names;
   std::vector<SourceLocation> key_times;  // each key-time's time
   std::vector<FootstepLocations> footsteps;
-  std::vector<SourceLocation> annotations;          // each annotation's name
-  std::vector<SourceLocation> keys;                 // each key's time
-  std::vector<std::vector<ValuesLocation>> joints;  // per key, per joint line
-  SourceLocation frames;                            // the `frames` line
+  std::vector<SourceLocation> annotations;           // each annotation's name
+  std::vector<SourceLocation> keys;                  // each key's time
+  std::vector<std::vector<ValuesLocation>> joints;   // per key, per joint line
+  std::vector<std::vector<KeyGoalLocations>> goals;  // per key, per goal line
+  SourceLocation frames;                             // the `frames` line
   std::vector<SourceLocation> channels;
   std::vector<ValuesLocation> frame_lines;
   SourceLocation end;  // the block's `end`

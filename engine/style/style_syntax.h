@@ -127,5 +127,7 @@ class FirstSeen {
 
 // Block parsers; each is called after its opening line and consumes up to its `end`.
 BaseMotion parse_base_motion(Cursor& c, const StyleLine& header, BaseMotionLocations& where);
+// A `goal` line inside a key (key_goal_parser.cc).
+KeyGoal parse_key_goal(const Cursor& c, const StyleLine& l, KeyGoalLocations& where);
 
 }  // namespace shaker::style_syntax

@@ -49,10 +49,16 @@ void register_motion_model_requirements(MotionModelRequirements requirements);
 std::optional<MotionModelRequirements> find_motion_model_requirements(
     std::string_view motion_model);
 
+// The bodyparts a goal on a handle of `bodypart` may move: that bodypart and its ancestors up to,
+// not including, the root, the handle's bodypart first. The root and the legs never move for a
+// goal, so the feet stay where the key's other values put them.
+std::vector<int> key_goal_chain(const CharacterModel& model, int bodypart);
+
 // Bounds of the generic rules.
 inline constexpr double kMaxStyleFps = 1000.0;
 inline constexpr double kMinKeySpacing = 1e-6;      // seconds between successive keys
 inline constexpr double kMaxRootTranslation = 1e4;  // metres
 inline constexpr double kMaxStyleSeconds = 1e5;     // |time| of any key, key-time or footstep
+inline constexpr double kMaxGoalDistance = 100.0;   // metres: each coordinate of a goal's target
 
 }  // namespace shaker

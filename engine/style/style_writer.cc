@@ -27,11 +27,12 @@ class Writer {
     const auto r = std::to_chars(buf, buf + sizeof buf, v);
     return word(std::string_view(buf, r.ptr - buf));
   }
+  Writer& vec(const Vec3& v) { return num(v.x).num(v.y).num(v.z); }
   Writer& time(const std::optional<double>& t) { return t ? num(*t) : word("none"); }
   Writer& part(int b) { return word(m_.bodypart(b).name); }
   Writer& point(const BodyPoint& p) {
     if (!p.handle.empty()) return word(p.handle);
-    return part(p.bodypart).num(p.point.x).num(p.point.y).num(p.point.z);
+    return part(p.bodypart).vec(p.point);
   }
   Writer& line(int indent) {
     out_ += '\n';
@@ -46,6 +47,13 @@ class Writer {
   std::string out_;
   bool at_line_start_ = true;
 };
+
+void write_goal(Writer& w, const KeyGoal& g) {
+  w.line(2).word("goal").word(g.handle.handle);
+  if (g.kind != KeyGoalKind::kPosition) w.word(key_goal_kind_name(g.kind));
+  w.vec(g.target);
+  if (g.kind == KeyGoalKind::kAim && g.axis != Vec3(0.0, 0.0, 1.0)) w.word("axis").vec(g.axis);
+}
 
 void write_base_motion(Writer& w, const BaseMotion& b) {
   w.line(0).word("base-motion").word(b.name);
@@ -70,6 +78,7 @@ void write_base_motion(Writer& w, const BaseMotion& b) {
       w.line(2).part(j.bodypart);
       for (double v : j.dofs) w.num(v);
     }
+    for (const KeyGoal& g : k.goals) write_goal(w, g);
     w.line(1).word("end");
   }
   if (b.is_sampled()) {
@@ -122,7 +131,7 @@ std::string write_style(const Style& s, const CharacterModel& m) {
     w.line(1).word("handle").point(inv.handle);
     if (inv.target) w.line(1).word("target").point(*inv.target);
     if (inv.kind == InvariantKind::kAim || inv.axis != Vec3(0.0, 0.0, 1.0)) {
-      w.line(1).word("axis").num(inv.axis.x).num(inv.axis.y).num(inv.axis.z);
+      w.line(1).word("axis").vec(inv.axis);
     }
     w.line(1).word("during").num(inv.from).num(inv.to);
     w.line(0).word("end");

@@ -44,6 +44,11 @@ std::string show(double v);
 void check_base_motion(const BaseMotion& b, const BaseMotion* first, const CharacterModel& m,
                        const BaseMotionLocations* where, const std::string& path, Report& r);
 
+// The rules on one key's goals; `where` is that key's goal locations (or nullptr).
+void check_key_goals(const PoseKey& key, const CharacterModel& m,
+                     const std::vector<KeyGoalLocations>* where, const std::string& path,
+                     Report& r);
+
 // The joint-limit rule on one bodypart's values (degrees); returns the message and sets *bad to
 // the offending value's index, or returns "" when within limits.
 std::string check_joint_values(const CharacterModel& m, int bodypart,

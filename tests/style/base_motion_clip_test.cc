@@ -112,11 +112,11 @@ TEST(BaseMotionClip, RejectsBaseMotionsThatDoNotFitTheModel) {
   BaseMotion b;
   b.name = "bad";
   EXPECT_THROW(base_motion_clip(b, h), Error);  // neither keys nor frames
-  b.keys = {{0.0, {{kLBicep, {0, 0}}}}};
+  b.keys = {{0.0, {{kLBicep, {0, 0}}}, {}}};
   EXPECT_THROW(base_motion_clip(b, h), Error);  // a ball joint needs 3 values
-  b.keys = {{0.0, {{99, {0}}}}};
+  b.keys = {{0.0, {{99, {0}}}, {}}};
   EXPECT_THROW(base_motion_clip(b, h), Error);
-  b.keys = {{0.0, {{kLShin, {10}}}}, {0.0, {{kLShin, {20}}}}};
+  b.keys = {{0.0, {{kLShin, {10}}}, {}}, {0.0, {{kLShin, {20}}}, {}}};
   EXPECT_THROW(base_motion_clip(b, h), Error);  // non-increasing times, from the clip itself
 }
 
