@@ -6,6 +6,7 @@
 #include "clip/keyframed_primitive.h"
 #include "clip/sampled_primitive.h"
 #include "core/error.h"
+#include "ik/key_goals.h"
 #include "io/import_bvh.h"
 #include "skeleton/humanoid.h"
 #include "style/base_motion_clip.h"
@@ -89,7 +90,10 @@ std::vector<PreviewMotion> load_preview_motions(const std::string& file) {
   const std::string ext = std::filesystem::path(file).extension().string();
   if (ext == ".style") {
     // load_style reports a missing file and every syntax or rule problem as file:line:column.
-    const Style style = load_style(file, humanoid());
+    // Goals are solved as loading the style for a motion model does, so goal-keyed styles can
+    // be looked at; an unmet goal is reported at its line.
+    const ParsedStyle parsed = load_style_located(file, humanoid());
+    const Style style = ik::resolve_key_goals(parsed.style, humanoid(), &parsed.where);
     if (style.base_motions.empty()) throw Error(file + ": the style has no base motions to show");
     std::vector<PreviewMotion> out;
     for (const BaseMotion& b : style.base_motions) {

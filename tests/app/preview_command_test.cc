@@ -46,6 +46,29 @@ TEST(PreviewCommand, StyleFileIntoTheFrameLayout) {
   EXPECT_EQ(r.output.find("[###"), std::string::npos);
 }
 
+TEST(PreviewCommand, GoalKeyedStylesAreSolvedBeforeTheyAreDrawn) {
+  const std::string style = SHAKER_SOURCE_DIR "/tests/style/fixtures/point.style";
+  const fs::path dir = scratch("goals");
+  CommandRun r = run_shaker_merged("preview " + style + " --out " + dir.string() +
+                                   " --size 96x64 --from 0.8 --to 0.8 --no-video");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "wide" / "frame_000024.png"));
+  // An unmet goal is reported at its line before anything is written.
+  std::ifstream in(style);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string near = "goal Head.eyes aim 0.2 1.2 0.45";
+  text.replace(text.find(near), near.size(), "goal Head.eyes aim 0.2 1.2 -3");
+  const fs::path far = scratch("goals-far.style");
+  std::ofstream(far) << text;
+  const fs::path out = scratch("goals-far");
+  r = run_shaker_merged("preview " + far.string() + " --out " + out.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find(far.string() + ":24:5: expected Head.eyes to aim within 0.1 degrees"),
+            std::string::npos)
+      << r.output;
+  EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out));
+}
+
 TEST(PreviewCommand, BvhFilesOfOurHierarchyAndOfOthers) {
   const fs::path dir = scratch("bvh");
   fs::create_directories(dir);

@@ -47,6 +47,29 @@ TEST(ValidateCommand, ReportsOkPerFileAndEveryErrorWithItsLocation) {
   std::remove(bad.c_str());
 }
 
+TEST(ValidateCommand, SolvesTheKeysGoalsAndReportsAnUnmetOneAtItsLine) {
+  const std::string good = SHAKER_SOURCE_DIR "/tests/style/fixtures/point.style";
+  CommandRun r = run_shaker_merged("validate " + good);
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.output, good + ": ok (1 base motion, 2 goals met)\n");
+  std::ifstream in(good);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string near = "goal L_Hand.palm 0.2 1.2 0.45";
+  text.replace(text.find(near), near.size(), "goal L_Hand.palm 0.2 1.2 1.45");
+  const std::string far = write_file("validate_command_far.style", text);
+  r = run_shaker_merged("validate " + far);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.output.rfind(far + ":23:5: expected L_Hand.palm within 1 mm of its target (0.200, "
+                                 "1.200, 1.450), found it ",
+                           0),
+            0u)
+      << r.output;
+  EXPECT_NE(r.output.find(" mm away (moving L_Forearm, L_Bicep, L_Shoulder, Chest, Abdomen)\n"),
+            std::string::npos)
+      << r.output;
+  std::remove(far.c_str());
+}
+
 TEST(ShippedStyles, EachLivesUnderItsMotionModelAndValidates) {
   namespace fs = std::filesystem;
   int count = 0;
