@@ -30,7 +30,8 @@ const Command kCommands[] = {
      "scenes land).\n",
      run_demo},
     {"import-bvh", "retarget a BVH motion capture file onto the humanoid",
-     "usage: shaker import-bvh FILE [--map MAP] [--fps N] [--resample N] [--clean] [--out OUT]\n\n"
+     "usage: shaker import-bvh FILE [--map MAP] [--fps N] [--resample N] [--clean] [--from S]\n"
+     "                         [--to S] [--motion-model M] [--out OUT]\n\n"
      "Reads a BVH file, recognises its joint naming (cgspeed MotionBuilder or 3dsMax, raw CMU\n"
      "ASF, Daz/Poser, or shaker's own; --map FILE gives a map for any other skeleton), retargets\n"
      "it onto the canonical humanoid (rest-pose alignment, leg-length scale, joint limits) and\n"
@@ -38,7 +39,12 @@ const Command kCommands[] = {
      "runs at N fps); --resample N resamples the result to N fps. --clean pins each detected\n"
      "plant (heel and ball) through the constraint engine so the feet do not skate. --out X.bvh\n"
      "writes a BVH of the humanoid's hierarchy, --out X.style a style whose one base motion\n"
-     "holds the frames and the footsteps (motion model 'imported'). Prints a report.\n",
+     "holds the frames and the footsteps (motion model 'imported'). --from S --to S keep only\n"
+     "seconds S to S of the source (from its first frame; either may be left out), starting the\n"
+     "output at time 0. --motion-model M makes the style one of M's: its key-times are M's,\n"
+     "spread evenly over the motion for the author to annotate ('start end' when M has not\n"
+     "registered its requirements). A style from CMU data carries CMU's acknowledgement as a\n"
+     "comment. Prints a report.\n",
      run_import_bvh},
     {"export-mjcf", "write a character model as MuJoCo MJCF",
      "usage: shaker export-mjcf [CHARACTER] --out FILE\n\n"

@@ -1,9 +1,11 @@
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <ostream>
 #include <span>
 #include <string>
+#include <utility>
 
 #include "core/error.h"
 #include "io/bvh_writer.h"
@@ -27,6 +29,20 @@ double parse_positive(const std::string& option, const std::string& value) {
   }
   if (used != value.size() || !(v > 0.0) || v > 10000.0)
     throw Error(option + " expects a frame rate in fps (0 < N <= 10000), got '" + value + "'");
+  return v;
+}
+
+// Seconds of the source: a finite number >= 0.
+double parse_seconds(const std::string& option, const std::string& value) {
+  size_t used = 0;
+  double v = -1.0;
+  try {
+    v = std::stod(value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != value.size() || !std::isfinite(v) || v < 0.0)
+    throw Error(option + " expects seconds of the source (a number >= 0), got '" + value + "'");
   return v;
 }
 
@@ -80,11 +96,62 @@ void print_report(std::ostream& out, const std::string& file, const ImportedMoti
   for (const std::string& w : r.warnings) out << "  warning: " << w << "\n";
 }
 
+// The part of the trial to import, in seconds of the source (time 0 at its first frame).
+struct Segment {
+  std::optional<double> from, to;
+  bool given() const { return from || to; }
+};
+
+// Checks the segment against the trial before any import work: from < to, both within it.
+void check_segment(const Segment& seg, const BvhMotion& bvh, const ImportOptions& opt,
+                   const std::string& file) {
+  const double fps = opt.source_fps > 0.0 ? opt.source_fps : 1.0 / bvh.frame_time;
+  const double end = (bvh.frame_count - 1) / fps;
+  const std::string range =
+      " (" + file + " runs 0 to " + fixed(end, 4) + " s at " + fixed(fps, 3) + " fps)";
+  for (const auto& [option, value] : {std::pair{"--from", seg.from}, std::pair{"--to", seg.to}}) {
+    if (value && *value > end + 1e-9) {
+      throw Error(std::string("expected ") + option + " within the trial" + range + ", got " +
+                  format_number(*value));
+    }
+  }
+}
+
+// The segment in the imported frames' time: the source's time less a dropped T-pose frame.
+MotionSegment cut_imported(const ImportedMotion& m, const Segment& seg) {
+  const double shift = m.report.dropped_first_frame ? 1.0 / m.report.source_fps : 0.0;
+  const double last = m.frames.start + (m.frames.frame_count - 1) / m.frames.fps;
+  const double from = std::max(0.0, seg.from.value_or(0.0) - shift);
+  const double to = seg.to ? *seg.to - shift : last;
+  return cut_segment(m.frames, m.footsteps, from, to);
+}
+
+// What the author reads at the top of an imported style: its source, CMU's acknowledgement
+// when the data is theirs, and the key-times still to annotate.
+std::string style_comment(const std::string& file, const Segment& seg, const ImportedMotion& m,
+                          const ImportedStyleOptions& o) {
+  std::string c = "Imported by shaker import-bvh from " +
+                  std::filesystem::path(file).filename().string() + " (joint map " +
+                  m.report.map_name + ")";
+  if (seg.given()) {
+    c += ",\nseconds " + format_number(seg.from.value_or(0.0)) + " to " +
+         (seg.to ? format_number(*seg.to) : std::string("the end")) + " of the source";
+  }
+  c += ".\n";
+  if (is_cmu_capture(file, m.report.map_name)) c += std::string(kCmuAcknowledgement) + "\n";
+  std::string names;
+  for (const std::string& k : o.key_times) names += (names.empty() ? "" : " ") + k;
+  c += "\nThe key-times (" + names + ") are spread evenly over the motion: annotate them,\n" +
+       "moving each to the time its event happens (docs/style-format.md).";
+  return c;
+}
+
 }  // namespace
 
 int run_import_bvh(std::span<const std::string> args, std::ostream& out, std::ostream&) {
-  std::string file, outfile;
+  std::string file, outfile, motion_model;
   ImportOptions opt;
+  Segment seg;
   bool clean = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -102,9 +169,16 @@ int run_import_bvh(std::span<const std::string> args, std::ostream& out, std::os
       outfile = value();
     } else if (a == "--clean") {
       clean = true;
+    } else if (a == "--from") {
+      seg.from = parse_seconds(a, value());
+    } else if (a == "--to") {
+      seg.to = parse_seconds(a, value());
+    } else if (a == "--motion-model") {
+      motion_model = value();
     } else if (!a.empty() && a[0] == '-') {
       throw Error("unknown option '" + a + "'" +
-                  did_you_mean(a, {"--map", "--fps", "--resample", "--out", "--clean"}));
+                  did_you_mean(a, {"--map", "--fps", "--resample", "--out", "--clean", "--from",
+                                   "--to", "--motion-model"}));
     } else if (file.empty()) {
       file = a;
     } else {
@@ -113,11 +187,22 @@ int run_import_bvh(std::span<const std::string> args, std::ostream& out, std::os
   }
   if (file.empty())
     throw Error(
-        "usage: shaker import-bvh FILE [--map MAP] [--fps N] [--resample N] [--clean] [--out OUT]");
+        "usage: shaker import-bvh FILE [--map MAP] [--fps N] [--resample N] [--clean] "
+        "[--from S] [--to S] [--motion-model M] [--out OUT]");
   if (!outfile.empty() && !ends_with(outfile, ".bvh") && !ends_with(outfile, ".style"))
     throw Error("--out must end in .bvh or .style, got '" + outfile + "'");
+  if (seg.from && seg.to && !(*seg.from < *seg.to)) {
+    throw Error("expected --from before --to, got --from " + format_number(*seg.from) + " --to " +
+                format_number(*seg.to));
+  }
+  if (!motion_model.empty() && !ends_with(outfile, ".style"))
+    throw Error("--motion-model names the motion model of a style: give --out X.style");
+  const ImportedStyleOptions style_options =
+      imported_style_options(motion_model.empty() ? "imported" : motion_model);
   const CharacterModel& h = humanoid();
-  ImportedMotion m = import_bvh(read_bvh_file(file), h, opt);
+  const BvhMotion bvh = read_bvh_file(file);
+  check_segment(seg, bvh, opt, file);
+  ImportedMotion m = import_bvh(bvh, h, opt);
   std::optional<PinnedPlants> pinned;
   double skate_before = 0.0, skate_after = 0.0;
   if (clean) {
@@ -128,13 +213,24 @@ int run_import_bvh(std::span<const std::string> args, std::ostream& out, std::os
     skate_after = max_plant_skate(h, pinned->frames, m.footsteps, touch);
     m.frames = pinned->frames;  // the footsteps stay the plants just pinned
   }
+  if (seg.given()) {
+    MotionSegment cut = cut_imported(m, seg);
+    m.frames = std::move(cut.frames);
+    m.footsteps = std::move(cut.plants);
+  }
   if (ends_with(outfile, ".style")) {
     const std::string name = style_name_from(std::filesystem::path(file).stem().string());
-    save_style(outfile, imported_style(h, m.frames, m.footsteps, name), h);
+    save_style(outfile, imported_style(h, m.frames, m.footsteps, name, style_options), h,
+               style_comment(file, seg, m, style_options));
   } else if (!outfile.empty()) {
     write_bvh_file(outfile, format_bvh(h, m.frames));
   }
   print_report(out, file, m, h, pinned, skate_before, skate_after);
+  if (seg.given()) {
+    out << "  segment: seconds " << fixed(seg.from.value_or(0.0), 4) << " to "
+        << (seg.to ? fixed(*seg.to, 4) : std::string("the end")) << " of the source, "
+        << m.frames.frame_count << " frames from time 0\n";
+  }
   if (!outfile.empty()) out << "  wrote " << outfile << "\n";
   return 0;
 }

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 
 #include "core/error.h"
 #include "skeleton/dofs.h"
 #include "style/base_motion_clip.h"
+#include "style/style_validator.h"
 
 namespace shaker {
 
@@ -78,23 +80,109 @@ std::string style_name_from(std::string_view stem) {
   return n.substr(0, 64);
 }
 
-Style imported_style(const CharacterModel& model, const SampledFrames& frames,
-                     const std::vector<FootPlant>& plants, const std::string& name) {
-  if (name.empty() || name.size() > 64 || !is_letter(name[0]) ||
-      name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") !=
-          std::string::npos)
-    throw Error("imported style: expected a style name, found '" + name + "'");
+namespace {
+
+bool is_name(const std::string& n) {
+  return !n.empty() && n.size() <= 64 && is_letter(n[0]) &&
+         std::all_of(n.begin(), n.end(), is_name_char);
+}
+
+// The plant's time t moved by `shift` and kept within its frames.
+double cut_time(double t, double shift, int first, int last, double fps) {
+  return std::clamp(t - shift, first / fps, last / fps);
+}
+
+std::vector<KeyTime> spread_key_times(const std::vector<std::string>& names, int frame_count,
+                                      double fps) {
+  std::vector<KeyTime> out;
+  const double last = double(frame_count - 1), n = double(names.size() - 1);
+  for (size_t i = 0; i < names.size(); ++i) {
+    out.push_back({names[i], std::round(double(i) * last / n) / fps});
+  }
+  return out;
+}
+
+void check_export(const SampledFrames& frames, const std::string& name,
+                  const ImportedStyleOptions& o) {
+  if (!is_name(name)) throw Error("imported style: expected a style name, found '" + name + "'");
+  if (!is_name(o.motion_model)) {
+    throw Error("imported style: expected a motion-model name, found '" + o.motion_model + "'");
+  }
   if (frames.frame_count < 2)
     throw Error("imported style: expected at least two frames, found " +
                 std::to_string(frames.frame_count));
+  if (o.key_times.size() < 2) {
+    throw Error("imported style: expected at least two key-time names, found " +
+                std::to_string(o.key_times.size()));
+  }
+  if (size_t(frames.frame_count) < o.key_times.size()) {
+    throw Error("imported style: expected at least one frame per key-time (" +
+                std::to_string(o.key_times.size()) + "), found " +
+                std::to_string(frames.frame_count) + " frames");
+  }
+}
+
+}  // namespace
+
+MotionSegment cut_segment(const SampledFrames& frames, const std::vector<FootPlant>& plants,
+                          double from, double to) {
+  const double fps = frames.fps;
+  const int first = std::max(0, int(std::ceil((from - frames.start) * fps - 1e-6)));
+  const int last =
+      std::min(frames.frame_count - 1, int(std::floor((to - frames.start) * fps + 1e-6)));
+  if (!(std::isfinite(from) && std::isfinite(to)) || last - first < 1) {
+    throw Error("expected a segment of at least two frames, found " +
+                std::to_string(std::max(0, last - first + 1)) + " (the motion has " +
+                format_number(std::round(fps * 1000.0) / 1000.0) + " frames per second)");
+  }
+  MotionSegment out;
+  out.frames = frames;
+  out.frames.start = 0.0;
+  out.frames.frame_count = last - first + 1;
+  out.frames.root.assign(frames.root.begin() + first, frames.root.begin() + last + 1);
+  const size_t n = frames.rotations.size() / size_t(frames.frame_count);
+  out.frames.rotations.assign(frames.rotations.begin() + first * n,
+                              frames.rotations.begin() + (last + 1) * n);
+  const double shift = frames.start + first / fps;
+  for (FootPlant p : plants) {
+    if (p.last_frame < first || p.first_frame > last) continue;
+    p.first_frame = std::max(p.first_frame, first) - first;
+    p.last_frame = std::min(p.last_frame, last) - first;
+    for (double* t : {&p.heel_strike, &p.toe_strike, &p.lift_off}) {
+      *t = cut_time(*t, shift, p.first_frame, p.last_frame, fps);
+    }
+    out.plants.push_back(p);
+  }
+  return out;
+}
+
+ImportedStyleOptions imported_style_options(const std::string& motion_model) {
+  if (!is_name(motion_model)) {
+    throw Error(
+        "expected a motion-model name (a letter, then letters, digits, '-' or '_'), "
+        "found '" +
+        motion_model + "'");
+  }
+  ImportedStyleOptions o;
+  o.motion_model = motion_model;
+  if (const auto r = find_motion_model_requirements(motion_model); r && r->key_times.size() >= 2) {
+    o.key_times = r->key_times;
+  }
+  return o;
+}
+
+Style imported_style(const CharacterModel& model, const SampledFrames& frames,
+                     const std::vector<FootPlant>& plants, const std::string& name,
+                     const ImportedStyleOptions& options) {
+  check_export(frames, name, options);
   Style s;
   s.name = name;
-  s.motion_model = "imported";
+  s.motion_model = options.motion_model;
   s.character = model.class_name();
   BaseMotion b;
   b.name = name;
   b.fps = frames.fps;
-  b.key_times = {{"start", 0.0}, {"end", (frames.frame_count - 1) / frames.fps}};
+  b.key_times = spread_key_times(options.key_times, frames.frame_count, frames.fps);
   b.footsteps = style_footsteps(model, plants, frames);
   b.sampled.channels = all_channels(model);
   b.sampled.frames.reserve(frames.frame_count);
@@ -106,6 +194,26 @@ Style imported_style(const CharacterModel& model, const SampledFrames& frames,
   }
   s.base_motions.push_back(std::move(b));
   return s;
+}
+
+bool is_cmu_capture(std::string_view path, std::string_view joint_map) {
+  if (joint_map == "cgspeed-motionbuilder" || joint_map == "cgspeed-3dsmax" ||
+      joint_map == "cmu-asf") {
+    return true;
+  }
+  const std::filesystem::path p{std::string(path)};
+  for (const std::filesystem::path& part : p.parent_path()) {
+    if (part == "cmu") return true;
+  }
+  // SUBJECT_TRIAL: digits, an underscore, digits.
+  const std::string stem = p.stem().string();
+  const size_t u = stem.find('_');
+  auto digits = [](std::string_view d) {
+    return !d.empty() &&
+           std::all_of(d.begin(), d.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  return u != std::string::npos && digits(std::string_view(stem).substr(0, u)) &&
+         digits(std::string_view(stem).substr(u + 1));
 }
 
 }  // namespace shaker

@@ -29,11 +29,48 @@ std::string format_style_footsteps(const CharacterModel& model, const std::vecto
 // stem: other characters become '_', and "bvh_" goes before a stem not starting with a letter.
 std::string style_name_from(std::string_view stem);
 
-// The style `name`, motion model "imported" (to be renamed by whoever adopts it), with one base
-// motion `name`: key-times `start 0 end T` over the frames, every bodypart's native DOFs per
-// frame (clamped to the joint limits, which a style's frames must respect) and the footsteps of
-// the plants. Throws shaker::Error for a name that is not a style name.
+// A segment of an imported motion: its frames, the first at time 0, and its plants.
+struct MotionSegment {
+  SampledFrames frames;
+  std::vector<FootPlant> plants;
+};
+
+// The frames whose times (frame i at frames.start + i / fps) lie in [from, to] seconds, renumbered
+// from time 0, with the plants that overlap them cut to them (their strikes and lift-offs kept
+// inside). Throws shaker::Error unless at least two frames lie in the range.
+MotionSegment cut_segment(const SampledFrames& frames, const std::vector<FootPlant>& plants,
+                          double from, double to);
+
+struct ImportedStyleOptions {
+  std::string motion_model = "imported";  // to be renamed by whoever adopts it
+  // Spread evenly over the frames (each on the nearest frame), the first at 0 and the last at the
+  // end; the author then moves each to its event.
+  std::vector<std::string> key_times = {"start", "end"};
+};
+
+// The options for a style of `motion_model`: its registered key-times
+// (style_validator.h's find_motion_model_requirements), or `start end` when it has registered
+// none. Throws shaker::Error for a motion model that is not a style name.
+ImportedStyleOptions imported_style_options(const std::string& motion_model);
+
+// The style `name` with one base motion `name`: the key-times of `options` over the frames,
+// every bodypart's native DOFs per frame (clamped to the joint limits, which a style's frames
+// must respect) and the footsteps of the plants. Throws shaker::Error for a name or motion model
+// that is not a style name, fewer than two key-times, or fewer frames than key-times.
 Style imported_style(const CharacterModel& model, const SampledFrames& frames,
-                     const std::vector<FootPlant>& plants, const std::string& name);
+                     const std::vector<FootPlant>& plants, const std::string& name,
+                     const ImportedStyleOptions& options = {});
+
+// The acknowledgement CMU asks for wherever its motion-capture data is used
+// (../shared/mocap/README.md), as two lines.
+inline constexpr std::string_view kCmuAcknowledgement =
+    "The data used in this project was obtained from mocap.cs.cmu.edu.\n"
+    "The database was created with funding from NSF EIA-0196217.";
+
+// Whether a BVH file is CMU motion capture, so that what is made from it carries
+// kCmuAcknowledgement: its skeleton is one of the CMU conversions' (joint maps
+// cgspeed-motionbuilder, cgspeed-3dsmax, cmu-asf), its name is CMU's SUBJECT_TRIAL
+// (`13_11.bvh`), or a folder on its path is named `cmu`.
+bool is_cmu_capture(std::string_view path, std::string_view joint_map);
 
 }  // namespace shaker

@@ -1,5 +1,6 @@
 #include "style/style_writer.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <fstream>
@@ -94,11 +95,23 @@ void write_base_motion(Writer& w, const BaseMotion& b) {
   w.line(0).word("end");
 }
 
+std::string comment_lines(std::string_view comment) {
+  std::string out;
+  while (!comment.empty()) {
+    const size_t end = std::min(comment.find('\n'), comment.size());
+    const std::string_view line = comment.substr(0, end);
+    out += line.empty() ? "#\n" : "# " + std::string(line) + "\n";
+    comment.remove_prefix(std::min(end + 1, comment.size()));
+  }
+  return out.empty() ? out : out + "\n";
+}
+
 }  // namespace
 
-std::string write_style(const Style& s, const CharacterModel& m) {
+std::string write_style(const Style& s, const CharacterModel& m, std::string_view comment) {
   check_style(s, m);
   Writer w(m);
+  w.text() = comment_lines(comment);
   w.word("style").word(s.name);
   w.line(0).word("motion-model").word(s.motion_model);
   w.line(0).word("character").word(s.character);
@@ -144,8 +157,9 @@ std::string write_style(const Style& s, const CharacterModel& m) {
   return std::move(w.text());
 }
 
-void save_style(const std::string& path, const Style& style, const CharacterModel& model) {
-  const std::string text = write_style(style, model);
+void save_style(const std::string& path, const Style& style, const CharacterModel& model,
+                std::string_view comment) {
+  const std::string text = write_style(style, model, comment);
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

@@ -92,7 +92,15 @@ TEST(ImportBvhCli, WritesAStyleThatValidates) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(has(r.out, "wrote " + dir + "/take.style")) << r.out;
   const std::string text = slurp(dir + "/take.style");
-  EXPECT_EQ(text.rfind("style cgspeed_small\n", 0), 0u) << text;
+  // A comment first (where it came from; CMU's acknowledgement, the file having CMU's cgspeed
+  // skeleton), then the style.
+  EXPECT_EQ(text.rfind("# Imported by shaker import-bvh from cgspeed_small.bvh (joint map "
+                       "cgspeed-motionbuilder).\n# The data used in this project was obtained "
+                       "from mocap.cs.cmu.edu.\n",
+                       0),
+            0u)
+      << text;
+  EXPECT_TRUE(has(text, "(docs/style-format.md).\n\nstyle cgspeed_small\n")) << text;
   EXPECT_TRUE(has(text, "motion-model imported\n"));
   EXPECT_TRUE(has(text, "  key-times start 0 end 0.0083333\n")) << text;
   const CommandResult v = run_shaker("validate " + dir + "/take.style");
@@ -120,6 +128,76 @@ TEST(ImportBvhCli, CleanPinsThePlantsOfARealWalk) {
   EXPECT_TRUE(has(text, "  footstep R_Foot lift-off ")) << text;
   const CommandResult v = run_shaker("validate " + dir + "/walk.style");
   EXPECT_EQ(v.status, 0) << v.out << v.err;
+}
+
+// A segment of a real trial as one of a motion model's base motions.
+TEST(ImportBvhCli, ASegmentOfATrialBecomesAStyleOfTheMotionModel) {
+  const std::string trial = std::string(SHAKER_SHARED_DIR) + "/mocap/cmu/02_06.bvh";
+  if (!std::filesystem::exists(trial)) GTEST_SKIP() << trial << " is absent";
+  const std::string dir = scratch("segment");
+  const CommandResult r = run_shaker("import-bvh " + trial +
+                                     " --from 1 --to 2.5 --resample 30 --motion-model pick-up "
+                                     "--out " +
+                                     dir + "/pick.style");
+  ASSERT_EQ(r.status, 0) << r.err;
+  // Source frame 0 is the T-pose the importer drops, so the 30 fps output samples source times
+  // 1/120 s + k/30 s: 45 of them lie between 1 and 2.5 s.
+  EXPECT_TRUE(has(r.out, "  output: 45 frames at 30.000 fps\n")) << r.out;
+  EXPECT_TRUE(has(r.out,
+                  "  segment: seconds 1.0000 to 2.5000 of the source, 45 frames from time "
+                  "0\n"))
+      << r.out;
+  const std::string text = slurp(dir + "/pick.style");
+  EXPECT_EQ(text.rfind("# Imported by shaker import-bvh from 02_06.bvh (joint map "
+                       "cgspeed-motionbuilder),\n"
+                       "# seconds 1 to 2.5 of the source.\n"
+                       "# The data used in this project was obtained from mocap.cs.cmu.edu.\n"
+                       "# The database was created with funding from NSF EIA-0196217.\n"
+                       "#\n"
+                       "# The key-times (start end) are spread evenly over the motion: annotate "
+                       "them,\n"
+                       "# moving each to the time its event happens (docs/style-format.md).\n"
+                       "\n"
+                       "style bvh_02_06\nmotion-model pick-up\n",
+                       0),
+            0u)
+      << text.substr(0, 600);
+  EXPECT_TRUE(has(text, "  key-times start 0 end 1.4666666666666666\n")) << text.substr(0, 800);
+  const CommandResult v = run_shaker("validate " + dir + "/pick.style");
+  EXPECT_EQ(v.status, 0) << v.out << v.err;
+  // The segment is checked against the trial before any work, naming the legal range.
+  CommandResult bad =
+      run_shaker("import-bvh " + trial + " --from 1 --to 99 --out " + dir + "/late.style");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_TRUE(has(bad.err, "expected --to within the trial (" + trial + " runs 0 to ")) << bad.err;
+  EXPECT_TRUE(has(bad.err, " s at 120.000 fps), got 99\n")) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/late.style"));
+}
+
+TEST(ImportBvhCli, BadSegmentsAndMotionModelsAreRefusedUpFront) {
+  const std::string dir = scratch("bad-segment");
+  const std::string out = " --out " + dir + "/x.style";
+  const std::pair<const char*, const char*> cases[] = {
+      {" --from 2 --to 1", "expected --from before --to, got --from 2 --to 1"},
+      {" --from 1 --to 1", "expected --from before --to, got --from 1 --to 1"},
+      {" --from soon", "--from expects seconds of the source (a number >= 0), got 'soon'"},
+      {" --to -0.5", "--to expects seconds of the source (a number >= 0), got '-0.5'"},
+      {" --to nan", "--to expects seconds of the source (a number >= 0), got 'nan'"},
+      {" --from 1", "expected --from within the trial"},
+      {" --from 0.01", "expected a segment of at least two frames, found 1"},
+      {" --motion-model 9lives", "expected a motion-model name"},
+      {" --form 1", "unknown option '--form', did you mean '--from'?"},
+  };
+  for (const auto& [args, message] : cases) {
+    const CommandResult r = run_shaker("import-bvh " + kFixture + args + out);
+    EXPECT_EQ(r.status, 1) << args;
+    EXPECT_TRUE(has(r.err, message)) << args << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/x.style")) << args;
+  }
+  const CommandResult r = run_shaker("import-bvh " + kFixture + " --motion-model reach");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(has(r.err, "--motion-model names the motion model of a style: give --out X.style"))
+      << r.err;
 }
 
 TEST(ImportBvhCli, BadInputIsAClearErrorAndWritesNothing) {
