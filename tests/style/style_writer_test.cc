@@ -118,5 +118,14 @@ TEST(StyleWriter, RefusesInvalidStyles) {
   EXPECT_THROW(write_style(s, humanoid()), Error);
 }
 
+TEST(StyleWriter, ACommentGoesFirstAsHashLinesAndIsSkippedOnReading) {
+  const Style s = parse_style(testing::join(testing::small_style()), "t.style", humanoid());
+  const std::string plain = write_style(s, humanoid());
+  const std::string text = write_style(s, humanoid(), "From a capture.\n\nAnnotate the key-times.");
+  EXPECT_EQ(text, "# From a capture.\n#\n# Annotate the key-times.\n\n" + plain);
+  EXPECT_EQ(parse_style(text, "c.style", humanoid()), s);
+  EXPECT_EQ(write_style(s, humanoid(), ""), plain);
+}
+
 }  // namespace
 }  // namespace shaker
