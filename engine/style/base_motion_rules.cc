@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "style/style_keywords.h"
+#include "style/style_lexer.h"
 #include "style/style_validator.h"
 #include "style/validation_report.h"
 
@@ -16,6 +17,10 @@ bool is_style_name(const std::string& s) {
   return std::all_of(s.begin(), s.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
   });
+}
+
+std::string quoted(const std::string& name) {
+  return is_style_name(name) ? "'" + name + "'" : describe_token(name);
 }
 
 namespace {
@@ -59,31 +64,31 @@ void check_key_times(const BaseMotion& b, const BaseMotion* first, const BaseMot
               std::to_string(b.key_times.size()));
   }
   const Span span = curve_span(b);
+  const std::vector<char> repeated =
+      repeated_names(b.key_times, [](const KeyTime& k) -> const std::string& { return k.name; });
   for (size_t i = 0; i < b.key_times.size(); ++i) {
     const KeyTime& k = b.key_times[i];
     if (!is_style_name(k.name))
-      r.add(item(names, i), path, "expected a key-time name, found '" + k.name + "'");
-    for (size_t j = 0; j < i; ++j) {
-      if (b.key_times[j].name == k.name) {
-        r.add(item(names, i), path,
-              "expected a new key-time name, found '" + k.name + "' a second time");
-        break;
-      }
+      r.add(item(names, i), path, "expected a key-time name, found " + quoted(k.name));
+    if (repeated[i]) {
+      r.add(item(names, i), path,
+            "expected a new key-time name, found " + quoted(k.name) + " a second time");
     }
     if (!std::isfinite(k.seconds) || std::fabs(k.seconds) > kMaxStyleSeconds) {
       r.add(item(times, i), path,
-            "expected a finite time for key-time '" + k.name + "', found " + show(k.seconds));
+            "expected a finite time for key-time " + quoted(k.name) + ", found " + show(k.seconds));
       continue;
     }
     if (i > 0 && !(k.seconds > b.key_times[i - 1].seconds)) {
       r.add(item(times, i), path,
-            "expected key-time '" + k.name + "' after '" + b.key_times[i - 1].name + "' (" +
-                show(b.key_times[i - 1].seconds) + " s), found " + show(k.seconds) + " s");
+            "expected key-time " + quoted(k.name) + " after " + quoted(b.key_times[i - 1].name) +
+                " (" + show(b.key_times[i - 1].seconds) + " s), found " + show(k.seconds) + " s");
     }
     if (k.seconds < span.start - 1e-9 || k.seconds > span.end + 1e-9) {
       r.add(item(times, i), path,
-            "expected key-time '" + k.name + "' within the motion curves (" + show(span.start) +
-                " to " + show(span.end) + " s), found " + show(k.seconds) + " s");
+            "expected key-time " + quoted(k.name) + " within the motion curves (" +
+                show(span.start) + " to " + show(span.end) + " s), found " + show(k.seconds) +
+                " s");
     }
   }
   if (!first) return;
@@ -95,15 +100,16 @@ void check_key_times(const BaseMotion& b, const BaseMotion* first, const BaseMot
     const SourceLocation* at = item(names, i) ? item(names, i) : header;
     r.add(at, path,
           "expected " +
-              (want.empty() ? std::string("no more key-times") : "key-time '" + want + "'") +
-              " as in base motion '" + first->name + "', found " +
-              (got.empty() ? std::string("none") : "'" + got + "'"));
+              (want.empty() ? std::string("no more key-times") : "key-time " + quoted(want)) +
+              " as in base motion " + quoted(first->name) + ", found " +
+              (got.empty() ? std::string("none") : quoted(got)));
     break;
   }
 }
 
 void check_keys(const BaseMotion& b, const CharacterModel& m, const BaseMotionLocations* w,
                 const std::string& path, Report& r) {
+  std::vector<size_t> given(size_t(m.bodypart_count()), 0);  // 1 + the last key giving it
   for (size_t k = 0; k < b.keys.size(); ++k) {
     const PoseKey& key = b.keys[k];
     const SourceLocation* at = w ? item(&w->keys, k) : nullptr;
@@ -127,14 +133,12 @@ void check_keys(const BaseMotion& b, const CharacterModel& m, const BaseMotionLo
               "expected a bodypart, found index " + std::to_string(v.bodypart));
         continue;
       }
-      for (size_t i = 0; i < j; ++i) {
-        if (key.joints[i].bodypart == v.bodypart) {
-          r.add(vl ? &vl->at : nullptr, key_path(path, k),
-                "expected each bodypart once per key, found " + m.bodypart(v.bodypart).name +
-                    " a second time");
-          break;
-        }
+      if (given[v.bodypart] == k + 1) {
+        r.add(vl ? &vl->at : nullptr, key_path(path, k),
+              "expected each bodypart once per key, found " + m.bodypart(v.bodypart).name +
+                  " a second time");
       }
+      given[v.bodypart] = k + 1;
       size_t bad = 0;
       const std::string msg = check_joint_values(m, v.bodypart, v.dofs, &bad);
       if (!msg.empty()) {
@@ -222,12 +226,16 @@ void check_footsteps(const BaseMotion& b, const CharacterModel& m, const BaseMot
                      const std::string& path, Report& r) {
   const double lo = b.key_times.empty() ? 0.0 : b.key_times.front().seconds;
   const double hi = b.key_times.empty() ? 0.0 : b.key_times.back().seconds;
+  std::vector<int> last(size_t(m.bodypart_count()), -1);  // each foot's latest footstep
   for (size_t i = 0; i < b.footsteps.size(); ++i) {
     const Footstep& f = b.footsteps[i];
+    const bool known = f.foot >= 0 && f.foot < m.bodypart_count();
+    const int previous = known ? last[f.foot] : -1;
+    if (known) last[f.foot] = int(i);
     const FootstepLocations* fl = w ? item(&w->footsteps, i) : nullptr;
     const SourceLocation* at = fl ? &fl->foot : nullptr;
     const std::string fpath = path + ", footstep " + std::to_string(i + 1);
-    if (f.foot < 0 || f.foot >= m.bodypart_count() || !is_foot(m, f.foot)) {
+    if (!known || !is_foot(m, f.foot)) {
       r.add(at, fpath,
             "expected a foot (a bodypart with .heel and .ball handles), found " +
                 (f.foot >= 0 && f.foot < m.bodypart_count() ? m.bodypart(f.foot).name
@@ -242,9 +250,8 @@ void check_footsteps(const BaseMotion& b, const CharacterModel& m, const BaseMot
     }
     check_footstep_times(f, lo, hi, at, fl, fpath, r);
     // Footsteps of one foot follow each other: this one starts after the previous one ends.
-    for (size_t j = i; j-- > 0;) {
-      if (b.footsteps[j].foot != f.foot) continue;
-      const double prev_end = footstep_span(b.footsteps[j]).second;
+    if (previous >= 0) {
+      const double prev_end = footstep_span(b.footsteps[previous]).second;
       const double start = footstep_span(f).first;
       if (!(start > prev_end)) {
         r.add(at, fpath,
@@ -252,34 +259,32 @@ void check_footsteps(const BaseMotion& b, const CharacterModel& m, const BaseMot
                   " footstep after the previous one (which ends at " + show(prev_end) +
                   " s), found it starting at " + show(start) + " s");
       }
-      break;
     }
   }
 }
 
 void check_annotations(const BaseMotion& b, const CharacterModel& m, const BaseMotionLocations* w,
                        const std::string& path, Report& r) {
+  const std::vector<char> repeated = repeated_names(
+      b.annotations, [](const Annotation& a) -> const std::string& { return a.name; });
   for (size_t i = 0; i < b.annotations.size(); ++i) {
     const Annotation& a = b.annotations[i];
     const SourceLocation* at = w ? item(&w->annotations, i) : nullptr;
     if (!is_style_name(a.name))
-      r.add(at, path, "expected an annotation name, found '" + a.name + "'");
-    for (size_t j = 0; j < i; ++j) {
-      if (b.annotations[j].name == a.name) {
-        r.add(at, path, "expected a new annotation name, found '" + a.name + "' a second time");
-        break;
-      }
+      r.add(at, path, "expected an annotation name, found " + quoted(a.name));
+    if (repeated[i]) {
+      r.add(at, path, "expected a new annotation name, found " + quoted(a.name) + " a second time");
     }
     const bool sized =
         a.bodypart >= 0 ? a.values.size() == 3 : a.values.size() == 1 || a.values.size() == 3;
     if (!sized || a.bodypart >= m.bodypart_count()) {
-      r.add(
-          at, path,
-          "expected annotation '" + a.name + "' to hold 1 or 3 numbers, or a bodypart and a point");
+      r.add(at, path,
+            "expected annotation " + quoted(a.name) +
+                " to hold 1 or 3 numbers, or a bodypart and a point");
     }
     for (double v : a.values) {
       if (!std::isfinite(v)) {
-        r.add(at, path, "expected finite values in annotation '" + a.name + "'");
+        r.add(at, path, "expected finite values in annotation " + quoted(a.name));
         break;
       }
     }
@@ -291,7 +296,7 @@ void check_annotations(const BaseMotion& b, const CharacterModel& m, const BaseM
 void check_base_motion(const BaseMotion& b, const BaseMotion* first, const CharacterModel& m,
                        const BaseMotionLocations* w, const std::string& path, Report& r) {
   if (!is_style_name(b.name)) {
-    r.add(w ? &w->header : nullptr, path, "expected a base-motion name, found '" + b.name + "'");
+    r.add(w ? &w->header : nullptr, path, "expected a base-motion name, found " + quoted(b.name));
   }
   if (!(b.fps > 0.0 && b.fps <= kMaxStyleFps)) {
     const SourceLocation* at = w && w->fps.line > 0 ? &w->fps : (w ? &w->header : nullptr);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "style/style_lexer.h"
 #include "style/style_validator.h"
 #include "style/validation_report.h"
 
@@ -34,15 +35,19 @@ std::string show_point(const Vec3& v) {
   return "(" + show(v.x) + ", " + show(v.y) + ", " + show(v.z) + ")";
 }
 
-bool given(const PoseKey& key, int bodypart) {
-  return std::any_of(key.joints.begin(), key.joints.end(),
-                     [&](const JointValue& j) { return j.bodypart == bodypart; });
+// Per bodypart, whether the key gives it.
+std::vector<char> given_bodyparts(const CharacterModel& m, const PoseKey& key) {
+  std::vector<char> given(size_t(m.bodypart_count()), 0);
+  for (const JointValue& j : key.joints) {
+    if (j.bodypart >= 0 && j.bodypart < m.bodypart_count()) given[j.bodypart] = 1;
+  }
+  return given;
 }
 
 // Every bodypart the goal may move is given in the key: then nothing can move for it.
-std::string chain_given(const CharacterModel& m, const PoseKey& key, const KeyGoal& g) {
+std::string chain_given(const CharacterModel& m, const std::vector<char>& given, const KeyGoal& g) {
   const std::vector<int> chain = key_goal_chain(m, g.handle.bodypart);
-  if (std::any_of(chain.begin(), chain.end(), [&](int b) { return !given(key, b); })) return "";
+  if (std::any_of(chain.begin(), chain.end(), [&](int b) { return !given[b]; })) return "";
   std::string names;
   for (int b : chain) names += (names.empty() ? "" : ", ") + m.bodypart(b).name;
   return "expected a bodypart " + g.handle.handle + "'s goal may move (" + names +
@@ -54,14 +59,18 @@ std::string chain_given(const CharacterModel& m, const PoseKey& key, const KeyGo
 void check_key_goals(const PoseKey& key, const CharacterModel& m,
                      const std::vector<KeyGoalLocations>* where, const std::string& path,
                      Report& r) {
+  if (key.goals.empty()) return;
+  const std::vector<char> given = given_bodyparts(m, key);
+  const std::vector<char> repeated = repeated_names(
+      key.goals, [](const KeyGoal& g) -> const std::string& { return g.handle.handle; });
   for (size_t i = 0; i < key.goals.size(); ++i) {
     const KeyGoal& g = key.goals[i];
     const KeyGoalLocations* at = item(where, i);
     const SourceLocation* handle = at ? &at->handle : nullptr;
     if (!known_handle(m, g.handle)) {
       r.add(handle, path,
-            "expected a handle of the " + m.class_name() + " as the goal's handle, found '" +
-                g.handle.handle + "'");
+            "expected a handle of the " + m.class_name() + " as the goal's handle, found " +
+                describe_token(g.handle.handle));
       continue;
     }
     if (!within(g.target, kMaxGoalDistance)) {
@@ -76,14 +85,11 @@ void check_key_goals(const PoseKey& key, const CharacterModel& m,
     } else if (!aim && g.axis != Vec3(0.0, 0.0, 1.0)) {
       r.add(handle, path, "expected no axis on a position goal, found " + show_point(g.axis));
     }
-    for (size_t j = 0; j < i; ++j) {
-      if (key.goals[j].handle.handle == g.handle.handle) {
-        r.add(handle, path,
-              "expected one goal per handle in a key, found " + g.handle.handle + " a second time");
-        break;
-      }
+    if (repeated[i]) {
+      r.add(handle, path,
+            "expected one goal per handle in a key, found " + g.handle.handle + " a second time");
     }
-    const std::string busy = chain_given(m, key, g);
+    const std::string busy = chain_given(m, given, g);
     if (!busy.empty()) r.add(handle, path, busy);
   }
 }

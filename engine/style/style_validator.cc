@@ -13,6 +13,7 @@ namespace shaker {
 namespace {
 
 using style_rules::item;
+using style_rules::quoted;
 using style_rules::Report;
 using style_rules::show;
 
@@ -22,20 +23,19 @@ bool point_ok(const CharacterModel& m, const BodyPoint& p) {
 
 void check_invariants(const Style& s, const CharacterModel& m, double last_canonical,
                       const StyleLocations* w, Report& r) {
+  const std::vector<char> repeated = style_rules::repeated_names(
+      s.invariants, [](const Invariant& v) -> const std::string& { return v.name; });
   for (size_t i = 0; i < s.invariants.size(); ++i) {
     const Invariant& inv = s.invariants[i];
     const InvariantLocations* at = w ? item(&w->invariants, i) : nullptr;
-    const std::string path = "invariant '" + inv.name + "'";
+    const std::string path = "invariant " + quoted(inv.name);
     if (!style_rules::is_style_name(inv.name)) {
       r.add(at ? &at->header : nullptr, path,
-            "expected an invariant name, found '" + inv.name + "'");
+            "expected an invariant name, found " + quoted(inv.name));
     }
-    for (size_t j = 0; j < i; ++j) {
-      if (s.invariants[j].name == inv.name) {
-        r.add(at ? &at->header : nullptr, path,
-              "expected a new invariant name, found '" + inv.name + "' a second time");
-        break;
-      }
+    if (repeated[i]) {
+      r.add(at ? &at->header : nullptr, path,
+            "expected a new invariant name, found " + quoted(inv.name) + " a second time");
     }
     if (!point_ok(m, inv.handle)) r.add(at ? &at->handle : nullptr, path, "expected a body point");
     if (inv.target && !point_ok(m, *inv.target)) {
@@ -77,21 +77,21 @@ void check_transition(const TransitionPreferences& t, double last_canonical,
 }
 
 void check_defaults(const Style& s, const StyleLocations* w, Report& r) {
+  const std::vector<char> repeated = style_rules::repeated_names(
+      s.defaults, [](const ParameterDefault& d) -> const std::string& { return d.name; });
   for (size_t i = 0; i < s.defaults.size(); ++i) {
     const ParameterDefault& d = s.defaults[i];
     const SourceLocation* at = w ? item(&w->defaults, i) : nullptr;
-    for (size_t j = 0; j < i; ++j) {
-      if (s.defaults[j].name == d.name) {
-        r.add(at, "defaults",
-              "expected a new parameter name, found '" + d.name + "' a second time");
-        break;
-      }
+    if (repeated[i]) {
+      r.add(at, "defaults",
+            "expected a new parameter name, found " + quoted(d.name) + " a second time");
     }
     const bool numbers = d.values.size() == 1 || d.values.size() == 3;
     const bool word = !d.word.empty() && d.values.empty() && style_rules::is_style_name(d.word);
     if (!style_rules::is_style_name(d.name) || numbers == word ||
         !std::all_of(d.values.begin(), d.values.end(), [](double x) { return std::isfinite(x); })) {
-      r.add(at, "defaults", "expected parameter '" + d.name + "' to hold 1 or 3 numbers or a word");
+      r.add(at, "defaults",
+            "expected parameter " + quoted(d.name) + " to hold 1 or 3 numbers or a word");
     }
   }
 }
@@ -100,7 +100,7 @@ void check_requirements(const Style& s, const MotionModelRequirements& q, const 
                         Report& r) {
   if (s.motion_model != q.motion_model) {
     r.add(w ? &w->motion_model : nullptr, "",
-          "expected motion model '" + q.motion_model + "', found '" + s.motion_model + "'");
+          "expected motion model " + quoted(q.motion_model) + ", found " + quoted(s.motion_model));
     return;
   }
   std::string list;
@@ -110,14 +110,14 @@ void check_requirements(const Style& s, const MotionModelRequirements& q, const 
       std::vector<std::string> have;
       for (const BaseMotion& b : s.base_motions) have.push_back(b.name);
       r.add(w ? &w->start : nullptr, "",
-            "expected base motion '" + name + "' (" + q.motion_model + " needs it), found none" +
-                did_you_mean(name, have));
+            "expected base motion " + quoted(name) + " (" + q.motion_model +
+                " needs it), found none" + did_you_mean(name, have));
     }
   }
   for (size_t bi = 0; bi < s.base_motions.size(); ++bi) {
     const BaseMotion& b = s.base_motions[bi];
     const BaseMotionLocations* bw = w ? item(&w->base_motions, bi) : nullptr;
-    const std::string path = "base motion '" + b.name + "'";
+    const std::string path = "base motion " + quoted(b.name);
     for (size_t i = 0; i < std::max(q.key_times.size(), b.key_times.size()); ++i) {
       const std::string want = i < q.key_times.size() ? q.key_times[i] : "";
       const std::string got = i < b.key_times.size() ? b.key_times[i].name : "";
@@ -126,9 +126,9 @@ void check_requirements(const Style& s, const MotionModelRequirements& q, const 
                                                                     : (bw ? &bw->header : nullptr);
       r.add(at, path,
             "expected " +
-                (want.empty() ? std::string("no more key-times") : "key-time '" + want + "'") +
+                (want.empty() ? std::string("no more key-times") : "key-time " + quoted(want)) +
                 " (" + q.motion_model + " key-times: " + list + "), found " +
-                (got.empty() ? std::string("none") : "'" + got + "'") +
+                (got.empty() ? std::string("none") : quoted(got)) +
                 (want.empty() || got.empty() ? std::string() : did_you_mean(got, {want})));
       break;
     }
@@ -149,7 +149,7 @@ void check_requirements(const Style& s, const MotionModelRequirements& q, const 
                                      : have->bodypart >= 0);
       if (!fits) {
         r.add(bw ? &bw->header : nullptr, path,
-              "expected annotation '" + a.name + "' as " + shape + " (" + q.motion_model +
+              "expected annotation " + quoted(a.name) + " as " + shape + " (" + q.motion_model +
                   " needs it), found " + (have ? "another shape" : "none"));
       }
     }
@@ -175,13 +175,13 @@ std::vector<Error> validate_style(const Style& s, const CharacterModel& m,
   Report r(errors);
   if (s.character != m.class_name()) {
     r.add(w ? &w->character : nullptr, "",
-          "expected character class '" + m.class_name() + "', found '" + s.character + "'");
+          "expected character class '" + m.class_name() + "', found " + quoted(s.character));
   }
   if (!style_rules::is_style_name(s.name)) {
-    r.add(nullptr, "", "expected a style name, found '" + s.name + "'");
+    r.add(nullptr, "", "expected a style name, found " + quoted(s.name));
   }
   if (!style_rules::is_style_name(s.motion_model)) {
-    r.add(nullptr, "", "expected a motion-model name, found '" + s.motion_model + "'");
+    r.add(nullptr, "", "expected a motion-model name, found " + quoted(s.motion_model));
   }
   if (s.base_motions.empty()) {
     r.add(w ? &w->start : nullptr, "", "expected at least one base motion, found none");
@@ -191,16 +191,15 @@ std::vector<Error> validate_style(const Style& s, const CharacterModel& m,
   check_transition(s.transition, last_canonical, w, r);
   check_defaults(s, w, r);
   check_invariants(s, m, last_canonical, w, r);
+  const std::vector<char> repeated = style_rules::repeated_names(
+      s.base_motions, [](const BaseMotion& b) -> const std::string& { return b.name; });
   for (size_t i = 0; i < s.base_motions.size(); ++i) {
     const BaseMotion& b = s.base_motions[i];
     const BaseMotionLocations* bw = w ? item(&w->base_motions, i) : nullptr;
-    const std::string path = "base motion '" + b.name + "'";
-    for (size_t j = 0; j < i; ++j) {
-      if (s.base_motions[j].name == b.name) {
-        r.add(bw ? &bw->header : nullptr, path,
-              "expected a new base-motion name, found '" + b.name + "' a second time");
-        break;
-      }
+    const std::string path = "base motion " + quoted(b.name);
+    if (repeated[i]) {
+      r.add(bw ? &bw->header : nullptr, path,
+            "expected a new base-motion name, found " + quoted(b.name) + " a second time");
     }
     style_rules::check_base_motion(b, i == 0 ? nullptr : &s.base_motions.front(), m, bw, path, r);
   }
@@ -213,7 +212,8 @@ std::vector<Error> validate_style(const Style& s, const CharacterModel& m,
   }
   // Located errors already name the file; the others name the style.
   for (Error& e : errors) {
-    if (e.where().line == 0 && !s.name.empty()) e = Error("style '" + s.name + "': " + e.what());
+    if (e.where().line == 0 && !s.name.empty())
+      e = Error("style " + quoted(s.name) + ": " + e.what());
   }
   return errors;
 }

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <string>
+#include <string_view>
+#include <unordered_set>
 #include <vector>
 
 #include "core/error.h"
@@ -33,8 +35,28 @@ const T* item(const std::vector<T>* v, size_t i) {
   return v && i < v->size() ? &(*v)[i] : nullptr;
 }
 
+// Per item, whether an earlier item has the same name (`name(item)` returns a reference into
+// the item). Each name is read once and looked up in a hash set: O(n) for n items, where
+// comparing every pair took seconds for 10^5 of them.
+template <typename Item, typename Name>
+std::vector<char> repeated_names(const std::vector<Item>& items, Name&& name) {
+  std::unordered_set<std::string_view> seen;
+  seen.reserve(items.size());
+  std::vector<char> repeated(items.size(), 0);
+  for (size_t i = 0; i < items.size(); ++i) {
+    const std::string& n = name(items[i]);
+    repeated[i] = !seen.insert(std::string_view(n)).second;
+  }
+  return repeated;
+}
+
 // A letter, then letters, digits, '-' or '_' (at most 64 bytes): what the parser reads as a name.
 bool is_style_name(const std::string& s);
+
+// A name as messages quote it: 'NAME' when it is a style name, otherwise cut and escaped as the
+// parser shows tokens (style_lexer.h's describe_token), so that no message echoes a huge or
+// binary string built in code.
+std::string quoted(const std::string& name);
 
 // A number as messages print it (up to 6 significant digits).
 std::string show(double v);

@@ -1,7 +1,7 @@
 # tests of the style module
 shaker_test(style_test
   SOURCES style_parser_test.cc style_keywords_test.cc key_goal_syntax_test.cc
-          style_validator_test.cc style_writer_test.cc
+          style_validator_test.cc style_writer_test.cc style_scaling_test.cc
           canonical_time_test.cc base_motion_clip_test.cc check_watch_style_test.cc
           validate_command_test.cc
   DEPS shaker_style shaker_cli_runner)
