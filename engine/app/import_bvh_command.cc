@@ -19,7 +19,8 @@ namespace shaker::app {
 
 namespace {
 
-double parse_positive(const std::string& option, const std::string& value) {
+// The whole of `value` as a number; NaN when it is not one.
+double whole_number(const std::string& value) {
   size_t used = 0;
   double v = 0.0;
   try {
@@ -27,21 +28,20 @@ double parse_positive(const std::string& option, const std::string& value) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != value.size() || !(v > 0.0) || v > 10000.0)
+  return used == value.size() ? v : std::nan("");
+}
+
+double parse_positive(const std::string& option, const std::string& value) {
+  const double v = whole_number(value);
+  if (!(v > 0.0) || v > 10000.0)
     throw Error(option + " expects a frame rate in fps (0 < N <= 10000), got '" + value + "'");
   return v;
 }
 
 // Seconds of the source: a finite number >= 0.
 double parse_seconds(const std::string& option, const std::string& value) {
-  size_t used = 0;
-  double v = -1.0;
-  try {
-    v = std::stod(value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != value.size() || !std::isfinite(v) || v < 0.0)
+  const double v = whole_number(value);
+  if (!std::isfinite(v) || v < 0.0)
     throw Error(option + " expects seconds of the source (a number >= 0), got '" + value + "'");
   return v;
 }
