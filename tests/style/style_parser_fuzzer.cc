@@ -1,7 +1,7 @@
 // libFuzzer target for the style parser: any byte sequence either fails with a shaker::Error or
-// parses into a style that writes and parses back to itself and converts into clips whose poses
-// are finite. Anything else (a crash, a sanitizer report, another exception, a mismatch) is a
-// finding.
+// parses into a style that writes and parses back to itself and converts (its key goals set
+// aside) into clips whose poses are finite. Anything else (a crash, a sanitizer report, another
+// exception, a mismatch) is a finding.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -27,7 +27,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // From here on nothing may throw: a parsed style is valid.
   const std::string written = write_style(s, h);
   if (!(parse_style(written, "written.style", h) == s)) std::abort();
-  for (const BaseMotion& b : s.base_motions) {
+  for (BaseMotion b : s.base_motions) {
+    // Goals become joint values through the IK (ik/key_goals.h, not built here); the keys' own
+    // values make a clip without them.
+    for (PoseKey& k : b.keys) k.goals.clear();
     const ClipPtr clip = base_motion_clip(b, h);
     Pose p = h.rest_pose();
     const double last = double(b.key_times.size() - 1);
