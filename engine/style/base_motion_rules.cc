@@ -3,7 +3,10 @@
 #include <cctype>
 #include <cmath>
 #include <limits>
+#include <utility>
 
+#include "style/style_keywords.h"
+#include "style/style_lexer.h"
 #include "style/style_validator.h"
 #include "style/validation_report.h"
 
@@ -14,6 +17,10 @@ bool is_style_name(const std::string& s) {
   return std::all_of(s.begin(), s.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
   });
+}
+
+std::string quoted(const std::string& name) {
+  return is_style_name(name) ? "'" + name + "'" : describe_token(name);
 }
 
 namespace {
@@ -57,31 +64,31 @@ void check_key_times(const BaseMotion& b, const BaseMotion* first, const BaseMot
               std::to_string(b.key_times.size()));
   }
   const Span span = curve_span(b);
+  const std::vector<char> repeated =
+      repeated_names(b.key_times, [](const KeyTime& k) -> const std::string& { return k.name; });
   for (size_t i = 0; i < b.key_times.size(); ++i) {
     const KeyTime& k = b.key_times[i];
     if (!is_style_name(k.name))
-      r.add(item(names, i), path, "expected a key-time name, found '" + k.name + "'");
-    for (size_t j = 0; j < i; ++j) {
-      if (b.key_times[j].name == k.name) {
-        r.add(item(names, i), path,
-              "expected a new key-time name, found '" + k.name + "' a second time");
-        break;
-      }
+      r.add(item(names, i), path, "expected a key-time name, found " + quoted(k.name));
+    if (repeated[i]) {
+      r.add(item(names, i), path,
+            "expected a new key-time name, found " + quoted(k.name) + " a second time");
     }
     if (!std::isfinite(k.seconds) || std::fabs(k.seconds) > kMaxStyleSeconds) {
       r.add(item(times, i), path,
-            "expected a finite time for key-time '" + k.name + "', found " + show(k.seconds));
+            "expected a finite time for key-time " + quoted(k.name) + ", found " + show(k.seconds));
       continue;
     }
     if (i > 0 && !(k.seconds > b.key_times[i - 1].seconds)) {
       r.add(item(times, i), path,
-            "expected key-time '" + k.name + "' after '" + b.key_times[i - 1].name + "' (" +
-                show(b.key_times[i - 1].seconds) + " s), found " + show(k.seconds) + " s");
+            "expected key-time " + quoted(k.name) + " after " + quoted(b.key_times[i - 1].name) +
+                " (" + show(b.key_times[i - 1].seconds) + " s), found " + show(k.seconds) + " s");
     }
     if (k.seconds < span.start - 1e-9 || k.seconds > span.end + 1e-9) {
       r.add(item(times, i), path,
-            "expected key-time '" + k.name + "' within the motion curves (" + show(span.start) +
-                " to " + show(span.end) + " s), found " + show(k.seconds) + " s");
+            "expected key-time " + quoted(k.name) + " within the motion curves (" +
+                show(span.start) + " to " + show(span.end) + " s), found " + show(k.seconds) +
+                " s");
     }
   }
   if (!first) return;
@@ -93,15 +100,16 @@ void check_key_times(const BaseMotion& b, const BaseMotion* first, const BaseMot
     const SourceLocation* at = item(names, i) ? item(names, i) : header;
     r.add(at, path,
           "expected " +
-              (want.empty() ? std::string("no more key-times") : "key-time '" + want + "'") +
-              " as in base motion '" + first->name + "', found " +
-              (got.empty() ? std::string("none") : "'" + got + "'"));
+              (want.empty() ? std::string("no more key-times") : "key-time " + quoted(want)) +
+              " as in base motion " + quoted(first->name) + ", found " +
+              (got.empty() ? std::string("none") : quoted(got)));
     break;
   }
 }
 
 void check_keys(const BaseMotion& b, const CharacterModel& m, const BaseMotionLocations* w,
                 const std::string& path, Report& r) {
+  std::vector<size_t> given(size_t(m.bodypart_count()), 0);  // 1 + the last key giving it
   for (size_t k = 0; k < b.keys.size(); ++k) {
     const PoseKey& key = b.keys[k];
     const SourceLocation* at = w ? item(&w->keys, k) : nullptr;
@@ -113,7 +121,10 @@ void check_keys(const BaseMotion& b, const CharacterModel& m, const BaseMotionLo
             "expected a key time after the previous key's " + show(b.keys[k - 1].time) +
                 " s, found " + show(key.time) + " s");
     }
-    if (key.joints.empty()) r.add(at, key_path(path, k), "expected a bodypart line in the key");
+    if (key.joints.empty() && key.goals.empty()) {
+      r.add(at, key_path(path, k), "expected a bodypart or goal line in the key");
+    }
+    check_key_goals(key, m, w ? item(&w->goals, k) : nullptr, key_path(path, k), r);
     for (size_t j = 0; j < key.joints.size(); ++j) {
       const JointValue& v = key.joints[j];
       const ValuesLocation* vl = item(joints, j);
@@ -122,14 +133,12 @@ void check_keys(const BaseMotion& b, const CharacterModel& m, const BaseMotionLo
               "expected a bodypart, found index " + std::to_string(v.bodypart));
         continue;
       }
-      for (size_t i = 0; i < j; ++i) {
-        if (key.joints[i].bodypart == v.bodypart) {
-          r.add(vl ? &vl->at : nullptr, key_path(path, k),
-                "expected each bodypart once per key, found " + m.bodypart(v.bodypart).name +
-                    " a second time");
-          break;
-        }
+      if (given[v.bodypart] == k + 1) {
+        r.add(vl ? &vl->at : nullptr, key_path(path, k),
+              "expected each bodypart once per key, found " + m.bodypart(v.bodypart).name +
+                  " a second time");
       }
+      given[v.bodypart] = k + 1;
       size_t bad = 0;
       const std::string msg = check_joint_values(m, v.bodypart, v.dofs, &bad);
       if (!msg.empty()) {
@@ -182,89 +191,100 @@ void check_frames(const BaseMotion& b, const CharacterModel& m, const BaseMotion
   }
 }
 
+// The time span a footstep covers: its first and last given event.
+std::pair<double, double> footstep_span(const Footstep& f) {
+  double first = std::numeric_limits<double>::infinity();
+  double last = -std::numeric_limits<double>::infinity();
+  for (const FootstepEvent& e : kFootstepEvents) {
+    if (const std::optional<double>& t = f.*e.time) {
+      first = std::min(first, *t);
+      last = std::max(last, *t);
+    }
+  }
+  return {first, last};
+}
+
+void check_footstep_times(const Footstep& f, double lo, double hi, const SourceLocation* at,
+                          const FootstepLocations* fl, const std::string& fpath, Report& r) {
+  for (const FootstepEvent& e : kFootstepEvents) {
+    const std::optional<double>& t = f.*e.time;
+    if (!t) continue;
+    const SourceLocation* et = fl && (fl->*e.where).line > 0 ? &(fl->*e.where) : at;
+    if (!(*t >= lo - 1e-9 && *t <= hi + 1e-9)) {
+      r.add(et, fpath,
+            std::string("expected the ") + e.word + " within the key-times (" + show(lo) + " to " +
+                show(hi) + " s), found " + show(*t) + " s");
+    } else if (e.time != &Footstep::lift_off && f.lift_off && !(*t > *f.lift_off)) {
+      r.add(et, fpath,
+            std::string("expected the ") + e.word + " after the lift-off (" + show(*f.lift_off) +
+                " s), found " + show(*t) + " s");
+    }
+  }
+}
+
 void check_footsteps(const BaseMotion& b, const CharacterModel& m, const BaseMotionLocations* w,
                      const std::string& path, Report& r) {
-  static const char* const kEvent[] = {"lift-off", "heel-strike", "toe-strike"};
   const double lo = b.key_times.empty() ? 0.0 : b.key_times.front().seconds;
   const double hi = b.key_times.empty() ? 0.0 : b.key_times.back().seconds;
+  std::vector<int> last(size_t(m.bodypart_count()), -1);  // each foot's latest footstep
   for (size_t i = 0; i < b.footsteps.size(); ++i) {
     const Footstep& f = b.footsteps[i];
-    const SourceLocation* at = w ? item(&w->footsteps, i) : nullptr;
-    const std::array<SourceLocation, 3>* times = w ? item(&w->footstep_times, i) : nullptr;
+    const bool known = f.foot >= 0 && f.foot < m.bodypart_count();
+    const int previous = known ? last[f.foot] : -1;
+    if (known) last[f.foot] = int(i);
+    const FootstepLocations* fl = w ? item(&w->footsteps, i) : nullptr;
+    const SourceLocation* at = fl ? &fl->foot : nullptr;
     const std::string fpath = path + ", footstep " + std::to_string(i + 1);
-    if (f.foot < 0 || f.foot >= m.bodypart_count() || !is_foot(m, f.foot)) {
+    if (!known || !is_foot(m, f.foot)) {
       r.add(at, fpath,
             "expected a foot (a bodypart with .heel and .ball handles), found " +
                 (f.foot >= 0 && f.foot < m.bodypart_count() ? m.bodypart(f.foot).name
                                                             : "an unknown bodypart"));
       continue;
     }
-    const std::optional<double> t[3] = {f.lift_off, f.heel_strike, f.toe_strike};
-    if (!t[0] && !t[1] && !t[2]) {
+    if (!f.lift_off && !f.heel_strike && !f.toe_strike) {
       r.add(at, fpath,
             "expected a time for at least one of lift-off, heel-strike, toe-strike, "
             "found none for all three");
       continue;
     }
-    for (int e = 0; e < 3; ++e) {
-      if (!t[e]) continue;
-      const SourceLocation* et = times && (*times)[e].line > 0 ? &(*times)[e] : at;
-      if (!(*t[e] >= lo - 1e-9 && *t[e] <= hi + 1e-9)) {
-        r.add(et, fpath,
-              std::string("expected the ") + kEvent[e] + " within the key-times (" + show(lo) +
-                  " to " + show(hi) + " s), found " + show(*t[e]) + " s");
-      } else if (e > 0 && t[0] && !(*t[e] > *t[0])) {
-        r.add(et, fpath,
-              std::string("expected the ") + kEvent[e] + " after the lift-off (" + show(*t[0]) +
-                  " s), found " + show(*t[e]) + " s");
-      }
-    }
+    check_footstep_times(f, lo, hi, at, fl, fpath, r);
     // Footsteps of one foot follow each other: this one starts after the previous one ends.
-    for (size_t j = i; j-- > 0;) {
-      const Footstep& p = b.footsteps[j];
-      if (p.foot != f.foot) continue;
-      double prev_end = -std::numeric_limits<double>::infinity();
-      for (const auto& e : {p.lift_off, p.heel_strike, p.toe_strike}) {
-        if (e) prev_end = std::max(prev_end, *e);
-      }
-      double start = std::numeric_limits<double>::infinity();
-      for (const auto& e : {f.lift_off, f.heel_strike, f.toe_strike}) {
-        if (e) start = std::min(start, *e);
-      }
+    if (previous >= 0) {
+      const double prev_end = footstep_span(b.footsteps[previous]).second;
+      const double start = footstep_span(f).first;
       if (!(start > prev_end)) {
         r.add(at, fpath,
               "expected this " + m.bodypart(f.foot).name +
                   " footstep after the previous one (which ends at " + show(prev_end) +
                   " s), found it starting at " + show(start) + " s");
       }
-      break;
     }
   }
 }
 
 void check_annotations(const BaseMotion& b, const CharacterModel& m, const BaseMotionLocations* w,
                        const std::string& path, Report& r) {
+  const std::vector<char> repeated = repeated_names(
+      b.annotations, [](const Annotation& a) -> const std::string& { return a.name; });
   for (size_t i = 0; i < b.annotations.size(); ++i) {
     const Annotation& a = b.annotations[i];
     const SourceLocation* at = w ? item(&w->annotations, i) : nullptr;
     if (!is_style_name(a.name))
-      r.add(at, path, "expected an annotation name, found '" + a.name + "'");
-    for (size_t j = 0; j < i; ++j) {
-      if (b.annotations[j].name == a.name) {
-        r.add(at, path, "expected a new annotation name, found '" + a.name + "' a second time");
-        break;
-      }
+      r.add(at, path, "expected an annotation name, found " + quoted(a.name));
+    if (repeated[i]) {
+      r.add(at, path, "expected a new annotation name, found " + quoted(a.name) + " a second time");
     }
     const bool sized =
         a.bodypart >= 0 ? a.values.size() == 3 : a.values.size() == 1 || a.values.size() == 3;
     if (!sized || a.bodypart >= m.bodypart_count()) {
-      r.add(
-          at, path,
-          "expected annotation '" + a.name + "' to hold 1 or 3 numbers, or a bodypart and a point");
+      r.add(at, path,
+            "expected annotation " + quoted(a.name) +
+                " to hold 1 or 3 numbers, or a bodypart and a point");
     }
     for (double v : a.values) {
       if (!std::isfinite(v)) {
-        r.add(at, path, "expected finite values in annotation '" + a.name + "'");
+        r.add(at, path, "expected finite values in annotation " + quoted(a.name));
         break;
       }
     }
@@ -276,7 +296,7 @@ void check_annotations(const BaseMotion& b, const CharacterModel& m, const BaseM
 void check_base_motion(const BaseMotion& b, const BaseMotion* first, const CharacterModel& m,
                        const BaseMotionLocations* w, const std::string& path, Report& r) {
   if (!is_style_name(b.name)) {
-    r.add(w ? &w->header : nullptr, path, "expected a base-motion name, found '" + b.name + "'");
+    r.add(w ? &w->header : nullptr, path, "expected a base-motion name, found " + quoted(b.name));
   }
   if (!(b.fps > 0.0 && b.fps <= kMaxStyleFps)) {
     const SourceLocation* at = w && w->fps.line > 0 ? &w->fps : (w ? &w->header : nullptr);

@@ -1,10 +1,12 @@
 #include "style/style_writer.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <fstream>
 
 #include "core/error.h"
+#include "style/style_keywords.h"
 #include "style/style_validator.h"
 
 namespace shaker {
@@ -26,11 +28,12 @@ class Writer {
     const auto r = std::to_chars(buf, buf + sizeof buf, v);
     return word(std::string_view(buf, r.ptr - buf));
   }
+  Writer& vec(const Vec3& v) { return num(v.x).num(v.y).num(v.z); }
   Writer& time(const std::optional<double>& t) { return t ? num(*t) : word("none"); }
   Writer& part(int b) { return word(m_.bodypart(b).name); }
   Writer& point(const BodyPoint& p) {
     if (!p.handle.empty()) return word(p.handle);
-    return part(p.bodypart).num(p.point.x).num(p.point.y).num(p.point.z);
+    return part(p.bodypart).vec(p.point);
   }
   Writer& line(int indent) {
     out_ += '\n';
@@ -46,6 +49,13 @@ class Writer {
   bool at_line_start_ = true;
 };
 
+void write_goal(Writer& w, const KeyGoal& g) {
+  w.line(2).word("goal").word(g.handle.handle);
+  if (g.kind != KeyGoalKind::kPosition) w.word(key_goal_kind_name(g.kind));
+  w.vec(g.target);
+  if (g.kind == KeyGoalKind::kAim && g.axis != Vec3(0.0, 0.0, 1.0)) w.word("axis").vec(g.axis);
+}
+
 void write_base_motion(Writer& w, const BaseMotion& b) {
   w.line(0).word("base-motion").word(b.name);
   w.line(1).word("fps").num(b.fps);
@@ -56,8 +66,7 @@ void write_base_motion(Writer& w, const BaseMotion& b) {
   }
   for (const Footstep& f : b.footsteps) {
     w.line(1).word("footstep").part(f.foot);
-    w.word("lift-off").time(f.lift_off).word("heel-strike").time(f.heel_strike);
-    w.word("toe-strike").time(f.toe_strike);
+    for (const FootstepEvent& e : kFootstepEvents) w.word(e.word).time(f.*e.time);
   }
   for (const Annotation& a : b.annotations) {
     w.line(1).word("annotation").word(a.name);
@@ -70,6 +79,7 @@ void write_base_motion(Writer& w, const BaseMotion& b) {
       w.line(2).part(j.bodypart);
       for (double v : j.dofs) w.num(v);
     }
+    for (const KeyGoal& g : k.goals) write_goal(w, g);
     w.line(1).word("end");
   }
   if (b.is_sampled()) {
@@ -85,11 +95,23 @@ void write_base_motion(Writer& w, const BaseMotion& b) {
   w.line(0).word("end");
 }
 
+std::string comment_lines(std::string_view comment) {
+  std::string out;
+  while (!comment.empty()) {
+    const size_t end = std::min(comment.find('\n'), comment.size());
+    const std::string_view line = comment.substr(0, end);
+    out += line.empty() ? "#\n" : "# " + std::string(line) + "\n";
+    comment.remove_prefix(std::min(end + 1, comment.size()));
+  }
+  return out.empty() ? out : out + "\n";
+}
+
 }  // namespace
 
-std::string write_style(const Style& s, const CharacterModel& m) {
+std::string write_style(const Style& s, const CharacterModel& m, std::string_view comment) {
   check_style(s, m);
   Writer w(m);
+  w.text() = comment_lines(comment);
   w.word("style").word(s.name);
   w.line(0).word("motion-model").word(s.motion_model);
   w.line(0).word("character").word(s.character);
@@ -102,8 +124,9 @@ std::string write_style(const Style& s, const CharacterModel& m) {
     if (t.geometry != TransitionGeometry::kUnspecified) {
       w.line(1).word("geometry").word(transition_geometry_name(t.geometry));
     }
-    if (t.enter) w.line(1).word("enter").num(*t.enter);
-    if (t.exit) w.line(1).word("exit").num(*t.exit);
+    for (const TransitionTime& c : kTransitionTimes) {
+      if (t.*c.value) w.line(1).word(c.word).num(*(t.*c.value));
+    }
     w.line(0).word("end");
   }
   if (!s.defaults.empty()) {
@@ -121,7 +144,7 @@ std::string write_style(const Style& s, const CharacterModel& m) {
     w.line(1).word("handle").point(inv.handle);
     if (inv.target) w.line(1).word("target").point(*inv.target);
     if (inv.kind == InvariantKind::kAim || inv.axis != Vec3(0.0, 0.0, 1.0)) {
-      w.line(1).word("axis").num(inv.axis.x).num(inv.axis.y).num(inv.axis.z);
+      w.line(1).word("axis").vec(inv.axis);
     }
     w.line(1).word("during").num(inv.from).num(inv.to);
     w.line(0).word("end");
@@ -134,8 +157,9 @@ std::string write_style(const Style& s, const CharacterModel& m) {
   return std::move(w.text());
 }
 
-void save_style(const std::string& path, const Style& style, const CharacterModel& model) {
-  const std::string text = write_style(style, model);
+void save_style(const std::string& path, const Style& style, const CharacterModel& model,
+                std::string_view comment) {
+  const std::string text = write_style(style, model, comment);
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
