@@ -4,7 +4,7 @@ find_program(SHAKER_GLSLANG glslangValidator)
 shaker_require(SHAKER_GLSLANG glslang-tools "the GLSL-to-SPIR-V compiler glslangValidator")
 
 set(_shaker_shader_sources mesh.vert mesh.frag shadow.vert floor.vert floor.frag overlay.vert
-    overlay.frag)
+    overlay.frag ground_truth.vert ground_truth_floor.vert ground_truth.frag)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/include/shaders)
 set(_shaker_shader_headers)
 foreach(src ${_shaker_shader_sources})

@@ -13,6 +13,7 @@ int bench_clip(std::span<const std::string> args, std::ostream& out, std::ostrea
 int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_cleanup(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_render(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int bench_ground_truth(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 
 namespace {
 
@@ -26,6 +27,10 @@ const Benchmark kBenchmarks[] = {
     {"render",
      "shaker bench render [--device NAME] [--frames N] — floor vs full frame at 1280x720, 4x MSAA",
      bench_render},
+    {"ground-truth",
+     "shaker bench ground-truth [--device NAME] [--frames N] — the render scene with and without "
+     "--ground-truth",
+     bench_ground_truth},
     {"import-bvh",
      "shaker bench import-bvh FILE — parse + retarget + resample (to 30 fps) of one BVH file, "
      "then --clean on the result",

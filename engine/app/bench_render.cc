@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/bench_render_set.h"
 #include "app/bench_timing.h"
 #include "core/error.h"
 #include "render/renderer.h"
@@ -18,11 +19,8 @@
 
 namespace shaker::app {
 
-namespace {
-
 using namespace shaker::render;
 
-// Ten humanoids on two rows, each in a different pose (deterministic, no random numbers).
 DrawList benchmark_set() {
   DrawList d;
   const CharacterModel& h = humanoid();
@@ -55,6 +53,8 @@ DrawList benchmark_set() {
   }
   return d;
 }
+
+namespace {
 
 struct Timing {
   std::vector<double> wall_ms, cpu_ms;  // per frame; cpu: the process's CPU time, all threads

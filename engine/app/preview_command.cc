@@ -21,6 +21,7 @@ namespace {
 struct PreviewOptions {
   std::string file, out_dir, device;
   bool window = false, names = true, shadows = true, video = true, validate = false;
+  bool ground_truth = false;
   int width = 1280, height = 720, every = 1;
   double from = 0.0, to = 1e300;
   std::vector<std::string> cameras = {"wide"};
@@ -90,9 +91,10 @@ render::Camera fixed_camera(const std::string& v) {
 
 PreviewOptions parse(std::span<const std::string> args) {
   PreviewOptions o;
-  const std::vector<std::string> known = {
-      "--out",     "--window",   "--device",     "--size",     "--every",    "--from",  "--to",
-      "--cameras", "--no-names", "--no-shadows", "--no-video", "--validate", "--camera"};
+  const std::vector<std::string> known = {"--out",      "--window",      "--device",   "--size",
+                                          "--every",    "--from",        "--to",       "--cameras",
+                                          "--no-names", "--no-shadows",  "--no-video", "--validate",
+                                          "--camera",   "--ground-truth"};
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string& {
@@ -130,6 +132,8 @@ PreviewOptions parse(std::span<const std::string> args) {
       o.video = false;
     } else if (a == "--validate") {
       o.validate = true;
+    } else if (a == "--ground-truth") {
+      o.ground_truth = true;
     } else if (a.rfind("--", 0) == 0) {
       throw Error("unknown option '" + a + "'" + did_you_mean(a, known));
     } else if (o.file.empty()) {
@@ -142,6 +146,7 @@ PreviewOptions parse(std::span<const std::string> args) {
   if (o.window == !o.out_dir.empty()) {
     throw Error("give exactly one of --out DIR (headless frames) or --window (the viewer)");
   }
+  if (o.ground_truth && o.window) throw Error("--ground-truth writes files: it needs --out DIR");
   return o;
 }
 
@@ -218,6 +223,7 @@ int run_preview(std::span<const std::string> args, std::ostream& out, std::ostre
   w.from_time = o.from;
   w.to_time = o.to;
   w.video = o.video;
+  w.ground_truth = o.ground_truth;
   if (isatty(STDERR_FILENO)) w.progress = [&err](int d, int t) { progress_bar(err, d, t); };
   const render::OutputReport r = render::write_frames(renderer, seq, w);
   if (o.validate && gpu.validation_log()) {
@@ -230,6 +236,13 @@ int run_preview(std::span<const std::string> args, std::ostream& out, std::ostre
     out << "  motion '" << m.name << "': " << m.clip->interval().duration() << " s\n";
   for (size_t i = 0; i < r.folders.size(); ++i) {
     out << "  " << r.folders[i] << "/frame_*.png, " << r.folders[i] << "/contact.png\n";
+  }
+  if (o.ground_truth) {
+    out << "  " << o.out_dir << "/cameras.json, " << o.out_dir << "/segments.json\n";
+    for (const std::string& f : r.folders) {
+      out << "  " << f << "/depth_*.png, " << f << "/segment_*.png, " << f << "/keypoints.jsonl, "
+          << f << "/coco.json\n";
+    }
   }
   for (const std::string& v : r.videos) out << "  " << v << "\n";
   if (!r.video_note.empty()) out << "  (" << r.video_note << ")\n";

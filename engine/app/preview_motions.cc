@@ -137,6 +137,7 @@ render::FrameSequence preview_sequence(const std::vector<PreviewMotion>& motions
     clip.pose(clip.interval().clamp(clip.interval().start + t - (*starts)[k]), f.pose);
     f.colour = render::Colour(0.80f, 0.45f, 0.25f);
     f.name = motions[k].name;
+    f.entity = "actor";  // one actor throughout, whichever motion it plays
     DrawList d;
     d.actors.push_back(f);
     d.show_names = true;

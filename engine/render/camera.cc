@@ -57,6 +57,8 @@ CameraView resolve_camera(const Camera& c, const Bounds& framing, double aspect)
   const glm::dmat4 view = glm::lookAtRH(v.eye, v.target, up);
   glm::dmat4 proj = glm::perspectiveRH_ZO(2.0 * half_v, aspect, v.near, v.far);
   proj[1][1] *= -1.0;  // Vulkan's clip space has y pointing down
+  v.view_exact = view;
+  v.proj_exact = proj;
   v.view = glm::mat4(view);
   v.proj = glm::mat4(proj);
   v.view_proj = glm::mat4(proj * view);

@@ -37,6 +37,9 @@ struct CameraView {
   glm::mat4 view{1.0f};
   glm::mat4 proj{1.0f};
   glm::mat4 view_proj{1.0f};
+  // view and proj in double, as resolved (the ground truth's camera parameters, pinhole.h).
+  glm::dmat4 view_exact{1.0};
+  glm::dmat4 proj_exact{1.0};
   double near = 0.05, far = 100.0;
 };
 

@@ -22,6 +22,9 @@ struct Figure {
   Pose pose;
   Colour colour{0.8f, 0.5f, 0.3f};
   std::string name;  // shown above it when DrawList::show_names is set
+  // Which entity it is over a whole run (ground truth: segments.json, keypoints), where `name`
+  // may change from frame to frame; segments.h names unnamed ones.
+  std::string entity;
 };
 
 // A box that never moves (walls, tables): full extents, centred at `centre`.

@@ -8,10 +8,12 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 
 #include "core/error.h"
 #include "render/contact_sheet.h"
+#include "render/ground_truth_writer.h"
 #include "render/video.h"
 
 namespace shaker::render {
@@ -107,6 +109,9 @@ OutputReport write_frames(Renderer& renderer, const FrameSequence& seq, const Ou
     staging.paths.push_back(dir / (tag + c.name));
     fs::create_directories(staging.paths.back());
   }
+  // Segment ids come from the first frame; every later one is checked against them.
+  std::optional<GroundTruthWriter> truth;
+  if (o.ground_truth) truth.emplace(frame_at(seq, frames[0]));
   const std::vector<int> sheet_picks =
       evenly_spaced(int(frames.size()), o.contact_columns * o.contact_rows);
   const int total = int(frames.size() * o.cameras.size());
@@ -116,11 +121,14 @@ OutputReport write_frames(Renderer& renderer, const FrameSequence& seq, const Ou
     const SequenceFraming framing(seq, camera);
     ContactSheet sheet(renderer.width(), renderer.height(), o.contact_columns, o.contact_rows);
     size_t next_pick = 0;
+    if (truth) truth->begin_camera(camera.name, staging.paths[ci]);
     for (size_t k = 0; k < frames.size(); ++k) {
       const DrawList list = frame_at(seq, frames[k]);
       const CameraView view = resolve_camera(camera, framing.framing(list),
                                              double(renderer.width()) / renderer.height());
-      const Image image = renderer.render(list, view);
+      GroundTruth gt;
+      const Image image = truth ? renderer.render(list, view, gt) : renderer.render(list, view);
+      if (truth) truth->add_frame(frames[k], list, view, gt);
       write_png(image, (staging.paths[ci] / frame_file_name(frames[k])).string());
       if (next_pick < sheet_picks.size() && sheet_picks[next_pick] == int(k)) {
         sheet.add(image, frames[k]);
@@ -129,13 +137,21 @@ OutputReport write_frames(Renderer& renderer, const FrameSequence& seq, const Ou
       if (o.progress) o.progress(++done, total);
     }
     write_png(sheet.finish(), (staging.paths[ci] / "contact.png").string());
+    if (truth) truth->end_camera();
     if (!ffmpeg.empty()) {
       const fs::path video = dir / (tag + camera.name + ".mp4");
       staging.paths.push_back(video);
       encode_video(ffmpeg, staging.paths[ci].string(), seq.fps / o.every, video.string());
     }
   }
-  // Everything exists: move it into place, replacing the outputs of an earlier run.
+  const char* run_files[] = {"cameras.json", "segments.json"};
+  if (truth) {
+    for (const char* f : run_files) staging.paths.push_back(dir / (tag + f));
+    truth->write_cameras_json(dir / (tag + run_files[0]));
+    truth->write_segments_json(dir / (tag + run_files[1]));
+  }
+  // Everything exists: move it into place, replacing the outputs of an earlier run (a run
+  // without ground truth removes an earlier run's, which would not match its frames).
   for (size_t ci = 0; ci < o.cameras.size(); ++ci) {
     const fs::path folder = dir / o.cameras[ci].name;
     std::error_code ec;
@@ -149,6 +165,15 @@ OutputReport write_frames(Renderer& renderer, const FrameSequence& seq, const Ou
       if (ec) throw Error("cannot move the video to '" + video.string() + "': " + ec.message());
       report.videos.push_back(video.string());
     }
+  }
+  for (const char* f : run_files) {
+    std::error_code ec;
+    if (!truth) {
+      fs::remove(dir / f, ec);
+      continue;
+    }
+    fs::rename(dir / (tag + f), dir / f, ec);
+    if (ec) throw Error("cannot move '" + (dir / f).string() + "' into place: " + ec.message());
   }
   staging.done = true;
   return report;

@@ -2,7 +2,8 @@
 // DIR/<camera>/frame_000123.png for every selected frame, DIR/<camera>/contact.png (a grid of
 // evenly spaced frames labelled with their numbers) and, when ffmpeg is on the PATH,
 // DIR/<camera>.mp4 (H.264). Everything is written into a hidden staging folder and renamed into
-// place at the end, so a failed run leaves no partial images or videos behind.
+// place at the end, so a failed run leaves no partial images or videos behind. With
+// ground_truth, the files of ground_truth_writer.h are written and staged the same way.
 #pragma once
 
 #include <functional>
@@ -20,8 +21,9 @@ struct OutputOptions {
   int every = 1;                // every Nth frame
   double from_time = 0.0;       // seconds; frames with from_time <= t <= to_time
   double to_time = 1e300;
-  bool video = true;        // when ffmpeg is found
-  int contact_columns = 4;  // contact sheet layout: up to columns x rows frames
+  bool video = true;          // when ffmpeg is found
+  bool ground_truth = false;  // cameras.json, segments.json, depth, segments, keypoints, COCO
+  int contact_columns = 4;    // contact sheet layout: up to columns x rows frames
   int contact_rows = 3;
   // Called after each rendered image with (done, total); the app draws a progress bar.
   std::function<void(int done, int total)> progress;

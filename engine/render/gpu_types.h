@@ -16,7 +16,8 @@ struct GpuGlobals {
   glm::vec4 floor_shadow;  // x0, z0, x1, z1: the floor rectangle shadows can fall on
 };
 
-// One shape: rows of the 3x4 affine matrix mapping the unit mesh to the world, and its colour.
+// One shape: rows of the 3x4 affine matrix mapping the unit mesh to the world, and its colour
+// (rgb; w its segment id, which only the ground-truth pass reads).
 struct GpuInstance {
   glm::vec4 row[3];
   glm::vec4 colour;

@@ -27,7 +27,8 @@ namespace {
 
 // libpng reports errors by longjmp; these functions keep C++ objects out of the jumped-over
 // frames and return false on failure.
-bool write_png_file(FILE* f, const Image& image, const uint8_t* rows_rgb) {
+bool write_png_file(FILE* f, int width, int height, int bit_depth, int colour_type,
+                    const uint8_t* rows, size_t row_bytes) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
@@ -38,14 +39,63 @@ bool write_png_file(FILE* f, const Image& image, const uint8_t* rows_rgb) {
   png_init_io(png, f);
   // Fast compression: frames are many, and for the video they are intermediate.
   png_set_compression_level(png, 3);
-  png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+  png_set_IHDR(png, info, width, height, bit_depth, colour_type, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
-  for (int y = 0; y < image.height; ++y) {
-    png_write_row(png, rows_rgb + size_t(y) * image.width * 3);
-  }
+  if (bit_depth == 16) png_set_swap(png);  // the rows hold host-order (little-endian) samples
+  for (int y = 0; y < height; ++y) png_write_row(png, rows + size_t(y) * row_bytes);
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+// Writes via `path`.tmp and a rename.
+void write_png_rows(const std::string& path, int width, int height, int bit_depth, int colour_type,
+                    const uint8_t* rows, size_t row_bytes) {
+  const std::string tmp = path + ".tmp";
+  FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) throw Error("cannot write '" + tmp + "': " + std::strerror(errno));
+  const bool ok = write_png_file(f, width, height, bit_depth, colour_type, rows, row_bytes);
+  const bool closed = std::fclose(f) == 0;
+  if (!ok || !closed) {
+    std::remove(tmp.c_str());
+    throw Error("cannot write '" + tmp + "'" +
+                (closed ? "" : std::string(": ") + std::strerror(errno)));
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw Error("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+  }
+}
+
+// A 16-bit greyscale PNG into `samples` (malloc'd, host order).
+bool read_png16_file(FILE* f, int* width, int* height, int* bad_format, uint16_t** samples) {
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  if (!png) return false;
+  png_infop info = png_create_info_struct(png);
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  png_init_io(png, f);
+  png_read_info(png, info);
+  if (png_get_bit_depth(png, info) != 16 || png_get_color_type(png, info) != PNG_COLOR_TYPE_GRAY) {
+    *bad_format = 1;
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  png_set_swap(png);
+  *width = int(png_get_image_width(png, info));
+  *height = int(png_get_image_height(png, info));
+  *samples = static_cast<uint16_t*>(std::malloc(size_t(*width) * *height * 2));
+  if (!*samples) png_error(png, "out of memory");
+  for (int y = 0; y < *height; ++y) {
+    png_read_row(png, reinterpret_cast<uint8_t*>(*samples + size_t(y) * *width), nullptr);
+  }
+  png_read_end(png, nullptr);
+  png_destroy_read_struct(&png, &info, nullptr);
   return true;
 }
 
@@ -88,22 +138,34 @@ void write_png(const Image& image, const std::string& path) {
   for (size_t i = 0, n = size_t(image.width) * image.height; i < n; ++i) {
     std::memcpy(&rgb[i * 3], &image.rgba[i * 4], 3);
   }
-  const std::string tmp = path + ".tmp";
-  FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw Error("cannot write '" + tmp + "': " + std::strerror(errno));
-  const bool ok = write_png_file(f, image, rgb.data());
-  const bool closed = std::fclose(f) == 0;
-  if (!ok || !closed) {
-    std::remove(tmp.c_str());
-    throw Error("cannot write '" + tmp + "'" +
-                (closed ? "" : std::string(": ") + std::strerror(errno)));
+  write_png_rows(path, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, rgb.data(),
+                 size_t(image.width) * 3);
+}
+
+void write_png16(const std::vector<uint16_t>& samples, int width, int height,
+                 const std::string& path) {
+  if (width <= 0 || height <= 0 || samples.size() != size_t(width) * height) {
+    throw Error("write_png16: " + std::to_string(samples.size()) + " samples for a " +
+                std::to_string(width) + "x" + std::to_string(height) + " image (" + path + ")");
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw Error("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+  write_png_rows(path, width, height, 16, PNG_COLOR_TYPE_GRAY,
+                 reinterpret_cast<const uint8_t*>(samples.data()), size_t(width) * 2);
+}
+
+std::vector<uint16_t> read_png16(const std::string& path, int& width, int& height) {
+  FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw Error("cannot read '" + path + "': " + std::strerror(errno));
+  int bad_format = 0;
+  uint16_t* samples = nullptr;
+  const bool ok = read_png16_file(f, &width, &height, &bad_format, &samples);
+  std::fclose(f);
+  if (!ok) {
+    std::free(samples);
+    throw Error(path + (bad_format ? ": expected a 16-bit greyscale PNG" : ": not a valid PNG"));
   }
+  std::vector<uint16_t> out(samples, samples + size_t(width) * height);
+  std::free(samples);
+  return out;
 }
 
 Image read_png(const std::string& path) {

@@ -27,6 +27,11 @@ struct Image {
 void write_png(const Image& image, const std::string& path);
 // Reads an 8-bit RGB or RGBA PNG.
 Image read_png(const std::string& path);
+// A 16-bit greyscale PNG of width * height samples, rows top first (ground truth: depth in mm,
+// segment ids), written the same way; and read back.
+void write_png16(const std::vector<uint16_t>& samples, int width, int height,
+                 const std::string& path);
+std::vector<uint16_t> read_png16(const std::string& path, int& width, int& height);
 
 struct ImageDifference {
   int differing_pixels = 0;  // pixels with some channel off by more than the tolerance

@@ -12,19 +12,19 @@ namespace shaker::render {
 
 namespace {
 
-// The instance mapping the unit mesh through diag(scale), then `t`.
-GpuInstance instance(const Transform& t, const Vec3& scale, const Colour& c) {
+// The instance mapping the unit mesh through diag(scale), then `t`, of segment `id`.
+GpuInstance instance(const Transform& t, const Vec3& scale, const Colour& c, int id) {
   const glm::dmat3 r = glm::mat3_cast(t.rotation);
   GpuInstance g;
   for (int row = 0; row < 3; ++row) {
     g.row[row] = glm::vec4(float(r[0][row] * scale.x), float(r[1][row] * scale.y),
                            float(r[2][row] * scale.z), float(t.translation[row]));
   }
-  g.colour = glm::vec4(c, 1.0f);
+  g.colour = glm::vec4(c, float(id));
   return g;
 }
 
-void add_figure(const Figure& f, FrameInstances& out) {
+void add_figure(const Figure& f, int& next_id, FrameInstances& out) {
   Transform world[kMaxBodyparts];
   const int n = f.model->bodypart_count();
   world_transforms(*f.model, f.pose, std::span<Transform>(world, n));
@@ -32,19 +32,20 @@ void add_figure(const Figure& f, FrameInstances& out) {
     const Shape& s = f.model->bodypart(i).shape;
     const Transform at{world[i].apply(s.centre), world[i].rotation};
     const Vec3 half = 0.5 * s.extent;
+    const int id = next_id++;
     switch (s.kind) {
       case ShapeKind::kEllipsoid:
-        out.spheres.push_back(instance(at, half, f.colour));
+        out.spheres.push_back(instance(at, half, f.colour, id));
         break;
       case ShapeKind::kBox:
-        out.boxes.push_back(instance(at, half, f.colour));
+        out.boxes.push_back(instance(at, half, f.colour, id));
         break;
       case ShapeKind::kCapsule: {
         const double r = half.x, h = std::max(0.0, half.y - half.x);
-        out.cylinders.push_back(instance(at, Vec3(r, h, r), f.colour));
+        out.cylinders.push_back(instance(at, Vec3(r, h, r), f.colour, id));
         for (double side : {-1.0, 1.0}) {
           const Transform cap{at.apply(Vec3(0.0, side * h, 0.0)), at.rotation};
-          out.spheres.push_back(instance(cap, Vec3(r), f.colour));
+          out.spheres.push_back(instance(cap, Vec3(r), f.colour, id));
         }
         break;
       }
@@ -71,10 +72,11 @@ void add_text(std::vector<GpuGlyph>& out, const std::string& text, float x, floa
 
 FrameInstances build_instances(const DrawList& list) {
   FrameInstances out;
-  for (const Figure& f : list.actors) add_figure(f, out);
-  for (const Figure& f : list.bodies) add_figure(f, out);
+  int next_id = 1;  // segments.h: 0 is the floor
+  for (const Figure& f : list.actors) add_figure(f, next_id, out);
+  for (const Figure& f : list.bodies) add_figure(f, next_id, out);
   for (const StaticBox& b : list.boxes) {
-    out.boxes.push_back(instance({b.centre, b.rotation}, 0.5 * b.extent, b.colour));
+    out.boxes.push_back(instance({b.centre, b.rotation}, 0.5 * b.extent, b.colour, next_id++));
     out.casters.add(b.centre, 0.5 * glm::length(b.extent));
   }
   return out;

@@ -19,6 +19,9 @@ struct FrameInstances {
   Bounds casters;                      // everything that casts a shadow
 };
 
+// Each instance's colour.w is its segment id (segments.h): 1, 2, ... over the actors' bodyparts,
+// the bodies' bodyparts and the static boxes, in the list's order (a capsule's three pieces share
+// their bodypart's).
 FrameInstances build_instances(const DrawList& list);
 
 // Sphere meshes by projected size (triangles are what lavapipe pays for: spend them where they

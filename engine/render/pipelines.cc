@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "render/gpu_types.h"
 #include "render/mesh.h"
+#include "render/pipeline_builder.h"
 #include "shaders/floor_frag.h"
 #include "shaders/floor_vert.h"
 #include "shaders/mesh_frag.h"
@@ -15,109 +16,6 @@
 #include "shaders/shadow_vert.h"
 
 namespace shaker::render {
-
-namespace {
-
-template <size_t N>
-VkShaderModule make_module(VkDevice device, const uint32_t (&code)[N]) {
-  VkShaderModuleCreateInfo info{};
-  info.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
-  info.codeSize = N * sizeof(uint32_t);
-  info.pCode = code;
-  VkShaderModule m;
-  vk_check(vkCreateShaderModule(device, &info, nullptr, &m), "vkCreateShaderModule");
-  return m;
-}
-
-VkPipelineShaderStageCreateInfo stage(VkShaderStageFlagBits s, VkShaderModule m) {
-  VkPipelineShaderStageCreateInfo info{};
-  info.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
-  info.stage = s;
-  info.module = m;
-  info.pName = "main";
-  return info;
-}
-
-struct PipelineDesc {
-  std::vector<VkPipelineShaderStageCreateInfo> stages;
-  std::vector<VkVertexInputBindingDescription> bindings;
-  std::vector<VkVertexInputAttributeDescription> attributes;
-  VkCullModeFlags cull = VK_CULL_MODE_NONE;
-  VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-  bool depth_test = true;
-  bool depth_write = true;
-  bool depth_bias = false;
-  bool colour = true;
-  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
-  VkRenderPass pass = VK_NULL_HANDLE;
-};
-
-VkPipeline make_pipeline(VkDevice device, VkPipelineLayout layout, const PipelineDesc& d) {
-  VkPipelineVertexInputStateCreateInfo vi{};
-  vi.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO;
-  vi.vertexBindingDescriptionCount = uint32_t(d.bindings.size());
-  vi.pVertexBindingDescriptions = d.bindings.data();
-  vi.vertexAttributeDescriptionCount = uint32_t(d.attributes.size());
-  vi.pVertexAttributeDescriptions = d.attributes.data();
-  VkPipelineInputAssemblyStateCreateInfo ia{};
-  ia.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO;
-  ia.topology = d.topology;
-  VkPipelineViewportStateCreateInfo vp{};
-  vp.sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO;
-  vp.viewportCount = 1;
-  vp.scissorCount = 1;
-  VkPipelineRasterizationStateCreateInfo rs{};
-  rs.sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO;
-  rs.polygonMode = VK_POLYGON_MODE_FILL;
-  rs.cullMode = d.cull;
-  // Meshes are wound counter-clockwise seen from outside; with the projection's y flip that is
-  // also counter-clockwise by Vulkan's framebuffer-space rule.
-  rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
-  rs.lineWidth = 1.0f;
-  rs.depthBiasEnable = d.depth_bias ? VK_TRUE : VK_FALSE;
-  rs.depthBiasConstantFactor = 2.0f;
-  rs.depthBiasSlopeFactor = 2.5f;
-  VkPipelineMultisampleStateCreateInfo ms{};
-  ms.sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO;
-  ms.rasterizationSamples = d.samples;
-  VkPipelineDepthStencilStateCreateInfo ds{};
-  ds.sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO;
-  ds.depthTestEnable = d.depth_test ? VK_TRUE : VK_FALSE;
-  ds.depthWriteEnable = d.depth_test && d.depth_write ? VK_TRUE : VK_FALSE;
-  ds.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
-  VkPipelineColorBlendAttachmentState blend{};
-  blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                         VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-  VkPipelineColorBlendStateCreateInfo cb{};
-  cb.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO;
-  cb.attachmentCount = d.colour ? 1 : 0;
-  cb.pAttachments = &blend;
-  const VkDynamicState dyn[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-  VkPipelineDynamicStateCreateInfo dy{};
-  dy.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO;
-  dy.dynamicStateCount = 2;
-  dy.pDynamicStates = dyn;
-  VkGraphicsPipelineCreateInfo info{};
-  info.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO;
-  info.stageCount = uint32_t(d.stages.size());
-  info.pStages = d.stages.data();
-  info.pVertexInputState = &vi;
-  info.pInputAssemblyState = &ia;
-  info.pViewportState = &vp;
-  info.pRasterizationState = &rs;
-  info.pMultisampleState = &ms;
-  info.pDepthStencilState = &ds;
-  info.pColorBlendState = &cb;
-  info.pDynamicState = &dy;
-  info.layout = layout;
-  info.renderPass = d.pass;
-  VkPipeline p;
-  vk_check(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &p),
-           "vkCreateGraphicsPipelines");
-  return p;
-}
-
-}  // namespace
 
 PipelineFormats choose_formats(const GpuContext& gpu) {
   PipelineFormats f;
@@ -315,23 +213,14 @@ void Pipelines::create_pipelines() {
   spec.dataSize = sizeof constants;
   spec.pData = &constants;
 
-  const VkVertexInputBindingDescription vertex_binding{0, sizeof(Vertex),
-                                                       VK_VERTEX_INPUT_RATE_VERTEX};
-  const VkVertexInputBindingDescription instance_binding{1, sizeof(GpuInstance),
-                                                         VK_VERTEX_INPUT_RATE_INSTANCE};
-  const VkVertexInputAttributeDescription pos{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0};
-  const VkVertexInputAttributeDescription normal{1, 0, VK_FORMAT_R32G32B32_SFLOAT, 12};
-  std::vector<VkVertexInputAttributeDescription> rows;
-  for (uint32_t r = 0; r < 3; ++r)
-    rows.push_back({2 + r, 1, VK_FORMAT_R32G32B32A32_SFLOAT, 16 * r});
-  const VkVertexInputAttributeDescription colour{5, 1, VK_FORMAT_R32G32B32A32_SFLOAT, 48};
+  const ShapeInputs in = shape_inputs();
 
   PipelineDesc mesh;
   mesh.stages = {stage(VK_SHADER_STAGE_VERTEX_BIT, mesh_v),
                  stage(VK_SHADER_STAGE_FRAGMENT_BIT, mesh_f)};
   mesh.stages[1].pSpecializationInfo = &spec;
-  mesh.bindings = {vertex_binding, instance_binding};
-  mesh.attributes = {pos, normal, rows[0], rows[1], rows[2], colour};
+  mesh.bindings = {in.vertex, in.instance};
+  mesh.attributes = {in.position, in.normal, in.rows[0], in.rows[1], in.rows[2], in.colour};
   mesh.cull = VK_CULL_MODE_BACK_BIT;
   mesh.samples = formats_.samples;
   mesh.pass = main_pass_;
@@ -339,8 +228,8 @@ void Pipelines::create_pipelines() {
 
   PipelineDesc shadow;
   shadow.stages = {stage(VK_SHADER_STAGE_VERTEX_BIT, shadow_v)};
-  shadow.bindings = {vertex_binding, instance_binding};
-  shadow.attributes = {pos, rows[0], rows[1], rows[2]};
+  shadow.bindings = {in.vertex, in.instance};
+  shadow.attributes = {in.position, in.rows[0], in.rows[1], in.rows[2]};
   shadow.depth_bias = true;
   // The light's projection keeps y up, so CULL_BACK here drops the faces turned towards the
   // light: half the shadow pass's rasterising, and the map stores the casters' far sides, which

@@ -263,6 +263,7 @@ void Renderer::create_size_dependent() {
 
 void Renderer::destroy_size_dependent() {
   RenderResources& r = *res_;
+  truth_.reset();
   if (r.framebuffer) vkDestroyFramebuffer(gpu_.device(), r.framebuffer, nullptr);
   r.framebuffer = VK_NULL_HANDLE;
   gpu_.destroy(r.colour);
@@ -471,6 +472,43 @@ Image Renderer::render(const DrawList& list, const Camera& camera) {
 }
 
 Image Renderer::render(const DrawList& list, const CameraView& view) {
+  return submit(list, view, nullptr);
+}
+
+Image Renderer::render(const DrawList& list, const CameraView& view, GroundTruth& truth) {
+  if (!truth_) {
+    truth_ = std::make_unique<GroundTruthPass>(
+        gpu_, pipelines_->formats().depth, pipelines_->layout(), settings_.width, settings_.height);
+  }
+  Image image = submit(list, view, &truth);
+  truth = truth_->read();
+  return image;
+}
+
+void Renderer::record_ground_truth(VkCommandBuffer cmd) {
+  const RenderResources& r = *res_;
+  truth_->begin(cmd);
+  if (draw_floor_) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, truth_->floor());
+    vkCmdDraw(cmd, 6, 1, 0, 0);
+  }
+  const VkDeviceSize zero = 0;
+  vkCmdBindVertexBuffers(cmd, 0, 1, &r.vertices.buffer, &zero);
+  vkCmdBindVertexBuffers(cmd, 1, 1, &r.instances.buffer, &zero);
+  vkCmdBindIndexBuffer(cmd, r.indices.buffer, 0, VK_INDEX_TYPE_UINT16);
+  // The colour pass's draws: spheres by level (ellipsoids), boxes, cylinders.
+  for (const ShapeDraw& d : main_draws_) {
+    const TruthSurface s = d.mesh < kSphereLodCount    ? TruthSurface::kEllipsoid
+                           : d.mesh == kSphereLodCount ? TruthSurface::kPlanar
+                                                       : TruthSurface::kCylinder;
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, truth_->shape(s));
+    const MeshRange& m = r.meshes[d.mesh];
+    vkCmdDrawIndexed(cmd, m.index_count, d.count, m.first_index, m.vertex_offset, d.first_instance);
+  }
+  truth_->end(cmd);
+}
+
+Image Renderer::submit(const DrawList& list, const CameraView& view, GroundTruth* truth) {
   validate(list);
   RenderResources& r = *res_;
   prepare(list, view);
@@ -485,6 +523,7 @@ Image Renderer::render(const DrawList& list, const CameraView& view) {
   copy.imageExtent = {uint32_t(settings_.width), uint32_t(settings_.height), 1};
   vkCmdCopyImageToBuffer(r.cmd, r.resolved.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                          r.readback.buffer, 1, &copy);
+  if (truth) record_ground_truth(r.cmd);
   VkMemoryBarrier host{};
   host.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER;
   host.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
@@ -492,11 +531,11 @@ Image Renderer::render(const DrawList& list, const CameraView& view) {
   vkCmdPipelineBarrier(r.cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1,
                        &host, 0, nullptr, 0, nullptr);
   vk_check(vkEndCommandBuffer(r.cmd), "vkEndCommandBuffer");
-  VkSubmitInfo submit{};
-  submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
-  submit.commandBufferCount = 1;
-  submit.pCommandBuffers = &r.cmd;
-  vk_check(vkQueueSubmit(gpu_.queue(), 1, &submit, r.fence), "vkQueueSubmit");
+  VkSubmitInfo info{};
+  info.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
+  info.commandBufferCount = 1;
+  info.pCommandBuffers = &r.cmd;
+  vk_check(vkQueueSubmit(gpu_.queue(), 1, &info, r.fence), "vkQueueSubmit");
   vk_check(vkWaitForFences(gpu_.device(), 1, &r.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
   vk_check(vkResetFences(gpu_.device(), 1, &r.fence), "vkResetFences");
   // Copied straight from the mapped buffer (no fill of a fresh image first).

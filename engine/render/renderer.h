@@ -13,6 +13,8 @@
 #include "render/camera.h"
 #include "render/draw_list.h"
 #include "render/gpu_context.h"
+#include "render/ground_truth.h"
+#include "render/ground_truth_pass.h"
 #include "render/image.h"
 #include "render/instances.h"
 #include "render/pipelines.h"
@@ -49,6 +51,9 @@ class Renderer {
   // Headless: validates the list, draws it and reads the image back.
   Image render(const DrawList& list, const Camera& camera);
   Image render(const DrawList& list, const CameraView& view);
+  // The same image, and the frame's ground truth from the ground-truth pass (ground_truth_pass.h)
+  // recorded after the colour pass in the same submission.
+  Image render(const DrawList& list, const CameraView& view, GroundTruth& truth);
 
   // The shared frame: prepare() writes the frame's data into host-visible buffers (the previous
   // frame must have finished), record() appends the shadow and main passes to `cmd`. After it,
@@ -65,11 +70,14 @@ class Renderer {
   void create_size_dependent();
   void destroy_size_dependent();
   void ensure_capacity(size_t instances, size_t glyphs);
+  void record_ground_truth(VkCommandBuffer cmd);
+  Image submit(const DrawList& list, const CameraView& view, GroundTruth* truth);
 
   GpuContext& gpu_;
   RenderSettings settings_;
   std::unique_ptr<Pipelines> pipelines_;
   std::unique_ptr<RenderResources> res_;
+  std::unique_ptr<GroundTruthPass> truth_;  // made by the first frame that asks for it
   // What record() draws, from the last prepare(): instanced draws of the shapes (mesh index as
   // in RenderResources::meshes) for the main and the shadow pass.
   struct ShapeDraw {
