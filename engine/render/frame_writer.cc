@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "render/contact_sheet.h"
 #include "render/ground_truth_writer.h"
+#include "render/truth_picture.h"
 #include "render/video.h"
 
 namespace shaker::render {
@@ -120,6 +121,8 @@ OutputReport write_frames(Renderer& renderer, const FrameSequence& seq, const Ou
     const Camera& camera = o.cameras[ci];
     const SequenceFraming framing(seq, camera);
     ContactSheet sheet(renderer.width(), renderer.height(), o.contact_columns, o.contact_rows);
+    ContactSheet truth_sheet(renderer.width(), renderer.height(), o.contact_columns,
+                             o.contact_rows);
     size_t next_pick = 0;
     if (truth) truth->begin_camera(camera.name, staging.paths[ci]);
     for (size_t k = 0; k < frames.size(); ++k) {
@@ -128,16 +131,21 @@ OutputReport write_frames(Renderer& renderer, const FrameSequence& seq, const Ou
                                              double(renderer.width()) / renderer.height());
       GroundTruth gt;
       const Image image = truth ? renderer.render(list, view, gt) : renderer.render(list, view);
-      if (truth) truth->add_frame(frames[k], list, view, gt);
+      std::vector<ActorKeypoints> keypoints;
+      if (truth) keypoints = truth->add_frame(frames[k], list, view, gt);
       write_png(image, (staging.paths[ci] / frame_file_name(frames[k])).string());
       if (next_pick < sheet_picks.size() && sheet_picks[next_pick] == int(k)) {
         sheet.add(image, frames[k]);
+        if (truth) truth_sheet.add(truth_picture(gt, keypoints), frames[k]);
         ++next_pick;
       }
       if (o.progress) o.progress(++done, total);
     }
     write_png(sheet.finish(), (staging.paths[ci] / "contact.png").string());
-    if (truth) truth->end_camera();
+    if (truth) {
+      write_png(truth_sheet.finish(), (staging.paths[ci] / "contact_truth.png").string());
+      truth->end_camera();
+    }
     if (!ffmpeg.empty()) {
       const fs::path video = dir / (tag + camera.name + ".mp4");
       staging.paths.push_back(video);

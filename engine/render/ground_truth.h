@@ -4,6 +4,7 @@
 // first, like Image.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 

@@ -73,8 +73,9 @@ void GroundTruthWriter::begin_camera(const std::string& name, const fs::path& fo
   coco_ = CocoWriter();
 }
 
-void GroundTruthWriter::add_frame(int frame, const DrawList& list, const CameraView& view,
-                                  const GroundTruth& truth) {
+std::vector<ActorKeypoints> GroundTruthWriter::add_frame(int frame, const DrawList& list,
+                                                         const CameraView& view,
+                                                         const GroundTruth& truth) {
   check_segments(segments_, list, frame);
   write_png16(truth.depth_mm, truth.width, truth.height,
               (folder_ / depth_file_name(frame)).string());
@@ -84,12 +85,14 @@ void GroundTruthWriter::add_frame(int frame, const DrawList& list, const CameraV
   if (camera_frames_.empty()) camera_head_ = camera_intrinsics(camera_head_, cam);
   camera_frames_ += (camera_frames_.empty() ? "" : ",") + camera_frame(frame, cam);
   coco_.add_image(frame, frame_file_name(frame), truth.width, truth.height);
+  std::vector<ActorKeypoints> actors;
   for (int a = 0; a < int(list.actors.size()); ++a) {
     const Figure& f = list.actors[a];
-    const ActorKeypoints k = actor_keypoints(f, figure_entity(f, "actor", a), cam, truth);
-    keypoints_ << keypoints_json_line(frame, k) << "\n";
-    coco_.add_actor(k, truth, segments_.first_actor_id[a], f.model->bodypart_count());
+    actors.push_back(actor_keypoints(f, figure_entity(f, "actor", a), cam, truth));
+    keypoints_ << keypoints_json_line(frame, actors.back()) << "\n";
+    coco_.add_actor(actors.back(), truth, segments_.first_actor_id[a], f.model->bodypart_count());
   }
+  return actors;
 }
 
 void GroundTruthWriter::end_camera() {

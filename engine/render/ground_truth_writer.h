@@ -5,6 +5,7 @@
 //   DIR/<camera>/segment_NNNNNN.png  16-bit segment ids
 //   DIR/<camera>/keypoints.jsonl     one line per frame and actor (keypoints.h)
 //   DIR/<camera>/coco.json           the camera's frames in COCO's keypoint format (coco.h)
+//   DIR/<camera>/contact_truth.png   the contact sheet's frames in false colour (truth_picture.h)
 // The writer puts the per-camera files into the camera's staging folder and the two run files
 // where it is told; the frame writer renames everything into place once the run has finished.
 #pragma once
@@ -16,6 +17,7 @@
 #include "render/coco.h"
 #include "render/draw_list.h"
 #include "render/ground_truth.h"
+#include "render/keypoints.h"
 #include "render/segments.h"
 
 namespace shaker::render {
@@ -31,8 +33,9 @@ class GroundTruthWriter {
   void begin_camera(const std::string& name, const std::filesystem::path& folder);
   // Writes the frame's depth and segment images into the camera's folder and keeps its camera
   // parameters, keypoints and COCO entries. Throws when the frame's entities differ from the
-  // first frame's.
-  void add_frame(int frame, const DrawList& list, const CameraView& view, const GroundTruth& truth);
+  // first frame's. Returns the actors' keypoints.
+  std::vector<ActorKeypoints> add_frame(int frame, const DrawList& list, const CameraView& view,
+                                        const GroundTruth& truth);
   // Writes the camera's keypoints.jsonl and coco.json.
   void end_camera();
   void write_cameras_json(const std::filesystem::path& path) const;

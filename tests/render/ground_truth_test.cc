@@ -250,10 +250,12 @@ TEST(Pinhole, OpenCvConventionFromTheView) {
 
 class Keypoints : public RenderTest {};
 
-// Every visible keypoint's pixel, or one of its neighbours, shows one of its own bodyparts.
+// Every visible keypoint's pixel, or one of its neighbours, shows one of its own bodyparts (a
+// joint's: either bodypart it joins) -- or, for joints at the tips of coarse meshes, the point
+// lies in front of whatever its pixel shows. Most are on their own bodypart.
 void expect_visible_on_own_ids(const ActorKeypoints& k, const CharacterModel& m, int first_id,
-                               const GroundTruth& t) {
-  int visible = 0;
+                               const Pinhole& cam, const GroundTruth& t) {
+  int visible = 0, on_own = 0;
   for (const Keypoint& p : k.points) {
     if (!p.visible) continue;
     ++visible;
@@ -273,10 +275,14 @@ void expect_visible_on_own_ids(const ActorKeypoints& k, const CharacterModel& m,
         found = found || own.count(t.segment_at(xx, yy));
       }
     }
-    EXPECT_TRUE(found) << p.name << " is visible at " << p.u << "," << p.v
-                       << " but no pixel near it shows its bodypart";
+    on_own += found;
+    const double z_mm = 1000.0 * to_camera(cam, p.world).z;
+    EXPECT_TRUE(found || t.depth_at(x, y) == 0 || t.depth_at(x, y) > z_mm)
+        << p.name << " is visible at " << p.u << "," << p.v << " but segment " << t.segment_at(x, y)
+        << " is drawn there " << z_mm - t.depth_at(x, y) << " mm in front of it";
   }
-  EXPECT_GT(visible, 10);
+  EXPECT_GT(visible, 12);
+  EXPECT_GE(on_own, 0.8 * visible);
 }
 
 TEST_F(Keypoints, VisibleOnesLieOnTheirOwnBodypart) {
@@ -292,7 +298,7 @@ TEST_F(Keypoints, VisibleOnesLieOnTheirOwnBodypart) {
     const ActorKeypoints k = actor_keypoints(d.actors[a], "a", cam, t);
     EXPECT_EQ(k.points.size(), 21u + 9u);  // the joints and the standard handles
     ASSERT_TRUE(k.has_coco);
-    expect_visible_on_own_ids(k, humanoid(), table.first_actor_id[a], t);
+    expect_visible_on_own_ids(k, humanoid(), table.first_actor_id[a], cam, t);
   }
 }
 
@@ -322,6 +328,26 @@ TEST_F(Keypoints, NoseSeenFromTheFrontHiddenFromBehindOutsideWhenOffImage) {
     EXPECT_EQ(close.coco[i].u, 0.0);
   }
   EXPECT_EQ(close.coco[0].flag, 2);
+}
+
+TEST_F(Keypoints, AnActorBehindAnotherIsOccluded) {
+  DrawList d = bare();
+  d.actors.push_back(golden_rest_pose().actors[0]);
+  d.actors.push_back(golden_rest_pose().actors[0]);
+  d.actors[1].pose.root.z -= 1.0;  // straight behind the first, as the camera sees them
+  const CameraView view = fixed_view(Vec3(0.0, 1.2, 4.0), Vec3(0.0, 1.2, 0.0), 40.0);
+  GroundTruth t;
+  renderer().render(d, view, t);
+  const Pinhole cam = pinhole(view, kWidth, kHeight);
+  const ActorKeypoints front = actor_keypoints(d.actors[0], "front", cam, t);
+  const ActorKeypoints back = actor_keypoints(d.actors[1], "back", cam, t);
+  for (const int b : {kChest, kAbdomen, kNeck, kLThigh, kRThigh}) {
+    EXPECT_TRUE(front.points[b].visible) << front.points[b].name;
+    EXPECT_TRUE(back.points[b].in_image) << back.points[b].name;
+    EXPECT_FALSE(back.points[b].visible) << back.points[b].name;
+  }
+  EXPECT_EQ(back.coco[0].flag, 1);  // the nose
+  EXPECT_EQ(front.coco[0].flag, 2);
 }
 
 }  // namespace
