@@ -15,12 +15,6 @@ namespace shaker::ik {
 
 namespace {
 
-std::string num(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.9g", x);
-  return b;
-}
-
 // A constraint's active frames [first, last].
 struct FrameSpan {
   int first = 0, last = -1;
@@ -107,7 +101,8 @@ ConstraintEngineResult run_constraint_engine(const ClipPtr& rough_cut,
   if (!rough_cut) throw Error("constraint engine: the rough-cut clip is null");
   const CharacterModel& m = rough_cut->model();
   if (!(options.fps > 0.0) || !std::isfinite(options.fps))
-    throw Error("constraint engine: frame rate must be positive, found " + num(options.fps));
+    throw Error("constraint engine: frame rate must be positive, found " +
+                format_number(options.fps));
   if (options.threads < 0)
     throw Error("constraint engine: thread count must be >= 0, found " +
                 std::to_string(options.threads));
@@ -115,11 +110,11 @@ ConstraintEngineResult run_constraint_engine(const ClipPtr& rough_cut,
   Frames fr{iv.start, options.fps, int(std::floor(iv.duration() * options.fps + 1e-9)) + 1};
   if (!std::isfinite(iv.start) || !std::isfinite(iv.end) || iv.duration() * options.fps < 1.0)
     throw Error("constraint engine: the rough-cut is shorter than one frame at " +
-                num(options.fps) + " fps");
+                format_number(options.fps) + " fps");
   for (double t : {iv.start, iv.end}) {
     if (!rough_cut->full_complement(t))
-      throw Error("constraint engine: the rough-cut does not define every group at t=" + num(t) +
-                  " s");
+      throw Error("constraint engine: the rough-cut does not define every group at t=" +
+                  format_number(t) + " s");
   }
   const CharacterModel* models[] = {&m};
   std::vector<FrameSpan> spans(constraints.size());
@@ -138,15 +133,15 @@ ConstraintEngineResult run_constraint_engine(const ClipPtr& rough_cut,
     spans[i] = active_frames(fr, c.active);
     if (spans[i].first > spans[i].last)
       throw Error("constraint engine: " + which + " (" + c.constraint->describe() +
-                  ") is active at no frame of the rough-cut [" + num(iv.start) + ", " +
-                  num(iv.end) + "] s");
+                  ") is active at no frame of the rough-cut [" + format_number(iv.start) + ", " +
+                  format_number(iv.end) + "] s");
   }
   for (size_t i = 0; i < brackets.size(); ++i) {
     const BracketKey& k = brackets[i];
     if (!std::isfinite(k.time) || !iv.contains(k.time))
       throw Error("constraint engine: bracketing key " + std::to_string(i) +
-                  " at t=" + num(k.time) + " s lies outside the rough-cut [" + num(iv.start) +
-                  ", " + num(iv.end) + "] s");
+                  " at t=" + format_number(k.time) + " s lies outside the rough-cut [" +
+                  format_number(iv.start) + ", " + format_number(iv.end) + "] s");
     if ((k.groups & ~m.all_groups()) != 0)
       throw Error("constraint engine: bracketing key " + std::to_string(i) +
                   " names groups the model lacks");
