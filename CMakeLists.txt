@@ -26,6 +26,8 @@ endif()
 
 # The engine: one static library per module (architecture.md), linked together as shaker_engine.
 add_subdirectory(engine)
+# Fixtures the tests, benchmarks and the app's bench commands share (tests/fixtures/CMakeLists.txt).
+add_subdirectory(tests/fixtures)
 add_subdirectory(styles)
 
 if(SHAKER_BUILD_TESTS)

@@ -1,12 +1,12 @@
 // Full humanoid pose evaluation: one sampled primitive, and the ten-layer throw-like expression
-// of thesis figure 5-3 (clip/example_throw.h). Times sweep the expression's interval.
+// of thesis figure 5-3 (fixtures/example_throw.h). Times sweep the expression's interval.
 #include <benchmark/benchmark.h>
 
 #include <vector>
 
-#include "clip/example_throw.h"
 #include "clip/keyframed_primitive.h"
 #include "core/spherical_curve.h"
+#include "fixtures/example_throw.h"
 #include "skeleton/humanoid.h"
 
 namespace {

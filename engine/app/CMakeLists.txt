@@ -5,4 +5,4 @@ add_executable(shaker
   import_bvh_command.cc export_mjcf_command.cc)
 target_include_directories(shaker PRIVATE ${PROJECT_SOURCE_DIR}/engine)
 target_compile_definitions(shaker PRIVATE SHAKER_VERSION="${PROJECT_VERSION}")
-target_link_libraries(shaker PRIVATE shaker_engine)
+target_link_libraries(shaker PRIVATE shaker_engine shaker_clip_fixtures shaker_ik_fixtures)

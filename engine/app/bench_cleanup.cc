@@ -8,8 +8,8 @@
 
 #include "app/bench_timing.h"
 #include "core/error.h"
+#include "fixtures/example_motions.h"
 #include "ik/constraint_engine.h"
-#include "ik/example_motions.h"
 #include "skeleton/humanoid.h"
 
 namespace shaker::app {

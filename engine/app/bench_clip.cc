@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "app/bench_timing.h"
-#include "clip/example_throw.h"
 #include "core/error.h"
+#include "fixtures/example_throw.h"
 #include "skeleton/humanoid.h"
 
 namespace shaker::app {
@@ -36,7 +36,7 @@ double pose_us(const Clip& clip) {
 }  // namespace
 
 // `shaker bench clip`: full humanoid pose from one sampled primitive and from the ten-layer
-// throw-like expression of thesis figure 5-3 (clip/example_throw.h).
+// throw-like expression of thesis figure 5-3 (fixtures/example_throw.h).
 int bench_clip(std::span<const std::string> args, std::ostream& out, std::ostream&) {
   if (!args.empty()) throw Error("unexpected argument '" + args[0] + "'");
   const auto bases = make_example_throw_bases(humanoid());

@@ -3,7 +3,6 @@ shaker_module(ik
           joint_constraint.cc mass_matrix.cc joint_limits.cc cholesky.cc prioritized_solve.cc
           subproblem.cc solver.cc
           standard_problems.cc pose_distance.cc mass_speed.cc constraint_engine.cc
-          example_motions.cc
   DEPS shaker_clip shaker_skeleton Eigen3::Eigen)
 # The solver's inner loops are dot products and row updates a few dozen doubles long: -O3
 # vectorises them fully (8% fewer instructions per whole-body solve than -O2, callgrind).

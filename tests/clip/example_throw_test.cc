@@ -1,5 +1,5 @@
 // The ten-layer throw-like expression of the benchmarks: every operator working together.
-#include "clip/example_throw.h"
+#include "fixtures/example_throw.h"
 
 #include <gtest/gtest.h>
 

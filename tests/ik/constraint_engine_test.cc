@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/error.h"
-#include "ik/example_motions.h"
+#include "fixtures/example_motions.h"
 #include "ik/position_constraints.h"
 #include "skeleton/dofs.h"
 #include "skeleton/forward_kinematics.h"
