@@ -33,11 +33,11 @@ ClipBlend::ClipBlend(ClipPtr first, ClipPtr second, BlendOptions o)
   m0_ = o.start_slope;
   m1_ = o.end_slope;
   interval_ = {std::min(a.start, b.start), std::max(a.end, b.end)};
-  const auto* pa = dynamic_cast<const ClipPivot*>(first_.get());
-  const auto* pb = dynamic_cast<const ClipPivot*>(second_.get());
-  if (pa && pb && pa->operand() == pb->operand()) {
-    pivot_a_ = pa;
-    pivot_b_ = pb;
+  const std::optional<RigidView> va = first_->rigid_view(), vb = second_->rigid_view();
+  if (va && vb && va->operand == vb->operand) {
+    shared_operand_ = va->operand;
+    transform_a_ = va->transform;
+    transform_b_ = vb->transform;
   }
 }
 
@@ -48,28 +48,28 @@ double ClipBlend::weight(double t) const {
   return blend_weight((t - start_) / (end_ - start_), m0_, m1_);
 }
 
-GroupSet ClipBlend::defined_groups(double t) const {
-  if (t < start_) return first_->defined_groups(t);
-  if (t > end_) return second_->defined_groups(t);
-  return first_->defined_groups(t) | second_->defined_groups(t);
+GroupSet ClipBlend::defined_groups(double t, const BelowLevels* below) const {
+  if (t < start_) return first_->defined_groups(t, below);
+  if (t > end_) return second_->defined_groups(t, below);
+  return first_->defined_groups(t, below) | second_->defined_groups(t, below);
 }
 
 void ClipBlend::evaluate(double t, GroupSet groups, Pose& out, const BelowLevels* below) const {
   if (t < start_) return first_->evaluate(t, groups, out, below);
   if (t > end_) return second_->evaluate(t, groups, out, below);
-  const GroupSet a = first_->defined_groups(t), b = second_->defined_groups(t);
+  const GroupSet a = first_->defined_groups(t, below), b = second_->defined_groups(t, below);
   require_groups(groups, a | b, t);
   const double w = weight(t);
-  if (pivot_a_) {
+  if (shared_operand_) {
     // One evaluation: slerp(q, q, w) = q on every curve but the root's.
     const int rg = root_group(model());
-    pivot_a_->operand()->evaluate(t, groups, out, below);
+    shared_operand_->evaluate(t, groups, out, below);
     if (!has_group(groups, rg)) return;
     Pose pb;
     pb.root = out.root;
     pb.rotations[0] = out.rotations[0];
-    pivot_a_->pivot_root(out);
-    pivot_b_->pivot_root(pb);
+    transform_a_.apply(out);
+    transform_b_.apply(pb);
     out.rotations[0] = slerp(out.rotations[0], pb.rotations[0], w);
     out.root += (pb.root - out.root) * w;
     return;

@@ -8,7 +8,6 @@
 #include <limits>
 
 #include "clip/clip.h"
-#include "clip/pivot.h"
 
 namespace shaker {
 
@@ -30,7 +29,7 @@ class ClipBlend final : public Clip {
   ClipBlend(ClipPtr first, ClipPtr second, BlendOptions options = {});
 
   TimeInterval interval() const override { return interval_; }
-  GroupSet defined_groups(double t) const override;
+  GroupSet defined_groups(double t, const BelowLevels* below = nullptr) const override;
   void evaluate(double t, GroupSet groups, Pose& out,
                 const BelowLevels* below = nullptr) const override;
 
@@ -40,10 +39,10 @@ class ClipBlend final : public Clip {
 
  private:
   ClipPtr first_, second_;
-  // Both operands pivots of one clip (thesis figure 5-3 layers 7-8, stepping into a new
-  // direction): evaluated once, only the root curves differ.
-  const ClipPivot* pivot_a_ = nullptr;
-  const ClipPivot* pivot_b_ = nullptr;
+  // Both operands rigid views of one clip (Clip::rigid_view; thesis figure 5-3 layers 7-8,
+  // pivots stepping into a new direction): evaluated once, only the root curves differ.
+  const Clip* shared_operand_ = nullptr;
+  RootTransform transform_a_, transform_b_;
   double start_, end_, m0_, m1_;
   TimeInterval interval_;
 };

@@ -51,12 +51,16 @@ Vec3 Clip::translation_velocity(double t, double h) const {
 void Clip::require_groups(GroupSet groups, GroupSet defined, double t) const {
   const GroupSet missing = groups & ~defined;
   if (missing == 0) return;
+  throw Error("clip does not define bodypart-group(s) " + group_set_names(model(), missing) +
+              " at t=" + std::to_string(t) + " s");
+}
+
+std::string group_set_names(const CharacterModel& model, GroupSet groups) {
   std::string names;
-  for (int g = 0; g < model().group_count(); ++g) {
-    if (has_group(missing, g)) names += (names.empty() ? "" : ", ") + model().group_name(g);
+  for (int g = 0; g < model.group_count(); ++g) {
+    if (has_group(groups, g)) names += (names.empty() ? "" : ", ") + model.group_name(g);
   }
-  throw Error("clip does not define bodypart-group(s) " + names + " at t=" + std::to_string(t) +
-              " s");
+  return names;
 }
 
 }  // namespace shaker

@@ -13,7 +13,9 @@ class ClipHold final : public Clip {
   ClipHold(ClipPtr clip, double instant, TimeInterval interval);
 
   TimeInterval interval() const override { return interval_; }
-  GroupSet defined_groups(double) const override { return clip_->defined_groups(instant_); }
+  GroupSet defined_groups(double, const BelowLevels* below = nullptr) const override {
+    return clip_->defined_groups(instant_, below);
+  }
   void evaluate(double, GroupSet groups, Pose& out,
                 const BelowLevels* below = nullptr) const override {
     clip_->evaluate(instant_, groups, out, below);

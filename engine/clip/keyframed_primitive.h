@@ -34,7 +34,9 @@ class KeyframedPrimitive final : public Clip {
   KeyframedPrimitive(const CharacterModel& model, KeyframedCurves curves);
 
   TimeInterval interval() const override { return interval_; }
-  GroupSet defined_groups(double) const override { return curves_.groups; }
+  GroupSet defined_groups(double, const BelowLevels* = nullptr) const override {
+    return curves_.groups;
+  }
   void evaluate(double t, GroupSet groups, Pose& out,
                 const BelowLevels* below = nullptr) const override;
   Quat rotation(int bodypart, double t, const BelowLevels* below = nullptr) const override;

@@ -45,8 +45,8 @@ Vec3 ClipMirror::reflect(const Vec3& p) const {
   return r;
 }
 
-GroupSet ClipMirror::defined_groups(double t) const {
-  return mirror_groups(clip_->defined_groups(t));
+GroupSet ClipMirror::defined_groups(double t, const BelowLevels* below) const {
+  return mirror_groups(clip_->defined_groups(t, below));
 }
 
 void ClipMirror::evaluate(double t, GroupSet groups, Pose& out, const BelowLevels* below) const {

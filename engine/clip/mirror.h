@@ -20,7 +20,7 @@ class ClipMirror final : public Clip {
   explicit ClipMirror(ClipPtr clip, MirrorAxis axis = MirrorAxis::kX);
 
   TimeInterval interval() const override { return clip_->interval(); }
-  GroupSet defined_groups(double t) const override;
+  GroupSet defined_groups(double t, const BelowLevels* below = nullptr) const override;
   void evaluate(double t, GroupSet groups, Pose& out,
                 const BelowLevels* below = nullptr) const override;
   Quat rotation(int bodypart, double t, const BelowLevels* below = nullptr) const override;

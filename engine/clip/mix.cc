@@ -31,7 +31,7 @@ ClipMix::ClipMix(ClipPtr first, ClipPtr second, std::vector<double> weights, Mix
   if (mode_ == MixMode::kDifferential) {
     const double tref = o.reference_time.value_or(second_->interval().start);
     if (!std::isfinite(tref)) throw Error("mix: the reference time must be finite");
-    const GroupSet have = second_->defined_groups(tref);
+    const GroupSet have = second_->defined_groups(tref, below_second(nullptr));
     for (int g = 0; g < m.group_count(); ++g) {
       if (has_group(weighted_, g) && !has_group(have, g))
         throw Error("mix: differential weight on group " + m.group_name(g) +
@@ -42,16 +42,16 @@ ClipMix::ClipMix(ClipPtr first, ClipPtr second, std::vector<double> weights, Mix
   }
 }
 
-GroupSet ClipMix::defined_groups(double t) const {
-  const GroupSet a = first_->defined_groups(t);
+GroupSet ClipMix::defined_groups(double t, const BelowLevels* below) const {
+  const GroupSet a = first_->defined_groups(t, below_first(below));
   if (mode_ == MixMode::kDifferential) return a;
-  return a | (second_->defined_groups(t) & weighted_);
+  return a | (second_->defined_groups(t, below_second(below)) & weighted_);
 }
 
 void ClipMix::evaluate(double t, GroupSet groups, Pose& out, const BelowLevels* below) const {
   const CharacterModel& m = model();
-  const GroupSet a = first_->defined_groups(t);
-  const GroupSet b = second_->defined_groups(t) & weighted_;
+  const GroupSet a = first_->defined_groups(t, below_first(below));
+  const GroupSet b = second_->defined_groups(t, below_second(below)) & weighted_;
   if (mode_ == MixMode::kDifferential) {
     first_->evaluate(t, groups, out, below_first(below));
     const GroupSet layered = groups & b;

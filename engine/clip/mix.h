@@ -34,7 +34,7 @@ class ClipMix final : public Clip {
   ClipMix(ClipPtr first, ClipPtr second, std::vector<double> weights, MixOptions options = {});
 
   TimeInterval interval() const override { return first_->interval(); }
-  GroupSet defined_groups(double t) const override;
+  GroupSet defined_groups(double t, const BelowLevels* below = nullptr) const override;
   void evaluate(double t, GroupSet groups, Pose& out,
                 const BelowLevels* below = nullptr) const override;
 

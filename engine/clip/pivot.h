@@ -13,27 +13,26 @@ class ClipPivot final : public Clip {
   ClipPivot(ClipPtr clip, const Vec3& pivot_point, const Quat& rotate, const Vec3& final_pos);
 
   TimeInterval interval() const override { return clip_->interval(); }
-  GroupSet defined_groups(double t) const override { return clip_->defined_groups(t); }
+  GroupSet defined_groups(double t, const BelowLevels* below = nullptr) const override {
+    return clip_->defined_groups(t, below);
+  }
   void evaluate(double t, GroupSet groups, Pose& out,
                 const BelowLevels* below = nullptr) const override;
   Quat rotation(int bodypart, double t, const BelowLevels* below = nullptr) const override;
   Vec3 translation(double t, const BelowLevels* below = nullptr) const override;
 
-  const Vec3& pivot_point() const { return pivot_; }
-  const Quat& rotate() const { return rotate_; }
-  const Vec3& final_pos() const { return final_; }
-  const ClipPtr& operand() const { return clip_; }
-  // Applies the pivot to the root curves of a pose evaluated from the operand.
-  void pivot_root(Pose& p) const {
-    p.rotations[0] = rotate_ * p.rotations[0];
-    p.root = final_ + rotate_ * (p.root - pivot_);
+  std::optional<RigidView> rigid_view() const override {
+    return RigidView{clip_.get(), transform_};
   }
+
+  const Vec3& pivot_point() const { return transform_.pivot_point; }
+  const Quat& rotate() const { return transform_.rotate; }
+  const Vec3& final_pos() const { return transform_.final_pos; }
+  const ClipPtr& operand() const { return clip_; }
 
  private:
   ClipPtr clip_;
-  Vec3 pivot_;
-  Quat rotate_;
-  Vec3 final_;
+  RootTransform transform_;
 };
 
 ClipPtr make_pivot(ClipPtr clip, const Vec3& pivot_point, const Quat& rotate,

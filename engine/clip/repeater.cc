@@ -39,10 +39,10 @@ ClipRepeater::ClipRepeater(ClipPtr cycle, RepeaterOptions o)
   }
 }
 
-GroupSet ClipRepeater::defined_groups(double t) const {
+GroupSet ClipRepeater::defined_groups(double t, const BelowLevels* below) const {
   const double u = std::clamp(t, interval_.start, interval_.end) - start_;
   const int k = std::clamp(int(std::floor(u / period_)), 0, cycles_ - 1);
-  return clip_->defined_groups(start_ + u - k * period_);
+  return clip_->defined_groups(start_ + u - k * period_, below);
 }
 
 void ClipRepeater::evaluate(double t, GroupSet groups, Pose& out, const BelowLevels* below) const {

@@ -26,7 +26,7 @@ class ClipRepeater final : public Clip {
   ClipRepeater(ClipPtr cycle, RepeaterOptions options);
 
   TimeInterval interval() const override { return interval_; }
-  GroupSet defined_groups(double t) const override;
+  GroupSet defined_groups(double t, const BelowLevels* below = nullptr) const override;
   void evaluate(double t, GroupSet groups, Pose& out,
                 const BelowLevels* below = nullptr) const override;
 

@@ -28,7 +28,9 @@ class SampledPrimitive final : public Clip {
   SampledPrimitive(const CharacterModel& model, SampledFrames frames);
 
   TimeInterval interval() const override;
-  GroupSet defined_groups(double) const override { return frames_.groups; }
+  GroupSet defined_groups(double, const BelowLevels* = nullptr) const override {
+    return frames_.groups;
+  }
   void evaluate(double t, GroupSet groups, Pose& out,
                 const BelowLevels* below = nullptr) const override;
   Quat rotation(int bodypart, double t, const BelowLevels* below = nullptr) const override;

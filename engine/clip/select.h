@@ -13,7 +13,9 @@ class ClipSelect final : public Clip {
   ClipSelect(ClipPtr clip, GroupSet selected);
 
   TimeInterval interval() const override { return clip_->interval(); }
-  GroupSet defined_groups(double t) const override { return clip_->defined_groups(t) & selected_; }
+  GroupSet defined_groups(double t, const BelowLevels* below = nullptr) const override {
+    return clip_->defined_groups(t, below) & selected_;
+  }
   void evaluate(double t, GroupSet groups, Pose& out,
                 const BelowLevels* below = nullptr) const override;
   Quat rotation(int bodypart, double t, const BelowLevels* below = nullptr) const override;

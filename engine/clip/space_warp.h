@@ -81,7 +81,9 @@ class ClipSpaceWarp final : public Clip {
   ClipSpaceWarp(ClipPtr base, const SpaceWarpKeys& keys, SpaceWarpOptions options = {});
 
   TimeInterval interval() const override { return base_->interval(); }
-  GroupSet defined_groups(double t) const override { return base_->defined_groups(t); }
+  GroupSet defined_groups(double t, const BelowLevels* below = nullptr) const override {
+    return base_->defined_groups(t, below);
+  }
   void evaluate(double t, GroupSet groups, Pose& out,
                 const BelowLevels* below = nullptr) const override;
   Quat rotation(int bodypart, double t, const BelowLevels* below = nullptr) const override;

@@ -144,8 +144,8 @@ double ClipTimeWarp::warped_time_from_original(double o) const {
   return w_[k] + s * h;
 }
 
-GroupSet ClipTimeWarp::defined_groups(double t) const {
-  return warped_->defined_groups(original_time(t));
+GroupSet ClipTimeWarp::defined_groups(double t, const BelowLevels* below) const {
+  return warped_->defined_groups(original_time(t), below);
 }
 
 void ClipTimeWarp::evaluate(double t, GroupSet groups, Pose& out, const BelowLevels* below) const {

@@ -24,7 +24,7 @@ class ClipTimeWarp final : public Clip {
   ClipTimeWarp(ClipPtr warped, std::vector<TimeWarpKey> keys);
 
   TimeInterval interval() const override { return interval_; }
-  GroupSet defined_groups(double t) const override;
+  GroupSet defined_groups(double t, const BelowLevels* below = nullptr) const override;
   void evaluate(double t, GroupSet groups, Pose& out,
                 const BelowLevels* below = nullptr) const override;
   Quat rotation(int bodypart, double t, const BelowLevels* below = nullptr) const override;

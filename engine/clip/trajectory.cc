@@ -45,7 +45,7 @@ void ClipTrajectory::evaluate(double t, GroupSet groups, Pose& out,
   if (!(t > t0_ && t < t1_) || !has_group(groups, root_group(model())))
     return clip_->evaluate(t, groups, out, below);
   const GroupSet all = model().all_groups();
-  require_groups(all, clip_->defined_groups(t), t);
+  require_groups(all, clip_->defined_groups(t, below), t);
   Pose p;
   clip_->evaluate(t, all, p, below);
   p.root += centre_of_mass_path(t) - centre_of_mass(model(), p);

@@ -17,7 +17,9 @@ class ClipTrajectory final : public Clip {
   ClipTrajectory(ClipPtr clip, double takeoff, double landing, double gravity = 9.81);
 
   TimeInterval interval() const override { return clip_->interval(); }
-  GroupSet defined_groups(double t) const override { return clip_->defined_groups(t); }
+  GroupSet defined_groups(double t, const BelowLevels* below = nullptr) const override {
+    return clip_->defined_groups(t, below);
+  }
   void evaluate(double t, GroupSet groups, Pose& out,
                 const BelowLevels* below = nullptr) const override;
 

@@ -90,6 +90,51 @@ TEST(ClipBlend, BlendOfTwoPivotsOfOneClip) {
   EXPECT_LT(turn, 1.15);
 }
 
+// Any operator may declare itself a rigid view of its operand (Clip::rigid_view), not only the
+// pivot: a blend of two views of one clip reads that clip once.
+class Turned final : public Clip {
+ public:
+  Turned(ClipPtr clip, RootTransform turn)
+      : Clip(clip->model()), clip_(std::move(clip)), turn_(turn) {}
+  TimeInterval interval() const override { return clip_->interval(); }
+  GroupSet defined_groups(double t, const BelowLevels* below) const override {
+    return clip_->defined_groups(t, below);
+  }
+  void evaluate(double t, GroupSet groups, Pose& out, const BelowLevels* below) const override {
+    clip_->evaluate(t, groups, out, below);
+    if (has_group(groups, root_group(model()))) turn_.apply(out);
+  }
+  std::optional<RigidView> rigid_view() const override { return RigidView{clip_.get(), turn_}; }
+
+ private:
+  ClipPtr clip_;
+  RootTransform turn_;
+};
+
+TEST(ClipBlend, ReadsTheOperandOfTwoRigidViewsOnce) {
+  const auto x = std::make_shared<const CountingClip>(keyframed_motion(1.0));
+  const auto y = std::make_shared<const CountingClip>(keyframed_motion(1.0));
+  const RootTransform turn{Vec3(0.5, 0.0, 1.0), axis_angle(Vec3(0, 1, 0), 1.2), Vec3(2, 0, -1)};
+  BlendOptions o;
+  o.start = 0.2;
+  o.end = 0.7;
+  const ClipBlend mixed_kinds(make_pivot(x, Vec3(0.0), axis_angle(Vec3(0, 1, 0), 0.3), Vec3(0.0)),
+                              std::make_shared<const Turned>(x, turn), o);
+  const ClipBlend two_clips(make_pivot(x, Vec3(0.0), axis_angle(Vec3(0, 1, 0), 0.3), Vec3(0.0)),
+                            std::make_shared<const Turned>(y, turn), o);
+  Pose p;
+  mixed_kinds.pose(0.45, p);
+  EXPECT_EQ(x->evaluations, 1);
+  const Pose shared = p;
+  two_clips.pose(0.45, p);
+  EXPECT_EQ(x->evaluations, 2);
+  EXPECT_EQ(y->evaluations, 1);
+  EXPECT_LT(pose_distance(shared, p), 1e-12);
+  // Outside the blend region one operand alone plays, read once as ever.
+  mixed_kinds.pose(0.9, p);
+  EXPECT_EQ(x->evaluations, 3);
+}
+
 TEST(ClipBlend, RejectsInvalidInput) {
   const auto a = keyframed_motion(1.0);
   const auto late = make_time_shift(keyframed_motion(1.0), 0.0, 2.0);

@@ -82,6 +82,24 @@ inline double pose_distance(const Pose& a, const Pose& b, GroupSet groups = ~0u)
   return d;
 }
 
+// Its operand, counting its evaluations (to show what an operator reads how often).
+class CountingClip final : public Clip {
+ public:
+  explicit CountingClip(ClipPtr clip) : Clip(clip->model()), clip_(std::move(clip)) {}
+  TimeInterval interval() const override { return clip_->interval(); }
+  GroupSet defined_groups(double t, const BelowLevels* below) const override {
+    return clip_->defined_groups(t, below);
+  }
+  void evaluate(double t, GroupSet groups, Pose& out, const BelowLevels* below) const override {
+    ++evaluations;
+    clip_->evaluate(t, groups, out, below);
+  }
+  mutable int evaluations = 0;
+
+ private:
+  ClipPtr clip_;
+};
+
 inline Pose pose_of(const Clip& c, double t) {
   Pose p = H().rest_pose();
   c.pose(t, p);

@@ -84,7 +84,9 @@ class LevelProbe final : public Clip {
  public:
   LevelProbe() : Clip(H()) {}
   TimeInterval interval() const override { return {0.0, 1.0}; }
-  GroupSet defined_groups(double) const override { return model().all_groups(); }
+  GroupSet defined_groups(double, const BelowLevels*) const override {
+    return model().all_groups();
+  }
   void evaluate(double, GroupSet groups, Pose& out, const BelowLevels* below) const override {
     for (int b = 0; b < model().bodypart_count(); ++b) {
       if (has_group(groups, model().bodypart(b).group)) out.rotations[b] = identity_quat();
