@@ -3,36 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "allocation_counter.h"
 #include "clip_fixtures.h"
-
-// Every heap allocation of this test binary, to show that evaluation makes none.
-namespace shaker::test {
-std::atomic<long> g_allocations{0};
-}  // namespace shaker::test
-
-void* operator new(std::size_t n) {
-  ++shaker::test::g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-// Every form that pairs with the ones above, so that no allocation is freed by another family
-// (ASan reports such a mismatch, e.g. std::stable_sort's nothrow temporary buffer).
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  ++shaker::test::g_allocations;
-  return std::malloc(n ? n : 1);
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 
 namespace shaker::test {
 namespace {
@@ -41,7 +13,7 @@ TEST(ExampleThrow, EvaluationAllocatesNothing) {
   const auto bases = make_example_throw_bases(H());
   const ClipPtr expr = make_example_throw(bases);
   Pose p;
-  const long before = g_allocations.load();
+  const long before = allocation_count();
   for (int i = 0; i <= 1000; ++i) {
     const double t = -0.1 + 1.6 * i / 1000.0;
     expr->pose(t, p);
@@ -49,10 +21,10 @@ TEST(ExampleThrow, EvaluationAllocatesNothing) {
     (void)expr->translation(t);
     (void)expr->angular_velocity(kLBicep, t);
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(allocation_count() - before, 0);
   // The counter works: building allocates.
   const ClipPtr again = make_example_throw(bases);
-  EXPECT_GT(g_allocations.load() - before, 10);
+  EXPECT_GT(allocation_count() - before, 10);
 }
 
 TEST(ExampleThrow, EvaluatesAContinuousFullPoseEverywhere) {
