@@ -1,10 +1,13 @@
-// Full humanoid pose evaluation: one sampled primitive, and the ten-layer throw-like expression
-// of thesis figure 5-3 (fixtures/example_throw.h). Times sweep the expression's interval.
+// Full humanoid pose evaluation: one sampled primitive, the ten-layer throw-like expression of
+// thesis figure 5-3 (fixtures/example_throw.h) and a rough-cut composite of twenty of them with
+// layered mixes. Times sweep each clip's interval.
 #include <benchmark/benchmark.h>
 
 #include <vector>
 
+#include "clip/composite.h"
 #include "clip/keyframed_primitive.h"
+#include "clip/mix.h"
 #include "core/spherical_curve.h"
 #include "fixtures/example_throw.h"
 #include "skeleton/humanoid.h"
@@ -91,6 +94,42 @@ void BM_BuildExpression10(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_BuildExpression10);
+
+// A rough-cut as a director builds it, one with_segment per action: 20 throw expressions one
+// after another on the base, and every fourth a mix of the arms with the rough-cut beneath it
+// layered on top (thesis 7.1.2).
+shaker::CompositePtr rough_cut() {
+  const shaker::CharacterModel& h = shaker::humanoid();
+  const shaker::ClipPtr expr = shaker::make_example_throw(bases());
+  const double d = expr->interval().duration();
+  const shaker::GroupSet arms =
+      shaker::group_bit(shaker::kGroupLeftArm) | shaker::group_bit(shaker::kGroupRightArm);
+  shaker::CompositePtr c = shaker::make_composite(h);
+  for (int i = 0; i < 20; ++i) {
+    c = c->with_segment({expr, h.all_groups(), 0, std::nullopt, i * d});
+    if (i % 4 != 3) continue;
+    shaker::MixOptions o;
+    o.below_first = c->top_levels();
+    const shaker::ClipPtr mix = shaker::make_mix(c, bases()[1], shaker::uniform_weights(h, 0.5), o);
+    c = c->with_segment(
+        {mix, arms, c->next_free_level(arms), shaker::TimeInterval{(i - 0.5) * d, (i + 0.5) * d}});
+  }
+  return c;
+}
+
+void BM_CompositePose(benchmark::State& state) {
+  static const shaker::CompositePtr c = rough_cut();
+  evaluate_poses(state, *c);
+}
+BENCHMARK(BM_CompositePose);
+
+void BM_BuildComposite(benchmark::State& state) {
+  for (auto _ : state) {
+    const shaker::CompositePtr c = rough_cut();
+    benchmark::DoNotOptimize(c.get());
+  }
+}
+BENCHMARK(BM_BuildComposite);
 
 }  // namespace
 

@@ -51,8 +51,12 @@ TimeInterval CompositeSegment::placement() const {
 }
 
 ClipComposite::ClipComposite(const CharacterModel& model, std::vector<CompositeSegment> segments)
+    : ClipComposite(model, std::move(segments), 0) {}
+
+ClipComposite::ClipComposite(const CharacterModel& model, std::vector<CompositeSegment> segments,
+                             size_t resolved)
     : Clip(model), segments_(std::move(segments)) {
-  for (int i = 0; i < int(segments_.size()); ++i) resolve_segment(model, i, segments_[i]);
+  for (size_t i = resolved; i < segments_.size(); ++i) resolve_segment(model, int(i), segments_[i]);
   index_segments();
 }
 
@@ -181,7 +185,8 @@ CompositePtr ClipComposite::with_segments(std::span<const CompositeSegment> segm
   all.reserve(segments_.size() + segments.size());
   all.insert(all.end(), segments_.begin(), segments_.end());
   all.insert(all.end(), segments.begin(), segments.end());
-  return make_composite(model(), std::move(all));
+  // Not make_shared: the constructor that skips the segments checked already is private.
+  return CompositePtr(new ClipComposite(model(), std::move(all), segments_.size()));
 }
 
 CompositePtr make_composite(const CharacterModel& model, std::vector<CompositeSegment> segments) {

@@ -111,6 +111,9 @@ class ClipComposite final : public Clip {
     int segment = -1;
     double time = 0.0;
   };
+  // The first `resolved` segments come from a composite, resolved and checked already.
+  ClipComposite(const CharacterModel& model, std::vector<CompositeSegment> segments,
+                size_t resolved);
   Playing playing(int group, double t, const BelowLevels* below) const;
   void index_segments();
 
