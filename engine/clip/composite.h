@@ -32,6 +32,7 @@
 // it, and its top levels bound the read exactly as the thesis' self-reference did.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <span>
