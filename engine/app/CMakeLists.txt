@@ -7,4 +7,4 @@ add_executable(shaker
 target_include_directories(shaker PRIVATE ${PROJECT_SOURCE_DIR}/engine)
 target_compile_definitions(shaker PRIVATE SHAKER_VERSION="${PROJECT_VERSION}"
                                           SHAKER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(shaker PRIVATE shaker_engine)
+target_link_libraries(shaker PRIVATE shaker_engine shaker_clip_fixtures shaker_ik_fixtures)
