@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The main job from a fresh Debian 12 machine: installs what is missing, builds the shaker
-# binary and runs it. Until scenes land, the main job animates the shipped check-watch style through the clip
-# language and prints what it made.
+# binary and runs it. Until scenes land, the main job performs one action of each motion model
+# (a reach with the left hand, a check of the watch), each measured and rendered into out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build -j "${SHAKER_JOBS:-$(nproc)}" --target shaker
-build/engine/app/shaker demo "$@"
+build/engine/app/shaker act reach target=0.3,1.2,0.45 --out out/reach "$@"
+build/engine/app/shaker act check-watch hand=right --style impatient --out out/check-watch "$@"

@@ -22,7 +22,9 @@ DisplacementCurve::DisplacementCurve(const std::vector<DisplacementKey>& keys, d
     values_.push_back(k.value);
   }
   if (n < 2) return;
-  auto special = [&](size_t i) { return keys[i].tangents != WarpTangents::kSmooth; };
+  auto special = [&](size_t i) {
+    return keys[i].tangents == WarpTangents::kG1 || keys[i].tangents == WarpTangents::kBroken;
+  };
   // Per key: the tangent used on its left segment and on its right one.
   std::vector<Vec3> left(n), right(n);
   for (size_t j = 0; j < n; ++j) {
@@ -38,6 +40,13 @@ DisplacementCurve::DisplacementCurve(const std::vector<DisplacementKey>& keys, d
     };
     left[j] = j > 0 && special(j - 1) ? inside(j - 1) : outside;
     right[j] = j + 1 < n && special(j + 1) ? inside(j + 1) : outside;
+    if (keys[j].tangents == WarpTangents::kClamped && j > 0 && j + 1 < n) {
+      const Vec3 before = chord(keys, j - 1, j), after = chord(keys, j, j + 1);
+      for (int c = 0; c < 3; ++c) {
+        left[j][c] = clamped_tangent(before[c], after[c], left[j][c]);
+        right[j][c] = clamped_tangent(before[c], after[c], right[j][c]);
+      }
+    }
   }
   for (size_t k = 0; k + 1 < n; ++k) {
     const double h = times_[k + 1] - times_[k];

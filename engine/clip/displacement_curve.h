@@ -15,6 +15,10 @@ enum class WarpTangents {
   kSmooth,  // standard C1 Catmull-Rom: anticipation/overshoot next to the key (figure 4.2)
   kG1,      // neighbours keep their outside tangents; inside tangents are those scaled (4.3C)
   kBroken,  // neighbours keep their outside tangents; inside ones are Catmull-Rom (4.3B)
+  // Catmull-Rom clamped per coordinate so that the displacement never overshoots the key (zero
+  // where it turns or holds beside it, at most three times the slower side's slope: Fritsch and
+  // Carlson's monotone condition) — a goal reached and held arrives without sliding past.
+  kClamped,
 };
 
 struct DisplacementKey {

@@ -63,6 +63,13 @@ AimConstraint::AimConstraint(ActorPoint origin, Vec3 axis, ActorPoint target, in
   init_axis(axis);
 }
 
+AimConstraint::AimConstraint(ActorPoint origin, Vec3 axis, std::function<Vec3(double)> trajectory,
+                             int priority)
+    : Constraint(priority), origin_(origin), trajectory_(std::move(trajectory)) {
+  if (!trajectory_) throw Error("aim constraint: empty trajectory");
+  init_axis(axis);
+}
+
 void AimConstraint::init_axis(Vec3 axis) {
   const double len = glm::length(axis);
   if (!(len > 1e-12) || !std::isfinite(len)) throw Error("aim constraint: axis must be non-zero");
@@ -79,6 +86,7 @@ void AimConstraint::evaluate(const EvalContext& ctx, std::span<double> c, Jacobi
   const Vec3 x = w.apply(origin_.local);
   const Vec3 t = target_point_ ? ctx.actors[target_point_->actor]->point(target_point_->bodypart,
                                                                          target_point_->local)
+                 : trajectory_ ? trajectory_(ctx.time)
                                : target_;
   const Vec3 dl = glm::conjugate(w.rotation) * (t - x);
   const double len = glm::length(dl);

@@ -3,6 +3,7 @@
 // pointing at a world point or at a handle (gaze).
 #pragma once
 
+#include <functional>
 #include <optional>
 
 #include "ik/constraint.h"
@@ -43,6 +44,10 @@ class AimConstraint final : public Constraint {
  public:
   AimConstraint(ActorPoint origin, Vec3 axis, Vec3 target, int priority = 0);
   AimConstraint(ActorPoint origin, Vec3 axis, ActorPoint target, int priority = 0);
+  // A moving target: `trajectory(t)` at the solve's time (a point to follow that the solve must
+  // not move, such as a hand the eyes watch).
+  AimConstraint(ActorPoint origin, Vec3 axis, std::function<Vec3(double)> trajectory,
+                int priority = 0);
 
   int rows() const override { return 2; }
   std::string describe() const override { return "aim"; }
@@ -57,6 +62,7 @@ class AimConstraint final : public Constraint {
   Vec3 axis_, b1_, b2_;
   Vec3 target_{0.0};
   std::optional<ActorPoint> target_point_;
+  std::function<Vec3(double)> trajectory_;
 };
 
 }  // namespace shaker::ik

@@ -38,6 +38,7 @@ struct ActionInputs {
   std::vector<ParameterSetting> settings;
   ActionStart start;
   const WorldView* world = nullptr;
+  double fps = 30.0;  // the final-cut's frame rate: key-times fall on its frames
 };
 
 enum class ValueSource { kExplicit, kStyle, kModel };

@@ -46,6 +46,18 @@ std::vector<KeyTime> blend_key_times(std::span<const WeightedClip> inputs, doubl
   return out;
 }
 
+void snap_to_frames(std::vector<KeyTime>& key_times, double start, double fps) {
+  if (!(fps > 0.0) || !std::isfinite(fps))
+    throw Error("key-times: the frame rate must be positive");
+  long previous = -1;
+  for (KeyTime& k : key_times) {
+    long f = std::lround((k.seconds - start) * fps);
+    if (f <= previous) f = previous + 1;
+    previous = f;
+    k.seconds = start + double(f) / fps;
+  }
+}
+
 ClipPtr retime(const ClipPtr& clip, std::span<const KeyTime> key_times,
                std::span<const KeyTime> target) {
   std::vector<TimeWarpKey> keys;

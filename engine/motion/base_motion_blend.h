@@ -32,6 +32,12 @@ std::vector<KeyTime> blend_key_times(std::span<const WeightedClip> inputs, doubl
 BlendedMotion blend_base_motions(std::span<const WeightedClip> inputs,
                                  std::span<const KeyTime> key_times);
 
+// Key-times moved onto the frames of a final-cut at `fps` whose frame 0 is at `start` (the
+// nearest frame each, strictly increasing: a key-time that would share its predecessor's frame
+// goes one frame later). Goals are then met at a frame, not between two (thesis 5.1.1.3:
+// animation time counts frames). Throws shaker::Error for a rate that is not positive.
+void snap_to_frames(std::vector<KeyTime>& key_times, double start, double fps);
+
 // One clip retimed so that its key-times play at `target` (same count).
 ClipPtr retime(const ClipPtr& clip, std::span<const KeyTime> key_times,
                std::span<const KeyTime> target);

@@ -39,9 +39,10 @@ std::vector<FootPhase> mirror_phases(const CharacterModel& model,
                                      std::span<const FootPhase> phases);
 
 // The invariants of the planted phases, their values read from `motion` (world) at the start
-// of each phase: heel-lock nails the heel; flat nails heel and ball and the toes' heading. Positions are put on the floor at the
-// handle's height in the rest pose, so a plant neither sinks nor floats. `first` may place a
-// foot's plant at canonical time 0 elsewhere (the stance analyser's real stance).
+// of each phase: heel-lock nails the heel; flat nails heel and ball and the toes' heading.
+// Positions are put on the floor at the handle's height in the rest pose, so a plant neither sinks
+// nor floats. `first` may place a foot's plant at canonical time 0 elsewhere (the stance analyser's
+// real stance).
 struct PlantOverride {
   int foot = -1;
   Vec3 ball{0.0};

@@ -59,9 +59,11 @@ GoalWarp warp_to_goals(const ClipPtr& motion, std::span<const GoalKey> keys,
     out.solved = out.solved && r.solved;
     out.residuals.push_back(
         r.residuals.empty() ? 0.0 : *std::max_element(r.residuals.begin(), r.residuals.end()));
-    warp.pose(model, k.time, actor.pose, groups);
+    // Clamped tangents: the goal is reached without the displacement carrying the body past it
+    // (a palm that must stay on its target would otherwise slide on into the hold).
+    warp.pose(model, k.time, actor.pose, groups, WarpTangents::kClamped);
   }
-  for (double t : zero_times) warp.zero(model, t, groups);
+  for (double t : zero_times) warp.zero(model, t, groups, WarpTangents::kClamped);
   SpaceWarpOptions options;
   options.fps = fps;
   out.clip = warp.empty() ? motion : make_space_warp(motion, warp, options);

@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "ik/orientation_constraints.h"
 #include "ik/position_constraints.h"
+#include "skeleton/forward_kinematics.h"
 #include "style/canonical_time.h"
 
 namespace shaker::motion {
@@ -27,7 +28,7 @@ bool same_point(const BodyPoint& a, const BodyPoint& b) {
 
 ik::ActorPoint actor_point(const BodyPoint& p, int actor) { return {actor, p.bodypart, p.point}; }
 
-ik::ConstraintPtr make_constraint(const ActionInvariant& inv, int actor) {
+ik::ConstraintPtr make_constraint(const ActionInvariant& inv, int actor, const ClipPtr& motion) {
   const ik::ActorPoint at = actor_point(inv.handle, actor);
   switch (inv.kind) {
     case InvariantKind::kNail:
@@ -36,6 +37,17 @@ ik::ConstraintPtr make_constraint(const ActionInvariant& inv, int actor) {
       return std::make_shared<ik::OrientationConstraint>(ik::BodyFrame{actor, inv.handle.bodypart},
                                                          inv.orientation, inv.priority);
     case InvariantKind::kAim:
+      if (inv.target && motion) {
+        const BodyPoint p = *inv.target;
+        return std::make_shared<ik::AimConstraint>(
+            at, inv.axis,
+            [motion, p](double t) {
+              Pose pose = motion->model().rest_pose();
+              motion->pose(motion->interval().clamp(t), pose);
+              return world_point(motion->model(), pose, p.bodypart, p.point);
+            },
+            inv.priority);
+      }
       if (inv.target) {
         return std::make_shared<ik::AimConstraint>(at, inv.axis, actor_point(*inv.target, actor),
                                                    inv.priority);
@@ -106,15 +118,22 @@ TimeInterval invariant_seconds(const ActionInvariant& inv, std::span<const KeyTi
 
 std::vector<ik::TimedConstraint> to_timed_constraints(const CharacterModel& m,
                                                       std::span<const ActionInvariant> invariants,
-                                                      std::span<const KeyTime> key_times,
-                                                      int actor) {
+                                                      std::span<const KeyTime> key_times, int actor,
+                                                      const ClipPtr& motion) {
   check_invariants(m, invariants, int(key_times.size()));
   std::vector<ik::TimedConstraint> out;
   out.reserve(invariants.size());
   for (const ActionInvariant& inv : invariants) {
     GroupSet groups = ik::chain_groups(m, inv.handle.bodypart);
-    if (inv.target) groups |= ik::chain_groups(m, inv.target->bodypart);
-    out.push_back({make_constraint(inv, actor), invariant_seconds(inv, key_times), groups});
+    if (inv.kind == InvariantKind::kAim) {
+      // A gaze turns the aiming bodypart's own group (the head and neck), not the body: a
+      // torso leaning to look would carry the arms off their paths.
+      groups = group_bit(m.bodypart(inv.handle.bodypart).group);
+      if (inv.target && !motion) groups |= ik::chain_groups(m, inv.target->bodypart);
+    } else if (inv.target) {
+      groups |= ik::chain_groups(m, inv.target->bodypart);
+    }
+    out.push_back({make_constraint(inv, actor, motion), invariant_seconds(inv, key_times), groups});
   }
   return out;
 }

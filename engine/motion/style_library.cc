@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "ik/key_goals.h"
 #include "style/style_parser.h"
 
 namespace shaker::motion {
@@ -21,8 +22,10 @@ PreparedStylePtr load_prepared_style(const std::string& path, const MotionModelE
                                                "', found one of '" + parsed.style.motion_model +
                                                "'");
   }
-  return std::make_shared<const PreparedStyle>(std::move(parsed.style), model, path,
-                                               entry.requirements, entry.align_key_time);
+  // Key goals are solved once, here, so every execution reads plain joint values.
+  Style resolved = ik::resolve_key_goals(parsed.style, model, &parsed.where);
+  return std::make_shared<const PreparedStyle>(std::move(resolved), model, path, entry.requirements,
+                                               entry.align_key_time);
 }
 
 StyleLibrary::StyleLibrary(std::string root, const CharacterModel& model)

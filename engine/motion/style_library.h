@@ -1,5 +1,6 @@
 // Where a motion model's styles come from: `<root>/<motion-model>/<name>.style`, or a path.
-// Each style is loaded, validated against its model's requirements and prepared (aligned) once,
+// Each style is loaded, validated against its model's requirements, its key goals solved
+// (ik/key_goals.h) and prepared (aligned) once,
 // then shared: re-executing a model after an edit costs no parsing.
 #pragma once
 

@@ -40,17 +40,20 @@ void perform(const ActorModel& actor, ActorState& state, const Action& action,
   motion::ActionInputs in{actor.character, done.style.get(), action.settings, done.start, &world};
   done.output = entry.factory()->execute(in);
   done.interval = {done.output.key_times.front().seconds, done.output.key_times.back().seconds};
-  if (!state.actions.empty()) {
-    // Sequencing without transitions comes with the segues issue (clip-composite segments).
-    throw Error("actor '" + actor.name + "': only one action per actor until segues land");
-  }
-  state.rough_cut = done.output.motion;
+  // Level 0 of the rough-cut, one action after another (transitions between them come with
+  // the segues issue as segments of their own).
+  const CompositeSegment segment(done.output.motion, actor.character->all_groups(), 0,
+                                 done.interval, done.interval.start);
+  state.rough_cut = state.rough_cut ? state.rough_cut->with_segment(segment)
+                                    : make_composite(*actor.character, {segment});
   state.actions.push_back(std::move(done));
 }
 
 FinalCut solve_final_cut(const ActorModel& actor, const ActorState& state,
                          const FinalCutOptions& options) {
-  if (!state.rough_cut) throw Error("actor '" + actor.name + "' has performed no action");
+  if (!state.rough_cut || state.actions.empty()) {
+    throw Error("actor '" + actor.name + "' has performed no action");
+  }
   FinalCut out;
   std::vector<ik::BracketKey> brackets;
   for (const PerformedAction& a : state.actions) {

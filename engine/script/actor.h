@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "clip/composite.h"
 #include "clip/sampled_primitive.h"
 #include "ik/constraint_engine.h"
 #include "motion/motion_model.h"
@@ -43,7 +44,7 @@ struct PerformedAction {
 
 struct ActorState {
   std::vector<PerformedAction> actions;
-  ClipPtr rough_cut;  // every action's motion, in sequence
+  CompositePtr rough_cut;  // the clip-composite of every action's motion (thesis A.8)
 };
 
 // The actor's pose at time 0: `pose`, else the rest pose at its start frame.

@@ -16,8 +16,9 @@ BaseMotion raise(double angle, double peak) {
   b.name = "raise";
   b.key_times = {{"start", 0.0}, {"peak", peak}, {"end", 2.0}};
   const int bicep = humanoid().bodypart_index("L_Bicep");
-  b.keys = {
-      {0.0, {{bicep, {0, 0, 0}}}}, {peak, {{bicep, {0, 0, angle}}}}, {2.0, {{bicep, {0, 0, 0}}}}};
+  b.keys = {{0.0, {{bicep, {0, 0, 0}}}, {}},
+            {peak, {{bicep, {0, 0, angle}}}, {}},
+            {2.0, {{bicep, {0, 0, 0}}}, {}}};
   return b;
 }
 

@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "ik/position_constraints.h"
 #include "motion/models/models.h"
+#include "quality/action_metrics.h"
 #include "script/actor.h"
 #include "skeleton/forward_kinematics.h"
 #include "skeleton/humanoid.h"
@@ -117,6 +118,35 @@ TEST(CheckWatchModel, BothHandsLookAtTheWatchWithFeetPlanted) {
         p.cut.clip->pose(p.cut.clip->frame_time(i), pose);
         const Vec3 d = handle_position(m, pose, m.handle(h)) - start;
         EXPECT_LT(glm::length(d), 5e-4) << h << " " << i;
+      }
+    }
+  }
+}
+
+TEST(CheckWatchModel, SweepsHandsAndHoldsInEveryStyleWithinTheQualityBounds) {
+  Fixture f;
+  for (const std::string& style : f.styles.style_names("check-watch")) {
+    for (const char* hand : {"left", "right"}) {
+      for (double hold : {0.0, 0.4, 1.0, 2.7, 6.0}) {
+        SCOPED_TRACE(style + " " + hand + " " + std::to_string(hold));
+        script::ActorModel actor{"a", &humanoid(), {}, std::nullopt};
+        script::ActorState state;
+        script::perform(
+            actor, state,
+            {"check-watch", style, {set("hand", hand), set("hold-duration", std::to_string(hold))}},
+            f.styles, f.world);
+        const script::FinalCut cut = script::solve_final_cut(actor, state);
+        const quality::Metrics m = quality::measure_actor(actor, state, cut);
+        ASSERT_TRUE(m.goal_error_deg.has_value());
+        EXPECT_LT(*m.goal_error_deg, 2.0);
+        EXPECT_LT(m.skate_mm, 1.0);
+        EXPECT_LT(m.penetration_mm, 5.0);
+        EXPECT_EQ(m.limit_violations, 0);
+        // A hold shorter than half a second starts and ends the gaze within a few frames: the
+        // pop ratio reaches 2.46 (default, 0.4 s) and 2.75 (impatient, 0 s) there (issue 9's note).
+        EXPECT_LT(m.pop_ratio, hold >= 0.5 ? 2.0 : 3.0);
+        EXPECT_EQ(m.com_outside_frames, 0);
+        EXPECT_TRUE(cut.engine.unsolved_frames.empty());
       }
     }
   }

@@ -14,7 +14,7 @@ BaseMotion stepping() {
   BaseMotion b;
   b.name = "step";
   b.key_times = {{"start", 0.0}, {"lift", 0.5}, {"land", 1.0}, {"end", 2.0}};
-  b.keys = {{0.0, {{0, {0, 1, 0, 0, 0, 0}}}}, {2.0, {{0, {0, 1, 0, 0, 0, 0}}}}};
+  b.keys = {{0.0, {{0, {0, 1, 0, 0, 0, 0}}}, {}}, {2.0, {{0, {0, 1, 0, 0, 0, 0}}}, {}}};
   const int l = m.bodypart_index("L_Foot"), r = m.bodypart_index("R_Foot");
   b.footsteps = {{l, 0.5, 1.0, 1.5}, {r, std::nullopt, 0.0, 0.0}};
   return b;

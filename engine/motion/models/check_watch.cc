@@ -4,6 +4,7 @@
 // lower, and the style's gaze invariant keeps the eyes on the watch while it is held.
 #include <algorithm>
 
+#include "motion/base_motion_blend.h"
 #include "motion/gesture.h"
 #include "motion/models/models.h"
 #include "motion/style_invariants.h"
@@ -46,6 +47,7 @@ class CheckWatch final : public MotionModel {
     const double stretch = bound(params, "hold-duration").value.number -
                            (times[kLower].seconds - times[kLook].seconds);
     for (size_t k = kLower; k < times.size(); ++k) times[k].seconds += stretch;
+    snap_to_frames(times, in.start.time, in.fps);
     const Handedness hand = hand_of(bound(params, "hand").value.word);
     GestureMotion g = gesture_motion(*in.style, in.start, hand, times);
 
@@ -72,7 +74,8 @@ class CheckWatch final : public MotionModel {
     gaze.target_point = face;
     gaze.tolerance = 2.0 * kDegToRad;
     if (bound(params, "look").value.flag) out.goals.push_back(gaze);
-    out.brackets = {{double(kLook), m.all_groups()}, {double(kLower), m.all_groups()}};
+    // The release (lower) is keyed by the gaze's deactivation, with the gaze still active.
+    out.brackets = {{double(kLook), m.all_groups()}};
     return out;
   }
 };

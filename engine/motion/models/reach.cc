@@ -182,6 +182,7 @@ MotionModelOutput Reach::run(const ActionInputs& in, std::vector<BoundParameter>
   const double stretch = bound(params, "hold-duration").value.number -
                          (times[kRelease].seconds - times[kTouch].seconds);
   for (size_t k = kRelease; k < times.size(); ++k) times[k].seconds += stretch;
+  snap_to_frames(times, in.start.time, in.fps);
   const BlendedMotion blended = blend_base_motions(inputs, times);
   std::vector<FootPhase> phases = foot_phases(*dominant.source);
   if (dominant.mirrored) phases = mirror_phases(m, phases);
@@ -230,7 +231,10 @@ MotionModelOutput Reach::run(const ActionInputs& in, std::vector<BoundParameter>
   goal.target = target;
   goal.tolerance = kPalmTolerance;
   out.goals.push_back(goal);
-  out.brackets = {{double(kTouch), m.all_groups()}, {double(kRelease), m.all_groups()}};
+  // The touch is bracketed; the release needs no bracket of its own: the contact's
+  // deactivation keys it, with the invariants still active there (a bracket on the frame after
+  // would key the pose without them).
+  out.brackets = {{double(kTouch), m.all_groups()}};
   if (!warped.solved) out.reports.push_back("the IK did not meet every goal at its key");
   return out;
 }
