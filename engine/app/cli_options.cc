@@ -1,12 +1,13 @@
 #include "app/cli_options.h"
 
+#include <cmath>
 #include <exception>
 
 #include "core/error.h"
 
 namespace shaker::app {
 
-double parse_frame_rate(const std::string& option, const std::string& value) {
+double whole_number(const std::string& value) {
   size_t used = 0;
   double v = 0.0;
   try {
@@ -14,7 +15,19 @@ double parse_frame_rate(const std::string& option, const std::string& value) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != value.size() || !(v > 0.0) || v > 10000.0)
+  return used == value.size() ? v : std::nan("");
+}
+
+double parse_seconds(const std::string& option, const std::string& value) {
+  const double v = whole_number(value);
+  if (!std::isfinite(v) || v < 0.0)
+    throw Error(option + " expects seconds of the source (a number >= 0), got '" + value + "'");
+  return v;
+}
+
+double parse_frame_rate(const std::string& option, const std::string& value) {
+  const double v = whole_number(value);
+  if (!(v > 0.0) || v > 10000.0)
     throw Error(option + " expects a frame rate in fps (0 < N <= 10000), got '" + value + "'");
   return v;
 }

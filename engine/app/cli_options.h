@@ -6,6 +6,12 @@
 
 namespace shaker::app {
 
+// The whole of `value` as a number; NaN when it is not one.
+double whole_number(const std::string& value);
+
+// Seconds of a source given to `option`: a finite number >= 0, or shaker::Error saying so.
+double parse_seconds(const std::string& option, const std::string& value);
+
 // A frame rate given to `option`: a number with 0 < N <= 10000, or shaker::Error saying so.
 double parse_frame_rate(const std::string& option, const std::string& value);
 

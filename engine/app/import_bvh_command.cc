@@ -20,26 +20,6 @@ namespace shaker::app {
 
 namespace {
 
-// The whole of `value` as a number; NaN when it is not one.
-double whole_number(const std::string& value) {
-  size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  return used == value.size() ? v : std::nan("");
-}
-
-// Seconds of the source: a finite number >= 0.
-double parse_seconds(const std::string& option, const std::string& value) {
-  const double v = whole_number(value);
-  if (!std::isfinite(v) || v < 0.0)
-    throw Error(option + " expects seconds of the source (a number >= 0), got '" + value + "'");
-  return v;
-}
-
 std::string fixed(double v, int digits) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);

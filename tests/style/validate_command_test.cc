@@ -59,7 +59,7 @@ TEST(ValidateCommand, SolvesTheKeysGoalsAndReportsAnUnmetOneAtItsLine) {
   const std::string far = write_file("validate_command_far.style", text);
   r = run_shaker_merged("validate " + far);
   EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(r.output.rfind(far + ":23:5: expected L_Hand.palm within 1 mm of its target (0.200, "
+  EXPECT_EQ(r.output.rfind(far + ":25:5: expected L_Hand.palm within 1 mm of its target (0.200, "
                                  "1.200, 1.450), found it ",
                            0),
             0u)
