@@ -63,7 +63,7 @@ TEST(PreviewCommand, GoalKeyedStylesAreSolvedBeforeTheyAreDrawn) {
   const fs::path out = scratch("goals-far");
   r = run_shaker_merged("preview " + far.string() + " --out " + out.string());
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.output.find(far.string() + ":24:5: expected Head.eyes to aim within 0.1 degrees"),
+  EXPECT_NE(r.output.find(far.string() + ":26:5: expected Head.eyes to aim within 0.1 degrees"),
             std::string::npos)
       << r.output;
   EXPECT_TRUE(!fs::exists(out) || fs::is_empty(out));
