@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "io/legs.h"
 #include "skeleton/forward_kinematics.h"
 
 namespace shaker {
@@ -58,16 +59,14 @@ std::vector<FootPlant> detect_footsteps(const std::array<std::vector<Vec3>, 2>& 
 
 std::vector<FootPlant> detect_footsteps(const CharacterModel& model, const SampledFrames& frames,
                                         const FootstepCriteria& c) {
-  const char* const kSide[2] = {"L_Foot", "R_Foot"};
+  const std::array<Leg, 2> legs = character_legs(model);
   std::array<std::vector<Vec3>, 2> heel, ball;
   Pose pose;
   for (int f = 0; f < frames.frame_count; ++f) {
     sampled_pose(frames, f, model.bodypart_count(), pose);
     for (int s = 0; s < 2; ++s) {
-      heel[s].push_back(
-          handle_position(model, pose, model.handle(std::string(kSide[s]) + ".heel")));
-      ball[s].push_back(
-          handle_position(model, pose, model.handle(std::string(kSide[s]) + ".ball")));
+      heel[s].push_back(handle_position(model, pose, *legs[s].heel));
+      ball[s].push_back(handle_position(model, pose, *legs[s].ball));
     }
   }
   return detect_footsteps(heel, ball, {0.0, 0.0}, {0.0, 0.0}, frames.fps, frames.start, c);
@@ -84,12 +83,12 @@ std::vector<char> planted_frames(const std::vector<FootPlant>& steps, int foot, 
 
 HandleContacts handle_contacts(const CharacterModel& model, const SampledFrames& frames,
                                const FootstepCriteria& c) {
-  const char* const kSide[2] = {"L_Foot", "R_Foot"};
+  const std::array<Leg, 2> legs = character_legs(model);
   HandleContacts out;
   Pose pose;
   for (int s = 0; s < 2; ++s) {
-    const Handle& heel = model.handle(std::string(kSide[s]) + ".heel");
-    const Handle& ball = model.handle(std::string(kSide[s]) + ".ball");
+    const Handle& heel = *legs[s].heel;
+    const Handle& ball = *legs[s].ball;
     std::vector<Vec3> h, b;
     for (int f = 0; f < frames.frame_count; ++f) {
       sampled_pose(frames, f, model.bodypart_count(), pose);
@@ -104,7 +103,7 @@ HandleContacts handle_contacts(const CharacterModel& model, const SampledFrames&
 
 double max_plant_skate(const CharacterModel& model, const SampledFrames& frames,
                        const std::vector<FootPlant>& plants, const HandleContacts& contacts) {
-  const char* const kSide[2] = {"L_Foot", "R_Foot"};
+  const std::array<Leg, 2> legs = character_legs(model);
   const int n = model.bodypart_count();
   for (int s = 0; s < 2; ++s) {
     for (const std::vector<char>* c : {&contacts.heel[s], &contacts.ball[s]}) {
@@ -122,8 +121,8 @@ double max_plant_skate(const CharacterModel& model, const SampledFrames& frames,
       throw Error("max_plant_skate: plant of frames " + std::to_string(s.first_frame) + ".." +
                   std::to_string(s.last_frame) + " lies outside the " +
                   std::to_string(frames.frame_count) + " frames");
-    const Handle& heel = model.handle(std::string(kSide[s.foot]) + ".heel");
-    const Handle& ball = model.handle(std::string(kSide[s.foot]) + ".ball");
+    const Handle& heel = *legs[s.foot].heel;
+    const Handle& ball = *legs[s.foot].ball;
     const std::vector<char>& hc = contacts.heel[s.foot];
     const std::vector<char>& bc = contacts.ball[s.foot];
     Vec3 last_heel{0.0}, last_ball{0.0};
@@ -165,10 +164,10 @@ double lowest_point(const Bodypart& part, const Transform& world) {
 }
 
 double foot_lowest_point(const CharacterModel& model, std::span<const Transform> world, int foot) {
-  const std::string side = foot == 0 ? "L_" : "R_";
-  const int f = model.bodypart_index(side + "Foot"), t = model.bodypart_index(side + "Toes");
-  return std::min(lowest_point(model.bodypart(f), world[f]),
-                  lowest_point(model.bodypart(t), world[t]));
+  const Leg leg = character_legs(model)[foot];
+  const double sole = lowest_point(model.bodypart(leg.foot), world[leg.foot]);
+  return leg.toes < 0 ? sole
+                      : std::min(sole, lowest_point(model.bodypart(leg.toes), world[leg.toes]));
 }
 
 void sampled_pose(const SampledFrames& frames, int frame, int n, Pose& out) {

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "io/legs.h"
 
 namespace shaker {
 
@@ -172,11 +173,12 @@ BoundJointMap bind_joint_map(const JointMap& map, const BvhMotion& motion,
   const int root = 0;
   if (bound.source[root] < 0)
     throw Error(where, "the root bodypart " + target.bodypart(root).name + " is not mapped");
-  for (const char* leg : {"L_Thigh", "L_Shin", "L_Foot", "R_Thigh", "R_Shin", "R_Foot"}) {
-    const int b = target.find_bodypart(leg);
-    if (b >= 0 && bound.source[b] < 0)
-      throw Error(where, std::string("bodypart ") + leg +
-                             " is not mapped (the legs set the scale and the footsteps)");
+  for (const Leg& leg : character_legs(target)) {
+    for (const int b : {leg.thigh, leg.shin, leg.foot}) {
+      if (bound.source[b] < 0)
+        throw Error(where, "bodypart " + target.bodypart(b).name +
+                               " is not mapped (the legs set the scale and the footsteps)");
+    }
   }
   for (int b = 1; b < target.bodypart_count(); ++b) {
     if (bound.source[b] < 0) continue;

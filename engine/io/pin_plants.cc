@@ -8,13 +8,13 @@
 #include "core/error.h"
 #include "ik/constraint_engine.h"
 #include "ik/position_constraints.h"
+#include "io/legs.h"
 #include "skeleton/forward_kinematics.h"
 
 namespace shaker {
 
 PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames,
                         const std::vector<FootPlant>& plants, int threads) {
-  const char* const kSide[2] = {"L_Foot", "R_Foot"};
   for (const FootPlant& p : plants) {
     if (p.foot < 0 || p.foot > 1 || p.first_frame < 0 || p.last_frame < p.first_frame ||
         p.last_frame >= frames.frame_count)
@@ -66,10 +66,10 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
       f = last + 1;
     }
   };
+  const std::array<Leg, 2> legs = character_legs(model);
   for (const FootPlant& p : plants) {
-    const std::string side = kSide[p.foot];
-    const ik::ActorPoint heel = ik::actor_point(model, side + ".heel");
-    const ik::ActorPoint ball = ik::actor_point(model, side + ".ball");
+    const ik::ActorPoint heel = ik::actor_point(model, legs[p.foot].heel->name);
+    const ik::ActorPoint ball = ik::actor_point(model, legs[p.foot].ball->name);
     const std::vector<char>& hc = contacts.heel[p.foot];
     const std::vector<char>& bc = contacts.ball[p.foot];
     int flat = -1;

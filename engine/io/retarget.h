@@ -64,7 +64,7 @@ Quat rotation_between(const Vec3& u, const Vec3& v);
 // a zero root rotation and the root exactly where frame 1 has it.
 bool has_synthetic_first_frame(const BvhMotion& motion);
 
-// Requires the target's "L_Foot"/"R_Foot" bodyparts and the map bound to `target`.
+// Requires the target's two legs (io/legs.h) and the map bound to `target`.
 Retargeted retarget(const BvhMotion& motion, const BoundJointMap& map, const CharacterModel& target,
                     const RetargetOptions& options = {});
 

@@ -1,0 +1,47 @@
+// The target side of a retargeting, one frame at a time: each bodypart's wanted rotation turned
+// into its joint's native DOFs and clamped to its limits (how far the limits moved it kept per
+// frame), the legs fitted so our ankles land on the source's, the feet pitched to the source's
+// ball height and the toes kept out of the floor.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "io/joint_map.h"
+#include "io/legs.h"
+#include "io/source_pose.h"
+
+namespace shaker {
+
+struct FramePlacement {
+  const CharacterModel& target;
+  const BoundJointMap& map;
+  std::array<Leg, 2> legs;
+  std::vector<Quat> align;         // rest_alignment
+  std::array<Vec3, 2> ball_local;  // our ball in each foot's frame
+  Vec3 hip_mid{0.0};               // the mid-point of our hip joints in the root's frame
+  double our_ball = 0.0;           // our ball's height with the foot flat on the floor
+  double ball_lift = 0.0;          // our ball goal is the source's ball raised by this much
+  bool floor_known = false;        // a captured ball below the floor is put on it
+
+  // Per frame, world rotations and joint centres of our bodyparts, and how far the limits
+  // moved each (< 0: not at all); a leg placed again overwrites its first try, so only the
+  // placement kept counts.
+  std::vector<Quat> achieved;
+  std::vector<Vec3> at;
+  std::vector<double> moved;
+
+  FramePlacement(const CharacterModel& target, const BoundJointMap& map,
+                 const std::array<Leg, 2>& legs, std::vector<Quat> align);
+
+  // Fills rot (one rotation vector per bodypart) from the source posed at this frame; returns
+  // the root's position.
+  Vec3 place_frame(const SourcePoser& source, const SourceFeet& feet, Vec3* rot);
+
+ private:
+  Quat place(int b, const Quat& wanted_local);
+  void place_leg(const SourcePoser& source, const SourceFeet& feet, int side, Vec3* rot);
+  void lift_toes(int b, Vec3* rot);
+};
+
+}  // namespace shaker
