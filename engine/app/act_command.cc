@@ -96,7 +96,14 @@ void render_frames(const std::string& dir, const Clip& final_cut, double fps) {
   wide.name = "wide";
   wide.mode = render::CameraMode::kFrameAll;
   wide.margin = 1.3;
-  w.cameras = {wide};
+  // The close camera (preview's) follows the actor from its left front, head to feet in view.
+  render::Camera close;
+  close.name = "close";
+  close.mode = render::CameraMode::kFrameActor;
+  close.actor = 0;
+  close.direction = Vec3(0.3, 0.15, 1.0);
+  close.margin = 1.0;
+  w.cameras = {wide, close};
   render::write_frames(renderer, seq, w);
 }
 

@@ -30,8 +30,9 @@ const Command kCommands[] = {
      "file writes: target=0.35,1.1,0.45 (metres, actor frame: x left, y up, z forward),\n"
      "hand=left, durations in seconds, angles in degrees. Prints one line of the quality\n"
      "metrics (docs/metrics.md); notes (clamped values) go to stderr. With --out DIR writes\n"
-     "DIR/actor.bvh (the final-cut), DIR/metrics.json and, unless --no-render, the frames\n"
-     "(DIR/wide/frame_NNNNNN.png, contact.png, wide.mp4 when ffmpeg is present).\n",
+     "DIR/actor.bvh (the final-cut), DIR/metrics.json and, unless --no-render, the frames of\n"
+     "two cameras, wide and close (DIR/wide/frame_NNNNNN.png, contact.png, wide.mp4 when\n"
+     "ffmpeg is present, the same under close).\n",
      run_act},
     {"describe", "a motion model's parameters, goals, key-times and styles (shaker describe MODEL)",
      "usage: shaker describe MODEL\n\nPrints the model's key-times, each parameter with its type, "
