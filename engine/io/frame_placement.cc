@@ -8,6 +8,30 @@
 
 namespace shaker {
 
+namespace {
+
+// Bodyparts whose refused rotation their parent takes: the parent is no root, in the same group,
+// has no other child (so nothing else moves with it), and the group holds no foot or hand (whose
+// positions matter more than a joint's share of a bend).
+std::vector<char> chains_that_push_up(const CharacterModel& t, const std::array<Leg, 2>& legs) {
+  const int n = t.bodypart_count();
+  std::vector<int> children(n, 0);
+  std::vector<char> reaches(t.group_count(), 0);  // holds a foot or a hand
+  for (int b = 1; b < n; ++b) ++children[t.bodypart(b).parent];
+  for (const Leg& leg : legs) reaches[t.bodypart(leg.foot).group] = 1;
+  for (const Handle& h : t.handles())
+    if (h.name == t.bodypart(h.bodypart).name + ".palm") reaches[t.bodypart(h.bodypart).group] = 1;
+  std::vector<char> out(n, 0);
+  for (int b = 1; b < n; ++b) {
+    const int p = t.bodypart(b).parent;
+    out[b] = p > 0 && t.bodypart(p).group == t.bodypart(b).group && children[p] == 1 &&
+             !reaches[t.bodypart(b).group];
+  }
+  return out;
+}
+
+}  // namespace
+
 FramePlacement::FramePlacement(const CharacterModel& t, const BoundJointMap& m,
                                const std::array<Leg, 2>& l, std::vector<Quat> a)
     : target(t),
@@ -16,7 +40,8 @@ FramePlacement::FramePlacement(const CharacterModel& t, const BoundJointMap& m,
       align(std::move(a)),
       achieved(t.bodypart_count()),
       at(t.bodypart_count()),
-      moved(t.bodypart_count()) {
+      moved(t.bodypart_count()),
+      wanted(t.bodypart_count()) {
   for (int s = 0; s < 2; ++s) {
     // Our ball in the foot frame: the toes joint (or, without toes, the foot's solid's front).
     const Shape& sh = target.bodypart(legs[s].foot).shape;
@@ -24,22 +49,31 @@ FramePlacement::FramePlacement(const CharacterModel& t, const BoundJointMap& m,
                                       : sh.centre + Vec3(0.0, 0.0, 0.5 * sh.extent.z);
   }
   hip_mid = 0.5 * (target.bodypart(legs[0].thigh).offset + target.bodypart(legs[1].thigh).offset);
+  pushes_up = chains_that_push_up(target, legs);
+}
+
+Quat FramePlacement::limited(int b, const Quat& wanted_local, double& moved_degrees) const {
+  const Joint& joint = target.bodypart(b).joint;
+  double d[3];
+  joint_from_quat(joint, wanted_local, d);
+  // A ball joint expresses every rotation: only the other joints lose something.
+  const Quat projected = joint.type == JointType::kBallSocket
+                             ? canonical(glm::normalize(wanted_local))
+                             : joint_to_quat(joint, d);
+  moved_degrees = -1.0;
+  if (!joint_clamp(joint, d)) return projected;
+  const Quat local = joint_to_quat(joint, d);
+  const double moved = angle_between(projected, local);
+  // A rotation placed on its limit a second time (push_up) may stray beyond it by rounding.
+  if (moved < 1e-9) return local;
+  moved_degrees = moved * kRadToDeg;
+  return local;
 }
 
 Quat FramePlacement::place(int b, const Quat& wanted_local) {
   const Bodypart& part = target.bodypart(b);
-  double d[3];
-  joint_from_quat(part.joint, wanted_local, d);
-  // A ball joint expresses every rotation: only the other joints lose something.
-  const Quat projected = part.joint.type == JointType::kBallSocket
-                             ? canonical(glm::normalize(wanted_local))
-                             : joint_to_quat(part.joint, d);
-  Quat local = projected;
-  moved[b] = -1.0;
-  if (joint_clamp(part.joint, d)) {
-    local = joint_to_quat(part.joint, d);
-    moved[b] = angle_between(projected, local) * kRadToDeg;
-  }
+  wanted[b] = wanted_local;
+  const Quat local = limited(b, wanted_local, moved[b]);
   achieved[b] = achieved[part.parent] * local;
   at[b] = at[part.parent] + achieved[part.parent] * part.offset;
   return local;
@@ -65,12 +99,32 @@ Vec3 FramePlacement::place_frame(const SourcePoser& source, const SourceFeet& fe
     }
     if (b == legs[0].shin || b == legs[1].shin || b == legs[0].foot || b == legs[1].foot)
       continue;  // placed with its thigh
+    const bool toes = b == legs[0].toes || b == legs[1].toes;
+    // The toes bend as the source's bend against its own foot: our foot is pitched to the
+    // source's ball height, and the toes' world direction would carry that pitch into them.
+    const Quat above =
+        toes && s >= 0 && map.source[part.parent] >= 0
+            ? glm::normalize(source.global[map.source[part.parent]] * align[part.parent])
+            : achieved[part.parent];
     const Quat wanted = s >= 0 ? glm::normalize(source.global[s] * align[b])
                                : achieved[part.parent];  // unmapped: rest rotation
-    rot[b] = quat_log(place(b, glm::normalize(glm::inverse(achieved[part.parent]) * wanted)));
-    if (b == legs[0].toes || b == legs[1].toes) lift_toes(b, rot);
+    rot[b] = quat_log(place(b, glm::normalize(glm::inverse(above) * wanted)));
+    if (toes) lift_toes(b, rot);
+    if (moved[b] > 0.0 && pushes_up[b]) push_up(b, wanted, rot);
   }
   return at[0];
+}
+
+// What b's limits refused goes to its parent (as far as the parent's limits allow), and b is
+// placed again: the head keeps its world orientation when the source bends its neck joints in
+// other proportions than ours.
+void FramePlacement::push_up(int b, const Quat& wanted, Vec3* rot) {
+  const int p = target.bodypart(b).parent;
+  const Quat refused = glm::normalize(wanted * glm::inverse(achieved[b]));
+  const Quat parent_wanted = glm::normalize(refused * achieved[p]);
+  rot[p] = quat_log(
+      place(p, glm::normalize(glm::inverse(achieved[target.bodypart(p).parent]) * parent_wanted)));
+  rot[b] = quat_log(place(b, glm::normalize(glm::inverse(achieved[p]) * wanted)));
 }
 
 void FramePlacement::place_leg(const SourcePoser& source, const SourceFeet& feet, int side,
@@ -79,8 +133,11 @@ void FramePlacement::place_leg(const SourcePoser& source, const SourceFeet& feet
   const int b = leg.thigh, k = leg.shin, ft = leg.foot;
   const Bodypart& part = target.bodypart(b);
   const Vec3 hip = at[part.parent] + achieved[part.parent] * part.offset;
-  // A captured ball below the floor (marker noise) is put on it.
-  double ball_height = source.position[feet.ball[side]].y + ball_lift;
+  // A captured ball below the floor (marker noise) is put on it. A source without a ball point
+  // (no toe joint, a zeroed End Site) keeps its foot's own orientation, our ball only kept out
+  // of the floor.
+  const bool has_ball = feet.ball[side] != feet.heel[side];
+  double ball_height = has_ball ? source.position[feet.ball[side]].y + ball_lift : our_ball;
   if (floor_known) ball_height = std::max(ball_height, our_ball);
   // The ankle goes to the source's; when the ankle's limits keep our foot from pitching as far
   // as the source's (a deep squat with the heel down) and so push our toes into the floor, the
@@ -94,9 +151,11 @@ void FramePlacement::place_leg(const SourcePoser& source, const SourceFeet& feet
     rot[k] = quat_log(place(k, axis_angle(unit_axis(target.bodypart(k).joint.axes[0]), fit.knee)));
     // The foot keeps the source's heading and roll; its pitch puts our ball at the height of the
     // source's.
+    const Quat source_foot = glm::normalize(source.global[map.source[ft]] * align[ft]);
     const Quat foot_world =
-        pitch_foot(glm::normalize(source.global[map.source[ft]] * align[ft]),
-                   at[k] + achieved[k] * target.bodypart(ft).offset, ball_local[side], ball_height);
+        has_ball ? pitch_foot(source_foot, at[k] + achieved[k] * target.bodypart(ft).offset,
+                              ball_local[side], ball_height)
+                 : source_foot;
     rot[ft] = quat_log(place(ft, glm::normalize(glm::inverse(achieved[k]) * foot_world)));
     const double low =
         std::min(ball_height, our_ball) - (at[ft] + achieved[ft] * ball_local[side]).y;

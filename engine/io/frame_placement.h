@@ -30,6 +30,12 @@ struct FramePlacement {
   std::vector<Quat> achieved;
   std::vector<Vec3> at;
   std::vector<double> moved;
+  std::vector<Quat> wanted;     // the local rotation each bodypart was placed from
+  std::vector<char> pushes_up;  // per bodypart: its parent takes what its limits refuse
+
+  // wanted_local turned into b's native DOFs and clamped to its limits; moved_degrees says how
+  // far the limits moved it (< 0: not at all).
+  Quat limited(int b, const Quat& wanted_local, double& moved_degrees) const;
 
   FramePlacement(const CharacterModel& target, const BoundJointMap& map,
                  const std::array<Leg, 2>& legs, std::vector<Quat> align);
@@ -42,6 +48,7 @@ struct FramePlacement {
   Quat place(int b, const Quat& wanted_local);
   void place_leg(const SourcePoser& source, const SourceFeet& feet, int side, Vec3* rot);
   void lift_toes(int b, Vec3* rot);
+  void push_up(int b, const Quat& wanted, Vec3* rot);
 };
 
 }  // namespace shaker

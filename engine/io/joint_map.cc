@@ -30,10 +30,15 @@ const char* const kMotionBuilder[kPartCount] = {
     "RightArm",     "RightHand",   "RightFingerBase", "LeftUpLeg",      "LeftLeg",
     "LeftFoot",     "LeftToeBase", "RightUpLeg",      "RightLeg",       "RightFoot",
     "RightToeBase"};
+// The 3dsMax-friendly release hangs the arms down and moves the forearm's twist into the elbow
+// (LeftElbow: bend and twist) and the hand's rotation into the wrist (LeftWrist); its lhand is a
+// zero-length joint whose channels stay zero. So our forearm follows the elbow and our hand the
+// wrist (following LeftWrist with the forearm turned our forearm by the hand's bend, up to 179
+// degrees past its limits).
 const char* const k3dsMax[kPartCount] = {
-    "Hips",         "Chest",      "Chest2",   "lowerneck",   "Head",          "LeftCollar",
-    "LeftShoulder", "LeftWrist",  "lhand",    "RightCollar", "RightShoulder", "RightWrist",
-    "rhand",        "LeftHip",    "LeftKnee", "LeftAnkle",   "LeftToe",       "RightHip",
+    "Hips",         "Chest",      "Chest2",    "lowerneck",   "Head",          "LeftCollar",
+    "LeftShoulder", "LeftElbow",  "LeftWrist", "RightCollar", "RightShoulder", "RightElbow",
+    "RightWrist",   "LeftHip",    "LeftKnee",  "LeftAnkle",   "LeftToe",       "RightHip",
     "RightKnee",    "RightAnkle", "RightToe"};
 const char* const kAsf[kPartCount] = {
     "hip",    "upperback", "thorax",    "lowerneck", "head",   "lclavicle", "lhumerus",

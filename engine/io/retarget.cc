@@ -7,6 +7,7 @@
 #include "io/floor_level.h"
 #include "io/footsteps.h"
 #include "io/frame_placement.h"
+#include "io/leaf_calibration.h"
 #include "io/legs.h"
 #include "io/rest_alignment.h"
 #include "io/source_pose.h"
@@ -45,29 +46,7 @@ double target_leg_length(const CharacterModel& t, const std::array<Leg, 2>& legs
   return 0.5 * sum;
 }
 
-bool is_whole(double v) { return v == std::floor(v); }
-
 }  // namespace
-
-bool has_synthetic_first_frame(const BvhMotion& m) {
-  if (m.frame_count < 2 || m.joints.empty()) return false;
-  const double* f0 = m.frame(0);
-  const double* f1 = m.frame(1);
-  bool any_nonzero = false;
-  for (const BvhJoint& j : m.joints) {
-    for (size_t i = 0; i < j.channels.size(); ++i) {
-      const int c = j.first_channel + int(i);
-      const bool rotation = int(j.channels[i]) >= 3;
-      if (j.parent < 0) {
-        if (rotation ? f0[c] != 0.0 : f0[c] != f1[c]) return false;
-      } else if (rotation) {
-        if (!is_whole(f0[c])) return false;
-        any_nonzero |= f0[c] != 0.0;
-      }
-    }
-  }
-  return any_nonzero;
-}
 
 namespace {
 
@@ -80,7 +59,8 @@ void start_report(const BvhMotion& m, const BoundJointMap& map, const CharacterM
   rep.map_name = map.name;
   rep.source_frames = m.frame_count;
   rep.source_fps = options.source_fps > 0.0 ? options.source_fps : 1.0 / m.frame_time;
-  rep.dropped_first_frame = has_synthetic_first_frame(m);
+  rep.dropped_frames = synthetic_lead_in_frames(m);
+  rep.dropped_first_frame = rep.dropped_frames > 0;
   rep.clamping.assign(target.bodypart_count(), {});
 }
 
@@ -92,6 +72,25 @@ double source_scale(const BvhMotion& m, const BoundJointMap& map, const Characte
     throw Error(SourceLocation{m.source, 0, 0},
                 "the source's legs (" + map.name + " map) have no length");
   return target_leg_length(target, legs) / units;
+}
+
+// The leaves whose zero may be calibrated from the motion (io/leaf_calibration.h): mapped, with
+// a mapped parent, no children and no foot in their group (the toes bend with a foot we pitch),
+// and not passing what their limits refuse to their parent (the head: its neck takes it).
+std::vector<int> calibrated_leaves(const CharacterModel& t, const BoundJointMap& map,
+                                   const std::array<Leg, 2>& legs,
+                                   const std::vector<char>& pushes_up) {
+  std::vector<char> parent(t.bodypart_count(), 0);
+  for (int b = 1; b < t.bodypart_count(); ++b) parent[t.bodypart(b).parent] = 1;
+  std::vector<int> out;
+  for (int b = 1; b < t.bodypart_count(); ++b) {
+    const int g = t.bodypart(b).group;
+    if (parent[b] || pushes_up[b] || map.source[b] < 0 || map.source[t.bodypart(b).parent] < 0)
+      continue;
+    if (g == t.bodypart(legs[0].foot).group || g == t.bodypart(legs[1].foot).group) continue;
+    out.push_back(b);
+  }
+  return out;
 }
 
 // The floor pass: the source's feet over every frame give its floor, which levels the source
@@ -119,6 +118,32 @@ void fit_floor(const SourceFeet& feet, int frames, double our_heel, SourcePoser&
   rep.floor_height = -source.lift.y;
   rep.source_heel_height = floor.heel_height + source.lift.y;
   rep.source_ball_height = floor.ball_height + source.lift.y;
+}
+
+// Leaves beyond their limits in most frames have their alignment turned from the motion
+// (io/leaf_calibration.h) and are placed again: nothing hangs below a leaf.
+void calibrate_leaves(const std::vector<int>& leaves,
+                      const std::vector<std::vector<Quat>>& placed_from,
+                      const FramePlacement& place, Retargeted& out) {
+  const int n = place.target.bodypart_count();
+  for (size_t i = 0; i < leaves.size(); ++i) {
+    const int b = leaves[i];
+    const Quat turn = leaf_calibration(place.target.bodypart(b).joint, placed_from[i]);
+    out.report.leaf_calibration_degrees[b] = angle_between(turn, identity_quat()) * kRadToDeg;
+    if (turn == identity_quat()) continue;
+    ClampStats& stats = out.report.clamping[b];
+    stats = {};
+    for (size_t f = 0; f < placed_from[i].size(); ++f) {
+      double moved = -1.0;
+      const Quat local = place.limited(b, glm::normalize(placed_from[i][f] * turn), moved);
+      out.frames.rotations[f * n + b] = quat_log(local);
+      out.clamped[f] &= ~(uint64_t(1) << b);
+      if (moved < 0.0) continue;
+      out.clamped[f] |= uint64_t(1) << b;
+      ++stats.frames;
+      stats.max_degrees = std::max(stats.max_degrees, moved);
+    }
+  }
 }
 
 // Counts frame f's clamps into the report and the per-frame flags.
@@ -153,9 +178,11 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
   const std::array<Leg, 2> legs = character_legs(target);
   const double scale = source_scale(m, map, target, legs);
   rep.metres_per_unit = scale;
-  FramePlacement place(target, map, legs, rest_alignment(m, map, target));
+  RestAlignment alignment = rest_alignment(m, map, target);
+  rep.alignment_residual_degrees = alignment.residual_degrees;
+  FramePlacement place(target, map, legs, std::move(alignment.rotation));
 
-  const int first = rep.dropped_first_frame ? 1 : 0;
+  const int first = rep.dropped_frames;
   const int frames = m.frame_count - first;
   out.frames = empty_frames(target, rep.source_fps, frames);
   const SourceFeet feet = source_feet(m, map, legs, bvh_rest_positions(m));
@@ -172,6 +199,7 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
   const double our_heel = -lowest_point(target.bodypart(legs[0].foot), Transform{});
   place.our_ball = our_heel + place.ball_local[0].y;
   SourcePoser source(m, first, scale);
+  const std::vector<int> leaves = calibrated_leaves(target, map, legs, place.pushes_up);
   if (options.level_floor) {
     fit_floor(feet, frames, our_heel, source, place, rep);
   } else {
@@ -179,6 +207,7 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
     rep.source_ball_height = place.our_ball;
   }
   out.clamped.assign(frames, 0);
+  std::vector<std::vector<Quat>> placed_from(leaves.size(), std::vector<Quat>(frames));
   for (int f = 0; f < frames; ++f) {
     source.pose(f, needed, false);
     for (int s = 0; s < 2; ++s) {
@@ -188,7 +217,10 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
     Vec3* rot = out.frames.rotations.data() + size_t(f) * target.bodypart_count();
     out.frames.root[f] = place.place_frame(source, feet, rot);
     tally_clamps(place.moved, f, out);
+    for (size_t i = 0; i < leaves.size(); ++i) placed_from[i][f] = place.wanted[leaves[i]];
   }
+  rep.leaf_calibration_degrees.assign(target.bodypart_count(), 0.0);
+  calibrate_leaves(leaves, placed_from, place, out);
   for (const ClampStats& cs : rep.clamping) {
     rep.clamped_joint_frames += cs.frames;
     rep.max_clamp_degrees = std::max(rep.max_clamp_degrees, cs.max_degrees);

@@ -1,7 +1,7 @@
 // Retargeting a BVH motion onto a character model (the canonical humanoid): rest-pose
 // alignment, scaling by the ratio of leg lengths, joint-map folding, conversion into each target
 // joint's native DOFs with clamping to its limits, root translation in metres in our axes, the
-// floor put at y = 0, and the cgspeed conversion's synthetic T-pose first frame dropped.
+// floor put at y = 0, and a synthetic rest frame 0 dropped (io/rest_frame.h).
 #pragma once
 
 #include <array>
@@ -12,6 +12,7 @@
 #include "clip/sampled_primitive.h"
 #include "io/bvh.h"
 #include "io/joint_map.h"
+#include "io/rest_frame.h"
 
 namespace shaker {
 
@@ -33,13 +34,20 @@ struct RetargetReport {
   std::string map_name;
   double metres_per_unit = 0.0;  // the leg-length scale
   double source_fps = 0.0;
-  int source_frames = 0;  // frames in the file
-  bool dropped_first_frame = false;
-  double floor_height = 0.0;  // source floor in our metres, subtracted from the root
+  int source_frames = 0;             // frames in the file
+  bool dropped_first_frame = false;  // a synthetic rest frame 0 (io/rest_frame.h)
+  int dropped_frames = 0;            // it and the frames easing out of it
+  double floor_height = 0.0;         // source floor in our metres, subtracted from the root
   // Where the source's heel (ankle joint) and ball (toe joint) rest on the floor, in the frame
   // of Retargeted::source_heel and source_ball: the floors of its footsteps.
   double source_heel_height = 0.0, source_ball_height = 0.0;
-  double floor_tilt_degrees = 0.0;   // the capture floor's tilt, levelled
+  double floor_tilt_degrees = 0.0;  // the capture floor's tilt, levelled
+  // Per target bodypart, how far our rest segment is from the source's after the rest alignment
+  // (io/rest_alignment.h RestAlignment::residual_degrees; -1 without a source direction).
+  std::vector<double> alignment_residual_degrees;
+  // Per target bodypart, degrees its rest alignment was turned from the motion
+  // (io/leaf_calibration.h; 0 for most).
+  std::vector<double> leaf_calibration_degrees;
   std::vector<ClampStats> clamping;  // per target bodypart
   int clamped_joint_frames = 0;      // sum over bodyparts
   double max_clamp_degrees = 0.0;
@@ -59,10 +67,6 @@ struct Retargeted {
 
 // The smallest rotation taking unit vector u to unit vector v.
 Quat rotation_between(const Vec3& u, const Vec3& v);
-
-// True when frame 0 is the synthetic T-pose the cgspeed converter adds: whole-degree rotations,
-// a zero root rotation and the root exactly where frame 1 has it.
-bool has_synthetic_first_frame(const BvhMotion& motion);
 
 // Requires the target's two legs (io/legs.h) and the map bound to `target`.
 Retargeted retarget(const BvhMotion& motion, const BoundJointMap& map, const CharacterModel& target,

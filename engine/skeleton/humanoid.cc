@@ -7,7 +7,8 @@ namespace shaker {
 namespace {
 
 // The project's definition of the canonical humanoid, in the layout of humanoid.tsv. Limits may
-// be refined here (keeping humanoid.md's sign conventions); every other column is the design's.
+// be refined here (keeping humanoid.md's sign conventions), each listed with its source in
+// docs/humanoid.md, which prints this table; every other column is the design's.
 constexpr const char* kTable =
     R"TSV(# Canonical humanoid "adult-male-180" — one row per bodypart, parent before child. See humanoid.md.
 # Frame: metres, right-handed, +Y up, actor faces +Z, actor's left is +X (glTF conventions).
@@ -35,12 +36,12 @@ R_Forearm	R_Bicep	Right_Arm	elbow2	x,y	0	-0.33	0	1.20	ellipsoid	0.07	0.26	0.07	0
 R_Hand	R_Forearm	Right_Arm	pivot2	z,x	0	-0.26	0	0.45	box	0.03	0.19	0.09	0	-0.095	0	z:-60:70 x:-20:35	L_Hand
 L_Thigh	Waist	Left_Leg	ball3	-	0.09	-0.07	0	7.50	ellipsoid	0.15	0.44	0.15	0	-0.22	0	twist:-40:40 sx:-120:20 sz:-25:45	R_Thigh
 L_Shin	L_Thigh	Left_Leg	hinge1	x	0	-0.44	0	3.49	ellipsoid	0.10	0.42	0.10	0	-0.21	0	x:0:150	R_Shin
-L_Foot	L_Shin	Left_Leg	ball3	-	0	-0.42	0	0.90	box	0.09	0.07	0.19	0	-0.035	0.045	twist:-25:25 sx:-20:50 sz:-30:20	R_Foot
-L_Toes	L_Foot	Left_Leg	hinge1	x	0	-0.05	0.14	0.19	box	0.09	0.03	0.06	0	0	0.03	x:-60:30	R_Toes
+L_Foot	L_Shin	Left_Leg	ball3	-	0	-0.42	0	0.90	box	0.09	0.07	0.19	0	-0.035	0.045	twist:-25:25 sx:-40:50 sz:-30:20	R_Foot
+L_Toes	L_Foot	Left_Leg	hinge1	x	0	-0.05	0.14	0.19	box	0.09	0.03	0.06	0	0	0.03	x:-60:45	R_Toes
 R_Thigh	Waist	Right_Leg	ball3	-	-0.09	-0.07	0	7.50	ellipsoid	0.15	0.44	0.15	0	-0.22	0	twist:-40:40 sx:-120:20 sz:-45:25	L_Thigh
 R_Shin	R_Thigh	Right_Leg	hinge1	x	0	-0.44	0	3.49	ellipsoid	0.10	0.42	0.10	0	-0.21	0	x:0:150	L_Shin
-R_Foot	R_Shin	Right_Leg	ball3	-	0	-0.42	0	0.90	box	0.09	0.07	0.19	0	-0.035	0.045	twist:-25:25 sx:-20:50 sz:-20:30	L_Foot
-R_Toes	R_Foot	Right_Leg	hinge1	x	0	-0.05	0.14	0.19	box	0.09	0.03	0.06	0	0	0.03	x:-60:30	L_Toes
+R_Foot	R_Shin	Right_Leg	ball3	-	0	-0.42	0	0.90	box	0.09	0.07	0.19	0	-0.035	0.045	twist:-25:25 sx:-40:50 sz:-20:30	L_Foot
+R_Toes	R_Foot	Right_Leg	hinge1	x	0	-0.05	0.14	0.19	box	0.09	0.03	0.06	0	0	0.03	x:-60:45	L_Toes
 )TSV";
 
 std::vector<Handle> standard_handles(const CharacterModel& m) {

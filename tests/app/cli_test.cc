@@ -36,14 +36,19 @@ TEST(Cli, UnknownCommandSuggestsTheClosest) {
 
 TEST(Cli, NoArgumentsIsAUsageError) { EXPECT_EQ(run_shaker("").status, 2); }
 
-TEST(Cli, SkeletonPrintsTheDesignTable) {
+// The project's definition: the table docs/humanoid.md prints (tests/skeleton compares it with
+// the design's).
+TEST(Cli, SkeletonPrintsTheDocumentedTable) {
   const CommandResult r = run_shaker("skeleton");
   EXPECT_EQ(r.status, 0);
-  std::ifstream in(std::string(SHAKER_SHARED_DIR) + "/design/humanoid.tsv", std::ios::binary);
-  if (!in) GTEST_SKIP() << "shared/design/humanoid.tsv not found";
+  std::ifstream in(std::string(SHAKER_SOURCE_DIR) + "/docs/humanoid.md", std::ios::binary);
   std::stringstream s;
   s << in.rdbuf();
-  EXPECT_EQ(r.out, s.str());
+  const std::string doc = s.str();
+  const size_t a = doc.find("```tsv\n");
+  ASSERT_NE(a, std::string::npos) << "docs/humanoid.md has no ```tsv table";
+  const size_t b = doc.find("\n```", a + 7);
+  EXPECT_EQ(r.out, doc.substr(a + 7, b + 1 - a - 7));
 }
 
 TEST(Cli, SkeletonRejectsArguments) {

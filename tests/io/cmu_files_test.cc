@@ -72,8 +72,10 @@ std::string expected_map(const std::string& conversion) {
   if (conversion.find("ASF") != std::string::npos) return "cmu-asf";
   return "cgspeed-motionbuilder";  // the MotionBuilder release and its re-export (16_11)
 }
+// The Daz trial starts in its rest pose as well (tests/io/unseen_trials_test.cc).
 bool expected_tpose(const std::string& conversion) {
-  return conversion.rfind("cgspeed MotionBuilder-friendly", 0) == 0;
+  return conversion.rfind("cgspeed MotionBuilder-friendly", 0) == 0 ||
+         conversion.find("Daz") != std::string::npos;
 }
 
 ImportOptions options_for(const std::string& file) {

@@ -159,17 +159,32 @@ TEST(Retarget, DropsSyntheticTPoseAndAlignsTheRestPose) {
 }
 
 TEST(Retarget, ClampsToJointLimitsAndCountsIt) {
-  BvhMotion m = read_bvh_file(kFixtures + "cgspeed_small.bvh");
   const CharacterModel& h = humanoid();
-  // Bend the upper spine 60 degrees forward in the last frame: our chest hinge stops at 35.
-  const int spine1 = m.find_joint("Spine1");
-  m.values[size_t(2) * m.channel_count + m.joints[spine1].first_channel + 2] = 60.0;
-  const Retargeted r = retarget(m, bind_joint_map(recognise_joint_map(m), m, h), h);
+  const int frame = 2;
+  auto bent = [&](double degrees) {
+    BvhMotion m = read_bvh_file(kFixtures + "cgspeed_small.bvh");
+    const int spine1 = m.find_joint("Spine1");
+    m.values[size_t(frame) * m.channel_count + m.joints[spine1].first_channel + 2] = degrees;
+    return retarget(m, bind_joint_map(recognise_joint_map(m), m, h), h);
+  };
+  // The upper spine bent 60 degrees forward: our chest hinge stops at 35 and the abdomen, whose
+  // only child is the chest, takes the other 25, so the chest keeps the source's orientation.
+  const Retargeted r60 = bent(60.0);
+  EXPECT_EQ(r60.report.clamped_joint_frames, 0);
+  const Pose p60 = frame_pose(r60.frames, frame - 1);
+  double chest[1];
+  joint_from_quat(h.bodypart(kChest).joint, p60.rotations[kChest], chest);
+  EXPECT_NEAR(chest[0] * kRadToDeg, 35.0, 1e-6);
+  EXPECT_NEAR(angle_between(p60.rotations[kAbdomen], identity_quat()) * kRadToDeg, 25.0, 1e-6);
+  // Bent 100 degrees, beyond both (35 + 50): each is clamped by the 15 left over.
+  const Retargeted r = bent(100.0);
   EXPECT_EQ(r.report.clamping[kChest].frames, 1);
-  EXPECT_NEAR(r.report.clamping[kChest].max_degrees, 25.0, 1e-9);
-  EXPECT_GE(r.report.clamped_joint_frames, 1);
-  EXPECT_NEAR(r.report.max_clamp_degrees, 25.0, 1e-9);
-  EXPECT_TRUE(pose_within_limits(h, frame_pose(r.frames, 1), 1e-9));
+  EXPECT_NEAR(r.report.clamping[kChest].max_degrees, 15.0, 1e-6);
+  EXPECT_EQ(r.report.clamping[kAbdomen].frames, 1);
+  EXPECT_NEAR(r.report.clamping[kAbdomen].max_degrees, 15.0, 1e-6);
+  EXPECT_EQ(r.report.clamped_joint_frames, 2);
+  EXPECT_NEAR(r.report.max_clamp_degrees, 15.0, 1e-6);
+  EXPECT_TRUE(pose_within_limits(h, frame_pose(r.frames, frame - 1), 1e-9));
 }
 
 TEST(Retarget, HeaderFrameTimeCanBeOverridden) {

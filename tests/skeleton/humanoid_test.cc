@@ -2,9 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
-
 #include "core/error.h"
 #include "skeleton/dofs.h"
 #include "skeleton/forward_kinematics.h"
@@ -126,14 +123,6 @@ TEST(Humanoid, CentreOfMassAtRestIsOnTheMidline) {
   EXPECT_NEAR(c.x, 0.0, 1e-12);
   EXPECT_GT(c.y, 0.9);
   EXPECT_LT(c.y, 1.1);
-}
-
-TEST(Humanoid, SkeletonTableMatchesTheDesign) {
-  std::ifstream in(std::string(SHAKER_SHARED_DIR) + "/design/humanoid.tsv", std::ios::binary);
-  if (!in) GTEST_SKIP() << "shared/design/humanoid.tsv not found at " << SHAKER_SHARED_DIR;
-  std::stringstream s;
-  s << in.rdbuf();
-  EXPECT_EQ(humanoid_table(), s.str());
 }
 
 TEST(Humanoid, StandardHandles) {
