@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <vector>
 
 #include "clip/recorder.h"
 #include "core/error.h"
@@ -68,6 +69,16 @@ Vec3 euler_zxy(const Quat& q) {
   return Vec3(x, 0.0, std::atan2(at(1, 0), at(0, 0)));
 }
 
+Vec3 euler_zxy_near(const Quat& q, const Vec3& previous) {
+  const Vec3 e = euler_zxy(q);
+  auto toward = [&](Vec3 v) {
+    for (int k = 0; k < 3; ++k) v[k] = previous[k] + std::remainder(v[k] - previous[k], 2.0 * kPi);
+    return v;
+  };
+  const Vec3 a = toward(e), b = toward(Vec3(kPi - e.x, e.y + kPi, e.z + kPi));
+  return glm::dot(a - previous, a - previous) <= glm::dot(b - previous, b - previous) ? a : b;
+}
+
 std::string format_bvh(const CharacterModel& m, const SampledFrames& frames) {
   const int n = m.bodypart_count();
   if (frames.frame_count < 1 || int(frames.rotations.size()) != frames.frame_count * n ||
@@ -81,6 +92,7 @@ std::string format_bvh(const CharacterModel& m, const SampledFrames& frames) {
   s += buf;
   s += "\n";
   s.reserve(s.size() + size_t(frames.frame_count) * (n * 3 + 3) * 12);
+  std::vector<Vec3> angles(n);  // each bodypart's previous frame's Euler angles
   for (int f = 0; f < frames.frame_count; ++f) {
     const Vec3& root = frames.root[f];
     number(s, root.x);
@@ -89,7 +101,9 @@ std::string format_bvh(const CharacterModel& m, const SampledFrames& frames) {
       number(s, root[k]);
     }
     for (int b = 0; b < n; ++b) {
-      const Vec3 e = euler_zxy(quat_exp(frames.rotations[size_t(f) * n + b])) * kRadToDeg;
+      const Quat q = quat_exp(frames.rotations[size_t(f) * n + b]);
+      angles[b] = f == 0 ? euler_zxy(q) : euler_zxy_near(q, angles[b]);
+      const Vec3 e = angles[b] * kRadToDeg;
       for (const double v : {e.z, e.x, e.y}) {
         s += ' ';
         number(s, v);
