@@ -1,3 +1,4 @@
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -9,6 +10,7 @@
 #include "core/error.h"
 #include "io/bvh_writer.h"
 #include "io/import_bvh.h"
+#include "io/legs.h"
 #include "io/pin_plants.h"
 #include "io/style_export.h"
 #include "skeleton/humanoid.h"
@@ -24,6 +26,46 @@ std::string fixed(double v, int digits) {
   return buf;
 }
 
+// Each foot --clean could not plant (no plant of it with a heel or ball touching the floor).
+std::string clean_feet_line(const CharacterModel& h, const PinnedPlants& pinned) {
+  std::string line;
+  const std::array<Leg, 2> legs = character_legs(h);
+  for (int s = 0; s < 2; ++s) {
+    const FootPinning& f = pinned.feet[s];
+    if (f.planted()) continue;
+    line += "  --clean could not plant " + h.bodypart(legs[s].foot).name +
+            (f.plants == 0 ? ": the motion never plants it\n"
+                           : ": none of its " + std::to_string(f.plants) +
+                                 " plants has a heel or ball touching the floor\n");
+  }
+  return line;
+}
+
+// The rest alignment: its largest residual, the bodyparts without a source direction, and the
+// hands (or other leaves) turned from the motion.
+std::string alignment_lines(const CharacterModel& h, const RetargetReport& r) {
+  int worst = -1;
+  std::string none, refined;
+  for (int b = 0; b < h.bodypart_count() && b < int(r.alignment_residual_degrees.size()); ++b) {
+    const double d = r.alignment_residual_degrees[b];
+    if (d < 0.0) none += (none.empty() ? "" : ", ") + h.bodypart(b).name;
+    if (d >= 0.0 && (worst < 0 || d > r.alignment_residual_degrees[worst])) worst = b;
+    if (b < int(r.leaf_calibration_degrees.size()) && r.leaf_calibration_degrees[b] > 0.0)
+      refined += (refined.empty() ? "" : ", ") + h.bodypart(b).name + " " +
+                 fixed(r.leaf_calibration_degrees[b], 2) + " deg";
+  }
+  std::string out;
+  if (worst >= 0)
+    out += "  rest alignment: largest residual " + fixed(r.alignment_residual_degrees[worst], 2) +
+           " deg (" + h.bodypart(worst).name + ")" +
+           (none.empty() ? "" : "; no source direction: " + none) + "\n";
+  if (!refined.empty())
+    out +=
+        "  rest alignment turned from the motion (beyond the limits in most frames): " + refined +
+        "\n";
+  return out;
+}
+
 void print_report(std::ostream& out, const std::string& file, const ImportedMotion& m,
                   const CharacterModel& h, const std::optional<PinnedPlants>& pinned,
                   double skate_before, double skate_after) {
@@ -33,10 +75,15 @@ void print_report(std::ostream& out, const std::string& file, const ImportedMoti
       << "\n";
   out << "  source: " << r.source_frames << " frames at " << fixed(r.source_fps, 3) << " fps"
       << (m.source_fps_given ? " (--fps)" : " (Frame Time)")
-      << (r.dropped_first_frame ? ", synthetic T-pose frame 0 dropped" : "") << "\n";
+      << (r.dropped_first_frame ? ", synthetic T-pose frame 0 dropped" : "")
+      << (r.dropped_frames > 1
+              ? " with the " + std::to_string(r.dropped_frames - 1) + " frames easing out of it"
+              : "")
+      << "\n";
   out << "  scale: " << fixed(r.metres_per_unit, 5) << " m per unit (leg lengths); floor at "
       << fixed(r.floor_height, 4) << " m moved to y = 0\n";
   out << "  floor tilt levelled: " << fixed(r.floor_tilt_degrees, 2) << " deg\n";
+  out << alignment_lines(h, r);
   out << "  output: " << m.frames.frame_count << " frames at " << fixed(m.frames.fps, 3)
       << " fps\n";
   out << "  clamped to joint limits: " << r.clamped_joint_frames << " joint-frames, max "
@@ -60,6 +107,7 @@ void print_report(std::ostream& out, const std::string& file, const ImportedMoti
         << fixed(1000.0 * pinned->max_residual, 4) << " mm\n";
     out << "  foot skate: " << fixed(1000.0 * skate_before, 3) << " mm per planted frame before, "
         << fixed(1000.0 * skate_after, 4) << " mm after\n";
+    out << clean_feet_line(h, *pinned);
   }
   for (const std::string& w : r.warnings) out << "  warning: " << w << "\n";
 }

@@ -1,7 +1,9 @@
 #include "io/contact_labels.h"
 
 #include "core/error.h"
+#include "io/legs.h"
 #include "io/number_text.h"
+#include "skeleton/forward_kinematics.h"
 
 namespace shaker {
 
@@ -15,14 +17,39 @@ HandleContacts contact_labels(const CharacterModel& model, const SampledFrames& 
                   std::to_string(p.last_frame) + " lies outside the " +
                   std::to_string(frames.frame_count) + " frames");
   }
+  const std::array<Leg, 2> legs = character_legs(model);
+  Pose pose;
   for (int foot = 0; foot < 2; ++foot) {
     const std::vector<char> planted = planted_frames(plants, foot, frames.frame_count);
     for (int f = 0; f < frames.frame_count; ++f) {
       touch.heel[foot][f] &= planted[f];
       touch.ball[foot][f] &= planted[f];
+      if (!planted[f] || touch.heel[foot][f] || touch.ball[foot][f]) continue;
+      sampled_pose(frames, f, model.bodypart_count(), pose);
+      const bool heel_lower = handle_position(model, pose, *legs[foot].heel).y <=
+                              handle_position(model, pose, *legs[foot].ball).y;
+      (heel_lower ? touch.heel : touch.ball)[foot][f] = 1;
     }
   }
   return touch;
+}
+
+std::vector<FootPlant> with_labelled_strikes(const std::vector<FootPlant>& plants,
+                                             const HandleContacts& labels, double fps,
+                                             double start) {
+  std::vector<FootPlant> out = plants;
+  for (FootPlant& p : out) {
+    const std::vector<char>& heel = labels.heel[p.foot];
+    const std::vector<char>& ball = labels.ball[p.foot];
+    auto first = [&](const std::vector<char>& on) {
+      for (int f = p.first_frame; f <= p.last_frame && f < int(on.size()); ++f)
+        if (on[f]) return f;
+      return p.first_frame;
+    };
+    p.heel_strike = start + first(heel) / fps;
+    p.toe_strike = start + first(ball) / fps;
+  }
+  return out;
 }
 
 std::string format_contacts_csv(const HandleContacts& labels, double fps, double start) {

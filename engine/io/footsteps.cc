@@ -21,15 +21,30 @@ std::vector<char> point_contacts(std::span<const Vec3> p, double fps, double flo
   return out;
 }
 
-std::vector<FootPlant> detect_footsteps(const std::array<std::vector<Vec3>, 2>& heel,
-                                        const std::array<std::vector<Vec3>, 2>& ball,
-                                        const std::array<double, 2>& heel_floor,
-                                        const std::array<double, 2>& ball_floor, double fps,
-                                        double start, const FootstepCriteria& c) {
+std::vector<char> stance_frames(std::span<const Vec3> p, double fps, double floor,
+                                const FootstepCriteria& c) {
+  const int n = int(p.size());
+  const int k = std::max(1, int(std::lround(fps / 30.0)));
+  std::vector<char> out(n, 0);
+  bool on = false;
+  for (int i = 0; i < n; ++i) {
+    const int a = std::max(0, i - k), b = std::min(n - 1, i + k);
+    const double speed = b > a ? glm::length(p[b] - p[a]) * fps / (b - a) : 0.0;
+    const double height = p[i].y - floor;
+    on = on ? height <= c.release_height && speed <= c.release_speed
+            : (height <= c.touch_height && speed <= c.touch_speed) ||
+                  (height <= c.strike_height && speed <= c.strike_speed);
+    out[i] = on;
+  }
+  return out;
+}
+
+std::vector<FootPlant> detect_footsteps(const FootPoints& feet, double fps, double start,
+                                        const FootstepCriteria& c) {
   std::vector<FootPlant> steps;
   for (int foot = 0; foot < 2; ++foot) {
-    const std::vector<char> h = point_contacts(heel[foot], fps, heel_floor[foot], c);
-    const std::vector<char> b = point_contacts(ball[foot], fps, ball_floor[foot], c);
+    const std::vector<char> h = stance_frames(feet.heel[foot], fps, feet.heel_floor[foot], c);
+    const std::vector<char> b = stance_frames(feet.ball[foot], fps, feet.ball_floor[foot], c);
     const int n = int(std::min(h.size(), b.size()));
     for (int i = 0; i < n;) {
       if (!h[i] && !b[i]) {
@@ -57,19 +72,55 @@ std::vector<FootPlant> detect_footsteps(const std::array<std::vector<Vec3>, 2>& 
   return steps;
 }
 
+std::vector<FootPlant> detect_footsteps(const std::array<std::vector<Vec3>, 2>& heel,
+                                        const std::array<std::vector<Vec3>, 2>& ball,
+                                        const std::array<double, 2>& heel_floor,
+                                        const std::array<double, 2>& ball_floor, double fps,
+                                        double start, const FootstepCriteria& c) {
+  FootPoints feet;
+  feet.heel = heel;
+  feet.ball = ball;
+  feet.heel_floor = heel_floor;
+  feet.ball_floor = ball_floor;
+  return detect_footsteps(feet, fps, start, c);
+}
+
 std::vector<FootPlant> detect_footsteps(const CharacterModel& model, const SampledFrames& frames,
                                         const FootstepCriteria& c) {
   const std::array<Leg, 2> legs = character_legs(model);
-  std::array<std::vector<Vec3>, 2> heel, ball;
+  FootPoints feet;
   Pose pose;
   for (int f = 0; f < frames.frame_count; ++f) {
     sampled_pose(frames, f, model.bodypart_count(), pose);
     for (int s = 0; s < 2; ++s) {
-      heel[s].push_back(handle_position(model, pose, *legs[s].heel));
-      ball[s].push_back(handle_position(model, pose, *legs[s].ball));
+      feet.heel[s].push_back(handle_position(model, pose, *legs[s].heel));
+      feet.ball[s].push_back(handle_position(model, pose, *legs[s].ball));
     }
   }
-  return detect_footsteps(heel, ball, {0.0, 0.0}, {0.0, 0.0}, frames.fps, frames.start, c);
+  return detect_footsteps(feet, frames.fps, frames.start, c);
+}
+
+std::vector<FootPlant> resample_plants(const std::vector<FootPlant>& plants, double from_fps,
+                                       double to_fps, int frame_count) {
+  if (!(from_fps > 0.0) || !(to_fps > 0.0))
+    throw Error("resample plants: frame rates must be positive");
+  if (from_fps == to_fps) return plants;
+  std::vector<FootPlant> out;
+  const double r = to_fps / from_fps;
+  for (FootPlant p : plants) {
+    const int first = std::max(0, int(std::ceil(p.first_frame * r - 1e-9)));
+    const int last = std::min(frame_count - 1, int(std::floor(p.last_frame * r + 1e-9)));
+    if (last < first) continue;
+    const double start = p.lift_off - p.last_frame / from_fps;  // the frames' start time
+    const double lo = start + first / to_fps, hi = start + last / to_fps;
+    p.first_frame = first;
+    p.last_frame = last;
+    p.heel_strike = std::clamp(p.heel_strike, lo, hi);
+    p.toe_strike = std::clamp(p.toe_strike, lo, hi);
+    p.lift_off = hi;
+    out.push_back(p);
+  }
+  return out;
 }
 
 std::vector<char> planted_frames(const std::vector<FootPlant>& steps, int foot, int frame_count) {

@@ -1,6 +1,9 @@
-// Automatic footstep annotation: a foot is planted where its ball or heel is within 3 cm of the
-// floor and moving slower than 0.2 m/s; each planted interval gives a heel-strike, a toe-strike
-// and a lift-off time, the footsteps of a style's base motion (thesis 5.1.3).
+// Automatic footstep annotation (thesis 5.1.3): each foot is planted while its heel or ball is
+// in stance, and each planted interval gives a heel-strike, a toe-strike and a lift-off time,
+// the footsteps of a style's base motion. Speed is the main criterion, with hysteresis, against
+// each point's own floor: a point enters stance slow and near its floor and leaves it fast or
+// high, so a foot rolling over its toes (the ball joint rising 4 cm while the toe tips stay
+// down), a toe marker standing 4 cm up, or a capture's jitter neither flicker nor lose a plant.
 #pragma once
 
 #include <array>
@@ -14,8 +17,17 @@
 namespace shaker {
 
 struct FootstepCriteria {
-  double max_height = 0.03;    // metres above the floor
-  double max_speed = 0.2;      // m/s
+  // Handle contact (point_contacts): within max_height of the floor and slower than max_speed.
+  double max_height = 0.03;  // metres above the floor
+  double max_speed = 0.2;    // m/s
+  // Stance (stance_frames): a point enters it near its floor and slow (within touch_height and
+  // under touch_speed: a toe standing high, a foot at rest) or on it and slowing (within
+  // strike_height and under strike_speed: a heel striking, a landing), and stays in it until it
+  // is more than release_height above its floor or faster than release_speed; speeds over
+  // +-1/30 s.
+  double touch_height = 0.05, touch_speed = 0.3;
+  double strike_height = 0.015, strike_speed = 1.0;
+  double release_height = 0.06, release_speed = 1.0;
   double min_duration = 0.05;  // shorter plants are noise, seconds
 };
 
@@ -34,6 +46,22 @@ struct FootPlant {
 std::vector<char> point_contacts(std::span<const Vec3> p, double fps, double floor,
                                  const FootstepCriteria& c = {});
 
+// Per frame: is the point in stance (FootstepCriteria's touch and release, above `floor`)?
+std::vector<char> stance_frames(std::span<const Vec3> p, double fps, double floor,
+                                const FootstepCriteria& c = {});
+
+// The points feet stand on, per foot ([0] left, [1] right), and each point's floor height.
+struct FootPoints {
+  std::array<std::vector<Vec3>, 2> heel, ball;
+  std::array<double, 2> heel_floor{}, ball_floor{};
+};
+
+// Footsteps of feet: each foot is planted while its heel or ball is in stance (stance_frames),
+// for at least min_duration; the strikes are the first frames its heel and its ball are in
+// stance. Times are start + frame / fps. Sorted by first frame, then foot.
+std::vector<FootPlant> detect_footsteps(const FootPoints& feet, double fps, double start,
+                                        const FootstepCriteria& c = {});
+
 // Footsteps from heel and ball trajectories of both feet ([0] left, [1] right) with each point's
 // floor height; times are start + frame / fps. Sorted by time, then foot.
 std::vector<FootPlant> detect_footsteps(const std::array<std::vector<Vec3>, 2>& heel,
@@ -46,6 +74,12 @@ std::vector<FootPlant> detect_footsteps(const std::array<std::vector<Vec3>, 2>& 
 // floor at y = 0.
 std::vector<FootPlant> detect_footsteps(const CharacterModel& model, const SampledFrames& frames,
                                         const FootstepCriteria& c = {});
+
+// Plants detected at from_fps as plants of the same motion sampled at to_fps (frame_count
+// frames from the same start): each plant the frames within its interval, its strikes within
+// them; a plant between two frames is dropped.
+std::vector<FootPlant> resample_plants(const std::vector<FootPlant>& plants, double from_fps,
+                                       double to_fps, int frame_count);
 
 // Per-frame planted flags of one foot from its plants.
 std::vector<char> planted_frames(const std::vector<FootPlant>& steps, int foot, int frame_count);

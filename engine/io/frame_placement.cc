@@ -137,13 +137,17 @@ void FramePlacement::place_leg(const SourcePoser& source, const SourceFeet& feet
   // (no toe joint, a zeroed End Site) keeps its foot's own orientation, our ball only kept out
   // of the floor.
   const bool has_ball = feet.ball[side] != feet.heel[side];
-  double ball_height = has_ball ? source.position[feet.ball[side]].y + ball_lift : our_ball;
+  double ball_height = has_ball ? source.position[feet.ball[side]].y + ball_lift[side] : our_ball;
   if (floor_known) ball_height = std::max(ball_height, our_ball);
   // The ankle goes to the source's; when the ankle's limits keep our foot from pitching as far
   // as the source's (a deep squat with the heel down) and so push our toes into the floor, the
   // ankle is raised until they are out of it.
-  Vec3 ankle_goal = source.position[map.source[ft]];
-  for (int pass = 0; pass < 3; ++pass) {
+  const Vec3 source_ankle = source.position[map.source[ft]] + Vec3(0.0, foot_lift[side], 0.0);
+  const double source_ball = ball_height;
+  Vec3 ankle_goal = source_ankle;
+  bool on_floor = planted[side];
+  double unplanted_clamp = 0.0;  // how far the limits moved the foot before any correction
+  for (int pass = 0; pass < 4; ++pass) {
     const LegFit fit =
         fit_leg(source.global[map.source[b]] * align[b], hip, ankle_goal, target.bodypart(k).offset,
                 target.bodypart(ft).offset, target.bodypart(k).joint);
@@ -159,9 +163,47 @@ void FramePlacement::place_leg(const SourcePoser& source, const SourceFeet& feet
     rot[ft] = quat_log(place(ft, glm::normalize(glm::inverse(achieved[k]) * foot_world)));
     const double low =
         std::min(ball_height, our_ball) - (at[ft] + achieved[ft] * ball_local[side]).y;
-    if (low < 1e-4) break;
-    ankle_goal.y += low;
+    double sole = on_floor ? sole_correction(ft) : 0.0;
+    // A sole further than that from the floor is no foot standing on it (a capture's feet sink
+    // up to 4 cm into its floor), and a foot pitched to its limit (a squat past the ankle's
+    // dorsiflexion), or that its limits would hold back more once moved, would only need more of
+    // what it lacks: all left where the source has them.
+    if (pass == 0) unplanted_clamp = std::max(0.0, moved[ft]);
+    if (on_floor && (std::abs(sole) > kPlantedReach || pitched_to_limit(ft, rot[ft]) ||
+                     moved[ft] > unplanted_clamp + 1.0)) {
+      on_floor = false;
+      if (pass > 0) {  // placed again as if never planted
+        ankle_goal = source_ankle;
+        ball_height = source_ball;
+        --pass;
+        continue;
+      }
+      sole = 0.0;
+    }
+    const double raise = std::max(low, sole);
+    if (std::abs(raise) < 1e-4) break;
+    // From where the ankle is: a goal beyond the leg's reach moves the ankle less than itself.
+    ankle_goal.y = at[ft].y + raise;
+    // A planted foot moves whole: its ball goal with its ankle.
+    if (sole > low) ball_height += sole;
   }
+}
+
+// Is the foot's pitch (a ball joint's sx) at one of its limits?
+bool FramePlacement::pitched_to_limit(int foot, const Vec3& rotation) const {
+  const Joint& joint = target.bodypart(foot).joint;
+  if (joint.type != JointType::kBallSocket) return false;
+  double d[3];
+  joint_from_quat(joint, quat_exp(rotation), d);
+  const double margin = 0.5 * kDegToRad;
+  return d[1] <= joint.limits[1].min + margin || d[1] >= joint.limits[1].max - margin;
+}
+
+// How far a planted foot's sole must move up (> 0) or down to lie between 0 and kPlantedSole
+// above the floor.
+double FramePlacement::sole_correction(int foot) const {
+  const double sole = lowest_point(target.bodypart(foot), Transform{at[foot], achieved[foot]});
+  return sole < 0.0 ? -sole : sole > kPlantedSole ? kPlantedSole - sole : 0.0;
 }
 
 // The toes' solid in the floor: bent up until it is not (the limits' report unchanged).

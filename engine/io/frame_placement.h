@@ -13,6 +13,9 @@
 
 namespace shaker {
 
+inline constexpr double kPlantedSole = 0.008;   // metres
+inline constexpr double kPlantedReach = 0.045;  // metres
+
 struct FramePlacement {
   const CharacterModel& target;
   const BoundJointMap& map;
@@ -21,8 +24,13 @@ struct FramePlacement {
   std::array<Vec3, 2> ball_local;  // our ball in each foot's frame
   Vec3 hip_mid{0.0};               // the mid-point of our hip joints in the root's frame
   double our_ball = 0.0;           // our ball's height with the foot flat on the floor
-  double ball_lift = 0.0;          // our ball goal is the source's ball raised by this much
-  bool floor_known = false;        // a captured ball below the floor is put on it
+  // Per foot: the source's ankle raised by foot_lift is our ankle's goal, its ball raised by
+  // ball_lift our ball's (both 0 for our own files, whose floor is y = 0).
+  std::array<double, 2> foot_lift{}, ball_lift{};
+  // Per foot, this frame: planted in the source, so our foot's sole is kept on the floor (between
+  // 0 and kPlantedSole above it; a capture's feet sink up to 4 cm into its floor or hover over it).
+  std::array<bool, 2> planted{};
+  bool floor_known = false;  // a captured ball below the floor is put on it
 
   // Per frame, world rotations and joint centres of our bodyparts, and how far the limits
   // moved each (< 0: not at all); a leg placed again overwrites its first try, so only the
@@ -49,6 +57,8 @@ struct FramePlacement {
   void place_leg(const SourcePoser& source, const SourceFeet& feet, int side, Vec3* rot);
   void lift_toes(int b, Vec3* rot);
   void push_up(int b, const Quat& wanted, Vec3* rot);
+  double sole_correction(int foot) const;
+  bool pitched_to_limit(int foot, const Vec3& rotation) const;
 };
 
 }  // namespace shaker

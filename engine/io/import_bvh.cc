@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "io/contact_labels.h"
 #include "io/resample.h"
 
 namespace shaker {
@@ -30,11 +31,14 @@ ImportedMotion import_bvh(const BvhMotion& motion, const CharacterModel& target,
     out.frames = std::move(r.frames);
   }
   if (options.footsteps) {
-    out.footsteps = detect_footsteps(target, out.frames);
-    // The source's points have their own contact heights, the same for both feet.
-    const double hf = out.report.source_heel_height, bf = out.report.source_ball_height;
-    out.source_footsteps = detect_footsteps(r.source_heel, r.source_ball, {hf, hf}, {bf, bf},
-                                            out.report.source_fps, 0.0);
+    // The source's feet say where the motion is planted; the retargeted feet stand there (on the
+    // floor while planted) and carry the retargeting's own small slides, which --clean removes.
+    out.source_footsteps = std::move(r.source_plants);
+    const std::vector<FootPlant> plants = resample_plants(
+        out.source_footsteps, out.report.source_fps, out.frames.fps, out.frames.frame_count);
+    // The strikes where our own heel and ball first touch in each plant.
+    out.footsteps = with_labelled_strikes(plants, contact_labels(target, out.frames, plants),
+                                          out.frames.fps, out.frames.start);
   }
   return out;
 }

@@ -1,6 +1,6 @@
 // The whole import of one BVH motion onto a character: joint map (given or recognised), the
-// retargeting, resampling to a chosen frame rate and the footsteps of the result and of the
-// source. What `shaker import-bvh` and `shaker bench import-bvh` run.
+// retargeting, resampling to a chosen frame rate and the footsteps (the source's plants, at the
+// source's and at the output's rate). What `shaker import-bvh` and `shaker bench import-bvh` run.
 #pragma once
 
 #include <string>
@@ -20,7 +20,7 @@ struct ImportOptions {
 
 struct ImportedMotion {
   SampledFrames frames;                     // the retargeted motion at the output rate
-  std::vector<FootPlant> footsteps;         // of the retargeted motion
+  std::vector<FootPlant> footsteps;         // the source's plants at the output rate
   std::vector<FootPlant> source_footsteps;  // of the source's feet, at the source rate
   bool map_recognised = false;              // true when no map file was given
   bool source_fps_given = false;            // the header's Frame Time overridden

@@ -25,6 +25,7 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
   PinnedPlants out;
   // Nothing to pin, or one frame, which has no skate.
   if (plants.empty() || frames.frame_count < 2) {
+    for (const FootPlant& p : plants) ++out.feet[p.foot].plants;
     out.frames = frames;
     return out;
   }
@@ -43,16 +44,16 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
   // their nails must agree: every nail of a plant takes its handle where it is at the plant's
   // flattest frame with both touching (the one whose higher handle is lowest); a plant where
   // they never touch together nails each run at the handle's mean position over it.
-  auto nail_runs = [&](const FootPlant& p, const ik::ActorPoint& point,
+  auto nail_runs = [&](int first, int end, const ik::ActorPoint& point,
                        const std::vector<char>& touch, int flat) {
     const GroupSet groups = ik::chain_groups(model, point.bodypart);
-    for (int f = p.first_frame; f <= p.last_frame;) {
+    for (int f = first; f <= end;) {
       if (!touch[f]) {
         ++f;
         continue;
       }
       int last = f;
-      while (last + 1 <= p.last_frame && touch[last + 1]) ++last;
+      while (last + 1 <= end && touch[last + 1]) ++last;
       // A single frame has no skate to remove.
       if (last > f) {
         Vec3 target = flat >= 0 ? at(point, flat) : Vec3(0.0);
@@ -72,18 +73,33 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
     const ik::ActorPoint ball = ik::actor_point(model, legs[p.foot].ball->name);
     const std::vector<char>& hc = contacts.heel[p.foot];
     const std::vector<char>& bc = contacts.ball[p.foot];
-    int flat = -1;
-    double flat_height = HUGE_VAL;
-    for (int f = p.first_frame; f <= p.last_frame; ++f) {
-      if (!hc[f] || !bc[f]) continue;
-      const double y = std::max(at(heel, f).y, at(ball, f).y);
-      if (y < flat_height) {
-        flat_height = y;
-        flat = f;
+    const size_t before = nails.size();
+    // A plant holds its foot where the foot touches: each stretch of frames with its heel or
+    // ball touching is held on its own (a foot shuffling or turning on the spot inside one long
+    // plant touches down anew each time), at the stretch's flattest frame.
+    for (int a = p.first_frame; a <= p.last_frame;) {
+      if (!hc[a] && !bc[a]) {
+        ++a;
+        continue;
       }
+      int b = a;
+      while (b + 1 <= p.last_frame && (hc[b + 1] || bc[b + 1])) ++b;
+      int flat = -1;
+      double flat_height = HUGE_VAL;
+      for (int f = a; f <= b; ++f) {
+        if (!hc[f] || !bc[f]) continue;
+        const double y = std::max(at(heel, f).y, at(ball, f).y);
+        if (y < flat_height) {
+          flat_height = y;
+          flat = f;
+        }
+      }
+      nail_runs(a, b, heel, hc, flat);
+      nail_runs(a, b, ball, bc, flat);
+      a = b + 1;
     }
-    nail_runs(p, heel, hc, flat);
-    nail_runs(p, ball, bc, flat);
+    ++out.feet[p.foot].plants;
+    out.feet[p.foot].nailed += nails.size() > before;
   }
   out.nails = int(nails.size());
   if (nails.empty()) {

@@ -1,20 +1,32 @@
 // `shaker import-bvh --clean`: the detected foot plants pinned through the constraint engine
 // (thesis 7.3.2), so the retargeted feet do not skate. Inside each plant, each handle (heel,
 // ball) is nailed only over its own contact frames (io/footsteps.h point_contacts: heel from
-// heel-strike until it leaves the floor, ball from toe-strike until lift-off), at its mean
-// position over them; the engine space-warps the motion into the nails where they switch on and
-// off and solves every nailed frame with minimal deviation from the warped motion.
+// heel-strike until it leaves the floor, ball from toe-strike until lift-off), each stretch of
+// the plant where the foot touches at its own place (the stretch's flattest frame); the engine
+// space-warps the motion into the nails where they switch on and off and solves every nailed
+// frame with minimal deviation from the warped motion.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "io/footsteps.h"
 
 namespace shaker {
 
+// How one foot ([0] left, [1] right) was pinned.
+struct FootPinning {
+  int plants = 0;  // its plants
+  int nailed = 0;  // those with at least one nail (a heel or ball touching for two frames)
+  // A foot is "not planted" when it has no nailed plant: it never stood still on the floor (or
+  // hovered over it) where the motion says it stood.
+  bool planted() const { return nailed > 0; }
+};
+
 struct PinnedPlants {
   SampledFrames frames;  // the final-cut, as many frames as the input at the same rate
   int nails = 0;         // one per run of contact frames of a handle inside a plant
+  std::array<FootPinning, 2> feet;
   int warp_keys = 0;
   int constrained_frames = 0;        // frames solved by IK
   std::vector<int> unsolved_frames;  // frames where some nail was not met (the solver's tolerance)

@@ -96,8 +96,26 @@ std::vector<int> calibrated_leaves(const CharacterModel& t, const BoundJointMap&
 // The floor pass: the source's feet over every frame give its floor, which levels the source
 // and lifts it so its ankles stand as high above the floor as ours; the rotations of the joints
 // above the feet are kept for the main pass.
-void fit_floor(const SourceFeet& feet, int frames, double our_heel, SourcePoser& source,
-               FramePlacement& place, RetargetReport& rep) {
+// How far each foot's recorded points are moved so that both feet's floors are one, per foot,
+// and the source's plants.
+struct FloorPass {
+  std::array<double, 2> heel{}, ball{};
+  std::vector<FootPlant> plants;
+};
+
+// The source's plants from its recorded feet (io/footsteps.h; each foot's points on one floor).
+std::vector<FootPlant> source_plants(const std::array<std::vector<Vec3>, 2>& heel,
+                                     const std::array<std::vector<Vec3>, 2>& ball,
+                                     const RetargetReport& rep) {
+  FootPoints feet{heel,
+                  ball,
+                  {rep.source_heel_height, rep.source_heel_height},
+                  {rep.source_ball_height, rep.source_ball_height}};
+  return detect_footsteps(feet, rep.source_fps, 0.0);
+}
+
+FloorPass fit_floor(const SourceFeet& feet, int frames, double our_heel, SourcePoser& source,
+                    FramePlacement& place, RetargetReport& rep) {
   const std::vector<int> joints = joints_and_ancestors(
       source.motion(), {feet.ball[0], feet.ball[1], feet.heel[0], feet.heel[1]});
   source.keep(joints, frames);
@@ -112,12 +130,25 @@ void fit_floor(const SourceFeet& feet, int frames, double our_heel, SourcePoser&
   const SourceFloor floor = fit_source_floor(heel, ball, rep.source_fps);
   source.level = floor.level;
   source.lift.y = our_heel - floor.heel_height;
-  place.ball_lift = place.our_ball - floor.ball_height - source.lift.y;
+  FloorPass shift;
+  for (int s = 0; s < 2; ++s) {
+    // Each foot stands on the floor: its ankle moved by its own floor's difference from theirs.
+    place.foot_lift[s] = floor.heel_height - floor.heel_heights[s];
+    place.ball_lift[s] = place.our_ball - floor.ball_heights[s] - source.lift.y;
+    shift.heel[s] = place.foot_lift[s];
+    shift.ball[s] = floor.ball_height - floor.ball_heights[s];
+  }
   place.floor_known = true;
   rep.floor_tilt_degrees = floor.tilt_degrees;
   rep.floor_height = -source.lift.y;
   rep.source_heel_height = floor.heel_height + source.lift.y;
   rep.source_ball_height = floor.ball_height + source.lift.y;
+  for (int s = 0; s < 2; ++s) {
+    for (Vec3& p : heel[s]) p = floor.level * p + source.lift + Vec3(0, shift.heel[s], 0);
+    for (Vec3& p : ball[s]) p = floor.level * p + source.lift + Vec3(0, shift.ball[s], 0);
+  }
+  shift.plants = source_plants(heel, ball, rep);
+  return shift;
 }
 
 // Leaves beyond their limits in most frames have their alignment turned from the motion
@@ -200,19 +231,23 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
   place.our_ball = our_heel + place.ball_local[0].y;
   SourcePoser source(m, first, scale);
   const std::vector<int> leaves = calibrated_leaves(target, map, legs, place.pushes_up);
+  FloorPass shift;
   if (options.level_floor) {
-    fit_floor(feet, frames, our_heel, source, place, rep);
+    shift = fit_floor(feet, frames, our_heel, source, place, rep);
   } else {
     rep.source_heel_height = our_heel;
     rep.source_ball_height = place.our_ball;
   }
   out.clamped.assign(frames, 0);
   std::vector<std::vector<Quat>> placed_from(leaves.size(), std::vector<Quat>(frames));
+  const std::array<std::vector<char>, 2> planted = {planted_frames(shift.plants, 0, frames),
+                                                    planted_frames(shift.plants, 1, frames)};
   for (int f = 0; f < frames; ++f) {
     source.pose(f, needed, false);
+    for (int s = 0; s < 2; ++s) place.planted[s] = planted[s][f];
     for (int s = 0; s < 2; ++s) {
-      out.source_heel[s][f] = source.position[feet.heel[s]];
-      out.source_ball[s][f] = source.position[feet.ball[s]];
+      out.source_heel[s][f] = source.position[feet.heel[s]] + Vec3(0, shift.heel[s], 0);
+      out.source_ball[s][f] = source.position[feet.ball[s]] + Vec3(0, shift.ball[s], 0);
     }
     Vec3* rot = out.frames.rotations.data() + size_t(f) * target.bodypart_count();
     out.frames.root[f] = place.place_frame(source, feet, rot);
@@ -221,6 +256,8 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
   }
   rep.leaf_calibration_degrees.assign(target.bodypart_count(), 0.0);
   calibrate_leaves(leaves, placed_from, place, out);
+  out.source_plants = options.level_floor ? std::move(shift.plants)
+                                          : source_plants(out.source_heel, out.source_ball, rep);
   for (const ClampStats& cs : rep.clamping) {
     rep.clamped_joint_frames += cs.frames;
     rep.max_clamp_degrees = std::max(rep.max_clamp_degrees, cs.max_degrees);

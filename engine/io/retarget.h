@@ -11,6 +11,7 @@
 
 #include "clip/sampled_primitive.h"
 #include "io/bvh.h"
+#include "io/footsteps.h"
 #include "io/joint_map.h"
 #include "io/rest_frame.h"
 
@@ -39,7 +40,8 @@ struct RetargetReport {
   int dropped_frames = 0;            // it and the frames easing out of it
   double floor_height = 0.0;         // source floor in our metres, subtracted from the root
   // Where the source's heel (ankle joint) and ball (toe joint) rest on the floor, in the frame
-  // of Retargeted::source_heel and source_ball: the floors of its footsteps.
+  // of Retargeted::source_heel and source_ball: the floors of its footsteps (each foot's points
+  // moved so that its floors are these).
   double source_heel_height = 0.0, source_ball_height = 0.0;
   double floor_tilt_degrees = 0.0;  // the capture floor's tilt, levelled
   // Per target bodypart, how far our rest segment is from the source's after the rest alignment
@@ -57,9 +59,13 @@ struct RetargetReport {
 struct Retargeted {
   SampledFrames frames;  // at the source frame rate, every group defined
   // The source's own foot points (ankle as heel, toe joint as ball), metres in our axes with
-  // its floor levelled and moved like the root, per frame, [0] left and [1] right: where the
-  // source's feet were planted.
+  // its floor levelled and moved like the root and each foot onto the floor, per frame, [0] left
+  // and [1] right: where the source's feet were planted.
   std::array<std::vector<Vec3>, 2> source_heel, source_ball;
+  // The source's plants (io/footsteps.h detect_footsteps of source_heel and source_ball on
+  // their floors), at the source frame rate; while a foot is planted our foot stands on the
+  // floor (its sole within kPlantedSole of it).
+  std::vector<FootPlant> source_plants;
   // Per frame, bit b set when the limits moved bodypart b (kMaxBodyparts <= 64).
   std::vector<uint64_t> clamped;
   RetargetReport report;

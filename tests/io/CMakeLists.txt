@@ -5,6 +5,8 @@ shaker_test(io_pin_plants_test SOURCES pin_plants_test.cc DEPS shaker_io_adopt)
 shaker_test(io_cmu_files_test SOURCES cmu_files_test.cc DEPS shaker_io_adopt)
 shaker_test(io_feet_test SOURCES feet_test.cc DEPS shaker_io)
 shaker_test(io_unseen_trials_test SOURCES unseen_trials_test.cc edited_trials.cc DEPS shaker_io)
+shaker_test(io_stance_test SOURCES stance_test.cc edited_trials.cc DEPS shaker_io)
+shaker_test(io_import_limits_test SOURCES import_limits_test.cc edited_trials.cc DEPS shaker_io)
 shaker_test(io_motion_export_test SOURCES motion_export_test.cc trajectory_files.cc
   DEPS shaker_io_adopt)
 

@@ -92,7 +92,7 @@ TEST(SourceFloor, LevelsATiltedFloorAndFindsTheContactHeights) {
     }
   }
   const SourceFloor fl = fit_source_floor(heel, ball, fps);
-  EXPECT_NEAR(fl.tilt_degrees, std::atan(slope) / kDegToRad, 1e-6);
+  EXPECT_NEAR(fl.tilt_degrees, std::atan(slope) / kDegToRad, 1e-3);
   // Levelled, the plants all stand at one height (rotation about the origin: 0.5 / cos).
   const double floor0 = 0.5 * std::cos(std::atan(slope));
   EXPECT_NEAR(fl.heel_height, floor0 + 0.08 * std::cos(std::atan(slope)), 1e-3);
@@ -107,6 +107,30 @@ TEST(SourceFloor, LevelsATiltedFloorAndFindsTheContactHeights) {
   const SourceFloor flat = fit_source_floor(h2, b2, fps);
   EXPECT_EQ(flat.tilt_degrees, 0.0);
   EXPECT_NEAR(flat.ball_height, 0.03, 1e-12);
+}
+
+// One foot's markers standing higher than the other's is no sideways tilt (fitted as one
+// plane, the 1.2 cm of 07_01's feet tilted its walk 3.5 degrees about its own line): each foot
+// keeps its own floor heights and the walk's own slope along its line is found.
+TEST(SourceFloor, EachFootStandsOnItsOwnHeightAndOnlyTheWalkSlopes) {
+  std::array<std::vector<Vec3>, 2> heel, ball;
+  const double fps = 120.0, slope = 0.01, step = 0.012;  // the right foot 1.2 cm higher
+  for (int s = 0; s < 2; ++s) {
+    double z = s * 0.35;
+    for (int f = 0; f < 1200; ++f) {
+      const bool swing = (f / 60 + s) % 2 == 1;
+      if (swing) z += 1.2 / fps;
+      const double floor = slope * z + s * step, up = swing ? 0.2 : 0.0;
+      heel[s].push_back(Vec3(0.1 * (s ? -1 : 1), floor + 0.08 + up, z));
+      ball[s].push_back(Vec3(0.1 * (s ? -1 : 1), floor + 0.03 + up, z + 0.15));
+    }
+  }
+  const SourceFloor fl = fit_source_floor(heel, ball, fps);
+  EXPECT_NEAR(fl.tilt_degrees, std::atan(slope) / kDegToRad, 0.02);
+  // Levelled about the walk's line only: the right foot stays 1.2 cm higher.
+  EXPECT_NEAR(fl.heel_heights[1] - fl.heel_heights[0], step, 1e-3);
+  EXPECT_NEAR(fl.ball_heights[1] - fl.ball_heights[0], step, 1e-3);
+  EXPECT_NEAR(fl.heel_height, 0.5 * (fl.heel_heights[0] + fl.heel_heights[1]), 1e-12);
 }
 
 }  // namespace

@@ -152,11 +152,13 @@ TEST(StyleExport, WrittenStyleLoadsBackWithTheFramesAndFootsteps) {
   ASSERT_EQ(back.base_motions.size(), 1u);
   const BaseMotion& b = back.base_motions[0];
   EXPECT_EQ(b.sampled.frames.size(), size_t(kFrames));
-  // Left foot: lifts at frame 14 or so, strikes again at 28 or so.
+  // Left foot: lifts at frame 18 or so (its toes stay down while the heel rises), strikes again
+  // toes first at 26 or so, the heel two frames later.
   ASSERT_EQ(b.footsteps.size(), 2u);
   EXPECT_EQ(b.footsteps[0].foot, kLFoot);
   EXPECT_EQ(b.footsteps[0].lift_off, plants[0].last_frame / kFps);
-  EXPECT_EQ(b.footsteps[0].heel_strike, plants[2].first_frame / kFps);
+  EXPECT_EQ(b.footsteps[0].heel_strike, plants[2].heel_strike);
+  EXPECT_LT(plants[2].toe_strike, plants[2].heel_strike);
   EXPECT_GT(*b.footsteps[0].heel_strike - *b.footsteps[0].lift_off, 0.3);
   // The loaded base motion poses the body where the frames do.
   const ClipPtr clip = base_motion_clip(b, h);

@@ -104,7 +104,10 @@ TEST(Retarget, DropsSyntheticTPoseAndAlignsTheRestPose) {
   const BvhMotion m = read_bvh_file(kFixtures + "cgspeed_small.bvh");
   EXPECT_TRUE(has_synthetic_first_frame(m));
   const CharacterModel& h = humanoid();
-  const Retargeted r = retarget(m, bind_joint_map(recognise_joint_map(m), m, h), h);
+  // No floor: the ankles land exactly on the source's (a planted foot would be put on the floor).
+  RetargetOptions no_floor;
+  no_floor.level_floor = false;
+  const Retargeted r = retarget(m, bind_joint_map(recognise_joint_map(m), m, h), h, no_floor);
   EXPECT_TRUE(r.report.dropped_first_frame);
   EXPECT_EQ(r.frames.frame_count, 2);
   EXPECT_DOUBLE_EQ(r.frames.fps, 1.0 / 0.0083333);
@@ -309,6 +312,48 @@ TEST(BvhWriter, EulerAnglesReproduceTheRotation) {
                       axis_angle(Vec3(0, 1, 0), e.y);
     EXPECT_LT(angle_between(q, back), 1e-7);
   }
+}
+
+// A forearm bending through 90 degrees: each frame's channels nearest the last frame's (the
+// principal solution flips z and y by 180 there: "0 88.4 0" then "-180 89.3 -180").
+TEST(BvhWriter, ChannelsStayContinuousWhereABendPasses90Degrees) {
+  const CharacterModel& h = humanoid();
+  const int n = h.bodypart_count(), frames = 41;
+  SampledFrames f;
+  f.fps = 30.0;
+  f.frame_count = frames;
+  f.groups = h.all_groups();
+  f.root.assign(frames, h.rest_pose().root);
+  f.rotations.assign(size_t(frames) * n, Vec3(0.0));
+  for (int i = 0; i < frames; ++i) {
+    const Quat bend = axis_angle(Vec3(1, 0, 0), -(70.0 + i) * kDegToRad) *
+                      axis_angle(Vec3(0, 1, 0), 5.0 * kDegToRad);
+    f.rotations[size_t(i) * n + kLForearm] = quat_log(bend);
+    // The root spinning past 180 degrees keeps counting too.
+    f.rotations[size_t(i) * n + kWaist] = Vec3(0.0, (150.0 + 2.0 * i) * kDegToRad, 0.0);
+  }
+  const std::string text = format_bvh(h, f);
+  const BvhMotion m = parse_bvh(text, "bend.bvh");
+  double worst_step = 0.0;
+  for (int i = 1; i < frames; ++i)
+    for (int c = 3; c < m.channel_count; ++c)
+      worst_step = std::max(worst_step, std::abs(m.frame(i)[c] - m.frame(i - 1)[c]));
+  // One frame a degree apart; at 90 degrees (gimbal lock) the twist moves between z and y.
+  EXPECT_LT(worst_step, 10.0);
+  // The same rotations come back.
+  const int forearm = m.find_joint("L_Forearm");
+  for (int i = 0; i < frames; ++i) {
+    const Quat want = quat_exp(f.rotations[size_t(i) * n + kLForearm]);
+    EXPECT_LT(angle_between(bvh_local_rotation(m, forearm, i), want), 1e-7) << i;
+  }
+  // Without a previous frame, the principal solution: x within [-90, 90].
+  const Vec3 e = euler_zxy(axis_angle(Vec3(1, 0, 0), -100.0 * kDegToRad));
+  EXPECT_GE(e.x, -kPi / 2);
+  const Vec3 near = euler_zxy_near(axis_angle(Vec3(1, 0, 0), -100.0 * kDegToRad),
+                                   Vec3(-99.0 * kDegToRad, 0.0, 0.0));
+  EXPECT_NEAR(near.x * kRadToDeg, -100.0, 1e-9);
+  EXPECT_NEAR(near.y, 0.0, 1e-9);
+  EXPECT_NEAR(near.z, 0.0, 1e-9);
 }
 
 TEST(BvhWriter, RoundTripThroughOurOwnHierarchy) {
