@@ -104,7 +104,10 @@ TEST(Retarget, DropsSyntheticTPoseAndAlignsTheRestPose) {
   const BvhMotion m = read_bvh_file(kFixtures + "cgspeed_small.bvh");
   EXPECT_TRUE(has_synthetic_first_frame(m));
   const CharacterModel& h = humanoid();
-  const Retargeted r = retarget(m, bind_joint_map(recognise_joint_map(m), m, h), h);
+  // No floor: the ankles land exactly on the source's (a planted foot would be put on the floor).
+  RetargetOptions no_floor;
+  no_floor.level_floor = false;
+  const Retargeted r = retarget(m, bind_joint_map(recognise_joint_map(m), m, h), h, no_floor);
   EXPECT_TRUE(r.report.dropped_first_frame);
   EXPECT_EQ(r.frames.frame_count, 2);
   EXPECT_DOUBLE_EQ(r.frames.fps, 1.0 / 0.0083333);
@@ -159,17 +162,32 @@ TEST(Retarget, DropsSyntheticTPoseAndAlignsTheRestPose) {
 }
 
 TEST(Retarget, ClampsToJointLimitsAndCountsIt) {
-  BvhMotion m = read_bvh_file(kFixtures + "cgspeed_small.bvh");
   const CharacterModel& h = humanoid();
-  // Bend the upper spine 60 degrees forward in the last frame: our chest hinge stops at 35.
-  const int spine1 = m.find_joint("Spine1");
-  m.values[size_t(2) * m.channel_count + m.joints[spine1].first_channel + 2] = 60.0;
-  const Retargeted r = retarget(m, bind_joint_map(recognise_joint_map(m), m, h), h);
+  const int frame = 2;
+  auto bent = [&](double degrees) {
+    BvhMotion m = read_bvh_file(kFixtures + "cgspeed_small.bvh");
+    const int spine1 = m.find_joint("Spine1");
+    m.values[size_t(frame) * m.channel_count + m.joints[spine1].first_channel + 2] = degrees;
+    return retarget(m, bind_joint_map(recognise_joint_map(m), m, h), h);
+  };
+  // The upper spine bent 60 degrees forward: our chest hinge stops at 35 and the abdomen, whose
+  // only child is the chest, takes the other 25, so the chest keeps the source's orientation.
+  const Retargeted r60 = bent(60.0);
+  EXPECT_EQ(r60.report.clamped_joint_frames, 0);
+  const Pose p60 = frame_pose(r60.frames, frame - 1);
+  double chest[1];
+  joint_from_quat(h.bodypart(kChest).joint, p60.rotations[kChest], chest);
+  EXPECT_NEAR(chest[0] * kRadToDeg, 35.0, 1e-6);
+  EXPECT_NEAR(angle_between(p60.rotations[kAbdomen], identity_quat()) * kRadToDeg, 25.0, 1e-6);
+  // Bent 100 degrees, beyond both (35 + 50): each is clamped by the 15 left over.
+  const Retargeted r = bent(100.0);
   EXPECT_EQ(r.report.clamping[kChest].frames, 1);
-  EXPECT_NEAR(r.report.clamping[kChest].max_degrees, 25.0, 1e-9);
-  EXPECT_GE(r.report.clamped_joint_frames, 1);
-  EXPECT_NEAR(r.report.max_clamp_degrees, 25.0, 1e-9);
-  EXPECT_TRUE(pose_within_limits(h, frame_pose(r.frames, 1), 1e-9));
+  EXPECT_NEAR(r.report.clamping[kChest].max_degrees, 15.0, 1e-6);
+  EXPECT_EQ(r.report.clamping[kAbdomen].frames, 1);
+  EXPECT_NEAR(r.report.clamping[kAbdomen].max_degrees, 15.0, 1e-6);
+  EXPECT_EQ(r.report.clamped_joint_frames, 2);
+  EXPECT_NEAR(r.report.max_clamp_degrees, 15.0, 1e-6);
+  EXPECT_TRUE(pose_within_limits(h, frame_pose(r.frames, frame - 1), 1e-9));
 }
 
 TEST(Retarget, HeaderFrameTimeCanBeOverridden) {
@@ -294,6 +312,48 @@ TEST(BvhWriter, EulerAnglesReproduceTheRotation) {
                       axis_angle(Vec3(0, 1, 0), e.y);
     EXPECT_LT(angle_between(q, back), 1e-7);
   }
+}
+
+// A forearm bending through 90 degrees: each frame's channels nearest the last frame's (the
+// principal solution flips z and y by 180 there: "0 88.4 0" then "-180 89.3 -180").
+TEST(BvhWriter, ChannelsStayContinuousWhereABendPasses90Degrees) {
+  const CharacterModel& h = humanoid();
+  const int n = h.bodypart_count(), frames = 41;
+  SampledFrames f;
+  f.fps = 30.0;
+  f.frame_count = frames;
+  f.groups = h.all_groups();
+  f.root.assign(frames, h.rest_pose().root);
+  f.rotations.assign(size_t(frames) * n, Vec3(0.0));
+  for (int i = 0; i < frames; ++i) {
+    const Quat bend = axis_angle(Vec3(1, 0, 0), -(70.0 + i) * kDegToRad) *
+                      axis_angle(Vec3(0, 1, 0), 5.0 * kDegToRad);
+    f.rotations[size_t(i) * n + kLForearm] = quat_log(bend);
+    // The root spinning past 180 degrees keeps counting too.
+    f.rotations[size_t(i) * n + kWaist] = Vec3(0.0, (150.0 + 2.0 * i) * kDegToRad, 0.0);
+  }
+  const std::string text = format_bvh(h, f);
+  const BvhMotion m = parse_bvh(text, "bend.bvh");
+  double worst_step = 0.0;
+  for (int i = 1; i < frames; ++i)
+    for (int c = 3; c < m.channel_count; ++c)
+      worst_step = std::max(worst_step, std::abs(m.frame(i)[c] - m.frame(i - 1)[c]));
+  // One frame a degree apart; at 90 degrees (gimbal lock) the twist moves between z and y.
+  EXPECT_LT(worst_step, 10.0);
+  // The same rotations come back.
+  const int forearm = m.find_joint("L_Forearm");
+  for (int i = 0; i < frames; ++i) {
+    const Quat want = quat_exp(f.rotations[size_t(i) * n + kLForearm]);
+    EXPECT_LT(angle_between(bvh_local_rotation(m, forearm, i), want), 1e-7) << i;
+  }
+  // Without a previous frame, the principal solution: x within [-90, 90].
+  const Vec3 e = euler_zxy(axis_angle(Vec3(1, 0, 0), -100.0 * kDegToRad));
+  EXPECT_GE(e.x, -kPi / 2);
+  const Vec3 near = euler_zxy_near(axis_angle(Vec3(1, 0, 0), -100.0 * kDegToRad),
+                                   Vec3(-99.0 * kDegToRad, 0.0, 0.0));
+  EXPECT_NEAR(near.x * kRadToDeg, -100.0, 1e-9);
+  EXPECT_NEAR(near.y, 0.0, 1e-9);
+  EXPECT_NEAR(near.z, 0.0, 1e-9);
 }
 
 TEST(BvhWriter, RoundTripThroughOurOwnHierarchy) {
