@@ -81,8 +81,10 @@ bool synthetic_first_frame(const BvhMotion& m, const RestFrameCriteria& c) {
 
 int synthetic_lead_in_frames(const BvhMotion& m, const RestFrameCriteria& c) {
   if (!synthetic_first_frame(m, c)) return 0;
+  // The capture's typical jump: the median over its first second.
+  const int second = std::max(2, int(std::lround(1.0 / m.frame_time)));
   std::vector<double> jumps;
-  for (int f = 1; f + 1 < m.frame_count; ++f) jumps.push_back(joints_jump(m, f));
+  for (int f = 1; f + 1 < m.frame_count && f <= second; ++f) jumps.push_back(joints_jump(m, f));
   if (jumps.empty()) return 1;
   std::vector<double> sorted = jumps;
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());

@@ -14,8 +14,8 @@ struct RestFrameCriteria {
   double min_root_jump_degrees = 5.0;  // the root's turn at least this large,
   double jump_ratio = 4.0;             // and this many times the largest that follows
   double window_seconds = 0.1;         // (over this long)
-  // After the rest frame, frames whose joints move this many times faster than the trial's
-  // median are the converter's ease out of it (within window_seconds).
+  // After the rest frame, frames whose joints move this many times faster than the median over
+  // the trial's first second are the converter's ease out of it (within window_seconds).
   double ease_ratio = 4.0;
 };
 

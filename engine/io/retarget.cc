@@ -188,6 +188,22 @@ void tally_clamps(const std::vector<double>& moved, int f, Retargeted& out) {
   }
 }
 
+// Only the joints that drive something, and their ancestors (not the fingers, say).
+std::vector<int> needed_joints(const BvhMotion& m, const BoundJointMap& map,
+                               const SourceFeet& feet) {
+  std::vector<int> ends = {feet.ball[0], feet.ball[1]};
+  for (const int j : map.source)
+    if (j >= 0) ends.push_back(j);
+  return joints_and_ancestors(m, ends);
+}
+
+void total_clamps(RetargetReport& rep) {
+  for (const ClampStats& cs : rep.clamping) {
+    rep.clamped_joint_frames += cs.frames;
+    rep.max_clamp_degrees = std::max(rep.max_clamp_degrees, cs.max_degrees);
+  }
+}
+
 SampledFrames empty_frames(const CharacterModel& target, double fps, int frames) {
   SampledFrames sf;
   sf.fps = fps;
@@ -221,11 +237,7 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
     out.source_heel[s].resize(frames);
     out.source_ball[s].resize(frames);
   }
-  // Only the joints that drive something, and their ancestors (not the fingers, say).
-  std::vector<int> ends = {feet.ball[0], feet.ball[1]};
-  for (const int j : map.source)
-    if (j >= 0) ends.push_back(j);
-  const std::vector<int> needed = joints_and_ancestors(m, ends);
+  const std::vector<int> needed = needed_joints(m, map, feet);
   // Our heel and ball heights with the foot flat on the floor (the foot's solid at rest).
   const double our_heel = -lowest_point(target.bodypart(legs[0].foot), Transform{});
   place.our_ball = our_heel + place.ball_local[0].y;
@@ -258,10 +270,7 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
   calibrate_leaves(leaves, placed_from, place, out);
   out.source_plants = options.level_floor ? std::move(shift.plants)
                                           : source_plants(out.source_heel, out.source_ball, rep);
-  for (const ClampStats& cs : rep.clamping) {
-    rep.clamped_joint_frames += cs.frames;
-    rep.max_clamp_degrees = std::max(rep.max_clamp_degrees, cs.max_degrees);
-  }
+  total_clamps(rep);
   return out;
 }
 

@@ -104,6 +104,19 @@ TEST(ImportBvhCli, CleanPinsThePlantsOfARealWalk) {
   EXPECT_TRUE(has(text, "  footstep R_Foot lift-off ")) << text;
   const CommandResult v = run_shaker("validate " + dir + "/walk.style");
   EXPECT_EQ(v.status, 0) << v.out << v.err;
+  // Both feet planted, so no foot is reported unplanted; the rest alignment is reported.
+  EXPECT_FALSE(has(r.out, "could not plant")) << r.out;
+  EXPECT_TRUE(has(r.out, "  rest alignment: largest residual ")) << r.out;
+}
+
+// --clean says which foot it could not plant: the fixture's two frames plant neither.
+TEST(ImportBvhCli, CleanReportsEachFootItCouldNotPlant) {
+  const CommandResult r = run_shaker("import-bvh " + kFixture + " --clean");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "  --clean could not plant L_Foot: the motion never plants it\n"))
+      << r.out;
+  EXPECT_TRUE(has(r.out, "  --clean could not plant R_Foot: the motion never plants it\n"))
+      << r.out;
 }
 
 TEST(ImportBvhCli, BadInputIsAClearErrorAndWritesNothing) {
