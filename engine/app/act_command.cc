@@ -1,6 +1,10 @@
-// `shaker act MODEL [--style S] [NAME=VALUE ...] [--out DIR] [--no-render]`: one action from rest
-// at the origin facing +Z, through the whole pipeline (parameters, clip expression, rough-cut,
-// invariants, constraint engine, final-cut), measured by the quality metrics.
+// `shaker act MODEL [--style S] [NAME=VALUE ...] [then MODEL ...] [--out DIR] [--no-render]`: a
+// script of segued actions from rest at the origin facing +Z (targets in the actor's frame at
+// the script's start), through the director (parameters, clip expressions, transitions,
+// rough-cut, invariants, constraint engine, final-cut), measured by the quality metrics: one
+// `act:` line per action over its span (from the transition into it to the transition out of
+// it), then a `script:` line over the whole final-cut. The reserved names of script/script.h
+// (transition-duration, pause, ...) set the transition into the action they follow.
 #include <unistd.h>
 
 #include <filesystem>
@@ -10,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "app/bench_timing.h"
 #include "app/cli_options.h"
 #include "app/data_paths.h"
 #include "app/preview_motions.h"
@@ -17,7 +22,8 @@
 #include "io/bvh_writer.h"
 #include "quality/action_metrics.h"
 #include "render/frame_writer.h"
-#include "script/actor.h"
+#include "script/action_words.h"
+#include "script/director.h"
 #include "skeleton/humanoid.h"
 
 namespace shaker::app {
@@ -25,19 +31,24 @@ namespace shaker::app {
 namespace {
 
 struct ActOptions {
-  std::string model, style = "default", out_dir;
-  std::vector<std::string> settings;  // NAME=VALUE
+  std::vector<script::ActionWords> actions;  // separated by `then`
+  std::string out_dir;
   bool render = true;
 };
 
+const char kUsage[] =
+    "usage: shaker act MODEL [--style S] [NAME=VALUE ...] [then MODEL ...] (see --help)";
+
 ActOptions parse(std::span<const std::string> args) {
   ActOptions o;
+  o.actions.emplace_back();
   const std::vector<std::string> known = {"--style", "--out", "--no-render"};
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
+    script::ActionWords& current = o.actions.back();
     auto value = [&]() -> const std::string& { return option_value(args, i); };
     if (a == "--style") {
-      o.style = value();
+      current.style = value();
     } else if (a == "--out") {
       o.out_dir = value();
       if (o.out_dir.empty()) throw Error("--out needs a directory, found ''");
@@ -45,30 +56,20 @@ ActOptions parse(std::span<const std::string> args) {
       o.render = false;
     } else if (a.rfind("--", 0) == 0) {
       throw Error("unknown option '" + a + "'" + did_you_mean(a, known));
-    } else if (o.model.empty()) {
-      o.model = a;
+    } else if (a == "then") {
+      if (current.model.empty())
+        throw Error("'then' must follow an action: " + std::string(kUsage));
+      o.actions.emplace_back();
+    } else if (current.model.empty()) {
+      current.model = a;
     } else if (a.find('=') != std::string::npos) {
-      o.settings.push_back(a);
+      current.settings.push_back(a);
     } else {
-      throw Error("expected NAME=VALUE, found '" + a + "'");
+      throw Error("expected NAME=VALUE or 'then', found '" + a + "'");
     }
   }
-  if (o.model.empty())
-    throw Error("usage: shaker act MODEL [--style S] [NAME=VALUE ...] (see --help)");
+  if (o.actions.back().model.empty()) throw Error(kUsage);
   return o;
-}
-
-motion::ParameterSetting parse_setting(const motion::MotionModelEntry& e, const std::string& arg) {
-  const size_t eq = arg.find('=');
-  const std::string name = arg.substr(0, eq);
-  const motion::ParameterDecl* d = motion::find_decl(e.parameters, name);
-  if (!d) {
-    std::vector<std::string> names;
-    for (const motion::ParameterDecl& p : e.parameters) names.push_back(p.name);
-    throw Error("motion model '" + e.name + "' has no parameter '" + name + "'" +
-                did_you_mean(name, names));
-  }
-  return {name, motion::parse_value(*d, std::string_view(arg).substr(eq + 1), humanoid())};
 }
 
 // Written beside its final name and renamed into place: a failed run leaves no partial file.
@@ -107,31 +108,48 @@ void render_frames(const std::string& dir, const Clip& final_cut, double fps) {
   render::write_frames(renderer, seq, w);
 }
 
+std::string span_fields(const script::DirectorState& d, size_t i) {
+  const script::PerformedAction& a = d.performance.actions[i];
+  std::string s = " from_s=" + fixed(a.window.start, 3) + " to_s=" + fixed(a.window.end, 3);
+  if (d.transitions[i]) s += " transition_s=" + fixed(d.transitions[i]->interval.duration(), 3);
+  return s;
+}
+
 }  // namespace
 
 int run_act(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
   const ActOptions o = parse(args);
-  const motion::MotionModelEntry& entry = motion::motion_model_entry(o.model);
-  script::Action action{entry.name, o.style, {}};
-  for (const std::string& s : o.settings) action.settings.push_back(parse_setting(entry, s));
+  const script::Script script =
+      script::make_script({"actor", &humanoid(), {}, std::nullopt}, o.actions);
   if (!o.out_dir.empty()) render::prepare_output_dir(o.out_dir);
 
   motion::StyleLibrary styles(styles_dir(), humanoid());
   const motion::EmptyWorld world;
-  const script::ActorModel actor{"actor", &humanoid(), {}, std::nullopt};
-  script::ActorState state;
-  script::perform(actor, state, action, styles, world);
-  const script::FinalCut cut = script::solve_final_cut(actor, state);
-  const quality::Metrics m = quality::measure_actor(actor, state, cut);
-  for (const std::string& r : state.actions[0].output.reports) err << "note: " << r << "\n";
+  script::DirectorState state;
+  script::direct(script, styles, world, state);
+  const script::FinalCut& cut = *state.final_cut;
+  const quality::ActorMeasureInputs in =
+      quality::actor_measure_inputs(script.actor, state.performance, cut);
+  const quality::Metrics m = quality::measure_motion(in.motion, in.plants, in.goals);
+  for (const script::PerformedAction& a : state.performance.actions) {
+    for (const std::string& r : a.output.reports)
+      err << "note: " << a.entry->name << ": " << r << "\n";
+  }
 
   if (!o.out_dir.empty()) {
     if (o.render) render_frames(o.out_dir, *cut.clip, cut.clip->frames().fps);
     write_atomically(o.out_dir + "/actor.bvh", format_bvh(*cut.clip, cut.clip->frames().fps));
     write_atomically(o.out_dir + "/metrics.json", quality::metrics_json(m));
   }
-  out << "act: model=" << entry.name << " style=" << state.actions[0].style->name()
-      << " frames=" << m.frames << " " << quality::format_metrics(m) << "\n";
+  for (size_t i = 0; i < state.performance.actions.size(); ++i) {
+    const script::PerformedAction& a = state.performance.actions[i];
+    const quality::ActorMeasureInputs part = quality::slice_measure_inputs(in, a.window);
+    const quality::Metrics am = quality::measure_motion(part.motion, part.plants, part.goals);
+    out << "act: model=" << a.entry->name << " style=" << a.style->name() << span_fields(state, i)
+        << " frames=" << am.frames << " " << quality::format_metrics(am) << "\n";
+  }
+  out << "script: actions=" << state.performance.actions.size() << " frames=" << m.frames << " "
+      << quality::format_metrics(m) << "\n";
   return 0;
 }
 

@@ -14,6 +14,7 @@ int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream&
 int bench_cleanup(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_render(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_act(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int bench_script(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_export_motion(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_ground_truth(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 
@@ -26,6 +27,9 @@ const Benchmark kBenchmarks[] = {
      "shaker bench act [MODEL] — parameters to final-cut of each model's default action, one "
      "thread",
      bench_act},
+    {"script",
+     "shaker bench script — synthesis plus clean-up of a 20-action segued script, one thread",
+     bench_script},
     {"ik", "shaker bench ik FILE — the standard whole-body IK problems (../shared/bench)",
      bench_ik},
     {"cleanup", "shaker bench cleanup — the constraint engine on a 60 s rough-cut, feet planted",

@@ -2,5 +2,6 @@ shaker_module(motion
   SOURCES parameter.cc actor_frame.cc invariant.cc footsteps.cc prepared_style.cc
           base_motion_weights.cc base_motion_blend.cc goal_warp.cc style_invariants.cc
           stance.cc gesture.cc motion_model.cc style_library.cc registry.cc
+          transition_plan.cc mass_speed_table.cc action_clock.cc
           models/reach.cc models/check_watch.cc
   DEPS shaker_ik shaker_style shaker_clip shaker_skeleton)

@@ -23,6 +23,7 @@ namespace shaker::motion {
 struct ParameterSetting {
   std::string name;
   ParameterValue value;
+  bool operator==(const ParameterSetting&) const = default;
 };
 
 // The actor as the action finds it.

@@ -113,14 +113,25 @@ void check_invariants(const CharacterModel& m, std::span<const ActionInvariant> 
 }
 
 TimeInterval invariant_seconds(const ActionInvariant& inv, std::span<const KeyTime> key_times) {
-  return {canonical_to_seconds(key_times, inv.from), canonical_to_seconds(key_times, inv.to)};
+  return invariant_seconds(inv, ActionClock{key_times, {}});
+}
+
+TimeInterval invariant_seconds(const ActionInvariant& inv, const ActionClock& clock) {
+  return {clock.seconds(inv.from), clock.seconds(inv.to)};
 }
 
 std::vector<ik::TimedConstraint> to_timed_constraints(const CharacterModel& m,
                                                       std::span<const ActionInvariant> invariants,
                                                       std::span<const KeyTime> key_times, int actor,
                                                       const ClipPtr& motion) {
-  check_invariants(m, invariants, int(key_times.size()));
+  return to_timed_constraints(m, invariants, ActionClock{key_times, {}}, actor, motion);
+}
+
+std::vector<ik::TimedConstraint> to_timed_constraints(const CharacterModel& m,
+                                                      std::span<const ActionInvariant> invariants,
+                                                      const ActionClock& clock, int actor,
+                                                      const ClipPtr& motion) {
+  check_invariants(m, invariants, int(clock.key_times.size()));
   std::vector<ik::TimedConstraint> out;
   out.reserve(invariants.size());
   for (const ActionInvariant& inv : invariants) {
@@ -133,7 +144,7 @@ std::vector<ik::TimedConstraint> to_timed_constraints(const CharacterModel& m,
     } else if (inv.target) {
       groups |= ik::chain_groups(m, inv.target->bodypart);
     }
-    out.push_back({make_constraint(inv, actor, motion), invariant_seconds(inv, key_times), groups});
+    out.push_back({make_constraint(inv, actor, motion), invariant_seconds(inv, clock), groups});
   }
   return out;
 }

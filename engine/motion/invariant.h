@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ik/constraint_engine.h"
+#include "motion/action_clock.h"
 #include "style/style.h"
 
 namespace shaker::motion {
@@ -58,8 +59,15 @@ std::vector<ik::TimedConstraint> to_timed_constraints(const CharacterModel& mode
                                                       int actor = 0,
                                                       const ClipPtr& motion = nullptr);
 
+// The same through an action's clock (its key-times and pauses).
+std::vector<ik::TimedConstraint> to_timed_constraints(const CharacterModel& model,
+                                                      std::span<const ActionInvariant> invariants,
+                                                      const ActionClock& clock, int actor = 0,
+                                                      const ClipPtr& motion = nullptr);
+
 // An invariant's interval in seconds of animation time.
 TimeInterval invariant_seconds(const ActionInvariant& inv, std::span<const KeyTime> key_times);
+TimeInterval invariant_seconds(const ActionInvariant& inv, const ActionClock& clock);
 
 // The same invariant on the lateral counterpart of the body (the mirror of a left-handed
 // motion's invariants for a right-handed action): points through the model's mirror map,

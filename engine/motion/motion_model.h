@@ -34,6 +34,11 @@ struct MotionModelEntry {
   std::string achieve_goal;  // key-time names (thesis 5.1.1.2, used by transitions)
   std::string release_goal;
   std::string align_key_time;  // where base motions are aligned (motion/prepared_style.h)
+  // How transitions into the model are timed and shaped unless its style or the script says
+  // otherwise (thesis 6.1.3.2, 6.1.4.3: best and warp-named are what its models use).
+  TransitionDuration transition_duration = TransitionDuration::kProportional;
+  TransitionGeometry transition_geometry = TransitionGeometry::kBest;
+  TransitionResolve transition_resolve = TransitionResolve::kMean;
   std::unique_ptr<MotionModel> (*factory)() = nullptr;
 };
 

@@ -119,7 +119,7 @@ StanceFit fit_stance(const ClipPtr& motion, std::span<const KeyTime> key_times,
     }
     // Planted throughout: insert a step from the real placement to the authored one.
     const double lift = step_start, strike = step_start + o.step_seconds;
-    if (strike >= key_times[1].seconds) {
+    if (strike > key_times[1].seconds + 1e-9) {
       throw Error("stance: an inserted step of " + foot + " needs " + format_number(strike - t0) +
                   " s but the motion's first phase lasts " +
                   format_number(key_times[1].seconds - t0) + " s");

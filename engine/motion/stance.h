@@ -46,7 +46,7 @@ struct StanceFit {
 
 // `motion` in the world, its key-times in seconds, its phases in canonical time; `start` the
 // actor's real pose at the motion's first key-time. Throws shaker::Error for a motion shorter
-// than the steps it needs (each inserted step must end before the second key-time).
+// than the steps it needs (each inserted step must end by the second key-time).
 StanceFit fit_stance(const ClipPtr& motion, std::span<const KeyTime> key_times,
                      std::span<const FootPhase> phases, const Pose& start,
                      const StanceOptions& options = {});

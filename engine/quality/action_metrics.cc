@@ -20,12 +20,12 @@ bool frame_range(const MotionFrames& m, double from, double to, int& first, int&
 }
 
 Goal to_goal(const CharacterModel& model, const MotionFrames& m, const motion::ActionGoal& g,
-             std::span<const KeyTime> key_times) {
+             const motion::ActionClock& clock) {
   Goal q;
   q.name = g.name;
   q.kind = g.kind == motion::GoalKind::kPosition ? GoalKind::kPosition : GoalKind::kDirection;
   q.handle = g.handle.handle;
-  q.time = canonical_to_seconds(key_times, g.canonical);
+  q.time = clock.seconds(g.canonical);
   q.target = g.target;
   q.axis = g.axis;
   q.tolerance = g.tolerance;
@@ -38,6 +38,23 @@ Goal to_goal(const CharacterModel& model, const MotionFrames& m, const motion::A
   return q;
 }
 
+// One plant per stretch of a handle on the floor: an action's plant that the next action's
+// carries on across the transition between them (they share the switch frame) is one plant.
+std::vector<Plant> merge_plants(std::vector<Plant> plants) {
+  std::stable_sort(plants.begin(), plants.end(), [](const Plant& a, const Plant& b) {
+    return a.handle != b.handle ? a.handle < b.handle : a.first_frame < b.first_frame;
+  });
+  std::vector<Plant> out;
+  for (const Plant& p : plants) {
+    if (!out.empty() && out.back().handle == p.handle && p.first_frame <= out.back().last_frame) {
+      out.back().last_frame = std::max(out.back().last_frame, p.last_frame);
+    } else {
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 ActorMeasureInputs actor_measure_inputs(const script::ActorModel& actor,
@@ -48,17 +65,40 @@ ActorMeasureInputs actor_measure_inputs(const script::ActorModel& actor,
   for (const script::PerformedAction& a : state.actions) {
     for (const motion::ActionInvariant& inv : a.output.invariants) {
       if (!inv.plant) continue;
-      const TimeInterval s = motion::invariant_seconds(inv, a.output.key_times);
+      const std::optional<TimeInterval> s = script::active_seconds(a, inv);
       Plant p{inv.handle.handle, 0, 0};
-      if (frame_range(in.motion, s.start, s.end, p.first_frame, p.last_frame)) {
+      if (s && frame_range(in.motion, s->start, s->end, p.first_frame, p.last_frame)) {
         in.plants.push_back(p);
       }
     }
     for (const motion::ActionGoal& g : a.output.goals) {
-      in.goals.push_back(to_goal(*actor.character, in.motion, g, a.output.key_times));
+      in.goals.push_back(to_goal(*actor.character, in.motion, g, a.clock()));
+      // Goal names are unique over the script: "2.palm" is the second action's palm.
+      if (state.actions.size() > 1) {
+        in.goals.back().name = std::to_string(&a - state.actions.data() + 1) + "." + g.name;
+      }
     }
   }
+  in.plants = merge_plants(std::move(in.plants));
   return in;
+}
+
+ActorMeasureInputs slice_measure_inputs(const ActorMeasureInputs& in, const TimeInterval& span) {
+  ActorMeasureInputs out;
+  out.motion.model = in.motion.model;
+  out.motion.fps = in.motion.fps;
+  int first = 0, last = -1;
+  if (!frame_range(in.motion, span.start, span.end, first, last)) return out;
+  out.motion.start = in.motion.start + first / in.motion.fps;
+  out.motion.poses.assign(in.motion.poses.begin() + first, in.motion.poses.begin() + last + 1);
+  for (const Plant& p : in.plants) {
+    const int a = std::max(p.first_frame, first), b = std::min(p.last_frame, last);
+    if (a <= b) out.plants.push_back({p.handle, a - first, b - first});
+  }
+  for (const Goal& g : in.goals) {
+    if (g.time >= span.start - 1e-9 && g.time <= span.end + 1e-9) out.goals.push_back(g);
+  }
+  return out;
 }
 
 Metrics measure_actor(const script::ActorModel& actor, const script::ActorState& state,

@@ -23,6 +23,11 @@ ActorMeasureInputs actor_measure_inputs(const script::ActorModel& actor,
                                         const script::ActorState& state,
                                         const script::FinalCut& cut);
 
+// The part of `in` over the frames whose times lie in `span`: plants cut to it, goals whose
+// times fall in it (what a script's `act:` line measures of one action). Empty when no frame
+// lies in the span.
+ActorMeasureInputs slice_measure_inputs(const ActorMeasureInputs& in, const TimeInterval& span);
+
 Metrics measure_actor(const script::ActorModel& actor, const script::ActorState& state,
                       const script::FinalCut& cut, const MetricOptions& options = {});
 

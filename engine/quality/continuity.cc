@@ -33,26 +33,26 @@ double reference(std::span<const double> steps, int k) {
   return std::min({neighbours(steps, k), pair_flanks(steps, k - 1), pair_flanks(steps, k)});
 }
 
-double handle_pop_ratio(const MotionGeometry& g, const Handle& h, std::vector<double>& steps) {
+// The handle's worst step into `worst` when it beats what is there.
+void handle_pop(const MotionGeometry& g, const Handle& h, std::vector<double>& steps,
+                PopSite& worst) {
   steps.clear();
   for (int f = 1; f < g.frames(); ++f)
     steps.push_back(glm::length(g.handle_position(f, h) - g.handle_position(f - 1, h)));
-  double worst = 0.0;
   for (int k = 0; k < int(steps.size()); ++k) {
     const double r = reference(steps, k);
     if (r == kNone) continue;  // the first and last steps: only ever neighbours
-    worst = std::max(worst, steps[k] / std::max(r, kPopFloorStep));
+    const double ratio = steps[k] / std::max(r, kPopFloorStep);
+    if (ratio > worst.ratio) worst = {ratio, h.name, k + 1};
   }
-  return worst;
 }
 
 }  // namespace
 
-double pop_ratio(const MotionGeometry& g) {
-  double worst = 0.0;
+PopSite pop_site(const MotionGeometry& g) {
+  PopSite worst;
   std::vector<double> steps;
-  for (const Handle& h : g.model().handles())
-    worst = std::max(worst, handle_pop_ratio(g, h, steps));
+  for (const Handle& h : g.model().handles()) handle_pop(g, h, steps, worst);
   return worst;
 }
 

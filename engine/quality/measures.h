@@ -51,7 +51,7 @@ int limit_violations(const MotionFrames& motion);
 std::vector<GoalResult> goal_results(const MotionFrames& motion, const MotionGeometry& g,
                                      std::span<const Goal> goals);
 
-double pop_ratio(const MotionGeometry& g);
+PopSite pop_site(const MotionGeometry& g);
 
 int com_outside_frames(const MotionGeometry& g, std::span<const Plant> plants);
 

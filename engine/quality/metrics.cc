@@ -30,7 +30,8 @@ Metrics measure_motion(const MotionFrames& motion, std::span<const Plant> plants
   m.float_mm = p.float_mm;
   m.penetration_mm = penetration_mm(g, options.floor_height);
   m.limit_violations = limit_violations(motion);
-  m.pop_ratio = pop_ratio(g);
+  m.pop = pop_site(g);
+  m.pop_ratio = m.pop.ratio;
   m.com_outside_frames = com_outside_frames(g, plants);
   return m;
 }

@@ -67,6 +67,13 @@ struct GoalResult {
   bool met = false;        // error <= tolerance
 };
 
+// Where the pop ratio was found: the step from frame - 1 to frame of the handle.
+struct PopSite {
+  double ratio = 0.0;
+  std::string handle;
+  int frame = 0;
+};
+
 // The keys of docs/metrics.md, in its order. Lengths are mm, angles degrees.
 struct Metrics {
   int frames = 0;
@@ -80,6 +87,7 @@ struct Metrics {
   double pop_ratio = 0.0;                // largest step over the steps around it (1 = smooth)
   int com_outside_frames = 0;            // both feet planted, CoM outside the support polygon
   std::vector<GoalResult> goals;         // in the order given
+  PopSite pop;                           // where pop_ratio is (for reports; not a key)
 };
 
 struct MetricOptions {

@@ -22,8 +22,13 @@ motion::ActionStart action_start(const ActorModel& actor, const ActorState& stat
     s.time = 0.0;
     return s;
   }
-  s.time = state.rough_cut->interval().end;
-  state.rough_cut->pose(s.time, s.pose);
+  return action_start_at(actor, *state.rough_cut, state.rough_cut->interval().end);
+}
+
+motion::ActionStart action_start_at(const ActorModel& actor, const Clip& rough_cut, double time) {
+  motion::ActionStart s;
+  s.time = time;
+  rough_cut.pose(s.time, s.pose);
   s.frame = motion::frame_of_pose(s.pose, actor.start.origin.y);
   return s;
 }
@@ -40,6 +45,7 @@ void perform(const ActorModel& actor, ActorState& state, const Action& action,
   motion::ActionInputs in{actor.character, done.style.get(), action.settings, done.start, &world};
   done.output = entry.factory()->execute(in);
   done.interval = {done.output.key_times.front().seconds, done.output.key_times.back().seconds};
+  done.window = done.interval;
   // Level 0 of the rough-cut, one action after another (transitions between them come with
   // the segues issue as segments of their own).
   const CompositeSegment segment(done.output.motion, actor.character->all_groups(), 0,
@@ -47,6 +53,28 @@ void perform(const ActorModel& actor, ActorState& state, const Action& action,
   state.rough_cut = state.rough_cut ? state.rough_cut->with_segment(segment)
                                     : make_composite(*actor.character, {segment});
   state.actions.push_back(std::move(done));
+}
+
+std::optional<TimeInterval> active_seconds(const PerformedAction& a,
+                                           const motion::ActionInvariant& inv) {
+  const TimeInterval s = motion::invariant_seconds(inv, a.clock());
+  const TimeInterval cut{std::max(s.start, a.window.start), std::min(s.end, a.window.end)};
+  if (cut.end < cut.start || (cut.end == cut.start && s.end > s.start)) return std::nullopt;
+  return cut;
+}
+
+std::vector<ik::TimedConstraint> action_constraints(const CharacterModel& model,
+                                                    const PerformedAction& a) {
+  std::vector<ik::TimedConstraint> all =
+      motion::to_timed_constraints(model, a.output.invariants, a.clock());
+  std::vector<ik::TimedConstraint> out;
+  for (size_t i = 0; i < all.size(); ++i) {
+    const std::optional<TimeInterval> cut = active_seconds(a, a.output.invariants[i]);
+    if (!cut) continue;
+    all[i].active = *cut;
+    out.push_back(std::move(all[i]));
+  }
+  return out;
 }
 
 FinalCut solve_final_cut(const ActorModel& actor, const ActorState& state,
@@ -57,11 +85,11 @@ FinalCut solve_final_cut(const ActorModel& actor, const ActorState& state,
   FinalCut out;
   std::vector<ik::BracketKey> brackets;
   for (const PerformedAction& a : state.actions) {
-    const std::vector<ik::TimedConstraint> c =
-        motion::to_timed_constraints(*actor.character, a.output.invariants, a.output.key_times);
+    const std::vector<ik::TimedConstraint> c = action_constraints(*actor.character, a);
     out.constraints.insert(out.constraints.end(), c.begin(), c.end());
     for (const motion::BracketTime& b : a.output.brackets) {
-      brackets.push_back({canonical_to_seconds(a.output.key_times, b.canonical), b.groups});
+      const double t = a.clock().seconds(b.canonical);
+      if (a.window.contains(t)) brackets.push_back({t, b.groups});
     }
   }
   ik::ConstraintEngineOptions engine;

@@ -24,6 +24,7 @@ struct Action {
   std::string motion_model;
   std::string style = "default";
   std::vector<motion::ParameterSetting> settings;
+  bool operator==(const Action&) const = default;
 };
 
 struct ActorModel {
@@ -38,9 +39,23 @@ struct PerformedAction {
   const motion::MotionModelEntry* entry = nullptr;
   motion::PreparedStylePtr style;
   motion::ActionStart start;
-  motion::MotionModelOutput output;
+  motion::MotionModelOutput output;  // as placed: its motion and key-times in animation time
+  std::vector<motion::Pause> pauses;
   TimeInterval interval;  // animation time the action's motion occupies in the rough-cut
+  // The span over which its invariants hold: from the start of the transition into it to the
+  // start of the transition out of it (its whole interval when it stands alone).
+  TimeInterval window;
+
+  motion::ActionClock clock() const { return {output.key_times, pauses}; }
 };
+
+// An invariant's interval in seconds, cut to the action's window; nullopt when nothing is left.
+std::optional<TimeInterval> active_seconds(const PerformedAction& action,
+                                           const motion::ActionInvariant& invariant);
+
+// The action's invariants as the constraint engine takes them, each cut to its window.
+std::vector<ik::TimedConstraint> action_constraints(const CharacterModel& model,
+                                                    const PerformedAction& action);
 
 struct ActorState {
   std::vector<PerformedAction> actions;
@@ -52,6 +67,8 @@ Pose start_pose(const ActorModel& actor);
 
 // Where the next action begins: at rest at the start frame, or where the last action ends.
 motion::ActionStart action_start(const ActorModel& actor, const ActorState& state);
+// The actor as `rough_cut` has it at `time`, standing on the start frame's floor.
+motion::ActionStart action_start_at(const ActorModel& actor, const Clip& rough_cut, double time);
 
 // Executes the action's motion model from action_start and appends its motion to the rough-cut.
 // Throws shaker::Error (motion model or style unknown, every validation finding) and leaves

@@ -50,4 +50,9 @@ const char* transition_geometry_name(TransitionGeometry g) {
                                                : keyword_of(kTransitionGeometryWords, g, "?");
 }
 
+const char* transition_resolve_name(TransitionResolve r) {
+  return r == TransitionResolve::kUnspecified ? "unspecified"
+                                              : keyword_of(kTransitionResolveWords, r, "?");
+}
+
 }  // namespace shaker

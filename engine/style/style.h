@@ -137,14 +137,17 @@ struct Invariant {
   bool operator==(const Invariant&) const = default;
 };
 
-// How to compute transition durations (thesis 6.1.3.2) and geometry (6.1.2.1); kUnspecified
-// leaves the motion model's default.
+// How to compute transition durations (thesis 6.1.3.2), reduce the per-group durations to one
+// (6.1.3.4) and shape the geometry (6.1.4.3); kUnspecified leaves the motion model's default.
 enum class TransitionDuration { kUnspecified, kConstant, kFastAsPossible, kProportional };
-enum class TransitionGeometry { kUnspecified, kBlend, kPoseToPose };
+enum class TransitionGeometry { kUnspecified, kBlend, kPoseToPose, kWarp, kBest, kWarpNamed };
+enum class TransitionResolve { kUnspecified, kMean, kFastestLegal };
 
 struct TransitionPreferences {
   TransitionDuration duration = TransitionDuration::kUnspecified;
   TransitionGeometry geometry = TransitionGeometry::kUnspecified;
+  std::vector<std::string> warp_groups;  // kWarpNamed: the bodypart-groups it space-warps
+  TransitionResolve resolve = TransitionResolve::kUnspecified;
   std::optional<double> enter;  // canonical time at which the transition into the motion ends
   std::optional<double> exit;   // canonical time from which a transition out may begin
   bool operator==(const TransitionPreferences&) const = default;
@@ -178,5 +181,6 @@ const char* invariant_kind_name(InvariantKind k);
 const char* key_goal_kind_name(KeyGoalKind k);
 const char* transition_duration_name(TransitionDuration d);
 const char* transition_geometry_name(TransitionGeometry g);
+const char* transition_resolve_name(TransitionResolve r);
 
 }  // namespace shaker

@@ -54,7 +54,7 @@ inline constexpr Keyword<KeyGoalKind> kKeyGoalKindWords[] = {
     {"aim", KeyGoalKind::kAim},
 };
 
-// kUnspecified has no word: it is a missing `duration` or `geometry` line.
+// kUnspecified has no word: it is a missing `duration`, `geometry` or `resolve` line.
 inline constexpr Keyword<TransitionDuration> kTransitionDurationWords[] = {
     {"constant", TransitionDuration::kConstant},
     {"fast-as-possible", TransitionDuration::kFastAsPossible},
@@ -64,6 +64,14 @@ inline constexpr Keyword<TransitionDuration> kTransitionDurationWords[] = {
 inline constexpr Keyword<TransitionGeometry> kTransitionGeometryWords[] = {
     {"blend", TransitionGeometry::kBlend},
     {"pose-to-pose", TransitionGeometry::kPoseToPose},
+    {"warp", TransitionGeometry::kWarp},
+    {"best", TransitionGeometry::kBest},
+    {"warp-named", TransitionGeometry::kWarpNamed},
+};
+
+inline constexpr Keyword<TransitionResolve> kTransitionResolveWords[] = {
+    {"mean", TransitionResolve::kMean},
+    {"fastest-legal", TransitionResolve::kFastestLegal},
 };
 
 // The canonical times of a `transition` block: its word, its field and where the file gave it.

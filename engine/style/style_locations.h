@@ -57,6 +57,7 @@ struct StyleLocations {
   SourceLocation start;  // line 1 of the file
   SourceLocation name, motion_model, character;
   SourceLocation transition_enter, transition_exit;
+  std::vector<SourceLocation> transition_warp_groups;  // one per warp-named group
   std::vector<SourceLocation> defaults;
   std::vector<InvariantLocations> invariants;
   std::vector<BaseMotionLocations> base_motions;

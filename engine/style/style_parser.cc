@@ -13,12 +13,26 @@ namespace {
 using style_syntax::Cursor;
 using style_syntax::FirstSeen;
 
-enum class TransitionKey { kDuration, kGeometry, kTime, kEnd };
+enum class TransitionKey { kDuration, kGeometry, kResolve, kTime, kEnd };
 constexpr Keyword<TransitionKey> kTransitionKeys[] = {
     {"duration", TransitionKey::kDuration}, {"geometry", TransitionKey::kGeometry},
-    {"enter", TransitionKey::kTime},        {"exit", TransitionKey::kTime},
-    {"end", TransitionKey::kEnd},
+    {"resolve", TransitionKey::kResolve},   {"enter", TransitionKey::kTime},
+    {"exit", TransitionKey::kTime},         {"end", TransitionKey::kEnd},
 };
+
+// `geometry warp-named GROUP...`: the groups it warps, at least one; the other methods none.
+// Returns the index after the line's last value.
+size_t parse_geometry(Cursor& c, const StyleLine& l, TransitionPreferences& t,
+                      StyleLocations& where) {
+  t.geometry = c.keyword(l, 1, kTransitionGeometryWords, "a geometry method").value;
+  if (t.geometry != TransitionGeometry::kWarpNamed) return 2;
+  if (l.tokens.size() < 3) c.expected(l, 2, "the bodypart-groups 'warp-named' warps");
+  for (size_t i = 2; i < l.tokens.size(); ++i) {
+    t.warp_groups.push_back(c.name(l, i, "a bodypart-group name"));
+    where.transition_warp_groups.push_back(c.at(l, i));
+  }
+  return l.tokens.size();
+}
 
 void parse_transition(Cursor& c, const StyleLine& open, TransitionPreferences& t,
                       StyleLocations& where) {
@@ -32,12 +46,16 @@ void parse_transition(Cursor& c, const StyleLine& open, TransitionPreferences& t
       return;
     }
     seen.once(c, l, k.word);
+    size_t values_end = 2;
     switch (k.value) {
       case TransitionKey::kDuration:
         t.duration = c.keyword(l, 1, kTransitionDurationWords, "a duration method").value;
         break;
       case TransitionKey::kGeometry:
-        t.geometry = c.keyword(l, 1, kTransitionGeometryWords, "a geometry method").value;
+        values_end = parse_geometry(c, l, t, where);
+        break;
+      case TransitionKey::kResolve:
+        t.resolve = c.keyword(l, 1, kTransitionResolveWords, "a resolve method").value;
         break;
       case TransitionKey::kTime:
         if (const TransitionTime* time = find_keyword(kTransitionTimes, k.word)) {
@@ -48,7 +66,7 @@ void parse_transition(Cursor& c, const StyleLine& open, TransitionPreferences& t
       case TransitionKey::kEnd:
         break;
     }
-    c.expect_end(l, 2, "the " + std::string(k.word) + " value");
+    c.expect_end(l, values_end, "the " + std::string(k.word) + " value");
   }
   c.expected_at_end_of_file("'end' closing 'transition' (line " + std::to_string(open.number) +
                             ")");

@@ -59,8 +59,14 @@ void check_invariants(const Style& s, const CharacterModel& m, double last_canon
   }
 }
 
-void check_transition(const TransitionPreferences& t, double last_canonical,
-                      const StyleLocations* w, Report& r) {
+void check_transition(const TransitionPreferences& t, const CharacterModel& m,
+                      double last_canonical, const StyleLocations* w, Report& r) {
+  for (size_t i = 0; i < t.warp_groups.size(); ++i) {
+    if (m.find_group(t.warp_groups[i]) >= 0) continue;
+    r.add(w ? item(&w->transition_warp_groups, i) : nullptr, "transition",
+          "expected a bodypart-group of " + m.class_name() + ", found '" + t.warp_groups[i] + "'" +
+              did_you_mean(t.warp_groups[i], m.group_names()));
+  }
   for (const TransitionTime& time : kTransitionTimes) {
     const std::optional<double>& v = t.*time.value;
     if (v && !(*v >= 0.0 && *v <= last_canonical)) {
@@ -188,7 +194,7 @@ std::vector<Error> validate_style(const Style& s, const CharacterModel& m,
   }
   const double last_canonical =
       s.base_motions.empty() ? 0.0 : double(s.base_motions.front().key_times.size()) - 1.0;
-  check_transition(s.transition, last_canonical, w, r);
+  check_transition(s.transition, m, last_canonical, w, r);
   check_defaults(s, w, r);
   check_invariants(s, m, last_canonical, w, r);
   const std::vector<char> repeated = style_rules::repeated_names(

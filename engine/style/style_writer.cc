@@ -123,6 +123,10 @@ std::string write_style(const Style& s, const CharacterModel& m, std::string_vie
     }
     if (t.geometry != TransitionGeometry::kUnspecified) {
       w.line(1).word("geometry").word(transition_geometry_name(t.geometry));
+      for (const std::string& g : t.warp_groups) w.word(g);
+    }
+    if (t.resolve != TransitionResolve::kUnspecified) {
+      w.line(1).word("resolve").word(transition_resolve_name(t.resolve));
     }
     for (const TransitionTime& c : kTransitionTimes) {
       if (t.*c.value) w.line(1).word(c.word).num(*(t.*c.value));

@@ -10,12 +10,14 @@ namespace shaker::test {
 namespace {
 
 const std::regex kActLine(
-    "act: model=check-watch style=default frames=\\d+ goal_error_mm=none "
-    "goal_error_deg=\\d+\\.\\d+ skate_mm=\\d+\\.\\d+ skate_p95_mm=\\d+\\.\\d+ "
+    "act: model=check-watch style=default from_s=0\\.000 to_s=\\d+\\.\\d{3} frames=(\\d+) "
+    "goal_error_mm=none goal_error_deg=\\d+\\.\\d+ skate_mm=\\d+\\.\\d+ skate_p95_mm=\\d+\\.\\d+ "
     "penetration_mm=\\d+\\.\\d+ float_mm=\\d+\\.\\d+ limit_violations=0 pop_ratio=\\d+\\.\\d+ "
+    "com_outside_frames=0\n"
+    "script: actions=1 frames=\\1 goal_error_mm=none goal_error_deg=\\d+\\.\\d+ .* "
     "com_outside_frames=0\n");
 
-TEST(ActCommand, PrintsOneMeasuredLine) {
+TEST(ActCommand, PrintsTheActionsLineAndTheScriptsLine) {
   const CommandResult r = run_shaker("act check-watch hand=right hold-duration=0.8");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(std::regex_match(r.out, kActLine)) << r.out;

@@ -3,3 +3,8 @@ shaker_test(motion_test
   SOURCES parameter_test.cc base_motion_weights_test.cc base_motion_blend_test.cc
           invariant_test.cc footsteps_test.cc check_watch_model_test.cc reach_model_test.cc
   DEPS shaker_quality shaker_script shaker_motion)
+
+# transitions: their methods, durations and shapes, and the mass-speed table they rest on
+shaker_test(transition_plan_test
+  SOURCES mass_speed_table_test.cc transition_plan_test.cc
+  DEPS shaker_motion shaker_io)

@@ -33,9 +33,19 @@ TEST(StyleKeywords, EveryValueWordReadsAsItsValueAndWritesBack) {
               std::string::npos);
   }
   for (const Keyword<TransitionGeometry>& k : kTransitionGeometryWords) {
-    const Style s =
-        parse(with(small_style(), 3, {"transition", std::string("  geometry ") + k.word, "end"}));
+    const std::string line = std::string("  geometry ") + k.word +
+                             (k.value == TransitionGeometry::kWarpNamed ? " Left_Arm" : "");
+    const Style s = parse(with(small_style(), 3, {"transition", line, "end"}));
     EXPECT_EQ(s.transition.geometry, k.value) << k.word;
+    EXPECT_NE(write_style(s, humanoid()).find("\n" + line + "\n"), std::string::npos) << k.word;
+  }
+  for (const Keyword<TransitionResolve>& k : kTransitionResolveWords) {
+    const Style s =
+        parse(with(small_style(), 3, {"transition", std::string("  resolve ") + k.word, "end"}));
+    EXPECT_EQ(s.transition.resolve, k.value) << k.word;
+    EXPECT_STREQ(transition_resolve_name(k.value), k.word);
+    EXPECT_NE(write_style(s, humanoid()).find(std::string("\n  resolve ") + k.word + "\n"),
+              std::string::npos);
   }
   for (const Keyword<InvariantKind>& k : kInvariantKindWords) {
     const Style s =
@@ -47,6 +57,21 @@ TEST(StyleKeywords, EveryValueWordReadsAsItsValueAndWritesBack) {
   }
   EXPECT_STREQ(transition_duration_name(TransitionDuration::kUnspecified), "unspecified");
   EXPECT_STREQ(transition_geometry_name(TransitionGeometry::kUnspecified), "unspecified");
+  EXPECT_STREQ(transition_resolve_name(TransitionResolve::kUnspecified), "unspecified");
+}
+
+TEST(StyleKeywords, WarpNamedListsItsGroupsAndOnlyItHasAny) {
+  const Style s =
+      parse(with(small_style(), 3, {"transition", "  geometry warp-named Left_Arm Torso", "end"}));
+  EXPECT_EQ(s.transition.warp_groups, (std::vector<std::string>{"Left_Arm", "Torso"}));
+  EXPECT_EQ(parse_error(with(small_style(), 3, {"transition", "  geometry warp-named", "end"})),
+            "t.style:5:22: expected the bodypart-groups 'warp-named' warps, found end of line");
+  EXPECT_EQ(parse_error(with(small_style(), 3, {"transition", "  geometry warp Torso", "end"})),
+            "t.style:5:17: expected end of line after the geometry value, found 'Torso'");
+  EXPECT_EQ(
+      parse_error(with(small_style(), 3, {"transition", "  geometry warp-named Left_Am", "end"})),
+      "t.style:5:23: transition: expected a bodypart-group of humanoid, found 'Left_Am', did you "
+      "mean 'Left_Arm'?");
 }
 
 TEST(StyleKeywords, FootstepEventsAndTransitionTimesReadIntoTheirFields) {
@@ -122,7 +147,8 @@ TEST(StyleKeywords, LinesGivenOnceAreReportedWithTheFirstInEveryBlock) {
 
 TEST(StyleKeywords, UnknownWordsListTheTableInOrder) {
   EXPECT_EQ(parse_error(with(small_style(), 3, {"transition", "  geometry pose", "end"})),
-            "t.style:5:12: expected a geometry method (blend, pose-to-pose), found 'pose'");
+            "t.style:5:12: expected a geometry method (blend, pose-to-pose, warp, best, "
+            "warp-named), found 'pose'");
   EXPECT_EQ(parse_error(with(small_style(), 5, {"  handedness lft"})),
             "t.style:6:14: expected a handedness (none, left, right), found 'lft', did you mean "
             "'left'?");
@@ -130,8 +156,8 @@ TEST(StyleKeywords, UnknownWordsListTheTableInOrder) {
             "t.style:13:19: expected a footstep event (lift-off, heel-strike, toe-strike), found "
             "'lift-of', did you mean 'lift-off'?");
   EXPECT_EQ(parse_error(with(small_style(), 3, {"transition", "  entr 1", "end"})),
-            "t.style:5:3: expected a transition key (duration, geometry, enter, exit, end), found "
-            "'entr', did you mean 'enter'?");
+            "t.style:5:3: expected a transition key (duration, geometry, resolve, enter, exit, "
+            "end), found 'entr', did you mean 'enter'?");
   // Past the end of a line there is nothing to suggest from.
   EXPECT_EQ(parse_error(with(small_style(), 5, {"  handedness"})),
             "t.style:6:13: expected a handedness (none, left, right), found end of line");

@@ -1,0 +1,66 @@
+#include "script/action_words.h"
+
+#include "core/error.h"
+
+namespace shaker::script {
+
+namespace {
+
+motion::ParameterSetting parse_setting(const motion::MotionModelEntry& e, const std::string& name,
+                                       std::string_view text, const CharacterModel& model) {
+  const motion::ParameterDecl* d = motion::find_decl(e.parameters, name);
+  if (!d) {
+    std::vector<std::string> names;
+    for (const motion::ParameterDecl& p : e.parameters) names.push_back(p.name);
+    for (const char* r : kReservedParameters) names.push_back(r);
+    throw Error("motion model '" + e.name + "' has no parameter '" + name + "'" +
+                did_you_mean(name, names));
+  }
+  return {name, motion::parse_value(*d, text, model)};
+}
+
+}  // namespace
+
+void add_action(Script& s, const ActionWords& w) {
+  const motion::MotionModelEntry& entry = motion::motion_model_entry(w.model);
+  ScriptAction a;
+  a.action = {entry.name, w.style, {}};
+  for (const std::string& arg : w.settings) {
+    const size_t eq = arg.find('=');
+    if (eq == std::string::npos) throw Error("expected NAME=VALUE, found '" + arg + "'");
+    const std::string name = arg.substr(0, eq);
+    const std::string_view text = std::string_view(arg).substr(eq + 1);
+    if (is_reserved_parameter(name)) {
+      set_script_parameter(a, int(s.actions.size()), s, name, text, s.actor);
+    } else {
+      a.action.settings.push_back(parse_setting(entry, name, text, *s.actor.character));
+    }
+  }
+  s.actions.push_back(std::move(a));
+}
+
+Script make_script(const ActorModel& actor, const std::vector<ActionWords>& actions) {
+  Script s;
+  s.actor = actor;
+  for (const ActionWords& w : actions) add_action(s, w);
+  return s;
+}
+
+ActionWords action_words(const std::string& line, const std::string& style) {
+  ActionWords w;
+  w.style = style;
+  size_t at = 0;
+  while (at < line.size()) {
+    const size_t space = line.find(' ', at);
+    const std::string word = line.substr(at, space - at);
+    if (w.model.empty()) {
+      w.model = word;
+    } else {
+      w.settings.push_back(word);
+    }
+    at = space == std::string::npos ? line.size() : space + 1;
+  }
+  return w;
+}
+
+}  // namespace shaker::script

@@ -1,0 +1,29 @@
+// A script from the words of a command line: `MODEL [--style S] [NAME=VALUE ...]` per action
+// (what `shaker act` and `shaker bench script` read, and the tests write). Values are parsed by
+// each parameter's declaration; the reserved names of script/script.h go to the script.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "script/script.h"
+
+namespace shaker::script {
+
+// One action as written: MODEL [--style S] [NAME=VALUE ...].
+struct ActionWords {
+  std::string model, style = "default";
+  std::vector<std::string> settings;  // NAME=VALUE
+};
+
+// The actor `actor` (at the origin facing +Z unless the first action sets its start). Throws
+// shaker::Error for an unknown model or parameter (with the closest name) and a bad value.
+Script make_script(const ActorModel& actor, const std::vector<ActionWords>& actions);
+
+// One more action at the end of `script`.
+void add_action(Script& script, const ActionWords& action);
+
+// "reach target=0.4,1.2,0.5 hold-duration=0.5": one action's words split at spaces.
+ActionWords action_words(const std::string& line, const std::string& style = "default");
+
+}  // namespace shaker::script

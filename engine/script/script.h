@@ -1,0 +1,47 @@
+// The script (thesis 7.1.1.1): what an actor is to perform, as the user wrote it — the static
+// half of the director's model/data split. A motion stack with levels and streams; this
+// version fills level 0, one stream of segued actions, each flowing into the next through a
+// transition. Layering, resumptions and holds (issue 15) add levels and streams beside
+// `actions` (docs/architecture.md says how); nothing here changes for them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "motion/action_clock.h"
+#include "motion/transition_plan.h"
+#include "script/actor.h"
+
+namespace shaker::script {
+
+// One action of level 0 with what the script says about its transition in.
+struct ScriptAction {
+  Action action;
+  motion::TransitionControls transition;  // into this action
+  double exit_offset = 0.0;  // seconds after the predecessor's release-goal the transition begins
+  std::vector<motion::Pause> pauses;  // in this action's canonical time
+  bool operator==(const ScriptAction&) const = default;
+};
+
+struct Script {
+  ActorModel actor;
+  std::vector<ScriptAction> actions;
+};
+
+// The script-level parameters of an action, reserved for every motion model (a model declaring
+// one of these names is an error of the registry).
+inline constexpr const char* kReservedParameters[] = {
+    "transition-duration", "transition-geometry", "transition-resolve",
+    "enter-offset",        "exit-offset",         "pause",
+    "start-position",      "start-facing",
+};
+bool is_reserved_parameter(std::string_view name);
+
+// Reads one NAME=VALUE of the reserved names into `action` (and, for the first action of the
+// chain, the actor's start in `actor`). `index` is the action's place in the script; the start
+// of a segued action is its predecessor's, so setting it there is refused naming the first
+// action, which owns it (thesis 7.4.1). Throws shaker::Error with the legal values.
+void set_script_parameter(ScriptAction& action, int index, const Script& script,
+                          std::string_view name, std::string_view value, ActorModel& actor);
+
+}  // namespace shaker::script

@@ -1,0 +1,56 @@
+// Scripts for the director's tests: actions from words, run through the director, measured.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "motion/parameter.h"
+#include "quality/action_metrics.h"
+#include "script/action_words.h"
+#include "script/director.h"
+#include "skeleton/humanoid.h"
+
+namespace shaker::script::test {
+
+inline motion::StyleLibrary& library() {
+  static motion::StyleLibrary l(std::string(SHAKER_SOURCE_DIR) + "/styles", humanoid());
+  return l;
+}
+
+// "reach target=0.4,1.2,0.5 transition-geometry=blend" appended to `s`, as `shaker act` reads it.
+inline ScriptAction action(Script& s, const std::string& words,
+                           const std::string& style = "default") {
+  Script copy = s;
+  add_action(copy, action_words(words, style));
+  s.actor = copy.actor;
+  return copy.actions.back();
+}
+
+inline Script script_of(const std::vector<std::string>& actions) {
+  Script s;
+  s.actor = {"a", &humanoid(), {}, std::nullopt};
+  for (const std::string& words : actions) add_action(s, action_words(words));
+  return s;
+}
+
+struct Directed {
+  Script script;
+  DirectorState state;
+  quality::ActorMeasureInputs inputs;
+  quality::Metrics metrics;
+};
+
+inline Directed direct_script(Script s) {
+  Directed d{std::move(s), {}, {}, {}};
+  const motion::EmptyWorld world;
+  direct(d.script, library(), world, d.state);
+  d.inputs = quality::actor_measure_inputs(d.script.actor, d.state.performance, *d.state.final_cut);
+  d.metrics = quality::measure_motion(d.inputs.motion, d.inputs.plants, d.inputs.goals);
+  return d;
+}
+
+inline Directed direct_script(const std::vector<std::string>& actions) {
+  return direct_script(script_of(actions));
+}
+
+}  // namespace shaker::script::test
