@@ -1,6 +1,5 @@
 #include "clip/transition.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include "clip/pose_blend.h"
@@ -89,11 +88,13 @@ ClipTransition::ClipTransition(TransitionSpec spec)
 
 void ClipTransition::evaluate(double t, GroupSet groups, Pose& out, const BelowLevels*) const {
   require_groups(groups, spec_.groups, t);
+  // Outside its interval the transition holds its ends, as every clip does.
   const TimeInterval& i = spec_.interval;
-  const double s = std::clamp((t - i.start) / i.duration(), 0.0, 1.0);
+  const double tc = i.clamp(t);
+  const double s = (tc - i.start) / i.duration();
   if (groups & hermite_) evaluate_hermite(s, groups & hermite_, out);
-  if (groups & blend_) evaluate_blend(t, s, groups & blend_, out);
-  if (groups & warp_) evaluate_warp(t, s, groups & warp_, out);
+  if (groups & blend_) evaluate_blend(tc, s, groups & blend_, out);
+  if (groups & warp_) evaluate_warp(tc, s, groups & warp_, out);
 }
 
 void ClipTransition::evaluate_hermite(double s, GroupSet groups, Pose& out) const {

@@ -62,6 +62,50 @@ FootPlacement placement(const CharacterModel& m, const Pose& pose, int foot) {
           heading(w[toes_of(m, foot)].rotation)};
 }
 
+struct InsertedStep {
+  FootPlacement from, to;  // the real placement, the authored one
+  double lift = 0.0, strike = 0.0;
+};
+
+// The motion with the steps inserted: it starts from the actor's real pose on the root and every
+// leg and is back on its own by the last strike (the legs that do not step, `still`, and the
+// root are zeroed there). The root's warp comes first so that each stepping leg is solved on
+// the root it will have: a waiting foot is keyed where it stands every kWaitKey seconds until
+// it lifts (it does not drift under its plant, which would kink the clean-up's displacement
+// where the plant ends), and every step key has clamped tangents, so the foot leaves the floor
+// and lands from rest.
+ClipPtr with_inserted_steps(const ClipPtr& motion, const Pose& start,
+                            std::span<const InsertedStep> steps, GroupSet still, double t0,
+                            const StanceOptions& o) {
+  constexpr double kWaitKey = 0.1;
+  constexpr WarpTangents kRest = WarpTangents::kClamped;
+  const CharacterModel& m = motion->model();
+  const double last_strike = steps.back().strike;
+  const GroupSet root = group_bit(root_group(m));
+  SpaceWarpKeys root_keys;
+  root_keys.pose(m, t0, start, root).zero(m, last_strike, root);
+  const ClipPtr rooted = make_space_warp(motion, root_keys);
+  SpaceWarpKeys warp = root_keys;
+  warp.pose(m, t0, start, still).zero(m, last_strike, still);
+  for (const InsertedStep& s : steps) {
+    const int foot = s.from.foot;
+    const GroupSet leg = group_bit(m.bodypart(foot).group);
+    warp.pose(m, t0, start, leg, kRest);
+    for (double t = t0 + kWaitKey; t < s.lift - 1e-9; t += kWaitKey)
+      warp.pose(m, t, leg_pose(*rooted, foot, t, s.from.ball, s.from.heel), leg, kRest);
+    if (s.lift > t0)
+      warp.pose(m, s.lift, leg_pose(*rooted, foot, s.lift, s.from.ball, s.from.heel), leg, kRest);
+    const Vec3 up(0.0, o.lift, 0.0);
+    const double mid = 0.5 * (s.lift + s.strike);
+    warp.pose(m, mid,
+              leg_pose(*rooted, foot, mid, 0.5 * (s.from.ball + s.to.ball) + up,
+                       0.5 * (s.from.heel + s.to.heel) + up),
+              leg, kRest);
+    warp.zero(m, s.strike, leg, kRest);
+  }
+  return make_space_warp(motion, warp);
+}
+
 }  // namespace
 
 std::vector<FootPlacement> measure_stance(const CharacterModel& m, const Pose& pose) {
@@ -82,7 +126,7 @@ StanceFit fit_stance(const ClipPtr& motion, std::span<const KeyTime> key_times,
   motion->pose(t0, authored);
   const std::vector<FootPlacement> real = measure_stance(m, start);
   double step_start = t0;
-  SpaceWarpKeys warp;
+  std::vector<InsertedStep> steps;
   GroupSet stepped = kNoGroups;
   for (const FootPlacement& r : real) {
     const std::vector<size_t> mine = phases_of(fit.phases, r.foot);
@@ -135,28 +179,15 @@ StanceFit fit_stance(const ClipPtr& motion, std::span<const KeyTime> key_times,
     }
     fit.phases.push_back(rest_of_first);
     fit.overrides.push_back(at_real);
-    const GroupSet leg = group_bit(m.bodypart(r.foot).group);
-    if (lift > t0) warp.pose(m, lift, leg_pose(*motion, r.foot, lift, r.ball, r.heel), leg);
-    const Vec3 up(0.0, o.lift, 0.0);
-    const double mid = 0.5 * (lift + strike);
-    warp.pose(
-        m, mid,
-        leg_pose(*motion, r.foot, mid, 0.5 * (r.ball + a.ball) + up, 0.5 * (r.heel + a.heel) + up),
-        leg);
-    warp.zero(m, strike, leg);
-    stepped |= leg;
+    steps.push_back({r, a, lift, strike});
+    stepped |= group_bit(m.bodypart(r.foot).group);
     fit.notes.push_back(foot + ": step inserted from where the foot stands");
     step_start = strike;
   }
   if (stepped != kNoGroups) {
-    // The motion starts from the actor's real pose on the root and every leg, and is back on
-    // its own by the last strike (the legs that do not step, and the root, are zeroed there).
     GroupSet legs = kNoGroups;
     for (const FootPlacement& r : real) legs |= group_bit(m.bodypart(r.foot).group);
-    warp.pose(m, t0, start, legs | group_bit(root_group(m)));
-    warp.zero(m, step_start, (legs & ~stepped) | group_bit(root_group(m)));
-    SpaceWarpOptions options;
-    fit.motion = make_space_warp(motion, warp, options);
+    fit.motion = with_inserted_steps(motion, start, steps, legs & ~stepped, t0, o);
   }
   std::sort(fit.phases.begin(), fit.phases.end(), [](const FootPhase& a, const FootPhase& b) {
     return a.foot < b.foot || (a.foot == b.foot && a.from < b.from);

@@ -162,6 +162,7 @@ std::array<TransitionShape, kMaxGroups> transition_shapes(const CharacterModel& 
                                                           const Pose& start,
                                                           const Pose& proto_start) {
   std::array<TransitionShape, kMaxGroups> shapes = method_shapes(m, methods, start, proto_start);
+  shapes[root_group(m)] = TransitionShape::kWarp;  // the root carries the feet
   for (const Handle& h : m.handles()) {
     const size_t dot = h.name.rfind('.');
     if (dot != std::string::npos && h.name.substr(dot) == ".heel")

@@ -99,7 +99,7 @@ double fastest_legal_seconds(std::span<const GroupTiming> groups, const Duration
 
 // Per group: pose-to-pose, blend or warp, as the geometry method decides (best measures the
 // start deformation between the predecessor's pose and the prototype's first pose). A group
-// that carries a foot is warped whatever the method: the successor's footsteps were fitted to
+// that carries a foot, and the root that carries them, is warped whatever the method: the successor's footsteps were fitted to
 // where the predecessor left the feet (motion/stance.h), and warping keeps them, so no
 // transition slides a planted foot. Throws for a warp-named group the model lacks, with the
 // closest name.

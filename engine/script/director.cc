@@ -8,6 +8,7 @@
 #include "clip/time_warp.h"
 #include "core/error.h"
 #include "ik/mass_speed.h"
+#include "ik/solver.h"
 #include "motion/base_motion_blend.h"
 #include "style/canonical_time.h"
 
@@ -138,6 +139,30 @@ void apply_pauses(const Script& script, int index, double first_canonical, Perfo
   a.window.end = a.interval.end;
 }
 
+// The actor at `t` as the final-cut will have it: the rough-cut pose with the predecessor's
+// invariants active at t enforced (the constraint engine keys that frame exactly, a constraint
+// switch), so the successor's stance analysis starts from where the plants hold the feet, not
+// from where the rough-cut's drifting feet are.
+motion::ActionStart settled_start(const ActorModel& actor, const Clip& rough_cut,
+                                  const PerformedAction& prev, double t) {
+  motion::ActionStart start = action_start_at(actor, rough_cut, t);
+  std::vector<ik::ConstraintPtr> active;
+  GroupSet groups = kNoGroups;
+  for (const ik::TimedConstraint& c : action_constraints(*actor.character, prev)) {
+    if (c.active.start - 1e-9 <= t && t <= c.active.end + 1e-9) {
+      active.push_back(c.constraint);
+      groups |= c.groups;
+    }
+  }
+  if (active.empty()) return start;
+  const Pose reference = start.pose;
+  ik::IkActor ik{actor.character, start.pose, &reference, ik::live_dofs(*actor.character, groups)};
+  ik::Solver().solve(std::span(&ik, 1), active, t);
+  start.pose = ik.pose;
+  start.frame = motion::frame_of_pose(start.pose, actor.start.origin.y);
+  return start;
+}
+
 }  // namespace
 
 double transition_start(const PerformedAction& p, double exit_offset, double fps) {
@@ -170,7 +195,7 @@ void execute_action(const Script& script, int i, motion::StyleLibrary& styles,
                   action_name(script, i - 1) + "'s " + format_number(earliest) + ".." +
                   format_number(prev.interval.end) + " s (check exit-offset)");
     }
-    start = action_start_at(script.actor, *build_rough_cut(model, s, size_t(i)), t);
+    start = settled_start(script.actor, *build_rough_cut(model, s, size_t(i)), prev, t);
   }
   if (size_t(i) < s.executions.size()) {
     const Execution& e = s.executions[size_t(i)];

@@ -55,7 +55,7 @@ TEST(ClipTransition, PoseToPoseMatchesTheVelocitiesAtBothEnds) {
   const Pair p;
   const ClipTransition t(spec(p, TransitionShape::kPoseToPose));
   const double h = 1e-4;
-  for (int b : {0, kLBicep, kLHand}) {
+  for (int b : {0, int(kLBicep), int(kLHand)}) {
     // One-sided differences inside the transition against the operands' own velocities.
     const Quat q0 = t.rotation(b, 1.0), q1 = t.rotation(b, 1.0 + h);
     const Vec3 w0 = quat_log(q1 * glm::conjugate(q0)) / h;

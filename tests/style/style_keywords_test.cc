@@ -70,8 +70,8 @@ TEST(StyleKeywords, WarpNamedListsItsGroupsAndOnlyItHasAny) {
             "t.style:5:17: expected end of line after the geometry value, found 'Torso'");
   EXPECT_EQ(
       parse_error(with(small_style(), 3, {"transition", "  geometry warp-named Left_Am", "end"})),
-      "t.style:5:23: transition: expected a bodypart-group of humanoid, found 'Left_Am', did you "
-      "mean 'Left_Arm'?");
+      "t.style:5:23: expected a bodypart-group of humanoid, found 'Left_Am', did you mean "
+      "'Left_Arm'?");
 }
 
 TEST(StyleKeywords, FootstepEventsAndTransitionTimesReadIntoTheirFields) {
