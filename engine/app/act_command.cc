@@ -131,9 +131,13 @@ int run_act(std::span<const std::string> args, std::ostream& out, std::ostream& 
   const quality::ActorMeasureInputs in =
       quality::actor_measure_inputs(script.actor, state.performance, cut);
   const quality::Metrics m = quality::measure_motion(in.motion, in.plants, in.goals);
-  for (const script::PerformedAction& a : state.performance.actions) {
-    for (const std::string& r : a.output.reports)
-      err << "note: " << a.entry->name << ": " << r << "\n";
+  const std::vector<script::PerformedAction>& done = state.performance.actions;
+  for (size_t i = 0; i < done.size(); ++i) {
+    // A script of several actions names the one each note is about.
+    const std::string who =
+        done.size() == 1 ? ""
+                         : "action " + std::to_string(i + 1) + " (" + done[i].entry->name + "): ";
+    for (const std::string& r : done[i].output.reports) err << "note: " << who << r << "\n";
   }
 
   if (!o.out_dir.empty()) {

@@ -63,7 +63,7 @@ TEST(ActCommand, BadInputNamesWhatIsWrongAndWritesNothing) {
       {"act check-watch --style nosuch", "has no style 'nosuch'"},
       {"act check-watch --stlye impatient", "unknown option '--stlye', did you mean '--style'?"},
       {"act check-watch --out ''", "--out needs a directory"},
-      {"act check-watch hand", "expected NAME=VALUE, found 'hand'"},
+      {"act check-watch hand", "expected NAME=VALUE or 'then', found 'hand'"},
   };
   for (const Case& c : cases) {
     const CommandResult r = run_shaker(c.args + " --out " + d);
@@ -72,6 +72,61 @@ TEST(ActCommand, BadInputNamesWhatIsWrongAndWritesNothing) {
     EXPECT_TRUE(r.out.empty()) << c.args;
   }
   EXPECT_TRUE(files_in(d).empty());
+}
+
+TEST(ActCommand, RunsAScriptOfSeguedActions) {
+  const CommandResult r = run_shaker(
+      "act reach target=0.4,1.2,0.5 then check-watch hold-duration=0.6 then reach "
+      "target=-0.3,1.1,0.4 transition-geometry=blend --no-render");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::regex line(
+      "act: model=([a-z-]+) style=default from_s=(\\d+\\.\\d{3}) to_s=(\\d+\\.\\d{3})"
+      "( transition_s=\\d+\\.\\d{3})? frames=\\d+ goal_error_mm=[^ ]+ goal_error_deg=[^ ]+ .*");
+  std::vector<std::string> lines;
+  for (size_t at = 0; at < r.out.size();) {
+    const size_t nl = r.out.find('\n', at);
+    lines.push_back(r.out.substr(at, nl - at));
+    at = nl + 1;
+  }
+  ASSERT_EQ(lines.size(), 4u) << r.out;
+  std::vector<std::string> models, from, to;
+  for (size_t i = 0; i < 3; ++i) {
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(lines[i], m, line)) << lines[i];
+    models.push_back(m[1]);
+    from.push_back(m[2]);
+    to.push_back(m[3]);
+    EXPECT_EQ(m[4].matched, i > 0) << lines[i];
+  }
+  EXPECT_EQ(models, (std::vector<std::string>{"reach", "check-watch", "reach"}));
+  EXPECT_EQ(from[0], "0.000");
+  EXPECT_EQ(from[1], to[0]);  // each span runs from the transition in to the transition out
+  EXPECT_EQ(from[2], to[1]);
+  EXPECT_TRUE(std::regex_match(lines[3], std::regex("script: actions=3 frames=\\d+ goal_error_mm="
+                                                    "\\d+\\.\\d+ goal_error_deg=\\d+\\.\\d+ .*")))
+      << lines[3];
+}
+
+TEST(ActCommand, BadScriptsNameWhatIsWrong) {
+  struct Case {
+    std::string args, message;
+  };
+  const Case cases[] = {
+      {"act reach then", "usage: shaker act MODEL"},
+      {"act then reach", "'then' must follow an action"},
+      {"act reach then check-watch start-facing=10",
+       "parameter 'start-facing' of action 2 ('check-watch') is where its predecessor left the "
+       "actor; only the first action of the chain, 'reach' (action 1), sets it"},
+      {"act reach then check-watch transition-duraton=1",
+       "has no parameter 'transition-duraton', did you mean 'transition-duration'?"},
+      {"act reach then check-watch pause=1", "parameter 'pause': expected C:S"},
+  };
+  for (const Case& c : cases) {
+    const CommandResult r = run_shaker(c.args + " --no-render");
+    EXPECT_NE(r.status, 0) << c.args;
+    EXPECT_TRUE(has(r.err, c.message)) << c.args << "\n" << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.args;
+  }
 }
 
 TEST(ActCommand, ClampedValuesAreReported) {
