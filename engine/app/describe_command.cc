@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "motion/motion_model.h"
 #include "motion/style_library.h"
+#include "script/script.h"
 #include "skeleton/humanoid.h"
 
 namespace shaker::app {
@@ -60,6 +61,13 @@ int run_describe(std::span<const std::string> args, std::ostream& out, std::ostr
     out << "  " << g.name << "  at " << g.key_time << ", within " << tolerance_text(g) << "  "
         << g.summary << "\n";
   }
+  out << "transition in: duration " << transition_duration_name(e.transition_duration)
+      << ", geometry " << transition_geometry_name(e.transition_geometry) << ", resolve "
+      << transition_resolve_name(e.transition_resolve)
+      << " unless the style or the script says otherwise (docs/segues.md)\n";
+  out << "script parameters:";
+  for (const char* r : script::kReservedParameters) out << " " << r;
+  out << "\n";
   out << "styles:";
   for (const std::string& s : styles.style_names(e.name)) out << " " << s;
   out << "\n";

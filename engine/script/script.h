@@ -28,8 +28,8 @@ struct Script {
   std::vector<ScriptAction> actions;
 };
 
-// The script-level parameters of an action, reserved for every motion model (a model declaring
-// one of these names is an error of the registry).
+// The script-level parameters of an action, reserved for every motion model (no model may
+// declare one: tests/script holds every registered model to it).
 inline constexpr const char* kReservedParameters[] = {
     "transition-duration", "transition-geometry", "transition-resolve",
     "enter-offset",        "exit-offset",         "pause",

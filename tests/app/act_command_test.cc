@@ -149,6 +149,8 @@ TEST(DescribeCommand, MatchesTheDeclarations) {
       has(r.out, "  hand  enumeration  range left|right, outside: clamp  default left (model)"));
   EXPECT_TRUE(has(r.out, "  gaze  at look, within 2 deg"));
   EXPECT_TRUE(has(r.out, "styles: default impatient"));
+  EXPECT_TRUE(has(r.out, "transition in: duration proportional, geometry best, resolve mean"));
+  EXPECT_TRUE(has(r.out, "script parameters: transition-duration transition-geometry"));
   EXPECT_NE(run_shaker("describe nosuch").status, 0);
 }
 

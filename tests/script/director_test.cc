@@ -280,3 +280,51 @@ TEST(Director, BadScriptParametersNameTheLegalValues) {
 
 }  // namespace
 }  // namespace shaker::script::test
+
+namespace shaker::script::test {
+namespace {
+
+// Ten actions of every registered model, each transition with the model's and style's own
+// methods.
+const std::vector<std::string> kTenActions = {
+    "reach target=0.3,1.2,0.45 hold-duration=0.6",
+    "check-watch hold-duration=0.8",
+    "reach target=-0.35,1.0,0.4",
+    "check-watch hand=right",
+    "reach target=0.1,1.5,0.5 hold-duration=0.5",
+    "reach target=0.4,0.9,0.3",
+    "check-watch hold-duration=1.0",
+    "reach target=-0.2,1.3,0.5",
+    "check-watch hand=right hold-duration=0.6",
+    "reach target=0.25,1.1,0.35",
+};
+
+TEST(Director, TenSeguedActionsMeetEveryGoalWithinTheQualityBounds) {
+  const Directed d = direct_script(kTenActions);
+  ASSERT_EQ(d.state.performance.actions.size(), 10u);
+  for (const quality::GoalResult& g : d.metrics.goals)
+    EXPECT_TRUE(g.met) << g.name << " " << g.error;
+  EXPECT_EQ(d.metrics.goals.size(), 10u);
+  // The inserted steps of a stance change peak at 2.2 mid-step (the clean-up's per-frame pass
+  // moving the root under a just-released foot); the boundaries themselves stay under 2.
+  expect_quality(d.metrics, "ten actions", 2.5);
+  expect_smooth_boundaries(d, "ten actions");
+  for (size_t i = 1; i < d.state.performance.actions.size(); ++i) {
+    const PerformedAction& a = d.state.performance.actions[i];
+    const quality::ActorMeasureInputs part = quality::slice_measure_inputs(d.inputs, a.window);
+    expect_quality(quality::measure_motion(part.motion, part.plants, part.goals),
+                   "action " + std::to_string(i + 1), 2.5);
+  }
+}
+
+TEST(Script, NoMotionModelDeclaresAReservedParameterName) {
+  for (const motion::MotionModelEntry& e : motion::motion_models()) {
+    for (const motion::ParameterDecl& d : e.parameters)
+      EXPECT_FALSE(is_reserved_parameter(d.name)) << e.name << " declares " << d.name;
+  }
+  EXPECT_TRUE(is_reserved_parameter("pause"));
+  EXPECT_FALSE(is_reserved_parameter("target"));
+}
+
+}  // namespace
+}  // namespace shaker::script::test
