@@ -139,20 +139,26 @@ void apply_pauses(const Script& script, int index, double first_canonical, Perfo
   a.window.end = a.interval.end;
 }
 
-// The actor at `t` as the final-cut will have it: the rough-cut pose with the predecessor's
-// invariants active at t enforced (the constraint engine keys that frame exactly, a constraint
-// switch), so the successor's stance analysis starts from where the plants hold the feet, not
-// from where the rough-cut's drifting feet are.
+// The actor at `t` with its feet where the predecessor's plants hold them (the constraint
+// engine keys that frame exactly, a constraint switch): the rough-cut pose with the plants
+// active at t enforced, so the successor's stance analysis starts from where the feet are, not
+// from where the rough-cut's drifting feet are. Only the plants: the successor depends on the
+// predecessor's other invariant values (a contact point) no more than through the rough-cut.
 motion::ActionStart settled_start(const ActorModel& actor, const Clip& rough_cut,
                                   const PerformedAction& prev, double t) {
   motion::ActionStart start = action_start_at(actor, rough_cut, t);
+  const CharacterModel& m = *actor.character;
+  std::vector<motion::ActionInvariant> plants;
+  for (const motion::ActionInvariant& inv : prev.output.invariants) {
+    const std::optional<TimeInterval> when = active_seconds(prev, inv);
+    if (inv.plant && when && when->start - 1e-9 <= t && t <= when->end + 1e-9)
+      plants.push_back(inv);
+  }
   std::vector<ik::ConstraintPtr> active;
   GroupSet groups = kNoGroups;
-  for (const ik::TimedConstraint& c : action_constraints(*actor.character, prev)) {
-    if (c.active.start - 1e-9 <= t && t <= c.active.end + 1e-9) {
-      active.push_back(c.constraint);
-      groups |= c.groups;
-    }
+  for (const ik::TimedConstraint& c : motion::to_timed_constraints(m, plants, prev.clock())) {
+    active.push_back(c.constraint);
+    groups |= c.groups;
   }
   if (active.empty()) return start;
   const Pose reference = start.pose;
