@@ -137,10 +137,12 @@ std::vector<ik::TimedConstraint> to_timed_constraints(const CharacterModel& m,
   for (const ActionInvariant& inv : invariants) {
     GroupSet groups = ik::chain_groups(m, inv.handle.bodypart);
     if (inv.kind == InvariantKind::kAim) {
-      // A gaze turns the aiming bodypart's own group (the head and neck), not the body: a
-      // torso leaning to look would carry the arms off their paths.
+      // A gaze turns the aiming bodypart's own group (the head and neck) and is keyed on the
+      // groups that carry its target too: the clean-up's displacement of the arm it watches
+      // stays continuous where the gaze switches on and off (keying the head alone left the
+      // arm's correction to the per-frame pass: pops of 2-3 at short holds, low reaches).
       groups = group_bit(m.bodypart(inv.handle.bodypart).group);
-      if (inv.target && !motion) groups |= ik::chain_groups(m, inv.target->bodypart);
+      if (inv.target) groups |= ik::chain_groups(m, inv.target->bodypart);
     } else if (inv.target) {
       groups |= ik::chain_groups(m, inv.target->bodypart);
     }

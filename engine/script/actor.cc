@@ -66,7 +66,7 @@ std::optional<TimeInterval> active_seconds(const PerformedAction& a,
 std::vector<ik::TimedConstraint> action_constraints(const CharacterModel& model,
                                                     const PerformedAction& a) {
   std::vector<ik::TimedConstraint> all =
-      motion::to_timed_constraints(model, a.output.invariants, a.clock());
+      motion::to_timed_constraints(model, a.output.invariants, a.clock(), 0, a.output.motion);
   std::vector<ik::TimedConstraint> out;
   for (size_t i = 0; i < all.size(); ++i) {
     const std::optional<TimeInterval> cut = active_seconds(a, a.output.invariants[i]);

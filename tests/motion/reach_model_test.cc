@@ -45,10 +45,8 @@ Reached reach(const std::string& style, std::vector<ParameterSetting> settings) 
   return r;
 }
 
-// The issue's bounds. The pop ratio is held under 2 for the lattice's own points and the
-// tests' explicit targets; over the dense sweep 297 of 300 targets meet it too, and the worst
-// three (2.08-2.59, the reaching hand's arrival into the hold between the mid and low rows) are
-// bounded at 3 until the arrival is smoothed (issue 9's note).
+// The issue's bounds, the pop ratio under 2 everywhere (the dense sweep's worst is 1.59 since
+// the gaze is keyed on the groups that carry the hand it watches).
 void expect_quality(const Reached& r, const std::string& what, double pop_bound = 2.0) {
   SCOPED_TRACE(what);
   ASSERT_TRUE(r.metrics.goal_error_mm.has_value());
@@ -114,8 +112,7 @@ TEST(ReachModel, SweepsTheLegalRangeWithBothHandsInEveryStyle) {
           for (double fz : {0.0, 0.4, 1.0}) {
             const Vec3 t = lo + (hi - lo) * Vec3(fx, fy, fz);
             const Reached r = reach(style, {set("target", point(t)), set("hand", hand)});
-            const bool lattice = fx != 0.3 && fx != 0.8 && fy != 0.25 && fy != 0.75 && fz != 0.4;
-            expect_quality(r, style + " " + hand + " " + point(t), lattice ? 2.0 : 3.0);
+            expect_quality(r, style + " " + hand + " " + point(t));
             worst = std::max(worst, r.metrics.pop_ratio);
             over_two += r.metrics.pop_ratio >= 2.0;
             ++count;
@@ -125,7 +122,7 @@ TEST(ReachModel, SweepsTheLegalRangeWithBothHandsInEveryStyle) {
     }
   }
   EXPECT_EQ(count, 300);
-  EXPECT_LE(over_two, 3);
+  EXPECT_EQ(over_two, 0);
   std::printf("reach sweep: %d targets, worst pop ratio %.2f, %d at or over 2\n", count, worst,
               over_two);
 }
