@@ -46,4 +46,72 @@ std::vector<MotionWeight> scattered_weights(std::span<const Vec3> samples, const
   return out;
 }
 
+namespace {
+
+// Two lattice coordinates closer than this (in the axis' own unit) are the same value: annotations
+// are written with a few decimals.
+constexpr double kSameValue = 1e-3;
+
+// The distinct values of one axis, ascending.
+std::vector<double> axis_values(std::span<const Vec3> samples, int axis) {
+  std::vector<double> v;
+  for (const Vec3& s : samples) v.push_back(s[axis]);
+  std::sort(v.begin(), v.end());
+  std::vector<double> out;
+  for (double x : v) {
+    if (out.empty() || x - out.back() > kSameValue) out.push_back(x);
+  }
+  return out;
+}
+
+// The lattice cell along one axis: its two values and the query's fraction between them.
+struct AxisCell {
+  double lo = 0.0, hi = 0.0, f = 0.0;
+};
+
+AxisCell axis_cell(const std::vector<double>& values, double q) {
+  if (values.size() == 1) return {values[0], values[0], 0.0};
+  q = std::clamp(q, values.front(), values.back());
+  size_t i = 0;
+  while (i + 2 < values.size() && q > values[i + 1]) ++i;
+  return {values[i], values[i + 1], (q - values[i]) / (values[i + 1] - values[i])};
+}
+
+}  // namespace
+
+std::vector<MotionWeight> lattice_weights(std::span<const Vec3> samples, const Vec3& query) {
+  if (samples.empty()) throw Error("lattice weights: no samples");
+  if (!is_finite(query)) throw Error("lattice weights: the query is not finite");
+  for (const Vec3& s : samples) {
+    if (!is_finite(s)) throw Error("lattice weights: a sample is not finite");
+  }
+  AxisCell cells[3];
+  for (int a = 0; a < 3; ++a) cells[a] = axis_cell(axis_values(samples, a), query[a]);
+  std::vector<MotionWeight> out;
+  for (int corner = 0; corner < 8; ++corner) {
+    Vec3 at;
+    double w = 1.0;
+    for (int a = 0; a < 3; ++a) {
+      const bool high = (corner >> a) & 1;
+      at[a] = high ? cells[a].hi : cells[a].lo;
+      w *= high ? cells[a].f : 1.0 - cells[a].f;
+    }
+    if (w <= 0.0) continue;
+    int index = -1;
+    for (size_t i = 0; i < samples.size() && index < 0; ++i) {
+      const Vec3 off = glm::abs(samples[i] - at);
+      if (std::max({off.x, off.y, off.z}) <= kSameValue) index = int(i);
+    }
+    if (index < 0) {
+      throw Error("lattice weights: no sample at " + format_number(at.x) + "," +
+                  format_number(at.y) + "," + format_number(at.z) + " (an incomplete lattice)");
+    }
+    out.push_back({index, w});
+  }
+  std::stable_sort(out.begin(), out.end(), [](const MotionWeight& a, const MotionWeight& b) {
+    return a.weight > b.weight || (a.weight == b.weight && a.index < b.index);
+  });
+  return out;
+}
+
 }  // namespace shaker::motion

@@ -30,4 +30,13 @@ struct MotionWeight {
 std::vector<MotionWeight> scattered_weights(std::span<const Vec3> samples, const Vec3& query,
                                             int neighbours = 4);
 
+// Multilinear weights over a complete lattice (the thesis' bilinear and trilinear schemes,
+// 5.3.2.1-5.3.2.2): the samples take a few distinct values on each axis and every combination
+// is present (an axis with one value is ignored); the query is clamped to the lattice's box.
+// Used where the blend must reproduce a quantity linear in the parameters exactly (the
+// foot-shuffle's root lands where asked) or where the parameters are angles on a grid (peer's
+// azimuth and elevation). Weights largest first (ties by index), zero weights dropped. Throws
+// shaker::Error for no samples, non-finite values or a combination missing from the lattice.
+std::vector<MotionWeight> lattice_weights(std::span<const Vec3> samples, const Vec3& query);
+
 }  // namespace shaker::motion

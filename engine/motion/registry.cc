@@ -9,6 +9,8 @@ std::span<const MotionModelEntry> motion_models() {
   static const std::vector<MotionModelEntry> table = {
       reach_model(),
       check_watch_model(),
+      peer_model(),
+      foot_shuffle_model(),
   };
   return table;
 }

@@ -8,5 +8,7 @@ namespace shaker::motion {
 
 MotionModelEntry reach_model();
 MotionModelEntry check_watch_model();
+MotionModelEntry peer_model();
+MotionModelEntry foot_shuffle_model();
 
 }  // namespace shaker::motion
