@@ -30,7 +30,7 @@ STYLES = {
     "brisk": dict(
         title="three quick steps, left half-way, right all the way, left closing up",
         steps=[("L", 0.5), ("R", 1.0), ("L", 1.0)],
-        ready=0.2, swing=0.3, support=0.1, settle=0.3, lift=0.045, sway=0.02, crouch=0.03),
+        ready=0.2, swing=0.3, support=0.18, settle=0.3, lift=0.045, sway=0.02, crouch=0.03),
 }
 
 
@@ -123,7 +123,7 @@ def base_motion(dx, dz, turn, s):
     first_stance = "R" if s["steps"][0][0] == "L" else "L"
     root, facing = root_between(0.0, 0.0, shift)
     keys += key(t, "ready: the weight over the %s foot" % first_stance,
-                swayed(root, facing, first_stance, s["sway"]), facing, rest_feet, s["crouch"])
+                swayed(root, facing, first_stance, 0.5 * s["sway"]), facing, rest_feet, s["crouch"])
     last = None
     for i, (foot, to) in enumerate(s["steps"]):
         stance = "R" if foot == "L" else "L"
@@ -131,7 +131,7 @@ def base_motion(dx, dz, turn, s):
         feet = {k: placement(k, f[k], shift) for k in f}
         before, a0 = root_between(f["L"], f["R"], shift, last)
         if i > 0:
-            keys += key(t, "%s lifts" % foot, swayed(before, a0, stance, s["sway"]), a0, feet,
+            keys += key(t, "%s lifts" % foot, swayed(before, a0, stance, 0.5 * s["sway"]), a0, feet,
                         s["crouch"])
         lift = t
         f[foot] = to

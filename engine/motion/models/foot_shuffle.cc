@@ -62,7 +62,7 @@ void clamp_to_range(const PreparedStyle& style, Vec3& d, double& turn,
                     std::vector<std::string>& reports) {
   const ShuffleRange r = range_of(style);
   const double length = std::hypot(d.x, d.z);
-  if (length > r.radius) {
+  if (length > r.radius + 1e-6) {  // (a written 0.5 m may read 0.500000001)
     const Vec3 clamped = d * (r.radius / length);
     reports.push_back("displacement " + metres(d) + " (" + format_number(length) +
                       " m) is beyond the " + format_number(r.radius) + " m style '" + style.name() +

@@ -31,6 +31,7 @@ constexpr int kLook = 1, kAway = 2;
 constexpr double kGazeTolerance = 3.0 * kDegToRad;
 // Closer than this to the eyes a target gives no direction worth turning the head for.
 constexpr double kMinDistance = 0.25;
+constexpr double kAngleSlack = 2e-4;  // radians
 
 MotionModelEntry make_entry();
 
@@ -85,7 +86,10 @@ Vec3 clamp_to_gaze_range(const PreparedStyle& style, const Vec3& local,
   const Vec3 eyes = eyes_at_rest(style.model());
   const GazeAngles a = angles_of(local - eyes);
   const GazeAngles c{std::clamp(a.azimuth, lo.x, hi.x), std::clamp(a.elevation, lo.y, hi.y)};
-  if (c.azimuth == a.azimuth && c.elevation == a.elevation) return local;
+  // (Within a hundredth of a degree is within: the lattice's angles come from rounded points.)
+  if (std::abs(c.azimuth - a.azimuth) + std::abs(c.elevation - a.elevation) < kAngleSlack) {
+    return local;
+  }
   const Vec3 clamped = eyes + glm::length(local - eyes) * direction_of(c);
   reports.push_back("target " + format_number(local.x) + "," + format_number(local.y) + "," +
                     format_number(local.z) + " (azimuth " + degrees(a.azimuth) + ", elevation " +
