@@ -9,6 +9,8 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "ik/position_constraints.h"
+#include "ik/solver.h"
 #include "quality/action_metrics.h"
 #include "script/actor.h"
 #include "skeleton/forward_kinematics.h"
@@ -205,6 +207,78 @@ TEST(FootShuffleModel, TheNextActionStartsWhereTheShuffleLeftTheActor) {
   EXPECT_LT(glm::length(peer.output.goals[0].target - ahead), 1e-9);
   r.cut = script::solve_final_cut(r.actor, r.state);
   EXPECT_TRUE(r.cut.engine.unsolved_frames.empty());
+}
+
+// The rest pose with the left foot `forward` metres ahead, both feet flat (IK, root free).
+Pose staggered(double forward) {
+  const CharacterModel& m = humanoid();
+  Pose rest = m.rest_pose();
+  std::vector<ik::ConstraintPtr> c;
+  for (const char* h : {"L_Foot.ball", "L_Foot.heel", "R_Foot.ball", "R_Foot.heel"}) {
+    Vec3 at = handle_position(m, rest, m.handle(h));
+    if (h[0] == 'L') at.z += forward;
+    c.push_back(std::make_shared<ik::NailConstraint>(ik::actor_point(m, h), at, 0));
+  }
+  ik::IkActor a{&m, rest, &rest, {}};
+  EXPECT_TRUE(ik::Solver().solve(std::span(&a, 1), c).solved);
+  return a.pose;
+}
+
+TEST(FootShuffleModel, FromAStaggeredStanceTheStanceAnalyserExtendsTheFirstPlants) {
+  const EmptyWorld world;
+  Shuffled r;
+  r.actor.pose = staggered(0.12);
+  script::perform(r.actor, r.state,
+                  {"foot-shuffle", "default", {set("displacement", "0,0,0.3"), set("turn", "20")}},
+                  library(), world);
+  r.cut = script::solve_final_cut(r.actor, r.state);
+  r.metrics = quality::measure_actor(r.actor, r.state, r.cut);
+  EXPECT_EQ(r.state.actions[0].output.reports,
+            std::vector<std::string>{"L_Foot: first plant extended to where the foot stands"});
+  // The left foot stays where it stood until it lifts, and the shuffle still ends in place.
+  const Handle& ball = humanoid().handle("L_Foot.ball");
+  const Vec3 stood = handle_position(humanoid(), *r.actor.pose, ball);
+  Pose p;
+  r.cut.clip->pose(r.state.actions[0].output.key_times[1].seconds, p);
+  EXPECT_LT(glm::length(handle_position(humanoid(), p, ball) - stood), 1e-3);
+  // The root starts over the staggered stance: the frame is the stance's, and the shuffle is
+  // relative to it.
+  const ActorFrame from = r.state.actions[0].start.frame;
+  expect_quality(r, {from.to_world({0.0, 0.0, 0.3}), from.facing + 20.0 * kDegToRad}, "staggered");
+}
+
+TEST(FootShuffleModel, TwoShufflesInARowCompose) {
+  const EmptyWorld world;
+  Shuffled r;
+  const std::vector<ParameterSetting> step = {set("displacement", "0.3,0,0.2"), set("turn", "-40")};
+  script::perform(r.actor, r.state, {"foot-shuffle", "brisk", step}, library(), world);
+  script::perform(r.actor, r.state, {"foot-shuffle", "default", step}, library(), world);
+  // The second finds the feet where its base motions stand: nothing to fit.
+  EXPECT_TRUE(r.state.actions[1].output.reports.empty());
+  r.cut = script::solve_final_cut(r.actor, r.state);
+  EXPECT_TRUE(r.cut.engine.unsolved_frames.empty());
+  const ActorFrame once{{0.3, 0.0, 0.2}, -40.0 * kDegToRad};
+  const ActorFrame twice{once.to_world({0.3, 0.0, 0.2}), 2.0 * once.facing};
+  Pose last;
+  r.cut.clip->pose(r.cut.clip->interval().end, last);
+  EXPECT_LT(glm::length(frame_of_pose(last).origin - twice.origin), 0.02);
+  EXPECT_LT(angle_difference_deg(frame_of_pose(last).facing, twice.facing), 2.0);
+  // Across the boundary each foot stays where the first shuffle put it until the second lifts
+  // it. (The quality metrics of the two together wait for the segues: a plant ending at the
+  // first action's last frame and the next one starting there overlap by that frame.)
+  const CharacterModel& m = humanoid();
+  const double boundary = r.state.actions[0].interval.end;
+  const double lift = r.state.actions[1].output.key_times[1].seconds;
+  Pose at_boundary;
+  r.cut.clip->pose(boundary, at_boundary);
+  for (const char* h : {"L_Foot.ball", "L_Foot.heel", "R_Foot.ball", "R_Foot.heel"}) {
+    const Vec3 placed = handle_position(m, at_boundary, m.handle(h));
+    for (double t = boundary - 0.1; t <= lift; t += 1.0 / 30.0) {
+      Pose p;
+      r.cut.clip->pose(t, p);
+      EXPECT_LT(glm::length(handle_position(m, p, m.handle(h)) - placed), 1e-3) << h << " " << t;
+    }
+  }
 }
 
 TEST(FootShuffleModel, Deterministic) {
