@@ -281,6 +281,16 @@ TEST(FootShuffleModel, TwoShufflesInARowCompose) {
   }
 }
 
+TEST(FootShuffleModel, DeclaresNoParameterUnderTheScriptsReservedNames) {
+  // The segues' transition controls are parameters of the action they lead into (issue 11).
+  for (const char* reserved :
+       {"transition-duration", "transition-geometry", "transition-resolve", "enter-offset",
+        "exit-offset", "pause", "start-position", "start-facing"}) {
+    EXPECT_EQ(find_decl(motion_model_entry("foot-shuffle").parameters, reserved), nullptr)
+        << reserved;
+  }
+}
+
 TEST(FootShuffleModel, Deterministic) {
   const std::vector<ParameterSetting> s = {set("displacement", "0.1,0,-0.4"), set("turn", "20")};
   const Shuffled a = shuffle("brisk", s), b = shuffle("brisk", s);

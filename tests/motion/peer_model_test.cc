@@ -218,6 +218,15 @@ TEST(PeerModel, HoldDurationStretchesTheHold) {
   }
 }
 
+TEST(PeerModel, DeclaresNoParameterUnderTheScriptsReservedNames) {
+  // The segues' transition controls are parameters of the action they lead into (issue 11).
+  for (const char* reserved :
+       {"transition-duration", "transition-geometry", "transition-resolve", "enter-offset",
+        "exit-offset", "pause", "start-position", "start-facing"}) {
+    EXPECT_EQ(find_decl(motion_model_entry("peer").parameters, reserved), nullptr) << reserved;
+  }
+}
+
 TEST(PeerModel, Deterministic) {
   const std::vector<ParameterSetting> s = {set("target", "2,0.5,1")};
   const Peered a = peer("stealthy", s), b = peer("stealthy", s);
