@@ -1,6 +1,7 @@
 shaker_module(motion
   SOURCES parameter.cc actor_frame.cc invariant.cc footsteps.cc prepared_style.cc
           base_motion_weights.cc base_motion_blend.cc goal_warp.cc style_invariants.cc
-          stance.cc gesture.cc motion_model.cc style_library.cc registry.cc target_parameter.cc
-          models/reach.cc models/check_watch.cc models/peer.cc models/foot_shuffle.cc
+          stance.cc gesture.cc motion_model.cc style_library.cc registry.cc
+          models/reach.cc models/check_watch.cc
+          target_parameter.cc models/peer.cc models/foot_shuffle.cc
   DEPS shaker_ik shaker_style shaker_clip shaker_skeleton)
