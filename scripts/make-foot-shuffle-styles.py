@@ -145,8 +145,10 @@ def base_motion(dx, dz, turn, s):
         t += s["swing"]
         strike = t
         feet = {k: placement(k, f[k], shift) for k in f}
-        keys += key(t, "%s strikes" % foot, swayed(after, a1, stance, 0.5 * s["sway"]), a1, feet,
-                    s["crouch"])
+        # The last strike centres the weight over both feet: the actor's frame there (a segue
+        # out of the shuffle starts at 'planted') is the new one.
+        sway = 0.0 if i + 1 == len(s["steps"]) else 0.5 * s["sway"]
+        keys += key(t, "%s strikes" % foot, swayed(after, a1, stance, sway), a1, feet, s["crouch"])
         footsteps.append("  footstep %s_Foot lift-off %s heel-strike %s toe-strike %s" %
                          (foot, fmt(lift), fmt(strike), fmt(strike)))
         t += s["support"]

@@ -28,7 +28,7 @@ STYLES = {
         title="the thesis' peer-fast: the actor whips about to locate the target, most of the "
               "turn in the first half",
         look=0.35, away=1.05, end=1.5, twist=0.3, hunch=0.0, lean=1.0, mid=0.75,
-        duration="fast-as-possible"),
+        duration="proportional"),
 }
 
 
