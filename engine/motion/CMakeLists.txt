@@ -4,4 +4,5 @@ shaker_module(motion
           stance.cc gesture.cc motion_model.cc style_library.cc registry.cc
           transition_plan.cc mass_speed_table.cc action_clock.cc
           models/reach.cc models/check_watch.cc
+          target_parameter.cc models/peer.cc models/foot_shuffle.cc
   DEPS shaker_ik shaker_style shaker_clip shaker_skeleton)
