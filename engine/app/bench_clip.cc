@@ -38,7 +38,7 @@ double pose_us(const Clip& clip) {
 // `shaker bench clip`: full humanoid pose from one sampled primitive and from the ten-layer
 // throw-like expression of thesis figure 5-3 (fixtures/example_throw.h).
 int bench_clip(std::span<const std::string> args, std::ostream& out, std::ostream&) {
-  if (!args.empty()) throw Error("unexpected argument '" + args[0] + "'");
+  if (!args.empty()) throw Error("unexpected argument " + describe_token(args[0]));
   const auto bases = make_example_throw_bases(humanoid());
   const double sampled = pose_us(*bases[0]);
   const double expr = pose_us(*make_example_throw(bases));

@@ -16,6 +16,7 @@ int bench_render(std::span<const std::string> args, std::ostream& out, std::ostr
 int bench_act(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_export_motion(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_ground_truth(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int bench_parse(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 
 namespace {
 
@@ -45,6 +46,10 @@ const Benchmark kBenchmarks[] = {
      "shaker bench export-motion FILE — one BVH file at 120 fps to MuJoCo qpos, contact labels "
      "and NPY bytes, beyond the import",
      bench_export_motion},
+    {"parse",
+     "shaker bench parse — 64 MiB worst cases (a style of 10^6 defaults, a BVH of one line, a BVH "
+     "of the most values) through parse and validate: CPU ms and peak memory",
+     bench_parse},
 };
 
 }  // namespace
@@ -60,7 +65,7 @@ int run_bench(std::span<const std::string> args, std::ostream& out, std::ostream
   for (const Benchmark& b : kBenchmarks) {
     if (args[0] == b.name) return b.run(args.subspan(1), out, err);
   }
-  throw Error("unknown benchmark '" + args[0] + "'" + did_you_mean(args[0], names));
+  throw Error("unknown benchmark " + describe_token(args[0]) + did_you_mean(args[0], names));
 }
 
 }  // namespace shaker::app

@@ -50,7 +50,7 @@ int bench_ground_truth(std::span<const std::string> args, std::ostream& out, std
     } else if (args[i] == "--frames") {
       frames = std::stoi(value());
     } else {
-      throw Error("unexpected argument '" + args[i] +
+      throw Error("unexpected argument " + describe_token(args[i]) +
                   "' (shaker bench ground-truth [--device NAME] [--frames N])");
     }
   }

@@ -96,7 +96,7 @@ int bench_render(std::span<const std::string> args, std::ostream& out, std::ostr
     } else if (args[i] == "--png") {
       png = value();
     } else {
-      throw Error("unexpected argument '" + args[i] +
+      throw Error("unexpected argument " + describe_token(args[i]) +
                   "' (shaker bench render [--device NAME] [--frames N] [--shadow-map N] [--without "
                   "PART] [--png FILE])");
     }
@@ -118,7 +118,7 @@ int bench_render(std::span<const std::string> args, std::ostream& out, std::ostr
       full.actors.clear();
       full.boxes.clear();
     } else {
-      throw Error("--without takes shadows, floor, overlay or figures, found '" + w + "'" +
+      throw Error("--without takes shadows, floor, overlay or figures, found " + describe_token(w) +
                   did_you_mean(w, {"shadows", "floor", "overlay", "figures"}));
     }
   }

@@ -8,6 +8,7 @@
 namespace shaker::app {
 
 double whole_number(const std::string& value) {
+  if (value.empty()) return std::nan("");  // std::stod reads nothing from "" and would give 0
   size_t used = 0;
   double v = 0.0;
   try {
@@ -21,14 +22,16 @@ double whole_number(const std::string& value) {
 double parse_seconds(const std::string& option, const std::string& value) {
   const double v = whole_number(value);
   if (!std::isfinite(v) || v < 0.0)
-    throw Error(option + " expects seconds of the source (a number >= 0), got '" + value + "'");
+    throw Error(option + " expects seconds of the source (a number >= 0), got " +
+                describe_token(value));
   return v;
 }
 
 double parse_frame_rate(const std::string& option, const std::string& value) {
   const double v = whole_number(value);
   if (!(v > 0.0) || v > 10000.0)
-    throw Error(option + " expects a frame rate in fps (0 < N <= 10000), got '" + value + "'");
+    throw Error(option + " expects a frame rate in fps (0 < N <= 10000), got " +
+                describe_token(value));
   return v;
 }
 

@@ -52,14 +52,15 @@ int frames_outside_limits(const CharacterModel& h, const Clip& clip) {
 
 int run_demo(std::span<const std::string> args, std::ostream& out, std::ostream&) {
   if (args.size() > 1)
-    throw Error("unexpected argument '" + args[1] + "' (shaker demo takes one STYLE)");
+    throw Error("unexpected argument " + describe_token(args[1]) +
+                " (shaker demo takes one STYLE)");
   const std::string path = args.empty() ? kDefaultStyle : args[0];
   const CharacterModel& h = humanoid();
   const Style style = load_style(path, h);
   if (style.base_motions.empty()) throw Error(path + ": the style has no base motion");
   const BaseMotion& bm = style.base_motions.front();
   if (bm.key_times.size() < 2)
-    throw Error(path + ": base motion '" + bm.name + "' needs two key-times");
+    throw Error(path + ": base motion " + describe_token(bm.name) + " needs two key-times");
 
   // The base motion as authored, then the clip language at work: mirrored across the sagittal
   // plane (the other hand acts) and stretched to 1.5 times its duration.

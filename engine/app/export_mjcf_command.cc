@@ -19,11 +19,11 @@ int run_export_mjcf(std::span<const std::string> args, std::ostream& out, std::o
       if (i + 1 >= args.size()) throw Error("option --out needs a value");
       outfile = args[++i];
     } else if (!args[i].empty() && args[i][0] == '-') {
-      throw Error("unknown option '" + args[i] + "'" + did_you_mean(args[i], {"--out"}));
+      throw Error("unknown option " + describe_token(args[i]) + did_you_mean(args[i], {"--out"}));
     } else if (character.empty()) {
       character = args[i];
     } else {
-      throw Error("unexpected argument '" + args[i] + "'");
+      throw Error("unexpected argument " + describe_token(args[i]));
     }
   }
   if (outfile.empty()) throw Error("usage: shaker export-mjcf [CHARACTER] --out FILE");
@@ -32,7 +32,7 @@ int run_export_mjcf(std::span<const std::string> args, std::ostream& out, std::o
   if (!character.empty() && character != "humanoid") {
     std::ifstream in(character, std::ios::binary);
     if (!in)
-      throw Error("unknown character '" + character +
+      throw Error("unknown character " + describe_token(character) +
                   "' (give 'humanoid' or a character table file in the humanoid.tsv layout)");
     std::ostringstream ss;
     ss << in.rdbuf();

@@ -44,12 +44,12 @@ ExportMotionArgs parse_args(std::span<const std::string> args) {
       p.velocities = true;
     } else if (!a.empty() && a[0] == '-') {
       throw Error(
-          "unknown option '" + a + "'" +
+          "unknown option " + describe_token(a) +
           did_you_mean(a, {"--out", "--fps", "--source-fps", "--map", "--mjcf", "--velocities"}));
     } else if (p.file.empty()) {
       p.file = a;
     } else {
-      throw Error("unexpected argument '" + a + "' (one BVH file at a time)");
+      throw Error("unexpected argument " + describe_token(a) + " (one BVH file at a time)");
     }
   }
   if (p.file.empty() || p.out.empty())

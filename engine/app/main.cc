@@ -57,7 +57,8 @@ int main(int argc, char** argv) {
       return 70;
     }
   }
-  std::cerr << "shaker: unknown command '" << args[0] << "'" << shaker::did_you_mean(args[0], names)
+  std::cerr << "shaker: unknown command " << shaker::describe_token(args[0])
+            << shaker::did_you_mean(args[0], names)
             << "\nrun 'shaker --help' for the list of commands\n";
   return 2;
 }

@@ -115,7 +115,8 @@ std::vector<PreviewMotion> load_preview_motions(const std::string& file) {
                 "': no such file (preview takes a .style or .bvh file, "
                 "or 'demo')");
   }
-  throw Error(file + ": expected a .style or .bvh file (or 'demo'), found extension '" + ext + "'");
+  throw Error(file + ": expected a .style or .bvh file (or 'demo'), found extension " +
+              describe_token(ext));
 }
 
 render::FrameSequence preview_sequence(const std::vector<PreviewMotion>& motions, double fps) {

@@ -9,7 +9,7 @@ namespace shaker::app {
 
 int run_skeleton(std::span<const std::string> args, std::ostream& out, std::ostream&) {
   if (!args.empty())
-    throw Error("unexpected argument '" + args[0] + "' (shaker skeleton takes none)");
+    throw Error("unexpected argument " + describe_token(args[0]) + " (shaker skeleton takes none)");
   out << humanoid_table();
   return 0;
 }

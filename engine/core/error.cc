@@ -37,23 +37,44 @@ size_t edit_distance(std::string_view a, std::string_view b) {
 }  // namespace
 
 std::string closest_name(std::string_view name, const std::vector<std::string>& candidates) {
+  // A name longer than any plausible typo gets no suggestion: the distance costs the product of
+  // the lengths, and a 10 MB token would take seconds (issue 16).
+  if (name.size() > kMaxSuggestedNameBytes) return std::string();
+  // Beyond about a third of the word, a suggestion is noise rather than help.
+  const size_t limit = std::max<size_t>(2, (name.size() + 2) / 3);
   std::string best;
   size_t best_d = std::string::npos;
   for (const auto& c : candidates) {
+    // The distance is at least the difference in length: skip what cannot be close.
+    if (c.size() > name.size() + limit || name.size() > c.size() + limit) continue;
     const size_t d = edit_distance(name, c);
     if (d < best_d) {
       best_d = d;
       best = c;
     }
   }
-  // Beyond about a third of the word, a suggestion is noise rather than help.
-  const size_t limit = std::max<size_t>(2, (name.size() + 2) / 3);
   return best_d <= limit ? best : std::string();
 }
 
 std::string did_you_mean(std::string_view name, const std::vector<std::string>& candidates) {
   const std::string best = closest_name(name, candidates);
-  return best.empty() ? std::string() : ", did you mean '" + best + "'?";
+  return best.empty() ? std::string() : ", did you mean " + describe_token(best) + "?";
+}
+
+std::string describe_token(std::string_view token) {
+  std::string s = "'";
+  for (size_t i = 0; i < token.size() && i < kShownTokenBytes; ++i) {
+    const unsigned char c = static_cast<unsigned char>(token[i]);
+    if (c < 0x20 || c >= 0x7f || c == '\'' || c == '\\') {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+      s += buf;
+    } else {
+      s += char(c);
+    }
+  }
+  if (token.size() > kShownTokenBytes) s += "...";
+  return s + "'";
 }
 
 std::string format_number(double x) {

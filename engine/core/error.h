@@ -31,12 +31,21 @@ class Error : public std::runtime_error {
   SourceLocation where_;
 };
 
+// Names longer than this get no suggestion (the edit distance is quadratic in the length).
+inline constexpr size_t kMaxSuggestedNameBytes = 64;
+
 // The candidate closest to `name` by edit distance (case-insensitive), or "" when none is
 // close enough to be a plausible typo.
 std::string closest_name(std::string_view name, const std::vector<std::string>& candidates);
 
 // ", did you mean 'X'?" or "" — the suffix every "unknown name" message uses.
 std::string did_you_mean(std::string_view name, const std::vector<std::string>& candidates);
+
+// How a message shows a token from the input (a name, a word, a command-line argument): quoted,
+// control and non-ASCII bytes escaped, cut after kShownTokenBytes, so that no message echoes a
+// huge or binary input in full.
+inline constexpr size_t kShownTokenBytes = 40;
+std::string describe_token(std::string_view token);
 
 // A number as error messages print it: up to 9 significant digits, shortest form ("0.5", "1e-12").
 std::string format_number(double x);

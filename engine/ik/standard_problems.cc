@@ -29,13 +29,13 @@ std::vector<std::string_view> split(std::string_view s, char sep, std::vector<si
 
 Vec3 parse_point(std::string_view s, const SourceLocation& at) {
   const auto parts = split(s, ',', nullptr);
-  if (parts.size() != 3) throw Error(at, "expected x,y,z, found '" + std::string(s) + "'");
+  if (parts.size() != 3) throw Error(at, "expected x,y,z, found " + describe_token(s));
   Vec3 v;
   for (int i = 0; i < 3; ++i) {
     const std::string_view p = parts[i];
     const auto r = std::from_chars(p.data(), p.data() + p.size(), v[i]);
     if (r.ec != std::errc() || r.ptr != p.data() + p.size() || !std::isfinite(v[i])) {
-      throw Error(at, "expected a number, found '" + std::string(p) + "'");
+      throw Error(at, "expected a number, found " + describe_token(p));
     }
   }
   return v;
@@ -72,7 +72,7 @@ std::vector<StandardProblem> parse_standard_problems(std::string_view text,
     StandardProblem p;
     const auto r = std::from_chars(cells[0].data(), cells[0].data() + cells[0].size(), p.id);
     if (r.ec != std::errc() || r.ptr != cells[0].data() + cells[0].size()) {
-      throw Error(at(0), "expected an integer id, found '" + std::string(cells[0]) + "'");
+      throw Error(at(0), "expected an integer id, found " + describe_token(cells[0]));
     }
     p.kind = std::string(cells[1]);
     for (size_t i = 2; i < cells.size(); ++i) {
@@ -80,8 +80,8 @@ std::vector<StandardProblem> parse_standard_problems(std::string_view text,
       if (g == "-") continue;  // no goal in this column
       const size_t eq = g.find('=');
       if (eq == std::string_view::npos) {
-        throw Error(at(i), "expected 'Bodypart.handle=x,y,z' or 'gaze=x,y,z', found '" +
-                               std::string(g) + "'");
+        throw Error(at(i),
+                    "expected 'Bodypart.handle=x,y,z' or 'gaze=x,y,z', found " + describe_token(g));
       }
       const std::string name(g.substr(0, eq));
       const Vec3 v = parse_point(g.substr(eq + 1), at(i));
@@ -91,7 +91,8 @@ std::vector<StandardProblem> parse_standard_problems(std::string_view text,
       } else {
         if (model.find_handle(name) < 0) {
           handle_names.push_back("gaze");
-          throw Error(at(i), "unknown handle '" + name + "'" + did_you_mean(name, handle_names));
+          throw Error(at(i),
+                      "unknown handle " + describe_token(name) + did_you_mean(name, handle_names));
         }
         p.handles.push_back({name, v});
       }

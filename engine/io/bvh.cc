@@ -65,6 +65,7 @@ class Lexer {
         ++pos_;
     }
     t.text = text_.substr(start, pos_ - start);
+    if (pos_ - line_start_ > kBvhMaxLineBytes) line_too_long();
     return t;
   }
 
@@ -82,6 +83,7 @@ class Lexer {
       end = size_t(static_cast<const char*>(cr) - text_.data());
       if (end + 1 < lf) pos_ = end;  // a lone CR ends the line; CRLF ends at the LF
     }
+    if (end - line_start_ > kBvhMaxLineBytes) line_too_long();
     t.text = text_.substr(start, end - start);
     if (pos_ < text_.size()) advance_line();
     return t;
@@ -93,9 +95,19 @@ class Lexer {
   }
   SourceLocation where(const Token& t) const { return {source_, t.line, t.column}; }
   const std::string& source() const { return source_; }
+  size_t size() const { return text_.size(); }
 
  private:
+  // Every line is bounded, so that no token, and no message about one, grows with the file.
+  [[noreturn]] void line_too_long() const {
+    size_t end = line_start_;
+    while (end < text_.size() && text_[end] != '\n' && text_[end] != '\r') ++end;
+    throw Error(SourceLocation{source_, line_, 1},
+                "expected a line of at most " + std::to_string(kBvhMaxLineBytes) +
+                    " bytes, found " + std::to_string(end - line_start_));
+  }
   void advance_line() {
+    if (pos_ - line_start_ > kBvhMaxLineBytes) line_too_long();
     ++pos_;
     ++line_;
     line_start_ = pos_;
@@ -109,6 +121,7 @@ class Lexer {
         ++pos_;
       }
     }
+    if (pos_ - line_start_ > kBvhMaxLineBytes) line_too_long();  // trailing blanks
   }
   int column() const { return int(pos_ - line_start_) + 1; }
 
@@ -120,9 +133,7 @@ class Lexer {
 };
 
 std::string quoted(std::string_view s) {
-  if (s.empty()) return "the end of the file";
-  std::string q(s.substr(0, 40));
-  return "'" + q + (s.size() > 40 ? "...'" : "'");
+  return s.empty() ? "the end of the file" : describe_token(s);
 }
 
 // Decimal numbers as BVH writers produce them ("0", "-0.0000", ".0083333", "1e-5"), finite and
@@ -246,7 +257,8 @@ class Parser {
       } else if (t.text == "End") {
         parse_joint(index, true, depth + 1);
       } else {
-        fail(t, "expected 'JOINT', 'End Site' or '}' in joint '" + m_.joints[index].name + "'");
+        fail(t, "expected 'JOINT', 'End Site' or '}' in joint " +
+                    describe_token(m_.joints[index].name));
       }
     }
   }
@@ -267,7 +279,7 @@ class Parser {
         if (t.text == kNames[k]) c = k;
       }
       if (c < 0) fail(t, "expected a channel name" + did_you_mean(t.text, kNames));
-      if (seen[c]) fail(t, "channel listed twice in joint '" + j.name + "'");
+      if (seen[c]) fail(t, "channel listed twice in joint " + describe_token(j.name));
       seen[c] = true;
       j.channels.push_back(BvhChannel(c));
     }
@@ -299,8 +311,10 @@ class Parser {
 
   void frames_lines(const Token& frames_token) {
     const int c = m_.channel_count;
-    // Reserve no more than the text could hold, so a lying frame count cannot exhaust memory.
-    m_.values.reserve(size_t(std::min<long long>(1LL * m_.frame_count * c, 1 << 24)));
+    // Reserve no more than the text could hold (every value takes at least two bytes, a digit and
+    // a separator), so a lying frame count cannot exhaust memory and an honest one never
+    // reallocates: the values cost at most 4 bytes per input byte (docs/input-limits.md).
+    m_.values.reserve(size_t(std::min<long long>(1LL * m_.frame_count * c, lex_.size() / 2 + 1)));
     int f = 0;
     while (f < m_.frame_count) {
       if (lex_.at_end())

@@ -44,6 +44,8 @@ struct BvhMotion {
 inline constexpr int kBvhMaxJoints = 4096;
 inline constexpr int kBvhMaxDepth = 256;
 inline constexpr long long kBvhMaxValues = 200'000'000;
+// Bytes on one line: a frame line of kBvhMaxJoints joints of 6 channels fits a quarter of it.
+inline constexpr size_t kBvhMaxLineBytes = 1u << 20;
 // Offsets, positions and angles beyond this are corrupt data, not motion.
 inline constexpr double kBvhMaxMagnitude = 1e9;
 

@@ -143,9 +143,9 @@ const JointMap& recognise_joint_map(const BvhMotion& motion) {
   }
   if (!best)
     throw Error(SourceLocation{motion.source, 0, 0},
-                "no shipped joint map fits this skeleton (root '" +
-                    (motion.joints.empty() ? std::string() : motion.joints[0].name) +
-                    "'); give one with --map FILE:" + misses);
+                "no shipped joint map fits this skeleton (root " +
+                    describe_token(motion.joints.empty() ? std::string() : motion.joints[0].name) +
+                    "); give one with --map FILE:" + misses);
   return *best;
 }
 
@@ -162,15 +162,15 @@ BoundJointMap bind_joint_map(const JointMap& map, const BvhMotion& motion,
     const SourceLocation& at_joint = located ? map.locations[e].second : where;
     const int b = target.find_bodypart(part);
     if (b < 0)
-      throw Error(at_part, "unknown bodypart '" + part + "' of " + target.class_name() +
-                               did_you_mean(part, target.bodypart_names()));
+      throw Error(at_part, "unknown bodypart " + describe_token(part) + " of " +
+                               target.class_name() + did_you_mean(part, target.bodypart_names()));
     const int j = motion.find_joint(joint);
     if (j < 0)
-      throw Error(at_joint, "bodypart " + part + ": the BVH file has no joint '" + joint + "'" +
-                                did_you_mean(joint, joint_names));
+      throw Error(at_joint, "bodypart " + part + ": the BVH file has no joint " +
+                                describe_token(joint) + did_you_mean(joint, joint_names));
     if (bound.source[b] >= 0) throw Error(at_part, "bodypart " + part + " is mapped twice");
     if (used_by[j] >= 0)
-      throw Error(at_joint, "joint '" + joint + "' drives both " +
+      throw Error(at_joint, "joint " + describe_token(joint) + " drives both " +
                                 target.bodypart(used_by[j]).name + " and " + part);
     bound.source[b] = j;
     used_by[j] = b;
@@ -190,9 +190,9 @@ BoundJointMap bind_joint_map(const JointMap& map, const BvhMotion& motion,
     int a = target.bodypart(b).parent;
     while (a > 0 && bound.source[a] < 0) a = target.bodypart(a).parent;
     if (!is_ancestor(motion, bound.source[a], bound.source[b]))
-      throw Error(where, "joint '" + motion.joints[bound.source[b]].name + "' (for " +
-                             target.bodypart(b).name + ") is not below joint '" +
-                             motion.joints[bound.source[a]].name + "' (for " +
+      throw Error(where, "joint " + describe_token(motion.joints[bound.source[b]].name) + " (for " +
+                             target.bodypart(b).name + ") is not below joint " +
+                             describe_token(motion.joints[bound.source[a]].name) + " (for " +
                              target.bodypart(a).name + ") in the BVH hierarchy");
   }
   return bound;

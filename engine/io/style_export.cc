@@ -104,9 +104,11 @@ std::vector<KeyTime> spread_key_times(const std::vector<std::string>& names, int
 
 void check_export(const SampledFrames& frames, const std::string& name,
                   const ImportedStyleOptions& o) {
-  if (!is_name(name)) throw Error("imported style: expected a style name, found '" + name + "'");
+  if (!is_name(name))
+    throw Error("imported style: expected a style name, found " + describe_token(name));
   if (!is_name(o.motion_model)) {
-    throw Error("imported style: expected a motion-model name, found '" + o.motion_model + "'");
+    throw Error("imported style: expected a motion-model name, found " +
+                describe_token(o.motion_model));
   }
   if (frames.frame_count < 2)
     throw Error("imported style: expected at least two frames, found " +
@@ -160,8 +162,8 @@ ImportedStyleOptions imported_style_options(const std::string& motion_model) {
   if (!is_name(motion_model)) {
     throw Error(
         "expected a motion-model name (a letter, then letters, digits, '-' or '_'), "
-        "found '" +
-        motion_model + "'");
+        "found " +
+        describe_token(motion_model));
   }
   ImportedStyleOptions o;
   o.motion_model = motion_model;

@@ -37,7 +37,7 @@ void require_handle(const CharacterModel& model, const std::string& name, const 
   if (model.find_handle(name) >= 0) return;
   std::vector<std::string> names;
   for (const Handle& h : model.handles()) names.push_back(h.name);
-  fail(who + " names unknown handle '" + name + "'" + did_you_mean(name, names));
+  fail(who + " names unknown handle " + describe_token(name) + did_you_mean(name, names));
 }
 
 void validate_plants(const MotionFrames& motion, std::span<const Plant> plants) {
@@ -85,7 +85,7 @@ void validate_goals(const MotionFrames& motion, std::span<const Goal> goals) {
   for (size_t i = 0; i < goals.size(); ++i) {
     const Goal& g = goals[i];
     const std::string who =
-        "goal " + std::to_string(i) + (g.name.empty() ? "" : " '" + g.name + "'");
+        "goal " + std::to_string(i) + (g.name.empty() ? "" : " " + describe_token(g.name));
     if (g.name.empty()) fail(who + " has no name");
     if (!names.insert(g.name).second) fail(who + " repeats the name of an earlier goal");
     validate_goal(motion, g, who);

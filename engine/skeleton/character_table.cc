@@ -43,7 +43,7 @@ double parse_number(const Cell& c, const SourceLocation& row) {
   const auto r = std::from_chars(b, e, v);
   if (r.ec != std::errc() || r.ptr != e || !std::isfinite(v)) {
     throw Error({row.file, row.line, c.column},
-                "expected a number, found '" + std::string(c.text) + "'");
+                "expected a number, found " + describe_token(c.text));
   }
   return v;
 }
@@ -56,8 +56,8 @@ JointType parse_type(const Cell& c, const SourceLocation& row) {
     if (c.text == names[i]) return types[i];
   }
   throw Error({row.file, row.line, c.column},
-              "expected a joint type (rigid6, hinge1, pivot2, ball3, elbow2), found '" +
-                  std::string(c.text) + "'" + did_you_mean(c.text, names));
+              "expected a joint type (rigid6, hinge1, pivot2, ball3, elbow2), found " +
+                  describe_token(c.text) + did_you_mean(c.text, names));
 }
 
 int axis_index(char a) { return a == 'x' ? 0 : a == 'y' ? 1 : a == 'z' ? 2 : -1; }
@@ -85,7 +85,7 @@ void parse_limits(const Cell& c, const SourceLocation& row, Joint& j) {
     const size_t c1 = item.find(':');
     const size_t c2 = c1 == item.npos ? item.npos : item.find(':', c1 + 1);
     if (c2 == item.npos || item.substr(0, c1) != expected[k]) {
-      throw Error(at, "expected '" + expected[k] + ":min:max', found '" + std::string(item) + "'");
+      throw Error(at, "expected '" + expected[k] + ":min:max', found " + describe_token(item));
     }
     const double lo =
         parse_number({item.substr(c1 + 1, c2 - c1 - 1), at.column + int(c1) + 1}, row);
@@ -176,7 +176,7 @@ CharacterTable parse_character_table(std::string_view text, const std::string& s
   for (size_t r = 0; r < rows.size(); ++r) {
     const std::string name(rows[r][0].text);
     if (!index.emplace(name, int(r)).second) {
-      throw Error({source, row_lines[r], 1}, "duplicate bodypart '" + name + "'");
+      throw Error({source, row_lines[r], 1}, "duplicate bodypart " + describe_token(name));
     }
   }
   std::vector<std::string> names;
@@ -193,8 +193,8 @@ CharacterTable parse_character_table(std::string_view text, const std::string& s
       auto it = index.find(c[1].text);
       if (it == index.end() || it->second >= int(r)) {
         throw Error({source, row.line, c[1].column},
-                    "expected the name of an earlier bodypart as parent, found '" +
-                        std::string(c[1].text) + "'" + did_you_mean(c[1].text, names));
+                    "expected the name of an earlier bodypart as parent, found " +
+                        describe_token(c[1].text) + did_you_mean(c[1].text, names));
       }
       b.parent = it->second;
     }
@@ -202,8 +202,9 @@ CharacterTable parse_character_table(std::string_view text, const std::string& s
     auto g = std::find(table.group_names.begin(), table.group_names.end(), group);
     if (g == table.group_names.end()) {
       if (!group_order.empty()) {
-        throw Error({source, row.line, c[2].column},
-                    "unknown bodypart-group '" + group + "'" + did_you_mean(group, group_order));
+        throw Error(
+            {source, row.line, c[2].column},
+            "unknown bodypart-group " + describe_token(group) + did_you_mean(group, group_order));
       }
       table.group_names.push_back(group);
       g = table.group_names.end() - 1;
@@ -221,7 +222,7 @@ CharacterTable parse_character_table(std::string_view text, const std::string& s
         throw Error({source, row.line, c[4].column},
                     std::string("expected ") +
                         (rot == 1 ? "one axis (x, y or z)" : "two different axes like 'x,z'") +
-                        ", found '" + std::string(ax) + "'");
+                        ", found " + describe_token(ax));
       }
       b.joint.axes[0] = axis_index(ax[0]);
       if (rot == 2) b.joint.axes[1] = axis_index(ax[2]);
@@ -244,7 +245,7 @@ CharacterTable parse_character_table(std::string_view text, const std::string& s
     } else {
       throw Error(
           {source, row.line, c[9].column},
-          "expected a shape (ellipsoid, box or capsule), found '" + std::string(c[9].text) + "'");
+          "expected a shape (ellipsoid, box or capsule), found " + describe_token(c[9].text));
     }
     b.shape.extent =
         Vec3(parse_number(c[10], row), parse_number(c[11], row), parse_number(c[12], row));
@@ -253,8 +254,8 @@ CharacterTable parse_character_table(std::string_view text, const std::string& s
     parse_limits(c[16], row, b.joint);
     auto m = index.find(c[17].text);
     if (m == index.end()) {
-      throw Error({source, row.line, c[17].column}, "unknown mirror bodypart '" +
-                                                        std::string(c[17].text) + "'" +
+      throw Error({source, row.line, c[17].column}, "unknown mirror bodypart " +
+                                                        describe_token(c[17].text) +
                                                         did_you_mean(c[17].text, names));
     }
     b.mirror = m->second;

@@ -68,6 +68,8 @@ PoseKey parse_key(Cursor& c, const StyleLine& open, BaseMotionLocations& where) 
 void parse_frames(Cursor& c, const StyleLine& open, SampledCurves& s, BaseMotionLocations& where) {
   c.expect_end(open, 1, "'frames'");
   where.frames = c.at(open, 0);
+  s.frames.reserve(c.lines_before_end());
+  where.frame_lines.reserve(c.lines_before_end());
   const CharacterModel& m = c.model();
   // Without a `channels` line, a frame gives every bodypart in the model's order.
   auto all_channels = [&] {

@@ -16,8 +16,8 @@ void check_key_times(std::span<const KeyTime> k) {
   }
   for (size_t i = 0; i < k.size(); ++i) {
     if (!std::isfinite(k[i].seconds) || (i > 0 && !(k[i].seconds > k[i - 1].seconds))) {
-      throw Error("canonical time: expected finite, strictly increasing key-times, found '" +
-                  k[i].name + "' at " + std::to_string(k[i].seconds) + " s");
+      throw Error("canonical time: expected finite, strictly increasing key-times, found " +
+                  describe_token(k[i].name) + " at " + std::to_string(k[i].seconds) + " s");
     }
   }
 }
@@ -55,8 +55,8 @@ int key_time_index(const BaseMotion& b, std::string_view name) {
     if (b.key_times[i].name == name) return int(i);
     names.push_back(b.key_times[i].name);
   }
-  throw Error("base motion '" + b.name + "': expected a key-time name, found '" +
-              std::string(name) + "'" + did_you_mean(name, names));
+  throw Error("base motion " + describe_token(b.name) + ": expected a key-time name, found " +
+              describe_token(name) + did_you_mean(name, names));
 }
 
 double key_time_seconds(const BaseMotion& b, std::string_view name) {

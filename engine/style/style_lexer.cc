@@ -1,18 +1,30 @@
 #include "style/style_lexer.h"
 
-#include <cstdio>
+#include <array>
 
 #include "core/error.h"
 
 namespace shaker {
 
-std::vector<StyleLine> tokenize_style(std::string_view text, const std::string& file) {
-  if (text.size() > kMaxStyleBytes) {
-    throw Error(SourceLocation{file, 1, 1},
-                "expected at most " + std::to_string(kMaxStyleBytes >> 20) +
-                    " MiB of style text, found " + std::to_string(text.size()) + " bytes");
-  }
-  std::vector<StyleLine> lines;
+namespace {
+
+enum CharClass : unsigned char { kWord, kBlank, kComment };
+
+// One table look-up per byte: the scan runs twice over up to 64 MiB.
+constexpr auto kClasses = [] {
+  std::array<CharClass, 256> t{};
+  for (unsigned char c : {' ', '\t', '\r', '\v', '\f'}) t[c] = kBlank;
+  t['#'] = kComment;
+  return t;
+}();
+
+CharClass char_class(char c) { return kClasses[static_cast<unsigned char>(c)]; }
+
+// Calls token(line, start, end) for each token and line_end(line, end_column) after each line
+// that has one, enforcing the limits. Run twice by tokenize_style: once to count, once to fill
+// arrays of exactly that size (growing them by doubling touched twice the memory).
+template <typename Token, typename LineEnd>
+void scan(std::string_view text, const std::string& file, Token&& token, LineEnd&& line_end) {
   size_t pos = 0;
   int number = 0;
   while (pos < text.size()) {
@@ -24,50 +36,55 @@ std::vector<StyleLine> tokenize_style(std::string_view text, const std::string& 
                   "expected a line of at most " + std::to_string(kMaxStyleLineBytes) +
                       " bytes, found " + std::to_string(eol - pos));
     }
-    StyleLine line;
-    line.number = number;
-    size_t i = pos;
-    while (i < eol) {
-      const char c = text[i];
-      if (c == '#') break;
-      if (c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f') {
+    size_t tokens = 0, end_column = 0;
+    for (size_t i = pos; i < eol && char_class(text[i]) != kComment;) {
+      if (char_class(text[i]) == kBlank) {
         ++i;
         continue;
       }
       const size_t start = i;
-      while (i < eol && text[i] != ' ' && text[i] != '\t' && text[i] != '\r' && text[i] != '\v' &&
-             text[i] != '\f' && text[i] != '#') {
-        ++i;
-      }
-      if (line.tokens.size() == kMaxStyleTokensPerLine) {
+      while (i < eol && char_class(text[i]) == kWord) ++i;
+      if (tokens == kMaxStyleTokensPerLine) {
         throw Error(SourceLocation{file, number, int(start - pos) + 1},
                     "expected at most " + std::to_string(kMaxStyleTokensPerLine) +
                         " values on a line, found more");
       }
-      line.tokens.push_back({text.substr(start, i - start), int(start - pos) + 1});
-      line.end_column = int(i - pos) + 1;
+      ++tokens;
+      token(start - pos, start, i);
+      end_column = i - pos + 1;
     }
-    if (!line.tokens.empty()) lines.push_back(std::move(line));
+    if (tokens > 0) line_end(number, int(end_column), tokens);
     pos = eol + 1;
   }
-  return lines;
 }
 
-std::string describe_token(std::string_view token) {
-  constexpr size_t kShown = 40;
-  std::string s = "'";
-  for (size_t i = 0; i < token.size() && i < kShown; ++i) {
-    const unsigned char c = static_cast<unsigned char>(token[i]);
-    if (c < 0x20 || c >= 0x7f || c == '\'' || c == '\\') {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", c);
-      s += buf;
-    } else {
-      s += char(c);
-    }
+}  // namespace
+
+StyleLines tokenize_style(std::string_view text, const std::string& file) {
+  if (text.size() > kMaxStyleBytes) {
+    throw Error(SourceLocation{file, 1, 1},
+                "expected at most " + std::to_string(kMaxStyleBytes >> 20) +
+                    " MiB of style text, found " + std::to_string(text.size()) + " bytes");
   }
-  if (token.size() > kShown) s += "...";
-  return s + "'";
+  size_t token_count = 0, line_count = 0;
+  scan(
+      text, file, [&](size_t, size_t, size_t) { ++token_count; },
+      [&](int, int, size_t) { ++line_count; });
+  StyleLines out;
+  out.tokens.reserve(token_count);
+  out.lines.reserve(line_count);
+  size_t first = 0;
+  scan(
+      text, file,
+      [&](size_t column, size_t start, size_t end) {
+        out.tokens.push_back({text.substr(start, end - start), int(column) + 1});
+      },
+      [&](int number, int end_column, size_t tokens) {
+        // The array is at its final size: spans into it stay valid.
+        out.lines.push_back({number, std::span(out.tokens).subspan(first, tokens), end_column});
+        first += tokens;
+      });
+  return out;
 }
 
 }  // namespace shaker

@@ -2,9 +2,12 @@
 // blank lines, and enforcing the size limits that keep parsing bounded on any byte sequence.
 #pragma once
 
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "core/error.h"  // describe_token, for the parser's messages
 
 namespace shaker {
 
@@ -14,9 +17,16 @@ struct StyleToken {
 };
 
 struct StyleLine {
-  int number = 0;  // 1-based line number
+  int number = 0;                      // 1-based line number
+  std::span<const StyleToken> tokens;  // into StyleLines::tokens
+  int end_column = 0;                  // the column just past the last token
+};
+
+// Every token of a text in one array, each line a span of it: no allocation per line, so that
+// the lines of a style cost a fixed number of bytes per token (docs/input-limits.md).
+struct StyleLines {
   std::vector<StyleToken> tokens;
-  int end_column = 0;  // the column just past the last token
+  std::vector<StyleLine> lines;
 };
 
 inline constexpr size_t kMaxStyleBytes = 64u << 20;  // a whole file
@@ -25,9 +35,6 @@ inline constexpr size_t kMaxStyleTokensPerLine = 4096;
 
 // Throws shaker::Error (file:line:column) when a limit is exceeded. The lines view `text`,
 // which must outlive them.
-std::vector<StyleLine> tokenize_style(std::string_view text, const std::string& file);
-
-// How a message shows a token: quoted, control and non-ASCII bytes escaped, long tokens cut.
-std::string describe_token(std::string_view token);
+StyleLines tokenize_style(std::string_view text, const std::string& file);
 
 }  // namespace shaker

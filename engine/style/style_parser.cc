@@ -1,5 +1,6 @@
 #include "style/style_parser.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -57,6 +58,8 @@ void parse_transition(Cursor& c, const StyleLine& open, TransitionPreferences& t
 void parse_defaults(Cursor& c, const StyleLine& open, std::vector<ParameterDefault>& out,
                     StyleLocations& where) {
   c.expect_end(open, 1, "'defaults'");
+  out.reserve(c.lines_before_end());
+  where.defaults.reserve(c.lines_before_end());
   while (!c.at_end()) {
     const StyleLine& l = c.next();
     if (l.tokens[0].text == "end") {
@@ -65,17 +68,19 @@ void parse_defaults(Cursor& c, const StyleLine& open, std::vector<ParameterDefau
     }
     ParameterDefault d;
     d.name = c.name(l, 0, "a parameter name or 'end'");
+    // Messages are composed only on error: this loop runs once per line of a 10^6-line block.
     if (l.tokens.size() == 2 && !Cursor::looks_like_number(l.tokens[1].text)) {
       d.word = c.name(l, 1, "the value of '" + d.name + "'");
     } else {
+      d.values.reserve(std::min<size_t>(l.tokens.size() - 1, 3));
       for (size_t i = 1; i < l.tokens.size() && i < 4; ++i) {
-        d.values.push_back(c.number(l, i, "a value of '" + d.name + "'"));
+        d.values.push_back(c.number(l, i, [&] { return "a value of '" + d.name + "'"; }));
       }
       if (d.values.empty())
         c.expected(l, 1, "a value of '" + d.name + "' (1 or 3 numbers, or a word)");
       if (d.values.size() == 2)
         c.expected(l, 3, "a third value of '" + d.name + "' (1 or 3 numbers)");
-      c.expect_end(l, 4, "the 3 values of '" + d.name + "'");
+      c.expect_end(l, 4, [&] { return "the 3 values of '" + d.name + "'"; });
     }
     where.defaults.push_back(c.at(l, 0));
     out.push_back(std::move(d));

@@ -6,14 +6,20 @@
 namespace shaker::style_syntax {
 
 Cursor::Cursor(std::string_view text, std::string file, const CharacterModel& model)
-    : lines_(tokenize_style(text, file)), file_(std::move(file)), model_(&model) {}
+    : lexed_(tokenize_style(text, file)), file_(std::move(file)), model_(&model) {}
+
+size_t Cursor::lines_before_end() const {
+  size_t n = pos_;
+  while (n < lexed_.lines.size() && lexed_.lines[n].tokens[0].text != "end") ++n;
+  return n - pos_;
+}
 
 SourceLocation Cursor::at(const StyleLine& l, size_t i) const {
   return {file_, l.number, i < l.tokens.size() ? l.tokens[i].column : l.end_column};
 }
 
 SourceLocation Cursor::end_of_file() const {
-  return {file_, lines_.empty() ? 1 : lines_.back().number + 1, 1};
+  return {file_, lexed_.lines.empty() ? 1 : lexed_.lines.back().number + 1, 1};
 }
 
 void Cursor::expected(const StyleLine& l, size_t i, const std::string& what,
@@ -58,8 +64,8 @@ std::optional<double> Cursor::number_or_none(const StyleLine& l, size_t i,
   return number(l, i, [&] { return what + " (seconds or 'none')"; });
 }
 
-std::string Cursor::name(const StyleLine& l, size_t i, const std::string& what) const {
-  if (i >= l.tokens.size()) expected(l, i, what);
+std::string Cursor::name(const StyleLine& l, size_t i, std::string_view what) const {
+  if (i >= l.tokens.size()) expected(l, i, std::string(what));
   const std::string_view t = l.tokens[i].text;
   bool ok = !t.empty() && t.size() <= kMaxNameLength &&
             ((t[0] >= 'a' && t[0] <= 'z') || (t[0] >= 'A' && t[0] <= 'Z'));
@@ -67,7 +73,7 @@ std::string Cursor::name(const StyleLine& l, size_t i, const std::string& what) 
     ok = ok && ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
                 c == '-' || c == '_');
   }
-  if (!ok) expected(l, i, what + " (a letter, then letters, digits, '-' or '_')");
+  if (!ok) expected(l, i, std::string(what) + " (a letter, then letters, digits, '-' or '_')");
   return std::string(t);
 }
 

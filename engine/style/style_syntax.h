@@ -27,8 +27,11 @@ class Cursor {
  public:
   Cursor(std::string_view text, std::string file, const CharacterModel& model);
 
-  bool at_end() const { return pos_ >= lines_.size(); }
-  const StyleLine& next() { return lines_[pos_++]; }
+  bool at_end() const { return pos_ >= lexed_.lines.size(); }
+  const StyleLine& next() { return lexed_.lines[pos_++]; }
+  // The lines from here to the next `end` line (or the end of the file): what a block's vectors
+  // reserve, so that a block of 10^6 lines does not grow them by doubling.
+  size_t lines_before_end() const;
   const CharacterModel& model() const { return *model_; }
   const std::string& file() const { return file_; }
 
@@ -62,7 +65,7 @@ class Cursor {
   // A number or the word `none`.
   std::optional<double> number_or_none(const StyleLine& l, size_t i, const std::string& what) const;
   // A letter, then letters, digits, '-' or '_'; at most kMaxNameLength bytes.
-  std::string name(const StyleLine& l, size_t i, const std::string& what) const;
+  std::string name(const StyleLine& l, size_t i, std::string_view what) const;
   int bodypart(const StyleLine& l, size_t i) const;
   // The row of `table` (rows with a `word`, style_keywords.h) that token i spells; otherwise
   // "expected WHAT (w1, w2, ...)" with a did-you-mean suggestion.
@@ -94,7 +97,7 @@ class Cursor {
   // nullptr on success, else what was wrong: " (a number)", " (a finite number)", ...
   const char* read_number(const StyleLine& l, size_t i, double& v) const;
 
-  std::vector<StyleLine> lines_;
+  StyleLines lexed_;  // its lines view its tokens, moved with it
   size_t pos_ = 0;
   std::string file_;
   const CharacterModel* model_;

@@ -215,6 +215,11 @@ std::vector<Error> validate_style(const Style& s, const CharacterModel& m,
     if (e.where().line == 0 && !s.name.empty())
       e = Error("style " + quoted(s.name) + ": " + e.what());
   }
+  if (r.dropped() > 0) {
+    const std::string more = "and " + std::to_string(r.dropped()) + " more findings (the first " +
+                             std::to_string(kMaxStyleFindings) + " are shown)";
+    errors.push_back(w ? Error(w->start, more) : Error("style " + quoted(s.name) + ": " + more));
+  }
   return errors;
 }
 

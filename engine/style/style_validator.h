@@ -32,9 +32,13 @@ struct MotionModelRequirements {
   bool handedness = false;                         // every base motion says left or right
 };
 
-// Every finding, in file order when `where` (from the parser) is given; each carries its
-// file:line:column then, or a path such as "base motion 'check', key 3" otherwise. Empty when
-// the style is valid. `requirements` adds its motion model's rules.
+// Findings beyond this many are counted, not kept: the last finding then says how many more
+// there were.
+inline constexpr size_t kMaxStyleFindings = 1000;
+
+// Every finding (up to kMaxStyleFindings), in file order when `where` (from the parser) is given;
+// each carries its file:line:column then, or a path such as "base motion 'check', key 3" otherwise.
+// Empty when the style is valid. `requirements` adds its motion model's rules.
 std::vector<Error> validate_style(const Style& style, const CharacterModel& model,
                                   const MotionModelRequirements* requirements = nullptr,
                                   const StyleLocations* where = nullptr);

@@ -2,31 +2,41 @@
 // one, or with a path naming the element otherwise.
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
-#include <unordered_set>
 #include <vector>
 
 #include "core/error.h"
 #include "skeleton/character_model.h"
 #include "style/style.h"
 #include "style/style_locations.h"
+#include "style/style_validator.h"  // kMaxStyleFindings
 
 namespace shaker::style_rules {
 
+// Keeps the first kMaxStyleFindings findings and counts the rest, so that the memory a report
+// takes is bounded however many lines of a style are wrong (docs/input-limits.md).
 class Report {
  public:
   explicit Report(std::vector<Error>& out) : out_(&out) {}
   void add(const SourceLocation* where, const std::string& path, const std::string& message) {
+    if (out_->size() >= kMaxStyleFindings) {
+      ++dropped_;
+      return;
+    }
     if (where && where->line > 0) {
       out_->emplace_back(*where, message);
     } else {
       out_->emplace_back(path.empty() ? message : path + ": " + message);
     }
   }
+  size_t dropped() const { return dropped_; }
 
  private:
   std::vector<Error>* out_;
+  size_t dropped_ = 0;
 };
 
 // Element i of an optional location vector, or nullptr.
@@ -36,16 +46,31 @@ const T* item(const std::vector<T>* v, size_t i) {
 }
 
 // Per item, whether an earlier item has the same name (`name(item)` returns a reference into
-// the item). Each name is read once and looked up in a hash set: O(n) for n items, where
-// comparing every pair took seconds for 10^5 of them.
+// the item). Each name is read once and looked up in a hash table: O(n) for n items, where
+// comparing every pair took seconds for 10^5 of them. The table is open-addressed item indices
+// (4 bytes a slot, at most half full) beside a view of each name, not a node per name, so that
+// its memory stays about 24 bytes per item (docs/input-limits.md).
 template <typename Item, typename Name>
 std::vector<char> repeated_names(const std::vector<Item>& items, Name&& name) {
-  std::unordered_set<std::string_view> seen;
-  seen.reserve(items.size());
   std::vector<char> repeated(items.size(), 0);
+  size_t slots = 16;
+  while (slots < 2 * items.size()) slots *= 2;
+  constexpr uint32_t kEmpty = UINT32_MAX;
+  std::vector<uint32_t> table(slots, kEmpty);
+  std::vector<std::string_view> names;  // each name read once
+  names.reserve(items.size());
   for (size_t i = 0; i < items.size(); ++i) {
-    const std::string& n = name(items[i]);
-    repeated[i] = !seen.insert(std::string_view(n)).second;
+    const std::string_view n = names.emplace_back(name(items[i]));
+    for (size_t h = std::hash<std::string_view>{}(n) & (slots - 1);; h = (h + 1) & (slots - 1)) {
+      if (table[h] == kEmpty) {
+        table[h] = uint32_t(i);
+        break;
+      }
+      if (names[table[h]] == n) {
+        repeated[i] = 1;
+        break;
+      }
+    }
   }
   return repeated;
 }

@@ -26,5 +26,25 @@ TEST(ClosestName, SuggestsTypoFixesOnly) {
   EXPECT_EQ(did_you_mean("xyzzy", names), "");
 }
 
+// The edit distance costs the product of the lengths, so names beyond kMaxSuggestedNameBytes get
+// no suggestion even when a candidate matches exactly (a 10 MB BVH channel name took 3.4 s), and
+// candidates whose length alone puts them out of reach are skipped.
+TEST(ClosestName, BoundsTheLengthItCompares) {
+  const std::string longest(kMaxSuggestedNameBytes, 'a');
+  EXPECT_EQ(closest_name(longest, {longest}), longest);
+  EXPECT_EQ(closest_name(longest + "a", {longest + "a"}), "");
+  EXPECT_EQ(closest_name(std::string(100 << 20, 'a'), {"aaa"}), "");
+  const std::vector<std::string> huge = {std::string(10 << 20, 'x'), "Neck"};
+  EXPECT_EQ(closest_name("Nekc", huge), "Neck");
+}
+
+TEST(DescribeToken, QuotesEscapesAndCuts) {
+  EXPECT_EQ(describe_token("Neck"), "'Neck'");
+  EXPECT_EQ(describe_token("a'b\\c\n\xff"), "'a\\x27b\\x5cc\\x0a\\xff'");
+  EXPECT_EQ(describe_token(std::string(100 << 20, 'r')),
+            "'" + std::string(kShownTokenBytes, 'r') + "...'");
+  EXPECT_EQ(did_you_mean("Nek", {"Neck"}), ", did you mean 'Neck'?");
+}
+
 }  // namespace
 }  // namespace shaker

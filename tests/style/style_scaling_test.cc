@@ -1,5 +1,5 @@
 // Validation does work linear in the size of a style (issue 16): duplicate names are found
-// through a hash set that reads each name once — asserted by counting the reads, not by a timer
+// through a hash table that reads each name once — asserted by counting the reads, not by a timer
 // — and styles of 10^5 defaults, invariants, base motions, key-times, annotations, footsteps and
 // key lines validate with exactly the findings expected (each took 11-29 s while the checks
 // compared every pair). Names built in code are cut in messages as the parser cuts tokens.
@@ -107,14 +107,16 @@ TEST(StyleScaling, ManyLinesInOneKey) {
   KeyGoal g;
   g.handle = {"R_Hand.palm", kRHand, humanoid().handle("R_Hand.palm").point};
   for (int i = 0; i < kMany; ++i) key.goals.push_back(g);
+  // 2 * 10^5 - 2 findings: the first kMaxStyleFindings are kept, the rest counted, so that the
+  // report's memory does not grow with the number of wrong lines.
   const std::vector<std::string> m = messages(s);
-  ASSERT_EQ(m.size(), size_t(2 * kMany - 2));
+  ASSERT_EQ(m.size(), kMaxStyleFindings + 1);
   EXPECT_EQ(m.front(),
             "style 'test': base motion 'wave', key 2: expected one goal per handle in a key, found "
             "R_Hand.palm a second time");
-  EXPECT_EQ(m.back(),
-            "style 'test': base motion 'wave', key 2: expected each bodypart once per key, found "
-            "L_Shin a second time");
+  EXPECT_EQ(m[kMaxStyleFindings - 1], m.front());
+  EXPECT_EQ(m.back(), "style 'test': and " + std::to_string(2 * kMany - 2 - kMaxStyleFindings) +
+                          " more findings (the first 1000 are shown)");
 }
 
 TEST(StyleScaling, NamesBuiltInCodeAreCutInMessages) {
