@@ -36,7 +36,7 @@ int to_int(const std::string& opt, const std::string& v) {
     if (n == v.size()) return x;
   } catch (const std::exception&) {
   }
-  throw Error(opt + " expects an integer, found '" + v + "'");
+  throw Error(opt + " expects an integer, found " + describe_token(v));
 }
 
 double to_double(const std::string& opt, const std::string& v) {
@@ -46,7 +46,7 @@ double to_double(const std::string& opt, const std::string& v) {
     if (n == v.size()) return x;
   } catch (const std::exception&) {
   }
-  throw Error(opt + " expects a number, found '" + v + "'");
+  throw Error(opt + " expects a number, found " + describe_token(v));
 }
 
 std::vector<std::string> split(const std::string& s) {
@@ -62,7 +62,7 @@ std::vector<std::string> split(const std::string& s) {
 
 Vec3 to_vec3(const std::string& opt, const std::string& v) {
   const std::vector<std::string> parts = split(v);
-  if (parts.size() != 3) throw Error(opt + " expects a point X,Y,Z, found '" + v + "'");
+  if (parts.size() != 3) throw Error(opt + " expects a point X,Y,Z, found " + describe_token(v));
   return Vec3(to_double(opt, parts[0]), to_double(opt, parts[1]), to_double(opt, parts[2]));
 }
 
@@ -76,7 +76,7 @@ render::Camera fixed_camera(const std::string& v) {
     start = c + 1;
   }
   if (parts.size() < 3 || parts.size() > 4 || parts[0].empty()) {
-    throw Error("--camera expects NAME:X,Y,Z:TX,TY,TZ[:FOV], found '" + v + "'");
+    throw Error("--camera expects NAME:X,Y,Z:TX,TY,TZ[:FOV], found " + describe_token(v));
   }
   render::Camera c;
   c.name = parts[0];
@@ -110,7 +110,8 @@ PreviewOptions parse(std::span<const std::string> args) {
     } else if (a == "--size") {
       const std::string v = value();
       const size_t x = v.find('x');
-      if (x == std::string::npos) throw Error("--size expects WIDTHxHEIGHT, found '" + v + "'");
+      if (x == std::string::npos)
+        throw Error("--size expects WIDTHxHEIGHT, found " + describe_token(v));
       o.width = to_int("--size", v.substr(0, x));
       o.height = to_int("--size", v.substr(x + 1));
     } else if (a == "--every") {
@@ -135,11 +136,11 @@ PreviewOptions parse(std::span<const std::string> args) {
     } else if (a == "--ground-truth") {
       o.ground_truth = true;
     } else if (a.rfind("--", 0) == 0) {
-      throw Error("unknown option '" + a + "'" + did_you_mean(a, known));
+      throw Error("unknown option " + describe_token(a) + did_you_mean(a, known));
     } else if (o.file.empty()) {
       o.file = a;
     } else {
-      throw Error("unexpected argument '" + a + "' (preview takes one FILE)");
+      throw Error("unexpected argument " + describe_token(a) + " (preview takes one FILE)");
     }
   }
   if (o.file.empty()) throw Error("usage: shaker preview FILE [--out DIR | --window] (see --help)");
@@ -164,7 +165,7 @@ std::vector<render::Camera> make_cameras(const std::vector<std::string>& names) 
       c.direction = Vec3(0.3, 0.15, 1.0);
       c.margin = 1.0;  // the actor's bounding sphere just fits: head to feet in view
     } else {
-      throw Error("unknown camera '" + n + "' (preview offers wide and close)" +
+      throw Error("unknown camera " + describe_token(n) + " (preview offers wide and close)" +
                   did_you_mean(n, {"wide", "close"}));
     }
     out.push_back(c);
@@ -177,6 +178,72 @@ void progress_bar(std::ostream& err, int done, int total) {
   const int width = 30, filled = total > 0 ? done * width / total : width;
   err << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] " << done
       << "/" << total << (done == total ? "\n" : "") << std::flush;
+}
+
+// Prints every validation message, after the context that raised them is gone (so the
+// messages of its destruction are among them); 1 when there were any, so that --validate fails.
+int report_validation(const std::shared_ptr<const render::ValidationLog>& log, std::ostream& err) {
+  if (!log) return 0;
+  const std::vector<std::string> messages = log->messages();
+  for (const std::string& m : messages) err << "validation: " << m << "\n";
+  if (messages.empty()) return 0;
+  err << "preview: " << messages.size() << " Vulkan validation message(s)\n";
+  return 1;
+}
+
+std::shared_ptr<const render::ValidationLog> run_viewer(const PreviewOptions& o,
+                                                        const render::FrameSequence& seq,
+                                                        const std::vector<render::Camera>& cameras,
+                                                        std::ostream& out) {
+  render::ViewerOptions v;
+  v.device = o.device;
+  v.validation = o.validate;
+  v.width = o.width;
+  v.height = o.height;
+  v.title = "shaker preview " + o.file;
+  render::Viewer viewer(seq, cameras, v);
+  out << "viewer: " << render::kViewerKeys << std::endl;
+  viewer.run();
+  return viewer.validation_log();
+}
+
+// Renders the frames and prints what was written; returns the context's validation log.
+std::shared_ptr<const render::ValidationLog> run_headless(
+    const PreviewOptions& o, const render::FrameSequence& seq,
+    const std::vector<render::Camera>& cameras, const std::vector<PreviewMotion>& motions,
+    std::ostream& out, std::ostream& err) {
+  render::GpuOptions g;
+  g.device = o.device;
+  g.validation = o.validate;
+  render::GpuContext gpu(g);
+  render::Renderer renderer(gpu, render::RenderSettings{o.width, o.height});
+  render::OutputOptions w;
+  w.dir = o.out_dir;
+  w.cameras = cameras;
+  w.every = o.every;
+  w.from_time = o.from;
+  w.to_time = o.to;
+  w.video = o.video;
+  w.ground_truth = o.ground_truth;
+  if (isatty(STDERR_FILENO)) w.progress = [&err](int d, int t) { progress_bar(err, d, t); };
+  const render::OutputReport r = render::write_frames(renderer, seq, w);
+  out << "preview: " << motions.size() << " motion(s) from '" << o.file << "', " << r.frames.size()
+      << " frames at " << o.width << "x" << o.height << " on '" << gpu.device_name() << "'\n";
+  for (const PreviewMotion& m : motions)
+    out << "  motion '" << m.name << "': " << m.clip->interval().duration() << " s\n";
+  for (size_t i = 0; i < r.folders.size(); ++i) {
+    out << "  " << r.folders[i] << "/frame_*.png, " << r.folders[i] << "/contact.png\n";
+  }
+  if (o.ground_truth) {
+    out << "  " << o.out_dir << "/cameras.json, " << o.out_dir << "/segments.json\n";
+    for (const std::string& f : r.folders) {
+      out << "  " << f << "/depth_*.png, " << f << "/segment_*.png, " << f << "/keypoints.jsonl, "
+          << f << "/coco.json\n";
+    }
+  }
+  for (const std::string& v : r.videos) out << "  " << v << "\n";
+  if (!r.video_note.empty()) out << "  (" << r.video_note << ")\n";
+  return gpu.shared_validation_log();
 }
 
 }  // namespace
@@ -198,55 +265,10 @@ int run_preview(std::span<const std::string> args, std::ostream& out, std::ostre
     d.shadows = o.shadows;
     return d;
   };
-  if (o.window) {
-    render::ViewerOptions v;
-    v.device = o.device;
-    v.validation = o.validate;
-    v.width = o.width;
-    v.height = o.height;
-    v.title = "shaker preview " + o.file;
-    render::Viewer viewer(seq, cameras, v);
-    out << "viewer: " << render::kViewerKeys << std::endl;
-    viewer.run();
-    for (const std::string& m : viewer.validation_messages()) err << "validation: " << m << "\n";
-    return 0;
-  }
-  render::GpuOptions g;
-  g.device = o.device;
-  g.validation = o.validate;
-  render::GpuContext gpu(g);
-  render::Renderer renderer(gpu, render::RenderSettings{o.width, o.height});
-  render::OutputOptions w;
-  w.dir = o.out_dir;
-  w.cameras = cameras;
-  w.every = o.every;
-  w.from_time = o.from;
-  w.to_time = o.to;
-  w.video = o.video;
-  w.ground_truth = o.ground_truth;
-  if (isatty(STDERR_FILENO)) w.progress = [&err](int d, int t) { progress_bar(err, d, t); };
-  const render::OutputReport r = render::write_frames(renderer, seq, w);
-  if (o.validate && gpu.validation_log()) {
-    for (const std::string& m : gpu.validation_log()->messages())
-      err << "validation: " << m << "\n";
-  }
-  out << "preview: " << motions.size() << " motion(s) from '" << o.file << "', " << r.frames.size()
-      << " frames at " << o.width << "x" << o.height << " on '" << gpu.device_name() << "'\n";
-  for (const PreviewMotion& m : motions)
-    out << "  motion '" << m.name << "': " << m.clip->interval().duration() << " s\n";
-  for (size_t i = 0; i < r.folders.size(); ++i) {
-    out << "  " << r.folders[i] << "/frame_*.png, " << r.folders[i] << "/contact.png\n";
-  }
-  if (o.ground_truth) {
-    out << "  " << o.out_dir << "/cameras.json, " << o.out_dir << "/segments.json\n";
-    for (const std::string& f : r.folders) {
-      out << "  " << f << "/depth_*.png, " << f << "/segment_*.png, " << f << "/keypoints.jsonl, "
-          << f << "/coco.json\n";
-    }
-  }
-  for (const std::string& v : r.videos) out << "  " << v << "\n";
-  if (!r.video_note.empty()) out << "  (" << r.video_note << ")\n";
-  return 0;
+  // Each path destroys its context before the log is read.
+  const auto log = o.window ? run_viewer(o, seq, cameras, out)
+                            : run_headless(o, seq, cameras, motions, out, err);
+  return report_validation(log, err);
 }
 
 }  // namespace shaker::app

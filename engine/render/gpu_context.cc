@@ -140,7 +140,7 @@ void GpuContext::create_instance(const GpuOptions& options) {
     }
     layers.push_back(kValidationLayer);
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
-    validation_ = std::make_unique<ValidationLog>();
+    validation_ = std::make_shared<ValidationLog>();
     messenger_info = validation_->messenger_info();
   }
   VkApplicationInfo app{};

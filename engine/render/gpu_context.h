@@ -65,6 +65,9 @@ class GpuContext {
   // Null when validation is off.
   const ValidationLog* validation_log() const { return validation_.get(); }
   ValidationLog* validation_log() { return validation_.get(); }
+  // The same log, kept alive past the context: the messages raised while it is destroyed (the
+  // layer's object tracking reports every Vulkan object left undestroyed) arrive after ~GpuContext.
+  std::shared_ptr<const ValidationLog> shared_validation_log() const { return validation_; }
 
   GpuBuffer create_buffer(VkDeviceSize size, VkBufferUsageFlags usage) const;
   void destroy(GpuBuffer& b) const;
@@ -89,7 +92,7 @@ class GpuContext {
   // Device memory of a type with `flags` that meets `req` (buffers and images alike).
   VkDeviceMemory allocate(const VkMemoryRequirements& req, VkMemoryPropertyFlags flags) const;
 
-  std::unique_ptr<ValidationLog> validation_;
+  std::shared_ptr<ValidationLog> validation_;
   VkInstance instance_ = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
   VkSurfaceKHR surface_ = VK_NULL_HANDLE;

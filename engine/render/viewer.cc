@@ -373,6 +373,10 @@ Image Viewer::screenshot() const {
   return out;
 }
 
+std::shared_ptr<const ValidationLog> Viewer::validation_log() const {
+  return impl_->gpu->shared_validation_log();
+}
+
 std::vector<std::string> Viewer::validation_messages() const {
   const ValidationLog* log = impl_->gpu->validation_log();
   return log ? log->messages() : std::vector<std::string>{};

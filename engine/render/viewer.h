@@ -12,6 +12,7 @@
 
 #include "render/frame_sequence.h"
 #include "render/image.h"
+#include "render/validation.h"
 #include "render/viewer_state.h"
 
 namespace shaker::render {
@@ -54,6 +55,9 @@ class Viewer {
   Image screenshot() const;
   // The validation messages so far (empty without options.validation).
   std::vector<std::string> validation_messages() const;
+  // The log itself, alive past the viewer for the messages its destruction raises (null without
+  // options.validation).
+  std::shared_ptr<const ValidationLog> validation_log() const;
 
  private:
   struct Impl;

@@ -146,7 +146,7 @@ TEST(OutputDir, UnwritableIsAnErrorNamingTheDirectory) {
 class FrameWriter : public RenderTest {
  protected:
   static Renderer& renderer() {
-    static Renderer* r = new Renderer(test_gpu(), RenderSettings{96, 64, 512});
+    static Renderer* r = &shared_renderer(RenderSettings{96, 64, 512});
     return *r;
   }
   static std::vector<Camera> two_cameras() {

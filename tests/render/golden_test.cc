@@ -15,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 Renderer& small_renderer() {
-  static Renderer* r = new Renderer(test_gpu(), RenderSettings{320, 240, 1024});
+  static Renderer* r = &shared_renderer(RenderSettings{320, 240, 1024});
   return *r;
 }
 

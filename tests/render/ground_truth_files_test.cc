@@ -29,7 +29,7 @@ fs::path scratch(const std::string& name) {
 }
 
 Renderer& renderer() {
-  static Renderer* r = new Renderer(test_gpu(), RenderSettings{kW, kH, 512});
+  static Renderer* r = &shared_renderer(RenderSettings{kW, kH, 512});
   return *r;
 }
 

@@ -19,7 +19,7 @@ namespace {
 constexpr int kWidth = 320, kHeight = 240;
 
 Renderer& renderer() {
-  static Renderer* r = new Renderer(test_gpu(), RenderSettings{kWidth, kHeight, 512});
+  static Renderer* r = &shared_renderer(RenderSettings{kWidth, kHeight, 512});
   return *r;
 }
 

@@ -1,18 +1,61 @@
 #include "render_fixture.h"
 
+#include <memory>
+#include <vector>
+
 #include "skeleton/humanoid.h"
 #include "skeleton/rigid_body.h"
 
 namespace shaker::render::testing {
 
+namespace {
+
+std::unique_ptr<GpuContext>& shared_gpu() {
+  static std::unique_ptr<GpuContext> gpu;
+  return gpu;
+}
+
+std::vector<std::unique_ptr<Renderer>>& shared_renderers() {
+  static std::vector<std::unique_ptr<Renderer>> renderers;
+  return renderers;
+}
+
+// Destroys the shared context after the last test and fails the run with every message raised
+// since the last check: those of a test that did not check, and those of destruction (the
+// layer's object tracking reports each Vulkan object left undestroyed).
+class GpuLifetimeCheck : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::unique_ptr<GpuContext>& gpu = shared_gpu();
+    if (!gpu) return;
+    const std::shared_ptr<const ValidationLog> log = gpu->shared_validation_log();
+    shared_renderers().clear();
+    gpu.reset();
+    for (const std::string& m : log->messages())
+      ADD_FAILURE() << "Vulkan validation (at or after the last test): " << m;
+  }
+};
+
+const ::testing::Environment* const kLifetimeCheck =
+    ::testing::AddGlobalTestEnvironment(new GpuLifetimeCheck);
+
+}  // namespace
+
 GpuContext& test_gpu() {
-  static GpuContext* gpu = [] {
+  std::unique_ptr<GpuContext>& gpu = shared_gpu();
+  if (!gpu) {
     GpuOptions o;
     o.device = "lavapipe";
     o.validation = true;
-    return new GpuContext(o);
-  }();
+    // The log is not cleared after creation: instance and device creation are checked by the
+    // first expect_clean_validation() like any test's work.
+    gpu = std::make_unique<GpuContext>(o);
+  }
   return *gpu;
+}
+
+Renderer& shared_renderer(const RenderSettings& settings) {
+  return *shared_renderers().emplace_back(std::make_unique<Renderer>(test_gpu(), settings));
 }
 
 void expect_clean_validation() {

@@ -1,6 +1,8 @@
 // Shared by every rendering test: one Vulkan context on lavapipe with the Khronos validation
-// layer and its messenger, created once per test binary. A test that cannot get the device
-// fails (GpuContext throws); it never skips.
+// layer and its messenger, created once per test binary and destroyed after its last test, the
+// whole lifetime checked: messages from creation fail the first test that checks, messages from
+// destruction (or left unchecked) fail the run. A test that cannot get the device fails
+// (GpuContext throws); it never skips.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -17,13 +19,17 @@ namespace shaker::render::testing {
 
 GpuContext& test_gpu();
 
+// A renderer on test_gpu() for the tests of a binary to share (callers keep the reference), owned
+// here and destroyed before the context, so that what it holds is not reported as forgotten.
+Renderer& shared_renderer(const RenderSettings& settings);
+
 // Fails the current test with every validation message since the last call, and clears them.
 void expect_clean_validation();
 
 // Runs expect_clean_validation() after every test of a fixture.
 class RenderTest : public ::testing::Test {
  protected:
-  void SetUp() override { test_gpu().validation_log()->clear(); }
+  void SetUp() override { test_gpu(); }
   void TearDown() override { expect_clean_validation(); }
 };
 
