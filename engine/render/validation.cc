@@ -10,6 +10,21 @@ namespace {
 constexpr const char* kAcceptedAdvisories[] = {
     // The loader's note that a layer manifest points at an older API version than the driver.
     "Loader Message",
+    // Best practices (the CI run of tests/render/CMakeLists.txt enables them), each reviewed:
+    // VK_EXT_debug_utils is a debugging extension: it is enabled only when validating, which
+    // is what it is for.
+    "UNASSIGNED-BestPractices-vkCreateInstance-specialuse-extension-debugging",
+    // The renderer and the viewer each re-record one long-lived command buffer per frame and
+    // reset it alone (vkResetCommandBuffer), which needs the pool's per-buffer reset flag.
+    "UNASSIGNED-BestPractices-vkCreateCommandPool-command-buffer-reset",
+    // A renderer makes about a dozen buffers and images once, each with its own allocation; far
+    // below any allocation-count limit, and a sub-allocator would buy nothing on host memory.
+    "UNASSIGNED-BestPractices-vkAllocateMemory-small-allocation",
+    "UNASSIGNED-BestPractices-vkBindMemory-small-dedicated-allocation",
+    // The shadow map's first transition discards its contents: frames without shadows bind it
+    // unwritten, but their light projection sends every point onto the sampler's lit border, so
+    // its texels are never read (renderer.cc).
+    "UNASSIGNED-BestPractices-TransitionUndefinedToReadOnly",
 };
 
 }  // namespace

@@ -20,3 +20,16 @@ add_custom_target(render_golden_update
           --gtest_filter=Golden.RestPose:Golden.ArmRaised:Golden.SeveralActors:Golden.Shadows
   DEPENDS render_golden_test
   COMMENT "regenerating the render golden images in tests/render/golden/")
+
+# A CI-sized preview under synchronisation validation and best practices (VK_LAYER_ENABLES turns
+# them on in the Khronos layer): --validate exits 1 on any message, from the instance's creation
+# to its destruction; the best-practices advisories accepted are listed with their reasons in
+# engine/render/validation.cc.
+add_test(NAME render_preview_sync_validation
+  COMMAND shaker preview ${PROJECT_SOURCE_DIR}/styles/check-watch/default.style
+          --out ${CMAKE_CURRENT_BINARY_DIR}/preview-sync --validate --device lavapipe
+          --size 160x120 --every 30 --no-video --ground-truth)
+set_tests_properties(render_preview_sync_validation PROPERTIES
+  ENVIRONMENT "VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT:VK_VALIDATION_FEATURE_ENABLE_BEST_PRACTICES_EXT"
+  FAIL_REGULAR_EXPRESSION "validation:"
+  TIMEOUT 120)
