@@ -20,8 +20,11 @@ include(ShakerArch)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SHAKER_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # float-cast-overflow is not part of GCC's -fsanitize=undefined: a double out of an int's range
+  # converted to int is undefined behaviour all the same.
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined,float-cast-overflow)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 # The engine: one static library per module (architecture.md), linked together as shaker_engine.

@@ -8,6 +8,8 @@ shaker_test(io_feet_test SOURCES feet_test.cc DEPS shaker_io)
 shaker_test(io_unseen_trials_test SOURCES unseen_trials_test.cc edited_trials.cc DEPS shaker_io)
 shaker_test(io_stance_test SOURCES stance_test.cc edited_trials.cc DEPS shaker_io)
 shaker_test(io_import_limits_test SOURCES import_limits_test.cc edited_trials.cc DEPS shaker_io)
+# Replaces operator new to count allocations: a binary of its own.
+shaker_test(io_input_memory_test SOURCES input_memory_test.cc DEPS shaker_io shaker_style)
 shaker_test(io_motion_export_test SOURCES motion_export_test.cc trajectory_files.cc
   DEPS shaker_io_adopt)
 
@@ -45,33 +47,4 @@ else()
   set_tests_properties(io_three_test PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
 endif()
 
-# The BVH parser's libFuzzer target, built with clang (the default build uses g++) over the
-# sources of the modules it runs, and a bounded run of it as a test; a skip without clang.
-if(SHAKER_CLANGXX)
-  set(_fuzz_sources ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/bvh_fuzzer.cc)
-  foreach(_lib shaker_io shaker_clip shaker_skeleton shaker_core)
-    get_target_property(_srcs ${_lib} SOURCES)
-    get_target_property(_dir ${_lib} SOURCE_DIR)
-    foreach(_s ${_srcs})
-      list(APPEND _fuzz_sources ${_dir}/${_s})
-    endforeach()
-  endforeach()
-  set(_fuzzer ${CMAKE_CURRENT_BINARY_DIR}/bvh_fuzzer)
-  add_custom_command(OUTPUT ${_fuzzer}
-    COMMAND ${SHAKER_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined
-            -fno-sanitize-recover=undefined -I${PROJECT_SOURCE_DIR}/engine ${_fuzz_sources}
-            -o ${_fuzzer}
-    DEPENDS ${_fuzz_sources}
-    COMMENT "Building the BVH fuzzer with ${SHAKER_CLANGXX}"
-    VERBATIM)
-  add_custom_target(io_bvh_fuzzer ALL DEPENDS ${_fuzzer})
-  # libFuzzer adds what it finds to the first corpus folder: emptied before each run, so every
-  # run starts from the seeds alone and does the same work.
-  set(_corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
-  add_test(NAME io_bvh_fuzz
-    COMMAND sh -c "rm -rf '${_corpus}' && mkdir -p '${_corpus}' && exec '${_fuzzer}' -runs=30000 -max_len=4096 -timeout=10 -seed=1 '${_corpus}' '${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds'")
-  set_tests_properties(io_bvh_fuzz PROPERTIES TIMEOUT 120)
-else()
-  add_test(NAME io_bvh_fuzz COMMAND ${CMAKE_COMMAND} -E echo "clang++ not found: fuzzing skipped")
-  set_tests_properties(io_bvh_fuzz PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
-endif()
+# The BVH fuzzer is tests/fuzz/bvh_fuzzer.cc (tests/fuzz/CMakeLists.txt).
