@@ -144,7 +144,7 @@ void parse_footstep(const Cursor& c, const StyleLine& l, BaseMotion& b,
                    " (the first is at column " + std::to_string(column) + ")");
       }
     }
-    event_columns.emplace_back(&e, l.tokens[i].column);
+    event_columns.emplace_back(&e, l.column(i));
     f.*e.time = c.number_or_none(l, i + 1, "the " + std::string(e.word) + " time");
     loc.*e.where = c.at(l, i + 1);
     i += 2;

@@ -20,9 +20,9 @@ constexpr auto kClasses = [] {
 
 CharClass char_class(char c) { return kClasses[static_cast<unsigned char>(c)]; }
 
-// Calls token(line, start, end) for each token and line_end(line, end_column) after each line
-// that has one, enforcing the limits. Run twice by tokenize_style: once to count, once to fill
-// arrays of exactly that size (growing them by doubling touched twice the memory).
+// Calls token(start, end) for each token and line_end(number, end_column, tokens, line_start)
+// after each line that has one, enforcing the limits. Run twice by tokenize_style: once to count,
+// once to fill arrays of exactly that size (growing them by doubling touched twice the memory).
 template <typename Token, typename LineEnd>
 void scan(std::string_view text, const std::string& file, Token&& token, LineEnd&& line_end) {
   size_t pos = 0;
@@ -50,10 +50,10 @@ void scan(std::string_view text, const std::string& file, Token&& token, LineEnd
                         " values on a line, found more");
       }
       ++tokens;
-      token(start - pos, start, i);
+      token(start, i);
       end_column = i - pos + 1;
     }
-    if (tokens > 0) line_end(number, int(end_column), tokens);
+    if (tokens > 0) line_end(number, int(end_column), tokens, pos);
     pos = eol + 1;
   }
 }
@@ -68,20 +68,19 @@ StyleLines tokenize_style(std::string_view text, const std::string& file) {
   }
   size_t token_count = 0, line_count = 0;
   scan(
-      text, file, [&](size_t, size_t, size_t) { ++token_count; },
-      [&](int, int, size_t) { ++line_count; });
+      text, file, [&](size_t, size_t) { ++token_count; },
+      [&](int, int, size_t, size_t) { ++line_count; });
   StyleLines out;
   out.tokens.reserve(token_count);
   out.lines.reserve(line_count);
   size_t first = 0;
   scan(
       text, file,
-      [&](size_t column, size_t start, size_t end) {
-        out.tokens.push_back({text.substr(start, end - start), int(column) + 1});
-      },
-      [&](int number, int end_column, size_t tokens) {
+      [&](size_t start, size_t end) { out.tokens.push_back({text.substr(start, end - start)}); },
+      [&](int number, int end_column, size_t tokens, size_t line_start) {
         // The array is at its final size: spans into it stay valid.
-        out.lines.push_back({number, std::span(out.tokens).subspan(first, tokens), end_column});
+        out.lines.push_back({number, end_column, text.data() + line_start,
+                             std::span(out.tokens).subspan(first, tokens)});
         first += tokens;
       });
   return out;

@@ -11,15 +11,20 @@
 
 namespace shaker {
 
+// A view into the parsed text; its column is found from its line's start (StyleLine::column),
+// which keeps a token at 16 bytes: a 64 MiB style holds millions of them.
 struct StyleToken {
-  std::string_view text;  // a view into the parsed text
-  int column = 0;         // 1-based byte column
+  std::string_view text;
 };
 
 struct StyleLine {
   int number = 0;                      // 1-based line number
-  std::span<const StyleToken> tokens;  // into StyleLines::tokens
   int end_column = 0;                  // the column just past the last token
+  const char* start = nullptr;         // the line's first byte
+  std::span<const StyleToken> tokens;  // into StyleLines::tokens
+
+  // The 1-based byte column of token i.
+  int column(size_t i) const { return int(tokens[i].text.data() - start) + 1; }
 };
 
 // Every token of a text in one array, each line a span of it: no allocation per line, so that

@@ -15,7 +15,7 @@ size_t Cursor::lines_before_end() const {
 }
 
 SourceLocation Cursor::at(const StyleLine& l, size_t i) const {
-  return {file_, l.number, i < l.tokens.size() ? l.tokens[i].column : l.end_column};
+  return {file_, l.number, i < l.tokens.size() ? l.column(i) : l.end_column};
 }
 
 SourceLocation Cursor::end_of_file() const {

@@ -90,12 +90,12 @@ TEST(InputMemory, StyleDefaultsOfSixtyFourBytesTakeUnderTenBytesPerByte) {
 TEST(InputMemory, StyleLinesCostAFixedNumberOfBytesEach) {
   humanoid();
   // The shortest defaults lines of three values ("p12 0.125 -1.5 2.25", about 20 bytes): the
-  // bound is per line there (tokens, the entry, its location, the duplicate-name table), 300
-  // bytes, about 15 per input byte.
+  // bound is per line there (tokens, the entry, its location, the duplicate-name table), 260
+  // bytes, about 11 per input byte.
   const int lines = 100000;
   const std::string text = defaults_style(lines, 0);
   const size_t peak = style_peak(text);
-  EXPECT_LE(peak / lines, 300u);
+  EXPECT_LE(peak / lines, 260u);
   std::printf("short lines: %zu bytes per line, %.1f per input byte\n", peak / lines,
               double(peak) / double(text.size()));
 }
