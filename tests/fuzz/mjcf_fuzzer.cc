@@ -4,8 +4,10 @@
 // and parses back to the same bodyparts.
 #include <cstdint>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/error.h"
 #include "io/mjcf.h"

@@ -27,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     try {
       const Style back = parse_style(text, "written.style", humanoid());
       if (back.base_motions.size() != 1 ||
-          back.base_motions[0].frames.size() != s.base_motions[0].frames.size() ||
+          back.base_motions[0].sampled.frames.size() != s.base_motions[0].sampled.frames.size() ||
           back.base_motions[0].footsteps.size() != s.base_motions[0].footsteps.size())
         std::abort();
     } catch (const Error&) {
