@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs one libFuzzer target longer than CTest does, from its corpus in the repository, and merges
-# what it found back into that corpus, minimised (docs/fuzzing.md).
+# into that corpus what it found that covers new code (docs/fuzzing.md).
 #   scripts/fuzz.sh TARGET [SECONDS]     TARGET: style bvh cleanup style_export mjcf cli_options
 # Inputs up to 1 MiB; an input slower than 10 s or over 2 GB is a finding. Findings (crash-*,
 # timeout-*, oom-*, slow-unit-*) are written to tests/fuzz/regressions/TARGET/, where the
@@ -35,15 +35,10 @@ status=0
   -report_slow_units=5 -artifact_prefix="$findings/" "${dict_arg[@]}" \
   "$work/found" "$corpus" || status=$?
 
-# Merge: the smallest set of inputs, from the old corpus and the new finds, that keeps every
-# feature; it replaces the corpus in the repository.
-mkdir -p "$work/merged"
-"$fuzzer" -merge=1 -max_len=1048576 -timeout=10 -rss_limit_mb=2048 \
-  "$work/merged" "$corpus" "$work/found" >/dev/null 2>&1
-if [ -n "$(ls -A "$work/merged")" ]; then
-  rm -f "$corpus"/*
-  cp "$work/merged"/* "$corpus"/
-fi
+# Merge: of what the run found, only the inputs (up to 64 KiB, to keep the corpus small) that
+# reach code the corpus does not go into the corpus; the seeds stay as they are.
+"$fuzzer" -merge=1 -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+  "$corpus" "$work/found" >/dev/null 2>&1
 echo "fuzz.sh: $target: corpus $(ls "$corpus" | wc -l) inputs, $(du -sh "$corpus" | cut -f1)" >&2
 if [ "$status" -ne 0 ]; then
   echo "fuzz.sh: $target found a problem (exit $status); the input is in $findings" >&2
