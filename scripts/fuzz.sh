@@ -39,7 +39,12 @@ status=0
 # reach code the corpus does not go into the corpus; the seeds stay as they are.
 "$fuzzer" -merge=1 -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
   "$corpus" "$work/found" >/dev/null 2>&1
-echo "fuzz.sh: $target: corpus $(ls "$corpus" | wc -l) inputs, $(du -sh "$corpus" | cut -f1)" >&2
+bytes=$(cat "$corpus"/* | wc -c)
+echo "fuzz.sh: $target: corpus $(ls "$corpus" | wc -l) inputs, $bytes bytes" >&2
+if [ "$bytes" -gt 262144 ]; then
+  echo "fuzz.sh: the corpus is over 256 KiB: keep a minimised subset before committing" \
+    "(git checkout tests/fuzz/corpus/$target restores the committed one)" >&2
+fi
 if [ "$status" -ne 0 ]; then
   echo "fuzz.sh: $target found a problem (exit $status); the input is in $findings" >&2
 fi
