@@ -33,3 +33,15 @@ set_tests_properties(render_preview_sync_validation PROPERTIES
   ENVIRONMENT "VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT:VK_VALIDATION_FEATURE_ENABLE_BEST_PRACTICES_EXT"
   FAIL_REGULAR_EXPRESSION "validation:"
   TIMEOUT 120)
+
+# --validate fails the command when the layer reports anything: the layer's ARM-specific best
+# practices (not accepted here) report the samplers, so the preview must exit 1 after printing
+# them.
+add_test(NAME render_preview_validate_exits_nonzero
+  COMMAND sh -c "\"$0\" preview \"$1\" --out \"$2\" --validate --device lavapipe --size 160x120 --every 30 --no-video 2>&1; echo \"exit=$?\""
+          $<TARGET_FILE:shaker> ${PROJECT_SOURCE_DIR}/styles/check-watch/default.style
+          ${CMAKE_CURRENT_BINARY_DIR}/preview-arm)
+set_tests_properties(render_preview_validate_exits_nonzero PROPERTIES
+  ENVIRONMENT "VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_BEST_PRACTICES_EXT:VALIDATION_CHECK_ENABLE_VENDOR_SPECIFIC_ARM"
+  PASS_REGULAR_EXPRESSION "validation: warning: \\[UNASSIGNED-BestPractices-vkCreateSampler[^\n]*\n.*Vulkan validation message\\(s\\)\nexit=1"
+  TIMEOUT 120)
