@@ -82,7 +82,7 @@ std::string parse_bvh_text(const std::string& text) {
     const BvhMotion m = parse_bvh(text, "bench.bvh");
     return "values=" + std::to_string(m.values.size());
   } catch (const Error& e) {
-    return "refused (" + std::string(e.what()).substr(0, 60) + ")";
+    return "refused (" + std::string(e.what()).substr(0, 100) + ")";
   }
 }
 
