@@ -68,6 +68,8 @@ PoseKey parse_key(Cursor& c, const StyleLine& open, BaseMotionLocations& where) 
 void parse_frames(Cursor& c, const StyleLine& open, SampledCurves& s, BaseMotionLocations& where) {
   c.expect_end(open, 1, "'frames'");
   where.frames = c.at(open, 0);
+  s.frames.reserve(c.lines_before_end());
+  where.frame_lines.reserve(c.lines_before_end());
   const CharacterModel& m = c.model();
   // Without a `channels` line, a frame gives every bodypart in the model's order.
   auto all_channels = [&] {
@@ -142,7 +144,7 @@ void parse_footstep(const Cursor& c, const StyleLine& l, BaseMotion& b,
                    " (the first is at column " + std::to_string(column) + ")");
       }
     }
-    event_columns.emplace_back(&e, l.tokens[i].column);
+    event_columns.emplace_back(&e, l.column(i));
     f.*e.time = c.number_or_none(l, i + 1, "the " + std::string(e.word) + " time");
     loc.*e.where = c.at(l, i + 1);
     i += 2;

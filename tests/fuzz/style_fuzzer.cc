@@ -1,21 +1,26 @@
 // libFuzzer target for the style parser: any byte sequence either fails with a shaker::Error or
 // parses into a style that writes and parses back to itself and converts (its key goals set
-// aside) into clips whose poses are finite. Anything else (a crash, a sanitizer report, another
-// exception, a mismatch) is a finding.
+// aside) into clips whose poses are finite; the registered motion models' requirements are
+// checked on it too, as `shaker validate` does. Anything else (a crash, a sanitizer report,
+// another exception, a mismatch) is a finding.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <string_view>
 
 #include "core/error.h"
+#include "motion/motion_model.h"
 #include "skeleton/humanoid.h"
 #include "style/base_motion_clip.h"
 #include "style/canonical_time.h"
 #include "style/style_parser.h"
+#include "style/style_validator.h"
 #include "style/style_writer.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace shaker;
+  static const bool registered = (motion::register_style_requirements(), true);
+  (void)registered;
   const CharacterModel& h = humanoid();
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   Style s;
@@ -24,6 +29,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const Error&) {
     return 0;
   }
+  // The requirement checks report findings; they never throw.
+  if (const auto req = find_motion_model_requirements(s.motion_model))
+    (void)validate_style(s, h, &*req);
   // From here on nothing may throw: a parsed style is valid.
   const std::string written = write_style(s, h);
   if (!(parse_style(written, "written.style", h) == s)) std::abort();
