@@ -20,29 +20,29 @@ namespace shaker::app {
 
 namespace {
 
-// Targets in the actor's frame at the script's start; the shuffles walk it about, so later
-// targets are where it then stands.
+// Targets in the actor's frame at the script's start (the shuffles walk the actor about); a
+// trailing `--style S` picks the action's style.
 constexpr const char* kScript[] = {
-    "reach target=0.3,1.2,0.45 hold-duration=0.8",
-    "check-watch hold-duration=1.5",
-    "reach target=-0.35,1.0,0.4 hold-duration=1.0",
-    "reach target=0.1,1.5,0.5 hold-duration=0.8",
-    "check-watch hand=right hold-duration=1.2",
-    "reach target=0.4,0.9,0.3 hold-duration=1.0",
-    "check-watch hold-duration=1.0",
-    "reach target=-0.2,1.3,0.5 hold-duration=0.8",
-    "reach target=0.25,1.1,0.35 hold-duration=1.2",
-    "check-watch hold-duration=1.4",
-    "reach target=-0.4,1.2,0.3 hold-duration=0.8",
-    "check-watch hand=right hold-duration=1.0",
-    "reach target=0.3,1.4,0.4 hold-duration=1.0",
-    "reach target=-0.1,1.0,0.5 hold-duration=1.0",
-    "check-watch hold-duration=1.2",
-    "reach target=0.35,1.2,0.5 hold-duration=0.8",
-    "reach target=-0.3,1.3,0.4 hold-duration=1.0",
-    "check-watch hand=right hold-duration=1.5",
-    "reach target=0.2,1.0,0.4 hold-duration=1.2",
-    "check-watch hold-duration=2.0",
+    "reach target=0.3,1.2,0.45 hold-duration=2",
+    "foot-shuffle displacement=0.3,0,0.2 turn=20",
+    "peer target=-1,1.6,2 hold-duration=2.3",
+    "check-watch hold-duration=2.3",
+    "foot-shuffle displacement=-0.2,0,-0.3 turn=-30",
+    "reach target=-0.35,1.0,0.4 hold-duration=2",
+    "peer target=1.5,1.2,1.5 hold-duration=2",
+    "check-watch hand=right hold-duration=2",
+    "foot-shuffle displacement=0,0,0.4",
+    "reach target=0.25,1.1,0.35 hold-duration=1.8",
+    "peer target=0,2.2,1.5 hold-duration=1.8",
+    "foot-shuffle displacement=0.4,0,0 turn=-45 --style brisk",
+    "reach target=0.1,1.5,0.5 hold-duration=1.8",
+    "check-watch hold-duration=2.6",
+    "peer target=-1.5,0.8,1 hold-duration=2 --style stealthy",
+    "foot-shuffle displacement=-0.3,0,0.3 turn=40",
+    "reach target=-0.2,1.3,0.5 hold-duration=2",
+    "peer target=1,1.7,2 hold-duration=2.3 --style fast",
+    "check-watch hand=right hold-duration=2.3",
+    "reach target=0.35,1.0,0.4 hold-duration=3.8",
 };
 
 }  // namespace
@@ -51,9 +51,14 @@ int bench_script(std::span<const std::string> args, std::ostream& out, std::ostr
   if (!args.empty()) throw Error("usage: shaker bench script");
   motion::StyleLibrary styles(styles_dir(), humanoid());
   std::vector<script::ActionWords> words;
-  for (const char* line : kScript) {
-    words.push_back(script::action_words(line));
-    styles.load(motion::motion_model_entry(words.back().model), "default");
+  for (std::string line : kScript) {
+    std::string style = "default";
+    if (const size_t at = line.find(" --style "); at != std::string::npos) {
+      style = line.substr(at + 9);
+      line.resize(at);
+    }
+    words.push_back(script::action_words(line, style));
+    styles.load(motion::motion_model_entry(words.back().model), style);
   }
   const script::Script script =
       script::make_script({"actor", &humanoid(), {}, std::nullopt}, words);

@@ -106,6 +106,27 @@ ClipPtr with_inserted_steps(const ClipPtr& motion, const Pose& start,
   return make_space_warp(motion, warp);
 }
 
+// How long each inserted step takes: the options' step, shortened (to no less than
+// kShortestStep) so that the feet that need one — planted throughout in the motion, standing
+// elsewhere in fact — all step, one after the other, within the motion's first phase; 0 when
+// even the shortest steps do not fit (the feet then stay where they stand).
+constexpr double kShortestStep = 0.25;
+double inserted_step_seconds(const CharacterModel& m, std::span<const FootPlacement> real,
+                             const Pose& authored, std::span<const FootPhase> phases,
+                             std::span<const KeyTime> key_times, const StanceOptions& o) {
+  int steps = 0;
+  for (const FootPlacement& r : real) {
+    const std::vector<size_t> mine = phases_of(phases, r.foot);
+    if (mine.empty() || !planted(phases[mine.front()].state)) continue;
+    const bool lifts = std::any_of(mine.begin() + 1, mine.end(),
+                                   [&](size_t i) { return phases[i].state == FootState::kFree; });
+    if (!lifts && !same_place(r, placement(m, authored, r.foot), o)) ++steps;
+  }
+  if (steps == 0) return o.step_seconds;
+  const double room = (key_times[1].seconds - key_times.front().seconds) / steps;
+  return room < kShortestStep - 1e-9 ? 0.0 : std::min(o.step_seconds, room);
+}
+
 }  // namespace
 
 std::vector<FootPlacement> measure_stance(const CharacterModel& m, const Pose& pose) {
@@ -128,6 +149,7 @@ StanceFit fit_stance(const ClipPtr& motion, std::span<const KeyTime> key_times,
   double step_start = t0;
   std::vector<InsertedStep> steps;
   GroupSet stepped = kNoGroups;
+  const double step_seconds = inserted_step_seconds(m, real, authored, fit.phases, key_times, o);
   for (const FootPlacement& r : real) {
     const std::vector<size_t> mine = phases_of(fit.phases, r.foot);
     if (mine.empty()) continue;
@@ -161,13 +183,17 @@ StanceFit fit_stance(const ClipPtr& motion, std::span<const KeyTime> key_times,
       fit.notes.push_back(foot + ": opening step deleted (the foot is already where it lands)");
       continue;
     }
-    // Planted throughout: insert a step from the real placement to the authored one.
-    const double lift = step_start, strike = step_start + o.step_seconds;
-    if (strike > key_times[1].seconds + 1e-9) {
-      throw Error("stance: an inserted step of " + foot + " needs " + format_number(strike - t0) +
-                  " s but the motion's first phase lasts " +
-                  format_number(key_times[1].seconds - t0) + " s");
+    if (step_seconds == 0.0) {
+      // No room for a step before the motion's second key-time: the foot stays planted where it
+      // stands (the clean-up's legs reach the difference).
+      fit.overrides.push_back(at_real);
+      fit.notes.push_back(foot +
+                          ": no room for a step in the motion's first phase; planted where "
+                          "it stands");
+      continue;
     }
+    // Planted throughout: insert a step from the real placement to the authored one.
+    const double lift = step_start, strike = step_start + step_seconds;
     const double c_lift = seconds_to_canonical(key_times, lift);
     const double c_strike = seconds_to_canonical(key_times, strike);
     const FootPhase rest_of_first{r.foot, first.state, c_strike, first.to};

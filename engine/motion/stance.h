@@ -5,7 +5,8 @@
 //   - the motion plants the foot and later lifts it: its first plant is extended to where the
 //     foot really is (the motion's own step then carries it to the motion's next plant);
 //   - the motion keeps the foot planted throughout: a step is inserted at the start, from the
-//     real placement to the motion's, the leg lifted half-way (one foot after the other);
+//     real placement to the motion's, the leg lifted half-way (one foot after the other); when
+//     the motion's first phase has no room even for short steps, the foot stays where it is;
 //   - the motion starts with the foot in the air and lands it where the foot already is: the
 //     step is deleted and the foot stays planted until the motion next lifts it.
 #pragma once
@@ -33,8 +34,8 @@ std::vector<FootPlacement> measure_stance(const CharacterModel& model, const Pos
 struct StanceOptions {
   double tolerance = 0.01;           // metres between real and authored ball or heel
   double heading_tolerance = 0.087;  // radians (5 degrees)
-  double step_seconds = 0.4;         // an inserted step
-  double lift = 0.05;                // metres the foot rises at mid-step
+  double step_seconds = 0.4;  // an inserted step (shortened, to 0.25 s, to fit the first phase)
+  double lift = 0.05;         // metres the foot rises at mid-step
 };
 
 struct StanceFit {
@@ -45,8 +46,8 @@ struct StanceFit {
 };
 
 // `motion` in the world, its key-times in seconds, its phases in canonical time; `start` the
-// actor's real pose at the motion's first key-time. Throws shaker::Error for a motion shorter
-// than the steps it needs (each inserted step must end by the second key-time).
+// actor's real pose at the motion's first key-time. Each inserted step ends by the second
+// key-time.
 StanceFit fit_stance(const ClipPtr& motion, std::span<const KeyTime> key_times,
                      std::span<const FootPhase> phases, const Pose& start,
                      const StanceOptions& options = {});

@@ -109,8 +109,10 @@ TransitionTiming transition_duration(const DurationInputs& in, const TransitionM
   } else {
     out.unrounded = sum / moving;
   }
-  const double frames =
-      std::max(double(kMinTransitionFrames), std::ceil(out.unrounded * in.fps - 1e-9));
+  const bool paced = !methods.seconds && methods.duration != TransitionDuration::kFastAsPossible;
+  const double fewest =
+      std::max(double(kMinTransitionFrames), paced ? std::ceil(kMinPacedTransition * in.fps) : 0.0);
+  const double frames = std::max(fewest, std::ceil(out.unrounded * in.fps - 1e-9));
   out.seconds = frames / in.fps;
   return out;
 }

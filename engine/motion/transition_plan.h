@@ -38,8 +38,12 @@ inline constexpr double kHermitePeak = 1.5;
 // A "normal movement" (R_pd) peaks at this fraction of the group's mass-speed limit: the limits
 // are the fastest captured motion (punches, throws), an unhurried movement a sixth of it.
 inline constexpr double kNormalSpeedFraction = 1.0 / 6.0;
-// The shortest transition, in frames of the final-cut.
+// The shortest transition, in frames of the final-cut; and, unless it is fast-as-possible or
+// given outright, in seconds: shorter than a third of a second, the Hermite out of a predecessor
+// still moving at its exit turns it round within a few frames (a pop; Rose's transitions run
+// 0.4-0.6 s).
 inline constexpr int kMinTransitionFrames = 2;
+inline constexpr double kMinPacedTransition = 1.0 / 3.0;
 
 // What the script sets for the transition into an action (its reserved parameters); unset
 // fields leave the style's and the model's choices.
@@ -85,7 +89,7 @@ struct GroupTiming {
 };
 
 struct TransitionTiming {
-  double seconds = 0.0;  // whole frames, at least kMinTransitionFrames
+  double seconds = 0.0;  // whole frames, at least kMinTransitionFrames (kMinPacedTransition)
   double unrounded = 0.0;
   std::vector<GroupTiming> groups;  // the groups of DurationInputs::groups
 };
@@ -99,10 +103,10 @@ double fastest_legal_seconds(std::span<const GroupTiming> groups, const Duration
 
 // Per group: pose-to-pose, blend or warp, as the geometry method decides (best measures the
 // start deformation between the predecessor's pose and the prototype's first pose). A group
-// that carries a foot, and the root that carries them, is warped whatever the method: the successor's footsteps were fitted to
-// where the predecessor left the feet (motion/stance.h), and warping keeps them, so no
-// transition slides a planted foot. Throws for a warp-named group the model lacks, with the
-// closest name.
+// that carries a foot, and the root that carries them, is warped whatever the method: the
+// successor's footsteps were fitted to where the predecessor left the feet (motion/stance.h), and
+// warping keeps them, so no transition slides a planted foot. Throws for a warp-named group the
+// model lacks, with the closest name.
 std::array<TransitionShape, kMaxGroups> transition_shapes(const CharacterModel& model,
                                                           const TransitionMethods& methods,
                                                           const Pose& start,

@@ -22,12 +22,6 @@ std::optional<double> number(std::string_view s) {
   return v;
 }
 
-// An echoed value is cut, as the parsers cut echoed tokens.
-std::string quoted(std::string_view s) {
-  constexpr size_t kEcho = 60;
-  return "'" + std::string(s.substr(0, kEcho)) + (s.size() > kEcho ? "...'" : "'");
-}
-
 template <typename E, size_t N>
 std::string words(const Keyword<E> (&table)[N]) {
   std::string s;
@@ -42,14 +36,14 @@ E word(const Keyword<E> (&table)[N], std::string_view name, std::string_view val
   std::vector<std::string> names;
   for (const Keyword<E>& k : table) names.push_back(k.word);
   throw Error("parameter '" + std::string(name) + "': expected " + words(table) + also +
-              ", found " + quoted(value) + did_you_mean(value, names));
+              ", found " + describe_token(value) + did_you_mean(value, names));
 }
 
 double seconds(std::string_view name, std::string_view value, double lo, double hi) {
   const std::optional<double> v = number(value);
   if (!v || *v < lo || *v > hi) {
     throw Error("parameter '" + std::string(name) + "': expected seconds in " + format_number(lo) +
-                ".." + format_number(hi) + ", found " + quoted(value));
+                ".." + format_number(hi) + ", found " + describe_token(value));
   }
   return *v;
 }
@@ -76,7 +70,7 @@ void set_geometry(motion::TransitionControls& t, std::string_view value) {
     for (const std::string& g : t.warp_groups) {
       if (g.empty())
         throw Error("parameter 'transition-geometry': expected warp-named:GROUP+GROUP, found " +
-                    quoted(value));
+                    describe_token(value));
     }
     if (t.warp_groups.empty())
       throw Error(
@@ -99,7 +93,7 @@ motion::Pause pause(std::string_view value) {
       colon == std::string_view::npos ? std::nullopt : number(value.substr(colon + 1));
   if (!c || !s || *c < 0.0 || !(*s > 0.0) || *s > kMaxPause) {
     throw Error("parameter 'pause': expected C:S (canonical time C >= 0, S seconds in 0.." +
-                format_number(kMaxPause) + "), found " + quoted(value));
+                format_number(kMaxPause) + "), found " + describe_token(value));
   }
   return {*c, *s};
 }
@@ -141,7 +135,7 @@ void set_script_parameter(ScriptAction& a, int index, const Script& script, std:
     const std::optional<double> deg = number(value);
     if (!deg || std::abs(*deg) > 360.0)
       throw Error("parameter 'start-facing': expected degrees in -360..360, found " +
-                  quoted(value));
+                  describe_token(value));
     actor.start.facing = *deg * kDegToRad;
   } else if (name == "start-position") {
     std::vector<double> xyz;
@@ -154,7 +148,8 @@ void set_script_parameter(ScriptAction& a, int index, const Script& script, std:
       rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
     }
     if (xyz.size() != 3 || !rest.empty())
-      throw Error("parameter 'start-position': expected X,Y,Z in metres, found " + quoted(value));
+      throw Error("parameter 'start-position': expected X,Y,Z in metres, found " +
+                  describe_token(value));
     actor.start.origin = Vec3(xyz[0], xyz[1], xyz[2]);
   } else {
     throw Error("no script parameter '" + std::string(name) + "'");

@@ -146,6 +146,8 @@ TEST(TransitionPlan, AnExplicitDurationAndTheShortestTransition) {
   EXPECT_NEAR(transition_duration(i.in, m).seconds, 38.0 / 30.0, 1e-12);
   const Inputs same(H().rest_pose(), H().rest_pose(), arm_raised(0.5));
   EXPECT_NEAR(transition_duration(same.in, methods(TransitionDuration::kProportional)).seconds,
+              10.0 / 30.0, 1e-12);  // kMinPacedTransition
+  EXPECT_NEAR(transition_duration(same.in, methods(TransitionDuration::kFastAsPossible)).seconds,
               kMinTransitionFrames / 30.0, 1e-12);
 }
 

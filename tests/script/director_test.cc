@@ -284,36 +284,52 @@ TEST(Director, BadScriptParametersNameTheLegalValues) {
 namespace shaker::script::test {
 namespace {
 
-// Ten actions of every registered model, each transition with the model's and style's own
-// methods.
+// Ten actions of all four models, each transition with the model's and style's own methods.
 const std::vector<std::string> kTenActions = {
     "reach target=0.3,1.2,0.45 hold-duration=0.6",
+    "foot-shuffle displacement=0.3,0,0.2 turn=20",
+    "peer target=-1,1.6,2",
     "check-watch hold-duration=0.8",
+    "foot-shuffle displacement=-0.2,0,-0.3 turn=-30",
     "reach target=-0.35,1.0,0.4",
+    "peer target=1.5,1.2,1.5 hold-duration=0.5",
     "check-watch hand=right",
-    "reach target=0.1,1.5,0.5 hold-duration=0.5",
-    "reach target=0.4,0.9,0.3",
-    "check-watch hold-duration=1.0",
-    "reach target=-0.2,1.3,0.5",
-    "check-watch hand=right hold-duration=0.6",
+    "foot-shuffle displacement=0,0,0.4",
     "reach target=0.25,1.1,0.35",
 };
+
+TEST(Director, AStanceChangeBetweenActionsStepsWithoutSliding) {
+  // The reach leaves the feet where its lattice put them; check-watch's base motion stands
+  // parallel: the stance analyser inserts a step for each foot inside the transition, and the
+  // feet never slide. Mid-step the pop ratio reaches 2.2 (the clean-up's per-frame pass moving
+  // the root under a just-released foot); the transition boundaries stay under 2.
+  const Directed d = direct_script(
+      {"reach target=0.3,1.2,0.45 hold-duration=0.6", "check-watch hold-duration=0.8"});
+  const std::vector<std::string>& notes = d.state.performance.actions[1].output.reports;
+  EXPECT_NE(
+      std::find(notes.begin(), notes.end(), "L_Foot: step inserted from where the foot stands"),
+      notes.end());
+  EXPECT_GE(d.state.transitions[1]->steps_seconds, 0.4);
+  expect_quality(d.metrics, "reach then check-watch", 2.5);
+  expect_smooth_boundaries(d, "reach then check-watch");
+}
 
 TEST(Director, TenSeguedActionsMeetEveryGoalWithinTheQualityBounds) {
   const Directed d = direct_script(kTenActions);
   ASSERT_EQ(d.state.performance.actions.size(), 10u);
   for (const quality::GoalResult& g : d.metrics.goals)
     EXPECT_TRUE(g.met) << g.name << " " << g.error;
-  EXPECT_EQ(d.metrics.goals.size(), 10u);
-  // The inserted steps of a stance change peak at 2.2 mid-step (the clean-up's per-frame pass
-  // moving the root under a just-released foot); the boundaries themselves stay under 2.
-  expect_quality(d.metrics, "ten actions", 2.5);
+  size_t goals = 0;
+  for (const PerformedAction& a : d.state.performance.actions) goals += a.output.goals.size();
+  EXPECT_EQ(d.metrics.goals.size(), goals);
+  EXPECT_GE(goals, 10u);  // every action promises at least one
+  expect_quality(d.metrics, "ten actions");
   expect_smooth_boundaries(d, "ten actions");
   for (size_t i = 1; i < d.state.performance.actions.size(); ++i) {
     const PerformedAction& a = d.state.performance.actions[i];
     const quality::ActorMeasureInputs part = quality::slice_measure_inputs(d.inputs, a.window);
     expect_quality(quality::measure_motion(part.motion, part.plants, part.goals),
-                   "action " + std::to_string(i + 1), 2.5);
+                   "action " + std::to_string(i + 1));
   }
 }
 
