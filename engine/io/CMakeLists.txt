@@ -7,7 +7,7 @@ shaker_module(io
   DEPS shaker_clip shaker_skeleton shaker_core)
 # What makes an import engine material, kept apart so that the BVH fuzzer's build needs neither
 # the ik module (Eigen) nor the style module: --clean's plant pinning through the constraint
-# engine, and the style export.
+# engine, the style export, and the quality metrics of imported motion.
 shaker_module(io_adopt
-  SOURCES pin_plants.cc style_export.cc
-  DEPS shaker_io shaker_ik shaker_style)
+  SOURCES pin_plants.cc style_export.cc import_quality.cc
+  DEPS shaker_io shaker_ik shaker_style shaker_quality)

@@ -146,7 +146,8 @@ void FramePlacement::place_leg(const SourcePoser& source, const SourceFeet& feet
   const double source_ball = ball_height;
   Vec3 ankle_goal = source_ankle;
   bool on_floor = planted[side];
-  double unplanted_clamp = 0.0;  // how far the limits moved the foot before any correction
+  double unplanted_clamp = 0.0;   // how far the limits moved the foot before any correction
+  double turn = foot_turn[side];  // the pitch of the placement kept
   for (int pass = 0; pass < 4; ++pass) {
     const LegFit fit =
         fit_leg(source.global[map.source[b]] * align[b], hip, ankle_goal, target.bodypart(k).offset,
@@ -156,10 +157,12 @@ void FramePlacement::place_leg(const SourcePoser& source, const SourceFeet& feet
     // The foot keeps the source's heading and roll; its pitch puts our ball at the height of the
     // source's.
     const Quat source_foot = glm::normalize(source.global[map.source[ft]] * align[ft]);
-    const Quat foot_world =
+    const FootPitch pitch =
         has_ball ? pitch_foot(source_foot, at[k] + achieved[k] * target.bodypart(ft).offset,
-                              ball_local[side], ball_height)
-                 : source_foot;
+                              ball_local[side], ball_height, foot_turn[side])
+                 : FootPitch{source_foot, 0.0};
+    const Quat foot_world = pitch.foot_world;
+    turn = pitch.turn;
     rot[ft] = quat_log(place(ft, glm::normalize(glm::inverse(achieved[k]) * foot_world)));
     const double low =
         std::min(ball_height, our_ball) - (at[ft] + achieved[ft] * ball_local[side]).y;
@@ -187,6 +190,7 @@ void FramePlacement::place_leg(const SourcePoser& source, const SourceFeet& feet
     // A planted foot moves whole: its ball goal with its ankle.
     if (sole > low) ball_height += sole;
   }
+  foot_turn[side] = turn;
 }
 
 // Is the foot's pitch (a ball joint's sx) at one of its limits?

@@ -31,6 +31,9 @@ struct FramePlacement {
   // 0 and kPlantedSole above it; a capture's feet sink up to 4 cm into its floor or hover over it).
   std::array<bool, 2> planted{};
   bool floor_known = false;  // a captured ball below the floor is put on it
+  // Per foot, the pitch pitch_foot gave it in the frame placed last (0 before the first): the
+  // next frame's pitch follows on from it. Frames are placed in order.
+  std::array<double, 2> foot_turn{};
 
   // Per frame, world rotations and joint centres of our bodyparts, and how far the limits
   // moved each (< 0: not at all); a leg placed again overwrites its first try, so only the

@@ -28,20 +28,23 @@ LegFit fit_leg(const Quat& wanted_thigh, const Vec3& hip, const Vec3& ankle,
   return fit;
 }
 
-Quat pitch_foot(const Quat& foot_world, const Vec3& ankle, const Vec3& ball_offset,
-                double ball_height) {
+FootPitch pitch_foot(const Quat& foot_world, const Vec3& ankle, const Vec3& ball_offset,
+                     double ball_height, double previous_turn) {
   const Vec3 k = foot_world * Vec3(1, 0, 0), v = foot_world * ball_offset;
   // Rodrigues: the height of R(k, phi) v is a cos(phi) + b sin(phi) + c.
   const double kv = glm::dot(k, v);
   const double a = v.y - k.y * kv, b = glm::cross(k, v).y, c = k.y * kv;
   const double r = std::hypot(a, b);
-  if (r < 1e-12) return foot_world;
+  if (r < 1e-12) return {foot_world, 0.0};
   const double delta = std::atan2(b, a);
   const double spread = std::acos(std::clamp((ball_height - ankle.y - c) / r, -1.0, 1.0));
   auto wrap = [](double x) { return std::remainder(x, 2.0 * kPi); };
   const double p1 = wrap(delta + spread), p2 = wrap(delta - spread);
-  const double phi = std::abs(p1) < std::abs(p2) ? p1 : p2;
-  return glm::normalize(axis_angle(k, phi) * foot_world);
+  // The two solutions swap order where they are about as far from none (07_01's right foot
+  // flipped 42 degrees mid-swing so): the one nearer the previous frame's keeps the foot whole.
+  const double phi =
+      std::abs(wrap(p1 - previous_turn)) <= std::abs(wrap(p2 - previous_turn)) ? p1 : p2;
+  return {glm::normalize(axis_angle(k, phi) * foot_world), phi};
 }
 
 double toes_above_floor(const Bodypart& toes, const Transform& foot_world, double angle) {

@@ -23,12 +23,19 @@ struct LegFit {
 LegFit fit_leg(const Quat& wanted_thigh, const Vec3& hip, const Vec3& ankle,
                const Vec3& knee_offset, const Vec3& ankle_offset, const Joint& knee);
 
+struct FootPitch {
+  Quat foot_world;    // the pitched foot's world rotation
+  double turn = 0.0;  // radians about the foot's x axis, in (-pi, pi]
+};
+
 // Pitches the foot about its own x axis (through the ankle) so the point `ball_offset` of the
-// foot frame is at world height `ball_height`: the turn nearest to none, or the closest height
-// the foot can reach. Our feet are longer than the CMU subjects' (scaled by leg length), so the
-// source's foot angles alone would push our toes through the floor when the heel is up.
-Quat pitch_foot(const Quat& foot_world, const Vec3& ankle, const Vec3& ball_offset,
-                double ball_height);
+// foot frame is at world height `ball_height`, or the closest height the foot can reach: of the
+// two turns that do, the one nearer `previous_turn` (the turn of the frame before, so that the
+// foot follows one solution through a motion; 0, none, for a first frame). Our feet are longer
+// than the CMU subjects' (scaled by leg length), so the source's foot angles alone would push
+// our toes through the floor when the heel is up.
+FootPitch pitch_foot(const Quat& foot_world, const Vec3& ankle, const Vec3& ball_offset,
+                     double ball_height, double previous_turn = 0.0);
 
 // The hinge angle of the toes nearest to `angle` that keeps their solid out of the floor
 // (y >= 0) below a foot placed at `foot_world`, searched towards the limit that lifts them:

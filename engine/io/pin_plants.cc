@@ -13,6 +13,140 @@
 
 namespace shaker {
 
+namespace {
+
+// What a nail on a foot may move: its leg, never the root. Keys of the root solved for one
+// foot's nails alone, frame by frame as those switch, moved the whole body, and so the other
+// foot, in one frame (13_26's left heel 10.2 mm at frame 175 at 30 fps).
+GroupSet leg_groups(const CharacterModel& model, int foot) {
+  return ik::chain_groups(model, foot) & ~group_bit(root_group(model));
+}
+
+// Zero warp keys (bracketing keys with no constraint active) kEase before each leg's nails
+// switch on and after they switch off, where the leg is free that long on both sides of the key:
+// the displacement a leg's nails need eases in and out over kEase rather than spreading over
+// the whole swing between two plants or stepping at a switch.
+constexpr double kEase = 0.2;  // seconds
+
+std::vector<ik::BracketKey> ease_keys(const CharacterModel& model, const SampledPrimitive& rough,
+                                      const std::vector<ik::TimedConstraint>& nails) {
+  const int frames = rough.frames().frame_count;
+  const double fps = rough.frames().fps;
+  const int ease = std::max(1, int(std::lround(kEase * fps)));
+  std::vector<ik::BracketKey> keys;
+  for (const Leg& leg : character_legs(model)) {
+    const GroupSet groups = leg_groups(model, leg.foot);
+    std::vector<char> nailed(frames, 0);
+    for (const ik::TimedConstraint& n : nails) {
+      if (n.groups != groups) continue;
+      const int a = std::max(0, int(std::lround((n.active.start - rough.frames().start) * fps)));
+      const int b =
+          std::min(frames - 1, int(std::lround((n.active.end - rough.frames().start) * fps)));
+      std::fill(nailed.begin() + a, nailed.begin() + b + 1, 1);
+    }
+    // Each gap between nailed runs (or before the first, after the last) long enough for an ease
+    // out and an ease in gets a zero key kEase into it from each side it borders.
+    for (int f = 0; f < frames;) {
+      if (nailed[f]) {
+        ++f;
+        continue;
+      }
+      int last = f;
+      while (last + 1 < frames && !nailed[last + 1]) ++last;
+      const bool after = f > 0, before = last + 1 < frames;
+      const int need = ease * (int(after) + int(before));
+      if (last - f + 1 > need) {
+        if (after) keys.push_back({rough.frame_time(f - 1 + ease), groups});
+        if (before) keys.push_back({rough.frame_time(last + 1 - ease), groups});
+      }
+      f = last + 1;
+    }
+  }
+  return keys;
+}
+
+// A handle that stops touching for at most kBridge inside a plant touched throughout: a nail
+// released and set again a few frames later, where the capture's foot has moved on, pops the
+// foot to its new place in those frames (06_14's left ball, 36 mm in two frames at 30 fps).
+constexpr double kBridge = 0.1;  // seconds
+
+HandleContacts bridged_contacts(HandleContacts c, const std::vector<FootPlant>& plants,
+                                double fps) {
+  const int bridge = std::max(1, int(std::lround(kBridge * fps)));
+  for (const FootPlant& p : plants) {
+    for (std::vector<char>* touch : {&c.heel[p.foot], &c.ball[p.foot]}) {
+      int last_on = -1;
+      for (int f = p.first_frame; f <= p.last_frame; ++f) {
+        if (!(*touch)[f]) continue;
+        if (last_on >= 0 && f - last_on - 1 <= bridge)
+          std::fill(touch->begin() + last_on + 1, touch->begin() + f, 1);
+        last_on = f;
+      }
+    }
+  }
+  return c;
+}
+
+// The nails of one stretch of a plant's frames [first, last] where its heel ([0]) or ball ([1])
+// touches, a nail per run of touching frames of each handle, in the order the runs start. A nail
+// switching on pins its handle where the handle already is: at the run's first frame, moved as
+// the other handle's nail then active has moved that handle (heel and ball are on one rigid foot,
+// so their nails agree, and the foot is not snapped to another place as the nail takes hold:
+// nailing each handle where it was at the stretch's flattest frame popped 13_26's left ball
+// 12 mm in one frame at 30 fps).
+struct StretchNails {
+  const CharacterModel& model;
+  const SampledFrames& frames;
+  const std::array<ik::ActorPoint, 2>& points;
+  const std::array<const std::vector<char>*, 2>& touch;
+  int first, last;
+
+  Vec3 at(int h, int f, Pose& pose) const {
+    sampled_pose(frames, f, model.bodypart_count(), pose);
+    return world_point(model, pose, points[h].bodypart, points[h].local);
+  }
+  // The last frame of handle h's run of touching frames from f.
+  int run_end(int h, int f) const {
+    while (f + 1 <= last && (*touch[h])[f + 1]) ++f;
+    return f;
+  }
+  void add(GroupSet groups, const SampledPrimitive& rough,
+           std::vector<ik::TimedConstraint>& nails) const {
+    struct Run {
+      int handle, a, b;
+    };
+    std::vector<Run> runs;
+    for (int h = 0; h < 2; ++h) {
+      for (int f = first; f <= last; ++f) {
+        if (!(*touch[h])[f] || (f > first && (*touch[h])[f - 1])) continue;
+        runs.push_back({h, f, run_end(h, f)});
+      }
+    }
+    std::sort(runs.begin(), runs.end(), [](const Run& x, const Run& y) {
+      return x.a != y.a ? x.a < y.a : x.handle < y.handle;
+    });
+    Pose pose;
+    std::vector<Vec3> targets;
+    for (size_t i = 0; i < runs.size(); ++i) {
+      const Run& r = runs[i];
+      Vec3 target = at(r.handle, r.a, pose);
+      for (size_t j = 0; j < i; ++j) {  // the other handle's run holding this one's start
+        const Run& o = runs[j];
+        if (o.handle != r.handle && o.a <= r.a && r.a <= o.b)
+          target += targets[j] - at(o.handle, r.a, pose);
+      }
+      targets.push_back(target);
+      // A single frame has no skate to remove.
+      if (r.b == r.a) continue;
+      const TimeInterval active{rough.frame_time(r.a), rough.frame_time(r.b)};
+      nails.push_back(
+          {std::make_shared<ik::NailConstraint>(points[r.handle], target), active, groups});
+    }
+  }
+};
+
+}  // namespace
+
 PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames,
                         const std::vector<FootPlant>& plants, int threads) {
   for (const FootPlant& p : plants) {
@@ -30,94 +164,64 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
     return out;
   }
   auto rough = std::make_shared<SampledPrimitive>(model, frames);
-  const HandleContacts contacts = handle_contacts(model, frames);
-  std::vector<ik::TimedConstraint> nails;
-  Pose pose;
-  const int n = model.bodypart_count();
-  auto at = [&](const ik::ActorPoint& point, int frame) {
-    sampled_pose(frames, frame, n, pose);
-    return world_point(model, pose, point.bodypart, point.local);
-  };
+  const HandleContacts contacts =
+      bridged_contacts(handle_contacts(model, frames), plants, frames.fps);
+  std::array<std::vector<ik::TimedConstraint>, 2> nails;  // per foot
   // One nail per run of contact frames of one handle inside a plant: the heel from heel-strike
   // until it rises, the ball from toe-strike until lift-off, so the heel still peels off before
-  // toe-off and the body is left alone. Heel and ball are on one rigid foot, so where both touch
-  // their nails must agree: every nail of a plant takes its handle where it is at the plant's
-  // flattest frame with both touching (the one whose higher handle is lowest); a plant where
-  // they never touch together nails each run at the handle's mean position over it.
-  auto nail_runs = [&](int first, int end, const ik::ActorPoint& point,
-                       const std::vector<char>& touch, int flat) {
-    const GroupSet groups = ik::chain_groups(model, point.bodypart);
-    for (int f = first; f <= end;) {
-      if (!touch[f]) {
-        ++f;
-        continue;
-      }
-      int last = f;
-      while (last + 1 <= end && touch[last + 1]) ++last;
-      // A single frame has no skate to remove.
-      if (last > f) {
-        Vec3 target = flat >= 0 ? at(point, flat) : Vec3(0.0);
-        if (flat < 0) {
-          for (int g = f; g <= last; ++g) target += at(point, g);
-          target /= double(last - f + 1);
-        }
-        const TimeInterval active{rough->frame_time(f), rough->frame_time(last)};
-        nails.push_back({std::make_shared<ik::NailConstraint>(point, target), active, groups});
-      }
-      f = last + 1;
-    }
-  };
+  // toe-off and the body is left alone.
   const std::array<Leg, 2> legs = character_legs(model);
   for (const FootPlant& p : plants) {
-    const ik::ActorPoint heel = ik::actor_point(model, legs[p.foot].heel->name);
-    const ik::ActorPoint ball = ik::actor_point(model, legs[p.foot].ball->name);
-    const std::vector<char>& hc = contacts.heel[p.foot];
-    const std::vector<char>& bc = contacts.ball[p.foot];
-    const size_t before = nails.size();
+    const std::array<ik::ActorPoint, 2> points = {ik::actor_point(model, legs[p.foot].heel->name),
+                                                  ik::actor_point(model, legs[p.foot].ball->name)};
+    const std::array<const std::vector<char>*, 2> touch = {&contacts.heel[p.foot],
+                                                           &contacts.ball[p.foot]};
+    const size_t before = nails[p.foot].size();
     // A plant holds its foot where the foot touches: each stretch of frames with its heel or
     // ball touching is held on its own (a foot shuffling or turning on the spot inside one long
-    // plant touches down anew each time), at the stretch's flattest frame.
+    // plant touches down anew each time).
     for (int a = p.first_frame; a <= p.last_frame;) {
-      if (!hc[a] && !bc[a]) {
+      if (!(*touch[0])[a] && !(*touch[1])[a]) {
         ++a;
         continue;
       }
       int b = a;
-      while (b + 1 <= p.last_frame && (hc[b + 1] || bc[b + 1])) ++b;
-      int flat = -1;
-      double flat_height = HUGE_VAL;
-      for (int f = a; f <= b; ++f) {
-        if (!hc[f] || !bc[f]) continue;
-        const double y = std::max(at(heel, f).y, at(ball, f).y);
-        if (y < flat_height) {
-          flat_height = y;
-          flat = f;
-        }
-      }
-      nail_runs(a, b, heel, hc, flat);
-      nail_runs(a, b, ball, bc, flat);
+      while (b + 1 <= p.last_frame && ((*touch[0])[b + 1] || (*touch[1])[b + 1])) ++b;
+      const StretchNails stretch{model, frames, points, touch, a, b};
+      stretch.add(leg_groups(model, legs[p.foot].foot), *rough, nails[p.foot]);
       a = b + 1;
     }
     ++out.feet[p.foot].plants;
-    out.feet[p.foot].nailed += nails.size() > before;
+    out.feet[p.foot].nailed += nails[p.foot].size() > before;
   }
-  out.nails = int(nails.size());
-  if (nails.empty()) {
-    out.frames = frames;
-    return out;
+  out.nails = int(nails[0].size() + nails[1].size());
+  out.frames = frames;
+  // One leg after the other: a key of the engine solves every constraint active at its frame
+  // from the rough-cut, so a key where the other foot's nails switch, one frame after this
+  // foot's ball let go, put this foot back where the capture has it (33_01's right ball 21.5 mm
+  // in one frame at 30 fps). Each leg's nails move only that leg.
+  for (int foot = 0; foot < 2; ++foot) {
+    if (nails[foot].empty()) continue;
+    const auto cut = foot == 0 ? rough : std::make_shared<SampledPrimitive>(model, out.frames);
+    ik::ConstraintEngineOptions options;
+    options.fps = frames.fps;
+    options.threads = threads;
+    const std::vector<ik::BracketKey> brackets = ease_keys(model, *cut, nails[foot]);
+    const ik::ConstraintEngineResult r =
+        ik::run_constraint_engine(cut, nails[foot], brackets, options);
+    out.frames = r.final_cut->frames();
+    if (out.frames.frame_count != frames.frame_count)
+      throw Error("pin plants: the final-cut has " + std::to_string(out.frames.frame_count) +
+                  " frames, the motion " + std::to_string(frames.frame_count));
+    out.warp_keys += r.warp_keys;
+    out.constrained_frames += r.constrained_frames;
+    out.unsolved_frames.insert(out.unsolved_frames.end(), r.unsolved_frames.begin(),
+                               r.unsolved_frames.end());
+    out.max_residual = std::max(out.max_residual, r.max_residual);
   }
-  ik::ConstraintEngineOptions options;
-  options.fps = frames.fps;
-  options.threads = threads;
-  const ik::ConstraintEngineResult r = ik::run_constraint_engine(rough, nails, {}, options);
-  out.frames = r.final_cut->frames();
-  if (out.frames.frame_count != frames.frame_count)
-    throw Error("pin plants: the final-cut has " + std::to_string(out.frames.frame_count) +
-                " frames, the motion " + std::to_string(frames.frame_count));
-  out.warp_keys = r.warp_keys;
-  out.constrained_frames = r.constrained_frames;
-  out.unsolved_frames = r.unsolved_frames;
-  out.max_residual = r.max_residual;
+  std::sort(out.unsolved_frames.begin(), out.unsolved_frames.end());
+  out.unsolved_frames.erase(std::unique(out.unsolved_frames.begin(), out.unsolved_frames.end()),
+                            out.unsolved_frames.end());
   return out;
 }
 

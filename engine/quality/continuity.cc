@@ -33,15 +33,16 @@ double reference(std::span<const double> steps, int k) {
   return std::min({neighbours(steps, k), pair_flanks(steps, k - 1), pair_flanks(steps, k)});
 }
 
-double handle_pop_ratio(const MotionGeometry& g, const Handle& h, std::vector<double>& steps) {
+HandlePop handle_pop_ratio(const MotionGeometry& g, const Handle& h, std::vector<double>& steps) {
   steps.clear();
   for (int f = 1; f < g.frames(); ++f)
     steps.push_back(glm::length(g.handle_position(f, h) - g.handle_position(f - 1, h)));
-  double worst = 0.0;
+  HandlePop worst{h.name, 0.0, 0};
   for (int k = 0; k < int(steps.size()); ++k) {
     const double r = reference(steps, k);
     if (r == kNone) continue;  // the first and last steps: only ever neighbours
-    worst = std::max(worst, steps[k] / std::max(r, kPopFloorStep));
+    const double ratio = steps[k] / std::max(r, kPopFloorStep);
+    if (ratio > worst.pop_ratio) worst = {h.name, ratio, k + 1};
   }
   return worst;
 }
@@ -52,8 +53,17 @@ double pop_ratio(const MotionGeometry& g) {
   double worst = 0.0;
   std::vector<double> steps;
   for (const Handle& h : g.model().handles())
-    worst = std::max(worst, handle_pop_ratio(g, h, steps));
+    worst = std::max(worst, handle_pop_ratio(g, h, steps).pop_ratio);
   return worst;
+}
+
+std::vector<HandlePop> handle_pop_ratios(const MotionFrames& motion) {
+  validate_inputs(motion, {}, {}, {});
+  const MotionGeometry g(motion);
+  std::vector<HandlePop> out;
+  std::vector<double> steps;
+  for (const Handle& h : g.model().handles()) out.push_back(handle_pop_ratio(g, h, steps));
+  return out;
 }
 
 }  // namespace shaker::quality

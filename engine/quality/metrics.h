@@ -105,6 +105,18 @@ inline constexpr double kMinGoalDistance = 1e-9;  // m, a direction goal's targe
 Metrics measure_motion(const MotionFrames& motion, std::span<const Plant> plants,
                        std::span<const Goal> goals, const MetricOptions& options = {});
 
+// One handle's pop ratio (Metrics::pop_ratio is the largest over the handles) and the frame its
+// worst step arrives at (0 for a handle with no measured step).
+struct HandlePop {
+  std::string handle;
+  double pop_ratio = 0.0;
+  int frame = 0;
+};
+
+// The pop ratio of every handle of the model, in the model's order: where a motion pops, not only
+// how much. Throws the errors of measure_motion for the motion.
+std::vector<HandlePop> handle_pop_ratios(const MotionFrames& motion);
+
 // "goal_error_mm=0.41 goal_error_deg=none skate_mm=0.12 skate_p95_mm=0.30 penetration_mm=0.00
 // float_mm=0.80 limit_violations=0 pop_ratio=1.43 com_outside_frames=0": the keys in this
 // order, two decimals, `none` where absent. Commands print it after their own fields.

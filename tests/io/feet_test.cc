@@ -39,17 +39,39 @@ TEST(PitchFoot, BringsTheBallToTheHeightOrAsCloseAsItCan) {
   const Vec3 ankle(0.1, 0.12, 0.0), ball(0.0, -0.05, 0.14);
   const Quat heading = axis_angle(Vec3(0, 1, 0), 0.7);  // a turned foot keeps its heading
   for (const double want : {0.02, 0.07, 0.12, 0.2}) {
-    const Quat q = pitch_foot(heading, ankle, ball, want);
+    const Quat q = pitch_foot(heading, ankle, ball, want).foot_world;
     EXPECT_NEAR((ankle + q * ball).y, want, 1e-9) << want;
     // Only a pitch about the foot's own x axis: that axis is unchanged.
     EXPECT_LT(glm::length(q * Vec3(1, 0, 0) - heading * Vec3(1, 0, 0)), 1e-9);
   }
   // The ball 14.9 cm from the ankle cannot be 30 cm below it: the foot points straight down.
-  const Quat q = pitch_foot(heading, ankle, ball, ankle.y - 0.3);
+  const Quat q = pitch_foot(heading, ankle, ball, ankle.y - 0.3).foot_world;
   EXPECT_NEAR((ankle + q * ball).y, ankle.y - glm::length(ball), 1e-9);
   // Already there: no turn.
-  const Quat same = pitch_foot(heading, ankle, ball, (ankle + heading * ball).y);
-  EXPECT_LT(angle_between(same, heading), 1e-7);
+  const FootPitch same = pitch_foot(heading, ankle, ball, (ankle + heading * ball).y);
+  EXPECT_LT(angle_between(same.foot_world, heading), 1e-7);
+  EXPECT_NEAR(same.turn, 0.0, 1e-7);
+}
+
+// A ball straight below the ankle reaches half its depth at +-60 degrees of pitch, about as far
+// from none either way: the turn follows the previous frame's rather than flipping to whichever
+// is nearer none by a hair (07_01's right foot flipped 42 degrees mid-swing so).
+TEST(PitchFoot, KeepsToTheSolutionOfThePreviousFrame) {
+  const Vec3 ankle(0.0, 0.2, 0.0), ball(0.0, -0.15, 0.001);
+  const double want = ankle.y - 0.075;
+  const FootPitch none = pitch_foot(identity_quat(), ankle, ball, want);
+  const FootPitch down = pitch_foot(identity_quat(), ankle, ball, want, -1.0);
+  const FootPitch up = pitch_foot(identity_quat(), ankle, ball, want, 1.0);
+  EXPECT_NEAR(std::abs(none.turn) * kRadToDeg, 60.0, 0.5);
+  EXPECT_NEAR(down.turn * kRadToDeg, -60.0, 0.5);
+  EXPECT_NEAR(up.turn * kRadToDeg, 60.0, 0.5);
+  for (const FootPitch& p : {none, down, up}) {
+    EXPECT_NEAR((ankle + p.foot_world * ball).y, want, 1e-9);
+    EXPECT_LT(angle_between(p.foot_world, axis_angle(Vec3(1, 0, 0), p.turn)), 1e-9);
+  }
+  // Across the wrap at 180 degrees the nearer turn is still the nearer one.
+  const FootPitch back = pitch_foot(identity_quat(), ankle, Vec3(0.0, 0.0, 0.15), ankle.y, 3.1);
+  EXPECT_NEAR(std::abs(back.turn), kPi, 1e-6);
 }
 
 TEST(ToesAboveFloor, BendsTheToesUpOnlyAsFarAsNeeded) {
