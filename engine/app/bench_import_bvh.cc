@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "io/import_bvh.h"
+#include "io/import_quality.h"
 #include "io/pin_plants.h"
 #include "skeleton/humanoid.h"
 
@@ -54,17 +55,21 @@ int bench_import_bvh(std::span<const std::string> args, std::ostream& out, std::
   // constraint engine, one run on one thread (CPU time of this thread).
   opt.footsteps = true;
   ImportedMotion m = import_bvh(parse_bvh(text, args[0]), h, opt);
-  const HandleContacts touch = handle_contacts(h, m.frames);
   timespec t0{}, t1{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
-  const PinnedPlants p = pin_plants(h, m.frames, m.footsteps, 1);
+  const CleanedPlants p = clean_plants(h, m.frames, m.footsteps, 1);
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
   const double clean_ms =
       double(t1.tv_sec - t0.tv_sec) * 1e3 + double(t1.tv_nsec - t0.tv_nsec) * 1e-6;
+  // Skate on each motion's own contacts (io/import_quality.h), outside the timing.
+  const quality::Metrics before = imported_quality(h, m.frames);
+  const quality::Metrics after = imported_quality(h, p.frames());
   out << "import-bvh-clean: frames=" << m.frames.frame_count << " plants=" << m.footsteps.size()
-      << " solved_frames=" << p.constrained_frames << " unsolved=" << p.unsolved_frames.size()
-      << " skate_mm=" << 1000.0 * max_plant_skate(h, m.frames, m.footsteps, touch) << "->"
-      << 1000.0 * max_plant_skate(h, p.frames, m.footsteps, touch) << " ms=" << clean_ms << "\n";
+      << " solved_frames=" << p.capture.constrained_frames + p.own.constrained_frames
+      << " unsolved=" << p.capture.unsolved_frames.size() + p.own.unsolved_frames.size()
+      << " skate_mm=" << before.skate_mm << "->" << after.skate_mm
+      << " skate_p95_mm=" << before.skate_p95_mm << "->" << after.skate_p95_mm << " ms=" << clean_ms
+      << "\n";
   return 0;
 }
 

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -7,11 +8,13 @@
 #include <span>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "app/cli_options.h"
 #include "core/error.h"
 #include "io/bvh_writer.h"
 #include "io/import_bvh.h"
+#include "io/import_quality.h"
 #include "io/legs.h"
 #include "io/pin_plants.h"
 #include "io/style_export.h"
@@ -68,9 +71,32 @@ std::string alignment_lines(const CharacterModel& h, const RetargetReport& r) {
   return out;
 }
 
+// What --clean did, and the quality of the motion before and after it, each measured on its own
+// contacts (io/import_quality.h) under the keys of docs/metrics.md.
+struct CleanReport {
+  CleanedPlants cleaned;
+  quality::Metrics before, after;
+};
+
+void print_clean(std::ostream& out, const CharacterModel& h, const CleanReport& c) {
+  const PinnedPlants &a = c.cleaned.capture, &b = c.cleaned.own;
+  std::vector<int> unsolved = a.unsolved_frames;
+  unsolved.insert(unsolved.end(), b.unsolved_frames.begin(), b.unsolved_frames.end());
+  out << "  --clean: " << a.nails << " nails on the capture's plants and " << b.nails
+      << " on the result's own (heel and ball while each touches), " << a.warp_keys + b.warp_keys
+      << " warp keys, " << a.constrained_frames + b.constrained_frames << " frame solves, "
+      << unsolved.size() << " unsolved, worst residual "
+      << fixed(1000.0 * std::max(a.max_residual, b.max_residual), 4) << " mm\n";
+  out << "  foot skate on each motion's own contacts (mean, p95): " << fixed(c.before.skate_mm, 3)
+      << ", " << fixed(c.before.skate_p95_mm, 3) << " mm per planted frame before; "
+      << fixed(c.after.skate_mm, 3) << ", " << fixed(c.after.skate_p95_mm, 3) << " after\n";
+  out << "  quality before --clean: " << quality::format_metrics(c.before) << "\n";
+  out << "  quality after --clean: " << quality::format_metrics(c.after) << "\n";
+  out << clean_feet_line(h, a);
+}
+
 void print_report(std::ostream& out, const std::string& file, const ImportedMotion& m,
-                  const CharacterModel& h, const std::optional<PinnedPlants>& pinned,
-                  double skate_before, double skate_after) {
+                  const CharacterModel& h, const std::optional<CleanReport>& clean) {
   const RetargetReport& r = m.report;
   out << "import-bvh: " << file << "\n";
   out << "  joint map: " << r.map_name << (m.map_recognised ? " (recognised)" : " (map file)")
@@ -102,15 +128,7 @@ void print_report(std::ostream& out, const std::string& file, const ImportedMoti
     b = lines.find('\n', a);
     out << "    " << lines.substr(a, b - a) << "\n";
   }
-  if (pinned) {
-    out << "  --clean: " << pinned->nails << " nails (heel and ball while each touches), "
-        << pinned->warp_keys << " warp keys, " << pinned->constrained_frames << " frames solved, "
-        << pinned->unsolved_frames.size() << " unsolved, worst residual "
-        << fixed(1000.0 * pinned->max_residual, 4) << " mm\n";
-    out << "  foot skate: " << fixed(1000.0 * skate_before, 3) << " mm per planted frame before, "
-        << fixed(1000.0 * skate_after, 4) << " mm after\n";
-    out << clean_feet_line(h, *pinned);
-  }
+  if (clean) print_clean(out, h, *clean);
   for (const std::string& w : r.warnings) out << "  warning: " << w << "\n";
 }
 
@@ -218,15 +236,13 @@ int run_import_bvh(std::span<const std::string> args, std::ostream& out, std::os
   const BvhMotion bvh = read_bvh_file(file);
   check_segment(seg, bvh, opt, file);
   ImportedMotion m = import_bvh(bvh, h, opt);
-  std::optional<PinnedPlants> pinned;
-  double skate_before = 0.0, skate_after = 0.0;
+  std::optional<CleanReport> clean_report;
   if (clean) {
-    // Skate where the imported motion's heels and balls touch, before and after.
-    const HandleContacts touch = handle_contacts(h, m.frames);
-    skate_before = max_plant_skate(h, m.frames, m.footsteps, touch);
-    pinned = pin_plants(h, m.frames, m.footsteps, 0);
-    skate_after = max_plant_skate(h, pinned->frames, m.footsteps, touch);
-    m.frames = pinned->frames;  // the footsteps stay the plants just pinned
+    CleanReport c{clean_plants(h, m.frames, m.footsteps, 0), {}, {}};
+    c.before = imported_quality(h, m.frames);
+    c.after = imported_quality(h, c.cleaned.frames());
+    m.frames = c.cleaned.frames();  // the footsteps stay the capture's plants
+    clean_report = std::move(c);
   }
   if (seg.given()) {
     MotionSegment cut = cut_imported(m, seg);
@@ -240,7 +256,7 @@ int run_import_bvh(std::span<const std::string> args, std::ostream& out, std::os
   } else if (!outfile.empty()) {
     write_bvh_file(outfile, format_bvh(h, m.frames));
   }
-  print_report(out, file, m, h, pinned, skate_before, skate_after);
+  print_report(out, file, m, h, clean_report);
   if (seg.given()) {
     out << "  segment: seconds " << fixed(seg.from.value_or(0.0), 4) << " to "
         << (seg.to ? fixed(*seg.to, 4) : std::string("the end")) << " of the source, "

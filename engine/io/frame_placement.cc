@@ -146,8 +146,12 @@ void FramePlacement::place_leg(const SourcePoser& source, const SourceFeet& feet
   const double source_ball = ball_height;
   Vec3 ankle_goal = source_ankle;
   bool on_floor = planted[side];
-  double unplanted_clamp = 0.0;   // how far the limits moved the foot before any correction
-  double turn = foot_turn[side];  // the pitch of the placement kept
+  double unplanted_clamp = 0.0;  // how far the limits moved the foot before any correction
+  // Off the floor the foot follows on from the previous frame's pitch (nearer none by a hair, the
+  // other solution flipped 07_01's right foot 42 degrees mid-swing); a planted foot takes the
+  // turn nearer none, the flat one.
+  const double previous_turn = planted[side] ? 0.0 : foot_turn[side];
+  double turn = previous_turn;  // the pitch of the placement kept
   for (int pass = 0; pass < 4; ++pass) {
     const LegFit fit =
         fit_leg(source.global[map.source[b]] * align[b], hip, ankle_goal, target.bodypart(k).offset,
@@ -159,7 +163,7 @@ void FramePlacement::place_leg(const SourcePoser& source, const SourceFeet& feet
     const Quat source_foot = glm::normalize(source.global[map.source[ft]] * align[ft]);
     const FootPitch pitch =
         has_ball ? pitch_foot(source_foot, at[k] + achieved[k] * target.bodypart(ft).offset,
-                              ball_local[side], ball_height, foot_turn[side])
+                              ball_local[side], ball_height, previous_turn)
                  : FootPitch{source_foot, 0.0};
     const Quat foot_world = pitch.foot_world;
     turn = pitch.turn;

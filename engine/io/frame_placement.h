@@ -32,7 +32,8 @@ struct FramePlacement {
   std::array<bool, 2> planted{};
   bool floor_known = false;  // a captured ball below the floor is put on it
   // Per foot, the pitch pitch_foot gave it in the frame placed last (0 before the first): the
-  // next frame's pitch follows on from it. Frames are placed in order.
+  // next frame's pitch follows on from it while the foot is not planted. Frames are placed in
+  // order.
   std::array<double, 2> foot_turn{};
 
   // Per frame, world rotations and joint centres of our bodyparts, and how far the limits

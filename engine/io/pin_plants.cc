@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "ik/constraint_engine.h"
 #include "ik/position_constraints.h"
+#include "io/leg_fit.h"
 #include "io/legs.h"
 #include "skeleton/forward_kinematics.h"
 
@@ -15,9 +16,9 @@ namespace shaker {
 
 namespace {
 
-// What a nail on a foot may move: its leg, never the root. Keys of the root solved for one
-// foot's nails alone, frame by frame as those switch, moved the whole body, and so the other
-// foot, in one frame (13_26's left heel 10.2 mm at frame 175 at 30 fps).
+// What a nail on a foot moves: its leg, not the root, unless the leg cannot reach it alone. Keys
+// of the root solved for one foot's nails, frame by frame as those switch, moved the whole body,
+// hands and the other foot too, in one frame (13_26's left heel 10.2 mm at frame 175 at 30 fps).
 GroupSet leg_groups(const CharacterModel& model, int foot) {
   return ik::chain_groups(model, foot) & ~group_bit(root_group(model));
 }
@@ -28,39 +29,34 @@ GroupSet leg_groups(const CharacterModel& model, int foot) {
 // the whole swing between two plants or stepping at a switch.
 constexpr double kEase = 0.2;  // seconds
 
-std::vector<ik::BracketKey> ease_keys(const CharacterModel& model, const SampledPrimitive& rough,
-                                      const std::vector<ik::TimedConstraint>& nails) {
+std::vector<ik::BracketKey> ease_keys(const SampledPrimitive& rough,
+                                      const std::vector<ik::TimedConstraint>& nails,
+                                      GroupSet groups) {
   const int frames = rough.frames().frame_count;
-  const double fps = rough.frames().fps;
+  const double fps = rough.frames().fps, start = rough.frames().start;
   const int ease = std::max(1, int(std::lround(kEase * fps)));
+  std::vector<char> nailed(frames, 0);
+  for (const ik::TimedConstraint& n : nails) {
+    const int a = std::max(0, int(std::lround((n.active.start - start) * fps)));
+    const int b = std::min(frames - 1, int(std::lround((n.active.end - start) * fps)));
+    std::fill(nailed.begin() + a, nailed.begin() + b + 1, 1);
+  }
+  // Each gap between nailed runs (or before the first, after the last) long enough for an ease
+  // out and an ease in gets a zero key kEase into it from each side it borders.
   std::vector<ik::BracketKey> keys;
-  for (const Leg& leg : character_legs(model)) {
-    const GroupSet groups = leg_groups(model, leg.foot);
-    std::vector<char> nailed(frames, 0);
-    for (const ik::TimedConstraint& n : nails) {
-      if (n.groups != groups) continue;
-      const int a = std::max(0, int(std::lround((n.active.start - rough.frames().start) * fps)));
-      const int b =
-          std::min(frames - 1, int(std::lround((n.active.end - rough.frames().start) * fps)));
-      std::fill(nailed.begin() + a, nailed.begin() + b + 1, 1);
+  for (int f = 0; f < frames;) {
+    if (nailed[f]) {
+      ++f;
+      continue;
     }
-    // Each gap between nailed runs (or before the first, after the last) long enough for an ease
-    // out and an ease in gets a zero key kEase into it from each side it borders.
-    for (int f = 0; f < frames;) {
-      if (nailed[f]) {
-        ++f;
-        continue;
-      }
-      int last = f;
-      while (last + 1 < frames && !nailed[last + 1]) ++last;
-      const bool after = f > 0, before = last + 1 < frames;
-      const int need = ease * (int(after) + int(before));
-      if (last - f + 1 > need) {
-        if (after) keys.push_back({rough.frame_time(f - 1 + ease), groups});
-        if (before) keys.push_back({rough.frame_time(last + 1 - ease), groups});
-      }
-      f = last + 1;
+    int last = f;
+    while (last + 1 < frames && !nailed[last + 1]) ++last;
+    const bool after = f > 0, before = last + 1 < frames;
+    if (last - f + 1 > ease * (int(after) + int(before))) {
+      if (after) keys.push_back({rough.frame_time(f - 1 + ease), groups});
+      if (before) keys.push_back({rough.frame_time(last + 1 - ease), groups});
     }
+    f = last + 1;
   }
   return keys;
 }
@@ -99,19 +95,27 @@ struct StretchNails {
   const SampledFrames& frames;
   const std::array<ik::ActorPoint, 2>& points;
   const std::array<const std::vector<char>*, 2>& touch;
+  int foot;  // the bodypart
   int first, last;
 
   Vec3 at(int h, int f, Pose& pose) const {
     sampled_pose(frames, f, model.bodypart_count(), pose);
     return world_point(model, pose, points[h].bodypart, points[h].local);
   }
+  // How far the foot's own solid reaches below the floor at frame f (0 above it; the toes bend
+  // out of it afterwards, lift_toes).
+  double sole_depth(int f, Pose& pose) const {
+    sampled_pose(frames, f, model.bodypart_count(), pose);
+    Transform world[kMaxBodyparts];
+    world_transforms(model, pose, std::span<Transform>(world, model.bodypart_count()));
+    return std::max(0.0, -lowest_point(model.bodypart(foot), world[foot]));
+  }
   // The last frame of handle h's run of touching frames from f.
   int run_end(int h, int f) const {
     while (f + 1 <= last && (*touch[h])[f + 1]) ++f;
     return f;
   }
-  void add(GroupSet groups, const SampledPrimitive& rough,
-           std::vector<ik::TimedConstraint>& nails) const {
+  void add(const SampledPrimitive& rough, std::vector<ik::TimedConstraint>& nails) const {
     struct Run {
       int handle, a, b;
     };
@@ -126,6 +130,11 @@ struct StretchNails {
       return x.a != y.a ? x.a < y.a : x.handle < y.handle;
     });
     Pose pose;
+    // Planted feet rest on the floor: where the foot's sole reaches below it anywhere in the
+    // stretch, every nail of the stretch is raised by as much (07_01's right sole sank 6.7 mm
+    // under its nails at 30 fps).
+    double lift = 0.0;
+    for (int f = first; f <= last; ++f) lift = std::max(lift, sole_depth(f, pose));
     std::vector<Vec3> targets;
     for (size_t i = 0; i < runs.size(); ++i) {
       const Run& r = runs[i];
@@ -136,11 +145,12 @@ struct StretchNails {
           target += targets[j] - at(o.handle, r.a, pose);
       }
       targets.push_back(target);
+      target.y += lift;
       // A single frame has no skate to remove.
       if (r.b == r.a) continue;
       const TimeInterval active{rough.frame_time(r.a), rough.frame_time(r.b)};
       nails.push_back(
-          {std::make_shared<ik::NailConstraint>(points[r.handle], target), active, groups});
+          {std::make_shared<ik::NailConstraint>(points[r.handle], target), active, kNoGroups});
     }
   }
 };
@@ -187,8 +197,8 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
       }
       int b = a;
       while (b + 1 <= p.last_frame && ((*touch[0])[b + 1] || (*touch[1])[b + 1])) ++b;
-      const StretchNails stretch{model, frames, points, touch, a, b};
-      stretch.add(leg_groups(model, legs[p.foot].foot), *rough, nails[p.foot]);
+      const StretchNails stretch{model, frames, points, touch, legs[p.foot].foot, a, b};
+      stretch.add(*rough, nails[p.foot]);
       a = b + 1;
     }
     ++out.feet[p.foot].plants;
@@ -206,9 +216,15 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
     ik::ConstraintEngineOptions options;
     options.fps = frames.fps;
     options.threads = threads;
-    const std::vector<ik::BracketKey> brackets = ease_keys(model, *cut, nails[foot]);
-    const ik::ConstraintEngineResult r =
-        ik::run_constraint_engine(cut, nails[foot], brackets, options);
+    auto run = [&](GroupSet groups) {
+      for (ik::TimedConstraint& n : nails[foot]) n.groups = groups;
+      return ik::run_constraint_engine(cut, nails[foot], ease_keys(*cut, nails[foot], groups),
+                                       options);
+    };
+    ik::ConstraintEngineResult r = run(leg_groups(model, legs[foot].foot));
+    // A nail the leg cannot reach alone (a straight knee, an ankle at its limit) takes the root
+    // along (49_02's landings: 48 mm short with the leg alone).
+    if (!r.unsolved_frames.empty()) r = run(ik::chain_groups(model, legs[foot].foot));
     out.frames = r.final_cut->frames();
     if (out.frames.frame_count != frames.frame_count)
       throw Error("pin plants: the final-cut has " + std::to_string(out.frames.frame_count) +
@@ -222,6 +238,49 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
   std::sort(out.unsolved_frames.begin(), out.unsolved_frames.end());
   out.unsolved_frames.erase(std::unique(out.unsolved_frames.begin(), out.unsolved_frames.end()),
                             out.unsolved_frames.end());
+  return out;
+}
+
+namespace {
+
+// Each frame's toes bent up just out of the floor (io/leg_fit.h toes_above_floor): a foot pinned
+// at its ball while the heel rises pitches a little other than the capture's, and its toes, bent
+// as the capture's, went up to 13 mm into the floor (07_01 at 30 fps).
+constexpr double kMaxToesLift = 60.0 * kDegToRad;
+
+void lift_toes(const CharacterModel& model, SampledFrames& frames) {
+  const int n = model.bodypart_count();
+  Pose pose;
+  Transform world[kMaxBodyparts];
+  for (const Leg& leg : character_legs(model)) {
+    if (leg.toes < 0) continue;
+    const Bodypart& toes = model.bodypart(leg.toes);
+    for (int f = 0; f < frames.frame_count; ++f) {
+      sampled_pose(frames, f, n, pose);
+      world_transforms(model, pose, std::span<Transform>(world, n));
+      if (lowest_point(toes, world[leg.toes]) >= 0.0) continue;
+      double d[1];
+      joint_from_quat(toes.joint, pose.rotations[leg.toes], d);
+      const double angle = toes_above_floor(toes, world[leg.foot], d[0]);
+      const Quat bent = axis_angle(unit_axis(toes.joint.axes[0]), angle);
+      // A foot itself too low for a small bend to lift its toes keeps them as they are: bent
+      // further they would only flap (85 degrees at 16_11's frame 135 at 120 fps).
+      const Transform placed{world[leg.foot].apply(toes.offset), world[leg.foot].rotation * bent};
+      if (lowest_point(toes, placed) < 0.0 || std::abs(angle - d[0]) > kMaxToesLift) continue;
+      frames.rotations[size_t(f) * n + leg.toes] = quat_log(bent);
+    }
+  }
+}
+
+}  // namespace
+
+CleanedPlants clean_plants(const CharacterModel& model, const SampledFrames& frames,
+                           const std::vector<FootPlant>& plants, int threads) {
+  CleanedPlants out;
+  out.capture = pin_plants(model, frames, plants, threads);
+  out.own_plants = detect_footsteps(model, out.capture.frames);
+  out.own = pin_plants(model, out.capture.frames, out.own_plants, threads);
+  lift_toes(model, out.own.frames);
   return out;
 }
 

@@ -40,4 +40,17 @@ struct PinnedPlants {
 PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames,
                         const std::vector<FootPlant>& plants, int threads = 1);
 
+// `import-bvh --clean`: pin_plants on the motion's plants, then once more on the plants the
+// result's own feet show (detect_footsteps on it) and their own contacts: a foot the first pass
+// left resting on the floor without a nail (13_26 at 30 fps: 762 frame pairs, 326 mm of travel)
+// is pinned as well, so that the result does not skate on its own contacts (io/import_quality.h).
+struct CleanedPlants {
+  PinnedPlants capture;               // the pass on the given plants (the capture's)
+  PinnedPlants own;                   // the pass on the result's own; own.frames is the result
+  std::vector<FootPlant> own_plants;  // the plants of the second pass
+  const SampledFrames& frames() const { return own.frames; }
+};
+CleanedPlants clean_plants(const CharacterModel& model, const SampledFrames& frames,
+                           const std::vector<FootPlant>& plants, int threads = 1);
+
 }  // namespace shaker

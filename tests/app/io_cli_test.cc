@@ -102,10 +102,27 @@ TEST(ImportBvhCli, CleanPinsThePlantsOfARealWalk) {
       run_shaker("import-bvh " + walk + " --resample 30 --clean --out " + dir + "/walk.style");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(has(r.out, " unsolved, worst residual ")) << r.out;
-  const size_t at = r.out.find("mm per planted frame before, ");
+  // Skate (mean, p95) on each motion's own contacts, as the quality line after it says.
+  const std::string skate = "foot skate on each motion's own contacts (mean, p95): ";
+  const size_t at = r.out.find(skate);
   ASSERT_NE(at, std::string::npos) << r.out;
-  const double after = std::stod(r.out.substr(at + 29));
-  EXPECT_LT(after, 1.0) << r.out;
+  const size_t after_at = r.out.find(" mm per planted frame before; ", at);
+  ASSERT_NE(after_at, std::string::npos) << r.out;
+  const double before = std::stod(r.out.substr(at + skate.size()));
+  const double after = std::stod(r.out.substr(after_at + 30));
+  EXPECT_GT(before, 1.0) << r.out;
+  EXPECT_LT(after, 0.5) << r.out;
+  EXPECT_TRUE(has(r.out,
+                  "  quality before --clean: goal_error_mm=none goal_error_deg=none "
+                  "skate_mm="))
+      << r.out;
+  const size_t q = r.out.find("  quality after --clean: ");
+  ASSERT_NE(q, std::string::npos) << r.out;
+  const std::string line = r.out.substr(q, r.out.find('\n', q) - q);
+  EXPECT_TRUE(has(line, " limit_violations=0 ")) << line;
+  const size_t pen = line.find("penetration_mm=");
+  ASSERT_NE(pen, std::string::npos) << line;
+  EXPECT_LT(std::stod(line.substr(pen + 15)), 5.0) << line;
   EXPECT_TRUE(has(r.out, "    footstep L_Foot lift-off ")) << r.out;
   const std::string text = slurp(dir + "/walk.style");
   EXPECT_TRUE(has(text, "  footstep L_Foot lift-off ")) << text;

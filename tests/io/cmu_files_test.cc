@@ -1,7 +1,7 @@
 // The importer over every real CMU file in SHAKER_SHARED_DIR/mocap/cmu (read in place, never
 // copied): no error, the feet on the floor where the source's feet are planted, a round trip
 // through our own BVH that changes no joint by more than 0.01 degrees, and with --clean no foot
-// skate over 1 mm per planted frame.
+// skate over 0.5 mm per planted frame on the result's own contacts.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,6 +16,7 @@
 #include "io/bvh_writer.h"
 #include "io/footsteps.h"
 #include "io/import_bvh.h"
+#include "io/import_quality.h"
 #include "io/pin_plants.h"
 #include "io/style_export.h"
 #include "skeleton/forward_kinematics.h"
@@ -186,34 +187,44 @@ TEST_P(CmuFile, RoundTripThroughOurBvhChangesNoJointByMoreThanAHundredthOfADegre
   EXPECT_LT(worst_root, 1e-5) << GetParam();
 }
 
-// --clean: every plant the importer detects pinned through the constraint engine; then no
-// heel or ball moves more than 1 mm from one frame to the next while it touches the floor, and
-// the body moves little (the root a few centimetres at most). The cleaned motion,
-// written as a style and parsed back, keeps its frames and footsteps.
-TEST_P(CmuFile, WithCleanPlantedFeetSkateUnderAMillimetre) {
+// --clean: every plant the importer detects pinned through the constraint engine, then the
+// result's own contacts; then the skate left on the result's own contacts (the quality module's,
+// io/import_quality.h) is under 0.5 mm per planted frame, and the body moves little (the root a
+// few centimetres at most). The cleaned motion, written as a style and parsed back, keeps its
+// frames and footsteps. (tests/io/clean_quality_test.cc holds the written files to the rest of
+// issue 17's goals: pops, penetration, limits.)
+TEST_P(CmuFile, WithCleanPlantedFeetSkateUnderHalfAMillimetre) {
   const CharacterModel& h = humanoid();
   const std::string path = (kDir / GetParam()).string();
   const ImportedMotion m = import_bvh(read_bvh_file(path), h, options_for(GetParam()));
   ASSERT_FALSE(m.footsteps.empty());
-  // Skate measured where each handle touches in the imported motion (the importer's contacts).
-  const HandleContacts touch = handle_contacts(h, m.frames);
-  const double before = max_plant_skate(h, m.frames, m.footsteps, touch);
-  const PinnedPlants p = pin_plants(h, m.frames, m.footsteps);
-  const double after = max_plant_skate(h, p.frames, m.footsteps, touch);
+  const CleanedPlants c = clean_plants(h, m.frames, m.footsteps);
+  const PinnedPlants& p = c.own;
+  const quality::Metrics before = imported_quality(h, m.frames);
+  const quality::Metrics after = imported_quality(h, c.frames());
   std::cout << "[ figures  ] " << GetParam() << ": " << m.frames.frame_count << " frames, "
-            << m.footsteps.size() << " plants, skate " << 1000.0 * before << " -> "
-            << 1000.0 * after << " mm per planted frame, " << p.unsolved_frames.size()
-            << " unsolved frames, worst residual " << 1000.0 * p.max_residual << " mm\n";
-  EXPECT_LT(after, 1e-3) << GetParam();
+            << m.footsteps.size() << " plants, skate " << before.skate_mm << " -> "
+            << after.skate_mm << " mm per planted frame (p95 " << before.skate_p95_mm << " -> "
+            << after.skate_p95_mm << "), "
+            << c.capture.unsolved_frames.size() + p.unsolved_frames.size()
+            << " unsolved frames, worst residual "
+            << 1000.0 * std::max(c.capture.max_residual, p.max_residual) << " mm\n";
+  EXPECT_LT(after.skate_mm, 0.5) << GetParam();
+  EXPECT_GT(before.skate_mm, after.skate_mm) << GetParam();
+  EXPECT_TRUE(c.capture.unsolved_frames.empty()) << GetParam();
   EXPECT_TRUE(p.unsolved_frames.empty()) << GetParam();
   // How far the pinning moved the body: the root, and the largest joint change.
-  double root_moved = 0.0, joint_moved = 0.0;
+  double root_moved = 0.0, joint_moved = 0.0, toes_moved = 0.0;
   int worst_joint = 0, worst_frame = 0;
   for (int f = 0; f < m.frames.frame_count; ++f) {
-    const Pose a = frame_pose(m.frames, f), b = frame_pose(p.frames, f);
+    const Pose a = frame_pose(m.frames, f), b = frame_pose(c.frames(), f);
     root_moved = std::max(root_moved, double(glm::length(a.root - b.root)));
     for (int j = 0; j < h.bodypart_count(); ++j) {
       const double turn = angle_between(a.rotations[j], b.rotations[j]);
+      if (j == kLToes || j == kRToes) {  // bent out of the floor where the foot pitched
+        toes_moved = std::max(toes_moved, turn);
+        continue;
+      }
       if (turn > joint_moved) {
         joint_moved = turn;
         worst_joint = j;
@@ -223,17 +234,21 @@ TEST_P(CmuFile, WithCleanPlantedFeetSkateUnderAMillimetre) {
   }
   std::cout << "[ figures  ] " << GetParam() << ": root moved up to " << 1000.0 * root_moved
             << " mm, joints up to " << joint_moved * kRadToDeg << " deg ("
-            << h.bodypart(worst_joint).name << ", frame " << worst_frame << ")\n";
-  // Each handle is held only while it touches, so the heel still peels off before toe-off and
-  // the body barely bends: on these files the root moves at most 23 mm and no joint more than
-  // 8.1 degrees (held over the whole plant instead, up to 177 mm and 39 degrees).
-  EXPECT_LT(root_moved, 0.03) << GetParam();
-  EXPECT_LT(joint_moved * kRadToDeg, 10.0) << GetParam();
-  const Style s = imported_style(h, p.frames, m.footsteps, style_name_from(GetParam()));
+            << h.bodypart(worst_joint).name << ", frame " << worst_frame << "), toes up to "
+            << toes_moved * kRadToDeg << " deg\n";
+  // Each handle is held only while it touches, and by its leg alone where the leg reaches, so
+  // the heel still peels off before toe-off and the body barely bends: on these files the root
+  // moves at most 49.5 mm (02_06's squat, where the legs cannot reach alone) and no joint but
+  // the toes more than 17.4 degrees (held over the whole plant instead, up to 177 mm and 39
+  // degrees); the toes bend out of the floor by up to 57.2 degrees (79_91, at most 60 by design).
+  EXPECT_LT(root_moved, 0.05) << GetParam();
+  EXPECT_LT(joint_moved * kRadToDeg, 18.0) << GetParam();
+  EXPECT_LT(toes_moved * kRadToDeg, 60.0) << GetParam();
+  const Style s = imported_style(h, c.frames(), m.footsteps, style_name_from(GetParam()));
   const Style back = parse_style(write_style(s, h), GetParam() + ".style", h);
   ASSERT_EQ(back.base_motions.size(), 1u);
-  EXPECT_EQ(back.base_motions[0].sampled.frames.size(), size_t(p.frames.frame_count));
-  EXPECT_EQ(back.base_motions[0].footsteps, style_footsteps(h, m.footsteps, p.frames));
+  EXPECT_EQ(back.base_motions[0].sampled.frames.size(), size_t(c.frames().frame_count));
+  EXPECT_EQ(back.base_motions[0].footsteps, style_footsteps(h, m.footsteps, c.frames()));
   EXPECT_FALSE(back.base_motions[0].footsteps.empty());
   EXPECT_EQ(back, s);
 }
