@@ -88,5 +88,28 @@ TEST(QualityContinuity, FewerThanFourFramesHaveNoRatio) {
   EXPECT_EQ(measure(motion_of({rest()})).pop_ratio, 0.0);
 }
 
+// Per handle, in the model's order: where a motion pops, not only how much. The left hand's
+// 5 mm jump at frame 4 shows on its two hand handles alone, at the frame it arrives at; the
+// largest is the motion's pop_ratio.
+TEST(QualityContinuity, EachHandlesRatioAndTheFrameOfItsWorstStep) {
+  std::vector<Pose> poses(10, rest());
+  for (int f = 4; f < 10; ++f) poses[f].rotations[kLHand] = axis_angle(Vec3(0, 0, 1), 0.05 / 0.19);
+  const std::vector<HandlePop> pops = handle_pop_ratios(motion_of(poses));
+  ASSERT_EQ(pops.size(), H().handles().size());
+  double worst = 0.0;
+  for (size_t i = 0; i < pops.size(); ++i) {
+    const std::string& name = H().handles()[i].name;
+    EXPECT_EQ(pops[i].handle, name);
+    const bool hand = name == "L_Hand.palm" || name == "L_Hand.fingertip";
+    EXPECT_EQ(pops[i].pop_ratio > 0.0, hand) << name;
+    EXPECT_EQ(pops[i].frame, hand ? 4 : 0) << name;
+    worst = std::max(worst, pops[i].pop_ratio);
+  }
+  EXPECT_EQ(worst, measure(motion_of(poses)).pop_ratio);
+  // The motion is validated as measure_motion validates it.
+  poses[2].rotations[kLHand] = Quat(2.0, 0.0, 0.0, 0.0);
+  EXPECT_THROW(handle_pop_ratios(motion_of(poses)), Error);
+}
+
 }  // namespace
 }  // namespace shaker::quality::test
