@@ -28,6 +28,9 @@ LegFit fit_leg(const Quat& wanted_thigh, const Vec3& hip, const Vec3& ankle,
   return fit;
 }
 
+// How much farther from none the solution continuous with the previous frame may be.
+constexpr double kPitchHysteresis = 20.0 * kDegToRad;
+
 FootPitch pitch_foot(const Quat& foot_world, const Vec3& ankle, const Vec3& ball_offset,
                      double ball_height, double previous_turn) {
   const Vec3 k = foot_world * Vec3(1, 0, 0), v = foot_world * ball_offset;
@@ -41,9 +44,15 @@ FootPitch pitch_foot(const Quat& foot_world, const Vec3& ankle, const Vec3& ball
   auto wrap = [](double x) { return std::remainder(x, 2.0 * kPi); };
   const double p1 = wrap(delta + spread), p2 = wrap(delta - spread);
   // The two solutions swap order where they are about as far from none (07_01's right foot
-  // flipped 42 degrees mid-swing so): the one nearer the previous frame's keeps the foot whole.
-  const double phi =
-      std::abs(wrap(p1 - previous_turn)) <= std::abs(wrap(p2 - previous_turn)) ? p1 : p2;
+  // flipped 42 degrees mid-swing so): while they are within kPitchHysteresis of that, the one
+  // nearer the previous frame's keeps the foot whole; beyond it the one nearer none (followed
+  // further, a foot wound round to its limits: 101 degrees of clamping in 49_04).
+  const bool first = std::abs(p1) <= std::abs(p2);
+  const double near_none = first ? p1 : p2, far = first ? p2 : p1;
+  const bool follow =
+      std::abs(far) - std::abs(near_none) < kPitchHysteresis &&
+      std::abs(wrap(far - previous_turn)) < std::abs(wrap(near_none - previous_turn));
+  const double phi = follow ? far : near_none;
   return {glm::normalize(axis_angle(k, phi) * foot_world), phi};
 }
 

@@ -30,8 +30,9 @@ struct FootPitch {
 
 // Pitches the foot about its own x axis (through the ankle) so the point `ball_offset` of the
 // foot frame is at world height `ball_height`, or the closest height the foot can reach: of the
-// two turns that do, the one nearer `previous_turn` (the turn of the frame before, so that the
-// foot follows one solution through a motion; 0, none, for a first frame). Our feet are longer
+// two turns that do, the one nearer none, except that while the other is within 20 degrees of
+// being as near, the one nearer `previous_turn` (the turn of the frame before, so that the foot
+// does not flip between solutions about as far from none; 0 for a first frame). Our feet are longer
 // than the CMU subjects' (scaled by leg length), so the source's foot angles alone would push
 // our toes through the floor when the heel is up.
 FootPitch pitch_foot(const Quat& foot_world, const Vec3& ankle, const Vec3& ball_offset,

@@ -216,15 +216,27 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
     ik::ConstraintEngineOptions options;
     options.fps = frames.fps;
     options.threads = threads;
-    auto run = [&](GroupSet groups) {
-      for (ik::TimedConstraint& n : nails[foot]) n.groups = groups;
-      return ik::run_constraint_engine(cut, nails[foot], ease_keys(*cut, nails[foot], groups),
-                                       options);
+    // with: 0 this leg alone; 1 the root along, the feet pinned before held by their legs; 2
+    // those feet's nails taking the root along too.
+    auto run = [&](int with) {
+      std::vector<ik::TimedConstraint> active = nails[foot];
+      const GroupSet groups =
+          with == 0 ? leg_groups(model, legs[foot].foot) : ik::chain_groups(model, legs[foot].foot);
+      for (ik::TimedConstraint& n : active) n.groups = groups;
+      const std::vector<ik::BracketKey> brackets = ease_keys(*cut, active, groups);
+      for (int other = 0; with > 0 && other < foot; ++other)
+        for (ik::TimedConstraint n : nails[other]) {
+          n.groups = with == 1 ? leg_groups(model, legs[other].foot)
+                               : ik::chain_groups(model, legs[other].foot);
+          active.push_back(n);
+        }
+      return ik::run_constraint_engine(cut, active, brackets, options);
     };
-    ik::ConstraintEngineResult r = run(leg_groups(model, legs[foot].foot));
     // A nail the leg cannot reach alone (a straight knee, an ankle at its limit) takes the root
-    // along (49_02's landings: 48 mm short with the leg alone).
-    if (!r.unsolved_frames.empty()) r = run(ik::chain_groups(model, legs[foot].foot));
+    // along (49_02's landings: 48 mm short with the leg alone), and the feet pinned before are
+    // held where they were pinned as the root moves.
+    ik::ConstraintEngineResult r = run(0);
+    for (int with = 1; with <= 2 && !r.unsolved_frames.empty(); ++with) r = run(with);
     out.frames = r.final_cut->frames();
     if (out.frames.frame_count != frames.frame_count)
       throw Error("pin plants: the final-cut has " + std::to_string(out.frames.frame_count) +

@@ -61,6 +61,7 @@ struct Trial {
   double fps = 0.0;
   std::string key() const { return file + "@" + std::to_string(int(fps)); }
 };
+void PrintTo(const Trial& t, std::ostream* os) { *os << t.key(); }
 
 // Where a trial misses a goal, the figure measured (rounded up) and why; every other trial meets
 // the goals. pop: the most any standard handle's pop ratio rises over the uncleaned motion's.
@@ -89,7 +90,7 @@ const std::map<std::string, Known>& known() {
       {"02_04.bvh@30", {0.32, 5.0, 5.0, 0, kRoot}},
       {"02_04.bvh@120", {1.72, 5.0, 5.0, 0, kSpike}},
       {"02_06.bvh@30", {1.42, 46.9, 5.0, 0, kSunk}},
-      {"02_06.bvh@120", {0.81, 38.9, 5.0, 0, kSunk}},
+      {"02_06.bvh@120", {0.59, 44.1, 5.0, 0, kSunk}},
       {"05_03.bvh@30", {2.08, 22.1, 5.0, 0, kSunk}},
       {"05_03.bvh@120", {0.36, 22.5, 22.5, 0, kSunk}},
       {"06_14.bvh@30", {3.32, 5.0, 5.0, 0, kSpike}},
@@ -97,22 +98,22 @@ const std::map<std::string, Known>& known() {
       {"07_01.bvh@30", {0.02, 5.0, 5.0, 0, kSpike}},
       {"07_01.bvh@120", {1.40, 5.4, 5.0, 0, kSunk}},
       {"131_01.bvh@30", {5.67, 37.5, 37.5, 0, kSunk}},
-      {"131_01.bvh@120", {8.93, 37.3, 36.9, 0, kSunk}},
+      {"131_01.bvh@120", {8.22, 39.1, 38.7, 0, kSunk}},
       {"13_11.bvh@30", {7.42, 5.0, 5.0, 0, kSpike}},
       {"13_11.bvh@120", {0.03, 5.0, 5.0, 0, kRoot}},
       {"13_26.bvh@30", {1.47, 14.8, 5.0, 0, kSunk}},
       {"13_26.bvh@120", {0.34, 15.6, 5.0, 0, kSunk}},
       {"16_01.bvh@120", {0.09, 5.0, 5.0, 0, kSpike}},
-      {"16_11.bvh@30", {4.13, 21.2, 5.0, 0, kSunk}},
-      {"16_11.bvh@120", {0.32, 21.2, 5.0, 0, kSunk}},
+      {"16_11.bvh@30", {4.13, 6.3, 5.0, 0, kSunk}},
+      {"16_11.bvh@120", {0.32, 6.7, 5.0, 0, kSunk}},
       {"16_15.bvh@120", {0.19, 5.0, 5.0, 0, kSpike}},
       {"21_01.bvh@30", {2.06, 6.4, 5.0, 0, kSunk}},
       {"33_01.bvh@30", {7.44, 11.2, 5.0, 0, kSunk}},
       {"33_01.bvh@120", {2.90, 14.8, 5.0, 0, kSunk}},
       {"35_01.bvh@30", {0.00, 6.8, 5.0, 0, kSunk}},
       {"35_01.bvh@120", {1.22, 10.0, 5.0, 0, kSunk}},
-      {"49_02.bvh@30", {0.63, 68.7, 30.0, 0, kSunk}},
-      {"49_02.bvh@120", {0.34, 75.4, 7.2, 0, kSunk}},
+      {"49_02.bvh@30", {0.28, 68.7, 28.6, 1, kSunk}},
+      {"49_02.bvh@120", {0.17, 75.4, 7.2, 0, kSunk}},
       {"49_04.bvh@30", {0.14, 8.0, 8.0, 0, kSunk}},
       {"79_08.bvh@30", {0.07, 5.0, 5.0, 0, kSpike}},
       {"79_08.bvh@120", {0.47, 5.0, 5.0, 0, kSpike}},

@@ -68,11 +68,18 @@ TEST(PinPlants, NailsBothFeetWhereTheyPlantAndKeepsTheSwing) {
   EXPECT_TRUE(out.unsolved_frames.empty());
   EXPECT_LT(out.max_residual, 1e-4);
   ASSERT_EQ(out.frames.frame_count, kFrames);
-  const double skate = max_plant_skate(h, out.frames, plants);
+  // On the input's contacts: the frames its nails hold.
+  const double skate = max_plant_skate(h, out.frames, plants, handle_contacts(h, in));
   std::cout << "[ figures  ] skate " << 1000.0 * skate << " mm (from " << 100.0 / kFps
             << "), residual " << 1000.0 * out.max_residual << " mm, warp keys " << out.warp_keys
             << "\n";
   EXPECT_LT(skate, 1e-4);
+  // On the result's own contacts, a frame the easing brought slow enough to touch skates; the
+  // second pass of clean_plants pins those too.
+  std::cout << "[ figures  ] on the result's own contacts: "
+            << 1000.0 * max_plant_skate(h, out.frames, plants) << " mm, after clean_plants "
+            << 1000.0 * max_plant_skate(h, clean_plants(h, in, plants).frames(), plants) << " mm\n";
+  EXPECT_LT(max_plant_skate(h, clean_plants(h, in, plants).frames(), plants), 1e-4);
   // The left foot still lifts in the middle of its step.
   Pose p;
   sampled_pose(out.frames, 21, h.bodypart_count(), p);
