@@ -33,27 +33,39 @@ double reference(std::span<const double> steps, int k) {
   return std::min({neighbours(steps, k), pair_flanks(steps, k - 1), pair_flanks(steps, k)});
 }
 
-// The handle's worst step into `worst` when it beats what is there.
-void handle_pop(const MotionGeometry& g, const Handle& h, std::vector<double>& steps,
-                PopSite& worst) {
+HandlePop handle_pop_ratio(const MotionGeometry& g, const Handle& h, std::vector<double>& steps) {
   steps.clear();
   for (int f = 1; f < g.frames(); ++f)
     steps.push_back(glm::length(g.handle_position(f, h) - g.handle_position(f - 1, h)));
+  HandlePop worst{h.name, 0.0, 0};
   for (int k = 0; k < int(steps.size()); ++k) {
     const double r = reference(steps, k);
     if (r == kNone) continue;  // the first and last steps: only ever neighbours
     const double ratio = steps[k] / std::max(r, kPopFloorStep);
-    if (ratio > worst.ratio) worst = {ratio, h.name, k + 1};
+    if (ratio > worst.pop_ratio) worst = {h.name, ratio, k + 1};
   }
+  return worst;
 }
 
 }  // namespace
 
-PopSite pop_site(const MotionGeometry& g) {
-  PopSite worst;
+HandlePop pop_site(const MotionGeometry& g) {
+  HandlePop worst;
   std::vector<double> steps;
-  for (const Handle& h : g.model().handles()) handle_pop(g, h, steps, worst);
+  for (const Handle& h : g.model().handles()) {
+    HandlePop p = handle_pop_ratio(g, h, steps);
+    if (p.pop_ratio > worst.pop_ratio) worst = std::move(p);
+  }
   return worst;
+}
+
+std::vector<HandlePop> handle_pop_ratios(const MotionFrames& motion) {
+  validate_inputs(motion, {}, {}, {});
+  const MotionGeometry g(motion);
+  std::vector<HandlePop> out;
+  std::vector<double> steps;
+  for (const Handle& h : g.model().handles()) out.push_back(handle_pop_ratio(g, h, steps));
+  return out;
 }
 
 }  // namespace shaker::quality

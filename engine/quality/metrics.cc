@@ -31,7 +31,7 @@ Metrics measure_motion(const MotionFrames& motion, std::span<const Plant> plants
   m.penetration_mm = penetration_mm(g, options.floor_height);
   m.limit_violations = limit_violations(motion);
   m.pop = pop_site(g);
-  m.pop_ratio = m.pop.ratio;
+  m.pop_ratio = m.pop.pop_ratio;
   m.com_outside_frames = com_outside_frames(g, plants);
   return m;
 }
