@@ -149,8 +149,8 @@ int run_act(std::span<const std::string> args, std::ostream& out, std::ostream& 
     const script::PerformedAction& a = state.performance.actions[i];
     const quality::ActorMeasureInputs part = quality::slice_measure_inputs(in, a.window);
     const quality::Metrics am = quality::measure_motion(part.motion, part.plants, part.goals);
-    out << "act: model=" << a.entry->name << " style=" << a.style->name() << span_fields(state, i)
-        << " frames=" << am.frames << " " << quality::format_metrics(am) << "\n";
+    out << "act: model=" << a.entry->name << " style=" << a.style->name() << " frames=" << am.frames
+        << " " << quality::format_metrics(am) << span_fields(state, i) << "\n";
   }
   out << "script: actions=" << state.performance.actions.size() << " frames=" << m.frames << " "
       << quality::format_metrics(m) << "\n";

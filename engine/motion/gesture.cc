@@ -1,7 +1,10 @@
 #include "motion/gesture.h"
 
+#include "clip/composite.h"
 #include "clip/mirror.h"
+#include "clip/mix.h"
 #include "clip/pivot.h"
+#include "clip/transition.h"
 #include "core/error.h"
 #include "motion/base_motion_blend.h"
 
@@ -17,6 +20,26 @@ std::vector<KeyTime> shifted_key_times(const BaseMotion& b, double start_time) {
 ClipPtr place_in_frame(const ClipPtr& clip, const ActorFrame& frame) {
   if (frame.origin == Vec3(0.0) && frame.facing == 0.0) return clip;
   return make_pivot(clip, Vec3(0.0), frame.rotation(), frame.origin);
+}
+
+ClipPtr steadied_hold(const ClipPtr& motion, double from, double to, double weight) {
+  if (!(weight > 0.0) || !(to > from)) return motion;
+  const CharacterModel& m = motion->model();
+  const TimeInterval i = motion->interval();
+  // The steady version: the motion itself outside [from, to], and inside a Hermite from its pose
+  // and velocity at `from` to those at `to` (C1 at both ends, none of the texture in between).
+  TransitionSpec bridge;
+  bridge.from = motion;
+  bridge.to = motion;
+  bridge.interval = {from, to};
+  bridge.groups = m.all_groups();
+  bridge.shapes.fill(TransitionShape::kPoseToPose);
+  std::vector<CompositeSegment> steady;
+  if (from > i.start) steady.emplace_back(motion, m.all_groups(), 0, TimeInterval{i.start, from});
+  steady.emplace_back(make_transition(bridge), m.all_groups(), 0, TimeInterval{from, to});
+  if (i.end > to) steady.emplace_back(motion, m.all_groups(), 0, TimeInterval{to, i.end});
+  return make_mix(motion, make_composite(m, std::move(steady)),
+                  uniform_weights(m, std::min(weight, 1.0)));
 }
 
 Handedness performed_hand(const BaseMotion& b) {

@@ -35,6 +35,13 @@ ClipPtr place_in_frame(const ClipPtr& clip, const ActorFrame& frame);
 GestureMotion gesture_motion(const PreparedStyle& style, const ActionStart& start, Handedness hand,
                              std::span<const KeyTime> key_times);
 
+// `motion` with what it does over [from, to] steadied: mixed, by `weight` in [0, 1], with a
+// Hermite from its pose at `from` to its pose at `to`. A hold shortened below the base motion's
+// own plays the motion
+// authored inside it (a head shake while reading the watch) faster; steadying it by the
+// shortening keeps that texture from turning into a flicker.
+ClipPtr steadied_hold(const ClipPtr& motion, double from, double to, double weight);
+
 // The handedness a base motion is performed with, `kRight` when the style says none.
 Handedness performed_hand(const BaseMotion& base_motion);
 

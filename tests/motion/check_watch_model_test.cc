@@ -145,11 +145,12 @@ TEST(CheckWatchModel, SweepsHandsAndHoldsInEveryStyleWithinTheQualityBounds) {
         EXPECT_LT(m.penetration_mm, 5.0);
         EXPECT_EQ(m.limit_violations, 0);
         // A hold shorter than the style's own (default 1.2 s, impatient 0.5 s) plays the motion
-        // authored inside it faster: impatient's head shake while reading compressed from 0.5 to
-        // 0.1-0.3 s pops in the rough-cut itself (9.4 at 0.1 s, 5.5 at 0.2, 3.2 at 0.3; the
-        // default style 2.03 at 0.1 s). Holds at least the style's own stay under 2.
+        // authored inside it faster; the model steadies it by the shortening (gesture.h), which
+        // keeps the default style under 2 from 0 s, but impatient's 0.5 s hold squeezed to
+        // 0-0.3 s still reaches 2.75-4.1 (its gaze switching on and off within a few frames;
+        // 9.4 before the steadying). Holds at least the style's own stay under 2.
         const double own = style == "impatient" ? 0.5 : 1.2;
-        EXPECT_LT(m.pop_ratio, hold >= own ? 2.0 : 10.0)
+        EXPECT_LT(m.pop_ratio, hold >= own || style == "default" ? 2.0 : 5.0)
             << m.pop.handle << " frame " << m.pop.frame;
         EXPECT_EQ(m.com_outside_frames, 0);
         EXPECT_TRUE(cut.engine.unsolved_frames.empty());

@@ -44,12 +44,16 @@ class CheckWatch final : public MotionModel {
     const CharacterModel& m = *in.model;
     const BaseMotion& b = *in.style->base_motions().front().source;
     std::vector<KeyTime> times = shifted_key_times(b, in.start.time);
-    const double stretch = bound(params, "hold-duration").value.number -
-                           (times[kLower].seconds - times[kLook].seconds);
-    for (size_t k = kLower; k < times.size(); ++k) times[k].seconds += stretch;
+    const double authored = times[kLower].seconds - times[kLook].seconds;
+    const double hold = bound(params, "hold-duration").value.number;
+    for (size_t k = kLower; k < times.size(); ++k) times[k].seconds += hold - authored;
     snap_to_frames(times, in.start.time, in.fps);
     const Handedness hand = hand_of(bound(params, "hand").value.word);
     GestureMotion g = gesture_motion(*in.style, in.start, hand, times);
+    if (hold < authored) {
+      g.motion = steadied_hold(g.motion, g.key_times[kLook].seconds, g.key_times[kLower].seconds,
+                               1.0 - hold / authored);
+    }
 
     MotionModelOutput out;
     out.motion = g.motion;
