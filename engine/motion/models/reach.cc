@@ -15,6 +15,7 @@
 #include "motion/models/models.h"
 #include "motion/stance.h"
 #include "motion/style_invariants.h"
+#include "motion/target_parameter.h"
 
 namespace shaker::motion {
 
@@ -61,19 +62,6 @@ std::vector<Candidate> candidates(const PreparedStyle& style, Handedness hand) {
   return out;
 }
 
-// The world position a target parameter names, read at `t` through the world view.
-std::optional<Vec3> target_world(const TargetRef& t, const ActionInputs& in, double time) {
-  switch (t.kind) {
-    case TargetRef::Kind::kPoint:
-      return in.start.frame.to_world(t.point);
-    case TargetRef::Kind::kActorHandle:
-      return in.world->actor_handle(t.entity, t.handle, time);
-    case TargetRef::Kind::kRigidBody:
-      return in.world->rigid_body(t.entity, time);
-  }
-  return std::nullopt;
-}
-
 class Reach final : public MotionModel {
  public:
   const MotionModelEntry& entry() const override {
@@ -84,19 +72,8 @@ class Reach final : public MotionModel {
  protected:
   void validate_model(const ActionInputs& in, std::vector<Finding>& f) const override {
     for (const ParameterSetting& s : in.settings) {
-      if (s.name != "target" || s.value.target.kind == TargetRef::Kind::kPoint) continue;
-      if (!target_world(s.value.target, in, in.start.time)) {
-        const bool actor = s.value.target.kind == TargetRef::Kind::kActorHandle;
-        const std::vector<std::string> names =
-            actor ? in.world->actor_names() : in.world->rigid_body_names();
-        f.push_back({"target",
-                     std::string("parameter 'target': no ") +
-                         (actor ? "actor handle '" : "rigid body '") +
-                         (actor ? s.value.target.entity + ":" + s.value.target.handle
-                                : s.value.target.entity) +
-                         "' in the world" + did_you_mean(s.value.target.entity, names),
-                     true});
-      }
+      if (s.name != "target") continue;
+      if (std::optional<Finding> missing = missing_target(s, in)) f.push_back(std::move(*missing));
     }
   }
 
