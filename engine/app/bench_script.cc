@@ -42,7 +42,7 @@ constexpr const char* kScript[] = {
     "reach target=-0.2,1.3,0.5 hold-duration=2",
     "peer target=1,1.7,2 hold-duration=2.3 --style fast",
     "check-watch hand=right hold-duration=2.3",
-    "reach target=0.35,1.0,0.4 hold-duration=3.8",
+    "reach target=0.35,1.0,0.4 hold-duration=3.85",
 };
 
 }  // namespace
