@@ -137,12 +137,16 @@ std::vector<ik::TimedConstraint> to_timed_constraints(const CharacterModel& m,
   for (const ActionInvariant& inv : invariants) {
     GroupSet groups = ik::chain_groups(m, inv.handle.bodypart);
     if (inv.kind == InvariantKind::kAim) {
-      // A gaze turns the aiming bodypart's own group (the head and neck) and is keyed on the
-      // groups that carry its target too: the clean-up's displacement of the arm it watches
-      // stays continuous where the gaze switches on and off (keying the head alone left the
-      // arm's correction to the per-frame pass: pops of 2-3 at short holds, low reaches).
-      groups = group_bit(m.bodypart(inv.handle.bodypart).group);
-      if (inv.target) groups |= ik::chain_groups(m, inv.target->bodypart);
+      // A gaze at a point of the body turns the aiming bodypart's own group (the head and neck)
+      // and is keyed on the groups that carry its target, so the clean-up's displacement of the
+      // arm it watches stays continuous where the gaze switches on and off, and a torso leaning
+      // to look does not carry the arm off its path. A gaze at a world point is keyed on its
+      // whole chain (neck, torso, root): the per-frame pass turns them all, and unkeyed, their
+      // correction would drop in one frame where the gaze ends (a peer segued into a reach).
+      if (inv.target) {
+        groups = group_bit(m.bodypart(inv.handle.bodypart).group) |
+                 ik::chain_groups(m, inv.target->bodypart);
+      }
     } else if (inv.target) {
       groups |= ik::chain_groups(m, inv.target->bodypart);
     }

@@ -49,8 +49,8 @@ void check_invariants(const CharacterModel& model, std::span<const ActionInvaria
 
 // The constraint engine's form: each invariant's interval converted from canonical time through
 // the action's key-times (seconds of animation time), its constraint, and the groups between
-// its bodypart and the root (for an aim, the aiming bodypart's own group and those between its
-// target and the root). `actor` is the actor's index in the solve. With `motion` (the action's
+// its bodypart and the root (for an aim at a point of the body, the aiming bodypart's own group
+// and those between its target and the root). `actor` is the actor's index in the solve. With `motion` (the action's
 // motion, as the actor passes it), an aim at a point of the body follows that point as `motion`
 // moves it, so that the eyes watching a hand turn to it without pulling it towards them.
 std::vector<ik::TimedConstraint> to_timed_constraints(const CharacterModel& model,

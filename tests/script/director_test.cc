@@ -314,6 +314,19 @@ TEST(Director, AStanceChangeBetweenActionsStepsWithoutSliding) {
   expect_smooth_boundaries(d, "reach then check-watch");
 }
 
+TEST(Director, AGazeAtAWorldPointEndsWithoutAPop) {
+  // The peer's gaze turns neck, torso and root in the clean-up; where it ends (the transition
+  // into the reach) that correction eases out with the keys instead of dropping (5.0 before).
+  for (const char* geometry : {"best", "blend", "pose-to-pose"}) {
+    const Directed d =
+        direct_script({"peer target=1,1.6,2", std::string("reach target=-0.3,1.1,0.4 "
+                                                          "transition-geometry=") +
+                                                  geometry});
+    expect_quality(d.metrics, std::string("peer then reach, ") + geometry);
+    expect_smooth_boundaries(d, std::string("peer then reach, ") + geometry);
+  }
+}
+
 TEST(Director, TenSeguedActionsMeetEveryGoalWithinTheQualityBounds) {
   const Directed d = direct_script(kTenActions);
   ASSERT_EQ(d.state.performance.actions.size(), 10u);
