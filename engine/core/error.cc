@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstring>
 
 namespace shaker {
 
@@ -62,18 +63,19 @@ std::string did_you_mean(std::string_view name, const std::vector<std::string>& 
 }
 
 std::string describe_token(std::string_view token) {
+  // The cut counts what is shown, escapes included, so a binary token echoes no more than a
+  // plain one (40 bytes of \xNN would be 160 characters).
   std::string s = "'";
-  for (size_t i = 0; i < token.size() && i < kShownTokenBytes; ++i) {
+  size_t i = 0;
+  for (; i < token.size(); ++i) {
     const unsigned char c = static_cast<unsigned char>(token[i]);
-    if (c < 0x20 || c >= 0x7f || c == '\'' || c == '\\') {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", c);
-      s += buf;
-    } else {
-      s += char(c);
-    }
+    char shown[8] = {char(c), 0};
+    if (c < 0x20 || c >= 0x7f || c == '\'' || c == '\\')
+      std::snprintf(shown, sizeof shown, "\\x%02x", c);
+    if (s.size() - 1 + std::strlen(shown) > kShownTokenBytes) break;
+    s += shown;
   }
-  if (token.size() > kShownTokenBytes) s += "...";
+  if (i < token.size()) s += "...";
   return s + "'";
 }
 

@@ -42,8 +42,8 @@ std::string closest_name(std::string_view name, const std::vector<std::string>& 
 std::string did_you_mean(std::string_view name, const std::vector<std::string>& candidates);
 
 // How a message shows a token from the input (a name, a word, a command-line argument): quoted,
-// control and non-ASCII bytes escaped, cut after kShownTokenBytes, so that no message echoes a
-// huge or binary input in full.
+// control and non-ASCII bytes escaped, cut after kShownTokenBytes characters of what it shows
+// (escapes included), so that no message echoes a huge or binary input in full.
 inline constexpr size_t kShownTokenBytes = 40;
 std::string describe_token(std::string_view token);
 

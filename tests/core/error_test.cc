@@ -44,6 +44,9 @@ TEST(DescribeToken, QuotesEscapesAndCuts) {
   EXPECT_EQ(describe_token(std::string(100 << 20, 'r')),
             "'" + std::string(kShownTokenBytes, 'r') + "...'");
   EXPECT_EQ(did_you_mean("Nek", {"Neck"}), ", did you mean 'Neck'?");
+  // Escapes count towards the cut: forty bytes of 0xcb show as nine escapes (the fuzzer's find).
+  EXPECT_EQ(describe_token("x" + std::string(40, '\xcb')),
+            "'x\\xcb\\xcb\\xcb\\xcb\\xcb\\xcb\\xcb\\xcb\\xcb...'");
 }
 
 }  // namespace
