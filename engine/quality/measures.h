@@ -55,4 +55,8 @@ HandlePop pop_site(const MotionGeometry& g);
 
 int com_outside_frames(const MotionGeometry& g, std::span<const Plant> plants);
 
+// The 95th percentile of every handle's jerk magnitude at kJerkFps (m/s^3); 0 for a motion
+// shorter than four samples.
+double jerk_p95(const MotionGeometry& g, double fps);
+
 }  // namespace shaker::quality

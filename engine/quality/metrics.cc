@@ -33,6 +33,7 @@ Metrics measure_motion(const MotionFrames& motion, std::span<const Plant> plants
   m.pop = pop_site(g);
   m.pop_ratio = m.pop.pop_ratio;
   m.com_outside_frames = com_outside_frames(g, plants);
+  m.jerk_p95 = jerk_p95(g, motion.fps);
   return m;
 }
 

@@ -87,6 +87,7 @@ struct Metrics {
   int limit_violations = 0;              // bodypart-frames outside their joint's limits
   double pop_ratio = 0.0;                // largest step over the steps around it (1 = smooth)
   int com_outside_frames = 0;            // both feet planted, CoM outside the support polygon
+  double jerk_p95 = 0.0;                 // m/s^3, every handle's third derivative at 30 fps
   std::vector<GoalResult> goals;         // in the order given
   HandlePop pop;                         // where pop_ratio is (for reports; not a key)
 };
@@ -101,6 +102,7 @@ inline constexpr double kLimitTolerance = 1e-6;   // rad a joint may lie beyond 
 inline constexpr double kPopFloorStep = 0.001;    // m, the smallest step a pop is measured against
 inline constexpr double kSupportMargin = 1e-9;    // m, the CoM on the polygon's edge is inside
 inline constexpr double kMinGoalDistance = 1e-9;  // m, a direction goal's target from its handle
+inline constexpr double kJerkFps = 30.0;          // the rate jerk is differenced at, any motion
 
 // Throws shaker::Error, before measuring anything, for a null model, a frame rate that is not
 // positive and finite, a start or floor height that is not finite, a pose with a non-finite root
@@ -119,8 +121,8 @@ Metrics measure_motion(const MotionFrames& motion, std::span<const Plant> plants
 std::vector<HandlePop> handle_pop_ratios(const MotionFrames& motion);
 
 // "goal_error_mm=0.41 goal_error_deg=none skate_mm=0.12 skate_p95_mm=0.30 penetration_mm=0.00
-// float_mm=0.80 limit_violations=0 pop_ratio=1.43 com_outside_frames=0": the keys in this
-// order, two decimals, `none` where absent. Commands print it after their own fields.
+// float_mm=0.80 limit_violations=0 pop_ratio=1.43 com_outside_frames=0 jerk_p95=12.50": the keys in
+// this order, two decimals, `none` where absent. Commands print it after their own fields.
 std::string format_metrics(const Metrics& m);
 
 // metrics.json: "frames", the keys of format_metrics (four decimals, null where absent) and

@@ -37,7 +37,8 @@ std::vector<Field> fields(const Metrics& m, int decimals, const char* none) {
           {"float_mm", fixed(m.float_mm, decimals)},
           {"limit_violations", std::to_string(m.limit_violations)},
           {"pop_ratio", fixed(m.pop_ratio, decimals)},
-          {"com_outside_frames", std::to_string(m.com_outside_frames)}};
+          {"com_outside_frames", std::to_string(m.com_outside_frames)},
+          {"jerk_p95", fixed(m.jerk_p95, decimals)}};
 }
 
 std::string json_string(const std::string& s) {

@@ -13,9 +13,9 @@ const std::regex kActLine(
     "act: model=check-watch style=default frames=(\\d+) goal_error_mm=none "
     "goal_error_deg=\\d+\\.\\d+ skate_mm=\\d+\\.\\d+ skate_p95_mm=\\d+\\.\\d+ "
     "penetration_mm=\\d+\\.\\d+ float_mm=\\d+\\.\\d+ limit_violations=0 pop_ratio=\\d+\\.\\d+ "
-    "com_outside_frames=0 from_s=0\\.000 to_s=\\d+\\.\\d{3}\n"
+    "com_outside_frames=0 jerk_p95=\\d+\\.\\d+ from_s=0\\.000 to_s=\\d+\\.\\d{3}\n"
     "script: actions=1 frames=\\1 goal_error_mm=none goal_error_deg=\\d+\\.\\d+ .* "
-    "com_outside_frames=0\n");
+    "com_outside_frames=0 jerk_p95=\\d+\\.\\d+\n");
 
 TEST(ActCommand, PrintsTheActionsLineAndTheScriptsLine) {
   const CommandResult r = run_shaker("act check-watch hand=right hold-duration=0.8");
@@ -81,7 +81,8 @@ TEST(ActCommand, RunsAScriptOfSeguedActions) {
   ASSERT_EQ(r.status, 0) << r.err;
   const std::regex line(
       "act: model=([a-z-]+) style=default frames=\\d+ goal_error_mm=[^ ]+ goal_error_deg=[^ ]+ .* "
-      "com_outside_frames=\\d+ from_s=(\\d+\\.\\d{3}) to_s=(\\d+\\.\\d{3})( transition_s=\\d+\\.\\d{3})?");
+      "com_outside_frames=\\d+ jerk_p95=\\d+\\.\\d+ from_s=(\\d+\\.\\d{3}) to_s=(\\d+\\.\\d{3})( "
+      "transition_s=\\d+\\.\\d{3})?");
   std::vector<std::string> lines;
   for (size_t at = 0; at < r.out.size();) {
     const size_t nl = r.out.find('\n', at);

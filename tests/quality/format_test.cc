@@ -17,6 +17,7 @@ Metrics example() {
   m.limit_violations = 3;
   m.pop_ratio = 1.4321;
   m.com_outside_frames = 2;
+  m.jerk_p95 = 12.345;
   return m;
 }
 
@@ -24,14 +25,14 @@ TEST(QualityFormat, LineHasEveryKeyInOrderWithTwoDecimals) {
   EXPECT_EQ(format_metrics(example()),
             "goal_error_mm=0.41 goal_error_deg=none skate_mm=0.12 skate_p95_mm=0.30 "
             "penetration_mm=0.00 float_mm=0.80 limit_violations=3 pop_ratio=1.43 "
-            "com_outside_frames=2");
+            "com_outside_frames=2 jerk_p95=12.35");
 }
 
 TEST(QualityFormat, EmptyMotionLine) {
   EXPECT_EQ(format_metrics(measure(motion_of({}))),
             "goal_error_mm=none goal_error_deg=none skate_mm=0.00 skate_p95_mm=0.00 "
             "penetration_mm=0.00 float_mm=0.00 limit_violations=0 pop_ratio=0.00 "
-            "com_outside_frames=0");
+            "com_outside_frames=0 jerk_p95=0.00");
 }
 
 TEST(QualityFormat, JsonBytes) {
@@ -51,6 +52,7 @@ TEST(QualityFormat, JsonBytes) {
             "  \"limit_violations\": 3,\n"
             "  \"pop_ratio\": 1.4321,\n"
             "  \"com_outside_frames\": 2,\n"
+            "  \"jerk_p95\": 12.3450,\n"
             "  \"goals\": [\n"
             "    {\"name\": \"touch \\\"it\\\"\", \"kind\": \"position\", \"handle\": "
             "\"L_Hand.palm\", \"frame\": 30, \"error_mm\": 0.4140, \"tolerance_mm\": 10.0000, "
@@ -74,6 +76,7 @@ TEST(QualityFormat, JsonWithoutGoalsWritesNull) {
             "  \"limit_violations\": 0,\n"
             "  \"pop_ratio\": 0.0000,\n"
             "  \"com_outside_frames\": 0,\n"
+            "  \"jerk_p95\": 0.0000,\n"
             "  \"goals\": []\n"
             "}\n");
 }
@@ -99,6 +102,7 @@ TEST(QualityFormat, MeasuredTwiceGivesTheSameBytes) {
             "  \"limit_violations\": 0,\n"
             "  \"pop_ratio\": 1.0000,\n"
             "  \"com_outside_frames\": 0,\n"
+            "  \"jerk_p95\": 0.0000,\n"
             "  \"goals\": [\n"
             "    {\"name\": \"palm\", \"kind\": \"position\", \"handle\": \"L_Hand.palm\", "
             "\"frame\": 3, \"error_mm\": 1.0000, \"tolerance_mm\": 0.0000, \"met\": false}\n"
