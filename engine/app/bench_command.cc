@@ -13,7 +13,7 @@ int bench_clip(std::span<const std::string> args, std::ostream& out, std::ostrea
 int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_cleanup(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_render(std::span<const std::string> args, std::ostream& out, std::ostream& err);
-int bench_act(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int bench_library(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_script(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_export_motion(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_ground_truth(std::span<const std::string> args, std::ostream& out, std::ostream& err);
@@ -24,10 +24,10 @@ namespace {
 const Benchmark kBenchmarks[] = {
     {"clip", "shaker bench clip — full-pose evaluation of a 10-operator clip expression",
      bench_clip},
-    {"act",
-     "shaker bench act [MODEL] — parameters to final-cut of each model's default action, one "
-     "thread",
-     bench_act},
+    {"library",
+     "shaker bench library [MODEL] — synthesis plus clean-up (parameters to final-cut) of each "
+     "motion model's default action in its default style, one thread; ms per second of motion",
+     bench_library},
     {"script",
      "shaker bench script — synthesis plus clean-up of a 20-action segued script, one thread",
      bench_script},

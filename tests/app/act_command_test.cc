@@ -1,4 +1,4 @@
-// `shaker act`, `shaker describe`, `shaker list` and `shaker bench act` as a user runs them.
+// `shaker act`, `shaker describe`, `shaker list` as a user runs them.
 #include <gtest/gtest.h>
 
 #include <regex>
@@ -172,6 +172,21 @@ TEST(ActCommand, WorksFromAnyDirectory) {
   EXPECT_NE(moved.status, 0);
   EXPECT_TRUE(has(moved.output, "has no style 'default' (in /nonexistent/styles/check-watch)"))
       << moved.output;
+}
+
+TEST(BenchLibrary, OneLinePerModelWithItsCostPerSecondOfMotion) {
+  const CommandResult r = run_shaker("bench library check-watch");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_match(
+      r.out, m,
+      std::regex(
+          "library: model=check-watch frames=(\\d+) ms=\\d+\\.\\d\\d ms_per_s=\\d+\\.\\d\\d\n")))
+      << r.out;
+  EXPECT_EQ(std::stoi(m[1]), 91);  // the default style's 3 s at 30 fps
+  const CommandResult bad = run_shaker("bench library check-wacth");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_TRUE(has(bad.err, "check-watch")) << bad.err;
 }
 
 }  // namespace

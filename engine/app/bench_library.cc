@@ -1,3 +1,5 @@
+// `shaker bench library [MODEL]`: the motion library's cost, one line per model (issue 12's
+// goal: under 2 ms of CPU per second of motion on one core).
 #include <algorithm>
 #include <cmath>
 #include <ostream>
@@ -25,6 +27,7 @@ void bench_model(const std::string& model, std::ostream& out) {
   const script::ActorModel actor{"actor", &humanoid(), {}, std::nullopt};
   double best = HUGE_VAL;
   int frames = 0;
+  double cut_fps = 30.0;
   for (int run = 0; run < 10; ++run) {
     const double t0 = thread_cpu_seconds();
     script::ActorState state;
@@ -32,16 +35,18 @@ void bench_model(const std::string& model, std::ostream& out) {
     const script::FinalCut cut = script::solve_final_cut(actor, state);
     best = std::min(best, thread_cpu_seconds() - t0);
     frames = cut.clip->frames().frame_count;
+    cut_fps = cut.clip->frames().fps;
   }
-  out << "act-bench: model=" << model << " frames=" << frames << " ms=" << fixed(1000.0 * best, 2)
-      << "\n";
+  const double seconds = frames > 1 ? (frames - 1) / cut_fps : 0.0;
+  out << "library: model=" << model << " frames=" << frames << " ms=" << fixed(1000.0 * best, 2)
+      << " ms_per_s=" << (seconds > 0.0 ? fixed(1000.0 * best / seconds, 2) : "none") << "\n";
 }
 
 }  // namespace
 
-// `shaker bench act [MODEL]`: every motion model's default action, or one.
-int bench_act(std::span<const std::string> args, std::ostream& out, std::ostream&) {
-  if (args.size() > 1) throw Error("usage: shaker bench act [MODEL]");
+// Every motion model's default action, or one.
+int bench_library(std::span<const std::string> args, std::ostream& out, std::ostream&) {
+  if (args.size() > 1) throw Error("usage: shaker bench library [MODEL]");
   if (args.size() == 1) {
     bench_model(args[0], out);
     return 0;
