@@ -115,8 +115,7 @@ double last_strike(const motion::MotionModelOutput& out, double end_at) {
   return last;
 }
 
-void apply_pauses(const Script& script, int index, double first_canonical, PerformedAction& a) {
-  std::vector<motion::Pause> pauses = script.actions[size_t(index)].pauses;
+void apply_pauses(std::vector<motion::Pause> pauses, double first_canonical, PerformedAction& a) {
   std::stable_sort(
       pauses.begin(), pauses.end(),
       [](const motion::Pause& x, const motion::Pause& y) { return x.canonical < y.canonical; });
@@ -192,7 +191,8 @@ void execute_action(const Script& script, int i, motion::StyleLibrary& styles,
     start = action_start(script.actor, {});
   } else {
     const PerformedAction& prev = s.performance.actions[size_t(i - 1)];
-    const double t = transition_start(prev, sa.exit_offset, options.fps);
+    const double t = std::max(transition_start(prev, sa.exit_offset, options.fps),
+                              sa.not_before ? on_frame(*sa.not_before, options.fps) : -HUGE_VAL);
     const double earliest = s.transitions[size_t(i - 1)]
                                 ? s.transitions[size_t(i - 1)]->interval.end
                                 : prev.interval.start;
@@ -276,6 +276,30 @@ TransitionRecord plan_transition(const PerformedAction& prev, PerformedAction& n
   return r;
 }
 
+// The pauses of placed action `a` (index i, `unpaused` before any pause): the script's, then
+// the waits a scene's `after` puts in — at its first pose until its own not_before when it is
+// the first action, at its exit until its successor's not_before. A wait under half a frame is
+// none.
+void apply_all_pauses(const Script& script, int i, double first_pause, double fps,
+                      const PerformedAction& unpaused, PerformedAction& a) {
+  const ScriptAction& own = script.actions[size_t(i)];
+  std::vector<motion::Pause> pauses = own.pauses;
+  if (i == 0 && own.not_before) {
+    const double wait = on_frame(*own.not_before, fps) - unpaused.interval.start;
+    if (wait > 0.5 / fps) pauses.push_back({0.0, wait});
+  }
+  if (!pauses.empty()) apply_pauses(pauses, first_pause, a);
+  if (size_t(i) + 1 >= script.actions.size()) return;
+  const ScriptAction& next = script.actions[size_t(i) + 1];
+  if (!next.not_before) return;
+  const double wait = on_frame(*next.not_before, fps) - transition_start(a, next.exit_offset, fps);
+  if (wait <= 0.5 / fps) return;
+  pauses.push_back(
+      {entry_canonical(a, a.style->style().transition.exit, a.entry->release_goal), wait});
+  a = unpaused;
+  apply_pauses(std::move(pauses), first_pause, a);
+}
+
 }  // namespace
 
 void place_action(const Script& script, int i, const DirectorOptions& options, DirectorState& s) {
@@ -297,7 +321,11 @@ void place_action(const Script& script, int i, const DirectorOptions& options, D
   }
   a.interval = {a.output.key_times.front().seconds, a.output.key_times.back().seconds};
   a.window = a.interval;
-  if (!sa.pauses.empty()) apply_pauses(script, i, first_pause, a);
+  const std::optional<double> successor_not_before = size_t(i) + 1 < script.actions.size()
+                                                         ? script.actions[size_t(i) + 1].not_before
+                                                         : std::nullopt;
+  apply_all_pauses(script, i, first_pause, options.fps, PerformedAction(a), a);
+  s.executions[size_t(i)].successor_not_before = successor_not_before;
   if (i > 0) s.performance.actions[size_t(i - 1)].window.end = a.window.start;
   s.performance.actions.push_back(std::move(a));
   s.transitions.push_back(std::move(transition));
@@ -325,9 +353,12 @@ void direct(const Script& script, motion::StyleLibrary& styles, const motion::Wo
     try {
       const int executed = s.stats.executed;
       execute_action(script, int(i), styles, world, options, s);
+      std::optional<double> successor_not_before;
+      if (i + 1 < n) successor_not_before = script.actions[i + 1].not_before;
       const bool current = !replaced && s.stats.executed == executed &&
                            i < s.performance.actions.size() &&
-                           s.executions[i].action == script.actions[i];
+                           s.executions[i].action == script.actions[i] &&
+                           s.executions[i].successor_not_before == successor_not_before;
       if (current) continue;
       place_action(script, int(i), options, s);
       s.executions[i].action = script.actions[i];

@@ -41,7 +41,8 @@ struct Execution {
   motion::ActionStart start;
   motion::PreparedStylePtr style;
   const motion::MotionModelEntry* entry = nullptr;
-  motion::MotionModelOutput output;  // as the model gave it, before placement
+  motion::MotionModelOutput output;            // as the model gave it, before placement
+  std::optional<double> successor_not_before;  // what its placement waited for
 };
 
 struct DirectorStats {

@@ -5,6 +5,7 @@
 // `actions` (docs/architecture.md says how); nothing here changes for them.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,10 @@ struct ScriptAction {
   motion::TransitionControls transition;  // into this action
   double exit_offset = 0.0;  // seconds after the predecessor's release-goal the transition begins
   std::vector<motion::Pause> pauses;  // in this action's canonical time
+  // Animation seconds before which the action may not begin (a scene's `after`, thesis 7.2.1):
+  // until then its predecessor holds at its exit — a pause there — or, for the first action,
+  // the action holds its first pose (a pause at canonical 0).
+  std::optional<double> not_before;
   bool operator==(const ScriptAction&) const = default;
 };
 
