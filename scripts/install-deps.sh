@@ -14,6 +14,7 @@ packages=(
   xvfb xauth
   libmujoco-dev python3-numpy
   ffmpeg
+  libtomlplusplus-dev
 )
 
 missing=()

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <exception>
+#include <ostream>
 
 #include "core/error.h"
 
@@ -38,6 +39,12 @@ double parse_frame_rate(const std::string& option, const std::string& value) {
 const std::string& option_value(std::span<const std::string> args, size_t& i) {
   if (i + 1 >= args.size()) throw Error("option " + args[i] + " needs a value");
   return args[++i];
+}
+
+void progress_bar(std::ostream& err, int done, int total) {
+  const int width = 30, filled = total > 0 ? done * width / total : width;
+  err << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] " << done
+      << "/" << total << (done == total ? "\n" : "") << std::flush;
 }
 
 }  // namespace shaker::app

@@ -1,6 +1,7 @@
 // Option values the commands share.
 #pragma once
 
+#include <iosfwd>
 #include <span>
 #include <string>
 
@@ -18,5 +19,9 @@ double parse_frame_rate(const std::string& option, const std::string& value);
 // The value of the option at args[i], moving i onto it; shaker::Error "option X needs a value"
 // when args ends first.
 const std::string& option_value(std::span<const std::string> args, size_t& i);
+
+// "[#########...........]  45/120" on `err`, redrawn in place (commands call it only on a
+// terminal).
+void progress_bar(std::ostream& err, int done, int total);
 
 }  // namespace shaker::app

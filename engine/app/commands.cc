@@ -15,12 +15,29 @@ int run_bench(std::span<const std::string> args, std::ostream& out, std::ostream
 int run_validate(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int run_preview(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int run_act(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int run_run(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int run_describe(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int run_list(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 
 namespace {
 
 const Command kCommands[] = {
+    {"run",
+     "run a scene file: every actor's script, measured, written and rendered (shaker run SCENE)",
+     "usage: shaker run [SCENE] [--out DIR] [--no-render] [--set ACTOR.ACTION.PARAM=VALUE]...\n"
+     "                  [--every N] [--size WxH] [--export-handles]\n\n"
+     "Loads SCENE (docs/scene-format.md; default: the shipped scenes/default.toml, written to\n"
+     "out/), directs every actor in the order their `after`s and references make, and prints\n"
+     "each actor's quality metrics (docs/metrics.md), each action's span and goal errors, and\n"
+     "each pair of actors' closest approach. With --out DIR (created when missing; only the\n"
+     "files this run makes are replaced) writes DIR/<actor>.bvh, DIR/metrics.json and, unless\n"
+     "--no-render, every camera's frames (DIR/<camera>/frame_NNNNNN.png, contact.png, an MP4\n"
+     "when ffmpeg is present); --every N renders every Nth frame, --size WxH sets the image size\n"
+     "(default 1280x720); --export-handles adds DIR/<actor>.handles.csv (the standard handles'\n"
+     "positions per frame). --set ACTOR.ACTION.PARAM=VALUE (repeatable) overrides a value of\n"
+     "the action with that id without editing the file; the overrides are recorded in\n"
+     "metrics.json.\n",
+     run_run},
     {"act", "perform one action of a motion model and measure it (shaker act MODEL NAME=VALUE...)",
      "usage: shaker act MODEL [--style S] [NAME=VALUE ...] [--out DIR] [--no-render]\n\n"
      "One action of motion model MODEL (shaker list) by an actor standing at rest at the origin\n"

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_options.h"
 #include "app/preview_motions.h"
 #include "core/error.h"
 #include "render/frame_writer.h"
@@ -171,13 +172,6 @@ std::vector<render::Camera> make_cameras(const std::vector<std::string>& names) 
     out.push_back(c);
   }
   return out;
-}
-
-// "[#########...........]  45/120" on stderr, redrawn in place; only on a terminal.
-void progress_bar(std::ostream& err, int done, int total) {
-  const int width = 30, filled = total > 0 ? done * width / total : width;
-  err << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] " << done
-      << "/" << total << (done == total ? "\n" : "") << std::flush;
 }
 
 // Prints every validation message, after the context that raised them is gone (so the

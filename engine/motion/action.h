@@ -40,7 +40,14 @@ struct ActionInputs {
   ActionStart start;
   const WorldView* world = nullptr;
   double fps = 30.0;  // the final-cut's frame rate: key-times fall on its frames
+  // When the action's goal is due, as the director placed it (nullopt before it has been):
+  // a target naming another actor's handle means where that handle is then, so models read
+  // moving targets at it (target_time below).
+  std::optional<double> goal_time;
 };
+
+// The time moving targets are read at: the goal's, else the action's start.
+inline double target_time(const ActionInputs& in) { return in.goal_time.value_or(in.start.time); }
 
 enum class ValueSource { kExplicit, kStyle, kModel };
 const char* value_source_name(ValueSource source);

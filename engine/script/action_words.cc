@@ -21,6 +21,15 @@ motion::ParameterSetting parse_setting(const motion::MotionModelEntry& e, const 
 
 }  // namespace
 
+void add_setting(Script& s, ScriptAction& a, const std::string& name, std::string_view text) {
+  const motion::MotionModelEntry& entry = motion::motion_model_entry(a.action.motion_model);
+  if (is_reserved_parameter(name)) {
+    set_script_parameter(a, int(s.actions.size()), s, name, text, s.actor);
+  } else {
+    a.action.settings.push_back(parse_setting(entry, name, text, *s.actor.character));
+  }
+}
+
 void add_action(Script& s, const ActionWords& w) {
   const motion::MotionModelEntry& entry = motion::motion_model_entry(w.model);
   ScriptAction a;
@@ -28,13 +37,7 @@ void add_action(Script& s, const ActionWords& w) {
   for (const std::string& arg : w.settings) {
     const size_t eq = arg.find('=');
     if (eq == std::string::npos) throw Error("expected NAME=VALUE, found '" + arg + "'");
-    const std::string name = arg.substr(0, eq);
-    const std::string_view text = std::string_view(arg).substr(eq + 1);
-    if (is_reserved_parameter(name)) {
-      set_script_parameter(a, int(s.actions.size()), s, name, text, s.actor);
-    } else {
-      a.action.settings.push_back(parse_setting(entry, name, text, *s.actor.character));
-    }
+    add_setting(s, a, arg.substr(0, eq), std::string_view(arg).substr(eq + 1));
   }
   s.actions.push_back(std::move(a));
 }

@@ -20,6 +20,11 @@ struct ActionWords {
 // shaker::Error for an unknown model or parameter (with the closest name) and a bad value.
 Script make_script(const ActorModel& actor, const std::vector<ActionWords>& actions);
 
+// One NAME=VALUE into `action`, which is to be the script's next action (a reserved name may
+// set the actor's start in script.actor). Throws as make_script does.
+void add_setting(Script& script, ScriptAction& action, const std::string& name,
+                 std::string_view value);
+
 // One more action at the end of `script`.
 void add_action(Script& script, const ActionWords& action);
 

@@ -17,6 +17,7 @@ namespace shaker::script {
 namespace {
 
 constexpr int kSpeedIterations = 4;
+constexpr int kGoalTimeIterations = 3;
 
 std::string action_name(const Script& script, int i) {
   return "action " + std::to_string(i + 1) + " ('" + script.actions[size_t(i)].action.motion_model +
@@ -203,16 +204,21 @@ void execute_action(const Script& script, int i, motion::StyleLibrary& styles,
     }
     start = settled_start(script.actor, *build_rough_cut(model, s, size_t(i)), prev, t);
   }
+  const std::optional<double> goal_time =
+      size_t(i) < s.goal_times.size() ? s.goal_times[size_t(i)] : std::nullopt;
   if (size_t(i) < s.executions.size()) {
     const Execution& e = s.executions[size_t(i)];
-    if (e.action.action == sa.action && same_start(e.start, start)) return;
+    if (e.action.action == sa.action && same_start(e.start, start) && e.goal_time == goal_time)
+      return;
   }
   Execution e;
   e.action = sa;
   e.start = start;
+  e.goal_time = goal_time;
   e.entry = &motion::motion_model_entry(sa.action.motion_model);
   e.style = styles.load(*e.entry, sa.action.style);
-  motion::ActionInputs in{&model, e.style.get(), sa.action.settings, start, &world, options.fps};
+  motion::ActionInputs in{&model, e.style.get(), sa.action.settings, start,
+                          &world, options.fps,   goal_time};
   e.output = e.entry->factory()->execute(in);
   s.executions.resize(std::max(s.executions.size(), size_t(i) + 1));
   s.executions[size_t(i)] = std::move(e);
@@ -300,6 +306,22 @@ void apply_all_pauses(const Script& script, int i, double first_pause, double fp
   apply_pauses(std::move(pauses), first_pause, a);
 }
 
+// Whether placed action i aims at another actor's handle and was executed reading it at another
+// time than its goal is now due; records the time to read it at when so.
+bool retarget(const Script& script, int i, const DirectorOptions& options, DirectorState& s) {
+  bool moving = false;
+  for (const motion::ParameterSetting& p : script.actions[size_t(i)].action.settings)
+    moving = moving || p.value.target.kind == motion::TargetRef::Kind::kActorHandle;
+  if (!moving) return false;
+  const PerformedAction& a = s.performance.actions[size_t(i)];
+  const double due = a.clock().seconds(entry_canonical(a, std::nullopt, a.entry->achieve_goal));
+  s.goal_times.resize(std::max(s.goal_times.size(), size_t(i) + 1));
+  std::optional<double>& read = s.goal_times[size_t(i)];
+  if (read && std::abs(*read - due) <= 0.5 / options.fps) return false;
+  read = due;
+  return true;
+}
+
 }  // namespace
 
 void place_action(const Script& script, int i, const DirectorOptions& options, DirectorState& s) {
@@ -363,6 +385,11 @@ void direct(const Script& script, motion::StyleLibrary& styles, const motion::Wo
       place_action(script, int(i), options, s);
       s.executions[i].action = script.actions[i];
       replaced = true;
+      for (int k = 0; k < kGoalTimeIterations && retarget(script, int(i), options, s); ++k) {
+        execute_action(script, int(i), styles, world, options, s);
+        place_action(script, int(i), options, s);
+        s.executions[i].action = script.actions[i];
+      }
     } catch (const Error& err) {
       clear(s);
       throw Error(action_name(script, int(i)) + ": " + err.what());

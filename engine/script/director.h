@@ -43,6 +43,7 @@ struct Execution {
   const motion::MotionModelEntry* entry = nullptr;
   motion::MotionModelOutput output;            // as the model gave it, before placement
   std::optional<double> successor_not_before;  // what its placement waited for
+  std::optional<double> goal_time;             // what its moving targets were read at
 };
 
 struct DirectorStats {
@@ -60,6 +61,9 @@ struct DirectorState {
   ActorState performance;  // the actions as placed, and the rough-cut
   std::vector<std::optional<TransitionRecord>> transitions;  // per action: the one into it
   std::vector<Execution> executions;                         // the cache, per action
+  // Per action, when its goal is due as last placed: an action aiming at another actor's
+  // handle is executed again until it reads the handle at the time it reaches it.
+  std::vector<std::optional<double>> goal_times;
   std::optional<FinalCut> final_cut;
   DirectorStats stats;  // what the last direct() ran
 };

@@ -116,7 +116,8 @@ class Peer final : public MotionModel {
         f.push_back(*missing);
         continue;
       }
-      const Vec3 local = in.start.frame.to_local(*target_world(s.value.target, in, in.start.time));
+      const Vec3 local =
+          in.start.frame.to_local(*target_world(s.value.target, in, target_time(in)));
       const double d = glm::length(local - eyes_at_rest(*in.model));
       if (d < kMinDistance) {
         f.push_back({"target",
@@ -157,7 +158,7 @@ MotionModelOutput Peer::run(const ActionInputs& in, std::vector<BoundParameter> 
   const PreparedStyle& style = *in.style;
   MotionModelOutput out;
   const Vec3 requested = in.start.frame.to_local(
-      *target_world(bound(params, "target").value.target, in, in.start.time));
+      *target_world(bound(params, "target").value.target, in, target_time(in)));
   const Vec3 local = clamp_to_gaze_range(style, requested, out.reports);
   const Vec3 target = in.start.frame.to_world(local);
 

@@ -104,7 +104,7 @@ class Reach final : public MotionModel {
   Vec3 default_target_local(const ActionInputs& in) const {
     for (const ParameterSetting& s : in.settings) {
       if (s.name != "target") continue;
-      const std::optional<Vec3> w = target_world(s.value.target, in, in.start.time);
+      const std::optional<Vec3> w = target_world(s.value.target, in, target_time(in));
       if (w) return in.start.frame.to_local(*w);
     }
     if (const ParameterDefault* d = in.style->find_default("target")) {
@@ -144,7 +144,7 @@ MotionModelOutput Reach::run(const ActionInputs& in, std::vector<BoundParameter>
   const Handedness hand = hand_of(hand_word);
   const std::vector<Candidate> cs = candidates(*in.style, hand);
   const Vec3 requested = in.start.frame.to_local(
-      *target_world(bound(params, "target").value.target, in, in.start.time));
+      *target_world(bound(params, "target").value.target, in, target_time(in)));
   const Vec3 local = clamp_to_hand(cs, requested, out.reports, hand_word);
   const Vec3 target = in.start.frame.to_world(local);
 

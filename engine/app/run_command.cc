@@ -1,0 +1,184 @@
+// `shaker run [SCENE] [--out DIR] [--no-render] [--set ACTOR.ACTION.PARAM=VALUE]... [--every N]
+// [--size WxH] [--export-handles]`: a scene file (docs/scene-format.md) through the scene's
+// stages — every actor directed in coordination order — into BVH files, metrics.json and the
+// frames of every camera; with no SCENE the shipped default scene into out/ (the README's main
+// job). Prints the figures as a short table.
+#include <unistd.h>
+
+#include <filesystem>
+#include <ostream>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "app/bench_timing.h"
+#include "app/cli_options.h"
+#include "app/data_paths.h"
+#include "app/scene_frames.h"
+#include "core/error.h"
+#include "io/bvh_writer.h"
+#include "io/output_files.h"
+#include "quality/metrics.h"
+#include "render/frame_writer.h"
+#include "scene/run_scene.h"
+#include "scene/scene_file.h"
+#include "scene/scene_metrics.h"
+#include "scene/scene_world.h"
+#include "skeleton/forward_kinematics.h"
+#include "skeleton/humanoid.h"
+
+namespace shaker::app {
+
+namespace {
+
+struct RunOptions {
+  std::string scene, out_dir;
+  bool render = true, handles = false;
+  std::vector<std::string> overrides;
+  int every = 1, width = 1280, height = 720;
+};
+
+const char kUsage[] =
+    "usage: shaker run [SCENE] [--out DIR] [--no-render] [--set ACTOR.ACTION.PARAM=VALUE]... "
+    "[--every N] [--size WxH] [--export-handles]";
+
+void parse_size(const std::string& v, RunOptions& o) {
+  const size_t x = v.find('x');
+  const double w = x == std::string::npos ? NAN : whole_number(v.substr(0, x));
+  const double h = x == std::string::npos ? NAN : whole_number(v.substr(x + 1));
+  if (!(w >= 16 && w <= 7680 && h >= 16 && h <= 4320))
+    throw Error("--size: expected WxH, 16..7680 by 16..4320 pixels, got " + describe_token(v));
+  o.width = int(w);
+  o.height = int(h);
+}
+
+RunOptions parse(std::span<const std::string> args) {
+  RunOptions o;
+  const std::vector<std::string> known = {"--out",   "--no-render", "--set",
+                                          "--every", "--size",      "--export-handles"};
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--out") {
+      o.out_dir = option_value(args, i);
+    } else if (a == "--no-render") {
+      o.render = false;
+    } else if (a == "--export-handles") {
+      o.handles = true;
+    } else if (a == "--set") {
+      o.overrides.push_back(option_value(args, i));
+    } else if (a == "--every") {
+      const double n = whole_number(option_value(args, i));
+      if (!(n >= 1 && n <= 10000)) throw Error("--every: expected a whole number 1..10000");
+      o.every = int(n);
+    } else if (a == "--size") {
+      parse_size(option_value(args, i), o);
+    } else if (a.starts_with("-")) {
+      throw Error("unknown option " + describe_token(a) + did_you_mean(a, known) + "\n" + kUsage);
+    } else if (o.scene.empty()) {
+      o.scene = a;
+    } else {
+      throw Error(std::string("one scene at a time\n") + kUsage);
+    }
+  }
+  if (o.scene.empty()) {
+    o.scene = (std::filesystem::path(data_dir()) / "scenes" / "default.toml").string();
+    if (o.out_dir.empty()) o.out_dir = "out";
+  }
+  return o;
+}
+
+// DIR/<actor>.handles.csv: time, then x,y,z of every standard handle, per frame.
+std::string handles_csv(const scene::SceneModel& scene, const scene::SceneState& state, int s) {
+  const CharacterModel& m = *scene.scripts[size_t(s)].script.actor.character;
+  const SampledPrimitive& cut = *state.actors[size_t(s)].director.final_cut->clip;
+  std::string out = "time";
+  for (const Handle& h : m.handles()) out += "," + h.name + ".x," + h.name + ".y," + h.name + ".z";
+  out += "\n";
+  Pose p = m.rest_pose();
+  char b[64];
+  for (int f = 0; f < cut.frames().frame_count; ++f) {
+    const double t = cut.frames().start + f / cut.frames().fps;
+    cut.pose(t, p);
+    std::snprintf(b, sizeof b, "%.4f", t);
+    out += b;
+    for (const Handle& h : m.handles()) {
+      const Vec3 w = world_point(m, p, h.bodypart, h.point);
+      std::snprintf(b, sizeof b, ",%.6f,%.6f,%.6f", w.x, w.y, w.z);
+      out += b;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+void render_scene(const RunOptions& o, const scene::SceneModel& scene,
+                  const scene::SceneState& state, std::ostream& err) {
+  const render::FrameSequence seq = scene_sequence(scene, state);
+  render::GpuContext gpu(render::GpuOptions{});
+  render::Renderer renderer(gpu, render::RenderSettings{o.width, o.height});
+  render::OutputOptions w;
+  w.dir = o.out_dir;
+  w.cameras = scene_cameras(scene);
+  w.every = o.every;
+  if (isatty(STDERR_FILENO)) w.progress = [&err](int d, int t) { progress_bar(err, d, t); };
+  render::write_frames(renderer, seq, w);
+}
+
+std::string opt2(const std::optional<double>& v) { return v ? fixed(*v, 2) : "none"; }
+
+void print_figures(const scene::SceneFigures& f, int passes, std::ostream& out) {
+  out << "run: scene=" << f.scene << " actors=" << f.actors.size() << " passes=" << passes << "\n";
+  for (const scene::ActorFigures& a : f.actors) {
+    out << "actor: name=" << a.name << " frames=" << a.metrics.frames << " "
+        << quality::format_metrics(a.metrics) << "\n";
+    for (const scene::ActionFigures& x : a.actions) {
+      out << "  action: id=" << x.id << " model=" << x.model << " style=" << x.style
+          << " from_s=" << fixed(x.start_s, 3) << " to_s=" << fixed(x.end_s, 3)
+          << " goal_error_mm=" << opt2(x.goal_error_mm)
+          << " goal_error_deg=" << opt2(x.goal_error_deg) << "\n";
+    }
+  }
+  for (const scene::PairFigures& p : f.pairs) {
+    out << "pair: " << p.a << " " << p.b
+        << " min_distance_mm=" << fixed(p.measures.min_distance_mm, 2)
+        << " interpenetration_mm=" << fixed(p.measures.interpenetration_mm, 2)
+        << " interpenetration_frames=" << p.measures.interpenetration_frames << "\n";
+  }
+}
+
+}  // namespace
+
+int run_run(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
+  const RunOptions o = parse(args);
+  scene::SceneLoadOptions load;
+  load.styles_dir = styles_dir();
+  load.overrides = o.overrides;
+  const scene::SceneModel model = scene::load_scene(o.scene, load);
+  if (!o.out_dir.empty()) render::prepare_output_dir(o.out_dir);
+  motion::StyleLibrary styles(styles_dir(), humanoid());
+  scene::SceneState state = scene::prepare_state(model);
+  script::DirectorOptions d;
+  d.fps = model.fps;
+  scene::run_scene(model, styles, state, d);
+  const scene::SceneFigures figures = scene::measure_scene(model, state, o.overrides);
+  for (const scene::ActorRun& a : state.actors)
+    for (const script::PerformedAction& p : a.director.performance.actions)
+      for (const std::string& r : p.output.reports)
+        err << "note: " << a.script.actor.name << ": " << p.entry->name << ": " << r << "\n";
+  if (!o.out_dir.empty()) {
+    if (o.render) render_scene(o, model, state, err);
+    std::vector<OutputFile> files;
+    for (size_t s = 0; s < state.actors.size(); ++s) {
+      const std::string base = o.out_dir + "/" + state.actors[s].script.actor.name;
+      const SampledPrimitive& cut = *state.actors[s].director.final_cut->clip;
+      files.push_back({base + ".bvh", format_bvh(cut, cut.frames().fps)});
+      if (o.handles) files.push_back({base + ".handles.csv", handles_csv(model, state, int(s))});
+    }
+    files.push_back({o.out_dir + "/metrics.json", scene::scene_metrics_json(figures)});
+    write_output_files(files);
+  }
+  print_figures(figures, state.passes, out);
+  return 0;
+}
+
+}  // namespace shaker::app

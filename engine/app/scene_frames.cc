@@ -1,0 +1,88 @@
+#include "app/scene_frames.h"
+
+#include <cmath>
+#include <memory>
+
+#include "render/draw_list.h"
+#include "scene/run_scene.h"
+#include "scene/scene_world.h"
+
+namespace shaker::app {
+
+namespace {
+
+render::Colour colour_of(const Vec3& c) {
+  return render::Colour(float(c.x), float(c.y), float(c.z));
+}
+
+std::vector<render::StaticBox> prop_boxes(const scene::SceneModel& scene) {
+  std::vector<render::StaticBox> out;
+  scene.registry.each<scene::PropComponent>([&](scene::Entity, const scene::PropComponent& p) {
+    out.push_back({p.centre, axis_angle({0, 1, 0}, p.facing), p.size, colour_of(p.colour)});
+  });
+  // Until the physics sandbox moves them, rigid bodies rest where they are declared.
+  scene.registry.each<scene::RigidBodyComponent>(
+      [&](scene::Entity, const scene::RigidBodyComponent& b) {
+        out.push_back({b.position, b.rotation, b.size, colour_of(b.colour)});
+      });
+  return out;
+}
+
+}  // namespace
+
+render::FrameSequence scene_sequence(const scene::SceneModel& scene,
+                                     const scene::SceneState& state) {
+  render::FrameSequence seq;
+  seq.fps = scene.fps;
+  seq.frame_count = int(std::floor(scene::scene_end(scene, state) * scene.fps + 1e-9)) + 1;
+  const std::vector<render::StaticBox> boxes = prop_boxes(scene);
+  seq.frame = [&scene, &state, boxes](int i) {
+    render::DrawList d;
+    d.time = i / scene.fps;
+    d.frame_number = i;
+    for (size_t s = 0; s < scene.scripts.size(); ++s) {
+      const scene::ActorComponent& a =
+          scene.registry.get<scene::ActorComponent>(scene.scripts[s].actor);
+      render::Figure f;
+      f.model = a.character;
+      f.pose = scene::actor_pose(scene, state, int(s), d.time);
+      f.colour = colour_of(a.colour);
+      f.name = scene.name_of(scene.scripts[s].actor);
+      f.entity = f.name;
+      d.actors.push_back(std::move(f));
+    }
+    d.boxes = boxes;
+    d.show_names = true;
+    return d;
+  };
+  return seq;
+}
+
+std::vector<render::Camera> scene_cameras(const scene::SceneModel& scene) {
+  std::vector<render::Camera> out;
+  scene.registry.each<scene::CameraComponent>(
+      [&](scene::Entity e, const scene::CameraComponent& c) {
+        render::Camera r;
+        r.name = scene.name_of(e);
+        r.mode = c.mode == scene::CameraMode::kFixed    ? render::CameraMode::kFixed
+                 : c.mode == scene::CameraMode::kFollow ? render::CameraMode::kFrameActor
+                                                        : render::CameraMode::kFrameAll;
+        r.position = c.position;
+        r.target = c.target;
+        r.direction = c.direction;
+        r.fov_deg = c.fov_deg;
+        r.margin = c.margin;
+        if (c.mode == scene::CameraMode::kFollow)
+          r.actor = scene.registry.get<scene::ActorComponent>(c.actor).script;
+        out.push_back(r);
+      });
+  if (out.empty()) {
+    render::Camera wide;
+    wide.name = "wide";
+    wide.margin = 1.3;
+    out.push_back(wide);
+  }
+  return out;
+}
+
+}  // namespace shaker::app

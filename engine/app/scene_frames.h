@@ -1,0 +1,21 @@
+// The frames of a run scene for the frame writer and the viewer: every actor in its final-cut's
+// pose at each frame's time, the props as static boxes, the scene's cameras as the renderer's.
+#pragma once
+
+#include <vector>
+
+#include "render/camera.h"
+#include "render/frame_sequence.h"
+#include "scene/scene_model.h"
+#include "scene/scene_state.h"
+
+namespace shaker::app {
+
+// Frames 0 .. floor(end * fps) of the scene.
+render::FrameSequence scene_sequence(const scene::SceneModel& scene,
+                                     const scene::SceneState& state);
+
+// The scene's cameras; without any, "wide" framing every actor.
+std::vector<render::Camera> scene_cameras(const scene::SceneModel& scene);
+
+}  // namespace shaker::app

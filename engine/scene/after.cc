@@ -1,0 +1,105 @@
+#include "scene/after.h"
+
+#include <charconv>
+
+#include "motion/motion_model.h"
+#include "scene/coordination.h"
+
+namespace shaker::scene {
+
+namespace {
+
+constexpr const char* kForm = "ACTOR.ACTION.KEY-TIME, optionally followed by ' + S' or ' - S'";
+
+[[noreturn]] void bad(std::string_view text, const SourceLocation& where, const std::string& why) {
+  throw Error(where,
+              "'after': " + why + " in " + describe_token(text) + " (expected " + kForm + ")");
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
+  while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
+  return s;
+}
+
+double offset_of(std::string_view rest, std::string_view text, const SourceLocation& where) {
+  rest = trim(rest);
+  if (rest.empty()) return 0.0;
+  const double sign = rest.front() == '+' ? 1.0 : rest.front() == '-' ? -1.0 : 0.0;
+  if (sign == 0.0) bad(text, where, "expected '+' or '-' after the key-time");
+  rest = trim(rest.substr(1));
+  double v = 0.0;
+  const auto r = std::from_chars(rest.data(), rest.data() + rest.size(), v);
+  if (r.ec != std::errc() || r.ptr != rest.data() + rest.size() || !(v >= 0.0) || v > 3600.0)
+    bad(text, where, "expected an offset of 0..3600 seconds");
+  return sign * v;
+}
+
+// The key-time `name` of the action's model: achieve-goal and release-goal name the model's.
+std::string key_time_of(const After& a, const motion::MotionModelEntry& e) {
+  const std::string name = a.key_time == "achieve-goal"   ? e.achieve_goal
+                           : a.key_time == "release-goal" ? e.release_goal
+                                                          : a.key_time;
+  std::vector<std::string> names = {"achieve-goal", "release-goal"};
+  for (const std::string& k : e.requirements.key_times) {
+    if (k == name) return k;
+    names.push_back(k);
+  }
+  throw Error(a.where, "'after': motion model '" + e.name + "' (action " +
+                           describe_token(a.actor + "." + a.action) + ") has no key-time " +
+                           describe_token(a.key_time) + did_you_mean(a.key_time, names));
+}
+
+void resolve(const SceneModel& scene, int own, After& a) {
+  const Entity e = scene.find(a.actor);
+  std::vector<std::string> actors;
+  for (const ActorScript& s : scene.scripts) actors.push_back(scene.name_of(s.actor));
+  if (e == kNoEntity || !scene.registry.has<ActorComponent>(e))
+    throw Error(a.where,
+                "'after': no actor " + describe_token(a.actor) + did_you_mean(a.actor, actors));
+  a.actor_script = scene.registry.get<ActorComponent>(e).script;
+  if (a.actor_script == own)
+    throw Error(a.where,
+                "'after': an actor's own actions follow one another already; name another actor");
+  const ActorScript& other = scene.scripts[size_t(a.actor_script)];
+  std::vector<std::string> ids;
+  for (size_t i = 0; i < other.actions.size(); ++i) {
+    if (other.actions[i].id == a.action) {
+      a.action_index = int(i);
+      a.key_time =
+          key_time_of(a, motion::motion_model_entry(other.script.actions[i].action.motion_model));
+      return;
+    }
+    ids.push_back(other.actions[i].id);
+  }
+  throw Error(a.where, "'after': actor '" + a.actor + "' has no action " +
+                           describe_token(a.action) + did_you_mean(a.action, ids));
+}
+
+}  // namespace
+
+After parse_after(std::string_view text, const SourceLocation& where) {
+  After a;
+  a.where = where;
+  const std::string_view s = trim(text);
+  const size_t d1 = s.find('.');
+  const size_t d2 = d1 == std::string_view::npos ? d1 : s.find('.', d1 + 1);
+  if (d2 == std::string_view::npos) bad(text, where, "expected two dots");
+  const size_t space = s.find(' ', d2);
+  a.actor = std::string(s.substr(0, d1));
+  a.action = std::string(s.substr(d1 + 1, d2 - d1 - 1));
+  a.key_time =
+      std::string(s.substr(d2 + 1, space == std::string_view::npos ? space : space - d2 - 1));
+  if (a.actor.empty() || a.action.empty() || a.key_time.empty()) bad(text, where, "an empty name");
+  a.offset = space == std::string_view::npos ? 0.0 : offset_of(s.substr(space), text, where);
+  return a;
+}
+
+void resolve_afters(SceneModel& scene) {
+  for (size_t s = 0; s < scene.scripts.size(); ++s)
+    for (SceneAction& a : scene.scripts[s].actions)
+      if (a.after) resolve(scene, int(s), *a.after);
+  check_no_cycle(scene);
+}
+
+}  // namespace shaker::scene

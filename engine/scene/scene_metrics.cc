@@ -1,0 +1,133 @@
+#include "scene/scene_metrics.h"
+
+#include <cstdio>
+
+#include "quality/action_metrics.h"
+
+namespace shaker::scene {
+
+namespace {
+
+// The worst error and its tolerance over the goals of action `index` (named "N.goal").
+void action_goals(const quality::Metrics& whole, size_t index, ActionFigures& out) {
+  const std::string prefix = std::to_string(index + 1) + ".";
+  for (const quality::GoalResult& g : whole.goals) {
+    if (g.name.rfind(prefix, 0) != 0) continue;
+    const bool mm = g.kind == quality::GoalKind::kPosition;
+    std::optional<double>& err = mm ? out.goal_error_mm : out.goal_error_deg;
+    std::optional<double>& tol = mm ? out.goal_tolerance_mm : out.goal_tolerance_deg;
+    if (!err || g.error > *err) err = g.error;
+    if (!tol || g.tolerance < *tol) tol = g.tolerance;
+  }
+}
+
+ActorFigures actor_figures(const SceneModel& scene, const ActorRun& run, size_t s,
+                           quality::MotionFrames& motion) {
+  if (!run.director.final_cut)
+    throw Error("actor '" + run.script.actor.name + "' was not directed");
+  ActorFigures f;
+  f.name = run.script.actor.name;
+  const quality::ActorMeasureInputs in = quality::actor_measure_inputs(
+      run.script.actor, run.director.performance, *run.director.final_cut);
+  f.metrics = quality::measure_motion(in.motion, in.plants, in.goals);
+  motion = in.motion;
+  const std::vector<script::PerformedAction>& done = run.director.performance.actions;
+  for (size_t i = 0; i < done.size(); ++i) {
+    ActionFigures a;
+    a.id = scene.scripts[s].actions[i].id;
+    a.model = done[i].entry->name;
+    a.style = done[i].style->name();
+    a.start_s = done[i].window.start;
+    a.end_s = done[i].window.end;
+    action_goals(f.metrics, i, a);
+    f.actions.push_back(a);
+  }
+  return f;
+}
+
+std::string fixed4(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.4f", v);
+  std::string s = b;
+  return s == "-0.0000" ? "0.0000" : s;
+}
+
+std::string opt(const std::optional<double>& v) { return v ? fixed4(*v) : "null"; }
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", static_cast<unsigned char>(c));
+      out += b;
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string action_json(const ActionFigures& a) {
+  return "        {\"id\": " + quoted(a.id) + ", \"model\": " + quoted(a.model) +
+         ", \"style\": " + quoted(a.style) + ", \"start_s\": " + fixed4(a.start_s) +
+         ", \"end_s\": " + fixed4(a.end_s) + ", \"goal_error_mm\": " + opt(a.goal_error_mm) +
+         ", \"goal_error_deg\": " + opt(a.goal_error_deg) +
+         ", \"goal_tolerance_mm\": " + opt(a.goal_tolerance_mm) +
+         ", \"goal_tolerance_deg\": " + opt(a.goal_tolerance_deg) + "}";
+}
+
+std::string actor_json(const ActorFigures& a) {
+  const quality::Metrics& m = a.metrics;
+  std::string s = "    {\"name\": " + quoted(a.name) + ", \"frames\": " + std::to_string(m.frames) +
+                  ", \"skate_mm\": " + fixed4(m.skate_mm) +
+                  ", \"skate_p95_mm\": " + fixed4(m.skate_p95_mm) +
+                  ", \"penetration_mm\": " + fixed4(m.penetration_mm) +
+                  ", \"float_mm\": " + fixed4(m.float_mm) +
+                  ", \"limit_violations\": " + std::to_string(m.limit_violations) +
+                  ", \"pop_ratio\": " + fixed4(m.pop_ratio) +
+                  ", \"com_outside_frames\": " + std::to_string(m.com_outside_frames) +
+                  ", \"jerk_p95\": " + fixed4(m.jerk_p95) + ",\n      \"actions\": [";
+  for (size_t i = 0; i < a.actions.size(); ++i)
+    s += std::string(i ? "," : "") + "\n" + action_json(a.actions[i]);
+  return s + "\n      ]}";
+}
+
+}  // namespace
+
+SceneFigures measure_scene(const SceneModel& scene, const SceneState& state,
+                           const std::vector<std::string>& overrides) {
+  SceneFigures f;
+  f.scene = scene.source;
+  f.fps = scene.fps;
+  f.overrides = overrides;
+  std::vector<quality::MotionFrames> frames(state.actors.size());
+  for (size_t s = 0; s < state.actors.size(); ++s)
+    f.actors.push_back(actor_figures(scene, state.actors[s], s, frames[s]));
+  for (size_t i = 0; i < frames.size(); ++i)
+    for (size_t j = i + 1; j < frames.size(); ++j)
+      f.pairs.push_back(
+          {f.actors[i].name, f.actors[j].name, quality::measure_pair(frames[i], frames[j])});
+  return f;
+}
+
+std::string scene_metrics_json(const SceneFigures& f) {
+  std::string s = "{\n  \"version\": 1,\n  \"scene\": " + quoted(f.scene) +
+                  ",\n  \"fps\": " + fixed4(f.fps) + ",\n  \"overrides\": [";
+  for (size_t i = 0; i < f.overrides.size(); ++i) s += (i ? ", " : "") + quoted(f.overrides[i]);
+  s += "],\n  \"actors\": [";
+  for (size_t i = 0; i < f.actors.size(); ++i)
+    s += std::string(i ? "," : "") + "\n" + actor_json(f.actors[i]);
+  s += "\n  ],\n  \"pairs\": [";
+  for (size_t i = 0; i < f.pairs.size(); ++i) {
+    const quality::PairMeasures& m = f.pairs[i].measures;
+    s += std::string(i ? "," : "") + "\n    {\"actors\": [" + quoted(f.pairs[i].a) + ", " +
+         quoted(f.pairs[i].b) + "], \"min_distance_mm\": " + fixed4(m.min_distance_mm) +
+         ", \"interpenetration_mm\": " + fixed4(m.interpenetration_mm) +
+         ", \"interpenetration_frames\": " + std::to_string(m.interpenetration_frames) + "}";
+  }
+  return s + (f.pairs.empty() ? "]\n}\n" : "\n  ]\n}\n");
+}
+
+}  // namespace shaker::scene

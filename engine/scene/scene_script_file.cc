@@ -1,0 +1,151 @@
+#include "scene/scene_script_file.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "motion/motion_model.h"
+#include "scene/after.h"
+#include "scene/coordination.h"
+#include "script/action_words.h"
+
+namespace shaker::scene {
+
+namespace {
+
+constexpr const char* kActionKeys[] = {"id", "model", "style", "after"};
+
+// NAME.PART as a target parameter's text: ACTOR:HANDLE for an actor's handle, body:NAME or
+// body:NAME.top for a prop or a rigid body (its centre, the centre of its top).
+std::string reference_text(const TomlReader& r, const toml::node& n, const SceneModel& scene) {
+  const std::string& s = r.text(n, "target");
+  const size_t dot = s.find('.');
+  const std::string head = s.substr(0, dot),
+                    part = dot == std::string::npos ? "" : s.substr(dot + 1);
+  const Entity e = scene.find(head);
+  if (e == kNoEntity) {
+    r.fail(n, "expected [x, y, z] or an entity's name (NAME, NAME.top, ACTOR.HANDLE), got " +
+                  describe_token(s) + did_you_mean(head, scene.names()));
+  }
+  if (const ActorComponent* a = scene.registry.has<ActorComponent>(e)
+                                    ? &scene.registry.get<ActorComponent>(e)
+                                    : nullptr) {
+    std::vector<std::string> handles;
+    for (const Handle& h : a->character->handles()) handles.push_back(h.name);
+    for (const std::string& h : handles)
+      if (h == part) return head + ":" + part;
+    r.fail(n, "actor " + describe_token(head) + " has no handle " + describe_token(part) +
+                  did_you_mean(part, handles));
+  }
+  if (scene.registry.has<PropComponent>(e) || scene.registry.has<RigidBodyComponent>(e)) {
+    if (part.empty() || part == "top") return "body:" + s;
+    r.fail(n, "expected " + head + " or " + head + ".top, got " + describe_token(s) +
+                  did_you_mean(part, {"top"}));
+  }
+  r.fail(n, describe_token(head) + " is a camera or a light, not something to aim at");
+}
+
+// A parameter's value as `shaker act` writes it: [x, y, z] as X,Y,Z, numbers exactly.
+std::string value_text(const TomlReader& r, const toml::node& n, std::string_view key,
+                       const motion::ParameterDecl* decl, const SceneModel& scene) {
+  if (decl && decl->type == motion::ParameterType::kTarget && n.is_string())
+    return reference_text(r, n, scene);
+  if (const toml::array* a = n.as_array()) {
+    std::string out;
+    for (const toml::node& e : *a) out += (out.empty() ? "" : ",") + number_text(r.number(e, key));
+    return out;
+  }
+  if (n.is_number()) return number_text(r.number(n, key));
+  if (n.is_boolean()) return n.as_boolean()->get() ? "true" : "false";
+  return r.text(n, key);
+}
+
+const motion::MotionModelEntry& model_of(const TomlReader& r, const toml::node& n) {
+  const std::string& name = r.text(n, "model");
+  std::vector<std::string> names;
+  for (const motion::MotionModelEntry& e : motion::motion_models()) {
+    if (e.name == name) return e;
+    names.push_back(e.name);
+  }
+  r.fail(n, "unknown motion model " + describe_token(name) + did_you_mean(name, names));
+}
+
+void check_style(const TomlReader& r, const toml::node& n, const std::string& model,
+                 const SceneLoadOptions& o) {
+  const std::string& style = r.text(n, "style");
+  if (o.styles_dir.empty() || style.find('/') != std::string::npos) return;
+  std::vector<std::string> styles;
+  const std::filesystem::path dir = std::filesystem::path(o.styles_dir) / model;
+  std::error_code ec;
+  for (const auto& f : std::filesystem::directory_iterator(dir, ec))
+    if (f.path().extension() == ".style") styles.push_back(f.path().stem().string());
+  std::sort(styles.begin(), styles.end());
+  for (const std::string& s : styles)
+    if (s == style) return;
+  std::string list;
+  for (const std::string& s : styles) list += (list.empty() ? "" : ", ") + s;
+  r.fail(n, "motion model '" + model + "' has no style " + describe_token(style) +
+                " (its styles: " + list + ")" + did_you_mean(style, styles));
+}
+
+bool is_action_key(std::string_view k) {
+  for (const char* a : kActionKeys)
+    if (k == a) return true;
+  return false;
+}
+
+void read_action(const TomlReader& r, const toml::table& t, const SceneModel& scene,
+                 const SceneLoadOptions& o, ActorScript& out) {
+  const motion::MotionModelEntry& entry = model_of(r, r.required(t, "model", "an action"));
+  script::ScriptAction a;
+  a.action = {entry.name, "default", {}};
+  if (const toml::node* n = t.get("style")) {
+    check_style(r, *n, entry.name, o);
+    a.action.style = r.text(*n, "style");
+  }
+  SceneAction sa;
+  sa.where = r.at(t);
+  sa.id = "action-" + std::to_string(out.actions.size() + 1);
+  if (const toml::node* n = t.get("id")) sa.id = r.text(*n, "id");
+  for (const SceneAction& other : out.actions)
+    if (other.id == sa.id)
+      r.fail(t.get("id") ? *t.get("id") : t, "a second action with id " + describe_token(sa.id));
+  if (const toml::node* n = t.get("after")) sa.after = parse_after(r.text(*n, "after"), r.at(*n));
+  for (auto&& [key, value] : t) {
+    if (is_action_key(key.str())) continue;
+    if (key.str() == "start-position" || key.str() == "start-facing") {
+      throw Error(r.at(key.source()), "'" + std::string(key.str()) +
+                                          "': set the actor's 'position' and 'facing' instead");
+    }
+    const motion::ParameterDecl* decl = motion::find_decl(entry.parameters, key.str());
+    const std::string text = value_text(r, value, key.str(), decl, scene);
+    try {
+      script::add_setting(out.script, a, std::string(key.str()), text);
+    } catch (const Error& e) {
+      throw Error(r.at(key.source()), e.what());
+    }
+  }
+  out.script.actions.push_back(std::move(a));
+  out.actions.push_back(std::move(sa));
+}
+
+}  // namespace
+
+void read_scripts(const TomlReader& r, const toml::table& root, SceneModel& scene,
+                  const SceneLoadOptions& options) {
+  const std::vector<const toml::table*> actors = r.tables(*root.get("actor"), "actor");
+  for (size_t i = 0; i < actors.size(); ++i) {
+    ActorScript& s = scene.scripts[i];
+    const ActorComponent& a = scene.registry.get<ActorComponent>(s.actor);
+    s.script.actor = {scene.name_of(s.actor), a.character, a.start, std::nullopt};
+    const toml::node* n = actors[i]->get("action");
+    if (!n)
+      throw Error(r.at(*actors[i]), "actor '" + s.script.actor.name + "' has no [[actor.action]]");
+    const std::vector<const toml::table*> tables = r.tables(*n, "action");
+    if (int(tables.size()) > kMaxActionsPerActor)
+      r.fail(*n, "more than " + std::to_string(kMaxActionsPerActor) + " actions");
+    for (const toml::table* t : tables) read_action(r, *t, scene, options, s);
+  }
+  resolve_afters(scene);
+}
+
+}  // namespace shaker::scene

@@ -1,0 +1,65 @@
+#include "scene/scene_world.h"
+
+#include "skeleton/forward_kinematics.h"
+
+namespace shaker::scene {
+
+Pose actor_pose(const SceneModel& scene, const SceneState& state, int s, double t) {
+  const ActorRun* run = size_t(s) < state.actors.size() ? &state.actors[size_t(s)] : nullptr;
+  const script::ActorModel& actor = scene.scripts[size_t(s)].script.actor;
+  Pose p = script::start_pose(actor);
+  if (run && run->director.final_cut) {
+    const Clip& clip = *run->director.final_cut->clip;
+    clip.pose(clip.interval().clamp(t), p);
+  }
+  return p;
+}
+
+std::optional<Vec3> SceneWorld::actor_handle(std::string_view actor, std::string_view handle,
+                                             double t) const {
+  const Entity e = scene_.find(actor);
+  if (e == kNoEntity || !scene_.registry.has<ActorComponent>(e)) return std::nullopt;
+  const ActorComponent& a = scene_.registry.get<ActorComponent>(e);
+  for (const Handle& h : a.character->handles()) {
+    if (h.name != handle) continue;
+    return world_point(*a.character, actor_pose(scene_, state_, a.script, t), h.bodypart, h.point);
+  }
+  return std::nullopt;
+}
+
+std::optional<Vec3> SceneWorld::rigid_body(std::string_view body, double) const {
+  const size_t dot = body.find('.');
+  const std::string_view name = body.substr(0, dot);
+  const bool top = dot != std::string_view::npos;
+  if (top && body.substr(dot + 1) != "top") return std::nullopt;
+  const Entity e = scene_.find(name);
+  if (e == kNoEntity) return std::nullopt;
+  if (scene_.registry.has<PropComponent>(e)) {
+    const PropComponent& p = scene_.registry.get<PropComponent>(e);
+    return p.centre + Vec3(0.0, top ? 0.5 * p.size.y : 0.0, 0.0);
+  }
+  if (scene_.registry.has<RigidBodyComponent>(e)) {
+    const RigidBodyComponent& b = scene_.registry.get<RigidBodyComponent>(e);
+    return b.position + Vec3(0.0, top ? 0.5 * b.size.y : 0.0, 0.0);
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> SceneWorld::actor_names() const {
+  std::vector<std::string> out;
+  for (const ActorScript& s : scene_.scripts) out.push_back(scene_.name_of(s.actor));
+  return out;
+}
+
+std::vector<std::string> SceneWorld::rigid_body_names() const {
+  std::vector<std::string> out;
+  auto add = [&](Entity e) {
+    out.push_back(scene_.name_of(e));
+    out.push_back(scene_.name_of(e) + ".top");
+  };
+  scene_.registry.each<PropComponent>([&](Entity e, const PropComponent&) { add(e); });
+  scene_.registry.each<RigidBodyComponent>([&](Entity e, const RigidBodyComponent&) { add(e); });
+  return out;
+}
+
+}  // namespace shaker::scene
