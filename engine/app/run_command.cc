@@ -130,7 +130,8 @@ void print_figures(const scene::SceneFigures& f, int passes, std::ostream& out) 
   out << "run: scene=" << f.scene << " actors=" << f.actors.size() << " passes=" << passes << "\n";
   for (const scene::ActorFigures& a : f.actors) {
     out << "actor: name=" << a.name << " frames=" << a.metrics.frames << " "
-        << quality::format_metrics(a.metrics) << "\n";
+        << quality::format_metrics(a.metrics) << " pop_at=" << a.metrics.pop.handle << "@"
+        << fixed(a.metrics.pop.frame / f.fps, 3) << "\n";
     for (const scene::ActionFigures& x : a.actions) {
       out << "  action: id=" << x.id << " model=" << x.model << " style=" << x.style
           << " from_s=" << fixed(x.start_s, 3) << " to_s=" << fixed(x.end_s, 3)
