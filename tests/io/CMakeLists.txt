@@ -48,4 +48,34 @@ else()
   set_tests_properties(io_three_test PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
 endif()
 
+# The glTF export (docs/gltf-export.md), read back with nlohmann/json (Debian's
+# nlohmann-json3-dev, header-only).
+find_package(nlohmann_json 3 CONFIG QUIET)
+add_library(shaker_gltf_test_scenes STATIC gltf_scenes.cc)
+target_link_libraries(shaker_gltf_test_scenes PUBLIC shaker_io)
+shaker_test(io_gltf_shape_mesh_test SOURCES gltf_shape_mesh_test.cc DEPS shaker_io)
+shaker_test(io_gltf_invalid_test SOURCES gltf_invalid_test.cc DEPS shaker_gltf_test_scenes)
+if(nlohmann_json_FOUND)
+  shaker_test(io_gltf_writer_test SOURCES gltf_writer_test.cc
+    DEPS shaker_gltf_test_scenes nlohmann_json::nlohmann_json)
+else()
+  message(STATUS "Shaker: nlohmann/json not found; io_gltf_writer_test reports a skip (install 'nlohmann-json3-dev')")
+  add_test(NAME io_gltf_writer_test COMMAND ${CMAKE_COMMAND} -E echo "nlohmann/json not found: skipped")
+  set_tests_properties(io_gltf_writer_test PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+endif()
+# The Khronos glTF validator (npm package `gltf-validator`, pinned) checks every glTF file the
+# tests write; the setup test installs it into the build tree as io_three_setup does three.
+if(SHAKER_NPM)
+  add_test(NAME io_gltf_validator_setup
+    COMMAND ${SHAKER_NPM} install gltf-validator@2.0.0-dev.3.10
+            --prefix ${CMAKE_CURRENT_BINARY_DIR}/gltf-validator
+            --no-save --no-audit --no-fund --loglevel=error)
+  set_tests_properties(io_gltf_validator_setup PROPERTIES FIXTURES_SETUP gltf_validator TIMEOUT 300)
+  shaker_test(io_gltf_validator_test SOURCES gltf_validator_test.cc
+    DEPS shaker_gltf_test_scenes shaker_script PROPERTIES FIXTURES_REQUIRED gltf_validator)
+else()
+  add_test(NAME io_gltf_validator_test COMMAND ${CMAKE_COMMAND} -E echo "npm not found: skipped")
+  set_tests_properties(io_gltf_validator_test PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+endif()
+
 # The BVH fuzzer is tests/fuzz/bvh_fuzzer.cc (tests/fuzz/CMakeLists.txt).
