@@ -13,6 +13,7 @@ packages=(
   libpng-dev zlib1g-dev
   xvfb xauth
   libmujoco-dev python3-numpy
+  nlohmann-json3-dev
   ffmpeg
 )
 
@@ -24,7 +25,9 @@ for p in "${packages[@]}"; do
 done
 
 # Node and npm: the machine's own when present (Debian's npm conflicts with a preinstalled
-# Node 20), Debian's otherwise.
+# Node 20), Debian's otherwise. With them the tests' setup installs the npm packages they read
+# our files with, pinned, into the build tree (tests/io/CMakeLists.txt): three (BVHLoader,
+# GLTFLoader) and gltf-validator (the Khronos glTF validator).
 if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
   missing+=(nodejs npm)
 fi

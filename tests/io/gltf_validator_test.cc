@@ -24,10 +24,7 @@ struct Validation {
   int status = -1;
 };
 
-Validation validate(const GltfScene& scene, const std::string& name) {
-  std::filesystem::create_directories(kOut);
-  const std::string path = (kOut / (name + ".gltf")).string();
-  write_gltf(scene, path);
+Validation run_validator(const std::string& path) {
   const std::string command = "node " SHAKER_SOURCE_DIR
                               "/tests/io/gltf_validate.mjs " SHAKER_BINARY_DIR
                               "/tests/io/gltf-validator/node_modules/gltf-validator " +
@@ -39,6 +36,13 @@ Validation validate(const GltfScene& scene, const std::string& name) {
   while (size_t n = fread(buf, 1, sizeof buf, p)) v.output.append(buf, n);
   v.status = pclose(p);
   return v;
+}
+
+Validation validate(const GltfScene& scene, const std::string& name) {
+  std::filesystem::create_directories(kOut);
+  const std::string path = (kOut / (name + ".gltf")).string();
+  write_gltf(scene, path);
+  return run_validator(path);
 }
 
 // The value after `key` on the validator script's summary line.
@@ -102,6 +106,23 @@ TEST(GltfValidator, TwoActorsOfOneModel) {
   s.characters[1].frames.start = 0.25;
   expect_clean(validate(s, "two_actors"), 2 * humanoid().bodypart_count(),
                2 * (humanoid().bodypart_count() + 1));
+}
+
+// The check above can fail: a node rotation of length 0.85 is an error the script reports.
+TEST(GltfValidator, RefusesABrokenFile) {
+  std::filesystem::create_directories(kOut);
+  std::vector<OutputFile> files =
+      gltf_output_files(testing::three_object_scene(), (kOut / "broken.gltf").string());
+  std::string& json = files[0].bytes;
+  const size_t at = json.find("\"rotation\": [0, 0, 0, 1]");
+  ASSERT_NE(at, std::string::npos);
+  json.replace(at, 24, "\"rotation\": [0, 0, 0.6, 0.6]");
+  write_output_files(files);
+  const Validation v = run_validator(files[0].path);
+  EXPECT_NE(v.status, 0) << v.output;
+  EXPECT_NE(v.output.find("error ROTATION_NON_UNIT /nodes/0/rotation"), std::string::npos)
+      << v.output;
+  EXPECT_EQ(summary(v.output, "errors"), 1) << v.output;
 }
 
 }  // namespace
