@@ -1,6 +1,6 @@
-// `shaker act MODEL [--style S] [NAME=VALUE ...] [then MODEL ...] [--out DIR] [--no-render]`: a
-// script of segued actions from rest at the origin facing +Z (targets in the actor's frame at
-// the script's start), through the director (parameters, clip expressions, transitions,
+// `shaker act MODEL [--style S] [NAME=VALUE ...] [then MODEL ...] [--out DIR] [--no-render]
+// [--gltf]`: a script of segued actions from rest at the origin facing +Z (targets in the actor's
+// frame at the script's start), through the director (parameters, clip expressions, transitions,
 // rough-cut, invariants, constraint engine, final-cut), measured by the quality metrics: one
 // `act:` line per action over its span (from the transition into it to the transition out of
 // it), then a `script:` line over the whole final-cut. The reserved names of script/script.h
@@ -20,6 +20,7 @@
 #include "app/preview_motions.h"
 #include "core/error.h"
 #include "io/bvh_writer.h"
+#include "io/gltf_writer.h"
 #include "quality/action_metrics.h"
 #include "render/frame_writer.h"
 #include "script/action_words.h"
@@ -34,6 +35,7 @@ struct ActOptions {
   std::vector<script::ActionWords> actions;  // separated by `then`
   std::string out_dir;
   bool render = true;
+  bool gltf = false;  // DIR/scene.gltf + DIR/scene.bin
 };
 
 const char kUsage[] =
@@ -42,7 +44,7 @@ const char kUsage[] =
 ActOptions parse(std::span<const std::string> args) {
   ActOptions o;
   o.actions.emplace_back();
-  const std::vector<std::string> known = {"--style", "--out", "--no-render"};
+  const std::vector<std::string> known = {"--style", "--out", "--no-render", "--gltf"};
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     script::ActionWords& current = o.actions.back();
@@ -54,6 +56,8 @@ ActOptions parse(std::span<const std::string> args) {
       if (o.out_dir.empty()) throw Error("--out needs a directory, found ''");
     } else if (a == "--no-render") {
       o.render = false;
+    } else if (a == "--gltf") {
+      o.gltf = true;
     } else if (a.rfind("--", 0) == 0) {
       throw Error("unknown option '" + a + "'" + did_you_mean(a, known));
     } else if (a == "then") {
@@ -69,6 +73,7 @@ ActOptions parse(std::span<const std::string> args) {
     }
   }
   if (o.actions.back().model.empty()) throw Error(kUsage);
+  if (o.gltf && o.out_dir.empty()) throw Error("--gltf writes DIR/scene.gltf: it needs --out DIR");
   return o;
 }
 
@@ -141,9 +146,16 @@ int run_act(std::span<const std::string> args, std::ostream& out, std::ostream& 
   }
 
   if (!o.out_dir.empty()) {
+    // The glTF export is formatted (and its input checked) before anything is written.
+    const std::vector<OutputFile> gltf =
+        o.gltf ? gltf_output_files(
+                     {{{"actor", &humanoid(), GltfCharacter{}.colour, cut.clip->frames()}}, {}},
+                     o.out_dir + "/scene.gltf")
+               : std::vector<OutputFile>{};
     if (o.render) render_frames(o.out_dir, *cut.clip, cut.clip->frames().fps);
     write_atomically(o.out_dir + "/actor.bvh", format_bvh(*cut.clip, cut.clip->frames().fps));
     write_atomically(o.out_dir + "/metrics.json", quality::metrics_json(m));
+    write_output_files(gltf);
   }
   for (size_t i = 0; i < state.performance.actions.size(); ++i) {
     const script::PerformedAction& a = state.performance.actions[i];

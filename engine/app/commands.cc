@@ -22,7 +22,7 @@ namespace {
 
 const Command kCommands[] = {
     {"act", "perform one action of a motion model and measure it (shaker act MODEL NAME=VALUE...)",
-     "usage: shaker act MODEL [--style S] [NAME=VALUE ...] [--out DIR] [--no-render]\n\n"
+     "usage: shaker act MODEL [--style S] [NAME=VALUE ...] [--out DIR] [--no-render] [--gltf]\n\n"
      "One action of motion model MODEL (shaker list) by an actor standing at rest at the origin\n"
      "facing +Z: parameters -> clip expression -> rough-cut -> invariants -> constraint engine\n"
      "-> final-cut. S is a style name under styles/MODEL/ or a path (default 'default');\n"
@@ -32,7 +32,8 @@ const Command kCommands[] = {
      "metrics (docs/metrics.md); notes (clamped values) go to stderr. With --out DIR writes\n"
      "DIR/actor.bvh (the final-cut), DIR/metrics.json and, unless --no-render, the frames of\n"
      "two cameras, wide and close (DIR/wide/frame_NNNNNN.png, contact.png, wide.mp4 when\n"
-     "ffmpeg is present, the same under close).\n",
+     "ffmpeg is present, the same under close). --gltf adds DIR/scene.gltf + DIR/scene.bin,\n"
+     "the animated actor for Blender, three.js and glTF viewers (docs/gltf-export.md).\n",
      run_act},
     {"describe", "a motion model's parameters, goals, key-times and styles (shaker describe MODEL)",
      "usage: shaker describe MODEL\n\nPrints the model's key-times, each parameter with its type, "

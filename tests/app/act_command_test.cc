@@ -37,6 +37,21 @@ TEST(ActCommand, WritesTheRunLayoutWithIdenticalBytesTwice) {
   EXPECT_TRUE(has(slurp(a + "/metrics.json"), "\"limit_violations\": 0"));
 }
 
+TEST(ActCommand, GltfAddsTheAnimatedSceneBesideTheBvh) {
+  const std::string d = scratch_folder("act", "gltf");
+  const CommandResult r = run_shaker("act check-watch --no-render --gltf --out " + d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(files_in(d),
+            (std::vector<std::string>{"actor.bvh", "metrics.json", "scene.bin", "scene.gltf"}));
+  const std::string gltf = slurp(d + "/scene.gltf");
+  EXPECT_TRUE(has(gltf, "{\"name\": \"actor.Waist\", \"mesh\": 0, \"translation\": [0, 1, 0]"));
+  EXPECT_TRUE(has(gltf, "\"uri\": \"scene.bin\", \"byteLength\": " +
+                            std::to_string(slurp(d + "/scene.bin").size()) + "}"));
+  const CommandResult no_dir = run_shaker("act check-watch --gltf");
+  EXPECT_NE(no_dir.status, 0);
+  EXPECT_TRUE(has(no_dir.err, "--gltf writes DIR/scene.gltf: it needs --out DIR")) << no_dir.err;
+}
+
 TEST(ActCommand, RendersFramesThroughTheFrameWriter) {
   const std::string d = scratch_folder("act", "render");
   const CommandResult r = run_shaker("act check-watch --style impatient --out " + d);

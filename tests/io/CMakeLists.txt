@@ -33,6 +33,10 @@ else()
   endforeach()
 endif()
 
+# The glTF export's tests share their scenes (tests/io/gltf_scenes.h).
+add_library(shaker_gltf_test_scenes STATIC gltf_scenes.cc)
+target_link_libraries(shaker_gltf_test_scenes PUBLIC shaker_io)
+
 # three.js's BVHLoader reads our BVH export under Node: the setup test installs the npm package
 # `three` into the build tree (Node and npm from the PATH; scripts/install-deps.sh installs them).
 find_program(SHAKER_NPM npm)
@@ -43,16 +47,19 @@ if(SHAKER_NPM)
   set_tests_properties(io_three_setup PROPERTIES FIXTURES_SETUP three TIMEOUT 300)
   shaker_test(io_three_test SOURCES three_bvh_test.cc DEPS shaker_io
     PROPERTIES FIXTURES_REQUIRED three)
+  # The glTF export played by three's GLTFLoader and AnimationMixer.
+  shaker_test(io_three_gltf_test SOURCES three_gltf_test.cc DEPS shaker_gltf_test_scenes
+    PROPERTIES FIXTURES_REQUIRED three)
 else()
-  add_test(NAME io_three_test COMMAND ${CMAKE_COMMAND} -E echo "npm not found: skipped")
-  set_tests_properties(io_three_test PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+  foreach(_t io_three_test io_three_gltf_test)
+    add_test(NAME ${_t} COMMAND ${CMAKE_COMMAND} -E echo "npm not found: skipped")
+    set_tests_properties(${_t} PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+  endforeach()
 endif()
 
 # The glTF export (docs/gltf-export.md), read back with nlohmann/json (Debian's
 # nlohmann-json3-dev, header-only).
 find_package(nlohmann_json 3 CONFIG QUIET)
-add_library(shaker_gltf_test_scenes STATIC gltf_scenes.cc)
-target_link_libraries(shaker_gltf_test_scenes PUBLIC shaker_io)
 shaker_test(io_gltf_shape_mesh_test SOURCES gltf_shape_mesh_test.cc DEPS shaker_io)
 shaker_test(io_gltf_invalid_test SOURCES gltf_invalid_test.cc DEPS shaker_gltf_test_scenes)
 if(nlohmann_json_FOUND)
@@ -63,6 +70,7 @@ else()
   add_test(NAME io_gltf_writer_test COMMAND ${CMAKE_COMMAND} -E echo "nlohmann/json not found: skipped")
   set_tests_properties(io_gltf_writer_test PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
 endif()
+
 # The Khronos glTF validator (npm package `gltf-validator`, pinned) checks every glTF file the
 # tests write; the setup test installs it into the build tree as io_three_setup does three.
 if(SHAKER_NPM)
