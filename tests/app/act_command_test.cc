@@ -38,9 +38,12 @@ TEST(ActCommand, WritesTheRunLayoutWithIdenticalBytesTwice) {
 }
 
 TEST(ActCommand, GltfAddsTheAnimatedSceneBesideTheBvh) {
-  const std::string d = scratch_folder("act", "gltf");
+  const std::string d = scratch_folder("act", "gltf"), again = scratch_folder("act", "gltf_again");
   const CommandResult r = run_shaker("act check-watch --no-render --gltf --out " + d);
   ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(run_shaker("act check-watch --no-render --gltf --out " + again).status, 0);
+  EXPECT_EQ(slurp(d + "/scene.gltf"), slurp(again + "/scene.gltf"));
+  EXPECT_EQ(slurp(d + "/scene.bin"), slurp(again + "/scene.bin"));
   EXPECT_EQ(files_in(d),
             (std::vector<std::string>{"actor.bvh", "metrics.json", "scene.bin", "scene.gltf"}));
   const std::string gltf = slurp(d + "/scene.gltf");

@@ -33,9 +33,11 @@ else()
   endforeach()
 endif()
 
-# The glTF export's tests share their scenes (tests/io/gltf_scenes.h).
-add_library(shaker_gltf_test_scenes STATIC gltf_scenes.cc)
+# The glTF export's tests share their scenes (tests/io/gltf_scenes.h) and the running of their
+# Node scripts (node_script.h).
+add_library(shaker_gltf_test_scenes STATIC gltf_scenes.cc node_script.cc)
 target_link_libraries(shaker_gltf_test_scenes PUBLIC shaker_io)
+target_compile_definitions(shaker_gltf_test_scenes PRIVATE SHAKER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # three.js's BVHLoader reads our BVH export under Node: the setup test installs the npm package
 # `three` into the build tree (Node and npm from the PATH; scripts/install-deps.sh installs them).

@@ -4,13 +4,13 @@
 // and a capsule; the writer tests' scene (a whole turn, a falling ball); a still scene.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <sstream>
 #include <string>
 
 #include "gltf_scenes.h"
 #include "io/gltf_writer.h"
+#include "node_script.h"
 #include "script/actor.h"
 #include "skeleton/humanoid.h"
 
@@ -19,23 +19,12 @@ namespace {
 
 const std::filesystem::path kOut = std::filesystem::path(SHAKER_BINARY_DIR) / "tests/io/gltf";
 
-struct Validation {
-  std::string output;
-  int status = -1;
-};
+using Validation = testing::NodeRun;
 
 Validation run_validator(const std::string& path) {
-  const std::string command = "node " SHAKER_SOURCE_DIR
-                              "/tests/io/gltf_validate.mjs " SHAKER_BINARY_DIR
-                              "/tests/io/gltf-validator/node_modules/gltf-validator " +
-                              path + " 2>&1";
-  Validation v;
-  FILE* p = popen(command.c_str(), "r");
-  if (!p) return v;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) v.output.append(buf, n);
-  v.status = pclose(p);
-  return v;
+  return testing::run_node_script(
+      "gltf_validate.mjs",
+      SHAKER_BINARY_DIR "/tests/io/gltf-validator/node_modules/gltf-validator " + path);
 }
 
 Validation validate(const GltfScene& scene, const std::string& name) {
@@ -47,7 +36,9 @@ Validation validate(const GltfScene& scene, const std::string& name) {
 
 // The value after `key` on the validator script's summary line.
 int summary(const std::string& output, const std::string& key) {
-  std::istringstream in(output.substr(output.rfind("validator ")));
+  const size_t at = output.rfind("validator ");
+  if (at == std::string::npos) return -1;
+  std::istringstream in(output.substr(at));
   std::string word;
   while (in >> word) {
     if (word == key && in >> word) return std::stoi(word);

@@ -3,13 +3,13 @@
 // frame time and between two frames is where our forward kinematics puts it.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <sstream>
 
 #include "gltf_scenes.h"
 #include "io/gltf_writer.h"
+#include "node_script.h"
 #include "skeleton/forward_kinematics.h"
 #include "skeleton/humanoid.h"
 
@@ -24,16 +24,12 @@ struct ThreeView {
 };
 
 ThreeView play_in_three(const std::string& gltf, double t) {
-  const std::string command = "node " SHAKER_SOURCE_DIR
-                              "/tests/io/three_gltf.mjs " SHAKER_BINARY_DIR
-                              "/tests/io/node/node_modules/three " +
-                              gltf + " " + std::to_string(t) + " 2>&1";
   ThreeView v;
-  FILE* p = popen(command.c_str(), "r");
-  if (!p) return v;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, p)) v.output.append(buf, n);
-  if (pclose(p) != 0) return v;
+  const testing::NodeRun r = testing::run_node_script(
+      "three_gltf.mjs",
+      SHAKER_BINARY_DIR "/tests/io/node/node_modules/three " + gltf + " " + std::to_string(t));
+  v.output = r.output;
+  if (r.status != 0) return v;
   std::istringstream in(v.output);
   std::string word, name;
   while (in >> word) {
