@@ -13,28 +13,22 @@ static_assert(std::endian::native == std::endian::little, "glTF buffers are litt
 
 namespace {
 
-int components(AccessorType t) {
-  switch (t) {
-    case AccessorType::kScalar:
-      return 1;
-    case AccessorType::kVec3:
-      return 3;
-    case AccessorType::kVec4:
-      return 4;
-  }
-  return 1;
-}
+struct TypeInfo {
+  AccessorType type;
+  const char* name;  // glTF's accessor.type
+  int components;
+};
+constexpr TypeInfo kTypes[] = {
+    {AccessorType::kScalar, "SCALAR", 1},
+    {AccessorType::kVec3, "VEC3", 3},
+    {AccessorType::kVec4, "VEC4", 4},
+};
 
-const char* type_name(AccessorType t) {
-  switch (t) {
-    case AccessorType::kScalar:
-      return "SCALAR";
-    case AccessorType::kVec3:
-      return "VEC3";
-    case AccessorType::kVec4:
-      return "VEC4";
+const TypeInfo& info(AccessorType t) {
+  for (const TypeInfo& i : kTypes) {
+    if (i.type == t) return i;
   }
-  return "SCALAR";
+  return kTypes[0];
 }
 
 void append_list(std::string& out, const std::vector<double>& v) {
@@ -56,10 +50,10 @@ size_t BufferBuilder::append(const void* data, size_t length) {
 }
 
 int BufferBuilder::add_floats(std::span<const float> values, AccessorType type, ViewTarget target) {
-  const int n = components(type);
+  const int n = info(type).components;
   if (values.empty() || values.size() % size_t(n) != 0)
     throw Error("glTF buffer: " + std::to_string(values.size()) + " floats are not whole " +
-                type_name(type) + " elements");
+                info(type).name + " elements");
   Accessor a;
   a.length = values.size() * sizeof(float);
   a.offset = append(values.data(), a.length);
@@ -109,7 +103,7 @@ std::string BufferBuilder::json_members(const std::string& uri) const {
     out += i ? ",\n    " : "\n    ";
     out += "{\"bufferView\": " + std::to_string(i) +
            ", \"componentType\": " + std::to_string(a.component_type) +
-           ", \"count\": " + std::to_string(a.count) + ", \"type\": \"" + type_name(a.type) + "\"";
+           ", \"count\": " + std::to_string(a.count) + ", \"type\": \"" + info(a.type).name + "\"";
     if (!a.min.empty()) {
       out += ", \"min\": ";
       append_list(out, a.min);

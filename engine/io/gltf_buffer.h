@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace shaker::gltf {
@@ -20,7 +21,8 @@ class BufferBuilder {
   int add_floats(std::span<const float> values, AccessorType type, ViewTarget target);
   int add_indices(std::span<const uint16_t> indices);
 
-  const std::string& bytes() const { return bytes_; }
+  // The bytes, moved out: the builder's last use (a long final-cut's buffer is not copied).
+  std::string take_bytes() { return std::move(bytes_); }
   // The "buffers", "bufferViews" and "accessors" members of the glTF JSON, each on its own
   // lines, without a trailing comma; `uri` is the .bin's name as the .gltf refers to it.
   std::string json_members(const std::string& uri) const;

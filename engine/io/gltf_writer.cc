@@ -143,7 +143,7 @@ GltfFiles format_gltf(const GltfScene& scene, const std::string& bin_uri) {
   append_array(out, "materials", d.materials);
   if (!animations.empty()) out += animations + ",\n";
   out += d.buffer.json_members(bin_uri) + "\n}\n";
-  return {std::move(out), d.buffer.bytes()};
+  return {std::move(out), d.buffer.take_bytes()};
 }
 
 std::vector<OutputFile> gltf_output_files(const GltfScene& scene, const std::string& gltf_path) {
