@@ -25,7 +25,7 @@ const Command kCommands[] = {
     {"run",
      "run a scene file: every actor's script, measured, written and rendered (shaker run SCENE)",
      "usage: shaker run [SCENE] [--out DIR] [--no-render] [--set ACTOR.ACTION.PARAM=VALUE]...\n"
-     "                  [--every N] [--size WxH] [--export-handles]\n\n"
+     "                  [--every N] [--size WxH] [--export-handles] [--gltf]\n\n"
      "Loads SCENE (docs/scene-format.md; default: the shipped scenes/default.toml, written to\n"
      "out/), directs every actor in the order their `after`s and references make, and prints\n"
      "each actor's quality metrics (docs/metrics.md), each action's span and goal errors, and\n"
@@ -34,7 +34,9 @@ const Command kCommands[] = {
      "--no-render, every camera's frames (DIR/<camera>/frame_NNNNNN.png, contact.png, an MP4\n"
      "when ffmpeg is present); --every N renders every Nth frame, --size WxH sets the image size\n"
      "(default 1280x720); --export-handles adds DIR/<actor>.handles.csv (the standard handles'\n"
-     "positions per frame). --set ACTOR.ACTION.PARAM=VALUE (repeatable) overrides a value of\n"
+     "positions per frame), --gltf DIR/scene.gltf + scene.bin (the animated scene for Blender,\n"
+     "three.js and glTF viewers, docs/gltf-export.md). --set ACTOR.ACTION.PARAM=VALUE (repeatable) "
+     "overrides a value of\n"
      "the action with that id without editing the file; the overrides are recorded in\n"
      "metrics.json.\n",
      run_run},

@@ -17,6 +17,7 @@
 #include "app/scene_frames.h"
 #include "core/error.h"
 #include "io/bvh_writer.h"
+#include "io/gltf_writer.h"
 #include "io/output_files.h"
 #include "quality/metrics.h"
 #include "render/frame_writer.h"
@@ -33,14 +34,14 @@ namespace {
 
 struct RunOptions {
   std::string scene, out_dir;
-  bool render = true, handles = false;
+  bool render = true, handles = false, gltf = false;
   std::vector<std::string> overrides;
   int every = 1, width = 1280, height = 720;
 };
 
 const char kUsage[] =
     "usage: shaker run [SCENE] [--out DIR] [--no-render] [--set ACTOR.ACTION.PARAM=VALUE]... "
-    "[--every N] [--size WxH] [--export-handles]";
+    "[--every N] [--size WxH] [--export-handles] [--gltf]";
 
 void parse_size(const std::string& v, RunOptions& o) {
   const size_t x = v.find('x');
@@ -54,8 +55,8 @@ void parse_size(const std::string& v, RunOptions& o) {
 
 RunOptions parse(std::span<const std::string> args) {
   RunOptions o;
-  const std::vector<std::string> known = {"--out",   "--no-render", "--set",
-                                          "--every", "--size",      "--export-handles"};
+  const std::vector<std::string> known = {"--out",  "--no-render",      "--set", "--every",
+                                          "--size", "--export-handles", "--gltf"};
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--out") {
@@ -64,6 +65,8 @@ RunOptions parse(std::span<const std::string> args) {
       o.render = false;
     } else if (a == "--export-handles") {
       o.handles = true;
+    } else if (a == "--gltf") {
+      o.gltf = true;
     } else if (a == "--set") {
       o.overrides.push_back(option_value(args, i));
     } else if (a == "--every") {
@@ -84,7 +87,47 @@ RunOptions parse(std::span<const std::string> args) {
     o.scene = (std::filesystem::path(data_dir()) / "scenes" / "default.toml").string();
     if (o.out_dir.empty()) o.out_dir = "out";
   }
+  if ((o.gltf || o.handles) && o.out_dir.empty())
+    throw Error("--gltf and --export-handles write files: they need --out DIR");
   return o;
+}
+
+Shape solid_shape(scene::Shape kind, const Vec3& size) {
+  Shape s;
+  s.kind = kind == scene::Shape::kBox       ? ShapeKind::kBox
+           : kind == scene::Shape::kCapsule ? ShapeKind::kCapsule
+                                            : ShapeKind::kEllipsoid;
+  s.extent = kind == scene::Shape::kSphere ? Vec3(size.x) : size;
+  return s;
+}
+
+// The whole animated scene for glTF: every actor's final-cut, the props and (resting) bodies.
+GltfScene gltf_scene(const scene::SceneModel& scene, const scene::SceneState& state) {
+  GltfScene g;
+  for (size_t s = 0; s < state.actors.size(); ++s) {
+    const scene::ActorComponent& a =
+        scene.registry.get<scene::ActorComponent>(scene.scripts[s].actor);
+    g.characters.push_back({state.actors[s].script.actor.name, a.character, a.colour,
+                            state.actors[s].director.final_cut->clip->frames()});
+  }
+  scene.registry.each<scene::PropComponent>([&](scene::Entity e, const scene::PropComponent& p) {
+    g.solids.push_back({scene.name_of(e),
+                        solid_shape(p.shape, p.size),
+                        p.colour,
+                        scene.fps,
+                        0.0,
+                        {Transform{p.centre, axis_angle({0, 1, 0}, p.facing)}}});
+  });
+  scene.registry.each<scene::RigidBodyComponent>(
+      [&](scene::Entity e, const scene::RigidBodyComponent& b) {
+        g.solids.push_back({scene.name_of(e),
+                            solid_shape(b.shape, b.size),
+                            b.colour,
+                            scene.fps,
+                            0.0,
+                            {Transform{b.position, b.rotation}}});
+      });
+  return g;
 }
 
 // DIR/<actor>.handles.csv: time, then x,y,z of every standard handle, per frame.
@@ -176,6 +219,10 @@ int run_run(std::span<const std::string> args, std::ostream& out, std::ostream& 
       if (o.handles) files.push_back({base + ".handles.csv", handles_csv(model, state, int(s))});
     }
     files.push_back({o.out_dir + "/metrics.json", scene::scene_metrics_json(figures)});
+    if (o.gltf) {
+      for (OutputFile& f : gltf_output_files(gltf_scene(model, state), o.out_dir + "/scene.gltf"))
+        files.push_back(std::move(f));
+    }
     write_output_files(files);
   }
   print_figures(figures, state.passes, out);

@@ -83,6 +83,11 @@ if(SHAKER_NPM)
   set_tests_properties(io_gltf_validator_setup PROPERTIES FIXTURES_SETUP gltf_validator TIMEOUT 300)
   shaker_test(io_gltf_validator_test SOURCES gltf_validator_test.cc
     DEPS shaker_gltf_test_scenes shaker_script PROPERTIES FIXTURES_REQUIRED gltf_validator)
+  # `shaker run --gltf` on the shipped default scene: its scene.gltf passes the validator too.
+  find_program(SHAKER_NODE node)
+  add_test(NAME io_gltf_validator_scene
+    COMMAND sh -c "$<TARGET_FILE:shaker> run ${PROJECT_SOURCE_DIR}/scenes/default.toml --no-render --gltf --out ${CMAKE_CURRENT_BINARY_DIR}/gltf/default_scene >/dev/null && ${SHAKER_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/gltf_validate.mjs ${CMAKE_CURRENT_BINARY_DIR}/gltf-validator/node_modules/gltf-validator ${CMAKE_CURRENT_BINARY_DIR}/gltf/default_scene/scene.gltf")
+  set_tests_properties(io_gltf_validator_scene PROPERTIES FIXTURES_REQUIRED gltf_validator)
 else()
   add_test(NAME io_gltf_validator_test COMMAND ${CMAKE_COMMAND} -E echo "npm not found: skipped")
   set_tests_properties(io_gltf_validator_test PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
