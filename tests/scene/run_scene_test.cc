@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "io/bvh_writer.h"
 #include "scene/coordination.h"
 #include "scene/scene_file.h"
@@ -64,6 +66,30 @@ TEST(RunScene, TheDefaultSceneMeetsEveryGoalAndTheQualityBounds) {
   const Vec3 his =
       world_point(humanoid(), actor_pose(r.model, r.state, 1, due), palm.bodypart, palm.point);
   EXPECT_LT(glm::length(reach.output.goals[0].target - his), 0.01);
+}
+
+// Every shipped scene but the default (above): its goals within the tolerances its models
+// declare, and the quality bounds.
+TEST(RunScene, EveryShippedSceneMeetsItsGoalsAndTheQualityBounds) {
+  int scenes = 0;
+  std::vector<std::filesystem::path> files;
+  for (const auto& f : std::filesystem::directory_iterator(kSource + "/scenes"))
+    if (f.path().extension() == ".toml" && f.path().stem() != "default") files.push_back(f.path());
+  std::sort(files.begin(), files.end());
+  for (const std::filesystem::path& f : files) {
+    const Ran r = run_file("scenes/" + f.filename().string());
+    ++scenes;
+    for (const ActorFigures& a : r.figures.actors) {
+      const std::string what = f.filename().string() + " " + a.name;
+      for (const quality::GoalResult& g : a.metrics.goals)
+        EXPECT_TRUE(g.met) << what << " " << g.name;
+      EXPECT_LT(a.metrics.skate_mm, 1.0) << what;
+      EXPECT_LT(a.metrics.penetration_mm, 5.0) << what;
+      EXPECT_EQ(a.metrics.limit_violations, 0) << what;
+      EXPECT_LT(a.metrics.pop_ratio, 2.0) << what << " at " << a.metrics.pop.handle;
+    }
+  }
+  EXPECT_GE(scenes, 4);  // one per motion model
 }
 
 TEST(RunScene, TheSameSceneTwiceGivesTheSameBytes) {
