@@ -18,6 +18,7 @@ namespace {
 
 constexpr int kSpeedIterations = 4;
 constexpr int kGoalTimeIterations = 3;
+constexpr double kWaitBeforeExit = 1e-6;  // canonical time
 
 std::string action_name(const Script& script, int i) {
   return "action " + std::to_string(i + 1) + " ('" + script.actions[size_t(i)].action.motion_model +
@@ -300,8 +301,10 @@ void apply_all_pauses(const Script& script, int i, double first_pause, double fp
   if (!next.not_before) return;
   const double wait = on_frame(*next.not_before, fps) - transition_start(a, next.exit_offset, fps);
   if (wait <= 0.5 / fps) return;
-  pauses.push_back(
-      {entry_canonical(a, a.style->style().transition.exit, a.entry->release_goal), wait});
+  // Just before the exit, so that what ends there (a gaze held until the release) holds on
+  // through the wait rather than letting go at its start.
+  const double exit = entry_canonical(a, a.style->style().transition.exit, a.entry->release_goal);
+  pauses.push_back({std::max(exit - kWaitBeforeExit, first_pause), wait});
   a = unpaused;
   apply_pauses(std::move(pauses), first_pause, a);
 }

@@ -50,9 +50,7 @@ TEST(RunScene, TheDefaultSceneMeetsEveryGoalAndTheQualityBounds) {
     EXPECT_LT(a.metrics.skate_mm, 1.0) << a.name;
     EXPECT_LT(a.metrics.penetration_mm, 5.0) << a.name;
     EXPECT_EQ(a.metrics.limit_violations, 0) << a.name;
-    // Issue 13 asks under 2: ann's gaze released after a wait pops at 2.30, bob's peer at its
-    // look 2.06 (issue notes); held here so that they do not grow.
-    EXPECT_LT(a.metrics.pop_ratio, 2.35) << a.name << " at " << a.metrics.pop.handle;
+    EXPECT_LT(a.metrics.pop_ratio, 2.0) << a.name << " at " << a.metrics.pop.handle;
     EXPECT_EQ(a.actions.size(), 4u);
   }
   // Her palm meets his offered palm: read where it is when her reach arrives.
