@@ -216,13 +216,26 @@ toml::table* named_table(toml::table& root, std::string_view key, std::string_vi
   throw Error(what + ": no " + std::string(key) + " " + describe_token(name) + did_you_mean(name, names));
 }
 
+// The action with that id, or "action-N" for the N-th (its default id).
+toml::table* action_table(toml::table& actor, const std::string& id, const std::string& what) {
+  if (id.starts_with("action-") && id.size() > 7 && id.size() < 12 &&
+      id.find_first_not_of("0123456789", 7) == std::string::npos) {
+    const size_t n = std::stoul(id.substr(7));
+    toml::array* a = actor["action"].as_array();
+    if (a && n >= 1 && n <= a->size() && (*a)[n - 1].is_table() &&
+        !(*a)[n - 1].as_table()->contains("id"))
+      return (*a)[n - 1].as_table();
+  }
+  return named_table(actor, "action", id, "id", what);
+}
+
 void apply_override(toml::table& root, const std::string& o) {
   const std::string what = "--set " + describe_token(o);
   const size_t eq = o.find('='), d1 = o.find('.'), d2 = d1 == std::string::npos ? d1 : o.find('.', d1 + 1);
   if (eq == std::string::npos || d2 == std::string::npos || d2 > eq)
     throw Error(what + ": expected ACTOR.ACTION.PARAM=VALUE");
   toml::table* actor = named_table(root, "actor", o.substr(0, d1), "name", what);
-  toml::table* action = named_table(*actor, "action", o.substr(d1 + 1, d2 - d1 - 1), "id", what);
+  toml::table* action = action_table(*actor, o.substr(d1 + 1, d2 - d1 - 1), what);
   const std::string key = o.substr(d2 + 1, eq - d2 - 1), value = o.substr(eq + 1);
   try {
     toml::table v = toml::parse("v = " + value, what);
