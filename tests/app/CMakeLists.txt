@@ -19,7 +19,7 @@ if(SHAKER_SANITIZE)
   set(_preview_env PROPERTIES ENVIRONMENT "LSAN_OPTIONS=detect_leaks=0")
 endif()
 shaker_test(app_preview_test
-  SOURCES preview_command_test.cc preview_ground_truth_test.cc
+  SOURCES preview_command_test.cc preview_ground_truth_test.cc run_scene_cli_test.cc
   DEPS shaker_cli_runner
   ${_preview_env})
 add_dependencies(app_preview_test shaker)

@@ -1,0 +1,85 @@
+// `shaker run` as a user runs it: the files it writes, identical bytes twice (PNGs of a short
+// render included), and the errors of bad scenes and options, with no output left behind.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cli_files.h"
+#include "run_command.h"
+
+namespace shaker::test {
+namespace {
+
+const std::string kScenes = std::string(SHAKER_SOURCE_DIR) + "/scenes/";
+
+bool has(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
+TEST(RunCommand, TwiceGivesIdenticalBvhMetricsAndFrames) {
+  const std::string a = scratch_folder("run", "twice_a"), b = scratch_folder("run", "twice_b");
+  const std::string args = "run " + kScenes + "peer.toml --every 10 --size 320x180 --out ";
+  const CommandResult ra = run_shaker(args + a), rb = run_shaker(args + b);
+  ASSERT_EQ(ra.status, 0) << ra.err;
+  ASSERT_EQ(rb.status, 0) << rb.err;
+  EXPECT_EQ(ra.out, rb.out);
+  for (const std::string f : {"ann.bvh", "bob.bvh", "metrics.json", "wide/frame_000000.png",
+                              "wide/frame_000010.png", "wide/contact.png"})
+    EXPECT_EQ(slurp(a + "/" + f), slurp(b + "/" + f)) << f;
+  EXPECT_TRUE(has(slurp(a + "/metrics.json"), "\"pairs\": [\n    {\"actors\": [\"ann\", \"bob\"]"));
+  EXPECT_TRUE(has(ra.out, "actor: name=bob frames="));
+  EXPECT_TRUE(has(ra.out, "  action: id=look model=peer style=stealthy"));
+}
+
+TEST(RunCommand, WritesHandlesAndRecordsOverrides) {
+  const std::string d = scratch_folder("run", "handles");
+  const CommandResult r = run_shaker("run " + kScenes +
+                                     "reach.toml --no-render --export-handles "
+                                     "--set actor.reach.hold-duration=2 --out " +
+                                     d);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(files_in(d),
+            (std::vector<std::string>{"actor.bvh", "actor.handles.csv", "metrics.json"}));
+  const std::string csv = slurp(d + "/actor.handles.csv");
+  EXPECT_EQ(csv.substr(0, 47), "time,L_Foot.ball.x,L_Foot.ball.y,L_Foot.ball.z,");
+  EXPECT_TRUE(has(slurp(d + "/metrics.json"), "\"overrides\": [\"actor.reach.hold-duration=2\"]"));
+}
+
+TEST(RunCommand, BadInputGetsAClearErrorAndLeavesNoOutput) {
+  const std::string d = scratch_folder("run", "bad");
+  const std::string bad = d + "/bad.toml";
+  {
+    std::ofstream f(bad);
+    f << "version = 1\n[[actor]]\nname = \"a\"\n  [[actor.action]]\n  model = \"reach\"\n"
+         "  hold-durration = 1\n";
+  }
+  const std::string out = d + "/out";
+  CommandResult r = run_shaker("run " + bad + " --out " + out);
+  EXPECT_NE(r.status, 0);
+  EXPECT_TRUE(has(r.err, bad + ":6:3: motion model 'reach' has no parameter 'hold-durration', "
+                               "did you mean 'hold-duration'?"))
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  r = run_shaker("run " + kScenes + "reach.toml --no-render --set actor.rech.hold-duration=2");
+  EXPECT_NE(r.status, 0);
+  EXPECT_TRUE(has(r.err, "no action 'rech', did you mean 'reach'?")) << r.err;
+  r = run_shaker("run " + kScenes + "reach.toml --no-rendr");
+  EXPECT_NE(r.status, 0);
+  EXPECT_TRUE(has(r.err, "unknown option '--no-rendr', did you mean '--no-render'?")) << r.err;
+  r = run_shaker("run " + d + "/missing.toml");
+  EXPECT_NE(r.status, 0);
+  EXPECT_TRUE(has(r.err, "cannot read scene file")) << r.err;
+  r = run_shaker("run " + kScenes + "reach.toml --gltf");
+  EXPECT_NE(r.status, 0);
+  EXPECT_TRUE(has(r.err, "need --out DIR")) << r.err;
+}
+
+TEST(ValidateCommand, ChecksScenesWithoutRunningThem) {
+  const CommandResult r = run_shaker("validate " + kScenes + "default.toml");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, kScenes + "default.toml: ok (2 actors, 8 actions)\n");
+}
+
+}  // namespace
+}  // namespace shaker::test
