@@ -15,6 +15,7 @@ int bench_cleanup(std::span<const std::string> args, std::ostream& out, std::ost
 int bench_render(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_library(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_script(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int bench_scene(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_export_motion(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_ground_truth(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_parse(std::span<const std::string> args, std::ostream& out, std::ostream& err);
@@ -31,6 +32,10 @@ const Benchmark kBenchmarks[] = {
     {"script",
      "shaker bench script — synthesis plus clean-up of a 20-action segued script, one thread",
      bench_script},
+    {"scene",
+     "shaker bench scene [--actors N] — the default scene's actors synthesised and cleaned up "
+     "(no rendering), then its figures; N actors as copies of its pair",
+     bench_scene},
     {"ik", "shaker bench ik FILE — the standard whole-body IK problems (../shared/bench)",
      bench_ik},
     {"cleanup", "shaker bench cleanup — the constraint engine on a 60 s rough-cut, feet planted",

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "scene/scene_script_file.h"
+#include "scene/scene_text.h"
 #include "scene/scene_toml.h"
 #include "skeleton/humanoid.h"
 
@@ -252,6 +253,7 @@ SceneModel parse_scene(std::string_view text, const std::string& source,
   if (text.size() > kMaxSceneBytes)
     throw Error(source + ": the scene file is over " + std::to_string(kMaxSceneBytes >> 20) +
                 " MiB");
+  check_scene_text(text, source);
   const TomlReader r{source};
   toml::table root;
   try {

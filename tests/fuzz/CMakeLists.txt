@@ -2,7 +2,7 @@
 # a corpus per target in corpus/NAME (seeds, merged and minimised by scripts/fuzz.sh), and the
 # past crash and slow inputs in regressions/NAME, replayed by a test. Built with clang in its own
 # project (project/CMakeLists.txt); without clang every test reports a skip.
-set(SHAKER_FUZZERS style bvh cleanup style_export mjcf cli_options)
+set(SHAKER_FUZZERS style bvh cleanup style_export mjcf cli_options scene)
 
 if(NOT SHAKER_CLANGXX)
   foreach(f ${SHAKER_FUZZERS})

@@ -146,6 +146,19 @@ TEST(SceneFile, ACycleOfWaitsIsRefusedListingIt) {
             "bob.watch after ann.grab");
 }
 
+TEST(SceneFile, NonAsciiOutsideCommentsAndStringsIsRefusedBeforeTomlReadsIt) {
+  // U+0497 in a table header: toml++ 3.3.0 would reach an unreachable point (the fuzzer's find).
+  EXPECT_EQ(error_of("version = 1\n[[act\xd2\x97or]]\n"),
+            "s.toml:2:6: a non-ASCII character outside a comment or a string (scene files are "
+            "ASCII but for comments and strings)");
+  // In comments and strings it is read.
+  EXPECT_EQ(error_of(replaced("fps = 30", "fps = 30  # caf\xc3\xa9 \"\xe2\x9c\x93")
+                         .replace(0, 0, "# \xc3\xa9\xc3\xa9\n")
+                         .substr(0, 0) +
+                     replaced("id = \"look\"", "id = \"l\xc3\xb6\xc3\xb6k\"")),
+            "(no error)");
+}
+
 TEST(SceneFile, AbsurdSizesAreRefusedBeforeParsing) {
   const std::string big(kMaxSceneBytes + 1, ' ');
   EXPECT_EQ(error_of(big), "s.toml: the scene file is over 16 MiB");
