@@ -38,6 +38,17 @@ Goal to_goal(const CharacterModel& model, const MotionFrames& m, const motion::A
   return q;
 }
 
+// The height of the surface a plant invariant stands on: how far its nail lies above the
+// handle's height at rest (motion/footsteps.h puts plants on the floor at that height; a jump
+// onto a platform raises them).
+double plant_surface(const CharacterModel& model, const motion::ActionInvariant& inv) {
+  if (inv.kind != motion::InvariantKind::kNail) return 0.0;
+  const double rest =
+      world_point(model, model.rest_pose(), inv.handle.bodypart, inv.handle.point).y;
+  const double surface = inv.point.y - rest;
+  return std::abs(surface) < 1e-6 ? 0.0 : surface;
+}
+
 // One plant per stretch of a handle on the floor: an action's plant that the next action's
 // carries on across the transition between them (they share the switch frame) is one plant.
 std::vector<Plant> merge_plants(std::vector<Plant> plants) {
@@ -66,7 +77,7 @@ ActorMeasureInputs actor_measure_inputs(const script::ActorModel& actor,
     for (const motion::ActionInvariant& inv : a.output.invariants) {
       if (!inv.plant) continue;
       const std::optional<TimeInterval> s = script::active_seconds(a, inv);
-      Plant p{inv.handle.handle, 0, 0};
+      Plant p{inv.handle.handle, 0, 0, plant_surface(*actor.character, inv)};
       if (s && frame_range(in.motion, s->start, s->end, p.first_frame, p.last_frame)) {
         in.plants.push_back(p);
       }
@@ -93,7 +104,7 @@ ActorMeasureInputs slice_measure_inputs(const ActorMeasureInputs& in, const Time
   out.motion.poses.assign(in.motion.poses.begin() + first, in.motion.poses.begin() + last + 1);
   for (const Plant& p : in.plants) {
     const int a = std::max(p.first_frame, first), b = std::min(p.last_frame, last);
-    if (a <= b) out.plants.push_back({p.handle, a - first, b - first});
+    if (a <= b) out.plants.push_back({p.handle, a - first, b - first, p.surface});
   }
   for (const Goal& g : in.goals) {
     if (g.time >= span.start - 1e-9 && g.time <= span.end + 1e-9) out.goals.push_back(g);

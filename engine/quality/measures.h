@@ -44,7 +44,7 @@ struct PlantMeasures {
 PlantMeasures measure_plants(const MotionGeometry& g, std::span<const Plant> plants,
                              double floor_height);
 
-double penetration_mm(const MotionGeometry& g, double floor_height);
+double penetration_mm(const MotionGeometry& g, double floor_height, std::span<const Plant> plants);
 
 int limit_violations(const MotionFrames& motion);
 

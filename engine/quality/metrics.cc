@@ -28,7 +28,7 @@ Metrics measure_motion(const MotionFrames& motion, std::span<const Plant> plants
   m.skate_mm = p.skate_mm;
   m.skate_p95_mm = p.skate_p95_mm;
   m.float_mm = p.float_mm;
-  m.penetration_mm = penetration_mm(g, options.floor_height);
+  m.penetration_mm = penetration_mm(g, options.floor_height, plants);
   m.limit_violations = limit_violations(motion);
   m.pop = pop_site(g);
   m.pop_ratio = m.pop.pop_ratio;

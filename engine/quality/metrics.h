@@ -39,6 +39,10 @@ struct Plant {
   std::string handle;
   int first_frame = 0;
   int last_frame = 0;
+  // The height above the floor of the surface the handle stands on (a platform a jump lands
+  // on), metres: float_mm is measured from it, and penetration_mm also counts the planted
+  // bodypart's solid below it. 0: the floor.
+  double surface = 0.0;
 };
 
 enum class GoalKind { kPosition, kDirection };

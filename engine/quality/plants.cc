@@ -50,7 +50,7 @@ PlantMeasures measure_plants(const MotionGeometry& g, std::span<const Plant> pla
     const double rest = rest_height(g.model(), h);
     for (int f = p.first_frame; f <= p.last_frame; ++f) {
       const Vec3 at = g.handle_position(f, h);
-      rise = std::max(rise, at.y - floor_height - rest);
+      rise = std::max(rise, at.y - floor_height - p.surface - rest);
       if (f > p.first_frame) steps.push_back(horizontal_distance(at, g.handle_position(f - 1, h)));
     }
   }

@@ -49,6 +49,7 @@ void validate_plants(const MotionFrames& motion, std::span<const Plant> plants) 
                             ")";
     require_handle(*motion.model, p.handle, who);
     if (p.first_frame > p.last_frame) fail(who + " ends before it starts");
+    if (!std::isfinite(p.surface)) fail(who + " stands on a surface whose height is not finite");
     if (p.first_frame < 0 || p.last_frame >= frames)
       fail(who + " lies outside the motion: " + frame_range(frames));
     for (size_t j = 0; j < i; ++j) {

@@ -9,3 +9,8 @@ shaker_test(motion_test
 shaker_test(transition_plan_test
   SOURCES mass_speed_table_test.cc transition_plan_test.cc
   DEPS shaker_motion shaker_io)
+
+# jump: the ballistic flight, landings on the floor and on platforms, segues through the director
+shaker_test(jump_model_test
+  SOURCES jump_model_test.cc
+  DEPS shaker_quality shaker_script shaker_motion)
