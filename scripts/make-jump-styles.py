@@ -24,17 +24,17 @@ STYLES = {
         wind=0.3, crouch=0.75, push=0.25, flight=0.5, absorb=0.25, recover=0.8,
         crouch_y=0.70, crouch_z=-0.1, takeoff_y=0.95, land_y=0.90, absorb_y=0.72,
         lean=(8, 30, 18, 12, 28),  # root pitch (deg): wind, crouch, takeoff, land, absorb
-        arms=(-35, 55, -120, -75, -55),  # bicep sx: wind, crouch, takeoff, land, absorb
+        arms=(-35, 55, -100, -75, -55), arm_peak=-122,  # bicep sx: wind, crouch, takeoff, land, absorb
         elbow=(-15, -10, -20, -30, -40),
         tuck=(-75, 105, 20), apex=0.3),
     "hop": dict(
         title="an energetic hop: a quick shallow dip, a springy push with the forearms pumping, "
               "a light landing on bent knees",
         distances=[0.0, 0.5],
-        wind=0.15, crouch=0.35, push=0.15, flight=0.34, absorb=0.15, recover=0.45,
+        wind=0.15, crouch=0.35, push=0.2, flight=0.34, absorb=0.15, recover=0.45,
         crouch_y=0.84, crouch_z=-0.03, takeoff_y=0.96, land_y=0.93, absorb_y=0.84,
         lean=(3, 12, 6, 4, 10),
-        arms=(-10, 30, -50, -25, -15),
+        arms=(-10, 20, -35, -20, -12), arm_peak=-45,
         elbow=(-70, -60, -95, -80, -75),
         tuck=(-50, 75, 20), apex=0.15),
 }
@@ -116,8 +116,12 @@ def base_motion(d, s):
         z = 0.06 + 0.08 * f + u * (d - 0.06 - 0.08 * f - 0.04)
         thigh, shin, foot = s["tuck"]
         legs = (bend * thigh, bend * shin, bend * foot)
+        # The arms carry on up a little after take-off and come down for the landing, so their
+        # swing eases out in the air rather than stopping at take-off.
+        peak = s["arm_peak"]
+        arm = peak + (u - 0.3) / 0.7 * (arms[3] - peak)
         keys += key(t_takeoff + u * s["flight"], comment, (0, y, z),
-                    lean[2] + u * (lean[3] - lean[2]), arms[2] + u * (arms[3] - arms[2]),
+                    lean[2] + u * (lean[3] - lean[2]), arm,
                     elbow[2] + u * (elbow[3] - elbow[2]), legs=legs)
     keys += key(t_land, "land: both feet flat, the knees bending", (0, s["land_y"], d - 0.04),
                 lean[3], arms[3], elbow[3], there)

@@ -7,6 +7,10 @@
 #include "clip/sampled_primitive.h"
 #include "clip/trajectory.h"
 #include "core/error.h"
+#include "ik/solver.h"
+#include "motion/footsteps.h"
+#include "motion/goal_warp.h"
+#include "motion/stance.h"
 #include "skeleton/forward_kinematics.h"
 
 namespace shaker::motion {
@@ -45,6 +49,26 @@ Vec3 velocity_match(double t, double a, double b, const Vec3& slope, bool at_sta
   const double T = b - a, s = std::clamp((t - a) / T, 0.0, 1.0);
   const double h = at_start ? s * s * s - 2.0 * s * s + s : s * s * s - s * s;
   return h * T * slope;
+}
+
+// `p` with its root moved by `by` and its legs solved so that the feet stay where they are
+// (the push and the absorption happen on planted feet).
+void displace_on_planted_feet(const CharacterModel& m, Pose& p, const Vec3& by, double t) {
+  std::vector<std::string> names;
+  GroupSet legs = kNoGroups;
+  for (const FootPlacement& f : measure_stance(m, p)) {
+    names.push_back(heel_handle(m, f.foot));
+    names.push_back(ball_handle(m, f.foot));
+    for (int b = f.foot; b >= 0 && m.bodypart(b).parent >= 0; b = m.bodypart(b).parent)
+      legs |= group_bit(m.bodypart(b).group);
+  }
+  const std::vector<std::string_view> held(names.begin(), names.end());
+  const std::vector<ik::ConstraintPtr> feet = hold_handles(m, p, held);
+  p.root += by;
+  const Pose reference = p;
+  ik::IkActor a{&m, p, &reference, ik::live_dofs(m, legs)};
+  ik::Solver().solve(std::span(&a, 1), feet, t);
+  p = a.pose;
 }
 
 void check_plan(const Clip& base, const FlightPlan& p) {
@@ -88,12 +112,14 @@ ClipPtr ballistic_jump(const ClipPtr& base, const FlightPlan& plan, double gravi
   const Vec3 push_slope = leave - (c0 - com(i0 - 1)) / h;
   const Vec3 land_slope = meet - (com(i1 + 1) - c1) / h;
   for (int i = ic + 1; i < i0; ++i) {
-    poses[size_t(i)].root +=
-        velocity_match(iv.start + i * h, plan.crouch, plan.takeoff, push_slope, false);
+    const double t = iv.start + i * h;
+    displace_on_planted_feet(m, poses[size_t(i)],
+                             velocity_match(t, plan.crouch, plan.takeoff, push_slope, false), t);
   }
   for (int i = i1 + 1; i < ia; ++i) {
-    poses[size_t(i)].root +=
-        velocity_match(iv.start + i * h, plan.landing, plan.absorb, land_slope, true);
+    const double t = iv.start + i * h;
+    displace_on_planted_feet(m, poses[size_t(i)],
+                             velocity_match(t, plan.landing, plan.absorb, land_slope, true), t);
   }
   SampledFrames f;
   f.fps = plan.fps;

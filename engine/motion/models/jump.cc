@@ -17,6 +17,7 @@
 #include "motion/models/models.h"
 #include "motion/stance.h"
 #include "skeleton/forward_kinematics.h"
+#include "skeleton/shape.h"
 
 namespace shaker::motion {
 
@@ -132,6 +133,31 @@ void raise_plants(const CharacterModel& m, std::vector<ActionInvariant>& invaria
   }
 }
 
+// Over the flight the soles and toe tips stay above the lower of the two surfaces: the legs of a
+// low jump swing down for the landing while the body is still near the floor. (The final cut's
+// IK lifts a foot a few centimetres at most, which moves the centre of mass by millimetres.)
+void clear_the_floor(const CharacterModel& m, std::vector<ActionInvariant>& out, double floor) {
+  for (const FootPlacement& f : measure_stance(m, m.rest_pose())) {
+    const int toes = toes_of(m, f.foot);
+    const Shape& foot = m.bodypart(f.foot).shape;
+    const Shape& tip = m.bodypart(toes).shape;
+    const BodyPoint points[] = {
+        {"", f.foot, foot.centre + 0.5 * Vec3(0.0, -foot.extent.y, -foot.extent.z)},
+        {"", f.foot, foot.centre + 0.5 * Vec3(0.0, -foot.extent.y, foot.extent.z)},
+        {"", toes, tip.centre + 0.5 * Vec3(0.0, -tip.extent.y, tip.extent.z)}};
+    for (const BodyPoint& p : points) {
+      ActionInvariant inv;
+      inv.name = m.bodypart(p.bodypart).name + " clear of the floor";
+      inv.kind = InvariantKind::kAboveFloor;
+      inv.handle = p;
+      inv.point = {0.0, floor, 0.0};
+      inv.from = kTakeoff;
+      inv.to = kLand;
+      out.push_back(inv);
+    }
+  }
+}
+
 std::vector<ActionGoal> landing_goals(const CharacterModel& m, const ActorFrame& to) {
   std::vector<ActionGoal> goals;
   for (const char* name : {"L_Foot.ball", "R_Foot.ball"}) {
@@ -198,6 +224,7 @@ MotionModelOutput Jump::run(const ActionInputs& in, std::vector<BoundParameter> 
   const ActorFrame to{plan.from.to_world(landing), plan.from.facing + turn};
   out.invariants = footstep_invariants(m, *out.motion, times, stance.phases, stance.overrides);
   raise_plants(m, out.invariants, plan.from, to);
+  clear_the_floor(m, out.invariants, std::min(plan.from.origin.y, to.origin.y));
   out.goals = landing_goals(m, to);
   out.brackets = {{double(kLand), m.all_groups()}};
   return out;
@@ -225,7 +252,7 @@ MotionModelEntry make_entry() {
       "height", ParameterType::kScalar, "m",
       "clearance: how far the centre of mass rises above the higher of its take-off and landing "
       "heights");
-  height.min = 0.05;
+  height.min = 0.15;
   height.max = 0.6;
   height.policy = RangePolicy::kRefuse;
   e.parameters = {landing, turn, height};
