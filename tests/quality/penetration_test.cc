@@ -29,6 +29,18 @@ TEST(QualityPenetration, SunkHeel12MmBelowTheFloor) {
   EXPECT_NEAR(r.penetration_mm, 12.0, 1e-9);
 }
 
+TEST(QualityPenetration, AFootPlantedOnAPlatformSinking7MmIntoItPenetrates7Mm) {
+  // On a 0.4 m platform the whole body is above the floor; a planted foot whose sole is 7 mm
+  // below the platform's top penetrates it by 7 mm (the frames it is planted on only).
+  std::vector<Pose> poses(5, moved(Vec3(0.0, 0.4, 0.0)));
+  poses[2] = moved(Vec3(0.0, 0.393, 0.0));
+  poses[4] = moved(Vec3(0.0, 0.38, 0.0));  // no longer planted: not measured against it
+  Plant on_platform{"R_Foot.ball", 0, 3};
+  on_platform.surface = 0.4;
+  EXPECT_NEAR(measure(motion_of(poses), {on_platform}).penetration_mm, 7.0, 1e-9);
+  EXPECT_NEAR(measure(motion_of(poses)).penetration_mm, 0.0, 1e-9);
+}
+
 TEST(QualityPenetration, HeadFirstTheHeadEllipsoidReachesItsExactLowestPoint) {
   // Upside down (the root turned 180 degrees about z), the neck pitched by a: the Head
   // ellipsoid (semi-axes 0.085, 0.115, 0.1) is the lowest solid, its lowest point at

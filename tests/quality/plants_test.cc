@@ -1,6 +1,8 @@
 // Foot skate and floating plants on hand-made motions.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "quality_fixtures.h"
 
 namespace shaker::quality::test {
@@ -87,6 +89,23 @@ TEST(QualityFloat, ABallPlantedWithTheHeelRaisedDoesNotFloat) {
   const Metrics r = measure(motion_of({p, p}), {{"L_Foot.ball", 0, 1}, {"R_Foot.ball", 0, 1}});
   EXPECT_NEAR(r.float_mm, 0.0, 1e-9);
   EXPECT_GT(handle_at(p, "L_Foot.heel").y, 0.05);
+}
+
+TEST(QualityFloat, APlantOnARaisedSurfaceIsMeasuredFromThatSurface) {
+  // Standing on a 0.3 m platform (a jump's landing), one frame lifted 4 mm: the plant's surface
+  // says where its rest height is measured from, so it floats 4 mm, not 304 mm.
+  std::vector<Pose> poses(6, moved(Vec3(0.0, 0.3, 0.0)));
+  poses[3] = moved(Vec3(0.0, 0.304, 0.0));
+  quality::Plant on_platform{"L_Foot.heel", 0, 5};
+  on_platform.surface = 0.3;
+  EXPECT_NEAR(measure(motion_of(poses), {on_platform}).float_mm, 4.0, 1e-9);
+  EXPECT_NEAR(measure(motion_of(poses), {{"L_Foot.heel", 0, 5}}).float_mm, 304.0, 1e-9);
+}
+
+TEST(QualityFloat, ASurfaceThatIsNotFiniteIsRefused) {
+  quality::Plant p{"L_Foot.heel", 0, 1};
+  p.surface = std::nan("");
+  EXPECT_THROW(measure(motion_of({rest(), rest()}), {p}), Error);
 }
 
 }  // namespace
