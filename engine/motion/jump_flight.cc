@@ -111,10 +111,15 @@ ClipPtr ballistic_jump(const ClipPtr& base, const FlightPlan& plan, double gravi
   const Vec3 meet = v0 - Vec3(0.0, gravity * T - 0.5 * gravity * h, 0.0);
   const Vec3 push_slope = leave - (c0 - com(i0 - 1)) / h;
   const Vec3 land_slope = meet - (com(i1 + 1) - c1) / h;
-  for (int i = ic + 1; i < i0; ++i) {
+  // The vertical push is the crouch's; the horizontal one (a jump back or sideways from a base
+  // motion that pushes forward) twice as long, so the root shifts before it surges.
+  const Vec3 up(0.0, push_slope.y, 0.0), across(push_slope.x, 0.0, push_slope.z);
+  const double run_up = std::max(iv.start, plan.takeoff - 2.0 * (plan.takeoff - plan.crouch));
+  for (int i = frame_at(run_up, iv.start, plan.fps) + 1; i < i0; ++i) {
     const double t = iv.start + i * h;
-    displace_on_planted_feet(m, poses[size_t(i)],
-                             velocity_match(t, plan.crouch, plan.takeoff, push_slope, false), t);
+    Vec3 by = velocity_match(t, run_up, plan.takeoff, across, false);
+    if (i > ic) by += velocity_match(t, plan.crouch, plan.takeoff, up, false);
+    displace_on_planted_feet(m, poses[size_t(i)], by, t);
   }
   for (int i = i1 + 1; i < ia; ++i) {
     const double t = iv.start + i * h;

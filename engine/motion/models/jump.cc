@@ -72,7 +72,8 @@ class Jump final : public MotionModel {
     } else if (d.name == "height") {
       double sum = 0.0;
       for (const PreparedBaseMotion& b : in.style->base_motions()) sum += own_clearance(b);
-      v.number = sum / double(in.style->base_motions().size());
+      // (kept within the legal range, should a style's own flights be lower or higher)
+      v.number = std::clamp(sum / double(in.style->base_motions().size()), d.min, d.max);
     }
     return v;  // turn: 0
   }
@@ -241,8 +242,8 @@ MotionModelEntry make_entry() {
       "landing", ParameterType::kPosition, "m",
       "where the feet land, in the actor's frame (x left, z forward; y the landing surface's "
       "height above the take-off one: + onto a platform, - down off it), at most 1.6 m away");
-  landing.min_point = {-1.5, -0.5, -1.0};
-  landing.max_point = {1.5, 0.5, 1.6};
+  landing.min_point = {-0.8, -0.5, -0.6};
+  landing.max_point = {0.8, 0.5, 1.6};
   landing.policy = RangePolicy::kRefuse;
   ParameterDecl turn = declare("turn", ParameterType::kScalar, "deg",
                                "how far the actor turns in the air, + to its left");
