@@ -161,7 +161,7 @@ def style_text(name, s):
              "style %s" % name, "motion-model jump", "character humanoid", "",
              "transition",
              "  enter 1                  # the transition into the jump ends at 'crouch'",
-             "  exit 4                   # a transition out may begin at 'absorb'",
+             "  exit 5                   # a transition out begins when it stands again at 'end'",
              "end", ""]
     for d in s["distances"]:
         lines += base_motion(d, s)

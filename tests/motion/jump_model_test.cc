@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "../script/director_fixture.h"
 #include "core/error.h"
 #include "motion/jump_flight.h"
 #include "quality/action_metrics.h"
@@ -58,10 +59,8 @@ struct FlightTrace {
   std::vector<Vec3> com;
 };
 
-FlightTrace flight_of(const Jumped& r) {
+FlightTrace flight_of(const SampledPrimitive& c, std::span<const KeyTime> k) {
   FlightTrace f;
-  const std::vector<KeyTime>& k = r.action()->output.key_times;
-  const SampledPrimitive& c = *r.cut.clip;
   for (int i = 0; i < c.frames().frame_count; ++i) {
     const double t = c.frame_time(i);
     if (t < k[2].seconds - 1e-9 || t > k[3].seconds + 1e-9) continue;
@@ -71,6 +70,9 @@ FlightTrace flight_of(const Jumped& r) {
     f.com.push_back(centre_of_mass(humanoid(), p));
   }
   return f;
+}
+FlightTrace flight_of(const Jumped& r) {
+  return flight_of(*r.cut.clip, r.action()->output.key_times);
 }
 
 // The largest distance of the flight's centre of mass from the ballistic arc through its
@@ -354,22 +356,38 @@ TEST(JumpModel, TheSameJumpTwiceIsIdentical) {
   EXPECT_EQ(a.cut.clip->frames().rotations, b.cut.clip->frames().rotations);
 }
 
-TEST(JumpDebug, Steps) {
-  const Jumped r = jump("hop", {set("landing", "0,0,-0.6"), set("height", "0.25")});
-  const SampledPrimitive& c = *r.cut.clip;
-  const Handle& h = humanoid().handle(r.metrics.pop.handle);
-  Vec3 prev(0.0), rprev(0.0);
-  for (int i = 0; i < 22; ++i) {
-    Pose p, q;
-    c.pose(c.frame_time(i), p);
-    r.state.rough_cut->pose(c.frame_time(i), q);
-    const Vec3 at = handle_position(humanoid(), p, h), rat = handle_position(humanoid(), q, h);
-    printf("  %d step %.2f rough step %.2f  root rough %.3f %.3f final %.3f %.3f  com %.3f\n", i,
-           1000 * glm::length(at - prev), 1000 * glm::length(rat - rprev), q.root.y, q.root.z,
-           p.root.y, p.root.z, centre_of_mass(humanoid(), p).y);
-    prev = at;
-    rprev = rat;
+// Jumps segued into and out of the other models by the director (thesis 6.1): every goal met,
+// each action's span within the bounds, every flight on its arc.
+TEST(JumpModel, SeguedIntoAndOutOfOtherModels) {
+  script::Script hop_script = script::test::script_of({"reach target=0.3,1.2,0.5"});
+  add_action(hop_script, script::action_words("jump landing=0.5,0,0.5 turn=45", "hop"));
+  add_action(hop_script, script::action_words("check-watch"));
+  add_action(hop_script, script::action_words("jump landing=0,0,-0.5 height=0.2"));
+  const script::Script scripts[] = {
+      script::test::script_of({"foot-shuffle displacement=0,0,0.3",
+                               "jump landing=0,0,1.3 height=0.3", "peer target=0,0.5,3",
+                               "reach target=0.3,1.2,0.5"}),
+      hop_script};
+  for (const script::Script& s : scripts) {
+    const script::test::Directed d = script::test::direct_script(s);
+    ASSERT_EQ(d.state.performance.actions.size(), 4u);
+    for (const quality::GoalResult& g : d.metrics.goals) EXPECT_TRUE(g.met) << g.name;
+    for (const script::PerformedAction& a : d.state.performance.actions) {
+      const std::string what = a.entry->name + " at " + format_number(a.window.start) + " s";
+      const quality::ActorMeasureInputs part = quality::slice_measure_inputs(d.inputs, a.window);
+      const quality::Metrics m = quality::measure_motion(part.motion, part.plants, part.goals);
+      EXPECT_LT(m.skate_mm, 1.0) << what;
+      EXPECT_LT(m.penetration_mm, 5.0) << what;
+      EXPECT_EQ(m.limit_violations, 0) << what;
+      EXPECT_LT(m.pop_ratio, 2.0) << what << " " << m.pop.handle;
+      if (a.entry->name == "jump") {
+        EXPECT_LT(arc_deviation(flight_of(*d.state.final_cut->clip, a.output.key_times)), 0.01)
+            << what;
+      }
+    }
+    EXPECT_LT(d.metrics.pop_ratio, 2.0);
   }
 }
+
 }  // namespace
 }  // namespace shaker::motion

@@ -264,7 +264,7 @@ MotionModelEntry make_entry() {
              {"facing", GoalKind::kDirection,
               "the left foot's heel-to-ball line along the new facing", "land", kFacingTolerance}};
   e.achieve_goal = "crouch";
-  e.release_goal = "absorb";
+  e.release_goal = "end";
   e.align_key_time = "start";
   e.factory = [] { return std::unique_ptr<MotionModel>(new Jump()); };
   return e;
