@@ -8,6 +8,7 @@
 # jump.cc). `scripts/make-jump-styles.py` rewrites both styles; check them with `shaker validate
 # styles/jump/*.style` and run tests/motion/jump_model_test.cc.
 import os
+import textwrap
 import sys
 
 # The humanoid's left heel and ball at rest (docs/humanoid.md); the right mirrors x.
@@ -143,7 +144,9 @@ def base_motion(d, s):
 
 
 def style_text(name, s):
-    lines = ["# jump, %s style: %s." % (name, s["title"]),
+    lines = textwrap.wrap("jump, %s style: %s." % (name, s["title"]), 96,
+                          initial_indent="# ", subsequent_indent="# ")
+    lines += [
              "# Keyed by hand; written by scripts/make-jump-styles.py; format: docs/style-format.md.",
              "#",
              "# Key-times (canonical time in brackets):",
@@ -151,7 +154,7 @@ def style_text(name, s):
              "#   crouch  [1]  lowest before the push (a transition into the jump ends here)",
              "#   takeoff [2]  both feet leave the floor",
              "#   land    [3]  both feet flat on the floor at the landing place (goals achieved)",
-             "#   absorb  [4]  lowest after landing (a transition out may begin here)",
+             "#   absorb  [4]  lowest after landing",
              "#   end     [5]  standing at rest at the landing place",
              "#",
              "# Base motions: in place and %s m straight ahead (annotation `distance`); the root,"

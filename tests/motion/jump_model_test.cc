@@ -389,5 +389,29 @@ TEST(JumpModel, SeguedIntoAndOutOfOtherModels) {
   }
 }
 
+// Up onto a 0.3 m platform and back down through the director: the second jump takes off from
+// where the first left the feet (its own reading of the surface, whatever the actor's frame
+// says), its plants on the platform until take-off.
+TEST(JumpModel, UpOntoAPlatformAndBackDown) {
+  const script::test::Directed d = script::test::direct_script(
+      {"jump landing=0,0.3,0.6 height=0.25", "jump landing=0,-0.3,0.6 turn=90"});
+  ASSERT_EQ(d.state.performance.actions.size(), 2u);
+  for (const quality::GoalResult& g : d.metrics.goals) EXPECT_TRUE(g.met) << g.name;
+  EXPECT_LT(d.metrics.skate_mm, 1.0);
+  EXPECT_LT(d.metrics.penetration_mm, 5.0);
+  EXPECT_LT(d.metrics.float_mm, 2.0);
+  EXPECT_EQ(d.metrics.limit_violations, 0);
+  EXPECT_LT(d.metrics.pop_ratio, 2.0);
+  int raised = 0;
+  for (const quality::Plant& p : d.inputs.plants) raised += std::abs(p.surface - 0.3) < 1e-6 ? 1 : 0;
+  EXPECT_EQ(raised, 4);  // heel and ball of each foot, one plant each on the platform
+  for (const script::PerformedAction& a : d.state.performance.actions)
+    EXPECT_LT(arc_deviation(flight_of(*d.state.final_cut->clip, a.output.key_times)), 0.01);
+  Pose last;
+  d.state.final_cut->clip->pose(d.state.final_cut->clip->interval().end, last);
+  EXPECT_NEAR(handle_position(humanoid(), last, humanoid().handle("L_Foot.ball")).y, 0.02, 0.002);
+  EXPECT_NEAR(last.root.z, 1.2, 0.05);
+}
+
 }  // namespace
 }  // namespace shaker::motion
