@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.h"
 #include "motion/base_motion_blend.h"
 #include "motion/base_motion_weights.h"
 #include "motion/gesture.h"
@@ -114,22 +115,49 @@ BlendedMotion blend_for(const PreparedStyle& style, double forward, double start
   return blend_base_motions(inputs, times);
 }
 
+// Where each heel and ball lands: where the style's own landing (the blend at `land`, in the
+// frame of its end pose) puts it in the asked landing frame, on the landing surface. For keyed
+// styles that is the rest stance; a captured one lands with the performer's stance.
+struct LandingPlace {
+  std::string handle;
+  Vec3 at{0.0};  // world
+  double heading = 0.0;
+};
+
+std::vector<LandingPlace> landing_places(const CharacterModel& m, const Pose& base_land,
+                                         const ActorFrame& base_end, const ActorFrame& to) {
+  std::vector<LandingPlace> out;
+  for (const FootPlacement& f : measure_stance(m, base_land)) {
+    const double heading = to.facing + f.heading - base_end.facing;
+    for (const std::string& name : {heel_handle(m, f.foot), ball_handle(m, f.foot)}) {
+      const Vec3 rest = handle_position(m, m.rest_pose(), m.handle(name));
+      Vec3 at = to.to_world(glm::inverse(base_end.rotation()) *
+                            ((name == heel_handle(m, f.foot) ? f.heel : f.ball) - base_end.origin));
+      at.y = to.origin.y + rest.y;
+      out.push_back({name, at, heading});
+    }
+  }
+  return out;
+}
+
+const LandingPlace& place_of(std::span<const LandingPlace> places, const std::string& handle) {
+  for (const LandingPlace& p : places) {
+    if (p.handle == handle) return p;
+  }
+  throw Error("jump: no landing place for '" + handle + "'");
+}
+
 // The plant nails raised onto the surfaces they stand on (footstep_invariants puts them on the
-// floor): before take-off the take-off surface, from landing the landing one; and the landing
-// plants put exactly on the landing place.
+// floor): before take-off the take-off surface; from landing exactly the landing places.
 void raise_plants(const CharacterModel& m, std::vector<ActionInvariant>& invariants,
-                  const ActorFrame& from, const ActorFrame& to) {
+                  const ActorFrame& from, std::span<const LandingPlace> places) {
   for (ActionInvariant& inv : invariants) {
-    const bool landed = inv.from >= kLand;
-    if (inv.plant) {
-      const Vec3 rest = handle_position(m, m.rest_pose(), m.handle(inv.handle.handle));
-      if (landed) {
-        inv.point = to.to_world(rest);
-      } else {
-        inv.point.y = rest.y + from.origin.y;
-      }
-    } else if (landed && inv.kind == InvariantKind::kOrientation) {
-      inv.orientation = to.rotation();
+    if (!inv.plant) continue;
+    if (inv.from >= kLand) {
+      inv.point = place_of(places, inv.handle.handle).at;
+    } else {
+      inv.point.y =
+          handle_position(m, m.rest_pose(), m.handle(inv.handle.handle)).y + from.origin.y;
     }
   }
 }
@@ -159,7 +187,8 @@ void clear_the_floor(const CharacterModel& m, std::vector<ActionInvariant>& out,
   }
 }
 
-std::vector<ActionGoal> landing_goals(const CharacterModel& m, const ActorFrame& to) {
+std::vector<ActionGoal> landing_goals(const CharacterModel& m,
+                                      std::span<const LandingPlace> places) {
   std::vector<ActionGoal> goals;
   for (const char* name : {"L_Foot.ball", "R_Foot.ball"}) {
     const Handle& h = m.handle(name);
@@ -167,18 +196,20 @@ std::vector<ActionGoal> landing_goals(const CharacterModel& m, const ActorFrame&
     g.name = std::string(name) + " landed";
     g.handle = {name, h.bodypart, h.point};
     g.canonical = kLand;
-    g.target = to.to_world(handle_position(m, m.rest_pose(), h));
+    g.target = place_of(places, name).at;
     g.tolerance = kLandingTolerance;
     goals.push_back(g);
   }
-  // The facing: the left foot's heel-to-ball line (its Foot frame's +Z) along the new facing.
+  // The facing: the left foot's heel-to-ball line (its Foot frame's +Z) along its landing
+  // heading (the new facing, turned as the style turns the foot).
   const Handle& heel = m.handle("L_Foot.heel");
+  const LandingPlace& at = place_of(places, "L_Foot.heel");
   ActionGoal facing;
   facing.name = "facing";
   facing.kind = GoalKind::kDirection;
   facing.handle = {"L_Foot.heel", heel.bodypart, heel.point};
   facing.canonical = kLand;
-  facing.target = to.to_world(handle_position(m, m.rest_pose(), heel) + Vec3(0.0, 0.0, 10.0));
+  facing.target = at.at + 10.0 * Vec3(std::sin(at.heading), 0.0, std::cos(at.heading));
   facing.tolerance = kFacingTolerance;
   goals.push_back(facing);
   return goals;
@@ -224,9 +255,11 @@ MotionModelOutput Jump::run(const ActionInputs& in, std::vector<BoundParameter> 
   out.key_times = times;
   const ActorFrame to{plan.from.to_world(landing), plan.from.facing + turn};
   out.invariants = footstep_invariants(m, *out.motion, times, stance.phases, stance.overrides);
-  raise_plants(m, out.invariants, plan.from, to);
+  blended.clip->pose(blended.key_times[kLand].seconds, p);
+  const std::vector<LandingPlace> places = landing_places(m, p, plan.base_landing, to);
+  raise_plants(m, out.invariants, plan.from, places);
   clear_the_floor(m, out.invariants, std::min(plan.from.origin.y, to.origin.y));
-  out.goals = landing_goals(m, to);
+  out.goals = landing_goals(m, places);
   out.brackets = {{double(kLand), m.all_groups()}};
   return out;
 }
