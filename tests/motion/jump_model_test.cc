@@ -403,7 +403,8 @@ TEST(JumpModel, UpOntoAPlatformAndBackDown) {
   EXPECT_EQ(d.metrics.limit_violations, 0);
   EXPECT_LT(d.metrics.pop_ratio, 2.0);
   int raised = 0;
-  for (const quality::Plant& p : d.inputs.plants) raised += std::abs(p.surface - 0.3) < 1e-6 ? 1 : 0;
+  for (const quality::Plant& p : d.inputs.plants)
+    raised += std::abs(p.surface - 0.3) < 1e-6 ? 1 : 0;
   EXPECT_EQ(raised, 4);  // heel and ball of each foot, one plant each on the platform
   for (const script::PerformedAction& a : d.state.performance.actions)
     EXPECT_LT(arc_deviation(flight_of(*d.state.final_cut->clip, a.output.key_times)), 0.01);
