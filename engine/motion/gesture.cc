@@ -47,7 +47,7 @@ Handedness performed_hand(const BaseMotion& b) {
 }
 
 GestureMotion gesture_motion(const PreparedStyle& style, const ActionStart& start, Handedness hand,
-                             std::span<const KeyTime> key_times) {
+                             std::span<const KeyTime> key_times, const GestureRepeat& repeat) {
   if (style.base_motions().empty()) throw Error(style.path() + ": no base motion");
   const PreparedBaseMotion& base = style.base_motions().front();
   const BaseMotion& b = *base.source;
@@ -59,9 +59,15 @@ GestureMotion gesture_motion(const PreparedStyle& style, const ActionStart& star
   g.mirrored = hand != Handedness::kNone && hand != performed_hand(b);
   ClipPtr clip = g.mirrored ? make_mirror(base.clip) : base.clip;
   g.key_times.assign(key_times.begin(), key_times.end());
-  g.motion = place_in_frame(retime(clip, b.key_times, g.key_times), start.frame);
+  ClipPtr timed = retime(clip, b.key_times, g.key_times);
   std::vector<FootPhase> phases = foot_phases(b);
   if (g.mirrored) phases = mirror_phases(style.model(), phases);
+  if (repeat.cycles > 1) {
+    timed = repeat_cycle(timed, g.key_times, repeat);
+    g.key_times = repeated_key_times(g.key_times, repeat);
+    phases = repeated_phases(phases, repeat);
+  }
+  g.motion = place_in_frame(timed, start.frame);
   StanceFit fit = fit_stance(g.motion, g.key_times, phases, start.pose);
   g.motion = fit.motion;
   g.phases = std::move(fit.phases);

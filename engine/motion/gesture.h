@@ -11,6 +11,7 @@
 
 #include "motion/action.h"
 #include "motion/footsteps.h"
+#include "motion/gesture_repeat.h"
 #include "motion/stance.h"
 
 namespace shaker::motion {
@@ -30,10 +31,12 @@ std::vector<KeyTime> shifted_key_times(const BaseMotion& base_motion, double sta
 // A clip in the actor's frame at the origin, placed in the world frame `frame`.
 ClipPtr place_in_frame(const ClipPtr& clip, const ActorFrame& frame);
 
-// `key_times` as from shifted_key_times, possibly stretched by the model. Throws shaker::Error
-// when the style has no base motion or the key-times do not fit it.
+// `key_times` as from shifted_key_times, possibly stretched by the model. With more than one
+// cycle in `repeat`, the cycle is repeated after the retiming (the returned key-times and phases
+// those of the repeated motion). Throws shaker::Error when the style has no base motion or the
+// key-times do not fit it.
 GestureMotion gesture_motion(const PreparedStyle& style, const ActionStart& start, Handedness hand,
-                             std::span<const KeyTime> key_times);
+                             std::span<const KeyTime> key_times, const GestureRepeat& repeat = {});
 
 // `motion` with what it does over [from, to] steadied: mixed, by `weight` in [0, 1], with a
 // Hermite from its pose at `from` to its pose at `to`. A hold shortened below the base motion's

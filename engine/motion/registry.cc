@@ -7,10 +7,7 @@ namespace shaker::motion {
 
 std::span<const MotionModelEntry> motion_models() {
   static const std::vector<MotionModelEntry> table = {
-      reach_model(),
-      check_watch_model(),
-      peer_model(),
-      foot_shuffle_model(),
+      reach_model(), check_watch_model(), peer_model(), foot_shuffle_model(), shrug_model(),
   };
   return table;
 }

@@ -9,3 +9,8 @@ shaker_test(motion_test
 shaker_test(transition_plan_test
   SOURCES mass_speed_table_test.cc transition_plan_test.cc
   DEPS shaker_motion shaker_io)
+
+# the table-driven gesture models (issue 12, part A): repetition, declarations, sweeps
+shaker_test(gesture_models_test
+  SOURCES gesture_models_test.cc
+  DEPS shaker_quality shaker_script shaker_motion)

@@ -10,5 +10,11 @@ MotionModelEntry reach_model();
 MotionModelEntry check_watch_model();
 MotionModelEntry peer_model();
 MotionModelEntry foot_shuffle_model();
+MotionModelEntry ah_ha_model();
+MotionModelEntry arms_akimbo_model();
+MotionModelEntry catch_breath_model();
+MotionModelEntry fist_shake_model();
+MotionModelEntry foot_stomp_model();
+MotionModelEntry shrug_model();
 
 }  // namespace shaker::motion

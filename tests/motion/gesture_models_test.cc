@@ -1,0 +1,237 @@
+// The table-driven gesture models (motion/gesture_model.h) and their repetition
+// (motion/gesture_repeat.h): the repetition's key-times, phases and seams on known inputs; each
+// gesture's invalid inputs one at a time; then every gesture swept over its legal timing values
+// and sides in every style through the whole pipeline, held to the quality bounds.
+#include <gtest/gtest.h>
+
+#include "clip/keyframed_primitive.h"
+#include "core/error.h"
+#include "motion/gesture_model.h"
+#include "motion/gesture_repeat.h"
+#include "motion/models/models.h"
+#include "quality/action_metrics.h"
+#include "script/actor.h"
+#include "skeleton/forward_kinematics.h"
+#include "skeleton/humanoid.h"
+
+namespace shaker::motion {
+namespace {
+
+// The gestures of this table (their rows in motion/models/).
+const std::vector<std::string>& gestures() {
+  static const std::vector<std::string> g = {"shrug"};
+  return g;
+}
+
+StyleLibrary& library() {
+  static StyleLibrary l(std::string(SHAKER_SOURCE_DIR) + "/styles", humanoid());
+  return l;
+}
+
+ParameterSetting set(const std::string& model, const std::string& name, const std::string& text) {
+  const ParameterDecl* d = find_decl(motion_model_entry(model).parameters, name);
+  if (!d) return {name, {}};
+  return {name, parse_value(*d, text, humanoid())};
+}
+
+std::string findings(const std::string& model, std::vector<ParameterSetting> settings) {
+  const MotionModelEntry& e = motion_model_entry(model);
+  const PreparedStylePtr style = library().load(e, "default");
+  const EmptyWorld world;
+  script::ActorModel a{"a", &humanoid(), {}, std::nullopt};
+  const ActionInputs in{&humanoid(), style.get(), std::move(settings), script::action_start(a, {}),
+                        &world};
+  std::string s;
+  for (const Finding& x : e.factory()->validate(in))
+    s += (x.error ? "error: " : "note: ") + x.message + "\n";
+  return s;
+}
+
+// ---- repetition on known inputs
+
+std::vector<KeyTime> times(std::initializer_list<double> t) {
+  std::vector<KeyTime> out;
+  int i = 0;
+  for (double x : t) out.push_back({"k" + std::to_string(i++), x});
+  return out;
+}
+
+TEST(GestureRepeat, KeyTimesAfterTheCycleShiftByTheExtraCycles) {
+  const std::vector<KeyTime> k = repeated_key_times(times({0, 0.5, 1.1, 2}), {1, 2, 3});
+  EXPECT_DOUBLE_EQ(k[0].seconds, 0.0);
+  EXPECT_DOUBLE_EQ(k[1].seconds, 0.5);
+  EXPECT_DOUBLE_EQ(k[2].seconds, 1.1 + 2 * 0.6);
+  EXPECT_DOUBLE_EQ(k[3].seconds, 2.0 + 2 * 0.6);
+  EXPECT_THROW(repeated_key_times(times({0, 1}), {1, 1, 2}), Error);
+  EXPECT_THROW(repeated_key_times(times({0, 1}), {0, 2, 2}), Error);
+  EXPECT_THROW(repeated_key_times(times({0, 1}), {0, 1, 0}), Error);
+}
+
+TEST(GestureRepeat, PhasesInsideTheCycleRepeatAtTheirFractionsAndJoinAcrossSeams) {
+  // A stomp: flat until 1.25, free to 1.5, flat from 1.5; the cycle is canonical 1..2.
+  const std::vector<FootPhase> in = {{7, FootState::kFlat, 0, 1.25},
+                                     {7, FootState::kFree, 1.25, 1.5},
+                                     {7, FootState::kFlat, 1.5, 3}};
+  const std::vector<FootPhase> out = repeated_phases(in, {1, 2, 2});
+  // Cycle 0 spans 1..1.5, cycle 1 1.5..2: the flat end of one and the flat start of the next are
+  // one plant.
+  const std::vector<FootPhase> expected = {{7, FootState::kFlat, 0, 1.125},
+                                           {7, FootState::kFree, 1.125, 1.25},
+                                           {7, FootState::kFlat, 1.25, 1.625},
+                                           {7, FootState::kFree, 1.625, 1.75},
+                                           {7, FootState::kFlat, 1.75, 3}};
+  EXPECT_EQ(out, expected);
+  EXPECT_EQ(repeated_phases(in, {1, 2, 1}), in);
+}
+
+TEST(GestureRepeat, EveryCyclePlaysTheAuthoredOneAndTheSeamsAreSmooth) {
+  const CharacterModel& m = humanoid();
+  // The left elbow bends 0 -> 60 -> 0 degrees over the cycle 0.5..1.5 s.
+  KeyframedCurves c;
+  c.groups = m.all_groups();
+  c.rotations.resize(size_t(m.bodypart_count()));
+  RotationKeys& elbow = c.rotations[size_t(m.bodypart_index("L_Forearm"))];
+  for (auto [t, deg] : {std::pair{0.0, 0.0}, {0.5, 0.0}, {1.0, 60.0}, {1.5, 0.0}, {2.0, 0.0}}) {
+    elbow.times.push_back(t);
+    elbow.values.push_back(axis_angle(Vec3(1, 0, 0), -deg * kDegToRad));
+  }
+  const ClipPtr clip = std::make_shared<KeyframedPrimitive>(m, c);
+  const std::vector<KeyTime> k = times({0, 0.5, 1.5, 2});
+  const ClipPtr r = repeat_cycle(clip, k, {1, 2, 3});
+  EXPECT_DOUBLE_EQ(r->interval().end, 4.0);
+  const int fa = m.bodypart_index("L_Forearm");
+  const auto bend = [&](const Clip& x, double t) {
+    return 2.0 * std::acos(std::min(1.0, std::abs(x.rotation(fa, t).w))) * kRadToDeg;
+  };
+  for (int cycle = 0; cycle < 3; ++cycle) {
+    // Away from the seams (0.15 s either side) each cycle is the authored one.
+    for (double f : {0.2, 0.35, 0.5, 0.65, 0.8}) {
+      EXPECT_NEAR(bend(*r, 0.5 + cycle + f), bend(*clip, 0.5 + f), 1e-9) << cycle << " " << f;
+    }
+  }
+  EXPECT_NEAR(bend(*r, 3.75), bend(*clip, 1.75), 1e-9);  // the tail after the last cycle
+  // At each seam the bridge leaves the elbow near straight and the bend changes smoothly.
+  for (double seam : {1.5, 2.5}) {
+    EXPECT_LT(bend(*r, seam), 8.0);
+    double worst = 0.0;
+    for (double t = seam - 0.2; t < seam + 0.2; t += 1.0 / 30.0) {
+      const double a = bend(*r, t), b = bend(*r, t + 1.0 / 30.0), c2 = bend(*r, t + 2.0 / 30.0);
+      worst = std::max(worst, std::abs(c2 - 2 * b + a));
+    }
+    EXPECT_LT(worst, 3.0) << seam;  // degrees per frame per frame: no kink
+  }
+}
+
+// ---- each gesture's declarations and invalid inputs
+
+TEST(GestureModels, DeclarationsFollowTheirRows) {
+  for (const std::string& name : gestures()) {
+    SCOPED_TRACE(name);
+    const MotionModelEntry& e = motion_model_entry(name);
+    EXPECT_FALSE(e.goals.empty());
+    for (const GoalDecl& g : e.goals) {
+      EXPECT_NE(
+          std::find(e.requirements.key_times.begin(), e.requirements.key_times.end(), g.key_time),
+          e.requirements.key_times.end());
+      EXPECT_GT(g.tolerance, 0.0);
+    }
+    EXPECT_EQ(e.align_key_time, e.requirements.key_times.front());
+    EXPECT_FALSE(library().style_names(name).empty());
+  }
+}
+
+TEST(GestureModels, FindingsOneInvalidInputAtATime) {
+  EXPECT_EQ(findings("shrug", {}), "");
+  EXPECT_EQ(findings("shrug", {set("shrug", "hold-duraton", "1")}),
+            "error: motion model 'shrug' has no parameter 'hold-duraton', did you mean "
+            "'hold-duration'?\n");
+  EXPECT_EQ(findings("shrug", {set("shrug", "hold-duration", "11")}),
+            "note: parameter 'hold-duration' = 11 is outside its legal range 0..10 s; clamped to "
+            "10\n");
+  EXPECT_EQ(findings("shrug", {set("shrug", "hand", "left")}),
+            "error: motion model 'shrug' has no parameter 'hand'\n");
+  EXPECT_THROW(parse_value(*find_decl(motion_model_entry("shrug").parameters, "hold-duration"),
+                           "soon", humanoid()),
+               Error);
+}
+
+// ---- sweeps
+
+struct Measured {
+  quality::Metrics metrics;
+  MotionModelOutput output;
+  bool solved = false;
+};
+
+Measured perform(const std::string& model, const std::string& style,
+                 std::vector<ParameterSetting> settings) {
+  const EmptyWorld world;
+  script::ActorModel actor{"a", &humanoid(), {}, std::nullopt};
+  script::ActorState state;
+  script::perform(actor, state, {model, style, std::move(settings)}, library(), world);
+  const script::FinalCut cut = script::solve_final_cut(actor, state);
+  return {quality::measure_actor(actor, state, cut), state.actions[0].output,
+          cut.engine.unsolved_frames.empty()};
+}
+
+// The legal values of a gesture's timing parameter the sweep tries.
+std::vector<std::string> timing_values(const ParameterDecl& d) {
+  if (d.type == ParameterType::kDuration) return {"0", "0.15", "0.4", "1", "2.5", "6"};
+  std::vector<std::string> v;
+  for (int n = 1; n <= int(d.max); n += n < 3 ? 1 : 2) v.push_back(std::to_string(n));
+  return v;
+}
+
+void expect_within_bounds(const Measured& r, size_t goals) {
+  EXPECT_TRUE(r.solved);
+  ASSERT_EQ(r.metrics.goals.size(), goals);
+  for (const quality::GoalResult& g : r.metrics.goals)
+    EXPECT_TRUE(g.met) << g.name << " " << g.error;
+  EXPECT_LT(r.metrics.skate_mm, 1.0);
+  EXPECT_LT(r.metrics.penetration_mm, 5.0);
+  EXPECT_EQ(r.metrics.limit_violations, 0);
+  EXPECT_LT(r.metrics.pop_ratio, 2.0) << r.metrics.pop.handle << " frame " << r.metrics.pop.frame;
+  EXPECT_EQ(r.metrics.com_outside_frames, 0);
+  std::printf("%d frames pop %.2f skate %.3f\n", r.metrics.frames, r.metrics.pop_ratio,
+              r.metrics.skate_mm);
+}
+
+TEST(GestureModels, SweptOverTimingAndSidesInEveryStyleWithinTheQualityBounds) {
+  for (const std::string& name : gestures()) {
+    const MotionModelEntry& e = motion_model_entry(name);
+    const ParameterDecl* side = find_decl(e.parameters, "hand");
+    if (!side) side = find_decl(e.parameters, "foot");
+    const ParameterDecl* timing = nullptr;
+    for (const ParameterDecl& d : e.parameters) {
+      if (&d != side) timing = &d;
+    }
+    const std::vector<std::string> sides =
+        side ? std::vector<std::string>{"left", "right"} : std::vector<std::string>{""};
+    for (const std::string& style : library().style_names(name)) {
+      for (const std::string& s : sides) {
+        for (const std::string& t :
+             timing ? timing_values(*timing) : std::vector<std::string>{""}) {
+          SCOPED_TRACE(name + " " + style + " " + s + " " + t);
+          std::vector<ParameterSetting> settings;
+          if (side) settings.push_back(set(name, side->name, s));
+          if (timing) settings.push_back(set(name, timing->name, t));
+          expect_within_bounds(perform(name, style, settings), e.goals.size());
+        }
+      }
+    }
+  }
+}
+
+TEST(GestureModels, HoldDurationStretchesTheHold) {
+  for (double hold : {0.1, 0.4, 2.5}) {
+    const Measured r =
+        perform("shrug", "default", {set("shrug", "hold-duration", std::to_string(hold))});
+    EXPECT_NEAR(r.output.key_times[2].seconds - r.output.key_times[1].seconds, hold, 1e-9);
+  }
+  // No hold is one frame (key-times fall on distinct frames).
+  const Measured r = perform("shrug", "default", {set("shrug", "hold-duration", "0")});
+  EXPECT_NEAR(r.output.key_times[2].seconds - r.output.key_times[1].seconds, 1.0 / 30.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace shaker::motion
