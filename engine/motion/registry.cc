@@ -7,7 +7,11 @@ namespace shaker::motion {
 
 std::span<const MotionModelEntry> motion_models() {
   static const std::vector<MotionModelEntry> table = {
-      reach_model(), check_watch_model(), peer_model(), foot_shuffle_model(), shrug_model(),
+      reach_model(),
+      check_watch_model(),
+      peer_model(),
+      foot_shuffle_model(),
+      shrug_model(),
   };
   return table;
 }
