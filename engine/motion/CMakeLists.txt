@@ -6,4 +6,6 @@ shaker_module(motion
           models/reach.cc models/check_watch.cc
           target_parameter.cc models/peer.cc models/foot_shuffle.cc
           gesture_repeat.cc gesture_model.cc models/shrug.cc
+          models/ah_ha.cc models/arms_akimbo.cc models/catch_breath.cc models/fist_shake.cc
+          models/foot_stomp.cc
   DEPS shaker_ik shaker_style shaker_clip shaker_skeleton)

@@ -64,8 +64,8 @@ GestureMotion gesture_motion(const PreparedStyle& style, const ActionStart& star
   if (g.mirrored) phases = mirror_phases(style.model(), phases);
   if (repeat.cycles > 1) {
     timed = repeat_cycle(timed, g.key_times, repeat);
+    phases = repeated_phases(phases, g.key_times, repeat);
     g.key_times = repeated_key_times(g.key_times, repeat);
-    phases = repeated_phases(phases, repeat);
   }
   g.motion = place_in_frame(timed, start.frame);
   StanceFit fit = fit_stance(g.motion, g.key_times, phases, start.pose);

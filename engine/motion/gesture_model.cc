@@ -62,6 +62,50 @@ ActionGoal goal_from_motion(const CharacterModel& m, const GestureGoalDecl& d, c
   return g;
 }
 
+// The key-times of one cycle, how often it repeats and how much of a shortened hold is steadied.
+struct GestureTimingPlan {
+  std::vector<KeyTime> times;
+  GestureRepeat repeat;
+  double steady = 0.0;
+};
+
+GestureTimingPlan plan_timing(const GestureRow& row, const BaseMotion& b, const ActionInputs& in,
+                              std::span<const BoundParameter> params) {
+  const GestureTimingDecl& timing = row.timing;
+  GestureTimingPlan p{shifted_key_times(b, in.start.time), {}, 0.0};
+  if (timing.kind != GestureTiming::kNone) {
+    p.repeat.from = key_index(row, timing.from);
+    p.repeat.to = key_index(row, timing.to);
+  }
+  const double authored =
+      p.times[size_t(p.repeat.to)].seconds - p.times[size_t(p.repeat.from)].seconds;
+  const double value =
+      timing.kind == GestureTiming::kNone ? 0.0 : bound(params, timing.parameter).value.number;
+  double cycle = authored;
+  if (timing.kind == GestureTiming::kRepeat) p.repeat.cycles = int(std::lround(value));
+  if (timing.kind == GestureTiming::kHold) {
+    // What a shortened hold authors (a settle of the head), squeezed by s = hold / authored,
+    // plays 1/s times as fast; kept by s^2 its speed falls with s and its acceleration stays
+    // the authored one (check-watch's linear steadying keeps the speed, multiplies the
+    // acceleration).
+    cycle = value;
+    const double s = value / authored;
+    if (s < 1.0) p.steady = 1.0 - s * s;
+  }
+  if (timing.kind == GestureTiming::kCycles) {
+    // Whole cycles, none squeezed below 3/4 of its authored length (a breath or sway played
+    // faster reads as a twitch); a duration too short for one holds the pose still.
+    const int n = int(std::floor(value / (0.75 * authored)));
+    p.repeat.cycles = std::max(1, n);
+    cycle = value / p.repeat.cycles;
+    if (n == 0) p.steady = 1.0;
+  }
+  for (size_t k = size_t(p.repeat.to); k < p.times.size(); ++k)
+    p.times[k].seconds += cycle - authored;
+  snap_to_frames(p.times, in.start.time, in.fps);
+  return p;
+}
+
 class GestureModel final : public MotionModel {
  public:
   GestureModel(const GestureRow& row, MotionModelEntry (*entry)()) : row_(row), entry_(entry()) {}
@@ -107,31 +151,16 @@ MotionModelOutput GestureModel::run(const ActionInputs& in,
                                     std::vector<BoundParameter> params) const {
   const CharacterModel& m = *in.model;
   const BaseMotion& b = *in.style->base_motions().front().source;
-  std::vector<KeyTime> times = shifted_key_times(b, in.start.time);
-  const GestureTimingDecl& timing = row_.timing;
-  GestureRepeat repeat;
-  double authored = 0.0, hold = 0.0;
-  if (timing.kind != GestureTiming::kNone) {
-    repeat.from = key_index(row_, timing.from);
-    repeat.to = key_index(row_, timing.to);
-    authored = times[size_t(repeat.to)].seconds - times[size_t(repeat.from)].seconds;
-  }
-  if (timing.kind == GestureTiming::kHold) {
-    hold = bound(params, timing.parameter).value.number;
-    for (size_t k = size_t(repeat.to); k < times.size(); ++k) times[k].seconds += hold - authored;
-  }
-  if (timing.kind == GestureTiming::kRepeat)
-    repeat.cycles = int(std::lround(bound(params, timing.parameter).value.number));
-  snap_to_frames(times, in.start.time, in.fps);
+  const GestureTimingPlan plan = plan_timing(row_, b, in, params);
   Handedness side = Handedness::kNone;
   if (row_.side != GestureSide::kNone) {
     side = bound(params, side_parameter(row_.side)).value.word == "left" ? Handedness::kLeft
                                                                          : Handedness::kRight;
   }
-  GestureMotion g = gesture_motion(*in.style, in.start, side, times, repeat);
-  if (timing.kind == GestureTiming::kHold && hold < authored) {
-    g.motion = steadied_hold(g.motion, g.key_times[size_t(repeat.from)].seconds,
-                             g.key_times[size_t(repeat.to)].seconds, 1.0 - hold / authored);
+  GestureMotion g = gesture_motion(*in.style, in.start, side, plan.times, plan.repeat);
+  if (plan.steady > 0.0) {
+    g.motion = steadied_hold(g.motion, g.key_times[size_t(plan.repeat.from)].seconds,
+                             g.key_times[size_t(plan.repeat.to)].seconds, plan.steady);
   }
 
   MotionModelOutput out;
@@ -167,7 +196,7 @@ MotionModelEntry gesture_entry(const GestureRow& row, std::unique_ptr<MotionMode
     side.choices = {"left", "right"};
     e.parameters.push_back(side);
   }
-  if (row.timing.kind == GestureTiming::kHold) {
+  if (row.timing.kind == GestureTiming::kHold || row.timing.kind == GestureTiming::kCycles) {
     ParameterDecl hold =
         declare(row.timing.parameter, ParameterType::kDuration, "s", row.timing.summary);
     hold.max = row.timing.max;

@@ -28,6 +28,7 @@ enum class GestureTiming {
   kNone,
   kHold,    // a duration (seconds) between two key-times; shorter than authored is steadied
   kRepeat,  // a whole number of cycles between two key-times
+  kCycles,  // a duration (seconds) filled with whole cycles, each stretched to fit (a sway)
 };
 
 struct GestureTimingDecl {

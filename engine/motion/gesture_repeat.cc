@@ -8,6 +8,7 @@
 #include "clip/time_warp.h"
 #include "clip/transition.h"
 #include "core/error.h"
+#include "style/canonical_time.h"
 
 namespace shaker::motion {
 
@@ -77,22 +78,26 @@ std::vector<KeyTime> repeated_key_times(std::span<const KeyTime> key_times,
   return out;
 }
 
-std::vector<FootPhase> repeated_phases(std::span<const FootPhase> phases, const GestureRepeat& r) {
-  if (r.cycles < 1 || r.to <= r.from) {
-    throw Error("gesture repetition: expected at least 1 cycle between increasing key-times");
-  }
-  const double a = r.from, b = r.to, n = r.cycles;
-  // Canonical time of a point at `c` (inside the cycle) in cycle k.
-  const auto in_cycle = [&](double c, int k) { return a + (k + (c - a) / (b - a)) / n * (b - a); };
+std::vector<FootPhase> repeated_phases(std::span<const FootPhase> phases,
+                                       std::span<const KeyTime> key_times, const GestureRepeat& r) {
+  const std::vector<KeyTime> repeated = repeated_key_times(key_times, r);
+  const double a = key_times[size_t(r.from)].seconds, b = key_times[size_t(r.to)].seconds;
+  const double period = b - a, extra = (r.cycles - 1) * period;
+  // In seconds: before the cycle as it was, the cycle's part once per cycle, after it shifted.
   std::vector<FootPhase> pieces;
-  for (const FootPhase& p : phases) {
-    if (p.from < a) pieces.push_back({p.foot, p.state, p.from, std::min(p.to, a)});
-    const double from = std::max(p.from, a), to = std::min(p.to, b);
+  const auto add = [&](const FootPhase& p, double from, double to) {
     if (to > from) {
-      for (int k = 0; k < r.cycles; ++k)
-        pieces.push_back({p.foot, p.state, in_cycle(from, k), in_cycle(to, k)});
+      pieces.push_back({p.foot, p.state, seconds_to_canonical(repeated, from),
+                        seconds_to_canonical(repeated, to)});
     }
-    if (p.to > b) pieces.push_back({p.foot, p.state, std::max(p.from, b), p.to});
+  };
+  for (const FootPhase& p : phases) {
+    const double from = canonical_to_seconds(key_times, p.from);
+    const double to = canonical_to_seconds(key_times, p.to);
+    add(p, from, std::min(to, a));
+    for (int k = 0; k < r.cycles; ++k)
+      add(p, std::max(from, a) + k * period, std::min(to, b) + k * period);
+    add(p, std::max(from, b) + extra, to + extra);
   }
   std::stable_sort(pieces.begin(), pieces.end(), [](const FootPhase& x, const FootPhase& y) {
     return x.foot != y.foot ? x.foot < y.foot : x.from < y.from;

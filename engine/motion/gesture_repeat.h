@@ -3,8 +3,7 @@
 // `cycles` times in a row. The cycle is authored to end in the pose it began with; each seam is
 // bridged by a short Hermite (pose and velocity of the outgoing cycle to those of the incoming
 // one) so the repetition stays C1 where the authored tangents differ. Key-times after the cycle
-// shift by the extra cycles; canonical time inside it runs once over all of them, so a foot's
-// phases inside the cycle are repeated at their fractions of each cycle.
+// shift by the extra cycles, and a foot's phases inside the cycle are repeated in each.
 #pragma once
 
 #include <span>
@@ -32,10 +31,12 @@ ClipPtr repeat_cycle(const ClipPtr& clip, std::span<const KeyTime> key_times,
 std::vector<KeyTime> repeated_key_times(std::span<const KeyTime> key_times,
                                         const GestureRepeat& repeat);
 
-// The phases of the repeated motion, in its canonical time: phases before `from` and after `to`
-// unchanged, the part inside the cycle once per cycle at the same fraction of it, and phases
-// that meet across a seam in the same state joined into one (one plant, not two).
+// The phases of the repeated motion, in its canonical time (`key_times` those of one cycle):
+// phases before the cycle unchanged, the part inside it once per cycle at the same times in each,
+// those after it shifted, and phases that meet across a seam in the same state joined into one
+// (one plant, not two). Key-times inside the cycle stay in its first repetition.
 std::vector<FootPhase> repeated_phases(std::span<const FootPhase> phases,
+                                       std::span<const KeyTime> key_times,
                                        const GestureRepeat& repeat);
 
 }  // namespace shaker::motion

@@ -11,6 +11,11 @@ std::span<const MotionModelEntry> motion_models() {
       check_watch_model(),
       peer_model(),
       foot_shuffle_model(),
+      ah_ha_model(),
+      arms_akimbo_model(),
+      catch_breath_model(),
+      fist_shake_model(),
+      foot_stomp_model(),
       shrug_model(),
   };
   return table;

@@ -19,7 +19,8 @@ namespace {
 
 // The gestures of this table (their rows in motion/models/).
 const std::vector<std::string>& gestures() {
-  static const std::vector<std::string> g = {"shrug"};
+  static const std::vector<std::string> g = {"ah-ha",      "arms-akimbo", "catch-breath",
+                                             "fist-shake", "foot-stomp",  "shrug"};
   return g;
 }
 
@@ -68,11 +69,12 @@ TEST(GestureRepeat, KeyTimesAfterTheCycleShiftByTheExtraCycles) {
 }
 
 TEST(GestureRepeat, PhasesInsideTheCycleRepeatAtTheirFractionsAndJoinAcrossSeams) {
-  // A stomp: flat until 1.25, free to 1.5, flat from 1.5; the cycle is canonical 1..2.
+  // A stomp: flat until 1.25, free to 1.5, flat from 1.5; the cycle is canonical 1..2 (1..2 s).
+  const std::vector<KeyTime> k = times({0, 1, 2, 3});
   const std::vector<FootPhase> in = {{7, FootState::kFlat, 0, 1.25},
                                      {7, FootState::kFree, 1.25, 1.5},
                                      {7, FootState::kFlat, 1.5, 3}};
-  const std::vector<FootPhase> out = repeated_phases(in, {1, 2, 2});
+  const std::vector<FootPhase> out = repeated_phases(in, k, {1, 2, 2});
   // Cycle 0 spans 1..1.5, cycle 1 1.5..2: the flat end of one and the flat start of the next are
   // one plant.
   const std::vector<FootPhase> expected = {{7, FootState::kFlat, 0, 1.125},
@@ -81,7 +83,19 @@ TEST(GestureRepeat, PhasesInsideTheCycleRepeatAtTheirFractionsAndJoinAcrossSeams
                                            {7, FootState::kFree, 1.625, 1.75},
                                            {7, FootState::kFlat, 1.75, 3}};
   EXPECT_EQ(out, expected);
-  EXPECT_EQ(repeated_phases(in, {1, 2, 1}), in);
+  EXPECT_EQ(repeated_phases(in, k, {1, 2, 1}), in);
+  // A key-time inside the cycle (canonical 2 of 0..4) stays in the first repetition: the
+  // phases are repeated in seconds, not in canonical fractions.
+  const std::vector<KeyTime> inner = times({0, 1, 1.25, 2, 3});
+  const std::vector<FootPhase> stomp = {
+      {7, FootState::kFlat, 0, 1.5}, {7, FootState::kFree, 1.5, 2}, {7, FootState::kFlat, 2, 4}};
+  const std::vector<FootPhase> twice = repeated_phases(stomp, inner, {1, 3, 2});
+  ASSERT_EQ(twice.size(), 5u);
+  // Seconds with the second cycle: 0 1 1.25 3 4; the second lift-off at 2.125 s, canonical
+  // 2 + 0.875 / 1.75 = 2.5.
+  EXPECT_NEAR(twice[2].from, 2.0, 1e-12);
+  EXPECT_NEAR(twice[3].from, 2.5, 1e-12);
+  EXPECT_EQ(twice[3].state, FootState::kFree);
 }
 
 TEST(GestureRepeat, EveryCyclePlaysTheAuthoredOneAndTheSeamsAreSmooth) {
@@ -192,8 +206,6 @@ void expect_within_bounds(const Measured& r, size_t goals) {
   EXPECT_EQ(r.metrics.limit_violations, 0);
   EXPECT_LT(r.metrics.pop_ratio, 2.0) << r.metrics.pop.handle << " frame " << r.metrics.pop.frame;
   EXPECT_EQ(r.metrics.com_outside_frames, 0);
-  std::printf("%d frames pop %.2f skate %.3f\n", r.metrics.frames, r.metrics.pop_ratio,
-              r.metrics.skate_mm);
 }
 
 TEST(GestureModels, SweptOverTimingAndSidesInEveryStyleWithinTheQualityBounds) {
@@ -231,6 +243,53 @@ TEST(GestureModels, HoldDurationStretchesTheHold) {
   // No hold is one frame (key-times fall on distinct frames).
   const Measured r = perform("shrug", "default", {set("shrug", "hold-duration", "0")});
   EXPECT_NEAR(r.output.key_times[2].seconds - r.output.key_times[1].seconds, 1.0 / 30.0, 1e-9);
+}
+
+TEST(GestureModels, RepetitionsRepeatTheCycle) {
+  // fist-shake's cycle raise..shaken (0.35 s in its default style, 10 frames once on the
+  // frames); three shakes by default.
+  const auto cycle = [](const Measured& r) {
+    return r.output.key_times[2].seconds - r.output.key_times[1].seconds;
+  };
+  const double one =
+      cycle(perform("fist-shake", "default", {set("fist-shake", "repetitions", "1")}));
+  EXPECT_NEAR(one, 10.0 / 30.0, 1e-9);
+  for (int n : {2, 5}) {
+    const Measured r =
+        perform("fist-shake", "default", {set("fist-shake", "repetitions", std::to_string(n))});
+    EXPECT_NEAR(cycle(r), n * one, 1e-9) << n;
+    EXPECT_NEAR(r.output.key_times[3].seconds - r.output.key_times[2].seconds, 0.6, 1e-9) << n;
+  }
+  EXPECT_NEAR(cycle(perform("fist-shake", "default", {})), 3 * one, 1e-9);
+  // foot-stomp: each repetition stomps again, the right foot lifting and striking each time.
+  const Measured stomps = perform("foot-stomp", "default", {set("foot-stomp", "repetitions", "3")});
+  int strikes = 0;
+  for (const ActionInvariant& inv : stomps.output.invariants) {
+    if (inv.plant && inv.handle.handle == "R_Foot.ball") ++strikes;
+  }
+  EXPECT_EQ(strikes, 4);  // planted from the start, then after each of 3 strikes
+}
+
+TEST(GestureModels, ADurationOfCyclesIsFilledWithWholeCycles) {
+  // catch-breath's breath (bent..rise) is 0.75 s; none is squeezed below 3/4 of that.
+  for (auto [hold, cycles] : {std::pair{0.5, 0}, {0.6, 1}, {1.0, 1}, {1.2, 2}, {3.0, 5}}) {
+    const Measured r = perform("catch-breath", "default",
+                               {set("catch-breath", "hold-duration", std::to_string(hold))});
+    const std::vector<KeyTime>& k = r.output.key_times;
+    EXPECT_NEAR(k[2].seconds - k[1].seconds, hold, 0.5 / 30.0 * std::max(cycles, 1)) << hold;
+  }
+}
+
+TEST(GestureModels, FindingsForRepetitionsAndFeet) {
+  EXPECT_EQ(findings("fist-shake", {set("fist-shake", "repetitions", "2.5")}),
+            "error: parameter 'repetitions' = 2.5 is not a whole number of cycles\n");
+  EXPECT_EQ(findings("fist-shake", {set("fist-shake", "repetitions", "0")}),
+            "note: parameter 'repetitions' = 0 is outside its legal range 1..12; clamped to 1\n");
+  EXPECT_EQ(findings("foot-stomp", {set("foot-stomp", "hand", "left")}),
+            "error: motion model 'foot-stomp' has no parameter 'hand'\n");
+  EXPECT_THROW(parse_value(*find_decl(motion_model_entry("foot-stomp").parameters, "foot"),
+                           "middle", humanoid()),
+               Error);
 }
 
 }  // namespace
