@@ -177,6 +177,9 @@ MotionModelOutput GestureModel::run(const ActionInputs& in,
     out.goals.push_back(goal_from_motion(m, d, *g.motion, g.key_times[size_t(k)].seconds, k,
                                          side == Handedness::kLeft));
   }
+  // The achieve-goal's pose is bracketed, so that what the clean-up does for other actions (a
+  // reach's palm, a gaze) does not carry its displacement into this gesture's goals (15-60 mm
+  // off without).
   out.brackets = {{double(key_index(row_, row_.achieve_goal)), m.all_groups()}};
   return out;
 }

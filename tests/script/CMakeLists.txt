@@ -2,3 +2,8 @@
 shaker_test(script_test
   SOURCES director_test.cc
   DEPS shaker_quality shaker_script shaker_motion)
+
+# the gestures of issue 12 (part A) segued after and before the other models
+shaker_test(gesture_segues_test
+  SOURCES gesture_segues_test.cc
+  DEPS shaker_quality shaker_script shaker_motion)
