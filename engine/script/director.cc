@@ -17,6 +17,7 @@ namespace shaker::script {
 namespace {
 
 constexpr int kSpeedIterations = 4;
+constexpr int kGoalTimeIterations = 3;
 
 std::string action_name(const Script& script, int i) {
   return "action " + std::to_string(i + 1) + " ('" + script.actions[size_t(i)].action.motion_model +
@@ -115,8 +116,7 @@ double last_strike(const motion::MotionModelOutput& out, double end_at) {
   return last;
 }
 
-void apply_pauses(const Script& script, int index, double first_canonical, PerformedAction& a) {
-  std::vector<motion::Pause> pauses = script.actions[size_t(index)].pauses;
+void apply_pauses(std::vector<motion::Pause> pauses, double first_canonical, PerformedAction& a) {
   std::stable_sort(
       pauses.begin(), pauses.end(),
       [](const motion::Pause& x, const motion::Pause& y) { return x.canonical < y.canonical; });
@@ -192,7 +192,8 @@ void execute_action(const Script& script, int i, motion::StyleLibrary& styles,
     start = action_start(script.actor, {});
   } else {
     const PerformedAction& prev = s.performance.actions[size_t(i - 1)];
-    const double t = transition_start(prev, sa.exit_offset, options.fps);
+    const double t = std::max(transition_start(prev, sa.exit_offset, options.fps),
+                              sa.not_before ? on_frame(*sa.not_before, options.fps) : -HUGE_VAL);
     const double earliest = s.transitions[size_t(i - 1)]
                                 ? s.transitions[size_t(i - 1)]->interval.end
                                 : prev.interval.start;
@@ -203,16 +204,21 @@ void execute_action(const Script& script, int i, motion::StyleLibrary& styles,
     }
     start = settled_start(script.actor, *build_rough_cut(model, s, size_t(i)), prev, t);
   }
+  const std::optional<double> goal_time =
+      size_t(i) < s.goal_times.size() ? s.goal_times[size_t(i)] : std::nullopt;
   if (size_t(i) < s.executions.size()) {
     const Execution& e = s.executions[size_t(i)];
-    if (e.action.action == sa.action && same_start(e.start, start)) return;
+    if (e.action.action == sa.action && same_start(e.start, start) && e.goal_time == goal_time)
+      return;
   }
   Execution e;
   e.action = sa;
   e.start = start;
+  e.goal_time = goal_time;
   e.entry = &motion::motion_model_entry(sa.action.motion_model);
   e.style = styles.load(*e.entry, sa.action.style);
-  motion::ActionInputs in{&model, e.style.get(), sa.action.settings, start, &world, options.fps};
+  motion::ActionInputs in{&model, e.style.get(), sa.action.settings, start,
+                          &world, options.fps,   goal_time};
   e.output = e.entry->factory()->execute(in);
   s.executions.resize(std::max(s.executions.size(), size_t(i) + 1));
   s.executions[size_t(i)] = std::move(e);
@@ -276,6 +282,46 @@ TransitionRecord plan_transition(const PerformedAction& prev, PerformedAction& n
   return r;
 }
 
+// The pauses of placed action `a` (index i, `unpaused` before any pause): the script's, then
+// the waits a scene's `after` puts in — at its first pose until its own not_before when it is
+// the first action, at its exit until its successor's not_before. A wait under half a frame is
+// none.
+void apply_all_pauses(const Script& script, int i, double first_pause, double fps,
+                      const PerformedAction& unpaused, PerformedAction& a) {
+  const ScriptAction& own = script.actions[size_t(i)];
+  std::vector<motion::Pause> pauses = own.pauses;
+  if (i == 0 && own.not_before) {
+    const double wait = on_frame(*own.not_before, fps) - unpaused.interval.start;
+    if (wait > 0.5 / fps) pauses.push_back({0.0, wait});
+  }
+  if (!pauses.empty()) apply_pauses(pauses, first_pause, a);
+  if (size_t(i) + 1 >= script.actions.size()) return;
+  const ScriptAction& next = script.actions[size_t(i) + 1];
+  if (!next.not_before) return;
+  const double wait = on_frame(*next.not_before, fps) - transition_start(a, next.exit_offset, fps);
+  if (wait <= 0.5 / fps) return;
+  pauses.push_back(
+      {entry_canonical(a, a.style->style().transition.exit, a.entry->release_goal), wait});
+  a = unpaused;
+  apply_pauses(std::move(pauses), first_pause, a);
+}
+
+// Whether placed action i aims at another actor's handle and was executed reading it at another
+// time than its goal is now due; records the time to read it at when so.
+bool retarget(const Script& script, int i, const DirectorOptions& options, DirectorState& s) {
+  bool moving = false;
+  for (const motion::ParameterSetting& p : script.actions[size_t(i)].action.settings)
+    moving = moving || p.value.target.kind == motion::TargetRef::Kind::kActorHandle;
+  if (!moving) return false;
+  const PerformedAction& a = s.performance.actions[size_t(i)];
+  const double due = a.clock().seconds(entry_canonical(a, std::nullopt, a.entry->achieve_goal));
+  s.goal_times.resize(std::max(s.goal_times.size(), size_t(i) + 1));
+  std::optional<double>& read = s.goal_times[size_t(i)];
+  if (read && std::abs(*read - due) <= 0.5 / options.fps) return false;
+  read = due;
+  return true;
+}
+
 }  // namespace
 
 void place_action(const Script& script, int i, const DirectorOptions& options, DirectorState& s) {
@@ -297,7 +343,11 @@ void place_action(const Script& script, int i, const DirectorOptions& options, D
   }
   a.interval = {a.output.key_times.front().seconds, a.output.key_times.back().seconds};
   a.window = a.interval;
-  if (!sa.pauses.empty()) apply_pauses(script, i, first_pause, a);
+  const std::optional<double> successor_not_before = size_t(i) + 1 < script.actions.size()
+                                                         ? script.actions[size_t(i) + 1].not_before
+                                                         : std::nullopt;
+  apply_all_pauses(script, i, first_pause, options.fps, PerformedAction(a), a);
+  s.executions[size_t(i)].successor_not_before = successor_not_before;
   if (i > 0) s.performance.actions[size_t(i - 1)].window.end = a.window.start;
   s.performance.actions.push_back(std::move(a));
   s.transitions.push_back(std::move(transition));
@@ -325,13 +375,21 @@ void direct(const Script& script, motion::StyleLibrary& styles, const motion::Wo
     try {
       const int executed = s.stats.executed;
       execute_action(script, int(i), styles, world, options, s);
+      std::optional<double> successor_not_before;
+      if (i + 1 < n) successor_not_before = script.actions[i + 1].not_before;
       const bool current = !replaced && s.stats.executed == executed &&
                            i < s.performance.actions.size() &&
-                           s.executions[i].action == script.actions[i];
+                           s.executions[i].action == script.actions[i] &&
+                           s.executions[i].successor_not_before == successor_not_before;
       if (current) continue;
       place_action(script, int(i), options, s);
       s.executions[i].action = script.actions[i];
       replaced = true;
+      for (int k = 0; k < kGoalTimeIterations && retarget(script, int(i), options, s); ++k) {
+        execute_action(script, int(i), styles, world, options, s);
+        place_action(script, int(i), options, s);
+        s.executions[i].action = script.actions[i];
+      }
     } catch (const Error& err) {
       clear(s);
       throw Error(action_name(script, int(i)) + ": " + err.what());
