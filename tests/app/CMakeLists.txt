@@ -23,3 +23,9 @@ shaker_test(app_preview_test
   DEPS shaker_cli_runner
   ${_preview_env})
 add_dependencies(app_preview_test shaker)
+
+# the gestures of issue 12 (part A) through the command line
+shaker_test(gesture_cli_test
+  SOURCES gesture_describe_test.cc
+  DEPS shaker_core shaker_cli_runner)
+add_dependencies(gesture_cli_test shaker)

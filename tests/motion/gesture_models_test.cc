@@ -175,6 +175,7 @@ struct Measured {
   quality::Metrics metrics;
   MotionModelOutput output;
   bool solved = false;
+  ClipPtr final_cut;
 };
 
 Measured perform(const std::string& model, const std::string& style,
@@ -185,7 +186,7 @@ Measured perform(const std::string& model, const std::string& style,
   script::perform(actor, state, {model, style, std::move(settings)}, library(), world);
   const script::FinalCut cut = script::solve_final_cut(actor, state);
   return {quality::measure_actor(actor, state, cut), state.actions[0].output,
-          cut.engine.unsolved_frames.empty()};
+          cut.engine.unsolved_frames.empty(), cut.clip};
 }
 
 // The legal values of a gesture's timing parameter the sweep tries.
@@ -268,6 +269,47 @@ TEST(GestureModels, RepetitionsRepeatTheCycle) {
     if (inv.plant && inv.handle.handle == "R_Foot.ball") ++strikes;
   }
   EXPECT_EQ(strikes, 4);  // planted from the start, then after each of 3 strikes
+}
+
+Vec3 handle_at(const Clip& clip, const std::string& handle, double t) {
+  Pose p;
+  clip.pose(t, p);
+  return handle_position(humanoid(), p, humanoid().handle(handle));
+}
+
+TEST(GestureModels, TheStompingFootLiftsAndStrikesTheOtherStaysPlanted) {
+  for (const char* foot : {"left", "right"}) {
+    for (int n : {1, 3}) {
+      SCOPED_TRACE(std::string(foot) + " " + std::to_string(n));
+      const Measured r = perform(
+          "foot-stomp", "default",
+          {set("foot-stomp", "foot", foot), set("foot-stomp", "repetitions", std::to_string(n))});
+      const std::string stomping = std::string(foot) == "left" ? "L_Foot" : "R_Foot";
+      const std::string standing = std::string(foot) == "left" ? "R_Foot" : "L_Foot";
+      const Clip& c = *r.final_cut;
+      const TimeInterval span = c.interval();
+      // The standing foot's ball and heel never leave where they stood (0.5 mm).
+      for (const std::string h : {".ball", ".heel"}) {
+        const Vec3 start = handle_at(c, standing + h, span.start);
+        for (double t = span.start; t <= span.end; t += 1.0 / 30.0)
+          EXPECT_LT(glm::length(handle_at(c, standing + h, t) - start), 5e-4) << h << " " << t;
+      }
+      // The stomping ball rises at least 12 cm once per stomp and comes down on its place.
+      const Vec3 place = handle_at(c, stomping + ".ball", span.start);
+      int lifts = 0;
+      bool up = false;
+      for (double t = span.start; t <= span.end; t += 1.0 / 30.0) {
+        const double height = handle_at(c, stomping + ".ball", t).y - place.y;
+        if (!up && height > 0.12) ++lifts;
+        up = height > 0.05 ? up || height > 0.12 : false;
+      }
+      EXPECT_EQ(lifts, n);
+      const double strike = r.output.key_times[2].seconds;
+      EXPECT_LT(glm::length(handle_at(c, stomping + ".ball", strike) - place), 1e-3);
+      EXPECT_LT(glm::length(handle_at(c, stomping + ".ball", span.end) - place), 1e-3);
+      EXPECT_LT(r.metrics.skate_mm, 1.0);
+    }
+  }
 }
 
 TEST(GestureModels, ADurationOfCyclesIsFilledWithWholeCycles) {

@@ -1,6 +1,7 @@
 // Scripts for the director's tests: actions from words, run through the director, measured.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,22 @@ inline Directed direct_script(Script s) {
 
 inline Directed direct_script(const std::vector<std::string>& actions) {
   return direct_script(script_of(actions));
+}
+
+// The largest pop ratio over 0.2 s either side of each transition's start and end.
+inline double transition_boundary_pop(const Directed& d) {
+  double worst = 0.0;
+  for (size_t i = 1; i < d.state.transitions.size(); ++i) {
+    if (!d.state.transitions[i]) continue;
+    for (double at :
+         {d.state.transitions[i]->interval.start, d.state.transitions[i]->interval.end}) {
+      const quality::ActorMeasureInputs part =
+          quality::slice_measure_inputs(d.inputs, {at - 0.2, at + 0.2});
+      worst =
+          std::max(worst, quality::measure_motion(part.motion, part.plants, part.goals).pop_ratio);
+    }
+  }
+  return worst;
 }
 
 }  // namespace shaker::script::test

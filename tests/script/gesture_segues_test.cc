@@ -47,8 +47,8 @@ struct Figures {
   double pop = 0.0, boundary_pop = 0.0;
 };
 
-// The bounds of the motion-models issue over the script, and the pop ratio over 0.2 s either side
-// of each transition's start and end.
+// The bounds of the motion-models issue over the script; the pop ratios over it and round its
+// transitions.
 Figures expect_within_bounds(const Directed& d, const std::string& what, double penetration_mm) {
   for (const quality::GoalResult& g : d.metrics.goals)
     EXPECT_TRUE(g.met) << what << ": " << g.name << " " << g.error;
@@ -60,17 +60,7 @@ Figures expect_within_bounds(const Directed& d, const std::string& what, double 
   EXPECT_EQ(d.metrics.limit_violations, 0) << what;
   EXPECT_EQ(d.metrics.com_outside_frames, 0) << what;
   EXPECT_TRUE(d.state.final_cut->engine.unsolved_frames.empty()) << what;
-  Figures f{d.metrics.pop_ratio, 0.0};
-  for (size_t i = 1; i < d.state.transitions.size(); ++i) {
-    const TimeInterval t = d.state.transitions[i]->interval;
-    for (double at : {t.start, t.end}) {
-      const quality::ActorMeasureInputs part =
-          quality::slice_measure_inputs(d.inputs, {at - 0.2, at + 0.2});
-      const quality::Metrics m = quality::measure_motion(part.motion, part.plants, part.goals);
-      f.boundary_pop = std::max(f.boundary_pop, m.pop_ratio);
-    }
-  }
-  return f;
+  return {d.metrics.pop_ratio, transition_boundary_pop(d)};
 }
 
 TEST(GestureSegues, EveryGestureAfterAndBeforeEachOtherModelWithinTheQualityBounds) {
