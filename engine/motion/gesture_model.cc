@@ -7,6 +7,7 @@
 #include "motion/base_motion_blend.h"
 #include "motion/gesture.h"
 #include "motion/style_invariants.h"
+#include "motion/target_parameter.h"
 #include "skeleton/forward_kinematics.h"
 
 namespace shaker::motion {
@@ -124,10 +125,18 @@ class GestureModel final : public MotionModel {
                      : b.key_times[size_t(key_index(row_, row_.timing.to))].seconds -
                            b.key_times[size_t(key_index(row_, row_.timing.from))].seconds;
     }
+    if (row_.special.model_default && find_decl(row_.special.parameters, d.name))
+      return row_.special.model_default(d, in);
     return v;
   }
 
   void validate_model(const ActionInputs& in, std::vector<Finding>& f) const override {
+    for (const ParameterSetting& s : in.settings) {
+      const ParameterDecl* d = find_decl(entry_.parameters, s.name);
+      if (d && d->type == ParameterType::kTarget) {
+        if (std::optional<Finding> missing = missing_target(s, in)) f.push_back(*missing);
+      }
+    }
     if (row_.timing.kind != GestureTiming::kRepeat) return;
     for (const ParameterSetting& s : in.settings) {
       if (s.name == row_.timing.parameter && s.value.number != std::round(s.value.number)) {
@@ -164,6 +173,7 @@ MotionModelOutput GestureModel::run(const ActionInputs& in,
   }
 
   MotionModelOutput out;
+  if (row_.special.finish) row_.special.finish(in, params, g, out);
   out.motion = g.motion;
   out.key_times = g.key_times;
   out.invariants = footstep_invariants(m, *g.motion, g.key_times, g.phases, g.overrides);
@@ -214,6 +224,9 @@ MotionModelEntry gesture_entry(const GestureRow& row, std::unique_ptr<MotionMode
   }
   for (const GestureGoalDecl& g : row.goals)
     e.goals.push_back({g.name, GoalKind::kPosition, g.summary, g.key_time, g.tolerance});
+  e.parameters.insert(e.parameters.end(), row.special.parameters.begin(),
+                      row.special.parameters.end());
+  e.goals.insert(e.goals.end(), row.special.goals.begin(), row.special.goals.end());
   e.achieve_goal = row.achieve_goal;
   e.release_goal = row.release_goal;
   e.align_key_time = row.key_times.front();

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,18 @@ struct GestureGoalDecl {
   std::string summary{};
 };
 
+struct GestureMotion;
+
+// What a row adds of its own (fist-shake's aim at a target): parameters with their defaults, the
+// goals they promise, and a step that deforms the performed gesture and adds those goals.
+struct GestureSpecial {
+  std::vector<ParameterDecl> parameters{};
+  std::vector<GoalDecl> goals{};
+  ParameterValue (*model_default)(const ParameterDecl&, const ActionInputs&) = nullptr;
+  void (*finish)(const ActionInputs&, std::span<const BoundParameter>, GestureMotion&,
+                 MotionModelOutput&) = nullptr;
+};
+
 struct GestureRow {
   std::string name{};
   std::string summary{};
@@ -58,6 +71,7 @@ struct GestureRow {
   std::string side_summary{};
   GestureTimingDecl timing{};
   std::vector<GestureGoalDecl> goals{};
+  GestureSpecial special{};
 };
 
 // The registry entry of a gesture: its declarations from the row, `factory` its own.

@@ -35,7 +35,9 @@ TEST(GestureDescribe, ListsEachGesturesParametersGoalsAndTolerances) {
        {"key-times: start raise shaken end (achieve-goal raise, release-goal shaken)",
         "  hand  enumeration  range left|right, outside: clamp  default right (model)",
         "  repetitions  scalar  range 1..12, outside: clamp  default 3 (style)",
-        "  fist  at raise, within 10 mm"}},
+        "  target  target (m)  range x -20..20, y -1..20, z 0.5..50 m, outside: clamp  default "
+        "-0.318537205,3.35265808,2.3663402 (model)",
+        "  fist  at raise, within 10 mm", "  aim  at raise, within 3 deg"}},
       {"foot-stomp",
        {"key-times: start set strike struck end (achieve-goal strike, release-goal struck)",
         "  foot  enumeration  range left|right, outside: clamp  default right (model)",
@@ -67,6 +69,12 @@ TEST(GestureDescribe, ActPerformsAGestureAndRefusesBadValues) {
   EXPECT_NE(bad.status, 0);
   EXPECT_TRUE(has(bad.err, "parameter 'repetitions' = 2.5 is not a whole number of cycles"))
       << bad.err;
+  const CommandResult aimed = run_shaker("act fist-shake target=2,1.5,2 --no-render");
+  ASSERT_EQ(aimed.status, 0) << aimed.err;
+  EXPECT_TRUE(has(aimed.out, "goal_error_mm=0.00 goal_error_deg=0.00")) << aimed.out;
+  const CommandResult nobody = run_shaker("act fist-shake target=bob:Head.eyes --no-render");
+  EXPECT_NE(nobody.status, 0);
+  EXPECT_TRUE(has(nobody.err, "no actor handle 'bob:Head.eyes' in the world")) << nobody.err;
   const CommandResult side = run_shaker("act ah-ha hand=middle --no-render");
   EXPECT_NE(side.status, 0);
   EXPECT_TRUE(has(side.err, "hand")) << side.err;

@@ -216,7 +216,7 @@ TEST(GestureModels, SweptOverTimingAndSidesInEveryStyleWithinTheQualityBounds) {
     if (!side) side = find_decl(e.parameters, "foot");
     const ParameterDecl* timing = nullptr;
     for (const ParameterDecl& d : e.parameters) {
-      if (&d != side) timing = &d;
+      if (d.type == ParameterType::kDuration || d.type == ParameterType::kScalar) timing = &d;
     }
     const std::vector<std::string> sides =
         side ? std::vector<std::string>{"left", "right"} : std::vector<std::string>{""};
@@ -312,6 +312,29 @@ TEST(GestureModels, TheStompingFootLiftsAndStrikesTheOtherStaysPlanted) {
   }
 }
 
+TEST(GestureModels, TheFistIsShakenAtItsTargetWithinTheQualityBounds) {
+  // Ahead, to either side, high, low and far, with both hands and a few shakes: the aim is met
+  // at raise (3 degrees) and the rest of the bounds hold.
+  for (const char* hand : {"left", "right"}) {
+    for (const char* target :
+         {"0,1.7,3", "2,1.5,2", "-2,1.5,2", "0.5,3,2", "0,0.6,2", "-5,2,10", "3,2.5,1"}) {
+      for (const char* n : {"1", "4"}) {
+        SCOPED_TRACE(std::string(hand) + " " + target + " " + n);
+        const Measured r =
+            perform("fist-shake", "default",
+                    {set("fist-shake", "hand", hand), set("fist-shake", "target", target),
+                     set("fist-shake", "repetitions", n)});
+        expect_within_bounds(r, 2);
+        ASSERT_TRUE(r.metrics.goal_error_deg.has_value());
+        EXPECT_LT(*r.metrics.goal_error_deg, 3.0);
+      }
+    }
+  }
+  // The default target is where the style's fist points, 3 m from the shoulder: no correction.
+  const Measured d = perform("fist-shake", "default", {});
+  EXPECT_LT(*d.metrics.goal_error_deg, 0.1);
+}
+
 TEST(GestureModels, ADurationOfCyclesIsFilledWithWholeCycles) {
   // catch-breath's breath (bent..rise) is 0.75 s; none is squeezed below 3/4 of that.
   for (auto [hold, cycles] : {std::pair{0.5, 0}, {0.6, 1}, {1.0, 1}, {1.2, 2}, {3.0, 5}}) {
@@ -327,6 +350,11 @@ TEST(GestureModels, FindingsForRepetitionsAndFeet) {
             "error: parameter 'repetitions' = 2.5 is not a whole number of cycles\n");
   EXPECT_EQ(findings("fist-shake", {set("fist-shake", "repetitions", "0")}),
             "note: parameter 'repetitions' = 0 is outside its legal range 1..12; clamped to 1\n");
+  EXPECT_EQ(findings("fist-shake", {set("fist-shake", "target", "0,1.5,-2")}),
+            "note: parameter 'target' = 0,1.5,-2 is outside its legal range x -20..20, y -1..20, "
+            "z 0.5..50 m; clamped to 0,1.5,0.5\n");
+  EXPECT_EQ(findings("fist-shake", {set("fist-shake", "target", "bob:R_Hand.palm")}),
+            "error: parameter 'target': no actor handle 'bob:R_Hand.palm' in the world\n");
   EXPECT_EQ(findings("foot-stomp", {set("foot-stomp", "hand", "left")}),
             "error: motion model 'foot-stomp' has no parameter 'hand'\n");
   EXPECT_THROW(parse_value(*find_decl(motion_model_entry("foot-stomp").parameters, "foot"),
