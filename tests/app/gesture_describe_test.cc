@@ -55,8 +55,9 @@ TEST(GestureDescribe, ListsEachGesturesParametersGoalsAndTolerances) {
     ASSERT_EQ(r.status, 0) << e.model << ": " << r.err;
     for (const std::string& line : e.lines)
       EXPECT_TRUE(has(r.out, line)) << e.model << ": " << line;
-    EXPECT_TRUE(has(r.out, "styles: default")) << e.model;
-    EXPECT_TRUE(has(list.out, std::string(e.model) + ": default\n")) << e.model;
+    const std::string styles = std::string(e.model) == "shrug" ? "default dismissive" : "default";
+    EXPECT_TRUE(has(r.out, "styles: " + styles)) << e.model;
+    EXPECT_TRUE(has(list.out, std::string(e.model) + ": " + styles + "\n")) << e.model;
   }
 }
 

@@ -246,6 +246,26 @@ TEST(GestureModels, HoldDurationStretchesTheHold) {
   EXPECT_NEAR(r.output.key_times[2].seconds - r.output.key_times[1].seconds, 1.0 / 30.0, 1e-9);
 }
 
+TEST(GestureModels, AStyleSwapKeepsTheSettingsAndTheGoals) {
+  // shrug's two styles (a 0.4 s held shrug, a quick dismissive one with a 0.2 s hold): an
+  // explicit hold is kept, the same goals are promised and met.
+  std::vector<std::string> names;
+  for (const std::string& style : library().style_names("shrug")) {
+    SCOPED_TRACE(style);
+    const Measured r = perform("shrug", style, {set("shrug", "hold-duration", "1")});
+    EXPECT_NEAR(r.output.key_times[2].seconds - r.output.key_times[1].seconds, 1.0, 1e-9);
+    std::string goals;
+    for (const quality::GoalResult& g : r.metrics.goals) {
+      goals += g.name + " ";
+      EXPECT_TRUE(g.met) << g.name;
+    }
+    names.push_back(goals);
+  }
+  ASSERT_EQ(names.size(), 2u);
+  EXPECT_EQ(names[0], "left-palm right-palm ");
+  EXPECT_EQ(names[0], names[1]);
+}
+
 TEST(GestureModels, RepetitionsRepeatTheCycle) {
   // fist-shake's cycle raise..shaken (0.35 s in its default style, 10 frames once on the
   // frames); three shakes by default.
