@@ -12,6 +12,12 @@ std::span<const MotionModelEntry> motion_models() {
       peer_model(),
       foot_shuffle_model(),
       jump_model(),
+      ah_ha_model(),
+      arms_akimbo_model(),
+      catch_breath_model(),
+      fist_shake_model(),
+      foot_stomp_model(),
+      shrug_model(),
   };
   return table;
 }

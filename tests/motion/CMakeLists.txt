@@ -14,3 +14,8 @@ shaker_test(transition_plan_test
 shaker_test(jump_model_test
   SOURCES jump_model_test.cc
   DEPS shaker_quality shaker_script shaker_motion)
+
+# the table-driven gesture models (issue 12, part A): repetition, declarations, sweeps
+shaker_test(gesture_models_test
+  SOURCES gesture_models_test.cc
+  DEPS shaker_quality shaker_script shaker_motion)

@@ -11,5 +11,11 @@ MotionModelEntry check_watch_model();
 MotionModelEntry peer_model();
 MotionModelEntry foot_shuffle_model();
 MotionModelEntry jump_model();
+MotionModelEntry ah_ha_model();
+MotionModelEntry arms_akimbo_model();
+MotionModelEntry catch_breath_model();
+MotionModelEntry fist_shake_model();
+MotionModelEntry foot_stomp_model();
+MotionModelEntry shrug_model();
 
 }  // namespace shaker::motion
