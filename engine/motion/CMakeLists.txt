@@ -5,4 +5,5 @@ shaker_module(motion
           transition_plan.cc mass_speed_table.cc action_clock.cc
           models/reach.cc models/check_watch.cc
           target_parameter.cc models/peer.cc models/foot_shuffle.cc
+          path_parameter.cc gait.cc walk_path.cc walk_pieces.cc models/walk.cc
   DEPS shaker_ik shaker_style shaker_clip shaker_skeleton)

@@ -65,6 +65,8 @@ const char* foot_state_name(FootState state) {
       return "heel-lock";
     case FootState::kFlat:
       return "flat";
+    case FootState::kToeLock:
+      return "toe-lock";
   }
   return "free";
 }
@@ -134,6 +136,27 @@ std::vector<ActionInvariant> footstep_invariants(const CharacterModel& m, const 
       inv.point = o ? o->heel : world_point(m, p, heel.bodypart, heel.point);
       inv.point.y = rest_height(m, heel);
       out.push_back(inv);
+      continue;
+    }
+    if (ph.state == FootState::kToeLock) {
+      // The ball nailed and the toes flat; the heel free to rise but kept above the floor.
+      ActionInvariant nail =
+          base_invariant(ball.handle + " plant", InvariantKind::kNail, ball, ph, true);
+      nail.point = o ? o->ball : world_point(m, p, ball.bodypart, ball.point);
+      nail.point.y = rest_height(m, ball);
+      out.push_back(nail);
+      ActionInvariant above =
+          base_invariant(heel.handle + " above floor", InvariantKind::kAboveFloor, heel, ph, false);
+      above.point.y = rest_height(m, heel);
+      out.push_back(above);
+      const int toes = toes_of(m, ph.foot);
+      std::vector<Transform> world(size_t(m.bodypart_count()));
+      world_transforms(m, p, world);
+      ActionInvariant flat = base_invariant(foot + " toes flat", InvariantKind::kOrientation,
+                                            {"", toes, Vec3(0.0)}, ph, false);
+      flat.orientation =
+          axis_angle({0.0, 1.0, 0.0}, o ? o->heading : heading(world[toes].rotation));
+      out.push_back(flat);
       continue;
     }
     // Flat: heel and ball both nailed where the foot is (a standing foot neither slides nor

@@ -16,7 +16,10 @@
 
 namespace shaker::motion {
 
-enum class FootState { kFree, kHeelLock, kFlat };
+// kToeLock (after a heel-off, until lift-off: the ball nailed, the toes flat, the heel only kept
+// above the floor so it may rise) is what walking adds; a style's footstep lines have no
+// heel-off, so a model finds it in its motion (motion/gait.h).
+enum class FootState { kFree, kHeelLock, kFlat, kToeLock };
 
 // One foot in one state over a canonical-time interval.
 struct FootPhase {

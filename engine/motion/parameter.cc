@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "motion/path_parameter.h"
 
 namespace shaker::motion {
 
@@ -25,6 +26,7 @@ constexpr TypeRow kTypes[] = {
     {ParameterType::kHandle, "handle", "a handle name or BODYPART:x,y,z"},
     {ParameterType::kTarget, "target", "X,Y,Z in metres, ACTOR:HANDLE or body:NAME"},
     {ParameterType::kDuration, "duration", "a duration in seconds"},
+    {ParameterType::kPath, "path", "floor points X,Z;X,Z;... in metres"},
 };
 
 const TypeRow& row(ParameterType t) {
@@ -171,6 +173,11 @@ std::string describe_range(const ParameterDecl& d) {
       return choices_text(d);
     case ParameterType::kBoolean:
       return "true|false";
+    case ParameterType::kPath:
+      return "x " + format_number(d.min_point.x) + ".." + format_number(d.max_point.x) + ", z " +
+             format_number(d.min_point.z) + ".." + format_number(d.max_point.z) + unit +
+             ", at most " + std::to_string(kMaxPathPoints) + " points, " + format_number(d.max) +
+             unit + " long";
     default:
       return "";
   }
@@ -201,6 +208,9 @@ std::string format_value(const ParameterDecl& d, const ParameterValue& v) {
         case TargetRef::Kind::kRigidBody:
           return "body:" + v.target.entity;
       }
+      break;
+    case ParameterType::kPath:
+      return format_path(v.path);
   }
   return "";
 }
@@ -243,6 +253,9 @@ ParameterValue parse_value(const ParameterDecl& d, std::string_view text, const 
     case ParameterType::kTarget:
       v.target = read_target(d, text);
       return v;
+    case ParameterType::kPath:
+      v.path = read_path(d, text);
+      return v;
   }
   return v;
 }
@@ -284,6 +297,14 @@ ParameterValue value_from_default(const ParameterDecl& d, const ParameterDefault
       return v;
     case ParameterType::kHandle:
       wrong("nothing: a handle has no style default");
+    case ParameterType::kPath:
+      if (def.values.empty() || def.values.size() % 2 != 0 ||
+          def.values.size() > 2 * kMaxPathPoints) {
+        wrong("pairs of numbers X Z (at most 64 points)");
+      }
+      for (size_t i = 0; i + 1 < def.values.size(); i += 2)
+        v.path.push_back({def.values[i], 0.0, def.values[i + 1]});
+      return v;
   }
   return v;
 }
@@ -306,6 +327,25 @@ RangeCheck apply_range(const ParameterDecl& d, const ParameterValue& value) {
       outside = c != p;
       if (outside && d.policy == RangePolicy::kClamp) {
         (d.type == ParameterType::kPosition ? r.value.vector : r.value.target.point) = c;
+      }
+      break;
+    }
+    case ParameterType::kPath: {
+      const double length = path_length(value.path);
+      if (length > d.max) {
+        throw Error("parameter '" + d.name + "' = " + format_value(d, value) + " is " +
+                    format_number(length) + " m long; expected at most " + format_number(d.max) +
+                    " m");
+      }
+      const std::string first_outside = path_point_outside(d, value.path);
+      outside = !first_outside.empty();
+      if (outside && d.policy != RangePolicy::kAllow) {
+        // A clamped path keeps its shape where it can: each point into the box.
+        for (Vec3& p : r.value.path) p = glm::clamp(p, d.min_point, d.max_point);
+      }
+      if (outside && d.policy == RangePolicy::kRefuse) {
+        throw Error("parameter '" + d.name + "': " + first_outside +
+                    " is outside its legal range " + describe_range(d));
       }
       break;
     }

@@ -24,6 +24,7 @@ enum class ParameterType {
   kHandle,       // a point on one of the actor's bodyparts
   kTarget,       // a point, another actor's handle or a rigid body, read through the world view
   kDuration,     // seconds
+  kPath,         // a polyline of floor points X,Z;X,Z;... in the actor's frame (path_parameter.h)
 };
 
 // What a value outside the legal range gets (thesis 5.2.1.2).
@@ -45,12 +46,13 @@ struct TargetRef {
 
 // One value; the declaration's type says which field holds it.
 struct ParameterValue {
-  double number = 0.0;  // kScalar (declared unit), kDuration (s)
-  Vec3 vector{0.0};     // kPosition (m), kDirection (unit)
-  bool flag = false;    // kBoolean
-  std::string word;     // kEnumeration
-  BodyPoint handle;     // kHandle
-  TargetRef target;     // kTarget
+  double number = 0.0;     // kScalar (declared unit), kDuration (s)
+  Vec3 vector{0.0};        // kPosition (m), kDirection (unit)
+  bool flag = false;       // kBoolean
+  std::string word;        // kEnumeration
+  BodyPoint handle;        // kHandle
+  TargetRef target;        // kTarget
+  std::vector<Vec3> path;  // kPath: floor points (y = 0), metres in the actor's frame
   bool operator==(const ParameterValue&) const = default;
 };
 
@@ -60,7 +62,8 @@ struct ParameterDecl {
   std::string unit;  // "m", "deg", "s", "" (as written)
   std::string summary;
   // Legal range: kScalar and kDuration in [min, max]; kPosition and a kTarget point in the box
-  // [min_point, max_point] of the actor's frame.
+  // [min_point, max_point] of the actor's frame; kPath every point in that box (x and z) and
+  // the polyline at most `max` metres long.
   double min = 0.0;
   double max = 0.0;
   Vec3 min_point{0.0};

@@ -11,6 +11,7 @@ std::span<const MotionModelEntry> motion_models() {
       check_watch_model(),
       peer_model(),
       foot_shuffle_model(),
+      walk_model(),
   };
   return table;
 }

@@ -9,3 +9,8 @@ shaker_test(motion_test
 shaker_test(transition_plan_test
   SOURCES mass_speed_table_test.cc transition_plan_test.cc
   DEPS shaker_motion shaker_io)
+
+# walk: the path parameter, the gait, the bend onto a path, starts, stops and turns in place
+shaker_test(walk_model_test
+  SOURCES walk_model_test.cc
+  DEPS shaker_quality shaker_script shaker_motion)

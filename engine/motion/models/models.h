@@ -10,5 +10,6 @@ MotionModelEntry reach_model();
 MotionModelEntry check_watch_model();
 MotionModelEntry peer_model();
 MotionModelEntry foot_shuffle_model();
+MotionModelEntry walk_model();
 
 }  // namespace shaker::motion

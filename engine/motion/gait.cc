@@ -1,0 +1,115 @@
+#include "motion/gait.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "clip/pivot.h"
+#include "clip/repeater.h"
+#include "core/error.h"
+#include "skeleton/forward_kinematics.h"
+#include "style/canonical_time.h"
+
+namespace shaker::motion {
+
+namespace {
+
+// Before each lift-off, the instant the heel rises more than kHeelOff above where it stood flat:
+// from there to the lift-off the foot rolls over its ball (a toe-lock).
+constexpr double kHeelOff = 0.01;
+
+void add_heel_offs(const ClipPtr& clip, Gait& g) {
+  const CharacterModel& m = clip->model();
+  std::vector<GaitEvent> offs;
+  for (const GaitEvent& lift : g.events) {
+    if (lift.next != FootState::kFree) continue;
+    const GaitEvent* flat = nullptr;
+    for (const GaitEvent& e : g.events) {
+      if (e.foot == lift.foot && e.next == FootState::kFlat && e.time < lift.time &&
+          (!flat || e.time > flat->time))
+        flat = &e;
+    }
+    const double from = flat ? flat->time : lift.time - 0.5 * g.period;
+    const Handle& heel = m.handle(heel_handle(m, lift.foot));
+    Pose p;
+    const auto height = [&](double t) {
+      const double local = std::fmod(t - g.first_cycle, g.period) + g.first_cycle;
+      clip->pose(local, p);
+      return handle_position(m, p, heel).y;
+    };
+    const double base = height(from);
+    const double step = 1.0 / 120.0;
+    double off = lift.time;
+    for (double t = from; t < lift.time; t += step) {
+      if (height(t) > base + kHeelOff) {
+        off = t;
+        break;
+      }
+    }
+    if (off < lift.time - step) offs.push_back({lift.foot, FootState::kToeLock, off});
+  }
+  g.events.insert(g.events.end(), offs.begin(), offs.end());
+}
+
+// The capture's feet stand a little off their rest heights (a retargeted sole is not the
+// humanoid's): the whole walk is moved down (or up) by the mean difference at the flat events,
+// so that a planted foot stands on the floor in the motion itself and its heel rises from the
+// floor, not from a plant pulled down onto it, when it rolls off.
+void lower_onto_floor(const ClipPtr& clip, Gait& g) {
+  const CharacterModel& m = clip->model();
+  double sum = 0.0;
+  int count = 0;
+  Pose p;
+  for (const GaitEvent& e : g.events) {
+    if (e.next != FootState::kFlat || e.time >= g.first_cycle + g.period) continue;
+    clip->pose(e.time, p);
+    for (const std::string& h : {heel_handle(m, e.foot), ball_handle(m, e.foot)}) {
+      sum +=
+          handle_position(m, p, m.handle(h)).y - handle_position(m, m.rest_pose(), m.handle(h)).y;
+      ++count;
+    }
+  }
+  if (count > 0)
+    g.straight = make_pivot(g.straight, Vec3(0.0), identity_quat(), {0.0, -sum / count, 0.0});
+}
+
+}  // namespace
+
+Gait make_gait(const PreparedBaseMotion& b, int cycles) {
+  const BaseMotion& src = *b.source;
+  const double start = src.key_times.front().seconds, end = src.key_times.back().seconds;
+  const double cycle = key_time_seconds(src, "cycle"), repeat = key_time_seconds(src, "repeat");
+  Gait g;
+  g.period = repeat - cycle;
+  const double overlap = (end - start) - g.period;
+  if (overlap < 0.0 || overlap > 0.5 * (end - start)) {
+    throw Error("walk style: base motion '" + src.name +
+                "' needs run-off before `cycle` and after `repeat` of together at most the cycle");
+  }
+  g.cycles = cycles;
+  const auto rep = std::make_shared<ClipRepeater>(b.clip, RepeaterOptions{cycles, NAN, overlap});
+  const Vec3 a = rep->advance();
+  g.stride = std::hypot(a.x, a.z);
+  // Turned so that the advance is along +Z: the bend reads progress from the root's z.
+  const Quat turn = axis_angle({0.0, 1.0, 0.0}, -std::atan2(a.x, a.z));
+  g.straight = make_pivot(rep, Vec3(0.0), turn, Vec3(0.0));
+  g.first_cycle = cycle;
+  for (int k = 0; k < cycles; ++k) {
+    for (const Footstep& f : src.footsteps) {
+      const auto add = [&](const std::optional<double>& t, FootState s) {
+        if (t && *t >= cycle - 1e-9 && *t < repeat - 1e-9)
+          g.events.push_back({f.foot, s, *t + k * g.period});
+      };
+      add(f.lift_off, FootState::kFree);
+      add(f.heel_strike, FootState::kHeelLock);
+      add(f.toe_strike, FootState::kFlat);
+    }
+  }
+  add_heel_offs(b.clip, g);
+  lower_onto_floor(b.clip, g);
+  if (g.events.empty()) throw Error("walk style: base motion '" + src.name + "' has no footsteps");
+  std::stable_sort(g.events.begin(), g.events.end(),
+                   [](const GaitEvent& x, const GaitEvent& y) { return x.time < y.time; });
+  return g;
+}
+
+}  // namespace shaker::motion
