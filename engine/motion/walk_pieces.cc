@@ -246,9 +246,14 @@ WalkPiece step_in_place(const CharacterModel& m, const Pose& start, const ActorF
   piece.clip = fit.motion;
   piece.span = {t0, t_end};
   piece.planted = t_steps;
+  const std::vector<FootPlacement> placed = measure_stance(m, stand);
   for (const FootPhase& p : fit.phases) {
-    piece.phases.push_back(
-        {p.foot, p.state, canonical_to_seconds(times, p.from), canonical_to_seconds(times, p.to)});
+    TimedPhase t{p.foot, p.state, canonical_to_seconds(times, p.from),
+                 canonical_to_seconds(times, p.to)};
+    for (const FootPlacement& f : placed) {
+      if (f.foot == p.foot && p.from > 0.0 && p.state != FootState::kFree) t.at = f;
+    }
+    piece.phases.push_back(t);
   }
   piece.end_pose = stand;
   piece.end_frame = to;

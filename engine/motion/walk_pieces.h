@@ -13,6 +13,7 @@
 #include "motion/actor_frame.h"
 #include "motion/footsteps.h"
 #include "motion/prepared_style.h"
+#include "motion/stance.h"
 
 namespace shaker::motion {
 
@@ -20,6 +21,9 @@ struct TimedPhase {
   int foot = 0;
   FootState state = FootState::kFree;
   double from = 0.0, to = 0.0;  // seconds
+  // Where a plant is (else where the motion has the foot when it begins): a step in place lands
+  // on its new place though the root is still turning when it strikes.
+  std::optional<FootPlacement> at;
 };
 
 struct WalkPiece {

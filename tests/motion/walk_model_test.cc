@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "core/error.h"
 #include "motion/path_parameter.h"
@@ -58,7 +59,19 @@ std::string summary(const Walked& r) {
 }
 
 TEST(WalkModel, Diagnose) {
-  const Walked r = walk("default", {});
+  const char* env = std::getenv("WALK_ARGS");
+  std::vector<ParameterSetting> settings;
+  if (env) {
+    std::string a = env;
+    for (size_t at = 0; at < a.size();) {
+      const size_t sp = std::min(a.find(' ', at), a.size());
+      const std::string kv = a.substr(at, sp - at);
+      const size_t eq = kv.find('=');
+      settings.push_back(set(kv.substr(0, eq), kv.substr(eq + 1)));
+      at = sp + 1;
+    }
+  }
+  const Walked r = walk("default", settings);
   std::printf("%s\n", summary(r).c_str());
   const auto& out = r.state.actions.front().output;
   for (const auto& inv : out.invariants)

@@ -92,6 +92,23 @@ double path_facing(const ActionInputs& in) {
   return facing / kDegToRad;
 }
 
+// Plants whose place a piece gave (a step in place) put there.
+void place_plants(const CharacterModel& m,
+                  std::span<const std::pair<FootPhase, FootPlacement>> placed,
+                  std::vector<ActionInvariant>& invariants) {
+  for (const auto& [phase, at] : placed) {
+    for (ActionInvariant& inv : invariants) {
+      if (std::abs(inv.from - phase.from) > 1e-9) continue;
+      const double y = inv.point.y;
+      if (inv.plant && inv.handle.handle == heel_handle(m, phase.foot)) inv.point = at.heel;
+      if (inv.plant && inv.handle.handle == ball_handle(m, phase.foot)) inv.point = at.ball;
+      if (inv.plant) inv.point.y = y;
+      if (inv.kind == InvariantKind::kOrientation && inv.handle.bodypart == toes_of(m, phase.foot))
+        inv.orientation = axis_angle({0.0, 1.0, 0.0}, at.heading);
+    }
+  }
+}
+
 // A plant that continues the foot's previous one (a heel-lock becoming flat, flat becoming a
 // toe-lock) keeps the handle the two share where it was: the later phase's points, read from the
 // rough-cut where the stride's scaling lets the foot creep, are moved with it, so that nothing
@@ -148,7 +165,8 @@ ClipPtr onto_plants(const CharacterModel& m, const ClipPtr& motion,
     const TimeInterval i = invariant_seconds(inv, times);
     const int n = std::max(1, int(std::ceil(i.duration() / kPlantKey)));
     for (int k = 0; k <= n; ++k) {
-      const double t = std::round((i.start + i.duration() * k / n) * 240.0) / 240.0;
+      const double t =
+          motion->interval().clamp(std::round((i.start + i.duration() * k / n) * 240.0) / 240.0);
       key_at(t).constraints.push_back(std::make_shared<ik::NailConstraint>(
           ik::actor_point(m, inv.handle.handle), inv.point, 0));
     }
@@ -310,16 +328,23 @@ MotionModelOutput Walk::run(const ActionInputs& in, std::vector<BoundParameter> 
   std::vector<CompositeSegment> segments;
   for (const WalkPiece& w : p.pieces) segments.emplace_back(w.clip, m.all_groups(), 0, w.span);
   out.motion = make_composite(m, std::move(segments));
+  // The end on a frame at or after the last piece's end (the composite holds its last pose).
+  const double end = in.start.time + std::ceil((p.time - in.start.time) * in.fps - 1e-6) / in.fps;
   out.key_times = {{"start", in.start.time},
                    {"ready", in.start.time + kReady},
                    {"planted", p.pieces.back().planted},
-                   {"end", p.time}};
+                   {"end", end}};
   snap_to_frames(out.key_times, in.start.time, in.fps);
+  const auto canonical = [&](double t) {
+    return seconds_to_canonical(
+        out.key_times, std::clamp(t, out.key_times.front().seconds, out.key_times.back().seconds));
+  };
   std::vector<FootPhase> phases;
+  std::vector<std::pair<FootPhase, FootPlacement>> placed;
   for (const WalkPiece& w : p.pieces) {
     for (const TimedPhase& t : w.phases) {
-      const FootPhase f{t.foot, t.state, seconds_to_canonical(out.key_times, t.from),
-                        seconds_to_canonical(out.key_times, t.to)};
+      const FootPhase f{t.foot, t.state, canonical(t.from), canonical(t.to)};
+      if (t.at) placed.push_back({f, *t.at});
       auto same = std::find_if(phases.rbegin(), phases.rend(),
                                [&](const FootPhase& q) { return q.foot == f.foot; });
       if (same != phases.rend() && same->state == f.state && same->to >= f.from - 1e-9) {
@@ -334,6 +359,7 @@ MotionModelOutput Walk::run(const ActionInputs& in, std::vector<BoundParameter> 
     if (f.to > f.from + 1e-9) clean.push_back(f);
   }
   out.invariants = footstep_invariants(m, *out.motion, out.key_times, clean);
+  place_plants(m, placed, out.invariants);
   continue_plants(m, out.invariants);
   out.motion = onto_plants(m, out.motion, out.invariants, out.key_times);
   add_swing_clearance(m, clean, out.invariants);
