@@ -15,7 +15,7 @@
 namespace shaker::motion {
 
 // The largest corner a path rounds (radians); sharper ones split the walk.
-constexpr double kMaxRoundedTurn = 50.0 * kPi / 180.0;
+constexpr double kMaxRoundedTurn = 100.0 * kPi / 180.0;
 
 // A piece of the path: a straight line (radius 0) or a circular arc.
 struct PathPiece {

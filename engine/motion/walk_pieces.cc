@@ -25,7 +25,10 @@ constexpr double kMinStrideScale = 0.6, kMaxStrideScale = 1.4;
 constexpr double kStandAfter = 0.4;  // seconds standing after the last foot lands
 constexpr double kStepSeconds = 0.45, kTurnSettle = 0.3;
 
-ClipPtr still(const CharacterModel& m, const Pose& p, const TimeInterval& i) {
+// A pose held over `interval` (and a second either side, so that a blend region at its ends lies
+// inside it however its times round).
+ClipPtr still(const CharacterModel& m, const Pose& p, const TimeInterval& interval) {
+  const TimeInterval i{interval.start - 1.0, interval.end + 1.0};
   SampledFrames f;
   f.fps = 1.0 / std::max(i.duration(), 1e-3);
   f.start = i.start;
