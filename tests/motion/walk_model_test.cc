@@ -16,6 +16,7 @@
 #include "script/actor.h"
 #include "skeleton/forward_kinematics.h"
 #include "skeleton/humanoid.h"
+#include "skeleton/shape.h"
 
 namespace shaker::motion {
 namespace {
@@ -89,11 +90,15 @@ TEST(WalkModel, Diagnose) {
     quality::MotionFrames one{&m, 30.0, 0.0, {p}};
     const double pen = quality::penetration_mm(quality::MotionGeometry(one), 0.0);
     int deepest = -1;
-    for (int b = 0; b < m.bodypart_count(); ++b) {
-      quality::MotionFrames o{&m, 30.0, 0.0, {p}};
+    {
       std::vector<Transform> w(size_t(m.bodypart_count()));
       world_transforms(m, p, w);
-      if (pen > 0.5 && w[b].translation.y < 0.15) deepest = b;
+      double low = 1e9;
+      for (int b = 0; b < m.bodypart_count(); ++b) {
+        const double y = lowest_point(m.bodypart(b).shape, w[b]);
+        if (y < low) low = y, deepest = b;
+      }
+      if (low > 0.0) deepest = -1;
     }
     const Vec3 lb = handle_position(m, p, m.handle("L_Foot.ball")),
                lh = handle_position(m, p, m.handle("L_Foot.heel"));

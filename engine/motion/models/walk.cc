@@ -179,28 +179,33 @@ ClipPtr onto_plants(const CharacterModel& m, const ClipPtr& motion,
   return warp_to_goals(motion, keys, {}, legs).clip;
 }
 
-// While a foot swings, its heel, ball and toe tip stay above the floor (as high as they stand
-// at rest): the blends into and out of standing would otherwise scuff the toes through it.
-void add_swing_clearance(const CharacterModel& m, std::span<const FootPhase> phases,
-                         std::vector<ActionInvariant>& invariants) {
-  for (const FootPhase& ph : phases) {
-    if (ph.state != FootState::kFree && ph.state != FootState::kHeelLock) continue;
-    const int toes = toes_of(m, ph.foot);
-    const std::string foot = m.bodypart(ph.foot).name;
-    const Handle& heel = m.handle(heel_handle(m, ph.foot));
-    const Handle& ball = m.handle(ball_handle(m, ph.foot));
-    const BodyPoint points[] = {{heel.name, heel.bodypart, heel.point},
-                                {ball.name, ball.bodypart, ball.point},
-                                {foot + ".toe-tip", toes, {0.0, -0.015, 0.06}}};
-    for (const BodyPoint& point : points) {
-      if (ph.state == FootState::kHeelLock && point.handle == heel.name) continue;  // nailed
+// The soles' corners (of the foot's box and the toes' box, at the bottom) stay above the floor
+// all through the walk, as high as they stand at rest: a foot rolling onto its heel, blended
+// between a stride and standing, or swinging low would otherwise dip an edge into it.
+void add_sole_clearance(const CharacterModel& m, double last_canonical,
+                        std::vector<ActionInvariant>& invariants) {
+  for (const char* name : {"L_Foot", "R_Foot"}) {
+    const int foot = m.bodypart_index(name), toes = toes_of(m, foot);
+    std::vector<BodyPoint> corners;
+    for (int part : {foot, toes}) {
+      const Shape& box = m.bodypart(part).shape;
+      const Vec3 lo = box.centre - 0.5 * box.extent;  // a box's extent is its full size
+      const Vec3 hi = box.centre + 0.5 * box.extent;
+      for (double x : {lo.x, hi.x}) {
+        for (double z : {lo.z, hi.z}) {
+          corners.push_back({m.bodypart(part).name + ".sole", part, {x, lo.y, z}});
+        }
+      }
+    }
+    for (size_t i = 0; i < corners.size(); ++i) {
       ActionInvariant above;
-      above.name = point.handle + " clear of the floor";
+      above.name = corners[i].handle + "-" + std::to_string(i + 1) + " above the floor";
       above.kind = InvariantKind::kAboveFloor;
-      above.handle = point;
-      above.point.y = world_point(m, m.rest_pose(), point.bodypart, point.point).y;
-      above.from = ph.from;
-      above.to = ph.to;
+      above.handle = corners[i];
+      above.point.y = std::max(
+          0.0, world_point(m, m.rest_pose(), corners[i].bodypart, corners[i].point).y);
+      above.from = 0.0;
+      above.to = last_canonical;
       invariants.push_back(above);
     }
   }
@@ -362,7 +367,7 @@ MotionModelOutput Walk::run(const ActionInputs& in, std::vector<BoundParameter> 
   place_plants(m, placed, out.invariants);
   continue_plants(m, out.invariants);
   out.motion = onto_plants(m, out.motion, out.invariants, out.key_times);
-  add_swing_clearance(m, clean, out.invariants);
+  add_sole_clearance(m, double(out.key_times.size() - 1), out.invariants);
 
   // Goals: each ball where standing in the end frame puts it, and the left foot (heel to ball)
   // along the final facing.
