@@ -206,7 +206,7 @@ std::optional<WalkPiece> walk_leg(const WalkSettings& s, const Pose& start, cons
   std::vector<std::pair<int, std::vector<FootEvent>>> feet = {{left, {}}, {right, {}}};
   for (auto& [foot, ev] : feet) {
     ev.push_back({t0, FootState::kFlat});
-    if (foot == left) ev.push_back({t0 + 0.25 * (t_hs - t0), FootState::kFree});
+    if (foot == left) ev.push_back({t0, FootState::kFree});  // lifts as the blend takes it
     const double until = foot == support ? stop->time + 1e-9 : uw1 - 1e-9;
     for (const GaitEvent& e : g.events) {
       if (e.foot == foot && e.time > ua + 1e-9 && e.time < until)

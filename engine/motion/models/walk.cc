@@ -146,10 +146,10 @@ void continue_plants(const CharacterModel& m, std::vector<ActionInvariant>& inva
 }
 
 // The rough-cut's feet put onto their plants (thesis 5.2.2.2, IK poses at key times through a
-// space-warp of the legs): keyed at each plant's ends and every kPlantKey seconds inside it, so
-// that the constraint engine's corrections stay small and a foot rolls off its plant from where
-// the plant held it.
-constexpr double kPlantKey = 0.15;
+// space-warp of the root and legs): keyed at each plant's ends and every kPlantKey seconds inside
+// it, so that the constraint engine's corrections stay small and a foot rolls off its plant from
+// where the plant held it.
+constexpr double kPlantKey = 1.0 / 30.0;
 ClipPtr onto_plants(const CharacterModel& m, const ClipPtr& motion,
                     std::span<const ActionInvariant> invariants, std::span<const KeyTime> times) {
   std::vector<GoalKey> keys;
@@ -173,10 +173,10 @@ ClipPtr onto_plants(const CharacterModel& m, const ClipPtr& motion,
   }
   std::sort(keys.begin(), keys.end(),
             [](const GoalKey& a, const GoalKey& b) { return a.time < b.time; });
-  GroupSet legs = kNoGroups;
+  GroupSet lower = group_bit(root_group(m));
   for (const char* foot : {"L_Foot", "R_Foot"})
-    legs |= group_bit(m.bodypart(m.bodypart_index(foot)).group);
-  return warp_to_goals(motion, keys, {}, legs).clip;
+    lower |= group_bit(m.bodypart(m.bodypart_index(foot)).group);
+  return warp_to_goals(motion, keys, {}, lower).clip;
 }
 
 // The soles' corners (of the foot's box and the toes' box, at the bottom) stay above the floor
@@ -202,8 +202,8 @@ void add_sole_clearance(const CharacterModel& m, double last_canonical,
       above.name = corners[i].handle + "-" + std::to_string(i + 1) + " above the floor";
       above.kind = InvariantKind::kAboveFloor;
       above.handle = corners[i];
-      above.point.y = std::max(
-          0.0, world_point(m, m.rest_pose(), corners[i].bodypart, corners[i].point).y);
+      above.point.y =
+          std::max(0.0, world_point(m, m.rest_pose(), corners[i].bodypart, corners[i].point).y);
       above.from = 0.0;
       above.to = last_canonical;
       invariants.push_back(above);
@@ -331,7 +331,12 @@ MotionModelOutput Walk::run(const ActionInputs& in, std::vector<BoundParameter> 
   if (p.pieces.empty()) p.add(step_in_place(m, p.pose, p.frame, p.time));
 
   std::vector<CompositeSegment> segments;
-  for (const WalkPiece& w : p.pieces) segments.emplace_back(w.clip, m.all_groups(), 0, w.span);
+  for (size_t i = 0; i < p.pieces.size(); ++i) {
+    // Each piece ends a nanosecond early: abutting placements must not overlap by a rounding.
+    const WalkPiece& w = p.pieces[i];
+    const double end = i + 1 < p.pieces.size() ? w.span.end - 1e-9 : w.span.end;
+    segments.emplace_back(w.clip, m.all_groups(), 0, TimeInterval{w.span.start, end});
+  }
   out.motion = make_composite(m, std::move(segments));
   // The end on a frame at or after the last piece's end (the composite holds its last pose).
   const double end = in.start.time + std::ceil((p.time - in.start.time) * in.fps - 1e-6) / in.fps;
