@@ -72,6 +72,31 @@ void lower_onto_floor(const ClipPtr& clip, Gait& g) {
     g.straight = make_pivot(g.straight, Vec3(0.0), identity_quat(), {0.0, -sum / count, 0.0});
 }
 
+// The retargeted capture holds a lifting sole on the floor a little too long and then lets it go:
+// the ball slides forward flat, then snaps back to where the foot really is. Each lift-off is moved
+// past such a snap (the ball moving backwards within kSnapWindow of it), so the plant holds the
+// foot through the slide and lets it go where it really is.
+constexpr double kSnapWindow = 0.15;
+void lift_after_snaps(const ClipPtr& clip, Gait& g) {
+  const CharacterModel& m = clip->model();
+  const double step = 1.0 / 120.0;
+  Pose p;
+  for (GaitEvent& lift : g.events) {
+    if (lift.next != FootState::kFree) continue;
+    const Handle& ball = m.handle(ball_handle(m, lift.foot));
+    const auto z = [&](double t) {
+      const double local = std::fmod(t - g.first_cycle, g.period) + g.first_cycle;
+      clip->pose(local, p);
+      return handle_position(m, p, ball).z;
+    };
+    double last_back = -1.0;
+    for (double t = lift.time; t < lift.time + kSnapWindow; t += step) {
+      if (z(t + step) < z(t) - 0.005) last_back = t + step;
+    }
+    if (last_back > 0.0) lift.time = last_back;
+  }
+}
+
 }  // namespace
 
 Gait make_gait(const PreparedBaseMotion& b, int cycles) {
@@ -104,6 +129,7 @@ Gait make_gait(const PreparedBaseMotion& b, int cycles) {
       add(f.toe_strike, FootState::kFlat);
     }
   }
+  lift_after_snaps(b.clip, g);
   add_heel_offs(b.clip, g);
   lower_onto_floor(b.clip, g);
   if (g.events.empty()) throw Error("walk style: base motion '" + src.name + "' has no footsteps");
