@@ -19,3 +19,8 @@ shaker_test(jump_model_test
 shaker_test(gesture_models_test
   SOURCES gesture_models_test.cc
   DEPS shaker_quality shaker_script shaker_motion)
+
+# walk: the path parameter, the gait, the bend onto a path, starts, stops and turns in place
+shaker_test(walk_model_test
+  SOURCES walk_model_test.cc
+  DEPS shaker_quality shaker_script shaker_motion)
