@@ -40,7 +40,7 @@ TEST(ValidateCommand, ReportsOkPerFileAndEveryErrorWithItsLocation) {
             std::string(SHAKER_BINARY_DIR) + "/no-such.style: cannot open the style file\n");
   r = run_shaker_merged("validate");
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.output.find("expected one or more .style files"), std::string::npos);
+  EXPECT_NE(r.output.find("expected one or more .style or .toml (scene) files"), std::string::npos);
   r = run_shaker_merged("validate --help");
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(r.output.rfind("usage: shaker validate FILE...", 0), 0u);
