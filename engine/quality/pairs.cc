@@ -86,28 +86,73 @@ std::vector<Capsule> model_capsules(const CharacterModel& m) {
   return out;
 }
 
-}  // namespace
+// One actor's solids at every frame, and the sphere bounding them at each.
+struct ActorSolids {
+  std::vector<std::vector<Capsule>> frames;
+  std::vector<Vec3> centre;
+  std::vector<double> radius;
+};
 
-PairMeasures measure_pair(const MotionFrames& a, const MotionFrames& b) {
-  validate_inputs(a, {}, {}, {});
-  validate_inputs(b, {}, {}, {});
+ActorSolids actor_solids(const MotionFrames& m) {
+  const MotionGeometry g(m);
+  const std::vector<Capsule> local = model_capsules(*m.model);
+  ActorSolids out;
+  for (int f = 0; f < g.frames(); ++f) {
+    out.frames.push_back(world_capsules(g, f, local));
+    Vec3 c{0.0};
+    for (const Capsule& k : out.frames.back()) c += k.centre();
+    c /= double(local.size());
+    double r = 0.0;
+    for (const Capsule& k : out.frames.back())
+      r = std::max(r, glm::length(k.centre() - c) + k.reach());
+    out.centre.push_back(c);
+    out.radius.push_back(r);
+  }
+  return out;
+}
+
+PairMeasures pair_of(const MotionFrames& a, const ActorSolids& sa, const MotionFrames& b,
+                     const ActorSolids& sb) {
   if (a.fps != b.fps) throw Error("pair: the motions run at different rates");
   const int shift = int(std::lround((b.start - a.start) * a.fps));
-  const int first = std::max(0, shift),
-            last = std::min(int(a.poses.size()), shift + int(b.poses.size())) - 1;
+  const int first = std::max(0, shift);
+  const int last = std::min(int(a.poses.size()), shift + int(b.poses.size())) - 1;
   if (last < first) throw Error("pair: the motions share no frame");
-  const MotionGeometry ga(a), gb(b);
-  const std::vector<Capsule> la = model_capsules(*a.model), lb = model_capsules(*b.model);
   PairMeasures m;
   double least = HUGE_VAL;
   for (int f = first; f <= last; ++f) {
-    const double gap = least_gap(world_capsules(ga, f, la), world_capsules(gb, f - shift, lb));
+    const int g = f - shift;
+    // The broad phase: actors whose bounding spheres are farther apart than the least gap so
+    // far (and apart) cannot set it at this frame.
+    const double bound = glm::length(sa.centre[size_t(f)] - sb.centre[size_t(g)]) -
+                         sa.radius[size_t(f)] - sb.radius[size_t(g)];
+    if (bound > 0.0 && bound >= least) continue;
+    const double gap = least_gap(sa.frames[size_t(f)], sb.frames[size_t(g)]);
     least = std::min(least, gap);
     if (-gap * 1000.0 > kPairContactMm) ++m.interpenetration_frames;
   }
   m.min_distance_mm = 1000.0 * std::max(least, 0.0);
   m.interpenetration_mm = 1000.0 * std::max(-least, 0.0);
   return m;
+}
+
+}  // namespace
+
+PairMeasures measure_pair(const MotionFrames& a, const MotionFrames& b) {
+  return measure_pairs(std::vector<MotionFrames>{a, b}).front();
+}
+
+std::vector<PairMeasures> measure_pairs(std::span<const MotionFrames> motions) {
+  std::vector<ActorSolids> solids;
+  for (const MotionFrames& m : motions) {
+    validate_inputs(m, {}, {}, {});
+    solids.push_back(actor_solids(m));
+  }
+  std::vector<PairMeasures> out;
+  for (size_t i = 0; i < motions.size(); ++i)
+    for (size_t j = i + 1; j < motions.size(); ++j)
+      out.push_back(pair_of(motions[i], solids[i], motions[j], solids[j]));
+  return out;
 }
 
 }  // namespace shaker::quality

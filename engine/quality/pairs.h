@@ -5,6 +5,9 @@
 // bodyparts), with a bounding-sphere test first (the broad phase).
 #pragma once
 
+#include <span>
+#include <vector>
+
 #include "quality/metrics.h"
 
 namespace shaker::quality {
@@ -20,5 +23,8 @@ inline constexpr double kPairContactMm = 1.0;  // a touch, not an interpenetrati
 // Frames are matched by time over the span both motions cover (at `a`'s rate); throws
 // shaker::Error for motions of different rates or with no common frame.
 PairMeasures measure_pair(const MotionFrames& a, const MotionFrames& b);
+
+// Every pair of `motions`, (0,1), (0,2), ... (1,2), ...: each actor's solids computed once.
+std::vector<PairMeasures> measure_pairs(std::span<const MotionFrames> motions);
 
 }  // namespace shaker::quality

@@ -31,12 +31,20 @@ std::vector<int> read_versions(const SceneModel& scene, int s, const SceneState&
   return out;
 }
 
-// Whether a new final-cut is the old one again (the version, which others' readings track, only
-// moves when what they read moved).
+// Whether a new final-cut is the old one again to within kSameFrames (metres of root, radians
+// of rotation vector): the version, which the others' readings track, only moves when what they
+// read moved. Two actors aiming at each other otherwise re-direct each other on every pass for
+// changes far below a millimetre.
 bool same_frames(const SampledPrimitive& a, const SampledPrimitive& b) {
   const SampledFrames &x = a.frames(), &y = b.frames();
-  return x.fps == y.fps && x.start == y.start && x.frame_count == y.frame_count &&
-         x.root == y.root && x.rotations == y.rotations;
+  if (x.fps != y.fps || x.start != y.start || x.frame_count != y.frame_count ||
+      x.rotations.size() != y.rotations.size())
+    return false;
+  for (size_t i = 0; i < x.root.size(); ++i)
+    if (glm::length(x.root[i] - y.root[i]) > kSameFrames) return false;
+  for (size_t i = 0; i < x.rotations.size(); ++i)
+    if (glm::length(x.rotations[i] - y.rotations[i]) > kSameFrames) return false;
+  return true;
 }
 
 }  // namespace
@@ -65,12 +73,12 @@ void direct_actor(const SceneModel& scene, int s, motion::StyleLibrary& styles, 
                   const script::DirectorOptions& options) {
   ActorRun& run = state.actors[size_t(s)];
   const std::vector<int> reads = read_versions(scene, s, state);
+  const std::shared_ptr<const SampledPrimitive> before =
+      run.director.final_cut ? run.director.final_cut->clip : nullptr;
   // The director's cache does not see the world: an actor whose readings changed starts afresh.
   if (!run.read_versions.empty() && reads != run.read_versions &&
       !referenced_actors(scene, s).empty())
     run.director = {};
-  const std::shared_ptr<const SampledPrimitive> before =
-      run.director.final_cut ? run.director.final_cut->clip : nullptr;
   const SceneWorld world(scene, state);
   try {
     script::direct(run.script, styles, world, run.director, options);

@@ -6,8 +6,9 @@
 //   direct_actor    the director over one actor's script, the world being the scene as it
 //                   stands (the others' final-cuts);
 //   run_scene       passes over the actors in actor_order until no actor's waits or readings
-//                   changed (the first pass directs every actor; a later one re-directs those
-//                   that waited on, or aimed at, an actor directed after them).
+//                   changed (a reading changes when the actor read moves by over kSameFrames) (the
+//                   first pass directs every actor; a later one re-directs those that waited on, or
+//                   aimed at, an actor directed after them).
 #pragma once
 
 #include "motion/style_library.h"
@@ -17,6 +18,8 @@
 namespace shaker::scene {
 
 inline constexpr int kMaxPassesBeyondActors = 2;
+// A final-cut within this of the last (m, rad) has not changed for the actors that read it.
+inline constexpr double kSameFrames = 1e-4;
 
 SceneState prepare_state(const SceneModel& scene);
 

@@ -105,10 +105,12 @@ SceneFigures measure_scene(const SceneModel& scene, const SceneState& state,
   std::vector<quality::MotionFrames> frames(state.actors.size());
   for (size_t s = 0; s < state.actors.size(); ++s)
     f.actors.push_back(actor_figures(scene, state.actors[s], s, frames[s]));
+  const std::vector<quality::PairMeasures> pairs = quality::measure_pairs(frames);
+  size_t k = 0;
   for (size_t i = 0; i < frames.size(); ++i)
     for (size_t j = i + 1; j < frames.size(); ++j)
-      f.pairs.push_back(
-          {f.actors[i].name, f.actors[j].name, quality::measure_pair(frames[i], frames[j])});
+      f.pairs.push_back({f.actors[i].name, f.actors[j].name, pairs[k++]});
+
   return f;
 }
 
