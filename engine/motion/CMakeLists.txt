@@ -5,4 +5,5 @@ shaker_module(motion
           transition_plan.cc mass_speed_table.cc action_clock.cc
           models/reach.cc models/check_watch.cc
           target_parameter.cc models/peer.cc models/foot_shuffle.cc
+          still_pose.cc models/motionless.cc models/rest.cc
   DEPS shaker_ik shaker_style shaker_clip shaker_skeleton)

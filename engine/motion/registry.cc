@@ -11,6 +11,8 @@ std::span<const MotionModelEntry> motion_models() {
       check_watch_model(),
       peer_model(),
       foot_shuffle_model(),
+      motionless_model(),
+      rest_model(),
   };
   return table;
 }

@@ -10,5 +10,7 @@ MotionModelEntry reach_model();
 MotionModelEntry check_watch_model();
 MotionModelEntry peer_model();
 MotionModelEntry foot_shuffle_model();
+MotionModelEntry motionless_model();
+MotionModelEntry rest_model();
 
 }  // namespace shaker::motion
