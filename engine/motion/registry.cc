@@ -13,6 +13,7 @@ std::span<const MotionModelEntry> motion_models() {
       foot_shuffle_model(),
       motionless_model(),
       rest_model(),
+      shrug_model(),
   };
   return table;
 }
