@@ -6,5 +6,6 @@ shaker_module(motion
           models/reach.cc models/check_watch.cc
           target_parameter.cc models/peer.cc models/foot_shuffle.cc
           still_pose.cc models/motionless.cc models/rest.cc
+          models/head_shake.cc models/relief_wipe.cc models/sigh.cc
           gesture_repeat.cc gesture_model.cc models/shrug.cc
   DEPS shaker_ik shaker_style shaker_clip shaker_skeleton)

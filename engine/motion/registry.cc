@@ -13,6 +13,9 @@ std::span<const MotionModelEntry> motion_models() {
       foot_shuffle_model(),
       motionless_model(),
       rest_model(),
+      head_shake_model(),
+      relief_wipe_model(),
+      sigh_model(),
       shrug_model(),
   };
   return table;

@@ -14,3 +14,8 @@ shaker_test(transition_plan_test
 shaker_test(gesture_models_test
   SOURCES gesture_models_test.cc
   DEPS shaker_quality shaker_script shaker_motion)
+
+# issue 12, part B: head-shake, relief-wipe and sigh; the resting models motionless and rest
+shaker_test(gestures_b_test
+  SOURCES gestures_b_test.cc resting_models_test.cc
+  DEPS shaker_quality shaker_script shaker_motion)

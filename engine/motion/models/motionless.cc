@@ -85,7 +85,7 @@ class Motionless final : public MotionModel {
       goal.tolerance = kHeldTolerance;
       out.goals.push_back(goal);
     }
-    out.brackets = {{double(kStill), m.all_groups()}, {double(kEnd), m.all_groups()}};
+    out.brackets = still_brackets(m, times, kStill, kEnd, in.fps);
     return out;
   }
 };

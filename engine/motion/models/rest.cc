@@ -41,25 +41,29 @@ MotionModelEntry make_entry();
 
 Vec3 on_floor(const Vec3& p, double y) { return {p.x, y, p.z}; }
 
-// The frame whose rest stance best fits the feet where they stand: the mean turn of the feet
-// from their rest headings, and the mean of their centres.
+// The frame whose rest stance has one foot exactly where it stands — of the two, the one that
+// leaves the root least to travel (the foot bearing the weight) — so that at most the other foot
+// steps. (Were the frame between the feet, both would step, and the stance analyser's root,
+// warped until the last strike, would move the first foot's landing off its place.)
 ActorFrame rest_frame(const CharacterModel& m, const Pose& pose, double floor_y) {
   const std::vector<FootPlacement> real = measure_stance(m, pose);
   const std::vector<FootPlacement> rest = measure_stance(m, m.rest_pose());
-  double s = 0.0, c = 0.0;
-  Vec3 real_centre(0.0), rest_centre(0.0);
+  const Vec3 root = on_floor(pose.root, floor_y);
+  ActorFrame best;
+  double travel = INFINITY;
   for (size_t i = 0; i < real.size(); ++i) {
-    const double turn = real[i].heading - rest[i].heading;
-    s += std::sin(turn);
-    c += std::cos(turn);
-    real_centre += on_floor(0.5 * (real[i].ball + real[i].heel), floor_y);
-    rest_centre += on_floor(0.5 * (rest[i].ball + rest[i].heel), 0.0);
+    ActorFrame f;
+    f.facing = real[i].heading - rest[i].heading;
+    const Vec3 centre = on_floor(0.5 * (real[i].ball + real[i].heel), floor_y);
+    f.origin = centre - f.rotation() * on_floor(0.5 * (rest[i].ball + rest[i].heel), 0.0);
+    f.origin.y = floor_y;
+    const double d = glm::length(f.to_world(on_floor(m.rest_pose().root, 0.0)) - root);
+    if (d < travel) {
+      travel = d;
+      best = f;
+    }
   }
-  ActorFrame f;
-  f.facing = std::atan2(s, c);
-  f.origin = (real_centre - f.rotation() * rest_centre) / double(real.size());
-  f.origin.y = floor_y;
-  return f;
+  return best;
 }
 
 // The rest pose as the clean-up can hold it. A straight knee or elbow sits on its limit, which
@@ -215,7 +219,7 @@ MotionModelOutput Rest::run(const ActionInputs& in, std::vector<BoundParameter> 
     goal.tolerance = kRestTolerance;
     out.goals.push_back(goal);
   }
-  out.brackets = {{double(kRest), m.all_groups()}, {double(kEnd), m.all_groups()}};
+  out.brackets = still_brackets(m, times, kRest, kEnd, in.fps);
   return out;
 }
 

@@ -1,0 +1,33 @@
+// sigh (thesis appendix B, 8.1.2, a gesture): an exaggerated sigh — a breath drawn in with the
+// chest and shoulders rising and the head tipping back, then let out as the body slumps; a
+// moment slumped, and back. One base motion per style; hold-duration stretches the slump.
+#include "motion/gesture_model.h"
+#include "motion/models/models.h"
+
+namespace shaker::motion {
+
+namespace {
+
+const GestureRow& row() {
+  static const GestureRow r = {
+      .name = "sigh",
+      .summary = "draw a deep breath, let it out and slump; recover",
+      .key_times = {"start", "inhale", "exhale", "recover", "end"},
+      .achieve_goal = "inhale",
+      .release_goal = "recover",
+      .timing = {GestureTiming::kHold, "hold-duration",
+                 "seconds slumped after the breath out, from exhale to recover", "exhale",
+                 "recover", 10.0},
+      .goals = {{"head-slumped", "Head.eyes", "Waist", "exhale", 0.01, false,
+                 "Head.eyes where the style's slump puts it against the waist, at exhale"}},
+  };
+  return r;
+}
+
+std::unique_ptr<MotionModel> make() { return make_gesture_model(row(), sigh_model); }
+
+}  // namespace
+
+MotionModelEntry sigh_model() { return gesture_entry(row(), make); }
+
+}  // namespace shaker::motion
