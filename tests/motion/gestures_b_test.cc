@@ -114,7 +114,7 @@ TEST(GesturesB, ReliefWipeWithEitherHandWithinTheBounds) {
   for (const char* hand : {"left", "right"}) {
     SCOPED_TRACE(hand);
     const Measured r = perform("relief-wipe", "default", {set("relief-wipe", "hand", hand)});
-    expect_within_bounds(r, 2);
+    expect_within_bounds(r, 1);
     // The goals are on the head: the wiping hand's palm is its own (mirrored for the left).
     EXPECT_EQ(r.state.actions[0].output.goals[0].handle.handle,
               std::string(hand) == "left" ? "L_Hand.palm" : "R_Hand.palm");

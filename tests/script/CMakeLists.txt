@@ -2,3 +2,8 @@
 shaker_test(script_test
   SOURCES director_test.cc
   DEPS shaker_quality shaker_script shaker_motion)
+
+# issue 12, part B: head-shake, relief-wipe, sigh, motionless and rest segued with the others
+shaker_test(gestures_b_segues_test
+  SOURCES gestures_b_segues_test.cc
+  DEPS shaker_quality shaker_script shaker_motion)

@@ -1,7 +1,8 @@
 // relief-wipe (thesis appendix B, 8.1.2, a gesture): the actor wipes the back of a hand across
 // the brow, in relief, and lets the arm fall. One base motion per style, performed with the right
-// hand; the left mirrors it. The goals hold the hand where the style puts it against the head
-// where the wipe begins and ends.
+// hand; the left mirrors it. The goal holds the hand where the style puts it against the head
+// where the wipe begins (the achieve-goal, which the gesture's bracket keys; at `wiped`, where the
+// transition out begins, the successor's first invariants would already be bending it).
 #include "motion/gesture_model.h"
 #include "motion/models/models.h"
 
@@ -19,9 +20,7 @@ const GestureRow& row() {
       .side = GestureSide::kHand,
       .side_summary = "the hand that wipes (the other mirrors the base motion)",
       .goals = {{"hand-at-brow", "R_Hand.palm", "Head", "brow", 0.01, false,
-                 "the wiping hand where the style puts it on the brow (opposite side), at brow"},
-                {"hand-across", "R_Hand.palm", "Head", "wiped", 0.01, false,
-                 "the wiping hand where the style puts it past the brow (its own side), at wiped"}},
+                 "the wiping hand where the style puts it on the brow (opposite side), at brow"}},
   };
   return r;
 }

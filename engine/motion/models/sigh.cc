@@ -18,8 +18,10 @@ const GestureRow& row() {
       .timing = {GestureTiming::kHold, "hold-duration",
                  "seconds slumped after the breath out, from exhale to recover", "exhale",
                  "recover", 10.0},
-      .goals = {{"head-slumped", "Head.eyes", "Waist", "exhale", 0.01, false,
-                 "Head.eyes where the style's slump puts it against the waist, at exhale"}},
+      // At the achieve-goal, which the gesture's bracket keys (a goal later in the action would be
+      // bent by the successor's first clean-up key, the displacement reaching back to the bracket).
+      .goals = {{"head-raised", "Head.eyes", "Waist", "inhale", 0.01, false,
+                 "Head.eyes where the style's breath in lifts it against the waist, at inhale"}},
   };
   return r;
 }
