@@ -23,3 +23,9 @@ shaker_test(app_preview_test
   DEPS shaker_cli_runner
   ${_preview_env})
 add_dependencies(app_preview_test shaker)
+
+# issue 12, part B: describe, list and act for head-shake, relief-wipe, sigh, motionless, rest
+shaker_test(gestures_b_cli_test
+  SOURCES gestures_b_cli_test.cc
+  DEPS shaker_core shaker_cli_runner)
+add_dependencies(gestures_b_cli_test shaker)
