@@ -8,4 +8,6 @@ shaker_module(motion
           still_pose.cc models/motionless.cc models/rest.cc
           models/head_shake.cc models/relief_wipe.cc models/sigh.cc
           gesture_repeat.cc gesture_model.cc models/shrug.cc
+          models/ah_ha.cc models/arms_akimbo.cc models/catch_breath.cc models/fist_shake.cc
+          models/foot_stomp.cc
   DEPS shaker_ik shaker_style shaker_clip shaker_skeleton)

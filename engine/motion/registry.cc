@@ -16,6 +16,11 @@ std::span<const MotionModelEntry> motion_models() {
       head_shake_model(),
       relief_wipe_model(),
       sigh_model(),
+      ah_ha_model(),
+      arms_akimbo_model(),
+      catch_breath_model(),
+      fist_shake_model(),
+      foot_stomp_model(),
       shrug_model(),
   };
   return table;
