@@ -25,7 +25,7 @@ const Command kCommands[] = {
     {"run",
      "run a scene file: every actor's script, measured, written and rendered (shaker run SCENE)",
      "usage: shaker run [SCENE] [--out DIR] [--no-render] [--set ACTOR.ACTION.PARAM=VALUE]...\n"
-     "                  [--every N] [--size WxH] [--export-handles]\n\n"
+     "                  [--every N] [--size WxH] [--export-handles] [--gltf]\n\n"
      "Loads SCENE (docs/scene-format.md; default: the shipped scenes/default.toml, written to\n"
      "out/), directs every actor in the order their `after`s and references make, and prints\n"
      "each actor's quality metrics (docs/metrics.md), each action's span and goal errors, and\n"
@@ -34,12 +34,14 @@ const Command kCommands[] = {
      "--no-render, every camera's frames (DIR/<camera>/frame_NNNNNN.png, contact.png, an MP4\n"
      "when ffmpeg is present); --every N renders every Nth frame, --size WxH sets the image size\n"
      "(default 1280x720); --export-handles adds DIR/<actor>.handles.csv (the standard handles'\n"
-     "positions per frame). --set ACTOR.ACTION.PARAM=VALUE (repeatable) overrides a value of\n"
+     "positions per frame), --gltf DIR/scene.gltf + scene.bin (the animated scene for Blender,\n"
+     "three.js and glTF viewers, docs/gltf-export.md). --set ACTOR.ACTION.PARAM=VALUE (repeatable) "
+     "overrides a value of\n"
      "the action with that id without editing the file; the overrides are recorded in\n"
      "metrics.json.\n",
      run_run},
     {"act", "perform one action of a motion model and measure it (shaker act MODEL NAME=VALUE...)",
-     "usage: shaker act MODEL [--style S] [NAME=VALUE ...] [--out DIR] [--no-render]\n\n"
+     "usage: shaker act MODEL [--style S] [NAME=VALUE ...] [--out DIR] [--no-render] [--gltf]\n\n"
      "One action of motion model MODEL (shaker list) by an actor standing at rest at the origin\n"
      "facing +Z: parameters -> clip expression -> rough-cut -> invariants -> constraint engine\n"
      "-> final-cut. S is a style name under styles/MODEL/ or a path (default 'default');\n"
@@ -49,7 +51,8 @@ const Command kCommands[] = {
      "metrics (docs/metrics.md); notes (clamped values) go to stderr. With --out DIR writes\n"
      "DIR/actor.bvh (the final-cut), DIR/metrics.json and, unless --no-render, the frames of\n"
      "two cameras, wide and close (DIR/wide/frame_NNNNNN.png, contact.png, wide.mp4 when\n"
-     "ffmpeg is present, the same under close).\n",
+     "ffmpeg is present, the same under close). --gltf adds DIR/scene.gltf + DIR/scene.bin,\n"
+     "the animated actor for Blender, three.js and glTF viewers (docs/gltf-export.md).\n",
      run_act},
     {"describe", "a motion model's parameters, goals, key-times and styles (shaker describe MODEL)",
      "usage: shaker describe MODEL\n\nPrints the model's key-times, each parameter with its type, "

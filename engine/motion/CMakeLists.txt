@@ -5,6 +5,7 @@ shaker_module(motion
           transition_plan.cc mass_speed_table.cc action_clock.cc
           models/reach.cc models/check_watch.cc
           target_parameter.cc models/peer.cc models/foot_shuffle.cc
+          models/jump.cc jump_flight.cc
           still_pose.cc models/motionless.cc models/rest.cc
           models/head_shake.cc models/relief_wipe.cc models/sigh.cc
           gesture_repeat.cc gesture_model.cc models/shrug.cc

@@ -10,6 +10,7 @@ MotionModelEntry reach_model();
 MotionModelEntry check_watch_model();
 MotionModelEntry peer_model();
 MotionModelEntry foot_shuffle_model();
+MotionModelEntry jump_model();
 MotionModelEntry motionless_model();
 MotionModelEntry rest_model();
 MotionModelEntry head_shake_model();
