@@ -23,6 +23,7 @@ std::span<const MotionModelEntry> motion_models() {
       fist_shake_model(),
       foot_stomp_model(),
       shrug_model(),
+      walk_model(),
   };
   return table;
 }

@@ -24,6 +24,12 @@ shaker_test(app_preview_test
   ${_preview_env})
 add_dependencies(app_preview_test shaker)
 
+# the gestures of issue 12 (part A) through the command line
+shaker_test(gesture_cli_test
+  SOURCES gesture_describe_test.cc
+  DEPS shaker_core shaker_cli_runner)
+add_dependencies(gesture_cli_test shaker)
+
 # issue 12, part B: describe, list and act for head-shake, relief-wipe, sigh, motionless, rest
 shaker_test(gestures_b_cli_test
   SOURCES gestures_b_cli_test.cc

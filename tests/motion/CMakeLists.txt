@@ -20,6 +20,11 @@ shaker_test(gesture_models_test
   SOURCES gesture_models_test.cc
   DEPS shaker_quality shaker_script shaker_motion)
 
+# walk: the path parameter, the gait, the bend onto a path, starts, stops and turns in place
+shaker_test(walk_model_test
+  SOURCES walk_model_test.cc
+  DEPS shaker_quality shaker_script shaker_motion)
+
 # issue 12, part B: head-shake, relief-wipe and sigh; the resting models motionless and rest
 shaker_test(gestures_b_test
   SOURCES gestures_b_test.cc resting_models_test.cc

@@ -175,6 +175,7 @@ struct Measured {
   quality::Metrics metrics;
   MotionModelOutput output;
   bool solved = false;
+  ClipPtr final_cut;
 };
 
 Measured perform(const std::string& model, const std::string& style,
@@ -185,7 +186,7 @@ Measured perform(const std::string& model, const std::string& style,
   script::perform(actor, state, {model, style, std::move(settings)}, library(), world);
   const script::FinalCut cut = script::solve_final_cut(actor, state);
   return {quality::measure_actor(actor, state, cut), state.actions[0].output,
-          cut.engine.unsolved_frames.empty()};
+          cut.engine.unsolved_frames.empty(), cut.clip};
 }
 
 // The legal values of a gesture's timing parameter the sweep tries.
@@ -215,7 +216,7 @@ TEST(GestureModels, SweptOverTimingAndSidesInEveryStyleWithinTheQualityBounds) {
     if (!side) side = find_decl(e.parameters, "foot");
     const ParameterDecl* timing = nullptr;
     for (const ParameterDecl& d : e.parameters) {
-      if (&d != side) timing = &d;
+      if (d.type == ParameterType::kDuration || d.type == ParameterType::kScalar) timing = &d;
     }
     const std::vector<std::string> sides =
         side ? std::vector<std::string>{"left", "right"} : std::vector<std::string>{""};
@@ -245,6 +246,26 @@ TEST(GestureModels, HoldDurationStretchesTheHold) {
   EXPECT_NEAR(r.output.key_times[2].seconds - r.output.key_times[1].seconds, 1.0 / 30.0, 1e-9);
 }
 
+TEST(GestureModels, AStyleSwapKeepsTheSettingsAndTheGoals) {
+  // shrug's two styles (a 0.4 s held shrug, a quick dismissive one with a 0.2 s hold): an
+  // explicit hold is kept, the same goals are promised and met.
+  std::vector<std::string> names;
+  for (const std::string& style : library().style_names("shrug")) {
+    SCOPED_TRACE(style);
+    const Measured r = perform("shrug", style, {set("shrug", "hold-duration", "1")});
+    EXPECT_NEAR(r.output.key_times[2].seconds - r.output.key_times[1].seconds, 1.0, 1e-9);
+    std::string goals;
+    for (const quality::GoalResult& g : r.metrics.goals) {
+      goals += g.name + " ";
+      EXPECT_TRUE(g.met) << g.name;
+    }
+    names.push_back(goals);
+  }
+  ASSERT_EQ(names.size(), 2u);
+  EXPECT_EQ(names[0], "left-palm right-palm ");
+  EXPECT_EQ(names[0], names[1]);
+}
+
 TEST(GestureModels, RepetitionsRepeatTheCycle) {
   // fist-shake's cycle raise..shaken (0.35 s in its default style, 10 frames once on the
   // frames); three shakes by default.
@@ -270,6 +291,70 @@ TEST(GestureModels, RepetitionsRepeatTheCycle) {
   EXPECT_EQ(strikes, 4);  // planted from the start, then after each of 3 strikes
 }
 
+Vec3 handle_at(const Clip& clip, const std::string& handle, double t) {
+  Pose p;
+  clip.pose(t, p);
+  return handle_position(humanoid(), p, humanoid().handle(handle));
+}
+
+TEST(GestureModels, TheStompingFootLiftsAndStrikesTheOtherStaysPlanted) {
+  for (const char* foot : {"left", "right"}) {
+    for (int n : {1, 3}) {
+      SCOPED_TRACE(std::string(foot) + " " + std::to_string(n));
+      const Measured r = perform(
+          "foot-stomp", "default",
+          {set("foot-stomp", "foot", foot), set("foot-stomp", "repetitions", std::to_string(n))});
+      const std::string stomping = std::string(foot) == "left" ? "L_Foot" : "R_Foot";
+      const std::string standing = std::string(foot) == "left" ? "R_Foot" : "L_Foot";
+      const Clip& c = *r.final_cut;
+      const TimeInterval span = c.interval();
+      // The standing foot's ball and heel never leave where they stood (0.5 mm).
+      for (const std::string h : {".ball", ".heel"}) {
+        const Vec3 start = handle_at(c, standing + h, span.start);
+        for (double t = span.start; t <= span.end; t += 1.0 / 30.0)
+          EXPECT_LT(glm::length(handle_at(c, standing + h, t) - start), 5e-4) << h << " " << t;
+      }
+      // The stomping ball rises at least 12 cm once per stomp and comes down on its place.
+      const Vec3 place = handle_at(c, stomping + ".ball", span.start);
+      int lifts = 0;
+      bool up = false;
+      for (double t = span.start; t <= span.end; t += 1.0 / 30.0) {
+        const double height = handle_at(c, stomping + ".ball", t).y - place.y;
+        if (!up && height > 0.12) ++lifts;
+        up = height > 0.05 ? up || height > 0.12 : false;
+      }
+      EXPECT_EQ(lifts, n);
+      const double strike = r.output.key_times[2].seconds;
+      EXPECT_LT(glm::length(handle_at(c, stomping + ".ball", strike) - place), 1e-3);
+      EXPECT_LT(glm::length(handle_at(c, stomping + ".ball", span.end) - place), 1e-3);
+      EXPECT_LT(r.metrics.skate_mm, 1.0);
+    }
+  }
+}
+
+TEST(GestureModels, TheFistIsShakenAtItsTargetWithinTheQualityBounds) {
+  // Ahead, to either side, high, low and far, with both hands and a few shakes: the aim is met
+  // at raise (3 degrees) and the rest of the bounds hold.
+  for (const char* hand : {"left", "right"}) {
+    for (const char* target :
+         {"0,1.7,3", "2,1.5,2", "-2,1.5,2", "0.5,3,2", "0,0.6,2", "-5,2,10", "3,2.5,1"}) {
+      for (const char* n : {"1", "4"}) {
+        SCOPED_TRACE(std::string(hand) + " " + target + " " + n);
+        const Measured r =
+            perform("fist-shake", "default",
+                    {set("fist-shake", "hand", hand), set("fist-shake", "target", target),
+                     set("fist-shake", "repetitions", n)});
+        expect_within_bounds(r, 2);
+        ASSERT_TRUE(r.metrics.goal_error_deg.has_value());
+        EXPECT_LT(*r.metrics.goal_error_deg, 3.0);
+      }
+    }
+  }
+  // The default target is where the style's fist points, 3 m from the shoulder: no correction.
+  const Measured d = perform("fist-shake", "default", {});
+  EXPECT_LT(*d.metrics.goal_error_deg, 0.1);
+}
+
 TEST(GestureModels, ADurationOfCyclesIsFilledWithWholeCycles) {
   // catch-breath's breath (bent..rise) is 0.75 s; none is squeezed below 3/4 of that.
   for (auto [hold, cycles] : {std::pair{0.5, 0}, {0.6, 1}, {1.0, 1}, {1.2, 2}, {3.0, 5}}) {
@@ -285,6 +370,11 @@ TEST(GestureModels, FindingsForRepetitionsAndFeet) {
             "error: parameter 'repetitions' = 2.5 is not a whole number of cycles\n");
   EXPECT_EQ(findings("fist-shake", {set("fist-shake", "repetitions", "0")}),
             "note: parameter 'repetitions' = 0 is outside its legal range 1..12; clamped to 1\n");
+  EXPECT_EQ(findings("fist-shake", {set("fist-shake", "target", "0,1.5,-2")}),
+            "note: parameter 'target' = 0,1.5,-2 is outside its legal range x -20..20, y -1..20, "
+            "z 0.5..50 m; clamped to 0,1.5,0.5\n");
+  EXPECT_EQ(findings("fist-shake", {set("fist-shake", "target", "bob:R_Hand.palm")}),
+            "error: parameter 'target': no actor handle 'bob:R_Hand.palm' in the world\n");
   EXPECT_EQ(findings("foot-stomp", {set("foot-stomp", "hand", "left")}),
             "error: motion model 'foot-stomp' has no parameter 'hand'\n");
   EXPECT_THROW(parse_value(*find_decl(motion_model_entry("foot-stomp").parameters, "foot"),

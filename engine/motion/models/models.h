@@ -22,5 +22,6 @@ MotionModelEntry catch_breath_model();
 MotionModelEntry fist_shake_model();
 MotionModelEntry foot_stomp_model();
 MotionModelEntry shrug_model();
+MotionModelEntry walk_model();
 
 }  // namespace shaker::motion
