@@ -6,6 +6,8 @@ shaker_module(motion
           models/reach.cc models/check_watch.cc
           target_parameter.cc models/peer.cc models/foot_shuffle.cc
           models/jump.cc jump_flight.cc
+          still_pose.cc models/motionless.cc models/rest.cc
+          models/head_shake.cc models/relief_wipe.cc models/sigh.cc
           gesture_repeat.cc gesture_model.cc models/shrug.cc
           models/ah_ha.cc models/arms_akimbo.cc models/catch_breath.cc models/fist_shake.cc
           models/foot_stomp.cc

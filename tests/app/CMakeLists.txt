@@ -29,3 +29,9 @@ shaker_test(gesture_cli_test
   SOURCES gesture_describe_test.cc
   DEPS shaker_core shaker_cli_runner)
 add_dependencies(gesture_cli_test shaker)
+
+# issue 12, part B: describe, list and act for head-shake, relief-wipe, sigh, motionless, rest
+shaker_test(gestures_b_cli_test
+  SOURCES gestures_b_cli_test.cc
+  DEPS shaker_core shaker_cli_runner)
+add_dependencies(gestures_b_cli_test shaker)
