@@ -50,8 +50,19 @@ std::string value_text(const TomlReader& r, const toml::node& n, std::string_vie
   if (decl && decl->type == motion::ParameterType::kTarget && n.is_string())
     return reference_text(r, n, scene);
   if (const toml::array* a = n.as_array()) {
+    // [x, y, z] as X,Y,Z; a path [[x, z], [x, z]] as X,Z;X,Z.
     std::string out;
-    for (const toml::node& e : *a) out += (out.empty() ? "" : ",") + number_text(r.number(e, key));
+    for (const toml::node& e : *a) {
+      out += out.empty() ? "" : e.is_array() ? ";" : ",";
+      if (!e.is_array()) {
+        out += number_text(r.number(e, key));
+        continue;
+      }
+      std::string point;
+      for (const toml::node& x : *e.as_array())
+        point += (point.empty() ? "" : ",") + number_text(r.number(x, key));
+      out += point;
+    }
     return out;
   }
   if (n.is_number()) return number_text(r.number(n, key));
