@@ -4,30 +4,13 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/json_text.h"
 #include "io/npy.h"
 #include "io/number_text.h"
 
 namespace shaker {
 
 namespace {
-
-// s as a JSON string (names come from character tables, so quotes and controls are escaped).
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", unsigned(c));
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
 
 std::string file_entry(const std::string& path, bool npy, int rows, int cols) {
   return "{\"file\": " + json_string(std::filesystem::path(path).filename().string()) +

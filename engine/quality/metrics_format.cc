@@ -1,6 +1,7 @@
 // The one-line report and metrics.json of a Metrics: the keys of docs/metrics.md, in its order.
 #include <cstdio>
 
+#include "core/json_text.h"
 #include "quality/metrics.h"
 
 namespace shaker::quality {
@@ -39,23 +40,6 @@ std::vector<Field> fields(const Metrics& m, int decimals, const char* none) {
           {"pop_ratio", fixed(m.pop_ratio, decimals)},
           {"com_outside_frames", std::to_string(m.com_outside_frames)},
           {"jerk_p95", fixed(m.jerk_p95, decimals)}};
-}
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", static_cast<unsigned char>(c));
-      out += b;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
 }
 
 std::string goal_json(const GoalResult& r) {

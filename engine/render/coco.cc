@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "core/error.h"
-#include "render/json_text.h"
+#include "core/json_text.h"
 
 namespace shaker::render {
 

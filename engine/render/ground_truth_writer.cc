@@ -6,7 +6,7 @@
 #include "core/error.h"
 #include "render/frame_writer.h"
 #include "render/image.h"
-#include "render/json_text.h"
+#include "core/json_text.h"
 #include "render/keypoints.h"
 #include "render/pinhole.h"
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/json_text.h"
+#include "core/json_text.h"
 #include "skeleton/forward_kinematics.h"
 
 namespace shaker::render {

@@ -1,7 +1,7 @@
 #include "render/segments.h"
 
 #include "core/error.h"
-#include "render/json_text.h"
+#include "core/json_text.h"
 
 namespace shaker::render {
 

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "core/json_text.h"
 #include "quality/action_metrics.h"
 
 namespace shaker::scene {
@@ -54,24 +55,9 @@ std::string fixed4(double v) {
 
 std::string opt(const std::optional<double>& v) { return v ? fixed4(*v) : "null"; }
 
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", static_cast<unsigned char>(c));
-      out += b;
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
-
 std::string action_json(const ActionFigures& a) {
-  return "        {\"id\": " + quoted(a.id) + ", \"model\": " + quoted(a.model) +
-         ", \"style\": " + quoted(a.style) + ", \"start_s\": " + fixed4(a.start_s) +
+  return "        {\"id\": " + json_string(a.id) + ", \"model\": " + json_string(a.model) +
+         ", \"style\": " + json_string(a.style) + ", \"start_s\": " + fixed4(a.start_s) +
          ", \"end_s\": " + fixed4(a.end_s) + ", \"goal_error_mm\": " + opt(a.goal_error_mm) +
          ", \"goal_error_deg\": " + opt(a.goal_error_deg) +
          ", \"goal_tolerance_mm\": " + opt(a.goal_tolerance_mm) +
@@ -80,15 +66,15 @@ std::string action_json(const ActionFigures& a) {
 
 std::string actor_json(const ActorFigures& a) {
   const quality::Metrics& m = a.metrics;
-  std::string s = "    {\"name\": " + quoted(a.name) + ", \"frames\": " + std::to_string(m.frames) +
-                  ", \"skate_mm\": " + fixed4(m.skate_mm) +
-                  ", \"skate_p95_mm\": " + fixed4(m.skate_p95_mm) +
-                  ", \"penetration_mm\": " + fixed4(m.penetration_mm) +
-                  ", \"float_mm\": " + fixed4(m.float_mm) +
-                  ", \"limit_violations\": " + std::to_string(m.limit_violations) +
-                  ", \"pop_ratio\": " + fixed4(m.pop_ratio) +
-                  ", \"com_outside_frames\": " + std::to_string(m.com_outside_frames) +
-                  ", \"jerk_p95\": " + fixed4(m.jerk_p95) + ",\n      \"actions\": [";
+  std::string s =
+      "    {\"name\": " + json_string(a.name) + ", \"frames\": " + std::to_string(m.frames) +
+      ", \"skate_mm\": " + fixed4(m.skate_mm) + ", \"skate_p95_mm\": " + fixed4(m.skate_p95_mm) +
+      ", \"penetration_mm\": " + fixed4(m.penetration_mm) +
+      ", \"float_mm\": " + fixed4(m.float_mm) +
+      ", \"limit_violations\": " + std::to_string(m.limit_violations) +
+      ", \"pop_ratio\": " + fixed4(m.pop_ratio) +
+      ", \"com_outside_frames\": " + std::to_string(m.com_outside_frames) +
+      ", \"jerk_p95\": " + fixed4(m.jerk_p95) + ",\n      \"actions\": [";
   for (size_t i = 0; i < a.actions.size(); ++i)
     s += std::string(i ? "," : "") + "\n" + action_json(a.actions[i]);
   return s + "\n      ]}";
@@ -115,17 +101,18 @@ SceneFigures measure_scene(const SceneModel& scene, const SceneState& state,
 }
 
 std::string scene_metrics_json(const SceneFigures& f) {
-  std::string s = "{\n  \"version\": 1,\n  \"scene\": " + quoted(f.scene) +
+  std::string s = "{\n  \"version\": 1,\n  \"scene\": " + json_string(f.scene) +
                   ",\n  \"fps\": " + fixed4(f.fps) + ",\n  \"overrides\": [";
-  for (size_t i = 0; i < f.overrides.size(); ++i) s += (i ? ", " : "") + quoted(f.overrides[i]);
+  for (size_t i = 0; i < f.overrides.size(); ++i)
+    s += (i ? ", " : "") + json_string(f.overrides[i]);
   s += "],\n  \"actors\": [";
   for (size_t i = 0; i < f.actors.size(); ++i)
     s += std::string(i ? "," : "") + "\n" + actor_json(f.actors[i]);
   s += "\n  ],\n  \"pairs\": [";
   for (size_t i = 0; i < f.pairs.size(); ++i) {
     const quality::PairMeasures& m = f.pairs[i].measures;
-    s += std::string(i ? "," : "") + "\n    {\"actors\": [" + quoted(f.pairs[i].a) + ", " +
-         quoted(f.pairs[i].b) + "], \"min_distance_mm\": " + fixed4(m.min_distance_mm) +
+    s += std::string(i ? "," : "") + "\n    {\"actors\": [" + json_string(f.pairs[i].a) + ", " +
+         json_string(f.pairs[i].b) + "], \"min_distance_mm\": " + fixed4(m.min_distance_mm) +
          ", \"interpenetration_mm\": " + fixed4(m.interpenetration_mm) +
          ", \"interpenetration_frames\": " + std::to_string(m.interpenetration_frames) + "}";
   }

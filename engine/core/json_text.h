@@ -1,5 +1,6 @@
-// The few pieces of JSON text the ground-truth files are written from (no JSON library: the
-// files are flat and written once), so every writer quotes and formats numbers the same way.
+// The few pieces of JSON text the output files are written from (no JSON library: the
+// files are flat and written once): ground truth, metrics.json, glTF, so every writer quotes
+// and formats numbers the same way.
 #pragma once
 
 #include <string>
@@ -7,7 +8,7 @@
 
 #include "core/math.h"
 
-namespace shaker::render {
+namespace shaker {
 
 // "text" with ", \ and control characters escaped.
 std::string json_string(std::string_view text);
@@ -17,4 +18,4 @@ std::string json_number(double v);
 // [x, y, z]
 std::string json_vec3(const Vec3& v);
 
-}  // namespace shaker::render
+}  // namespace shaker

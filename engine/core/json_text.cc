@@ -1,4 +1,4 @@
-#include "render/json_text.h"
+#include "core/json_text.h"
 
 #include <charconv>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "core/error.h"
 
-namespace shaker::render {
+namespace shaker {
 
 std::string json_string(std::string_view text) {
   std::string out = "\"";
@@ -38,4 +38,4 @@ std::string json_vec3(const Vec3& v) {
   return "[" + json_number(v.x) + ", " + json_number(v.y) + ", " + json_number(v.z) + "]";
 }
 
-}  // namespace shaker::render
+}  // namespace shaker
