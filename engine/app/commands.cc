@@ -16,6 +16,8 @@ int run_validate(std::span<const std::string> args, std::ostream& out, std::ostr
 int run_preview(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int run_act(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int run_run(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int run_frame(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int run_view(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int run_describe(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int run_list(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 
@@ -40,6 +42,17 @@ const Command kCommands[] = {
      "the action with that id without editing the file; the overrides are recorded in\n"
      "metrics.json.\n",
      run_run},
+    {"frame", "one frame of a scene as a PNG (shaker frame SCENE --time T --out FILE.png)",
+     "usage: shaker frame SCENE --time T [--camera NAME] [--size WxH] [--set A.ACTION.P=V]...\n"
+     "                    --out FILE.png\n\n"
+     "Runs SCENE as `shaker run` does and renders the frame nearest T seconds through camera\n"
+     "NAME (default: the scene's first), framed as `shaker run` frames it.\n",
+     run_frame},
+    {"view", "a scene in the GLFW viewer (shaker view SCENE)",
+     "usage: shaker view SCENE [--set A.ACTION.P=V]...\n\n"
+     "Runs SCENE as `shaker run` does and plays it in a window (needs a display; its keys are\n"
+     "printed when it opens: play/pause, step, scrub, orbit, next camera...).\n",
+     run_view},
     {"act", "perform one action of a motion model and measure it (shaker act MODEL NAME=VALUE...)",
      "usage: shaker act MODEL [--style S] [NAME=VALUE ...] [--out DIR] [--no-render] [--gltf]\n\n"
      "One action of motion model MODEL (shaker list) by an actor standing at rest at the origin\n"

@@ -194,16 +194,12 @@ void print_figures(const scene::SceneFigures& f, int passes, std::ostream& out) 
 
 int run_run(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
   const RunOptions o = parse(args);
-  scene::SceneLoadOptions load;
-  load.styles_dir = styles_dir();
-  load.overrides = o.overrides;
-  const scene::SceneModel model = scene::load_scene(o.scene, load);
+  // Loaded before the output folder is touched: a bad scene leaves nothing behind.
+  scene::SceneModel loaded = scene::load_scene(o.scene, {styles_dir(), o.overrides});
   if (!o.out_dir.empty()) render::prepare_output_dir(o.out_dir);
-  motion::StyleLibrary styles(styles_dir(), humanoid());
-  scene::SceneState state = scene::prepare_state(model);
-  script::DirectorOptions d;
-  d.fps = model.fps;
-  scene::run_scene(model, styles, state, d);
+  const DirectedScene directed = direct_scene(std::move(loaded));
+  const scene::SceneModel& model = directed.model;
+  const scene::SceneState& state = directed.state;
   const scene::SceneFigures figures = scene::measure_scene(model, state, o.overrides);
   for (const scene::ActorRun& a : state.actors)
     for (const script::PerformedAction& p : a.director.performance.actions)

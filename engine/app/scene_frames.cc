@@ -3,9 +3,12 @@
 #include <cmath>
 #include <memory>
 
+#include "app/data_paths.h"
 #include "render/draw_list.h"
 #include "scene/run_scene.h"
+#include "scene/scene_file.h"
 #include "scene/scene_world.h"
+#include "skeleton/humanoid.h"
 
 namespace shaker::app {
 
@@ -29,6 +32,21 @@ std::vector<render::StaticBox> prop_boxes(const scene::SceneModel& scene) {
 }
 
 }  // namespace
+
+DirectedScene direct_scene_file(const std::string& path,
+                                const std::vector<std::string>& overrides) {
+  return direct_scene(scene::load_scene(path, {styles_dir(), overrides}));
+}
+
+DirectedScene direct_scene(scene::SceneModel model) {
+  DirectedScene d{std::move(model), {}};
+  motion::StyleLibrary styles(styles_dir(), humanoid());
+  d.state = scene::prepare_state(d.model);
+  script::DirectorOptions o;
+  o.fps = d.model.fps;
+  scene::run_scene(d.model, styles, d.state, o);
+  return d;
+}
 
 render::FrameSequence scene_sequence(const scene::SceneModel& scene,
                                      const scene::SceneState& state) {

@@ -2,6 +2,7 @@
 // pose at each frame's time, the props as static boxes, the scene's cameras as the renderer's.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "render/camera.h"
@@ -10,6 +11,14 @@
 #include "scene/scene_state.h"
 
 namespace shaker::app {
+
+// A scene file loaded (with its --set overrides) and run: every actor directed.
+struct DirectedScene {
+  scene::SceneModel model;
+  scene::SceneState state;
+};
+DirectedScene direct_scene(scene::SceneModel model);
+DirectedScene direct_scene_file(const std::string& path, const std::vector<std::string>& overrides);
 
 // Frames 0 .. floor(end * fps) of the scene.
 render::FrameSequence scene_sequence(const scene::SceneModel& scene,

@@ -75,6 +75,30 @@ TEST(RunCommand, BadInputGetsAClearErrorAndLeavesNoOutput) {
   EXPECT_TRUE(has(r.err, "need --out DIR")) << r.err;
 }
 
+TEST(FrameCommand, WritesOneFrameThroughTheNamedCamera) {
+  const std::string d = scratch_folder("run", "frame");
+  const CommandResult r = run_shaker("frame " + kScenes +
+                                     "default.toml --time 9 --camera close "
+                                     "--size 320x180 --out " +
+                                     d + "/f.png");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "camera=close frame=270 time=9")) << r.out;
+  const std::string png = slurp(d + "/f.png");
+  ASSERT_GT(png.size(), 24u);
+  // The PNG's IHDR: 320 x 180.
+  EXPECT_EQ(static_cast<unsigned char>(png[18]) * 256 + static_cast<unsigned char>(png[19]), 320);
+  EXPECT_EQ(static_cast<unsigned char>(png[22]) * 256 + static_cast<unsigned char>(png[23]), 180);
+  CommandResult bad =
+      run_shaker("frame " + kScenes + "default.toml --time 99 --out " + d + "/g.png");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_TRUE(has(bad.err, "--time: expected 0..11.2333333 s (the scene's end), got 99"))
+      << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(d + "/g.png"));
+  bad =
+      run_shaker("frame " + kScenes + "default.toml --time 1 --camera clse --out " + d + "/g.png");
+  EXPECT_TRUE(has(bad.err, "the scene has no camera 'clse', did you mean 'close'?")) << bad.err;
+}
+
 TEST(ValidateCommand, ChecksScenesWithoutRunningThem) {
   const CommandResult r = run_shaker("validate " + kScenes + "default.toml");
   EXPECT_EQ(r.status, 0) << r.err;
