@@ -3,7 +3,8 @@
 // frame at the script's start), through the director (parameters, clip expressions, transitions,
 // rough-cut, invariants, constraint engine, final-cut), measured by the quality metrics: one
 // `act:` line per action over its span (from the transition into it to the transition out of
-// it), then a `script:` line over the whole final-cut. The reserved names of script/script.h
+// it), then a `script:` line over the whole final-cut; --out DIR's metrics.json is the
+// layout `shaker run` writes. The reserved names of script/script.h
 // (transition-duration, pause, ...) set the transition into the action they follow.
 #include <unistd.h>
 
@@ -23,6 +24,7 @@
 #include "io/gltf_writer.h"
 #include "quality/action_metrics.h"
 #include "render/frame_writer.h"
+#include "scene/scene_metrics.h"
 #include "script/action_words.h"
 #include "script/director.h"
 #include "skeleton/humanoid.h"
@@ -154,7 +156,12 @@ int run_act(std::span<const std::string> args, std::ostream& out, std::ostream& 
                : std::vector<OutputFile>{};
     if (o.render) render_frames(o.out_dir, *cut.clip, cut.clip->frames().fps);
     write_atomically(o.out_dir + "/actor.bvh", format_bvh(*cut.clip, cut.clip->frames().fps));
-    write_atomically(o.out_dir + "/metrics.json", quality::metrics_json(m));
+    // The layout `shaker run` writes (docs/scene-format.md), one actor, no pairs.
+    scene::SceneFigures f;
+    f.scene = "act";
+    f.fps = cut.clip->frames().fps;
+    f.actors.push_back(scene::measure_actor(script, state, {}));
+    write_atomically(o.out_dir + "/metrics.json", scene::scene_metrics_json(f));
     write_output_files(gltf);
   }
   for (size_t i = 0; i < state.performance.actions.size(); ++i) {

@@ -22,30 +22,6 @@ void action_goals(const quality::Metrics& whole, size_t index, ActionFigures& ou
   }
 }
 
-ActorFigures actor_figures(const SceneModel& scene, const ActorRun& run, size_t s,
-                           quality::MotionFrames& motion) {
-  if (!run.director.final_cut)
-    throw Error("actor '" + run.script.actor.name + "' was not directed");
-  ActorFigures f;
-  f.name = run.script.actor.name;
-  const quality::ActorMeasureInputs in = quality::actor_measure_inputs(
-      run.script.actor, run.director.performance, *run.director.final_cut);
-  f.metrics = quality::measure_motion(in.motion, in.plants, in.goals);
-  motion = in.motion;
-  const std::vector<script::PerformedAction>& done = run.director.performance.actions;
-  for (size_t i = 0; i < done.size(); ++i) {
-    ActionFigures a;
-    a.id = scene.scripts[s].actions[i].id;
-    a.model = done[i].entry->name;
-    a.style = done[i].style->name();
-    a.start_s = done[i].window.start;
-    a.end_s = done[i].window.end;
-    action_goals(f.metrics, i, a);
-    f.actions.push_back(a);
-  }
-  return f;
-}
-
 std::string fixed4(double v) {
   char b[64];
   std::snprintf(b, sizeof b, "%.4f", v);
@@ -82,6 +58,29 @@ std::string actor_json(const ActorFigures& a) {
 
 }  // namespace
 
+ActorFigures measure_actor(const script::Script& script, const script::DirectorState& director,
+                           const std::vector<std::string>& ids, quality::MotionFrames* motion) {
+  if (!director.final_cut) throw Error("actor '" + script.actor.name + "' was not directed");
+  ActorFigures f;
+  f.name = script.actor.name;
+  const quality::ActorMeasureInputs in =
+      quality::actor_measure_inputs(script.actor, director.performance, *director.final_cut);
+  f.metrics = quality::measure_motion(in.motion, in.plants, in.goals);
+  if (motion) *motion = in.motion;
+  const std::vector<script::PerformedAction>& done = director.performance.actions;
+  for (size_t i = 0; i < done.size(); ++i) {
+    ActionFigures a;
+    a.id = i < ids.size() ? ids[i] : "action-" + std::to_string(i + 1);
+    a.model = done[i].entry->name;
+    a.style = done[i].style->name();
+    a.start_s = done[i].window.start;
+    a.end_s = done[i].window.end;
+    action_goals(f.metrics, i, a);
+    f.actions.push_back(a);
+  }
+  return f;
+}
+
 SceneFigures measure_scene(const SceneModel& scene, const SceneState& state,
                            const std::vector<std::string>& overrides) {
   SceneFigures f;
@@ -89,8 +88,12 @@ SceneFigures measure_scene(const SceneModel& scene, const SceneState& state,
   f.fps = scene.fps;
   f.overrides = overrides;
   std::vector<quality::MotionFrames> frames(state.actors.size());
-  for (size_t s = 0; s < state.actors.size(); ++s)
-    f.actors.push_back(actor_figures(scene, state.actors[s], s, frames[s]));
+  for (size_t s = 0; s < state.actors.size(); ++s) {
+    std::vector<std::string> ids;
+    for (const SceneAction& a : scene.scripts[s].actions) ids.push_back(a.id);
+    f.actors.push_back(
+        measure_actor(state.actors[s].script, state.actors[s].director, ids, &frames[s]));
+  }
   const std::vector<quality::PairMeasures> pairs = quality::measure_pairs(frames);
   size_t k = 0;
   for (size_t i = 0; i < frames.size(); ++i)

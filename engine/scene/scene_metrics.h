@@ -41,6 +41,12 @@ struct SceneFigures {
   std::vector<PairFigures> pairs;
 };
 
+// One directed actor's figures; `ids` name its actions (action-N past their end); `motion`,
+// when given, receives its final-cut's frames. Throws shaker::Error for an undirected actor.
+ActorFigures measure_actor(const script::Script& script, const script::DirectorState& director,
+                           const std::vector<std::string>& ids,
+                           quality::MotionFrames* motion = nullptr);
+
 // Throws shaker::Error for a state whose actors have not all been directed.
 SceneFigures measure_scene(const SceneModel& scene, const SceneState& state,
                            const std::vector<std::string>& overrides);

@@ -35,6 +35,8 @@ TEST(ActCommand, WritesTheRunLayoutWithIdenticalBytesTwice) {
   EXPECT_EQ(slurp(a + "/metrics.json"), slurp(b + "/metrics.json"));
   EXPECT_TRUE(has(slurp(a + "/actor.bvh"), "HIERARCHY\nROOT Waist"));
   EXPECT_TRUE(has(slurp(a + "/metrics.json"), "\"limit_violations\": 0"));
+  // The layout shaker run writes (docs/scene-format.md), one actor.
+  EXPECT_TRUE(has(slurp(a + "/metrics.json"), "\"scene\": \"act\",\n  \"fps\": 30.0000"));
 }
 
 TEST(ActCommand, GltfAddsTheAnimatedSceneBesideTheBvh) {
