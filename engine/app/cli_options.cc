@@ -41,6 +41,15 @@ const std::string& option_value(std::span<const std::string> args, size_t& i) {
   return args[++i];
 }
 
+ImageSize parse_image_size(const std::string& v) {
+  const size_t x = v.find('x');
+  const double w = x == std::string::npos ? NAN : whole_number(v.substr(0, x));
+  const double h = x == std::string::npos ? NAN : whole_number(v.substr(x + 1));
+  if (!(w >= 16 && w <= 7680 && h >= 16 && h <= 4320))
+    throw Error("--size: expected WxH, 16..7680 by 16..4320 pixels, got " + describe_token(v));
+  return {int(w), int(h)};
+}
+
 void progress_bar(std::ostream& err, int done, int total) {
   const int width = 30, filled = total > 0 ? done * width / total : width;
   err << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] " << done

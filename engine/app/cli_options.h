@@ -20,6 +20,12 @@ double parse_frame_rate(const std::string& option, const std::string& value);
 // when args ends first.
 const std::string& option_value(std::span<const std::string> args, size_t& i);
 
+struct ImageSize {
+  int width = 1280, height = 720;
+};
+// --size's WxH, 16..7680 by 16..4320 pixels; throws shaker::Error otherwise.
+ImageSize parse_image_size(const std::string& value);
+
 // "[#########...........]  45/120" on `err`, redrawn in place (commands call it only on a
 // terminal).
 void progress_bar(std::ostream& err, int done, int total);

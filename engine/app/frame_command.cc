@@ -43,14 +43,9 @@ FrameOptions parse_frame(std::span<const std::string> args) {
     } else if (a == "--set") {
       o.overrides.push_back(option_value(args, i));
     } else if (a == "--size") {
-      const std::string v = option_value(args, i);
-      const size_t x = v.find('x');
-      const double w = x == std::string::npos ? NAN : whole_number(v.substr(0, x));
-      const double h = x == std::string::npos ? NAN : whole_number(v.substr(x + 1));
-      if (!(w >= 16 && w <= 7680 && h >= 16 && h <= 4320))
-        throw Error("--size: expected WxH, 16..7680 by 16..4320 pixels, got " + describe_token(v));
-      o.width = int(w);
-      o.height = int(h);
+      const ImageSize size = parse_image_size(option_value(args, i));
+      o.width = size.width;
+      o.height = size.height;
     } else if (a.starts_with("-")) {
       throw Error("unknown option " + describe_token(a) +
                   did_you_mean(a, {"--time", "--camera", "--out", "--set", "--size"}) + "\n" +

@@ -43,16 +43,6 @@ const char kUsage[] =
     "usage: shaker run [SCENE] [--out DIR] [--no-render] [--set ACTOR.ACTION.PARAM=VALUE]... "
     "[--every N] [--size WxH] [--export-handles] [--gltf]";
 
-void parse_size(const std::string& v, RunOptions& o) {
-  const size_t x = v.find('x');
-  const double w = x == std::string::npos ? NAN : whole_number(v.substr(0, x));
-  const double h = x == std::string::npos ? NAN : whole_number(v.substr(x + 1));
-  if (!(w >= 16 && w <= 7680 && h >= 16 && h <= 4320))
-    throw Error("--size: expected WxH, 16..7680 by 16..4320 pixels, got " + describe_token(v));
-  o.width = int(w);
-  o.height = int(h);
-}
-
 RunOptions parse(std::span<const std::string> args) {
   RunOptions o;
   const std::vector<std::string> known = {"--out",  "--no-render",      "--set", "--every",
@@ -74,7 +64,9 @@ RunOptions parse(std::span<const std::string> args) {
       if (!(n >= 1 && n <= 10000)) throw Error("--every: expected a whole number 1..10000");
       o.every = int(n);
     } else if (a == "--size") {
-      parse_size(option_value(args, i), o);
+      const ImageSize size = parse_image_size(option_value(args, i));
+      o.width = size.width;
+      o.height = size.height;
     } else if (a.starts_with("-")) {
       throw Error("unknown option " + describe_token(a) + did_you_mean(a, known) + "\n" + kUsage);
     } else if (o.scene.empty()) {

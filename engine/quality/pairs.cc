@@ -138,10 +138,6 @@ PairMeasures pair_of(const MotionFrames& a, const ActorSolids& sa, const MotionF
 
 }  // namespace
 
-PairMeasures measure_pair(const MotionFrames& a, const MotionFrames& b) {
-  return measure_pairs(std::vector<MotionFrames>{a, b}).front();
-}
-
 std::vector<PairMeasures> measure_pairs(std::span<const MotionFrames> motions) {
   std::vector<ActorSolids> solids;
   for (const MotionFrames& m : motions) {

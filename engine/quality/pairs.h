@@ -20,11 +20,9 @@ struct PairMeasures {
 
 inline constexpr double kPairContactMm = 1.0;  // a touch, not an interpenetration
 
-// Frames are matched by time over the span both motions cover (at `a`'s rate); throws
-// shaker::Error for motions of different rates or with no common frame.
-PairMeasures measure_pair(const MotionFrames& a, const MotionFrames& b);
-
-// Every pair of `motions`, (0,1), (0,2), ... (1,2), ...: each actor's solids computed once.
+// Every pair of `motions`, (0,1), (0,2), ... (1,2), ...: each actor's solids computed once, its
+// frames matched with the other's by time over the span both cover. Throws shaker::Error for
+// motions of different rates or with no common frame.
 std::vector<PairMeasures> measure_pairs(std::span<const MotionFrames> motions);
 
 }  // namespace shaker::quality

@@ -1,12 +1,14 @@
 #include "scene/scene_script_file.h"
 
 #include <algorithm>
-#include <filesystem>
 
+#include "core/json_text.h"
 #include "motion/motion_model.h"
+#include "motion/style_library.h"
 #include "scene/after.h"
 #include "scene/coordination.h"
 #include "script/action_words.h"
+#include "skeleton/humanoid.h"
 
 namespace shaker::scene {
 
@@ -55,17 +57,17 @@ std::string value_text(const TomlReader& r, const toml::node& n, std::string_vie
     for (const toml::node& e : *a) {
       out += out.empty() ? "" : e.is_array() ? ";" : ",";
       if (!e.is_array()) {
-        out += number_text(r.number(e, key));
+        out += json_number(r.number(e, key));
         continue;
       }
       std::string point;
       for (const toml::node& x : *e.as_array())
-        point += (point.empty() ? "" : ",") + number_text(r.number(x, key));
+        point += (point.empty() ? "" : ",") + json_number(r.number(x, key));
       out += point;
     }
     return out;
   }
-  if (n.is_number()) return number_text(r.number(n, key));
+  if (n.is_number()) return json_number(r.number(n, key));
   if (n.is_boolean()) return n.as_boolean()->get() ? "true" : "false";
   return r.text(n, key);
 }
@@ -84,12 +86,9 @@ void check_style(const TomlReader& r, const toml::node& n, const std::string& mo
                  const SceneLoadOptions& o) {
   const std::string& style = r.text(n, "style");
   if (o.styles_dir.empty() || style.find('/') != std::string::npos) return;
-  std::vector<std::string> styles;
-  const std::filesystem::path dir = std::filesystem::path(o.styles_dir) / model;
-  std::error_code ec;
-  for (const auto& f : std::filesystem::directory_iterator(dir, ec))
-    if (f.path().extension() == ".style") styles.push_back(f.path().stem().string());
-  std::sort(styles.begin(), styles.end());
+  // A library for its listing only: nothing is loaded.
+  const std::vector<std::string> styles =
+      motion::StyleLibrary(o.styles_dir, humanoid()).style_names(model);
   for (const std::string& s : styles)
     if (s == style) return;
   std::string list;

@@ -1,6 +1,5 @@
 #include "scene/scene_toml.h"
 
-#include <charconv>
 #include <cmath>
 #include <vector>
 
@@ -103,12 +102,6 @@ const toml::node& TomlReader::required(const toml::table& t, std::string_view ke
   const toml::node* n = t.get(key);
   if (!n) throw Error(at(t.source()), std::string(what) + " has no '" + std::string(key) + "'");
   return *n;
-}
-
-std::string number_text(double x) {
-  char b[64];
-  const auto r = std::to_chars(b, b + sizeof b, x);
-  return std::string(b, r.ptr);
 }
 
 }  // namespace shaker::scene

@@ -43,14 +43,9 @@ struct TomlReader {
   // Throws at the first key of `t` not in `known`, naming the closest known key.
   void check_keys(const toml::table& t, std::span<const char* const> known,
                   std::string_view what) const;
-  // The node under `key`, or nullptr.
-  static const toml::node* find(const toml::table& t, std::string_view key) { return t.get(key); }
   // The node under `key`; throws at the table when it is missing.
   const toml::node& required(const toml::table& t, std::string_view key,
                              std::string_view what) const;
 };
-
-// A number as a parameter's text takes it back exactly (shortest round trip).
-std::string number_text(double x);
 
 }  // namespace shaker::scene
