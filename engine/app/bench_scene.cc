@@ -96,8 +96,9 @@ int bench_scene(std::span<const std::string> args, std::ostream& out, std::ostre
     actions += int(a.script.actions.size());
     frames = std::max(frames, a.director.final_cut->clip->frames().frame_count);
   }
+  // The fields in its order, then ours.
   out << "scene: actors=" << state.actors.size() << " actions=" << actions << " frames=" << frames
-      << " passes=" << state.passes << " ms=" << fixed(1000.0 * best, 1)
+      << " ms=" << fixed(1000.0 * best, 1) << " passes=" << state.passes
       << " metrics_ms=" << fixed(1000.0 * best_metrics, 1) << " pairs=" << figures.pairs.size()
       << "\n";
   return 0;

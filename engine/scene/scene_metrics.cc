@@ -9,11 +9,12 @@ namespace shaker::scene {
 
 namespace {
 
-// The worst error and its tolerance over the goals of action `index` (named "N.goal").
-void action_goals(const quality::Metrics& whole, size_t index, ActionFigures& out) {
+// The worst error and its tolerance over the goals of action `index` of `count` (named
+// "N.goal" when there are several, quality/action_metrics.h; every goal is the one action's).
+void action_goals(const quality::Metrics& whole, size_t index, size_t count, ActionFigures& out) {
   const std::string prefix = std::to_string(index + 1) + ".";
   for (const quality::GoalResult& g : whole.goals) {
-    if (g.name.rfind(prefix, 0) != 0) continue;
+    if (count > 1 && g.name.rfind(prefix, 0) != 0) continue;
     const bool mm = g.kind == quality::GoalKind::kPosition;
     std::optional<double>& err = mm ? out.goal_error_mm : out.goal_error_deg;
     std::optional<double>& tol = mm ? out.goal_tolerance_mm : out.goal_tolerance_deg;
@@ -50,10 +51,11 @@ std::string actor_json(const ActorFigures& a) {
       ", \"limit_violations\": " + std::to_string(m.limit_violations) +
       ", \"pop_ratio\": " + fixed4(m.pop_ratio) +
       ", \"com_outside_frames\": " + std::to_string(m.com_outside_frames) +
-      ", \"jerk_p95\": " + fixed4(m.jerk_p95) + ",\n      \"actions\": [";
+      ",\n      \"actions\": [";
   for (size_t i = 0; i < a.actions.size(); ++i)
     s += std::string(i ? "," : "") + "\n" + action_json(a.actions[i]);
-  return s + "\n      ]}";
+  // The keys in its order, then ours.
+  return s + "\n      ],\n      \"jerk_p95\": " + fixed4(m.jerk_p95) + "}";
 }
 
 }  // namespace
@@ -75,7 +77,7 @@ ActorFigures measure_actor(const script::Script& script, const script::DirectorS
     a.style = done[i].style->name();
     a.start_s = done[i].window.start;
     a.end_s = done[i].window.end;
-    action_goals(f.metrics, i, a);
+    action_goals(f.metrics, i, done.size(), a);
     f.actions.push_back(a);
   }
   return f;

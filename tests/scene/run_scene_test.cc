@@ -81,6 +81,11 @@ TEST(RunScene, EveryShippedSceneMeetsItsGoalsAndTheQualityBounds) {
       const std::string what = f.filename().string() + " " + a.name;
       for (const quality::GoalResult& g : a.metrics.goals)
         EXPECT_TRUE(g.met) << what << " " << g.name;
+      // Each action reports its own goals' errors (a one-action script's goals are unprefixed).
+      size_t reported = 0;
+      for (const ActionFigures& x : a.actions)
+        reported += (x.goal_error_mm || x.goal_error_deg) ? 1 : 0;
+      if (!a.metrics.goals.empty()) EXPECT_GE(reported, 1u) << what;
       EXPECT_LT(a.metrics.skate_mm, 1.0) << what;
       EXPECT_LT(a.metrics.penetration_mm, 5.0) << what;
       EXPECT_EQ(a.metrics.limit_violations, 0) << what;
