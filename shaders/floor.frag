@@ -16,7 +16,7 @@ void main() {
   vec2 d = abs(fract(grid_pos) - 0.5) / fwidth(grid_pos);
   float line = clamp(min(d.x, d.y) - 0.5, 0.0, 1.0);
   float visible = kShadowed ? light_visibility(light_coord) : 1.0;
-  float lit = kAmbient + (1.0 - kAmbient) * kLightDir.y * visible;
+  float lit = kAmbient + kDiffuse * kLightDir.y * visible;
   vec2 r = abs(edge_pos);
   float fade = smoothstep(0.6, 1.0, max(r.x, r.y));
   vec3 base = mix(vec3(0.36, 0.37, 0.36), vec3(0.62, 0.63, 0.60), line);

@@ -20,6 +20,8 @@ layout(constant_id = 5) const float kSkyG = 0.8;
 layout(constant_id = 6) const float kSkyB = 0.9;
 // Whether the floor's cell takes the shadow lookup (floor.frag).
 layout(constant_id = 7) const bool kShadowed = true;
+// The directional light's weight where lit: (1 - kAmbient) times the scene light's intensity.
+layout(constant_id = 8) const float kDiffuse = 0.6;
 const vec3 kLightDir = vec3(kLightX, kLightY, kLightZ);
 const vec3 kSky = vec3(kSkyR, kSkyG, kSkyB);
 

@@ -18,5 +18,5 @@ void main() {
   // (n.h)^24 by squaring: pow is costly on a CPU rasterizer.
   float s1 = max(dot(n, h), 0.0), s2 = s1 * s1, s4 = s2 * s2, s8 = s4 * s4;
   float spec = diffuse > 0.0 ? 0.15 * s8 * s8 * s8 : 0.0;
-  out_colour = vec4(colour * (ambient + (1.0 - kAmbient) * diffuse) + vec3(spec), 1.0);
+  out_colour = vec4(colour * (ambient + kDiffuse * diffuse) + vec3(spec), 1.0);
 }

@@ -84,7 +84,7 @@ int run_frame(std::span<const std::string> args, std::ostream& out, std::ostream
                 format_number(o.time));
   const int frame = std::min(int(std::lround(o.time * seq.fps)), seq.frame_count - 1);
   render::GpuContext gpu(render::GpuOptions{});
-  render::Renderer renderer(gpu, render::RenderSettings{o.width, o.height});
+  render::Renderer renderer(gpu, scene_render_settings(d.model, o.width, o.height));
   const render::SequenceFraming framing(seq, camera);
   const render::DrawList list = render::frame_at(seq, frame);
   const render::CameraView view =
@@ -114,6 +114,9 @@ int run_view(std::span<const std::string> args, std::ostream& out, std::ostream&
   const DirectedScene d = direct_scene_file(scene, overrides);
   render::ViewerOptions v;
   v.title = "shaker view " + scene;
+  const render::RenderSettings lit = scene_render_settings(d.model, v.width, v.height);
+  v.light = lit.light;
+  v.light_intensity = lit.light_intensity;
   out << "viewer: " << render::kViewerKeys << std::endl;
   render::run_viewer(scene_sequence(d.model, d.state), scene_cameras(d.model), v);
   return 0;

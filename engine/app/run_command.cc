@@ -150,7 +150,7 @@ void render_scene(const RunOptions& o, const scene::SceneModel& scene,
                   const scene::SceneState& state, std::ostream& err) {
   const render::FrameSequence seq = scene_sequence(scene, state);
   render::GpuContext gpu(render::GpuOptions{});
-  render::Renderer renderer(gpu, render::RenderSettings{o.width, o.height});
+  render::Renderer renderer(gpu, scene_render_settings(scene, o.width, o.height));
   render::OutputOptions w;
   w.dir = o.out_dir;
   w.cameras = scene_cameras(scene);

@@ -76,6 +76,16 @@ render::FrameSequence scene_sequence(const scene::SceneModel& scene,
   return seq;
 }
 
+render::RenderSettings scene_render_settings(const scene::SceneModel& scene, int width,
+                                             int height) {
+  render::RenderSettings s{width, height};
+  scene.registry.each<scene::LightComponent>([&](scene::Entity, const scene::LightComponent& l) {
+    s.light = -l.direction;  // the component says where the light travels
+    s.light_intensity = l.intensity;
+  });
+  return s;
+}
+
 std::vector<render::Camera> scene_cameras(const scene::SceneModel& scene) {
   std::vector<render::Camera> out;
   scene.registry.each<scene::CameraComponent>(

@@ -7,6 +7,7 @@
 
 #include "render/camera.h"
 #include "render/frame_sequence.h"
+#include "render/renderer.h"
 #include "scene/scene_model.h"
 #include "scene/scene_state.h"
 
@@ -23,6 +24,9 @@ DirectedScene direct_scene_file(const std::string& path, const std::vector<std::
 // Frames 0 .. floor(end * fps) of the scene.
 render::FrameSequence scene_sequence(const scene::SceneModel& scene,
                                      const scene::SceneState& state);
+
+// The renderer's settings for the scene: the image size and the scene's light.
+render::RenderSettings scene_render_settings(const scene::SceneModel& scene, int width, int height);
 
 // The scene's cameras; without any, "wide" framing every actor.
 std::vector<render::Camera> scene_cameras(const scene::SceneModel& scene);

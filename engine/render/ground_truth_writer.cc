@@ -4,9 +4,9 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "core/json_text.h"
 #include "render/frame_writer.h"
 #include "render/image.h"
-#include "core/json_text.h"
 #include "render/keypoints.h"
 #include "render/pinhole.h"
 

@@ -104,10 +104,10 @@ std::vector<int> sphere_levels(const std::vector<GpuInstance>& spheres, const gl
 
 Vec3 light_direction() { return glm::normalize(Vec3(-0.45, 1.0, 0.35)); }
 
-glm::mat4 light_view_proj(const Bounds& casters) {
+glm::mat4 light_view_proj(const Bounds& casters, const Vec3& light) {
   const Vec3 c = casters.empty() ? Vec3(0.0) : casters.centre();
   const double r = casters.empty() ? 1.0 : std::max(casters.radius(), 0.1);
-  const Vec3 l = light_direction();
+  const Vec3& l = light;
   const Vec3 eye = c + (r + 0.5) * l;
   // Far enough to reach the floor beneath the casters' sphere along the light.
   const double far = (r + 0.5) + r + (std::max(c.y, 0.0) + r) / l.y + 1.0;
@@ -131,9 +131,9 @@ glm::mat4 light_view_proj(const Bounds& casters) {
   return glm::mat4(proj * view);
 }
 
-glm::vec4 shadow_footprint(const Bounds& casters) {
+glm::vec4 shadow_footprint(const Bounds& casters, const Vec3& light) {
   if (casters.empty()) return glm::vec4(0.0f);
-  const Vec3 l = light_direction();
+  const Vec3& l = light;
   double x0 = casters.min.x, z0 = casters.min.z, x1 = casters.max.x, z1 = casters.max.z;
   // The box's top corners land furthest from it; the bottom ones (clamped to the floor) nearer.
   for (double y : {std::max(casters.min.y, 0.0), std::max(casters.max.y, 0.0)}) {

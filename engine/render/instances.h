@@ -42,16 +42,18 @@ inline constexpr int kSphereLodCount = 7;
 std::vector<int> sphere_levels(const std::vector<GpuInstance>& spheres, const glm::mat4& view_proj,
                                double pixels_per_unit);
 
-// Unit vector towards the directional light: above, in front of the actors and to their right,
-// so shadows fall behind them and towards the default cameras' side.
+// The default unit vector towards the directional light (a scene's light replaces it): above,
+// in front of the actors and to their right, so shadows fall behind them and towards the default
+// cameras' side.
 Vec3 light_direction();
 
-// Orthographic view-projection of the light covering `casters` (Vulkan clip space).
-glm::mat4 light_view_proj(const Bounds& casters);
+// Orthographic view-projection of the light towards `light` (a unit vector with y > 0) covering
+// `casters` (Vulkan clip space).
+glm::mat4 light_view_proj(const Bounds& casters, const Vec3& light);
 
 // The rectangle of the floor (x0, z0, x1, z1) that shadows of `casters` can fall on: the
 // casters' box and its projection along the light onto y = 0, with a margin for the filter.
-glm::vec4 shadow_footprint(const Bounds& casters);
+glm::vec4 shadow_footprint(const Bounds& casters, const Vec3& light);
 
 // The text of the overlay: "frame N  t=S.SSS s" at the top left, and each actor's name centred
 // above it when the list asks for names.

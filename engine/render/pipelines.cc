@@ -197,15 +197,17 @@ void Pipelines::create_pipelines() {
   const VkShaderModule text_v = make_module(d, kSpirv_overlay_vert);
   const VkShaderModule text_f = make_module(d, kSpirv_overlay_frag);
   // The fragment shaders' specialisation constants (shaders/globals.glsl): the lighting, then
-  // whether the floor takes the shadow lookup.
+  // whether the floor takes the shadow lookup, then the light's weight.
   struct {
     float ambient, light[3], sky[3];
     VkBool32 floor_shadowed;
+    float diffuse;
   } constants{lighting_.ambient,
               {lighting_.light_dir.x, lighting_.light_dir.y, lighting_.light_dir.z},
               {lighting_.sky.r, lighting_.sky.g, lighting_.sky.b},
-              VK_TRUE};
-  std::array<VkSpecializationMapEntry, 8> entries{};
+              VK_TRUE,
+              lighting_.diffuse};
+  std::array<VkSpecializationMapEntry, 9> entries{};
   for (uint32_t i = 0; i < entries.size(); ++i) entries[i] = {i, 4 * i, 4};
   VkSpecializationInfo spec{};
   spec.mapEntryCount = uint32_t(entries.size());

@@ -30,6 +30,7 @@ PipelineFormats choose_formats(const GpuContext& gpu);
 struct Lighting {
   float ambient = 0.0f;                   // the light in shadow
   glm::vec3 light_dir{0.0f, 1.0f, 0.0f};  // unit vector towards the directional light
+  float diffuse = 1.0f;                   // the directional light's weight where lit
   glm::vec3 sky{0.0f};                    // the colour the floor fades into
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 
 #include "core/error.h"
@@ -27,6 +28,28 @@ struct MeshRange {
   uint32_t index_count = 0;
   int32_t vertex_offset = 0;
 };
+
+// The light's minimum elevation: sin(6 degrees). Lower, shadows stretch beyond the floor.
+constexpr double kMinLightElevation = 0.1045;
+
+Vec3 checked_light(const RenderSettings& s) {
+  const double len = glm::length(s.light);
+  if (!std::isfinite(len) || len < 1e-9) {
+    throw Error("the light's direction must be a finite non-zero vector");
+  }
+  const Vec3 l = s.light / len;
+  if (l.y < kMinLightElevation) {
+    throw Error(
+        "the light must come from at least 6 degrees above the horizon (a direction "
+        "travelling downwards), found elevation " +
+        std::to_string(std::asin(std::clamp(l.y, -1.0, 1.0)) * kRadToDeg) + " degrees");
+  }
+  if (!(s.light_intensity >= 0.0 && s.light_intensity <= 10.0)) {
+    throw Error("the light's intensity must lie in 0..10, found " +
+                std::to_string(s.light_intensity));
+  }
+  return l;
+}
 
 }  // namespace
 
@@ -65,9 +88,11 @@ Renderer::Renderer(GpuContext& gpu, const RenderSettings& settings)
     throw Error("shadow map size must lie in 256..8192, found " +
                 std::to_string(settings.shadow_map_size));
   }
+  light_ = checked_light(settings);
   Lighting lighting;
   lighting.ambient = kAmbient;
-  lighting.light_dir = glm::vec3(light_direction());
+  lighting.light_dir = glm::vec3(light_);
+  lighting.diffuse = (1.0f - kAmbient) * float(settings.light_intensity);
   lighting.sky = glm::vec3(kSky);
   pipelines_ = std::make_unique<Pipelines>(gpu, choose_formats(gpu), lighting);
   upload_static();
@@ -318,7 +343,7 @@ void Renderer::prepare(const DrawList& list, const CameraView& view) {
   draw_shadows_ = list.shadows && !inst.casters.empty();
   // Without shadows the light's projection sends every point outside the map, onto its lit
   // border.
-  glm::mat4 light = light_view_proj(inst.casters);
+  glm::mat4 light = light_view_proj(inst.casters, light_);
   if (!draw_shadows_) {
     light = glm::mat4(0.0f);
     light[3] = glm::vec4(3.0f, 3.0f, 0.0f, 1.0f);
@@ -373,7 +398,7 @@ void Renderer::prepare(const DrawList& list, const CameraView& view) {
   GpuGlobals g{};
   g.view_proj = view.view_proj;
   g.light_view_proj = light;
-  g.light_dir = glm::vec4(glm::vec3(light_direction()), 0.0f);
+  g.light_dir = glm::vec4(glm::vec3(light_), 0.0f);
   g.camera_pos = glm::vec4(glm::vec3(view.eye), 1.0f);
   // The floor is centred on the grid line nearest to the middle of what is drawn.
   const Vec3 c = inst.casters.empty() ? Vec3(0.0) : inst.casters.centre();
@@ -384,7 +409,7 @@ void Renderer::prepare(const DrawList& list, const CameraView& view) {
       float(kGridSpacing));
   g.viewport = glm::vec4(float(settings_.width), float(settings_.height), 1.0f / settings_.width,
                          1.0f / settings_.height);
-  g.floor_shadow = draw_shadows_ ? shadow_footprint(inst.casters) : glm::vec4(0.0f);
+  g.floor_shadow = draw_shadows_ ? shadow_footprint(inst.casters, light_) : glm::vec4(0.0f);
   std::memcpy(r.globals.mapped, &g, sizeof g);
   triangles_ += (draw_floor_ ? 18 : 0) + 2 * (long long)glyph_count_;
 }

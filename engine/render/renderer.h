@@ -25,6 +25,10 @@ struct RenderSettings {
   int width = 1280;
   int height = 720;
   int shadow_map_size = 512;  // texels per side (the light's view is fitted to the casters)
+  // The directional light: towards it (any length; normalised; at least 6 degrees above the
+  // horizon, so shadows fall on the floor) and its strength (0..10, 1 the default look).
+  Vec3 light = light_direction();
+  double light_intensity = 1.0;
 };
 
 // The resources of the renderer that do not change per frame (meshes, font, shadow map,
@@ -33,7 +37,7 @@ struct RenderResources;
 
 class Renderer {
  public:
-  // Validates the settings (sizes 16..8192, shadow map 256..8192).
+  // Validates the settings (sizes 16..8192, shadow map 256..8192, the light as above).
   Renderer(GpuContext& gpu, const RenderSettings& settings);
   ~Renderer();
   Renderer(const Renderer&) = delete;
@@ -75,6 +79,7 @@ class Renderer {
 
   GpuContext& gpu_;
   RenderSettings settings_;
+  Vec3 light_;  // settings_.light normalised
   std::unique_ptr<Pipelines> pipelines_;
   std::unique_ptr<RenderResources> res_;
   std::unique_ptr<GroundTruthPass> truth_;  // made by the first frame that asks for it

@@ -223,7 +223,10 @@ Viewer::Viewer(const FrameSequence& seq, const std::vector<Camera>& cameras, con
   glfwGetFramebufferSize(m.window, &fw, &fh);
   m.swapchain = std::make_unique<Swapchain>(*m.gpu, fw, fh);
   const VkExtent2D e = m.swapchain->extent();
-  m.renderer = std::make_unique<Renderer>(*m.gpu, RenderSettings{int(e.width), int(e.height)});
+  RenderSettings rs{int(e.width), int(e.height)};
+  rs.light = o.light;
+  rs.light_intensity = o.light_intensity;
+  m.renderer = std::make_unique<Renderer>(*m.gpu, rs);
 
   VkDevice d = m.gpu->device();
   VkCommandBufferAllocateInfo alloc{};

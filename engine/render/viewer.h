@@ -12,6 +12,7 @@
 
 #include "render/frame_sequence.h"
 #include "render/image.h"
+#include "render/instances.h"
 #include "render/validation.h"
 #include "render/viewer_state.h"
 
@@ -23,6 +24,8 @@ struct ViewerOptions {
   int width = 1280, height = 720;
   std::string title = "shaker";
   bool start_playing = true;
+  Vec3 light = light_direction();  // as RenderSettings
+  double light_intensity = 1.0;
 };
 
 inline constexpr const char* kViewerKeys =

@@ -62,7 +62,10 @@ struct CameraComponent {
   double margin = 1.2;
 };
 
-// A directional light (the renderer has one: the first light sets its direction).
+// sin(6 degrees): the lowest a light may shine from (render::RenderSettings refuses lower).
+inline constexpr double kMinLightElevation = 0.1045;
+
+// The scene's directional light (one at most: the renderer draws one).
 struct LightComponent {
   Vec3 direction{-0.4, -1.0, -0.3};  // where the light travels
   double intensity = 1.0;

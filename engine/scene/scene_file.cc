@@ -173,11 +173,23 @@ void read_camera(const TomlReader& r, const toml::table& t, SceneModel& scene) {
 
 void read_light(const TomlReader& r, const toml::table& t, SceneModel& scene) {
   r.check_keys(t, kLightKeys, "a light");
+  bool have_light = false;
+  scene.registry.each<LightComponent>([&](Entity, const LightComponent&) { have_light = true; });
+  if (have_light)
+    r.fail(t,
+           "a second [[light]]: the renderer draws one directional light (the sky's ambient "
+           "fills the shadows)");
   const Entity e = named_entity(r, t, "a light", scene);
   LightComponent l;
   if (const toml::node* n = t.get("direction")) {
     l.direction = r.vec3(*n, "direction");
-    if (glm::length(l.direction) < 1e-9) r.fail(*n, "'direction': expected a non-zero vector");
+    const double len = glm::length(l.direction);
+    if (len < 1e-9) r.fail(*n, "'direction': expected a non-zero vector");
+    // Shadows of a light lower than this stretch beyond the floor (render::RenderSettings).
+    if (-l.direction.y / len < kMinLightElevation)
+      r.fail(*n,
+             "'direction': the light must travel downwards, at least 6 degrees below the "
+             "horizon (a negative y)");
   }
   if (const toml::node* n = t.get("intensity"))
     l.intensity = r.number_in(*n, "intensity", 0.0, 10.0, "");
@@ -214,7 +226,8 @@ toml::table* named_table(toml::table& root, std::string_view key, std::string_vi
       if (v) names.push_back(*v);
     }
   }
-  throw Error(what + ": no " + std::string(key) + " " + describe_token(name) + did_you_mean(name, names));
+  throw Error(what + ": no " + std::string(key) + " " + describe_token(name) +
+              did_you_mean(name, names));
 }
 
 // The action with that id, or "action-N" for the N-th (its default id).
@@ -232,7 +245,8 @@ toml::table* action_table(toml::table& actor, const std::string& id, const std::
 
 void apply_override(toml::table& root, const std::string& o) {
   const std::string what = "--set " + describe_token(o);
-  const size_t eq = o.find('='), d1 = o.find('.'), d2 = d1 == std::string::npos ? d1 : o.find('.', d1 + 1);
+  const size_t eq = o.find('='), d1 = o.find('.'),
+               d2 = d1 == std::string::npos ? d1 : o.find('.', d1 + 1);
   if (eq == std::string::npos || d2 == std::string::npos || d2 > eq)
     throw Error(what + ": expected ACTOR.ACTION.PARAM=VALUE");
   toml::table* actor = named_table(root, "actor", o.substr(0, d1), "name", what);

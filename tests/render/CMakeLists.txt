@@ -1,6 +1,6 @@
 # tests of the render module (lavapipe, with the Khronos validation layer on)
 shaker_test(render_golden_test
-  SOURCES render_fixture.cc golden_test.cc validation_lifetime_test.cc
+  SOURCES render_fixture.cc golden_test.cc light_test.cc validation_lifetime_test.cc
   DEPS shaker_render)
 shaker_test(render_sphere_mesh_test
   SOURCES sphere_mesh_test.cc

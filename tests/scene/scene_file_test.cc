@@ -138,6 +138,23 @@ TEST(SceneFile, EachErrorClassHasItsMessageLineAndColumn) {
             "s.toml:35:3: parameter 'hand': expected one of left|right, found 'middle'");
 }
 
+TEST(SceneFile, TheLightIsReadAndAnImpossibleOneRefused) {
+  const std::string lit = "[[light]]\nname = \"sun\"\ndirection = [1, -2, 0]\nintensity = 0.7\n";
+  const SceneModel s = parse(std::string(kTwo) + lit);
+  const LightComponent& l = s.registry.get<LightComponent>(s.find("sun"));
+  EXPECT_EQ(l.direction, Vec3(1, -2, 0));
+  EXPECT_DOUBLE_EQ(l.intensity, 0.7);
+  EXPECT_EQ(error_of(std::string(kTwo) + "[[light]]\nname = \"up\"\ndirection = [1, 0.5, 0]\n"),
+            "s.toml:38:13: 'direction': the light must travel downwards, at least 6 degrees below "
+            "the horizon (a negative y)");
+  EXPECT_EQ(error_of(std::string(kTwo) + "[[light]]\nname = \"low\"\ndirection = [1, -0.1, 0]\n"),
+            "s.toml:38:13: 'direction': the light must travel downwards, at least 6 degrees below "
+            "the horizon (a negative y)");
+  EXPECT_EQ(error_of(std::string(kTwo) + lit + "[[light]]\nname = \"moon\"\n"),
+            "s.toml:40:1: a second [[light]]: the renderer draws one directional light (the sky's "
+            "ambient fills the shadows)");
+}
+
 TEST(SceneFile, ACycleOfWaitsIsRefusedListingIt) {
   const std::string t =
       replaced("hand = \"right\"", "hand = \"right\"\n  after = \"ann.grab.achieve-goal\"");
