@@ -45,11 +45,11 @@ DrawList benchmark_set() {
     d.actors.push_back(f);
   }
   for (int i = 0; i < 5; ++i) {
-    StaticBox b;
+    Solid b;
     b.centre = Vec3(-4.0 + 2.0 * i, 0.3, 2.6);
     b.extent = Vec3(0.6, 0.6, 0.6);
     b.rotation = axis_angle(Vec3(0, 1, 0), 0.3 * i);
-    d.boxes.push_back(b);
+    d.solids.push_back(b);
   }
   return d;
 }
@@ -116,7 +116,7 @@ int bench_render(std::span<const std::string> args, std::ostream& out, std::ostr
       full.overlay = false;
     } else if (w == "figures") {
       full.actors.clear();
-      full.boxes.clear();
+      full.solids.clear();
     } else {
       throw Error("--without takes shadows, floor, overlay or figures, found " + describe_token(w) +
                   did_you_mean(w, {"shadows", "floor", "overlay", "figures"}));
@@ -149,8 +149,8 @@ int bench_render(std::span<const std::string> args, std::ostream& out, std::ostr
   // Instancing: one actor against twenty (the set and a second row behind it), same view.
   DrawList one = benchmark_set(), twenty = benchmark_set();
   one.actors.resize(1);
-  one.boxes.clear();
-  twenty.boxes.clear();
+  one.solids.clear();
+  twenty.solids.clear();
   for (int i = 0; i < 10; ++i) {
     Figure f = twenty.actors[i];
     f.pose.root.z -= 2.6;

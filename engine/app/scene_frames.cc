@@ -18,15 +18,59 @@ render::Colour colour_of(const Vec3& c) {
   return render::Colour(float(c.x), float(c.y), float(c.z));
 }
 
-std::vector<render::StaticBox> prop_boxes(const scene::SceneModel& scene) {
-  std::vector<render::StaticBox> out;
-  scene.registry.each<scene::PropComponent>([&](scene::Entity, const scene::PropComponent& p) {
-    out.push_back({p.centre, axis_angle({0, 1, 0}, p.facing), p.size, colour_of(p.colour)});
+render::SolidShape solid_shape(scene::Shape shape) {
+  switch (shape) {
+    case scene::Shape::kBox:
+      return render::SolidShape::kBox;
+    case scene::Shape::kSphere:
+      return render::SolidShape::kEllipsoid;
+    case scene::Shape::kCapsule:
+      return render::SolidShape::kCapsule;
+  }
+  return render::SolidShape::kBox;
+}
+
+// The scene's size (components.h: a sphere's diameter in x; a capsule's diameter x, length y) as
+// the solid's box.
+Vec3 solid_extent(scene::Shape shape, const Vec3& size) {
+  switch (shape) {
+    case scene::Shape::kBox:
+      return size;
+    case scene::Shape::kSphere:
+      return Vec3(size.x);
+    case scene::Shape::kCapsule:
+      return Vec3(size.x, size.y, size.x);
+  }
+  return size;
+}
+
+render::Solid solid(const scene::SceneModel& scene, scene::Entity e, scene::Shape shape,
+                    const Vec3& size) {
+  render::Solid s;
+  s.shape = solid_shape(shape);
+  s.extent = solid_extent(shape, size);
+  s.entity = scene.name_of(e);
+  return s;
+}
+
+std::vector<render::Solid> scene_solids(const scene::SceneModel& scene) {
+  std::vector<render::Solid> out;
+  scene.registry.each<scene::PropComponent>([&](scene::Entity e, const scene::PropComponent& p) {
+    render::Solid s = solid(scene, e, p.shape, p.size);
+    s.centre = p.centre;
+    s.rotation = axis_angle({0, 1, 0}, p.facing);
+    s.colour = colour_of(p.colour);
+    out.push_back(std::move(s));
   });
   // Until the physics sandbox moves them, rigid bodies rest where they are declared.
   scene.registry.each<scene::RigidBodyComponent>(
-      [&](scene::Entity, const scene::RigidBodyComponent& b) {
-        out.push_back({b.position, b.rotation, b.size, colour_of(b.colour)});
+      [&](scene::Entity e, const scene::RigidBodyComponent& b) {
+        render::Solid s = solid(scene, e, b.shape, b.size);
+        s.centre = b.position;
+        s.rotation = b.rotation;
+        s.colour = colour_of(b.colour);
+        s.rigid_body = true;
+        out.push_back(std::move(s));
       });
   return out;
 }
@@ -53,8 +97,8 @@ render::FrameSequence scene_sequence(const scene::SceneModel& scene,
   render::FrameSequence seq;
   seq.fps = scene.fps;
   seq.frame_count = int(std::floor(scene::scene_end(scene, state) * scene.fps + 1e-9)) + 1;
-  const std::vector<render::StaticBox> boxes = prop_boxes(scene);
-  seq.frame = [&scene, &state, boxes](int i) {
+  const std::vector<render::Solid> solids = scene_solids(scene);
+  seq.frame = [&scene, &state, solids](int i) {
     render::DrawList d;
     d.time = i / scene.fps;
     d.frame_number = i;
@@ -69,7 +113,7 @@ render::FrameSequence scene_sequence(const scene::SceneModel& scene,
       f.entity = f.name;
       d.actors.push_back(std::move(f));
     }
-    d.boxes = boxes;
+    d.solids = solids;
     d.show_names = true;
     return d;
   };

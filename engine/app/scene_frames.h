@@ -1,5 +1,6 @@
 // The frames of a run scene for the frame writer and the viewer: every actor in its final-cut's
-// pose at each frame's time, the props as static boxes, the scene's cameras as the renderer's.
+// pose at each frame's time, the props and rigid bodies as solids of their shapes, the scene's
+// cameras as the renderer's.
 #pragma once
 
 #include <string>

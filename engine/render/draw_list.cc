@@ -34,9 +34,9 @@ void validate_figure(const Figure& f, const char* kind, int i) {
 void validate(const DrawList& list) {
   for (int i = 0; i < int(list.actors.size()); ++i) validate_figure(list.actors[i], "actor", i);
   for (int i = 0; i < int(list.bodies.size()); ++i) validate_figure(list.bodies[i], "body", i);
-  for (int i = 0; i < int(list.boxes.size()); ++i) {
-    const StaticBox& b = list.boxes[i];
-    const std::string what = "static box " + std::to_string(i);
+  for (int i = 0; i < int(list.solids.size()); ++i) {
+    const Solid& b = list.solids[i];
+    const std::string what = "solid " + std::to_string(i);
     if (!is_finite(b.centre) || !is_finite(b.rotation) ||
         std::abs(glm::length(b.rotation) - 1.0) > 1e-6) {
       throw Error(what + ": centre and rotation must be finite (a unit quaternion)");
@@ -79,7 +79,7 @@ Bounds draw_list_bounds(const DrawList& list, bool actors_only) {
   for (const Figure& f : list.actors) b.add(figure_bounds(f));
   if (actors_only) return b;
   for (const Figure& f : list.bodies) b.add(figure_bounds(f));
-  for (const StaticBox& s : list.boxes) b.add(s.centre, 0.5 * glm::length(s.extent));
+  for (const Solid& s : list.solids) b.add(s.centre, 0.5 * glm::length(s.extent));
   return b;
 }
 

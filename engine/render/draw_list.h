@@ -1,5 +1,6 @@
 // What the renderer draws, as plain data (issue 4: "any set of actors in any poses"): actors and
-// rigid bodies, each a character model in a pose, static boxes, and the frame number and time
+// rigid bodies, each a character model in a pose, solids (props and simple rigid bodies), and the
+// frame number and time
 // for the overlay. The scenes module fills one DrawList per frame; the renderer reads it and
 // keeps nothing. Models are borrowed and must outlive the list.
 #pragma once
@@ -27,18 +28,25 @@ struct Figure {
   std::string entity;
 };
 
-// A box that never moves (walls, tables): full extents, centred at `centre`.
-struct StaticBox {
+enum class SolidShape { kBox, kEllipsoid, kCapsule, kCylinder };
+
+// A rigid shape placed in the world: a prop (walls, tables) or a rigid body where this frame puts
+// it. `extent` is its box's full extents in its own frame: a capsule's and a cylinder's axis is
+// their y (extent.x their diameter, extent.y their whole length, caps included).
+struct Solid {
+  SolidShape shape = SolidShape::kBox;
   Vec3 centre{0.0};
   Quat rotation{1.0, 0.0, 0.0, 0.0};
   Vec3 extent{1.0};
   Colour colour{0.55f, 0.55f, 0.6f};
+  std::string entity;       // ground truth's name for it; "solid N" when empty
+  bool rigid_body = false;  // ground truth's kind: a rigid body, else a prop
 };
 
 struct DrawList {
   std::vector<Figure> actors;  // framed by automatic cameras; the viewer jumps between them
   std::vector<Figure> bodies;  // rigid bodies and props
-  std::vector<StaticBox> boxes;
+  std::vector<Solid> solids;
 
   bool floor = true;    // the floor with its grid
   bool shadows = true;  // the directional light's shadow map
@@ -67,7 +75,7 @@ struct Bounds {
 
 // Bounds of one figure in its pose (each bodypart's shape by its bounding sphere).
 Bounds figure_bounds(const Figure& f);
-// Bounds of the actors only (`actors_only`), or of actors, bodies and boxes.
+// Bounds of the actors only (`actors_only`), or of actors, bodies and solids.
 Bounds draw_list_bounds(const DrawList& list, bool actors_only);
 
 }  // namespace shaker::render

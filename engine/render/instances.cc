@@ -24,6 +24,45 @@ GpuInstance instance(const Transform& t, const Vec3& scale, const Colour& c, int
   return g;
 }
 
+// One shape at `at` with half extents `half` (a capsule's and a cylinder's axis their y, radius
+// half.x; a capsule's half.y includes its cap).
+void add_shape(SolidShape shape, const Transform& at, const Vec3& half, const Colour& colour,
+               int id, FrameInstances& out) {
+  switch (shape) {
+    case SolidShape::kEllipsoid:
+      out.spheres.push_back(instance(at, half, colour, id));
+      break;
+    case SolidShape::kBox:
+      out.boxes.push_back(instance(at, half, colour, id));
+      break;
+    case SolidShape::kCylinder:
+      out.cylinders.push_back(instance(at, Vec3(half.x, half.y, half.x), colour, id));
+      break;
+    case SolidShape::kCapsule: {
+      const double r = half.x, h = std::max(0.0, half.y - half.x);
+      out.cylinders.push_back(instance(at, Vec3(r, h, r), colour, id));
+      for (double side : {-1.0, 1.0}) {
+        const Transform cap{at.apply(Vec3(0.0, side * h, 0.0)), at.rotation};
+        out.spheres.push_back(instance(cap, Vec3(r), colour, id));
+      }
+      break;
+    }
+  }
+  out.casters.add(at.translation, glm::length(half));
+}
+
+SolidShape solid_shape(ShapeKind kind) {
+  switch (kind) {
+    case ShapeKind::kEllipsoid:
+      return SolidShape::kEllipsoid;
+    case ShapeKind::kBox:
+      return SolidShape::kBox;
+    case ShapeKind::kCapsule:
+      return SolidShape::kCapsule;
+  }
+  return SolidShape::kBox;
+}
+
 void add_figure(const Figure& f, int& next_id, FrameInstances& out) {
   Transform world[kMaxBodyparts];
   const int n = f.model->bodypart_count();
@@ -31,26 +70,7 @@ void add_figure(const Figure& f, int& next_id, FrameInstances& out) {
   for (int i = 0; i < n; ++i) {
     const Shape& s = f.model->bodypart(i).shape;
     const Transform at{world[i].apply(s.centre), world[i].rotation};
-    const Vec3 half = 0.5 * s.extent;
-    const int id = next_id++;
-    switch (s.kind) {
-      case ShapeKind::kEllipsoid:
-        out.spheres.push_back(instance(at, half, f.colour, id));
-        break;
-      case ShapeKind::kBox:
-        out.boxes.push_back(instance(at, half, f.colour, id));
-        break;
-      case ShapeKind::kCapsule: {
-        const double r = half.x, h = std::max(0.0, half.y - half.x);
-        out.cylinders.push_back(instance(at, Vec3(r, h, r), f.colour, id));
-        for (double side : {-1.0, 1.0}) {
-          const Transform cap{at.apply(Vec3(0.0, side * h, 0.0)), at.rotation};
-          out.spheres.push_back(instance(cap, Vec3(r), f.colour, id));
-        }
-        break;
-      }
-    }
-    out.casters.add(at.translation, glm::length(half));
+    add_shape(solid_shape(s.kind), at, 0.5 * s.extent, f.colour, next_id++, out);
   }
 }
 
@@ -75,9 +95,8 @@ FrameInstances build_instances(const DrawList& list) {
   int next_id = 1;  // segments.h: 0 is the floor
   for (const Figure& f : list.actors) add_figure(f, next_id, out);
   for (const Figure& f : list.bodies) add_figure(f, next_id, out);
-  for (const StaticBox& b : list.boxes) {
-    out.boxes.push_back(instance({b.centre, b.rotation}, 0.5 * b.extent, b.colour, next_id++));
-    out.casters.add(b.centre, 0.5 * glm::length(b.extent));
+  for (const Solid& b : list.solids) {
+    add_shape(b.shape, {b.centre, b.rotation}, 0.5 * b.extent, b.colour, next_id++, out);
   }
   return out;
 }

@@ -14,13 +14,13 @@ namespace shaker::render {
 
 struct FrameInstances {
   std::vector<GpuInstance> spheres;    // ellipsoids and capsule caps
-  std::vector<GpuInstance> boxes;      // boxes and static boxes
-  std::vector<GpuInstance> cylinders;  // capsule bodies
+  std::vector<GpuInstance> boxes;      // box bodyparts and solids
+  std::vector<GpuInstance> cylinders;  // capsules' bodies and cylinders
   Bounds casters;                      // everything that casts a shadow
 };
 
 // Each instance's colour.w is its segment id (segments.h): 1, 2, ... over the actors' bodyparts,
-// the bodies' bodyparts and the static boxes, in the list's order (a capsule's three pieces share
+// the bodies' bodyparts and the solids, in the list's order (a capsule's three pieces share
 // their bodypart's).
 FrameInstances build_instances(const DrawList& list);
 

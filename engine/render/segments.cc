@@ -39,9 +39,11 @@ SegmentTable segment_table(const DrawList& list) {
   };
   add_figures(list.actors, "actor", SegmentKind::kBodypart);
   add_figures(list.bodies, "body", SegmentKind::kRigidBody);
-  for (int i = 0; i < int(list.boxes.size()); ++i) {
-    t.segments.push_back(
-        {int(t.segments.size()), "box " + std::to_string(i + 1), "", SegmentKind::kProp});
+  for (int i = 0; i < int(list.solids.size()); ++i) {
+    const Solid& s = list.solids[i];
+    t.segments.push_back({int(t.segments.size()),
+                          s.entity.empty() ? "solid " + std::to_string(i + 1) : s.entity, "",
+                          s.rigid_body ? SegmentKind::kRigidBody : SegmentKind::kProp});
   }
   if (t.segments.size() > 65536) {
     throw Error("ground truth: " + std::to_string(t.segments.size() - 1) +
@@ -61,7 +63,7 @@ void check_segments(const SegmentTable& table, const DrawList& list, int frame) 
     if (same) return;
   }
   throw Error("frame " + std::to_string(frame) +
-              ": ground truth needs the same actors, bodies and boxes in every frame (segment ids "
+              ": ground truth needs the same actors, bodies and solids in every frame (segment ids "
               "are fixed over a run), but this frame's differ from the first frame's");
 }
 

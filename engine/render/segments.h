@@ -1,7 +1,7 @@
 // Segment ids (issue 18): every pixel of DIR/<camera>/segment_NNNNNN.png holds the id of the
 // surface seen there. 0 is the floor (and nothing: depth 0 tells the two apart); then, in the
 // draw list's order, one id per bodypart of every actor, one per bodypart of every rigid body
-// or prop (DrawList::bodies), one per static box. The renderer gives its instances the same ids
+// or prop (DrawList::bodies), one per solid. The renderer gives its instances the same ids
 // (instances.h). Ids are fixed over a run, so every frame of it must hold the same entities.
 #pragma once
 
@@ -17,8 +17,8 @@ const char* segment_kind_name(SegmentKind kind);  // "floor", "bodypart", "rigid
 
 struct Segment {
   int id = 0;
-  std::string entity;    // the figure's entity name ("actor 1", "box 2" when unnamed)
-  std::string bodypart;  // empty for the floor and static boxes
+  std::string entity;    // the figure's entity name ("actor 1", "solid 2" when unnamed)
+  std::string bodypart;  // empty for the floor and solids
   SegmentKind kind = SegmentKind::kFloor;
 };
 

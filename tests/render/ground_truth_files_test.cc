@@ -257,7 +257,7 @@ TEST_F(GroundTruthFiles, EntitiesChangingMidRunAreAnError) {
   const auto good = s.frame;
   s.frame = [good](int i) {
     DrawList d = good(i);
-    if (i == 2) d.boxes.clear();
+    if (i == 2) d.solids.clear();
     return d;
   };
   OutputOptions o = options(dir);

@@ -100,11 +100,11 @@ struct KnownScene {
     f.pose.root = ellipsoid_centre;
     f.pose.rotations[0] = ellipsoid_rotation;
     list.bodies.push_back(f);
-    StaticBox b;
+    Solid b;
     b.centre = box_centre;
     b.rotation = box_rotation;
     b.extent = 2.0 * box_half;
-    list.boxes.push_back(b);
+    list.solids.push_back(b);
   }
 };
 
@@ -144,6 +144,46 @@ TEST_F(GroundTruthPass, DepthOfABoxAndAnEllipsoidWithinAMillimetre) {
     }
     EXPECT_GT(empty, kWidth * kHeight / 3);
   }
+}
+
+// Solids of every shape: an ellipsoid's depth is its own; a cylinder and a capsule cover less
+// than the box around them and more than the ellipsoid inside; names and kinds reach segments.
+TEST_F(GroundTruthPass, SolidsOfEveryShapeAreDrawnAsTheirShapes) {
+  const Vec3 centre(0.0, 1.0, 0.0), extent(0.4, 0.8, 0.4);
+  std::map<SolidShape, int> area;
+  for (const SolidShape shape :
+       {SolidShape::kBox, SolidShape::kEllipsoid, SolidShape::kCylinder, SolidShape::kCapsule}) {
+    DrawList d = bare();
+    Solid b;
+    b.shape = shape;
+    b.centre = centre;
+    b.extent = extent;
+    b.entity = "ball";
+    b.rigid_body = true;
+    d.solids.push_back(b);
+    const CameraView view = fixed_view(Vec3(0.0, 1.6, 2.5), centre, 40.0);
+    GroundTruth t;
+    renderer().render(d, view, t);
+    const SegmentTable table = segment_table(d);
+    ASSERT_EQ(table.segments.size(), 2u);
+    EXPECT_EQ(table.segments[1].entity, "ball");
+    EXPECT_EQ(table.segments[1].kind, SegmentKind::kRigidBody);
+    const auto pixels = interior(t, 1);
+    area[shape] = int(pixels.size());
+    if (shape != SolidShape::kEllipsoid) continue;
+    const Pinhole cam = pinhole(view, kWidth, kHeight);
+    double worst = 0.0;
+    for (const auto& [x, y] : pixels) {
+      const double z = hit(pixel_ray(cam, x, y), centre, Quat(1, 0, 0, 0), 0.5 * extent, false);
+      ASSERT_GT(z, 0.0);
+      worst = std::max(worst, std::abs(t.depth_at(x, y) - 1000.0 * z));
+    }
+    EXPECT_LE(worst, 1.0);
+  }
+  EXPECT_GT(area[SolidShape::kEllipsoid], 2000);
+  EXPECT_LT(area[SolidShape::kEllipsoid], area[SolidShape::kCapsule]);
+  EXPECT_LT(area[SolidShape::kCapsule], area[SolidShape::kCylinder]);
+  EXPECT_LT(area[SolidShape::kCylinder], area[SolidShape::kBox]);
 }
 
 TEST_F(GroundTruthPass, FloorDepthIsThePlanesAndItsIdZero) {

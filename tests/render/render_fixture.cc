@@ -128,11 +128,11 @@ DrawList golden_several_actors() {
   ball_fig.pose.root = Vec3(0.6, 0.12, 0.8);
   ball_fig.colour = Colour(0.85f, 0.80f, 0.20f);
   d.bodies.push_back(ball_fig);
-  StaticBox box;
+  Solid box;
   box.centre = Vec3(-0.3, 0.25, 1.0);
   box.extent = Vec3(0.5, 0.5, 0.5);
   box.rotation = axis_angle(Vec3(0, 1, 0), 0.5);
-  d.boxes.push_back(box);
+  d.solids.push_back(box);
   d.frame_number = 123;
   d.time = 4.1;
   return d;
