@@ -8,7 +8,7 @@ layout(location = 1) in vec4 in_colour;
 layout(location = 0) out vec2 atlas_uv;
 layout(location = 1) out vec4 colour;
 
-const float kCellW = 6.0, kCellH = 8.0, kCells = 96.0;
+const float kCellW = 6.0, kCellH = 10.0, kCells = 96.0;  // engine/render/font.h
 
 void main() {
   const vec2 corners[6] =

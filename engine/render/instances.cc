@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "render/face.h"
 #include "render/font.h"
 #include "skeleton/forward_kinematics.h"
 
@@ -63,15 +64,49 @@ SolidShape solid_shape(ShapeKind kind) {
   return SolidShape::kBox;
 }
 
+// Left and right limbs shaded apart (the humanoid's L_ and R_ names), so a figure seen from
+// behind reads as such (issue 10's legibility).
+Colour side_colour(const std::string& bodypart, const Colour& c) {
+  if (bodypart.starts_with("L_")) return glm::min(c * 1.2f + 0.06f, Colour(1.0f));
+  if (bodypart.starts_with("R_")) return c * 0.68f;
+  return c;
+}
+
+// How far the eyes and the nose stand out of the head: less than the keypoints' depth allowance,
+// so the face points they mark stay visible (keypoints.cc).
+constexpr double kFaceRelief = 0.006;  // metres
+
+// Two eyes and a nose on the head (face.h), in the head's segment.
+void add_face(const Figure& f, const Transform* world, int first_id, FrameInstances& out) {
+  const int head = f.model->find_bodypart(kFaceBodypart);
+  if (head < 0 || f.model->bodypart(head).shape.kind != ShapeKind::kEllipsoid) return;
+  const Shape& s = f.model->bodypart(head).shape;
+  const Transform& bone = world[head];
+  const double unit = 0.5 * s.extent.x;
+  auto add = [&](const FacePoint& p, const Vec3& half, const Colour& c) {
+    const Vec3 at = face_point(s, p) - (half.z - kFaceRelief) * face_normal(s, p);
+    add_shape(SolidShape::kEllipsoid, {bone.apply(at), bone.rotation}, half, c, first_id + head,
+              out);
+  };
+  for (const FacePoint& eye : {kLeftEye, kRightEye}) {
+    add(eye, Vec3(0.2 * unit), Colour(0.06f, 0.06f, 0.08f));
+  }
+  add(kNose, Vec3(0.2, 0.3, 0.35) * unit, f.colour * 0.65f);
+}
+
 void add_figure(const Figure& f, int& next_id, FrameInstances& out) {
   Transform world[kMaxBodyparts];
   const int n = f.model->bodypart_count();
   world_transforms(*f.model, f.pose, std::span<Transform>(world, n));
+  const int first_id = next_id;
   for (int i = 0; i < n; ++i) {
-    const Shape& s = f.model->bodypart(i).shape;
+    const Bodypart& b = f.model->bodypart(i);
+    const Shape& s = b.shape;
     const Transform at{world[i].apply(s.centre), world[i].rotation};
-    add_shape(solid_shape(s.kind), at, 0.5 * s.extent, f.colour, next_id++, out);
+    add_shape(solid_shape(s.kind), at, 0.5 * s.extent, side_colour(b.name, f.colour), next_id++,
+              out);
   }
+  add_face(f, world, first_id, out);
 }
 
 void add_text(std::vector<GpuGlyph>& out, const std::string& text, float x, float y, float scale,

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/json_text.h"
+#include "render/face.h"
 #include "skeleton/forward_kinematics.h"
 
 namespace shaker::render {
@@ -20,13 +21,8 @@ namespace {
 // point's ray, and depth is rounded to the millimetre.
 constexpr double kDepthAllowance = 0.015;  // metres
 
-// The face points on the head's shape, by azimuth (towards the actor's left, +X) and elevation
-// from the shape's centre, in degrees: COCO's nose, eyes and ears.
-struct FacePoint {
-  double azimuth, elevation;
-};
-constexpr FacePoint kFace[5] = {
-    {0.0, -15.0}, {22.0, -3.0}, {-22.0, -3.0}, {90.0, -10.0}, {-90.0, -10.0}};
+// COCO's nose, eyes and ears on the head's surface, where the renderer draws the face.
+constexpr FacePoint kFace[5] = {kNose, kLeftEye, kRightEye, kLeftEar, kRightEar};
 // The bodyparts whose joints are COCO's shoulders, elbows, wrists, hips, knees and ankles
 // (left, right in turn), after the five face points.
 constexpr const char* kCocoJoints[12] = {"L_Bicep", "R_Bicep", "L_Forearm", "R_Forearm",
@@ -116,17 +112,14 @@ ActorKeypoints actor_keypoints(const Figure& actor, const std::string& entity,
     out.points.push_back(make_keypoint(h.name, pose.world[h.bodypart].apply(h.point), pose,
                                        {h.bodypart}, camera, truth));
   }
-  const int head = m.find_bodypart("Head");
+  const int head = m.find_bodypart(kFaceBodypart);
   out.has_coco = head >= 0;
   for (const char* j : kCocoJoints) out.has_coco = out.has_coco && m.find_bodypart(j) >= 0;
   if (!out.has_coco) return out;
   // Face points lie on the head's surface: seen only from their side (no depth inside).
   const Shape& s = m.bodypart(head).shape;
   for (int i = 0; i < 5; ++i) {
-    const double az = kFace[i].azimuth * kDegToRad, el = kFace[i].elevation * kDegToRad;
-    const Vec3 local =
-        s.centre + 0.5 * s.extent *
-                       Vec3(std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el));
+    const Vec3 local = face_point(s, kFace[i]);
     out.coco[i] = coco_point(make_keypoint(kCocoKeypointNames[i], pose.world[head].apply(local),
                                            pose, {}, camera, truth));
   }

@@ -102,12 +102,13 @@ TEST(ContactSheet, GridOfThumbnailsWithLabels) {
   Image white(640, 480, 0xffffffffu);
   for (int i = 0; i < 4; ++i) sheet.add(white, i * 10);
   const Image s = sheet.finish();
-  // 3 columns, 2 rows of 320x240 cells with 4-pixel gaps and a 12-pixel label strip.
+  // 3 columns, 2 rows of 320x240 cells with 4-pixel gaps and a 14-pixel label strip (a glyph's
+  // 10-pixel cell and 4).
   EXPECT_EQ(s.width, 4 + 3 * 324);
-  EXPECT_EQ(s.height, 4 + 2 * (240 + 12 + 4));
+  EXPECT_EQ(s.height, 4 + 2 * (240 + 14 + 4));
   EXPECT_EQ(s.pixel(4, 4)[0], 255);                   // first thumbnail
   EXPECT_EQ(s.pixel(2, 2)[0], 0x20);                  // background
-  EXPECT_EQ(s.pixel(4 + 324 * 2, 4 + 256)[0], 0x20);  // the sixth cell is empty
+  EXPECT_EQ(s.pixel(4 + 324 * 2, 4 + 258 + 4)[0], 0x20);  // the sixth cell is empty
   int ink = 0;  // the label "frame 0" under the first thumbnail
   for (int y = 4 + 242; y < 4 + 252; ++y) {
     for (int x = 4; x < 4 + 60; ++x) ink += s.pixel(x, y)[0] > 0x80;
