@@ -66,10 +66,10 @@ const Benchmark kBenchmarks[] = {
 int run_bench(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
   std::vector<std::string> names;
   for (const Benchmark& b : kBenchmarks) names.push_back(b.name);
-  if (args.empty()) {
-    err << "usage: shaker bench WHAT [ARGS...]\n";
-    for (const Benchmark& b : kBenchmarks) err << "  " << b.usage << "\n";
-    return 2;
+  if (args.empty()) {  // the list asked for: not an error
+    out << "usage: shaker bench WHAT [ARGS...]\n";
+    for (const Benchmark& b : kBenchmarks) out << "  " << b.usage << "\n";
+    return 0;
   }
   for (const Benchmark& b : kBenchmarks) {
     if (args[0] == b.name) return b.run(args.subspan(1), out, err);

@@ -38,6 +38,7 @@ double parse_frame_rate(const std::string& option, const std::string& value) {
 
 const std::string& option_value(std::span<const std::string> args, size_t& i) {
   if (i + 1 >= args.size()) throw Error("option " + args[i] + " needs a value");
+  if (args[i + 1].empty()) throw Error("option " + args[i] + " needs a value, got an empty one");
   return args[++i];
 }
 

@@ -3,6 +3,7 @@
 #include <span>
 #include <string>
 
+#include "app/data_paths.h"
 #include "clip/mirror.h"
 #include "clip/time_warp.h"
 #include "core/error.h"
@@ -15,7 +16,8 @@
 namespace shaker::app {
 namespace {
 
-constexpr const char* kDefaultStyle = "styles/check-watch/default.style";
+// Under data_dir()/styles, so the demo runs from any directory.
+constexpr const char* kDefaultStyle = "check-watch/default.style";
 
 // One line per key-time: where the acting hand is, measured on the motion at canonical time
 // `key.seconds` mapped onto the clip's interval.
@@ -54,7 +56,7 @@ int run_demo(std::span<const std::string> args, std::ostream& out, std::ostream&
   if (args.size() > 1)
     throw Error("unexpected argument " + describe_token(args[1]) +
                 " (shaker demo takes one STYLE)");
-  const std::string path = args.empty() ? kDefaultStyle : args[0];
+  const std::string path = args.empty() ? styles_dir() + "/" + kDefaultStyle : args[0];
   const CharacterModel& h = humanoid();
   const Style style = load_style(path, h);
   if (style.base_motions.empty()) throw Error(path + ": the style has no base motion");

@@ -1,3 +1,4 @@
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <ostream>
@@ -6,11 +7,14 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/text_file.h"
 #include "io/mjcf.h"
 #include "skeleton/character_table.h"
 #include "skeleton/humanoid.h"
 
 namespace shaker::app {
+
+constexpr size_t kMaxCharacterTableBytes = size_t(1) << 20;
 
 int run_export_mjcf(std::span<const std::string> args, std::ostream& out, std::ostream&) {
   std::string character, outfile;
@@ -30,13 +34,11 @@ int run_export_mjcf(std::span<const std::string> args, std::ostream& out, std::o
   std::unique_ptr<CharacterModel> table_model;
   const CharacterModel* model = &humanoid();
   if (!character.empty() && character != "humanoid") {
-    std::ifstream in(character, std::ios::binary);
-    if (!in)
+    if (!std::filesystem::exists(character))
       throw Error("unknown character " + describe_token(character) +
-                  "' (give 'humanoid' or a character table file in the humanoid.tsv layout)");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    CharacterTable t = parse_character_table(ss.str(), character);
+                  " (give 'humanoid' or a character table file in the humanoid.tsv layout)");
+    const CharacterTable t = parse_character_table(
+        read_text_file(character, "character table", kMaxCharacterTableBytes), character);
     std::string name = character.substr(character.find_last_of('/') + 1);
     name = name.substr(0, name.find('.'));
     table_model =

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/text_file.h"
 
 namespace shaker {
 
@@ -376,11 +377,7 @@ BvhMotion parse_bvh(std::string_view text, const std::string& source) {
 }
 
 BvhMotion read_bvh_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open BVH file '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_bvh(ss.str(), path);
+  return parse_bvh(read_text_file(path, "BVH", kMaxBvhBytes), path);
 }
 
 Quat bvh_local_rotation(const BvhMotion& m, int joint, int frame) {

@@ -50,7 +50,10 @@ inline constexpr size_t kBvhMaxLineBytes = 1u << 20;
 inline constexpr double kBvhMaxMagnitude = 1e9;
 
 BvhMotion parse_bvh(std::string_view text, const std::string& source);
-// Reads and parses a file; errors name the path.
+// A whole file: the longest CMU trials are ~20 MiB; this is ten hours of them at 120 Hz.
+inline constexpr size_t kMaxBvhBytes = size_t(1) << 30;
+// Reads (core/text_file.h: a directory or a missing file says so) and parses a file; errors name
+// the path.
 BvhMotion read_bvh_file(const std::string& path);
 
 // A joint's rotation relative to its parent at frame f: the rotation channels applied in the

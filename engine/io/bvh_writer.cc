@@ -8,6 +8,7 @@
 
 #include "clip/recorder.h"
 #include "core/error.h"
+#include "core/text_file.h"
 
 namespace shaker {
 
@@ -125,10 +126,7 @@ std::string format_bvh(const Clip& clip, double fps) {
 }
 
 void write_bvh_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw Error("cannot write '" + path + "'");
-  out << text;
-  if (!out) throw Error("error writing '" + path + "'");
+  write_text_file(path, text, "BVH");
 }
 
 }  // namespace shaker

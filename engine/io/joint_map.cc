@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/text_file.h"
 #include "io/legs.h"
 
 namespace shaker {
@@ -116,11 +117,7 @@ JointMap parse_joint_map(std::string_view text, const std::string& source) {
 }
 
 JointMap read_joint_map_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open joint map file '" + path + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_joint_map(ss.str(), path);
+  return parse_joint_map(read_text_file(path, "joint map", kMaxJointMapBytes), path);
 }
 
 const JointMap& recognise_joint_map(const BvhMotion& motion) {

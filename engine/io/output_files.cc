@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/text_file.h"
 
 namespace shaker {
 
@@ -34,10 +35,16 @@ void remove_all(std::span<const OutputFile> files, size_t renamed, size_t writte
 }  // namespace
 
 void write_output_files(std::span<const OutputFile> files) {
+  std::vector<std::string> created;
+  for (const OutputFile& f : files) {
+    const std::vector<std::string> more = create_parent_folders(f.path);
+    created.insert(created.end(), more.begin(), more.end());
+  }
   for (size_t i = 0; i < files.size(); ++i) {
     const std::string why = write_one(temporary(files[i].path), files[i].bytes);
     if (!why.empty()) {
       remove_all(files, 0, i + 1);
+      remove_created_folders(created);
       throw Error("cannot write '" + files[i].path + "': " + why);
     }
   }
@@ -46,6 +53,7 @@ void write_output_files(std::span<const OutputFile> files) {
     std::filesystem::rename(temporary(files[i].path), files[i].path, ec);
     if (ec) {
       remove_all(files, i, files.size());
+      remove_created_folders(created);
       throw Error("cannot write '" + files[i].path + "': " + ec.message());
     }
   }

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/text_file.h"
 #include "scene/scene_script_file.h"
 #include "scene/scene_text.h"
 #include "scene/scene_toml.h"
@@ -299,16 +300,7 @@ SceneModel parse_scene(std::string_view text, const std::string& source,
 }
 
 SceneModel load_scene(const std::string& path, const SceneLoadOptions& options) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw Error("cannot read scene file " + describe_token(path));
-  f.seekg(0, std::ios::end);
-  const std::streamoff size = f.tellg();
-  if (size < 0 || size_t(size) > kMaxSceneBytes)
-    throw Error(path + ": the scene file is over " + std::to_string(kMaxSceneBytes >> 20) + " MiB");
-  f.seekg(0);
-  std::string text(size_t(size), '\0');
-  f.read(text.data(), size);
-  return parse_scene(text, path, options);
+  return parse_scene(read_text_file(path, "scene", kMaxSceneBytes), path, options);
 }
 
 }  // namespace shaker::scene

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/text_file.h"
 #include "style/style_syntax.h"
 #include "style/style_validator.h"
 
@@ -283,21 +284,7 @@ Style parse_style(std::string_view text, const std::string& file, const Characte
 }
 
 ParsedStyle load_style_located(const std::string& path, const CharacterModel& model) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(SourceLocation{path, 0, 0}, "cannot open the style file");
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0) throw Error(SourceLocation{path, 0, 0}, "cannot read the style file");
-  if (size_t(size) > kMaxStyleBytes) {
-    throw Error(SourceLocation{path, 1, 1},
-                "expected at most " + std::to_string(kMaxStyleBytes >> 20) +
-                    " MiB of style text, found " + std::to_string(size) + " bytes");
-  }
-  std::string text(size_t(size), '\0');
-  in.seekg(0);
-  in.read(text.data(), size);
-  if (!in) throw Error(SourceLocation{path, 0, 0}, "cannot read the style file");
-  return parse_style_located(text, path, model);
+  return parse_style_located(read_text_file(path, "style", kMaxStyleBytes), path, model);
 }
 
 Style load_style(const std::string& path, const CharacterModel& model) {

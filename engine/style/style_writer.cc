@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "core/text_file.h"
 #include "style/style_keywords.h"
 #include "style/style_validator.h"
 
@@ -163,21 +164,7 @@ std::string write_style(const Style& s, const CharacterModel& m, std::string_vie
 
 void save_style(const std::string& path, const Style& style, const CharacterModel& model,
                 std::string_view comment) {
-  const std::string text = write_style(style, model, comment);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw Error(SourceLocation{path, 0, 0}, "cannot write the style file");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw Error(SourceLocation{path, 0, 0}, "cannot write the style file");
-  }
+  write_text_file(path, write_style(style, model, comment), "style");
 }
 
 }  // namespace shaker

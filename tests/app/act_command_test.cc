@@ -82,7 +82,7 @@ TEST(ActCommand, BadInputNamesWhatIsWrongAndWritesNothing) {
        "parameter 'hold-duration': expected a duration in seconds"},
       {"act check-watch --style nosuch", "has no style 'nosuch'"},
       {"act check-watch --stlye impatient", "unknown option '--stlye', did you mean '--style'?"},
-      {"act check-watch --out ''", "--out needs a directory"},
+      {"act check-watch --out ''", "option --out needs a value, got an empty one"},
       {"act check-watch hand", "expected NAME=VALUE or 'then', found 'hand'"},
   };
   for (const Case& c : cases) {

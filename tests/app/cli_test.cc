@@ -70,6 +70,13 @@ TEST(Cli, DemoAnimatesTheCheckWatchStyleAndItsMirror) {
       << r.out;
 }
 
+TEST(Cli, DemoFindsItsDefaultStyleFromAnyDirectory) {
+  const MergedResult r = run_shaker_merged("demo", "cd / &&");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("style 'default' of motion model 'check-watch'"), std::string::npos)
+      << r.output;
+}
+
 TEST(Cli, DemoOfAMissingStyleIsAnError) {
   const CommandResult r = run_shaker("demo /nonexistent/x.style");
   EXPECT_EQ(r.status, 1);

@@ -244,6 +244,34 @@ TEST(ImportBvhCli, BadInputIsAClearErrorAndWritesNothing) {
   EXPECT_TRUE(has(r.err, "usage: shaker import-bvh FILE")) << r.err;
 }
 
+// One rule for every command's --out (issue 10): missing folders are made; a failure leaves
+// none of them; an empty --out, a directory as input, are refused with what they are.
+TEST(ImportBvhCli, OutputFoldersAreMadeAndRemovedAgainOnFailure) {
+  const std::string dir = scratch("folders");
+  CommandResult r = run_shaker("import-bvh " + kFixture + " --out " + dir + "/a/b/x.bvh");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::is_regular_file(dir + "/a/b/x.bvh"));
+  r = run_shaker("import-bvh " + kFixture + " --resample 2000 --out " + dir + "/c/d/x.style");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/c")) << "a failed command left its folder";
+  r = run_shaker("import-bvh " + kFixture + " --out ''");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(has(r.err, "option --out needs a value, got an empty one")) << r.err;
+  r = run_shaker("import-bvh " + dir);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(has(r.err, dir + ": is a directory; expected a BVH file")) << r.err;
+  r = run_shaker("import-bvh " + dir + "/missing.bvh");
+  EXPECT_TRUE(has(r.err, "missing.bvh: cannot open the BVH file (No such file or directory)"))
+      << r.err;
+}
+
+TEST(BenchCli, WithoutABenchmarkListsThemAndSucceeds) {
+  const CommandResult r = run_shaker("bench");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "usage: shaker bench WHAT")) << r.out;
+  EXPECT_TRUE(has(r.out, "scene")) << r.out;
+}
+
 TEST(BenchImportBvhCli, PrintsFramesAndMilliseconds) {
   const CommandResult r = run_shaker("bench import-bvh " + kFixture);
   ASSERT_EQ(r.status, 0) << r.err;

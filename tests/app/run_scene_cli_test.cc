@@ -69,7 +69,11 @@ TEST(RunCommand, BadInputGetsAClearErrorAndLeavesNoOutput) {
   EXPECT_TRUE(has(r.err, "unknown option '--no-rendr', did you mean '--no-render'?")) << r.err;
   r = run_shaker("run " + d + "/missing.toml");
   EXPECT_NE(r.status, 0);
-  EXPECT_TRUE(has(r.err, "cannot read scene file")) << r.err;
+  EXPECT_TRUE(has(r.err, "missing.toml: cannot open the scene file (No such file or directory)"))
+      << r.err;
+  r = run_shaker("run " + kScenes);
+  EXPECT_NE(r.status, 0);
+  EXPECT_TRUE(has(r.err, ": is a directory; expected a scene file")) << r.err;
   r = run_shaker("run " + kScenes + "reach.toml --gltf");
   EXPECT_NE(r.status, 0);
   EXPECT_TRUE(has(r.err, "need --out DIR")) << r.err;

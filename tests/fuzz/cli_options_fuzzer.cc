@@ -28,7 +28,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // What the commands' option loops do with `--to VALUE` and with a trailing `--to`.
     const std::vector<std::string> pair = {"--to", value};
     size_t i = 0;
-    if (&app::option_value(pair, i) != &pair[1] || i != 1) std::abort();
+    if (value.empty()) {  // an empty value is refused like a missing one
+      try {
+        app::option_value(pair, i);
+        std::abort();
+      } catch (const Error& e) {
+        short_message(e);
+      }
+    } else if (&app::option_value(pair, i) != &pair[1] || i != 1) {
+      std::abort();
+    }
     try {
       const std::vector<std::string> alone = {"--to"};
       size_t j = 0;

@@ -5,6 +5,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
@@ -189,15 +190,21 @@ TEST(GltfWriter, WritesBothFilesOrNothing) {
   EXPECT_TRUE(std::filesystem::exists(dir / "scene.gltf"));
   EXPECT_GT(std::filesystem::file_size(dir / "scene.bin"), 100000u);
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 2);
-  // A folder that is not there: an error naming the file, nothing written.
-  const std::string missing = (dir / "missing/scene.gltf").string();
+  // A folder that is not there is made (every command's rule for --out).
+  write_gltf(three_object_scene(), (dir / "made/scene.gltf").string());
+  EXPECT_TRUE(std::filesystem::exists(dir / "made/scene.bin"));
+  std::filesystem::remove_all(dir / "made");
+  // One that cannot be (a regular file where the folder would go): an error naming it, nothing
+  // written.
+  std::ofstream((dir / "file").string()) << "x";
+  const std::string blocked = (dir / "file/sub/scene.gltf").string();
   try {
-    write_gltf(three_object_scene(), missing);
+    write_gltf(three_object_scene(), blocked);
     ADD_FAILURE() << "no error";
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()).find("cannot write '" + missing + "'"), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("cannot create the folder '"), 0u) << e.what();
   }
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 2);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 3);
 }
 
 }  // namespace

@@ -315,14 +315,18 @@ TEST(MotionFiles, TheSidecarNamesTheFilesAndTheirShapes) {
 TEST(OutputFiles, AllOrNothing) {
   const std::string dir = test::scratch_dir("staged");
   std::ofstream(dir + "/a.csv") << "old";
-  const std::vector<OutputFile> bad = {{dir + "/a.csv", "new"}, {dir + "/no/b.csv", "b"}};
+  // A folder that cannot be made (a file stands in its place): the first file is not replaced.
+  std::ofstream(dir + "/file") << "x";
+  const std::vector<OutputFile> bad = {{dir + "/a.csv", "new"}, {dir + "/file/no/b.csv", "b"}};
   try {
     write_output_files(bad);
-    ADD_FAILURE() << "a file in a missing folder was written";
+    ADD_FAILURE() << "a file under a regular file was written";
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("cannot write '" + dir + "/no/b.csv': ", 0), 0u)
+    EXPECT_EQ(std::string(e.what()).rfind("cannot create the folder '" + dir + "/file/no': ", 0),
+              0u)
         << e.what();
   }
+  std::filesystem::remove(dir + "/file");
   std::vector<std::string> left;
   for (const auto& e : std::filesystem::directory_iterator(dir))
     left.push_back(e.path().filename().string());

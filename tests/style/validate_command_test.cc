@@ -37,7 +37,8 @@ TEST(ValidateCommand, ReportsOkPerFileAndEveryErrorWithItsLocation) {
   r = run_shaker_merged("validate " + std::string(SHAKER_BINARY_DIR) + "/no-such.style");
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.output,
-            std::string(SHAKER_BINARY_DIR) + "/no-such.style: cannot open the style file\n");
+            std::string(SHAKER_BINARY_DIR) +
+                "/no-such.style: cannot open the style file (No such file or directory)\n");
   r = run_shaker_merged("validate");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("expected one or more .style or .toml (scene) files"), std::string::npos);
