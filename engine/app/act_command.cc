@@ -24,6 +24,7 @@
 #include "io/gltf_writer.h"
 #include "quality/action_metrics.h"
 #include "render/frame_writer.h"
+#include "render/output_guard.h"
 #include "scene/scene_metrics.h"
 #include "script/action_words.h"
 #include "script/director.h"
@@ -128,7 +129,7 @@ int run_act(std::span<const std::string> args, std::ostream& out, std::ostream& 
   const ActOptions o = parse(args);
   const script::Script script =
       script::make_script({"actor", &humanoid(), {}, std::nullopt}, o.actions);
-  if (!o.out_dir.empty()) render::prepare_output_dir(o.out_dir);
+  if (!o.out_dir.empty()) render::check_output_dir(o.out_dir);
 
   motion::StyleLibrary styles(styles_dir(), humanoid());
   const motion::EmptyWorld world;

@@ -13,6 +13,7 @@
 #include "app/preview_motions.h"
 #include "core/error.h"
 #include "render/frame_writer.h"
+#include "render/output_guard.h"
 #include "render/viewer.h"
 
 namespace shaker::app {
@@ -249,7 +250,7 @@ int run_preview(std::span<const std::string> args, std::ostream& out, std::ostre
   cameras.insert(cameras.end(), o.fixed.begin(), o.fixed.end());
   // The output directory is checked before anything is loaded or rendered.
   if (o.window) render::require_display();
-  if (!o.window) render::prepare_output_dir(o.out_dir);
+  if (!o.window) render::check_output_dir(o.out_dir);
   const std::vector<PreviewMotion> motions = load_preview_motions(o.file);
   render::FrameSequence seq = preview_sequence(motions, 30.0);
   const auto frame = seq.frame;

@@ -21,6 +21,7 @@
 #include "io/output_files.h"
 #include "quality/metrics.h"
 #include "render/frame_writer.h"
+#include "render/output_guard.h"
 #include "scene/run_scene.h"
 #include "scene/scene_file.h"
 #include "scene/scene_metrics.h"
@@ -188,7 +189,7 @@ int run_run(std::span<const std::string> args, std::ostream& out, std::ostream& 
   const RunOptions o = parse(args);
   // Loaded before the output folder is touched: a bad scene leaves nothing behind.
   scene::SceneModel loaded = scene::load_scene(o.scene, {styles_dir(), o.overrides});
-  if (!o.out_dir.empty()) render::prepare_output_dir(o.out_dir);
+  if (!o.out_dir.empty()) render::check_output_dir(o.out_dir);
   const DirectedScene directed = direct_scene(std::move(loaded));
   const scene::SceneModel& model = directed.model;
   const scene::SceneState& state = directed.state;

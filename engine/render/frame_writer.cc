@@ -12,8 +12,10 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/text_file.h"
 #include "render/contact_sheet.h"
 #include "render/ground_truth_writer.h"
+#include "render/output_guard.h"
 #include "render/truth_picture.h"
 #include "render/video.h"
 
@@ -25,24 +27,6 @@ std::string frame_file_name(int frame) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "frame_%06d.png", frame);
   return buf;
-}
-
-void prepare_output_dir(const std::string& dir) {
-  if (dir.empty()) throw Error("no output directory given");
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw Error("cannot write to output directory '" + dir + "': " + ec.message());
-  if (!fs::is_directory(dir)) {
-    throw Error("cannot write to output directory '" + dir + "': it is not a directory");
-  }
-  // access() answers for the real user; creating a file answers for what will actually happen.
-  const std::string probe = dir + "/.shaker-write-test-" + std::to_string(getpid());
-  FILE* f = std::fopen(probe.c_str(), "wb");
-  if (!f) {
-    throw Error("cannot write to output directory '" + dir + "': " + std::strerror(errno));
-  }
-  std::fclose(f);
-  std::remove(probe.c_str());
 }
 
 std::vector<int> select_frames(const FrameSequence& seq, int every, double from, double to) {
@@ -76,9 +60,10 @@ void validate_cameras(const std::vector<Camera>& cameras) {
   }
 }
 
-// Removes the staging folders unless the run completed.
+// Removes the staging folders, and the output folders it made, unless the run completed.
 struct Staging {
   std::vector<fs::path> paths;
+  std::vector<std::string> made;
   bool done = false;
   ~Staging() {
     if (done) return;
@@ -86,6 +71,7 @@ struct Staging {
       std::error_code ec;
       fs::remove_all(p, ec);
     }
+    remove_created_folders(made);
   }
 };
 
@@ -96,16 +82,19 @@ OutputReport write_frames(Renderer& renderer, const FrameSequence& seq, const Ou
   validate_cameras(o.cameras);
   if (o.contact_columns < 1 || o.contact_rows < 1) throw Error("bad contact sheet layout");
   const std::vector<int> frames = select_frames(seq, o.every, o.from_time, o.to_time);
-  prepare_output_dir(o.dir);
+  check_output_dir(o.dir);
   const fs::path dir(o.dir);
+  Staging staging;
+  staging.made = create_parent_folders((dir / "frames").string());
+  remove_stale_staging(o.dir);
+  const InterruptGuard interrupts;
   const std::string ffmpeg = o.video ? find_ffmpeg() : "";
 
   OutputReport report;
   report.frames = frames;
   if (!o.video) report.video_note = "video not asked for";
   if (o.video && ffmpeg.empty()) report.video_note = "ffmpeg is not on the PATH: no video written";
-  Staging staging;
-  const std::string tag = ".shaker-staging-" + std::to_string(getpid()) + "-";
+  const std::string tag = kStagingPrefix + std::to_string(getpid()) + "-";
   for (const Camera& c : o.cameras) {
     staging.paths.push_back(dir / (tag + c.name));
     fs::create_directories(staging.paths.back());
@@ -126,6 +115,7 @@ OutputReport write_frames(Renderer& renderer, const FrameSequence& seq, const Ou
     size_t next_pick = 0;
     if (truth) truth->begin_camera(camera.name, staging.paths[ci]);
     for (size_t k = 0; k < frames.size(); ++k) {
+      interrupts.check();
       const DrawList list = frame_at(seq, frames[k]);
       const CameraView view = resolve_camera(camera, framing.framing(list),
                                              double(renderer.width()) / renderer.height());
@@ -158,6 +148,7 @@ OutputReport write_frames(Renderer& renderer, const FrameSequence& seq, const Ou
     truth->write_cameras_json(dir / (tag + run_files[0]));
     truth->write_segments_json(dir / (tag + run_files[1]));
   }
+  interrupts.check();
   // Everything exists: move it into place, replacing the outputs of an earlier run (a run
   // without ground truth removes an earlier run's, which would not match its frames).
   for (size_t ci = 0; ci < o.cameras.size(); ++ci) {

@@ -36,12 +36,11 @@ struct OutputReport {
   std::string video_note;            // why there is no video, when there is none
 };
 
-// Creates `dir` (and parents) when missing and checks it is writable, before any work is done.
-// Throws shaker::Error "cannot write to output directory 'D': <reason>" otherwise.
-void prepare_output_dir(const std::string& dir);
-
 // Validates the options (cameras, names, every >= 1, a non-empty time range that selects at
-// least one frame), prepares the directory, then renders and writes everything.
+// least one frame), checks the directory (output_guard.h), then renders and writes everything:
+// the directory is made when missing (and removed again when the run fails), stale staging of
+// dead processes in it removed, and SIGINT or SIGTERM stop the run at the next frame leaving
+// nothing of it.
 OutputReport write_frames(Renderer& renderer, const FrameSequence& seq, const OutputOptions& o);
 
 // The selected frame indices, in order.

@@ -108,7 +108,7 @@ TEST(PreviewCommand, BvhFilesOfOurHierarchyAndOfOthers) {
   EXPECT_NE(r.output.find("broken.bvh:4:11: expected a number (OFFSET y), found 'x'"),
             std::string::npos)
       << r.output;
-  EXPECT_TRUE(fs::is_empty(dir / "broken"));
+  EXPECT_FALSE(fs::exists(dir / "broken"));  // a failed run makes no folder
 }
 
 TEST(PreviewCommand, FixedCameraFromTheCommandLine) {
@@ -157,7 +157,7 @@ TEST(PreviewCommand, NoVulkanDriverNamesThePackage) {
                           "'mesa-vulkan-drivers'"),
             std::string::npos)
       << r.output;
-  EXPECT_TRUE(fs::is_empty(dir));
+  EXPECT_FALSE(fs::exists(dir));  // a failed run makes no folder
 }
 
 TEST(PreviewCommand, BadInputIsAClearError) {
@@ -181,7 +181,44 @@ TEST(PreviewCommand, BadInputIsAClearError) {
   r = run_shaker_merged("preview missing.style --out " + missing.string());
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("missing.style"), std::string::npos) << r.output;
-  EXPECT_TRUE(fs::is_empty(missing));  // created by the up-front check, nothing written
+  EXPECT_FALSE(fs::exists(missing));  // checked up front, never made
+  // Every failure found late leaves no --out folder either (issue 10).
+  for (const std::string& bad : {std::string("--size 0x0"), std::string("--every 0"),
+                                 std::string("--from 2 --to 1"), std::string("--device nosuch")}) {
+    r = run_shaker_merged("preview " + kStyle + " --no-video --out " + missing.string() + " " +
+                          bad);
+    EXPECT_EQ(r.status, 1) << bad;
+    EXPECT_FALSE(fs::exists(missing)) << bad << " left " << missing;
+  }
+}
+
+// A render killed with SIGTERM stops at the next frame and leaves nothing of its own (the folder
+// it made included); the staging a dead process left is removed by the next render.
+TEST(PreviewCommand, AKilledRenderLeavesNothingAndStaleStagingIsRemoved) {
+  const fs::path dir = scratch("killed");
+  const std::string staging = dir.string() + "/.shaker-staging-";
+  // The shell starts the render, waits for its staging to appear, then sends SIGTERM.
+  const CommandRun r = run_shaker_merged(
+      "preview " + kStyle + " --out " + dir.string() +
+          " --size 1280x720 --ground-truth --no-video & pid=$!; i=0; while [ $i -lt 600 ] && ! ls "
+          "-d " +
+          staging +
+          "* >/dev/null 2>&1; do sleep 0.05; i=$((i+1)); done; kill -TERM $pid; wait $pid; "
+          "echo status=$?",
+      "exec 2>&1;");
+  EXPECT_NE(r.output.find("interrupted by SIGTERM: nothing was written"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("status=1"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir)) << "the killed render left " << dir;
+  // Staging of a process that cannot exist (PIDs are below 2^22) goes at the next render.
+  fs::create_directories(dir / ".shaker-staging-99999999-wide");
+  std::ofstream(dir / ".shaker-write-test-99999999") << "x";
+  const CommandRun ok = run_shaker_merged("preview " + kStyle + " --out " + dir.string() +
+                                          " --size 64x48 --every 30 --no-video");
+  ASSERT_EQ(ok.status, 0) << ok.output;
+  EXPECT_FALSE(fs::exists(dir / ".shaker-staging-99999999-wide"));
+  EXPECT_FALSE(fs::exists(dir / ".shaker-write-test-99999999"));
+  EXPECT_TRUE(fs::exists(dir / "wide" / "contact.png"));
 }
 
 }  // namespace

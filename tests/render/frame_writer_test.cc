@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "render/contact_sheet.h"
+#include "render/output_guard.h"
 #include "render/video.h"
 #include "render_fixture.h"
 
@@ -106,8 +107,8 @@ TEST(ContactSheet, GridOfThumbnailsWithLabels) {
   // 10-pixel cell and 4).
   EXPECT_EQ(s.width, 4 + 3 * 324);
   EXPECT_EQ(s.height, 4 + 2 * (240 + 14 + 4));
-  EXPECT_EQ(s.pixel(4, 4)[0], 255);                   // first thumbnail
-  EXPECT_EQ(s.pixel(2, 2)[0], 0x20);                  // background
+  EXPECT_EQ(s.pixel(4, 4)[0], 255);                       // first thumbnail
+  EXPECT_EQ(s.pixel(2, 2)[0], 0x20);                      // background
   EXPECT_EQ(s.pixel(4 + 324 * 2, 4 + 258 + 4)[0], 0x20);  // the sixth cell is empty
   int ink = 0;  // the label "frame 0" under the first thumbnail
   for (int y = 4 + 242; y < 4 + 252; ++y) {
@@ -120,11 +121,12 @@ TEST(ContactSheet, GridOfThumbnailsWithLabels) {
   EXPECT_THROW(one.add(Image(64, 48), 1), Error);
 }
 
-TEST(OutputDir, CreatedWhenMissing) {
-  const fs::path p = scratch("created") / "a" / "b";
-  prepare_output_dir(p.string());
-  EXPECT_TRUE(fs::is_directory(p));
-  EXPECT_TRUE(fs::is_empty(p));  // the write probe is gone
+TEST(OutputDir, CheckedWithoutBeingMade) {
+  const fs::path base = scratch("created");
+  fs::create_directories(base);
+  check_output_dir((base / "a" / "b").string());
+  EXPECT_FALSE(fs::exists(base / "a"));  // made only when written
+  EXPECT_TRUE(fs::is_empty(base));       // the write probe is gone
 }
 
 TEST(OutputDir, UnwritableIsAnErrorNamingTheDirectory) {
@@ -133,15 +135,15 @@ TEST(OutputDir, UnwritableIsAnErrorNamingTheDirectory) {
   std::ofstream(base / "file") << "x";
   const std::string bad = (base / "file" / "sub").string();
   try {
-    prepare_output_dir(bad);
+    check_output_dir(bad);
     FAIL() << "expected an error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("cannot write to output directory '" + bad + "'"),
               std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(prepare_output_dir((base / "file").string()), Error);  // a file, not a folder
-  EXPECT_THROW(prepare_output_dir(""), Error);
+  EXPECT_THROW(check_output_dir((base / "file").string()), Error);  // a file, not a folder
+  EXPECT_THROW(check_output_dir(""), Error);
 }
 
 class FrameWriter : public RenderTest {
@@ -236,8 +238,7 @@ TEST_F(FrameWriter, FailedRunLeavesNothingBehind) {
   o.cameras[0].mode = CameraMode::kFixed;
   o.cameras.resize(1);
   EXPECT_THROW(write_frames(renderer(), s, o), Error);
-  EXPECT_TRUE(fs::is_directory(dir));
-  EXPECT_TRUE(listing(dir).empty());
+  EXPECT_FALSE(fs::exists(dir)) << "the folder the run made stays after its failure";
 }
 
 TEST_F(FrameWriter, RejectsBadCamerasBeforeWriting) {

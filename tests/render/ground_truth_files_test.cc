@@ -248,7 +248,7 @@ TEST_F(GroundTruthFiles, FailedRunLeavesNoneOfItBehind) {
   o.cameras.resize(2);
   o.cameras.erase(o.cameras.begin());  // the fixed camera renders frames 0..2 first
   EXPECT_THROW(write_frames(renderer(), s, o), Error);
-  EXPECT_TRUE(listing(dir).empty());
+  EXPECT_FALSE(fs::exists(dir));  // the folder the run made goes with it
 }
 
 TEST_F(GroundTruthFiles, EntitiesChangingMidRunAreAnError) {
@@ -270,7 +270,7 @@ TEST_F(GroundTruthFiles, EntitiesChangingMidRunAreAnError) {
               std::string::npos)
         << e.what();
   }
-  EXPECT_TRUE(listing(dir).empty());
+  EXPECT_FALSE(fs::exists(dir));  // the folder the run made goes with it
 }
 
 TEST_F(GroundTruthFiles, ARunWithoutGroundTruthRemovesAnEarlierRunsFiles) {
