@@ -71,8 +71,8 @@ void add_proxies(PhysicsState::Impl& w, int a) {
 void add_statics(PhysicsState::Impl& w) {
   for (size_t i = 0; i < w.model.props.size(); ++i) {
     const PropDesc& p = w.model.props[i];
-    btRigidBody& b = add_object(w, body_shape({BodyShape::kBox, p.size, {}}), 0.0,
-                                btVector3(0, 0, 0), {ObjectKind::kProp, int(i), -1, {}}, p.name);
+    btRigidBody& b = add_object(w, body_shape(p.shape), 0.0, btVector3(0, 0, 0),
+                                {ObjectKind::kProp, int(i), -1, {}}, p.name);
     b.setWorldTransform(to_bt(p.pose));
     set_material(b, p.material);
   }

@@ -119,8 +119,7 @@ void validate(const PhysicsModel& model) {
   for (const PropDesc& p : model.props) {
     check_name(p.name, seen, "a prop");
     const std::string what = "prop " + describe_token(p.name);
-    check_finite(p.size, what, "size");
-    for (int i = 0; i < 3; ++i) check_extent(p.size[i], what);
+    check_shape(p.shape, what);
     check_pose(p.pose, what);
     check_material(p.material, what);
   }

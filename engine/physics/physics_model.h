@@ -39,10 +39,10 @@ struct BodyDesc {
   Material material;
 };
 
-// A static box turned about +Y (tables, platforms).
+// A static solid (tables, platforms, posts).
 struct PropDesc {
   std::string name;
-  Vec3 size{1.0};  // full extents
+  ShapeDesc shape;
   Transform pose;
   Material material;
 };

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/math.h"
 #include "motion/actor_frame.h"
@@ -25,7 +26,9 @@ struct ActorComponent {
   int script = 0;  // index into SceneModel::scripts
 };
 
-enum class Shape { kBox, kSphere, kCapsule };
+// Props take the first three; rigid bodies any (a cylinder: diameter x, height y along Y; a
+// convex hull: its points, `size` their bounding extents).
+enum class Shape { kBox, kSphere, kCapsule, kCylinder, kConvexHull };
 
 // A static box or platform (tables, steps): full extents, centred at `centre`, turned `facing`
 // radians about +Y.
@@ -48,6 +51,10 @@ struct RigidBodyComponent {
   Vec3 velocity{0.0};          // m/s
   Vec3 angular_velocity{0.0};  // rad/s
   Colour colour{0.30, 0.45, 0.80};
+  double friction = 0.5;
+  double restitution = 0.0;
+  double rolling_friction = 0.0;
+  std::vector<Vec3> points;  // kConvexHull, about the body's centre
 };
 
 enum class CameraMode { kFrameAll, kFollow, kFixed };

@@ -18,9 +18,10 @@ constexpr const char* kTopKeys[] = {"version", "fps",  "duration", "actor",
 constexpr const char* kActorKeys[] = {"name",   "character", "position",
                                       "facing", "colour",    "action"};
 constexpr const char* kPropKeys[] = {"name", "shape", "size", "position", "facing", "colour"};
-constexpr const char* kBodyKeys[] = {"name",     "shape",    "size",     "mass",
-                                     "position", "rotation", "velocity", "angular-velocity",
-                                     "colour"};
+constexpr const char* kBodyKeys[] = {"name",     "shape",    "size",        "mass",
+                                     "position", "rotation", "velocity",    "angular-velocity",
+                                     "colour",   "friction", "restitution", "rolling-friction",
+                                     "points"};
 constexpr const char* kCameraKeys[] = {"name",      "mode", "position", "target",
                                        "direction", "fov",  "actor",    "margin"};
 constexpr const char* kLightKeys[] = {"name", "direction", "intensity"};
@@ -31,6 +32,11 @@ struct ShapeName {
 };
 constexpr ShapeName kShapes[] = {
     {"box", Shape::kBox}, {"sphere", Shape::kSphere}, {"capsule", Shape::kCapsule}};
+constexpr ShapeName kBodyShapes[] = {{"box", Shape::kBox},
+                                     {"sphere", Shape::kSphere},
+                                     {"capsule", Shape::kCapsule},
+                                     {"cylinder", Shape::kCylinder},
+                                     {"convex-hull", Shape::kConvexHull}};
 
 struct CameraModeName {
   const char* name;
@@ -125,12 +131,46 @@ void read_prop(const TomlReader& r, const toml::table& t, SceneModel& scene) {
   scene.registry.add(e, p);
 }
 
+// A convex hull's points (4 to 256, within 100 m of its centre); its size is their bounds.
+void read_hull(const TomlReader& r, const toml::table& t, RigidBodyComponent& b) {
+  const toml::node& n = r.required(t, "points", "a convex-hull body");
+  const toml::array* a = n.as_array();
+  if (!a || a->size() < 4 || a->size() > 256)
+    r.fail(n, "'points': expected an array of 4 to 256 [x, y, z] points");
+  Vec3 lo(1e300), hi(-1e300);
+  for (const toml::node& p : *a) {
+    const Vec3 v = r.vec3(p, "points");
+    if (glm::length(v) > 100.0) r.fail(p, "'points': expected within 100 m of the centre");
+    b.points.push_back(v);
+    lo = glm::min(lo, v);
+    hi = glm::max(hi, v);
+  }
+  b.size = hi - lo;
+  for (int i = 0; i < 3; ++i)
+    if (!(b.size[i] >= 1e-3)) r.fail(n, "'points': a flat hull (extent under 1 mm)");
+}
+
+void read_material(const TomlReader& r, const toml::table& t, RigidBodyComponent& b) {
+  if (const toml::node* n = t.get("friction")) b.friction = r.number_in(*n, "friction", 0, 10, "");
+  if (const toml::node* n = t.get("restitution"))
+    b.restitution = r.number_in(*n, "restitution", 0, 1, "");
+  if (const toml::node* n = t.get("rolling-friction"))
+    b.rolling_friction = r.number_in(*n, "rolling-friction", 0, 1, "");
+}
+
 void read_body(const TomlReader& r, const toml::table& t, SceneModel& scene) {
   r.check_keys(t, kBodyKeys, "a body");
   const Entity e = named_entity(r, t, "a body", scene);
   RigidBodyComponent b;
-  if (const toml::node* n = t.get("shape")) b.shape = keyword(r, *n, "shape", kShapes).shape;
-  b.size = positive_size(r, r.required(t, "size", "a body"));
+  if (const toml::node* n = t.get("shape")) b.shape = keyword(r, *n, "shape", kBodyShapes).shape;
+  if (b.shape == Shape::kConvexHull)
+    read_hull(r, t, b);
+  else
+    b.size = positive_size(r, r.required(t, "size", "a body"));
+  if (const toml::node* n = t.get("points"); n && b.shape != Shape::kConvexHull)
+    r.fail(*n, "'points': only a convex-hull body has points");
+  if (b.shape == Shape::kCapsule && b.size.y < b.size.x)
+    r.fail(*t.get("size"), "'size': a capsule's length (y) must be at least its diameter (x)");
   if (const toml::node* n = t.get("mass")) b.mass = r.number_in(*n, "mass", 1e-3, 1e4, "kg");
   b.position = r.vec3(r.required(t, "position", "a body"), "position");
   if (const toml::node* n = t.get("rotation")) {
@@ -142,6 +182,7 @@ void read_body(const TomlReader& r, const toml::table& t, SceneModel& scene) {
   if (const toml::node* n = t.get("angular-velocity"))
     b.angular_velocity = r.vec3(*n, "angular-velocity");
   if (const toml::node* n = t.get("colour")) b.colour = colour(r, *n);
+  read_material(r, t, b);
   scene.registry.add(e, b);
 }
 
@@ -214,7 +255,8 @@ toml::table* named_table(toml::table& root, std::string_view key, std::string_vi
       if (v) names.push_back(*v);
     }
   }
-  throw Error(what + ": no " + std::string(key) + " " + describe_token(name) + did_you_mean(name, names));
+  throw Error(what + ": no " + std::string(key) + " " + describe_token(name) +
+              did_you_mean(name, names));
 }
 
 // The action with that id, or "action-N" for the N-th (its default id).
@@ -232,7 +274,8 @@ toml::table* action_table(toml::table& actor, const std::string& id, const std::
 
 void apply_override(toml::table& root, const std::string& o) {
   const std::string what = "--set " + describe_token(o);
-  const size_t eq = o.find('='), d1 = o.find('.'), d2 = d1 == std::string::npos ? d1 : o.find('.', d1 + 1);
+  const size_t eq = o.find('='), d1 = o.find('.'),
+               d2 = d1 == std::string::npos ? d1 : o.find('.', d1 + 1);
   if (eq == std::string::npos || d2 == std::string::npos || d2 > eq)
     throw Error(what + ": expected ACTOR.ACTION.PARAM=VALUE");
   toml::table* actor = named_table(root, "actor", o.substr(0, d1), "name", what);

@@ -21,7 +21,8 @@ PhysicsModel pile() {
                            Vec3(-0.05 * i, 0.2 + 0.3 * i, 0.02 * i)));
   }
   m.bodies[3].angular_velocity = Vec3(1, 2, 3);
-  m.props.push_back({"table", Vec3(1, 0.1, 1), {Vec3(0, 0.05, 0), identity_quat()}, {}});
+  m.props.push_back(
+      {"table", {BodyShape::kBox, Vec3(1, 0.1, 1), {}}, {Vec3(0, 0.05, 0), identity_quat()}, {}});
   return m;
 }
 
