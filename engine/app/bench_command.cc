@@ -19,6 +19,7 @@ int bench_scene(std::span<const std::string> args, std::ostream& out, std::ostre
 int bench_export_motion(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_ground_truth(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_parse(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int bench_sandbox(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 
 namespace {
 
@@ -36,6 +37,10 @@ const Benchmark kBenchmarks[] = {
      "shaker bench scene [--actors N] — the default scene's actors synthesised and cleaned up "
      "(no rendering), then its figures; N actors as copies of its pair",
      bench_scene},
+    {"sandbox",
+     "shaker bench sandbox [--stress] [--scene FILE] — a directed scene's physics (240 Hz, "
+     "proxies driven by the final-cuts, contacts, recording); --stress: 10 copies, 100 bodies",
+     bench_sandbox},
     {"ik", "shaker bench ik FILE — the standard whole-body IK problems (../shared/bench)",
      bench_ik},
     {"cleanup", "shaker bench cleanup — the constraint engine on a 60 s rough-cut, feet planted",
