@@ -87,4 +87,12 @@ void release(PhysicsState& state, std::string_view body);
 // The holder of a body, if held: (actor, bodypart).
 std::optional<std::pair<int, int>> holder(const PhysicsState& state, int body);
 
+// What triggers do to a free (not held) body; each wakes it. Velocities in m/s and rad/s; the
+// impulse in N s at a world point.
+void set_body_velocity(PhysicsState& state, int body, const Vec3& linear, const Vec3& angular);
+void apply_impulse(PhysicsState& state, int body, const Vec3& impulse, const Vec3& point);
+// Metres from a world point to the body's surface, negative inside (a grasp's tolerance test:
+// the palm within a few centimetres of the body).
+double surface_distance(const PhysicsState& state, int body, const Vec3& point);
+
 }  // namespace shaker::physics

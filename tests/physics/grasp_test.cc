@@ -81,5 +81,35 @@ TEST(PhysicsGrasp, AHandOverPassesTheBodyInOneSubstep) {
   EXPECT_LT(glm::length(body_state(s, 0).position - Vec3(0.3, 0.92, 0)), 1e-6);
 }
 
+TEST(PhysicsGrasp, ThePalmsDistanceToABodysSurfaceIsMeasured) {
+  PhysicsModel m;
+  m.bodies.push_back(ball("ball1", 0.1, Vec3(0, 1, 0)));
+  m.bodies.push_back(box("crate", Vec3(0.2, 0.4, 0.2), Vec3(1, 0.2, 0)));
+  PhysicsState s = build_world(m);
+  EXPECT_NEAR(surface_distance(s, 0, Vec3(0.3, 1, 0)), 0.2, 1e-6);
+  EXPECT_NEAR(surface_distance(s, 1, Vec3(1, 0.5, 0)), 0.1, 1e-6);
+  EXPECT_NEAR(surface_distance(s, 1, Vec3(1.15, 0.2, 0.05)), 0.05, 1e-6);
+  EXPECT_LT(surface_distance(s, 0, Vec3(0, 1.05, 0)), 0.0);  // inside
+  EXPECT_THROW(surface_distance(s, 2, Vec3(0.0)), Error);
+}
+
+TEST(PhysicsGrasp, TriggersSetVelocitiesAndApplyImpulses) {
+  PhysicsModel m;
+  m.gravity = Vec3(0.0);
+  m.bodies.push_back(ball("ball1", 0.1, Vec3(0, 1, 0), 0.5));
+  m.bodies.push_back(box("crate", Vec3(0.2), Vec3(1, 1, 0), 2.0));
+  PhysicsState s = build_world(m);
+  set_body_velocity(s, 0, Vec3(1, 0, 0), Vec3(0, 2, 0));
+  apply_impulse(s, 1, Vec3(0, 0, 1), Vec3(1, 1, 0));  // through the centre: no turn
+  step(s);
+  EXPECT_NEAR(body_state(s, 0).velocity.x, 1.0, 1e-9);
+  EXPECT_NEAR(body_state(s, 0).angular_velocity.y, 2.0, 1e-9);
+  EXPECT_NEAR(body_state(s, 1).velocity.z, 0.5, 1e-9);  // 1 N s on 2 kg
+  EXPECT_NEAR(glm::length(body_state(s, 1).angular_velocity), 0.0, 1e-12);
+  EXPECT_THROW(set_body_velocity(s, 0, Vec3(std::nan(""), 0, 0), Vec3(0.0)), Error);
+  EXPECT_THROW(apply_impulse(s, 1, Vec3(1e5, 0, 0), Vec3(0.0)), Error);
+  EXPECT_THROW(apply_impulse(s, 7, Vec3(1, 0, 0), Vec3(0.0)), Error);
+}
+
 }  // namespace
 }  // namespace shaker::physics
