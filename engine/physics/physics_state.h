@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -56,8 +57,12 @@ void set_proxy_drive(PhysicsState& state, ProxyDrive drive);
 void drive_proxies(PhysicsState& state, double t);
 // One fixed step (drive_proxies, world step, collect_contacts, release clearances).
 void step(PhysicsState& state);
+struct Connection;
 // Steps until the time reaches frame_t (to within half a step) and merges the frame's contacts.
-std::vector<ContactEvent> advance_frame(PhysicsState& state, double frame_t);
+// Each connection of `schedule` is made before the step that starts at its time rounded to the
+// step (so one at a frame's time opens the next frame), in the schedule's order.
+std::vector<ContactEvent> advance_frame(PhysicsState& state, double frame_t,
+                                        std::span<const Connection> schedule = {});
 
 double time(const PhysicsState& state);
 long step_count(const PhysicsState& state);
@@ -84,6 +89,14 @@ void grasp(PhysicsState& state, const Grasp& g);
 // further from the hand than it was at release.
 inline constexpr double kReleaseClearance = 0.05;  // m
 void release(PhysicsState& state, std::string_view body);
+// A grasp or release the loop makes at time t (a hand-over: a release, then a grasp at one t).
+enum class ConnectionKind { kGrasp, kRelease };
+struct Connection {
+  double t = 0.0;
+  ConnectionKind kind = ConnectionKind::kGrasp;
+  Grasp grasp;  // kRelease reads only its body
+};
+
 // The holder of a body, if held: (actor, bodypart).
 std::optional<std::pair<int, int>> holder(const PhysicsState& state, int body);
 

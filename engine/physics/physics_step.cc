@@ -129,6 +129,18 @@ void save_velocities(PhysicsState::Impl& w) {
   }
 }
 
+// The connections whose time rounds to the coming step's start.
+void connect_due(PhysicsState& state, std::span<const Connection> schedule) {
+  const PhysicsState::Impl& w = state.impl();
+  for (const Connection& c : schedule) {
+    if (c.t < -0.5 * w.dt || std::llround(c.t / w.dt) != w.steps) continue;
+    if (c.kind == ConnectionKind::kGrasp)
+      grasp(state, c.grasp);
+    else
+      release(state, c.grasp.body);
+  }
+}
+
 }  // namespace
 
 void set_proxy_drive(PhysicsState& state, ProxyDrive drive) {
@@ -155,12 +167,16 @@ void step(PhysicsState& state) {
   close_release_gaps(w);
 }
 
-std::vector<ContactEvent> advance_frame(PhysicsState& state, double frame_t) {
+std::vector<ContactEvent> advance_frame(PhysicsState& state, double frame_t,
+                                        std::span<const Connection> schedule) {
   PhysicsState::Impl& w = state.impl();
   if (!std::isfinite(frame_t)) throw Error("physics: a frame time is not finite");
+  for (const Connection& c : schedule)
+    if (!std::isfinite(c.t)) throw Error("physics: a connection's time is not finite");
   const std::vector<Contact> before = w.touching;
   std::vector<SubstepContacts> substeps;
   while (time(state) < frame_t - 0.5 * w.dt) {
+    connect_due(state, schedule);
     step(state);
     substeps.push_back({time(state), w.touching});
   }

@@ -71,14 +71,16 @@ physics::ProxyDrive final_cut_drive(const SceneModel& scene, const SceneState& s
   };
 }
 
-SceneSimulation simulate_scene(const SceneModel& scene, const SceneState& state) {
+SceneSimulation simulate_scene(const SceneModel& scene, const SceneState& state,
+                               std::span<const physics::Connection> connections) {
   physics::PhysicsState world =
       physics::build_world(physics_model(scene), final_cut_drive(scene, state));
   SceneSimulation out;
   out.bodies = physics::start_trajectories(world, scene.fps);
   out.frames = int(std::floor(scene_end(scene, state) * scene.fps + 1e-9));
   for (int f = 1; f <= out.frames; ++f) {
-    const std::vector<physics::ContactEvent> e = physics::advance_frame(world, f / scene.fps);
+    const std::vector<physics::ContactEvent> e =
+        physics::advance_frame(world, f / scene.fps, connections);
     out.events.insert(out.events.end(), e.begin(), e.end());
     physics::record_frame(world, out.bodies);
   }

@@ -27,7 +27,9 @@ struct SceneSimulation {
   int frames = 0;  // frames simulated beyond frame 0
 };
 
-// From t = 0 to scene_end, a frame at a time (the state directed: run_scene before).
-SceneSimulation simulate_scene(const SceneModel& scene, const SceneState& state);
+// From t = 0 to scene_end, a frame at a time (the state directed: run_scene before), making the
+// grasps and releases of `connections` at their substeps.
+SceneSimulation simulate_scene(const SceneModel& scene, const SceneState& state,
+                               std::span<const physics::Connection> connections = {});
 
 }  // namespace shaker::scene

@@ -81,6 +81,23 @@ TEST(PhysicsGrasp, AHandOverPassesTheBodyInOneSubstep) {
   EXPECT_LT(glm::length(body_state(s, 0).position - Vec3(0.3, 0.92, 0)), 1e-6);
 }
 
+TEST(PhysicsGrasp, AScheduleMakesTheConnectionsAtTheirSubsteps) {
+  PhysicsState by_hand = build_world(one_hand_and_ball(), follow({swing}));
+  run_to(by_hand, 0.1);
+  grasp(by_hand, {"ball1", "hero", "Body", kPalm});
+  run_to(by_hand, 0.25);
+  release(by_hand, "ball1");
+  run_to(by_hand, 1.0);
+  PhysicsState scheduled = build_world(one_hand_and_ball(), follow({swing}));
+  const Connection schedule[] = {{0.1, ConnectionKind::kGrasp, {"ball1", "hero", "Body", kPalm}},
+                                 {0.25, ConnectionKind::kRelease, {"ball1", "", "", {}}}};
+  for (int f = 1; f <= 30; ++f) advance_frame(scheduled, f / 30.0, schedule);
+  EXPECT_EQ(body_state(scheduled, 0).position, body_state(by_hand, 0).position);
+  EXPECT_EQ(body_state(scheduled, 0).velocity, body_state(by_hand, 0).velocity);
+  const Connection late[] = {{std::nan(""), ConnectionKind::kRelease, {"ball1", "", "", {}}}};
+  EXPECT_THROW(advance_frame(scheduled, 2.0, late), Error);
+}
+
 TEST(PhysicsGrasp, ThePalmsDistanceToABodysSurfaceIsMeasured) {
   PhysicsModel m;
   m.bodies.push_back(ball("ball1", 0.1, Vec3(0, 1, 0)));
