@@ -13,6 +13,8 @@ namespace {
 // A point closer than this to the other surface touches (Bullet's resting contacts hover about
 // zero distance; without a slop a resting ball would begin and end every few substeps).
 constexpr double kTouchSlop = 1e-3;  // m
+// One advance_frame covers at most this much time, so a bad frame time cannot hang the loop.
+constexpr double kMaxAdvance = 60.0;  // s
 
 void evaluate_drive(PhysicsState::Impl& w, double t, ActorTransforms& out) {
   if (w.model.actors.empty()) return;
@@ -120,6 +122,17 @@ void close_release_gaps(PhysicsState::Impl& w) {
   }
 }
 
+// Bullet has no failure report; a body thrown out of range shows as a non-finite state.
+void check_finite_bodies(const PhysicsState::Impl& w) {
+  for (size_t i = 0; i < w.model.bodies.size(); ++i) {
+    const btRigidBody& b = *w.objects[i];
+    if (!is_finite(from_bt(b.getWorldTransform().getOrigin())) ||
+        !is_finite(from_bt(b.getLinearVelocity())) || !is_finite(from_bt(b.getAngularVelocity())))
+      throw Error("physics: body " + describe_token(w.names[i]) +
+                  " left the finite range at t = " + format_number(double(w.steps) * w.dt));
+  }
+}
+
 void save_velocities(PhysicsState::Impl& w) {
   w.pre_linear.resize(w.objects.size());
   w.pre_angular.resize(w.objects.size());
@@ -163,6 +176,7 @@ void step(PhysicsState& state) {
   save_velocities(w);
   w.world->stepSimulation(w.dt, 0, w.dt);  // exactly one step of dt
   ++w.steps;
+  check_finite_bodies(w);
   collect_contacts(w);
   close_release_gaps(w);
 }
@@ -171,6 +185,10 @@ std::vector<ContactEvent> advance_frame(PhysicsState& state, double frame_t,
                                         std::span<const Connection> schedule) {
   PhysicsState::Impl& w = state.impl();
   if (!std::isfinite(frame_t)) throw Error("physics: a frame time is not finite");
+  if (frame_t > time(state) + kMaxAdvance)
+    throw Error("physics: frame time " + format_number(frame_t) + " is over " +
+                format_number(kMaxAdvance) + " s beyond the world's time " +
+                format_number(time(state)));
   for (const Connection& c : schedule)
     if (!std::isfinite(c.t)) throw Error("physics: a connection's time is not finite");
   const std::vector<Contact> before = w.touching;

@@ -127,6 +127,8 @@ TEST(PhysicsInvalid, BadGraspsAndReleasesAreRefused) {
             "grasp: body 'ball1' is held by hero.R_Hand; release it first");
   EXPECT_EQ(message([&] { advance_frame(s, std::nan("")); }),
             "physics: a frame time is not finite");
+  EXPECT_EQ(message([&] { advance_frame(s, 1e12); }),
+            "physics: frame time 1e+12 is over 60 s beyond the world's time 0");
 }
 
 }  // namespace
