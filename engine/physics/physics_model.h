@@ -23,11 +23,14 @@ struct ShapeDesc {
   std::vector<Vec3> points;
 };
 
+// Bullet multiplies the two materials' values at a contact, so static things default to 1: a
+// body's own values then decide how it slides, bounces and rolls on them.
 struct Material {
   double friction = 0.5;
   double restitution = 0.0;
   double rolling_friction = 0.0;
 };
+inline constexpr Material kStaticMaterial{1.0, 1.0, 1.0};
 
 struct BodyDesc {
   std::string name;
@@ -44,7 +47,7 @@ struct PropDesc {
   std::string name;
   ShapeDesc shape;
   Transform pose;
-  Material material;
+  Material material = kStaticMaterial;
 };
 
 // Every bodypart of the character becomes a kinematic proxy named "<name>.<bodypart>".
@@ -68,7 +71,7 @@ struct PhysicsModel {
   Vec3 gravity{0.0, -9.81, 0.0};
   double step_hz = 240.0;
   bool floor = true;  // the plane y = 0
-  Material floor_material;
+  Material floor_material = kStaticMaterial;
   std::vector<PropDesc> props;
   std::vector<BodyDesc> bodies;
   std::vector<ActorDesc> actors;

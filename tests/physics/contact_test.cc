@@ -42,7 +42,6 @@ TEST(PhysicsContacts, AFlickerInsideAFrameMergesIntoOneChange) {
 
 TEST(PhysicsContacts, ABouncingBallBeginsAndEndsOncePerTouch) {
   PhysicsModel m;
-  m.floor_material.restitution = 1.0;
   m.bodies.push_back(ball("ball1", 0.05, Vec3(0, 0.85, 0)));
   m.bodies[0].material.restitution = 0.6;
   PhysicsState s = build_world(m);

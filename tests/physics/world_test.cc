@@ -69,12 +69,11 @@ TEST(PhysicsWorld, ADroppedBallRestsAtItsRadius) {
   EXPECT_LT(glm::length(b.velocity), 1e-3);
 }
 
-// Bullet multiplies the two restitutions: the floor's 1 leaves the ball's own e, so a drop
-// from h rises to e^2 h.
+// Bullet multiplies the two restitutions: the floor's default 1 leaves the ball's own e, so a
+// drop from h rises to e^2 h.
 TEST(PhysicsWorld, RestitutionSetsTheBounceHeight) {
   for (const double e : {0.5, 0.8}) {
     PhysicsModel m;
-    m.floor_material.restitution = 1.0;
     m.bodies.push_back(ball("ball1", 0.05, Vec3(0, 1.05, 0)));
     m.bodies[0].material.restitution = e;
     PhysicsState s = build_world(m);
