@@ -35,3 +35,9 @@ shaker_test(gestures_b_cli_test
   SOURCES gestures_b_cli_test.cc
   DEPS shaker_core shaker_cli_runner)
 add_dependencies(gestures_b_cli_test shaker)
+
+# the sandbox benchmark of issue 14 through the command line
+shaker_test(bench_sandbox_test
+  SOURCES bench_sandbox_test.cc
+  DEPS shaker_core shaker_cli_runner)
+add_dependencies(bench_sandbox_test shaker)
