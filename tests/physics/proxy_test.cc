@@ -81,6 +81,29 @@ TEST(PhysicsProxies, TwoActorsPartsAreReportedAndCanBeIgnored) {
   EXPECT_TRUE(run_frames(quiet, 3).empty());
 }
 
+// A ball thrown at a standing actor's chest (weightless, to aim straight): the actor is told
+// which bodypart was hit, how hard and how fast, and the ball stops dead against the proxy.
+TEST(PhysicsProxies, AnActorHitByABallGetsTheBodypartImpulseAndSpeed) {
+  PhysicsModel m;
+  m.gravity = Vec3(0.0);
+  m.bodies.push_back(ball("ball1", 0.05, Vec3(0, 1.4, 1.5), 0.2));
+  m.bodies[0].velocity = Vec3(0, 0, -5);
+  m.actors.push_back({"hero", &humanoid()});
+  PhysicsState s = build_world(m, standing({Vec3(0.0)}));
+  const std::vector<ContactEvent> events = run_frames(s, 15);
+  ASSERT_FALSE(events.empty());
+  const ContactEvent& hit = events[0];
+  EXPECT_EQ(hit.phase, ContactPhase::kBegin);
+  EXPECT_EQ(hit.a, "ball1");
+  EXPECT_EQ(hit.b, "hero.Chest");
+  EXPECT_NEAR(hit.contact.speed, 5.0, 1e-6);
+  // The chest's front face is 0.105 m ahead of its centre; the ball's centre 0.05 m further.
+  EXPECT_NEAR(hit.t, (1.5 - 0.155) / 5.0, 1.5 / 240.0);
+  EXPECT_NEAR(hit.contact.normal.z, 1.0, 1e-6);       // pushing the ball back along +z
+  EXPECT_NEAR(hit.contact.impulse, 0.2 * 5.0, 0.05);  // m v: stopped dead (restitution 0)
+  EXPECT_NEAR(body_state(s, 0).velocity.z, 0.0, 0.05);
+}
+
 TEST(PhysicsProxies, ANewDriveGivesNoVelocitySpike) {
   PhysicsModel m;
   m.bodies.push_back(box("crate", Vec3(0.2), Vec3(0.3, 0.1, 0), 1.0));
