@@ -18,6 +18,7 @@ struct Contact {
   Vec3 normal{0.0};      // unit, from b towards a (the way the contact pushes a)
   double impulse = 0.0;  // N s over the substep, summed over the pair's points
   double speed = 0.0;    // m/s, the relative speed at the point before the substep
+  double depth = 0.0;    // m, how far the two interpenetrate at the point (0 when only touching)
 };
 
 enum class ContactPhase { kBegin, kPersist, kEnd };

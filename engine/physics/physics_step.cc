@@ -1,5 +1,6 @@
 // The stages of one fixed step: drive the proxies and held bodies, step Bullet, collect what
 // touches, open release gaps. Time is steps x dt, never a running sum, so it never drifts.
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -91,6 +92,7 @@ void add_manifold(const PhysicsState::Impl& w, const btPersistentManifold& m,
   c.normal = from_bt(best->m_normalWorldOnB) * (i0 == c.a ? 1.0 : -1.0);
   c.impulse = impulse;
   c.speed = (velocity_at(w, i0, point) - velocity_at(w, i1, point)).length();
+  c.depth = std::max(0.0, -deepest);
   auto [it, fresh] = pairs.try_emplace({c.a, c.b}, c, deepest);
   if (fresh) return;
   it->second.first.impulse += impulse;

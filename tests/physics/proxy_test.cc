@@ -75,7 +75,13 @@ TEST(PhysicsProxies, TwoActorsPartsAreReportedAndCanBeIgnored) {
     EXPECT_EQ(actor_of(e.b), "other");
     EXPECT_EQ(e.phase, ContactPhase::kBegin);
     EXPECT_EQ(e.contact.impulse, 0.0);  // detected, never resolved
+    EXPECT_GE(e.contact.depth, 0.0);
   }
+  // Standing 0.25 m apart, their arms (0.17 m out from the shoulders) overlap by centimetres.
+  double deepest = 0.0;
+  for (const ContactEvent& e : events) deepest = std::max(deepest, e.contact.depth);
+  EXPECT_GT(deepest, 0.01);
+  EXPECT_LT(deepest, 0.25);
   m.pair_rules.push_back({"other", "hero", PairMode::kIgnore});
   PhysicsState quiet = build_world(m, standing({Vec3(0.0), Vec3(0.25, 0, 0)}));
   EXPECT_TRUE(run_frames(quiet, 3).empty());

@@ -54,7 +54,7 @@ name = "actor"
   hold-duration = 1.0
 )";
 
-SceneModel parse(const std::string& text) { return parse_scene(text, "s.toml", {kStyles}); }
+SceneModel parse(const std::string& text) { return parse_scene(text, "s.toml", {kStyles, {}}); }
 
 std::string error_of(const std::string& from, const std::string& to) {
   std::string text = kReach;
