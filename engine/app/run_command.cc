@@ -85,12 +85,26 @@ RunOptions parse(std::span<const std::string> args) {
   return o;
 }
 
+// glTF's shapes are the skeleton's: a cylinder goes as the capsule of its size, a convex hull as
+// the box of its points.
 Shape solid_shape(scene::Shape kind, const Vec3& size) {
   Shape s;
-  s.kind = kind == scene::Shape::kBox       ? ShapeKind::kBox
-           : kind == scene::Shape::kCapsule ? ShapeKind::kCapsule
-                                            : ShapeKind::kEllipsoid;
-  s.extent = kind == scene::Shape::kSphere ? Vec3(size.x) : size;
+  switch (kind) {
+    case scene::Shape::kBox:
+    case scene::Shape::kConvexHull:
+      s.kind = ShapeKind::kBox;
+      s.extent = size;
+      break;
+    case scene::Shape::kSphere:
+      s.kind = ShapeKind::kEllipsoid;
+      s.extent = Vec3(size.x);
+      break;
+    case scene::Shape::kCapsule:
+    case scene::Shape::kCylinder:
+      s.kind = ShapeKind::kCapsule;
+      s.extent = Vec3(size.x, size.y, size.x);
+      break;
+  }
   return s;
 }
 

@@ -26,6 +26,10 @@ render::SolidShape solid_shape(scene::Shape shape) {
       return render::SolidShape::kEllipsoid;
     case scene::Shape::kCapsule:
       return render::SolidShape::kCapsule;
+    case scene::Shape::kCylinder:
+      return render::SolidShape::kCylinder;
+    case scene::Shape::kConvexHull:  // drawn as the box of its points
+      return render::SolidShape::kBox;
   }
   return render::SolidShape::kBox;
 }
@@ -39,7 +43,10 @@ Vec3 solid_extent(scene::Shape shape, const Vec3& size) {
     case scene::Shape::kSphere:
       return Vec3(size.x);
     case scene::Shape::kCapsule:
+    case scene::Shape::kCylinder:
       return Vec3(size.x, size.y, size.x);
+    case scene::Shape::kConvexHull:
+      return size;
   }
   return size;
 }
