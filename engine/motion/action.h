@@ -12,6 +12,7 @@
 
 #include "clip/clip.h"
 #include "motion/actor_frame.h"
+#include "motion/hand_plans.h"
 #include "motion/invariant.h"
 #include "motion/parameter.h"
 #include "motion/prepared_style.h"
@@ -98,7 +99,9 @@ struct MotionModelOutput {
   std::vector<BracketTime> brackets;
   std::vector<ActionGoal> goals;
   std::vector<BoundParameter> parameters;
-  std::vector<std::string> reports;  // what the range policies did, and other notes
+  std::vector<std::string> reports;    // what the range policies did, and other notes
+  std::optional<ReleasePlan> release;  // a throw's: the body held leaves the hand here
+  std::optional<GraspPlan> grasp;      // a catch's: the hand takes the body here
 };
 
 }  // namespace shaker::motion

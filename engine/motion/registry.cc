@@ -24,6 +24,7 @@ std::span<const MotionModelEntry> motion_models() {
       foot_stomp_model(),
       shrug_model(),
       walk_model(),
+      throw_model(),
   };
   return table;
 }

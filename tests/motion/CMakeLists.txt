@@ -29,3 +29,9 @@ shaker_test(walk_model_test
 shaker_test(gestures_b_test
   SOURCES gestures_b_test.cc resting_models_test.cc
   DEPS shaker_quality shaker_script shaker_motion)
+
+# throw and catch (issue 14): release velocity and landing over a sweep, catches of a ballistic
+# flight, refusals
+shaker_test(throw_model_test
+  SOURCES throw_model_test.cc
+  DEPS shaker_quality shaker_script shaker_motion)

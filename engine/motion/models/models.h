@@ -23,5 +23,6 @@ MotionModelEntry fist_shake_model();
 MotionModelEntry foot_stomp_model();
 MotionModelEntry shrug_model();
 MotionModelEntry walk_model();
+MotionModelEntry throw_model();
 
 }  // namespace shaker::motion
