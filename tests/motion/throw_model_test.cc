@@ -151,3 +151,104 @@ TEST(ThrowModel, ReleaseVelocityAndLandingOverTheSweep) {
 
 }  // namespace
 }  // namespace shaker::motion
+
+namespace shaker::motion {
+namespace {
+
+std::string refusal(std::vector<ParameterSetting> settings) {
+  try {
+    execute("overhand", std::move(settings));
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ThrowModel, InvalidTargetsAreRefusedWithTheLegalRange) {
+  // 29.5 m is inside the parameter's box but beyond what 16 m/s reaches from the release.
+  const std::string far = refusal({set("target", "0,0,29.5")});
+  EXPECT_NE(far.find("needs at least 16."), std::string::npos) << far;
+  EXPECT_NE(far.find("the style throws 5..16 m/s, which reaches at most 2"), std::string::npos)
+      << far;
+  EXPECT_NE(refusal({set("target", "0,0,40")}).find("z -30..30"), std::string::npos)
+      << refusal({set("target", "0,0,40")});
+  ParameterSetting nan = set("target", "0,0,5");
+  nan.value.target.point.z = std::nan("");
+  EXPECT_NE(refusal({nan}).find("0,0,nan is outside its legal range x -30..30, y -5..10"),
+            std::string::npos)
+      << refusal({nan});
+  EXPECT_NE(refusal({set("target", "0.2,0,0.5")}).find("expected at least 1 m"), std::string::npos);
+  EXPECT_NE(refusal({set("target", "body:bal")}).find("did you mean 'ball'"), std::string::npos);
+  EXPECT_NE(refusal({set("object", "0,1,0")}).find("expected body:NAME"), std::string::npos);
+  EXPECT_THROW(set("hand", "both"), Error);
+  // An arc beyond 0..1 is clamped, and said so.
+  const MotionModelOutput high = execute("overhand", {set("arc", "1.5")});
+  ASSERT_FALSE(high.reports.empty());
+  EXPECT_NE(high.reports.front().find("0..1"), std::string::npos) << high.reports.front();
+}
+
+TEST(ThrowModel, ABodyTargetTheObjectAndTheLeftHand) {
+  const MotionModelOutput out =
+      execute("overhand", {set("target", "body:ball"), set("object", "body:ball"),
+                           set("hand", "left"), set("arc", "0.5")});
+  ASSERT_TRUE(out.release);
+  EXPECT_EQ(out.release->object, "ball");
+  EXPECT_EQ(out.release->hand, "L_Hand.palm");
+  EXPECT_LT(glm::length(out.release->target - Vec3(0.0, 0.11, 2.0)), 1e-9);
+  const Vec3 v = palm_velocity_240(out, out.release->time);
+  EXPECT_LT(glm::length(v - out.release->velocity), 0.02 * glm::length(out.release->velocity));
+  // The left hand throws from the left: the release point is on the actor's left (+x) side.
+  EXPECT_GT(out.release->position.x, 0.1);
+}
+
+TEST(ThrowModel, TheSameInputGivesTheSameBits) {
+  const MotionModelOutput a = execute("overhand", {set("target", "2,0,9")});
+  const MotionModelOutput b = execute("overhand", {set("target", "2,0,9")});
+  EXPECT_EQ(a.release->velocity, b.release->velocity);
+  EXPECT_EQ(a.release->position, b.release->position);
+  EXPECT_EQ(palm_at(a, 1.234), palm_at(b, 1.234));
+}
+
+// The final-cut (the clean-up over the rough-cut, sampled at 30 fps) over a sweep: the goal met,
+// the feet planted, and its frames around the release carrying the planned velocity.
+TEST(ThrowModel, QualityOfTheFinalCutOverASweep) {
+  double worst_pop = 0.0, worst_chord = 0.0;
+  for (const std::string style : {"overhand"}) {
+    for (double d : {3.0, 7.0, 12.0}) {
+      for (double az : {-45.0, 0.0, 45.0}) {
+        SCOPED_TRACE(style + " d=" + format_number(d) + " az=" + format_number(az));
+        const double a = az * kDegToRad;
+        Thrown r = perform(style, {set("target", point(d * std::sin(a), 0.0, d * std::cos(a)))});
+        const script::FinalCut cut = script::solve_final_cut(r.actor, r.state);
+        const quality::Metrics q = quality::measure_actor(r.actor, r.state, cut);
+        for (const quality::GoalResult& g : q.goals) EXPECT_TRUE(g.met) << g.name;
+        EXPECT_LT(*q.goal_error_mm, 1.0);
+        EXPECT_LT(q.skate_mm, 0.1);
+        EXPECT_LT(q.penetration_mm, 1.0);
+        EXPECT_EQ(q.limit_violations, 0);
+        EXPECT_TRUE(cut.engine.unsolved_frames.empty());
+        // A throw is a whip at 30 fps (the palm travels 30-50 cm in the frame of release, the
+        // head snaps forward with the trunk): held to its measured figure.
+        EXPECT_LT(q.pop_ratio, 24.0) << q.pop.handle << " frame " << q.pop.frame;
+        worst_pop = std::max(worst_pop, q.pop_ratio);
+        const ReleasePlan& rel = *r.output().release;
+        const Handle& palm = humanoid().handle(rel.hand);
+        auto at = [&](double t) {
+          Pose p;
+          cut.clip->pose(t, p);
+          return handle_position(humanoid(), p, palm);
+        };
+        const double f = 1.0 / 30.0;
+        const Vec3 chord = (at(rel.time + f) - at(rel.time - f)) / (2.0 * f);
+        const double chord_error = glm::length(chord - rel.velocity) / glm::length(rel.velocity);
+        EXPECT_LT(chord_error, 0.05);
+        worst_chord = std::max(worst_chord, chord_error);
+      }
+    }
+  }
+  std::printf("throw final-cut: pop ratio up to %.2f, frame chord velocity within %.2f%%\n",
+              worst_pop, 100.0 * worst_chord);
+}
+
+}  // namespace
+}  // namespace shaker::motion

@@ -33,7 +33,7 @@ constexpr double kInnerKey = 1.0 / 240.0;
 // Corrections of the inner keys until the release velocity is within this fraction.
 constexpr int kVelocityPasses = 8;
 constexpr double kVelocityTolerance = 0.0005;
-constexpr std::string_view kFeet[] = {"L_Foot.heel", "L_Foot.ball", "R_Foot.heel", "R_Foot.ball"};
+constexpr std::string_view kHead[] = {"Head.eyes"};
 
 MotionModelEntry make_entry();
 
@@ -86,17 +86,36 @@ std::vector<KeyTime> throw_times(const BaseMotion& b, double start, double rate,
   return t;
 }
 
+// Nails holding the feet on their plants at the release (where the actor really stands, which
+// the turned motion may not): keyed so, the clean-up has nothing to move around the release.
+std::vector<ik::ConstraintPtr> plants_at_release(std::span<const ActionInvariant> invariants) {
+  std::vector<ik::ConstraintPtr> out;
+  for (const ActionInvariant& inv : invariants) {
+    if (!inv.plant || inv.kind != InvariantKind::kNail) continue;
+    if (inv.from > kRelease || inv.to < kRelease) continue;
+    const ik::ActorPoint p{0, inv.handle.bodypart, inv.handle.point};
+    out.push_back(std::make_shared<ik::NailConstraint>(p, inv.point, 0));
+  }
+  return out;
+}
+
 // IK keys around the release: the palm on p0 + v (t - t_r) at t_r and ±inner, ±outer (the
-// inner pair moved by `correction`, what the velocity still lacked), the feet held.
+// inner pair moved by `correction`, what the velocity still lacked), the feet on their plants.
 std::vector<GoalKey> release_keys(const Clip& motion, const ik::ActorPoint& palm, double tr,
-                                  const Vec3& p0, const Vec3& v, const Vec3& correction,
-                                  double outer) {
-  const CharacterModel& m = motion.model();
+                                  std::span<const ik::ConstraintPtr> feet, const Vec3& p0,
+                                  const Vec3& v, const Vec3& correction, double outer) {
   std::vector<GoalKey> keys;
   for (double dt : {-outer, -kInnerKey, 0.0, kInnerKey, outer}) {
-    Pose p;
-    motion.pose(tr + dt, p);
-    GoalKey key{tr + dt, hold_handles(m, p, kFeet)};
+    GoalKey key{tr + dt, {feet.begin(), feet.end()}};
+    // Over the physics step of the release the head goes where the motion takes it; the outer
+    // keys leave it free, or the arm could not make the planned line over a frame either side.
+    if (std::abs(dt) != outer) {
+      Pose p;
+      motion.pose(tr + dt, p);
+      for (ik::ConstraintPtr& c : hold_handles(motion.model(), p, kHead)) {
+        key.constraints.push_back(std::move(c));
+      }
+    }
     const Vec3 shift = std::abs(dt) == kInnerKey ? correction * dt : Vec3(0.0);
     key.constraints.push_back(std::make_shared<ik::NailConstraint>(palm, p0 + v * dt + shift, 1));
     keys.push_back(std::move(key));
@@ -176,18 +195,21 @@ ThrowMotion throw_motion(const ActionInputs& in, Handedness hand, const Vec3& to
 // The motion warped so that the palm leaves p0 with velocity v at the release: the inner keys
 // corrected until the measured velocity is within kVelocityTolerance.
 GoalWarp deliver_velocity(const ClipPtr& motion, const CharacterModel& m, const std::string& palm,
-                          std::span<const KeyTime> times, const Vec3& p0, const Vec3& v,
-                          double fps) {
+                          std::span<const KeyTime> times,
+                          std::span<const ActionInvariant> invariants, const Vec3& p0,
+                          const Vec3& v, double fps) {
   const ik::ActorPoint point = ik::actor_point(m, palm);
   const Handle& handle = m.handle(palm);
   const double tr = times[kRelease].seconds;
   const double outer = std::min(
       {1.0 / fps, (tr - times[kWindup].seconds) / 2.0, (times[kFollow].seconds - tr) / 2.0});
   const double zeros[] = {times[kWindup].seconds, times[kFollow].seconds};
+  const std::vector<ik::ConstraintPtr> feet = plants_at_release(invariants);
   Vec3 correction(0.0);
   GoalWarp w;
   for (int pass = 0; pass < kVelocityPasses; ++pass) {
-    const std::vector<GoalKey> keys = release_keys(*motion, point, tr, p0, v, correction, outer);
+    const std::vector<GoalKey> keys =
+        release_keys(*motion, point, tr, feet, p0, v, correction, outer);
     w = warp_to_goals(motion, keys, zeros, m.all_groups(), fps);
     const Vec3 miss = v - palm_velocity(*w.clip, handle, tr);
     if (glm::length(miss) <= kVelocityTolerance * glm::length(v)) break;
@@ -203,14 +225,13 @@ MotionModelOutput Throw::run(const ActionInputs& in, std::vector<BoundParameter>
   const Vec3 to = *target_world(bound(params, "target").value.target, in, target_time(in));
   const ThrowMotion t = throw_motion(in, hand, to, bound(params, "arc").value.number);
   const std::vector<KeyTime>& times = t.gesture.key_times;
-  const GoalWarp warped = deliver_velocity(t.gesture.motion, m, palm, times, t.release_point,
-                                           t.launch.velocity, in.fps);
-
   MotionModelOutput out;
+  out.invariants =
+      footstep_invariants(m, *t.gesture.motion, times, t.gesture.phases, t.gesture.overrides);
+  const GoalWarp warped = deliver_velocity(t.gesture.motion, m, palm, times, out.invariants,
+                                           t.release_point, t.launch.velocity, in.fps);
   out.motion = warped.clip;
   out.key_times = times;
-  out.invariants =
-      footstep_invariants(m, *out.motion, times, t.gesture.phases, t.gesture.overrides);
   out.reports = t.gesture.notes;
   if (t.launch.report) out.reports.push_back(*t.launch.report);
   if (!warped.solved) out.reports.push_back("the IK did not meet every goal at its key");
