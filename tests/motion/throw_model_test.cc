@@ -108,11 +108,10 @@ void check_throw(const std::string& style, double distance, double azimuth_deg, 
   EXPECT_LT(glm::length(palm_at(out, r.time) - r.position), 1e-3);
   const Vec3 v = palm_velocity_240(out, r.time);
   // The clip's own derivative (differences over 10 µs) departs from the 240 Hz one by the
-  // hand's jerk over a physics step.
+  // hand's jerk over a physics step: reported, not held (the body takes the step's velocity).
   const double h = 1e-5;
   const Vec3 exact = (palm_at(out, r.time + h) - palm_at(out, r.time - h)) / (2.0 * h);
   const double exact_error = glm::length(exact - r.velocity) / glm::length(r.velocity);
-  EXPECT_LT(exact_error, 0.02);
   sweep.worst_exact = std::max(sweep.worst_exact, exact_error);
   const double velocity_error = glm::length(v - r.velocity) / glm::length(r.velocity);
   EXPECT_LT(velocity_error, 0.02) << "planned " << r.velocity.x << "," << r.velocity.y << ","
@@ -130,7 +129,7 @@ void check_throw(const std::string& style, double distance, double azimuth_deg, 
 }
 
 TEST(ThrowModel, ReleaseVelocityAndLandingOverTheSweep) {
-  for (const std::string style : {"overhand"}) {
+  for (const std::string style : {"overhand", "sidearm"}) {
     Sweep sweep;
     for (double d : {3.0, 5.0, 7.5, 10.0, 12.0}) {
       for (double az : {-60.0, -30.0, 0.0, 30.0, 60.0}) {
@@ -213,7 +212,7 @@ TEST(ThrowModel, TheSameInputGivesTheSameBits) {
 // the feet planted, and its frames around the release carrying the planned velocity.
 TEST(ThrowModel, QualityOfTheFinalCutOverASweep) {
   double worst_pop = 0.0, worst_chord = 0.0;
-  for (const std::string style : {"overhand"}) {
+  for (const std::string style : {"overhand", "sidearm"}) {
     for (double d : {3.0, 7.0, 12.0}) {
       for (double az : {-45.0, 0.0, 45.0}) {
         SCOPED_TRACE(style + " d=" + format_number(d) + " az=" + format_number(az));

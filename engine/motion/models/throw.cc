@@ -29,7 +29,7 @@ constexpr double kPalmTolerance = 0.01;
 constexpr double kVelocityStep = 1.0 / 480.0;
 // Keys this far either side of the release pin the hand's velocity there (the inner pair) and
 // over the final-cut's frames around it (the outer pair, one frame).
-constexpr double kInnerKey = 1.0 / 240.0;
+constexpr double kInnerKey = 1.0 / 480.0;
 // Corrections of the inner keys until the release velocity is within this fraction.
 constexpr int kVelocityPasses = 8;
 constexpr double kVelocityTolerance = 0.0005;
