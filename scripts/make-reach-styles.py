@@ -3,7 +3,7 @@
 # motions with goal lines that the style loader solves by IK. `scripts/make-reach-styles.py`
 # rewrites both styles; check them with `shaker validate styles/reach/*.style`, look at them with
 # `shaker preview`, and run the reach sweeps (tests/motion/reach_model_test.cc).
-import sys
+import os, sys
 
 LATTICE_X = {"side": -0.45, "across": 0.15}
 LATTICE_Y = {"low": 0.2, "mid": 1.05, "high": 1.8}
@@ -57,6 +57,11 @@ def rest_key(t, comment):
             "    L_Thigh    0 0 0", "    L_Shin     0", "    L_Foot     0 0 0",
             "    R_Thigh    0 0 0", "    R_Shin     0", "    R_Foot     0 0 0", "  end"]
 
+# MODEL=catch writes styles/catch/ instead: the same lattice under the catch model's key-time
+# names (grasp for touch, secure for release), quicker and with a short hold.
+MODEL = os.environ.get("MODEL", "reach")
+TOUCH, RELEASE = ("grasp", "secure") if MODEL == "catch" else ("touch", "release")
+
 def base_motion(name, hy, dz, sx, s):
     target = (LATTICE_X[sx], LATTICE_Y[hy], LATTICE_Z[dz])
     lean, twist, tilt, pitch, drop, back = body(hy, dz, sx, s)
@@ -65,7 +70,7 @@ def base_motion(name, hy, dz, sx, s):
     end = release + s["settle"] + (0.2 if hy == "low" else 0.0)
     feet = hy == "low"
     lines = ["base-motion %s" % name, "  fps 30",
-             "  key-times start 0 touch %s release %s end %s" % (fmt(touch), fmt(release), fmt(end)),
+             "  key-times start 0 %s %s %s %s end %s" % (TOUCH, fmt(touch), RELEASE, fmt(release), fmt(end)),
              "  handedness right",
              "  footstep L_Foot lift-off none heel-strike 0 toe-strike 0",
              "  footstep R_Foot lift-off none heel-strike 0 toe-strike 0",
@@ -105,6 +110,13 @@ STYLES = {
                   title="reach, eager style: quick and committed. The whole upper body goes for the target —\n# more lean and twist than the default style — a short touch, and a brisk return."),
 }
 
+if MODEL == "catch":
+    STYLES = {
+        "default": dict(lean=1.0, twist=1.1, touch=0.7, hold=0.2, settle=0.8, mid=0.55,
+                        anticipation=0.0, gaze_from=0.3, duration="fast-as-possible",
+                        title="catch, default style: the reach lattice played quickly — the eyes on the hand\n# early, the palm out to meet the body, a short hold as it is taken, and back to rest."),
+    }
+
 def style(name):
     s = STYLES[name]
     out = ["# " + s["title"],
@@ -112,8 +124,8 @@ def style(name):
            "#",
            "# Key-times (canonical time in brackets):",
            "#   start   [0]  at rest",
-           "#   touch   [1]  the palm on the target (goal achieved)",
-           "#   release [2]  the palm leaves the target (goal released)",
+           "#   %-7s [1]  the palm on the target (goal achieved)" % TOUCH,
+           "#   %-7s [2]  the palm leaves the target (goal released)" % RELEASE,
            "#   end     [3]  back at rest",
            "#",
            "# Base motions: a lattice of right-handed reaches, one per target point (the `target`",
@@ -122,7 +134,7 @@ def style(name):
            "# mirrors them. Each key gives the spine (and, for low targets, the root) explicitly and",
            "# the palm, the gaze and, where the root moves, the feet as goals: the loader solves the",
            "# arm, the head and the legs by IK.",
-           "", "style %s" % name, "motion-model reach", "character humanoid", "",
+           "", "style %s" % name, "motion-model %s" % MODEL, "character humanoid", "",
            "transition", "  duration %s" % s["duration"], "  geometry pose-to-pose", "  enter 1", "  exit 2", "end", "",
            "# The eyes follow the hand from half-way to the touch until it lets go.",
            "invariant gaze-on-hand", "  kind aim", "  handle Head.eyes", "  target R_Hand.palm",
@@ -135,6 +147,6 @@ def style(name):
                 out += base_motion(n, hy, dz, sx, s)
     return "\n".join(out)
 
-OUT = os.environ.get("OUT", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "styles", "reach"))
+OUT = os.environ.get("OUT", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "styles", MODEL))
 for n in STYLES:
     open("%s/%s.style" % (OUT, n), "w").write(style(n))

@@ -12,5 +12,5 @@ shaker_module(motion
           models/ah_ha.cc models/arms_akimbo.cc models/catch_breath.cc models/fist_shake.cc
           models/foot_stomp.cc
           path_parameter.cc gait.cc walk_path.cc walk_pieces.cc models/walk.cc
-          ballistic.cc models/throw.cc reach_motion.cc
+          ballistic.cc models/throw.cc reach_motion.cc models/catch.cc
   DEPS shaker_ik shaker_style shaker_clip shaker_skeleton)

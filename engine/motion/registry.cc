@@ -25,6 +25,7 @@ std::span<const MotionModelEntry> motion_models() {
       shrug_model(),
       walk_model(),
       throw_model(),
+      catch_model(),
   };
   return table;
 }

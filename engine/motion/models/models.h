@@ -24,5 +24,6 @@ MotionModelEntry foot_stomp_model();
 MotionModelEntry shrug_model();
 MotionModelEntry walk_model();
 MotionModelEntry throw_model();
+MotionModelEntry catch_model();
 
 }  // namespace shaker::motion
