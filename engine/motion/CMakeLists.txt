@@ -13,4 +13,5 @@ shaker_module(motion
           models/foot_stomp.cc
           path_parameter.cc gait.cc walk_path.cc walk_pieces.cc models/walk.cc
           ballistic.cc models/throw.cc reach_motion.cc models/catch.cc
+          models/flinch.cc
   DEPS shaker_ik shaker_style shaker_clip shaker_skeleton)

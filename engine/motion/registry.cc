@@ -26,6 +26,7 @@ std::span<const MotionModelEntry> motion_models() {
       walk_model(),
       throw_model(),
       catch_model(),
+      flinch_model(),
   };
   return table;
 }

@@ -25,5 +25,6 @@ MotionModelEntry shrug_model();
 MotionModelEntry walk_model();
 MotionModelEntry throw_model();
 MotionModelEntry catch_model();
+MotionModelEntry flinch_model();
 
 }  // namespace shaker::motion
