@@ -30,8 +30,8 @@ shaker_test(gestures_b_test
   SOURCES gestures_b_test.cc resting_models_test.cc
   DEPS shaker_quality shaker_script shaker_motion)
 
-# throw and catch (issue 14): release velocity and landing over a sweep, catches of a ballistic
-# flight, refusals
+# throw, catch and flinch (issue 14): release velocity and landing over a sweep, catches of a ballistic
+# flight, the flinch turning away from a hit; refusals
 shaker_test(throw_model_test
   SOURCES throw_model_test.cc catch_model_test.cc flinch_model_test.cc
   DEPS shaker_quality shaker_script shaker_motion)

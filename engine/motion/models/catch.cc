@@ -154,6 +154,10 @@ MotionModelEntry make_entry() {
   e.requirements.handedness = true;
   ParameterDecl object =
       declare("object", ParameterType::kTarget, "", "body:NAME, the flying rigid body to catch");
+  // Only a body is taken (validate_model refuses a point); the box is the scene's extent.
+  object.min_point = Vec3(-1000.0);
+  object.max_point = Vec3(1000.0);
+  object.policy = RangePolicy::kRefuse;
   ParameterDecl hand = declare("hand", ParameterType::kEnumeration, "",
                                "the catching hand; either: whichever can be there first");
   hand.choices = {"left", "right", "either"};

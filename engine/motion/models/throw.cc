@@ -285,6 +285,10 @@ MotionModelEntry make_entry() {
   hand.choices = {"left", "right"};
   ParameterDecl object = declare("object", ParameterType::kTarget, "",
                                  "body:NAME, the rigid body thrown (the physics loop releases it)");
+  // Only a body is taken (validate_model refuses a point); the box is the scene's extent.
+  object.min_point = Vec3(-1000.0);
+  object.max_point = Vec3(1000.0);
+  object.policy = RangePolicy::kRefuse;
   e.parameters = {target, arc, hand, object};
   e.goals = {{"release-point", GoalKind::kPosition,
               "the throwing palm where the motion releases, at release", "release",
