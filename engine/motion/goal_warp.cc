@@ -70,4 +70,16 @@ GoalWarp warp_to_goals(const ClipPtr& motion, std::span<const GoalKey> keys,
   return out;
 }
 
+std::vector<ik::ConstraintPtr> plant_nails(std::span<const ActionInvariant> invariants,
+                                           double canonical) {
+  std::vector<ik::ConstraintPtr> out;
+  for (const ActionInvariant& inv : invariants) {
+    if (!inv.plant || inv.kind != InvariantKind::kNail) continue;
+    if (inv.from > canonical || inv.to < canonical) continue;
+    const ik::ActorPoint p{0, inv.handle.bodypart, inv.handle.point};
+    out.push_back(std::make_shared<ik::NailConstraint>(p, inv.point, 0));
+  }
+  return out;
+}
+
 }  // namespace shaker::motion

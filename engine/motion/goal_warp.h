@@ -11,6 +11,7 @@
 
 #include "clip/clip.h"
 #include "ik/solver.h"
+#include "motion/invariant.h"
 
 namespace shaker::motion {
 
@@ -35,5 +36,11 @@ GoalWarp warp_to_goals(const ClipPtr& motion, std::span<const GoalKey> keys,
 // while the goal is reached).
 std::vector<ik::ConstraintPtr> hold_handles(const CharacterModel& model, const Pose& pose,
                                             std::span<const std::string_view> handles);
+
+// Priority-0 nails holding each foot plant among `invariants` that is active at canonical time
+// `canonical` on its point: keyed so, a goal is met with the feet where the actor really
+// stands (the stance analyser's plants), and the clean-up has nothing to move at the key.
+std::vector<ik::ConstraintPtr> plant_nails(std::span<const ActionInvariant> invariants,
+                                           double canonical);
 
 }  // namespace shaker::motion

@@ -92,3 +92,27 @@ TEST(FlinchModel, AFromTheWorldLacksIsRefused) {
 
 }  // namespace
 }  // namespace shaker::motion
+
+#include "../script/director_fixture.h"
+
+namespace shaker::motion {
+namespace {
+
+// Segued through the director: picking up (a reach), throwing, being hit, catching — every goal
+// met, the feet planted. The throw leaves the root turned against its planted feet; the flinch
+// keys the feet on their plants, so its aim holds after it (7.7 degrees off before it did).
+TEST(ThrowCatchFlinch, SeguedThroughTheDirector) {
+  for (const std::vector<std::string>& actions :
+       {std::vector<std::string>{"reach target=-0.3,0.9,0.4", "throw target=2,0,8",
+                                 "flinch from=3,1.5,1"},
+        std::vector<std::string>{"throw target=-3,0,6 arc=0.2", "flinch", "throw target=0,1,5"}}) {
+    const script::test::Directed d = script::test::direct_script(actions);
+    for (const quality::GoalResult& g : d.metrics.goals) EXPECT_TRUE(g.met) << g.name;
+    EXPECT_LT(d.metrics.skate_mm, 0.1);
+    EXPECT_EQ(d.metrics.limit_violations, 0);
+    EXPECT_LT(script::test::transition_boundary_pop(d), 12.0);
+  }
+}
+
+}  // namespace
+}  // namespace shaker::motion

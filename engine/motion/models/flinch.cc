@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "ik/orientation_constraints.h"
+#include "motion/footsteps.h"
 #include "motion/gesture.h"
 #include "motion/gesture_model.h"
 #include "motion/goal_warp.h"
@@ -61,16 +62,19 @@ void turn_away(const ActionInputs& in, std::span<const BoundParameter> params, G
   const Vec3 aim = e.at + kGazeDistance * turned_away(e, source, in.start.frame.facing);
   const Handle& eyes = m.handle("Head.eyes");
   const ik::ActorPoint origin{0, eyes.bodypart, eyes.point};
+  // The feet on their plants at the keys (a predecessor may leave the root turned against them):
+  // the clean-up then has nothing to move there that would turn the head off its aim.
+  const std::vector<ActionInvariant> plants =
+      footstep_invariants(m, *g.motion, g.key_times, g.phases, g.overrides);
   std::vector<GoalKey> keys;
-  for (double t : {recoil, g.key_times[kRecover].seconds}) {
-    GoalKey key{t, {}};
+  for (int k : {kRecoil, kRecover}) {
+    GoalKey key{g.key_times[size_t(k)].seconds, plant_nails(plants, k)};
     key.constraints.push_back(
         std::make_shared<ik::AimConstraint>(origin, Vec3(0.0, 0.0, 1.0), aim, 0));
     keys.push_back(std::move(key));
   }
-  const GroupSet groups = group_bit(m.group_index("Torso")) | group_bit(m.group_index("Head_Neck"));
   const double zeros[] = {g.key_times.front().seconds, g.key_times.back().seconds};
-  const GoalWarp warped = warp_to_goals(g.motion, keys, zeros, groups);
+  const GoalWarp warped = warp_to_goals(g.motion, keys, zeros, m.all_groups());
   g.motion = warped.clip;
   if (!warped.solved) out.reports.push_back("the IK did not turn the head away from the hit");
   ActionGoal goal;

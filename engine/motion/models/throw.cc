@@ -86,19 +86,6 @@ std::vector<KeyTime> throw_times(const BaseMotion& b, double start, double rate,
   return t;
 }
 
-// Nails holding the feet on their plants at the release (where the actor really stands, which
-// the turned motion may not): keyed so, the clean-up has nothing to move around the release.
-std::vector<ik::ConstraintPtr> plants_at_release(std::span<const ActionInvariant> invariants) {
-  std::vector<ik::ConstraintPtr> out;
-  for (const ActionInvariant& inv : invariants) {
-    if (!inv.plant || inv.kind != InvariantKind::kNail) continue;
-    if (inv.from > kRelease || inv.to < kRelease) continue;
-    const ik::ActorPoint p{0, inv.handle.bodypart, inv.handle.point};
-    out.push_back(std::make_shared<ik::NailConstraint>(p, inv.point, 0));
-  }
-  return out;
-}
-
 // IK keys around the release: the palm on p0 + v (t - t_r) at t_r and ±inner, ±outer (the
 // inner pair moved by `correction`, what the velocity still lacked), the feet on their plants.
 std::vector<GoalKey> release_keys(const Clip& motion, const ik::ActorPoint& palm, double tr,
@@ -204,7 +191,7 @@ GoalWarp deliver_velocity(const ClipPtr& motion, const CharacterModel& m, const 
   const double outer = std::min(
       {1.0 / fps, (tr - times[kWindup].seconds) / 2.0, (times[kFollow].seconds - tr) / 2.0});
   const double zeros[] = {times[kWindup].seconds, times[kFollow].seconds};
-  const std::vector<ik::ConstraintPtr> feet = plants_at_release(invariants);
+  const std::vector<ik::ConstraintPtr> feet = plant_nails(invariants, kRelease);
   Vec3 correction(0.0);
   GoalWarp w;
   for (int pass = 0; pass < kVelocityPasses; ++pass) {
