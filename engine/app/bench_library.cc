@@ -16,6 +16,28 @@ namespace shaker::app {
 
 namespace {
 
+// A ball resting within the right hand's reach, for the models that act on a body (catch takes
+// it, throw names it as its object): their default actions need one.
+class BenchWorld final : public motion::WorldView {
+ public:
+  std::optional<Vec3> actor_handle(std::string_view, std::string_view, double) const override {
+    return std::nullopt;
+  }
+  std::optional<Vec3> rigid_body(std::string_view body, double) const override {
+    if (body == "ball") return Vec3(-0.3, 1.1, 0.45);
+    return std::nullopt;
+  }
+  std::vector<std::string> actor_names() const override { return {}; }
+  std::vector<std::string> rigid_body_names() const override { return {"ball"}; }
+};
+
+// `object=body:ball` for a model that declares an object.
+std::vector<motion::ParameterSetting> bench_settings(const motion::MotionModelEntry& entry) {
+  const motion::ParameterDecl* object = motion::find_decl(entry.parameters, "object");
+  if (!object) return {};
+  return {{"object", motion::parse_value(*object, "body:ball", humanoid())}};
+}
+
 // One line per model: parameters to final-cut (execute the model, assemble the rough-cut, the
 // constraint engine), one thread, best of 10; the style is loaded and aligned before the timing,
 // as an interactive edit has it cached.
@@ -23,7 +45,7 @@ void bench_model(const std::string& model, std::ostream& out) {
   motion::StyleLibrary styles(styles_dir(), humanoid());
   const motion::MotionModelEntry& entry = motion::motion_model_entry(model);
   styles.load(entry, "default");
-  const motion::EmptyWorld world;
+  const BenchWorld world;
   const script::ActorModel actor{"actor", &humanoid(), {}, std::nullopt};
   double best = HUGE_VAL;
   int frames = 0;
@@ -31,7 +53,7 @@ void bench_model(const std::string& model, std::ostream& out) {
   for (int run = 0; run < 10; ++run) {
     const double t0 = thread_cpu_seconds();
     script::ActorState state;
-    script::perform(actor, state, {model, "default", {}}, styles, world);
+    script::perform(actor, state, {model, "default", bench_settings(entry)}, styles, world);
     const script::FinalCut cut = script::solve_final_cut(actor, state);
     best = std::min(best, thread_cpu_seconds() - t0);
     frames = cut.clip->frames().frame_count;
