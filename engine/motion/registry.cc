@@ -24,6 +24,9 @@ std::span<const MotionModelEntry> motion_models() {
       foot_stomp_model(),
       shrug_model(),
       walk_model(),
+      throw_model(),
+      catch_model(),
+      flinch_model(),
   };
   return table;
 }

@@ -23,5 +23,8 @@ MotionModelEntry fist_shake_model();
 MotionModelEntry foot_stomp_model();
 MotionModelEntry shrug_model();
 MotionModelEntry walk_model();
+MotionModelEntry throw_model();
+MotionModelEntry catch_model();
+MotionModelEntry flinch_model();
 
 }  // namespace shaker::motion
