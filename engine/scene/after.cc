@@ -35,19 +35,8 @@ double offset_of(std::string_view rest, std::string_view text, const SourceLocat
   return sign * v;
 }
 
-// The key-time `name` of the action's model: achieve-goal and release-goal name the model's.
 std::string key_time_of(const After& a, const motion::MotionModelEntry& e) {
-  const std::string name = a.key_time == "achieve-goal"   ? e.achieve_goal
-                           : a.key_time == "release-goal" ? e.release_goal
-                                                          : a.key_time;
-  std::vector<std::string> names = {"achieve-goal", "release-goal"};
-  for (const std::string& k : e.requirements.key_times) {
-    if (k == name) return k;
-    names.push_back(k);
-  }
-  throw Error(a.where, "'after': motion model '" + e.name + "' (action " +
-                           describe_token(a.actor + "." + a.action) + ") has no key-time " +
-                           describe_token(a.key_time) + did_you_mean(a.key_time, names));
+  return model_key_time(e, a.actor + "." + a.action, a.key_time, a.where, "after");
 }
 
 void resolve(const SceneModel& scene, int own, After& a) {
@@ -77,6 +66,22 @@ void resolve(const SceneModel& scene, int own, After& a) {
 }
 
 }  // namespace
+
+std::string model_key_time(const motion::MotionModelEntry& e, const std::string& action,
+                           const std::string& written, const SourceLocation& where,
+                           std::string_view key) {
+  const std::string name = written == "achieve-goal"   ? e.achieve_goal
+                           : written == "release-goal" ? e.release_goal
+                                                       : written;
+  std::vector<std::string> names = {"achieve-goal", "release-goal"};
+  for (const std::string& k : e.requirements.key_times) {
+    if (k == name) return k;
+    names.push_back(k);
+  }
+  throw Error(where, "'" + std::string(key) + "': motion model '" + e.name + "' (action " +
+                         describe_token(action) + ") has no key-time " + describe_token(written) +
+                         did_you_mean(written, names));
+}
 
 After parse_after(std::string_view text, const SourceLocation& where) {
   After a;

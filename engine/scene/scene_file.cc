@@ -7,14 +7,15 @@
 #include "scene/scene_script_file.h"
 #include "scene/scene_text.h"
 #include "scene/scene_toml.h"
+#include "scene/scene_triggers_file.h"
 #include "skeleton/humanoid.h"
 
 namespace shaker::scene {
 
 namespace {
 
-constexpr const char* kTopKeys[] = {"version", "fps",  "duration", "actor",
-                                    "prop",    "body", "camera",   "light"};
+constexpr const char* kTopKeys[] = {"version", "fps",    "duration", "actor",  "prop",
+                                    "body",    "camera", "light",    "trigger"};
 constexpr const char* kActorKeys[] = {"name",   "character", "position",
                                       "facing", "colour",    "action"};
 constexpr const char* kPropKeys[] = {"name", "shape", "size", "position", "facing", "colour"};
@@ -39,20 +40,6 @@ struct CameraModeName {
 constexpr CameraModeName kCameraModes[] = {{"frame-all", CameraMode::kFrameAll},
                                            {"follow", CameraMode::kFollow},
                                            {"fixed", CameraMode::kFixed}};
-
-template <typename Row, size_t N>
-auto keyword(const TomlReader& r, const toml::node& n, std::string_view key, const Row (&rows)[N]) {
-  const std::string& word = r.text(n, key);
-  std::vector<std::string> names;
-  for (const Row& row : rows) {
-    if (word == row.name) return row;
-    names.push_back(row.name);
-  }
-  std::string list;
-  for (const std::string& s : names) list += (list.empty() ? "" : ", ") + s;
-  r.fail(n, "'" + std::string(key) + "': expected one of " + list + ", got " +
-                describe_token(word) + did_you_mean(word, names));
-}
 
 // Names are referenced as NAME or NAME.PART and become file names (DIR/<actor>.bvh).
 void check_name(const TomlReader& r, const toml::node& n, const SceneModel& scene) {
@@ -214,7 +201,8 @@ toml::table* named_table(toml::table& root, std::string_view key, std::string_vi
       if (v) names.push_back(*v);
     }
   }
-  throw Error(what + ": no " + std::string(key) + " " + describe_token(name) + did_you_mean(name, names));
+  throw Error(what + ": no " + std::string(key) + " " + describe_token(name) +
+              did_you_mean(name, names));
 }
 
 // The action with that id, or "action-N" for the N-th (its default id).
@@ -232,7 +220,8 @@ toml::table* action_table(toml::table& actor, const std::string& id, const std::
 
 void apply_override(toml::table& root, const std::string& o) {
   const std::string what = "--set " + describe_token(o);
-  const size_t eq = o.find('='), d1 = o.find('.'), d2 = d1 == std::string::npos ? d1 : o.find('.', d1 + 1);
+  const size_t eq = o.find('='), d1 = o.find('.'),
+               d2 = d1 == std::string::npos ? d1 : o.find('.', d1 + 1);
   if (eq == std::string::npos || d2 == std::string::npos || d2 > eq)
     throw Error(what + ": expected ACTOR.ACTION.PARAM=VALUE");
   toml::table* actor = named_table(root, "actor", o.substr(0, d1), "name", what);
@@ -281,6 +270,7 @@ SceneModel parse_scene(std::string_view text, const std::string& source,
   if (int(scene.scripts.size()) > kMaxActors)
     throw Error(source + ": more than " + std::to_string(kMaxActors) + " actors");
   read_scripts(r, root, scene, options);
+  read_triggers(r, root, scene, options);
   return scene;
 }
 

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "scene/components.h"
 #include "scene/registry.h"
+#include "scene/trigger.h"
 #include "script/script.h"
 
 namespace shaker::scene {
@@ -50,6 +51,7 @@ struct SceneModel {
   std::optional<double> duration;  // seconds; else until the last action ends
   Registry registry;
   std::vector<ActorScript> scripts;  // in the file's order of actors
+  std::vector<Trigger> triggers;     // in the file's order
 
   // The entity named `name`, or kNoEntity.
   Entity find(std::string_view name) const;

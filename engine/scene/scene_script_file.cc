@@ -103,6 +103,28 @@ bool is_action_key(std::string_view k) {
   return false;
 }
 
+}  // namespace
+
+std::string setting_text(const TomlReader& r, const toml::node& value, std::string_view key,
+                         const std::string& model, const SceneModel& scene) {
+  const motion::MotionModelEntry& entry = motion::motion_model_entry(model);
+  return value_text(r, value, key, motion::find_decl(entry.parameters, key), scene);
+}
+
+void read_setting(const TomlReader& r, const toml::key& key, const toml::node& value,
+                  const SceneModel& scene, script::Script& script, script::ScriptAction& a) {
+  if (key.str() == "start-position" || key.str() == "start-facing") {
+    throw Error(r.at(key.source()), "'" + std::string(key.str()) +
+                                        "': set the actor's 'position' and 'facing' instead");
+  }
+  const std::string text = setting_text(r, value, key.str(), a.action.motion_model, scene);
+  try {
+    script::add_setting(script, a, std::string(key.str()), text);
+  } catch (const Error& e) {
+    throw Error(r.at(key.source()), e.what());
+  }
+}
+
 void read_action(const TomlReader& r, const toml::table& t, const SceneModel& scene,
                  const SceneLoadOptions& o, ActorScript& out) {
   const motion::MotionModelEntry& entry = model_of(r, r.required(t, "model", "an action"));
@@ -121,24 +143,11 @@ void read_action(const TomlReader& r, const toml::table& t, const SceneModel& sc
       r.fail(t.get("id") ? *t.get("id") : t, "a second action with id " + describe_token(sa.id));
   if (const toml::node* n = t.get("after")) sa.after = parse_after(r.text(*n, "after"), r.at(*n));
   for (auto&& [key, value] : t) {
-    if (is_action_key(key.str())) continue;
-    if (key.str() == "start-position" || key.str() == "start-facing") {
-      throw Error(r.at(key.source()), "'" + std::string(key.str()) +
-                                          "': set the actor's 'position' and 'facing' instead");
-    }
-    const motion::ParameterDecl* decl = motion::find_decl(entry.parameters, key.str());
-    const std::string text = value_text(r, value, key.str(), decl, scene);
-    try {
-      script::add_setting(out.script, a, std::string(key.str()), text);
-    } catch (const Error& e) {
-      throw Error(r.at(key.source()), e.what());
-    }
+    if (!is_action_key(key.str())) read_setting(r, key, value, scene, out.script, a);
   }
   out.script.actions.push_back(std::move(a));
   out.actions.push_back(std::move(sa));
 }
-
-}  // namespace
 
 void read_scripts(const TomlReader& r, const toml::table& root, SceneModel& scene,
                   const SceneLoadOptions& options) {

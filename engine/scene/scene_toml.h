@@ -8,6 +8,7 @@
 
 #include <span>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
 #include "core/math.h"
@@ -47,5 +48,22 @@ struct TomlReader {
   const toml::node& required(const toml::table& t, std::string_view key,
                              std::string_view what) const;
 };
+
+// The row of `rows` (each with a `name`) that the string at `n` names; throws listing them all
+// and the closest.
+template <typename Row, size_t N>
+const Row& keyword(const TomlReader& r, const toml::node& n, std::string_view key,
+                   const Row (&rows)[N]) {
+  const std::string& word = r.text(n, key);
+  std::vector<std::string> names;
+  for (const Row& row : rows) {
+    if (word == row.name) return row;
+    names.push_back(row.name);
+  }
+  std::string list;
+  for (const std::string& s : names) list += (list.empty() ? "" : ", ") + s;
+  r.fail(n, "'" + std::string(key) + "': expected one of " + list + ", got " +
+                describe_token(word) + did_you_mean(word, names));
+}
 
 }  // namespace shaker::scene

@@ -2,3 +2,8 @@
 shaker_test(scene_test
   SOURCES registry_test.cc scene_file_test.cc run_scene_test.cc
   DEPS shaker_scene shaker_io)
+
+# triggers (issue 14): their evaluation from frame facts and their syntax in scene files
+shaker_test(trigger_test
+  SOURCES trigger_test.cc trigger_file_test.cc
+  DEPS shaker_scene)
