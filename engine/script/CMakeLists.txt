@@ -1,3 +1,3 @@
 shaker_module(script
-  SOURCES actor.cc script.cc director.cc action_words.cc script_edits.cc
+  SOURCES actor.cc script.cc director.cc action_words.cc script_edits.cc resynthesis.cc
   DEPS shaker_motion shaker_ik shaker_style shaker_clip shaker_skeleton)

@@ -367,9 +367,9 @@ void solve(const Script& script, const DirectorOptions& options, DirectorState& 
   ++s.stats.solved;
 }
 
-void direct(const Script& script, motion::StyleLibrary& styles, const motion::WorldView& world,
-            DirectorState& s, const DirectorOptions& options) {
-  s.stats = {};
+bool place_script(const Script& script, motion::StyleLibrary& styles,
+                  const motion::WorldView& world, DirectorState& s,
+                  const DirectorOptions& options) {
   if (script.actions.empty()) throw Error("the script has no action");
   if (!script.actor.character) throw Error("actor '" + script.actor.name + "' has no character");
   const size_t n = script.actions.size();
@@ -405,7 +405,13 @@ void direct(const Script& script, motion::StyleLibrary& styles, const motion::Wo
     s.performance.rough_cut = build_rough_cut(*script.actor.character, s, n);
     replaced = true;
   }
-  if (!replaced && s.final_cut) return;
+  return replaced;
+}
+
+void direct(const Script& script, motion::StyleLibrary& styles, const motion::WorldView& world,
+            DirectorState& s, const DirectorOptions& options) {
+  s.stats = {};
+  if (!place_script(script, styles, world, s, options) && s.final_cut) return;
   solve(script, options, s);
 }
 

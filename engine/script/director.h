@@ -76,6 +76,12 @@ void place_action(const Script& script, int index, const DirectorOptions& option
                   DirectorState& state);
 void solve(const Script& script, const DirectorOptions& options, DirectorState& state);
 
+// Steps 1-2 over the whole script (direct's, before `solve`): true when some action was placed
+// anew. Throws as direct does.
+bool place_script(const Script& script, motion::StyleLibrary& styles,
+                  const motion::WorldView& world, DirectorState& state,
+                  const DirectorOptions& options = {});
+
 // Steps 0-3 over the whole script. Throws shaker::Error naming the action (its index from 1
 // and its motion model) for any failure, and leaves no final-cut then.
 void direct(const Script& script, motion::StyleLibrary& styles, const motion::WorldView& world,

@@ -12,3 +12,8 @@ shaker_test(gesture_segues_test
 shaker_test(gestures_b_segues_test
   SOURCES gestures_b_segues_test.cc
   DEPS shaker_quality shaker_script shaker_motion)
+
+# issue 14: re-synthesis from an instant (triggers' script edits), the past kept byte for byte
+shaker_test(resynthesis_test
+  SOURCES resynthesis_test.cc
+  DEPS shaker_quality shaker_script shaker_motion)

@@ -1,0 +1,126 @@
+#include "script/resynthesis.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "clip/composite.h"
+#include "clip/transition.h"
+#include "core/error.h"
+
+namespace shaker::script {
+
+namespace {
+
+// A time this close to a frame is on it (frame times are sums of 1/fps).
+constexpr double kOnFrame = 1e-6;
+
+// The duration of the transition the placed performance begins at `t`, else kBoundaryBlend;
+// at most what is left after t.
+double blend_at(const DirectorState& s, double t, double end, double fps) {
+  double blend = kBoundaryBlend;
+  for (const std::optional<TransitionRecord>& r : s.transitions)
+    if (r && std::abs(r->interval.start - t) < kOnFrame) blend = r->interval.duration();
+  return std::max(1.0 / fps, std::min(blend, end - t));
+}
+
+}  // namespace
+
+int frozen_frames(const SampledPrimitive& cut, double t) {
+  const SampledFrames& f = cut.frames();
+  const double at = (t - f.start) * f.fps;
+  if (!std::isfinite(t) || at < -kOnFrame || std::abs(at - std::round(at)) > kOnFrame * f.fps)
+    throw Error("re-synthesis at " + format_number(t) + " s: expected a frame time of the " +
+                format_number(f.fps) + " fps final-cut at or after " + format_number(f.start) +
+                " s");
+  return int(std::lround(at));
+}
+
+ClipPtr boundary_cut(const ClipPtr& frozen, const ClipPtr& rough_cut, double t, double blend) {
+  const CharacterModel& m = rough_cut->model();
+  const double end = rough_cut->interval().end;
+  TransitionSpec spec;
+  spec.from = frozen;
+  spec.to = rough_cut;
+  spec.interval = {t, t + blend};
+  spec.groups = m.all_groups();
+  spec.shapes.fill(TransitionShape::kWarp);
+  std::vector<CompositeSegment> segments;
+  segments.emplace_back(make_transition(std::move(spec)), m.all_groups(), 0,
+                        TimeInterval{t, t + blend}, t);
+  if (end > t + blend)
+    segments.emplace_back(rough_cut, m.all_groups(), 0, TimeInterval{t + blend, end}, t + blend);
+  return make_composite(m, std::move(segments));
+}
+
+void constraints_from(const CharacterModel& model, const ActorState& performance, double t,
+                      std::vector<ik::TimedConstraint>& constraints,
+                      std::vector<ik::BracketKey>& brackets) {
+  const double end = performance.rough_cut->interval().end;
+  // Every group keyed at t: a group the keys at t leave out would take a displacement
+  // interpolated from its later keys, moving the pose at t off the frozen one.
+  brackets.push_back({t, model.all_groups()});
+  for (const PerformedAction& a : performance.actions) {
+    for (ik::TimedConstraint& c : action_constraints(model, a)) {
+      if (c.active.end < t - kOnFrame) continue;
+      c.active.start = std::max(c.active.start, t);
+      c.active.end = std::max(c.active.end, c.active.start);
+      constraints.push_back(std::move(c));
+    }
+    for (const motion::BracketTime& b : a.output.brackets) {
+      const double when = a.clock().seconds(b.canonical);
+      if (a.window.contains(when) && when > t && when <= end) brackets.push_back({when, b.groups});
+    }
+  }
+}
+
+std::shared_ptr<const SampledPrimitive> stitch(const SampledPrimitive& frozen, int frames,
+                                               const SampledPrimitive& after) {
+  const SampledFrames &a = frozen.frames(), &b = after.frames();
+  const size_t n = size_t(frozen.model().bodypart_count());
+  SampledFrames out;
+  out.fps = a.fps;
+  out.start = a.start;
+  out.groups = a.groups;
+  out.frame_count = frames + b.frame_count;
+  for (int i = 0; i < frames; ++i) {
+    const size_t k = size_t(std::min(i, a.frame_count - 1));
+    out.root.push_back(a.root[k]);
+    out.rotations.insert(out.rotations.end(), a.rotations.begin() + long(k * n),
+                         a.rotations.begin() + long((k + 1) * n));
+  }
+  out.root.insert(out.root.end(), b.root.begin(), b.root.end());
+  out.rotations.insert(out.rotations.end(), b.rotations.begin(), b.rotations.end());
+  return std::make_shared<const SampledPrimitive>(frozen.model(), std::move(out));
+}
+
+void resynthesize(const Script& script, double t, motion::StyleLibrary& styles,
+                  const motion::WorldView& world, DirectorState& state,
+                  const DirectorOptions& options) {
+  if (!state.final_cut) throw Error("re-synthesis needs the actor directed once");
+  const std::shared_ptr<const SampledPrimitive> frozen = state.final_cut->clip;
+  const int frames = frozen_frames(*frozen, t);
+  t = frozen->frame_time(frames);
+  DirectorState next = state;
+  next.stats = {};
+  place_script(script, styles, world, next, options);
+  const ClipPtr rough = next.performance.rough_cut;
+  const double end = rough->interval().end;
+  if (t + 1.0 / options.fps > end + kOnFrame)
+    throw Error("re-synthesis at " + format_number(t) + " s: the edited script ends at " +
+                format_number(end) + " s");
+  const CharacterModel& m = *script.actor.character;
+  FinalCut cut;
+  std::vector<ik::BracketKey> brackets;
+  constraints_from(m, next.performance, t, cut.constraints, brackets);
+  ik::ConstraintEngineOptions engine;
+  engine.fps = options.fps;
+  engine.threads = options.threads;
+  const ClipPtr from_t = boundary_cut(frozen, rough, t, blend_at(next, t, end, options.fps));
+  cut.engine = ik::run_constraint_engine(from_t, cut.constraints, brackets, engine);
+  cut.clip = stitch(*frozen, frames, *cut.engine.final_cut);
+  next.final_cut = std::move(cut);
+  ++next.stats.solved;
+  state = std::move(next);
+}
+
+}  // namespace shaker::script

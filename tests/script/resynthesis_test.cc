@@ -1,0 +1,169 @@
+// Re-synthesis from an instant t: the frames before t byte for byte as they were, the edited
+// script's goals met after t, no pop at t, and only the changed actions executed again.
+#include "script/resynthesis.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "core/error.h"
+#include "director_fixture.h"
+#include "script/script_edits.h"
+
+namespace shaker::script::test {
+namespace {
+
+constexpr double kFps = 30.0;
+
+// The state re-synthesised from `t` over `edited`, measured as Directed is.
+Directed resynthesized(const Directed& before, Script edited, double t) {
+  Directed d{std::move(edited), before.state, {}, {}};
+  const motion::EmptyWorld world;
+  resynthesize(d.script, t, library(), world, d.state);
+  d.inputs = quality::actor_measure_inputs(d.script.actor, d.state.performance, *d.state.final_cut);
+  d.metrics = quality::measure_motion(d.inputs.motion, d.inputs.plants, d.inputs.goals);
+  return d;
+}
+
+// The first `frames` frames of the two final-cuts are the same bytes.
+void expect_same_prefix(const Directed& a, const Directed& b, int frames) {
+  const SampledFrames &x = a.state.final_cut->clip->frames(),
+                      &y = b.state.final_cut->clip->frames();
+  ASSERT_GE(x.frame_count, frames);
+  ASSERT_GE(y.frame_count, frames);
+  EXPECT_EQ(x.start, y.start);
+  EXPECT_EQ(x.fps, y.fps);
+  EXPECT_EQ(std::memcmp(x.root.data(), y.root.data(), sizeof(Vec3) * size_t(frames)), 0);
+  const size_t n = size_t(humanoid().bodypart_count()) * size_t(frames);
+  EXPECT_EQ(std::memcmp(x.rotations.data(), y.rotations.data(), sizeof(Vec3) * n), 0);
+}
+
+// The pop ratio over 0.2 s either side of `t`.
+double pop_around(const Directed& d, double t) {
+  const quality::ActorMeasureInputs part =
+      quality::slice_measure_inputs(d.inputs, {t - 0.2, t + 0.2});
+  return quality::measure_motion(part.motion, part.plants, part.goals).pop_ratio;
+}
+
+// The goal results of action `index`'s goals (named "N.GOAL" in a script of several actions).
+std::vector<quality::GoalResult> goals_of(const Directed& d, int index) {
+  std::vector<quality::GoalResult> out;
+  for (const motion::ActionGoal& g : d.state.performance.actions[size_t(index)].output.goals)
+    for (const quality::GoalResult& r : d.metrics.goals)
+      if (r.name == std::to_string(index + 1) + "." + g.name) out.push_back(r);
+  return out;
+}
+
+TEST(Resynthesis, AnInterruptedReachKeepsItsPastAndThePeerMeetsItsGaze) {
+  Script s = script_of({"reach target=0.35,1.2,0.45 hold-duration=1.0"});
+  const Directed before = direct_script(s);
+  const PerformedAction& reach = before.state.performance.actions[0];
+  const ScriptAction peer = action(s, "peer target=-1.5,1.6,2");
+  // On the way to the target, at it, holding it.
+  for (const double t : {0.4, 0.8, 1.2, 1.6}) {
+    ASSERT_LT(reach.window.start, t);
+    ASSERT_GT(reach.interval.end, t + 0.5);
+    const Directed after =
+        resynthesized(before, interrupt_action(s, before.state.performance, t, peer, kFps), t);
+    ASSERT_EQ(after.state.performance.actions.size(), 2u);
+    EXPECT_EQ(after.state.performance.actions[1].window.start, t);  // the transition begins at t
+    const int frames = int(std::lround(t * kFps));
+    expect_same_prefix(before, after, frames);
+    // Only the peer ran; the reach's execution was cached.
+    EXPECT_EQ(after.state.stats.executed, 1);
+    EXPECT_EQ(after.state.stats.solved, 1);
+    const std::vector<quality::GoalResult> gaze = goals_of(after, 1);
+    ASSERT_FALSE(gaze.empty());
+    for (const quality::GoalResult& g : gaze) {
+      EXPECT_TRUE(g.met) << t << " s: " << g.name << " " << g.error << " > " << g.tolerance;
+      EXPECT_GT(g.frame, frames);
+    }
+    EXPECT_LT(pop_around(after, t), 1.5) << t << " s";
+    // The constraint engine's keys lie at or after t.
+    for (const ik::TimedConstraint& c : after.state.final_cut->constraints)
+      EXPECT_GE(c.active.start, t);
+  }
+}
+
+TEST(Resynthesis, AChangedParameterOfAFutureActionReExecutesOnlyIt) {
+  Script s = script_of({"peer target=-1,1.6,2", "reach target=0.35,1.2,0.45"});
+  const Directed before = direct_script(s);
+  const double t = 0.5;
+  ASSERT_GT(before.state.performance.actions[1].window.start, t);
+  Script edited = s;
+  set_action_parameter(edited, 1, "target", "0.3,1.0,0.5");
+  const Directed after = resynthesized(before, edited, t);
+  EXPECT_EQ(after.state.stats.executed, 1);
+  EXPECT_EQ(after.state.stats.placed, 1);
+  expect_same_prefix(before, after, 15);
+  const std::vector<quality::GoalResult> touch = goals_of(after, 1);
+  ASSERT_FALSE(touch.empty());
+  for (const quality::GoalResult& g : touch) EXPECT_TRUE(g.met) << g.name << " " << g.error;
+  // The new target, not the old one: the palm at the touch is by the new point.
+  EXPECT_NE(after.state.performance.actions[1].output.goals[0].target,
+            before.state.performance.actions[1].output.goals[0].target);
+  EXPECT_LT(pop_around(after, t), 2.0);
+}
+
+TEST(Resynthesis, AnActionStartedAfterTheCurrentOneFollowsItsExit) {
+  Script s = script_of({"peer target=-1,1.6,2"});
+  const Directed before = direct_script(s);
+  const double t = 0.4;
+  const ScriptAction reach = action(s, "reach target=0.35,1.2,0.45");
+  const Script edited = start_after_current(s, before.state.performance, t, reach, kFps);
+  const Directed after = resynthesized(before, edited, t);
+  ASSERT_EQ(after.state.performance.actions.size(), 2u);
+  // It begins where the peer lets go, not at t.
+  EXPECT_EQ(after.state.performance.actions[1].window.start,
+            transition_start(after.state.performance.actions[0], 0.0, kFps));
+  EXPECT_GT(after.state.performance.actions[1].window.start, t);
+  expect_same_prefix(before, after, 12);
+  for (const quality::GoalResult& g : goals_of(after, 1)) EXPECT_TRUE(g.met) << g.name;
+  EXPECT_LT(pop_around(after, t), 2.0);
+}
+
+TEST(Resynthesis, TheSameEditTwiceGivesTheSameBytes) {
+  Script s = script_of({"reach target=0.35,1.2,0.45 hold-duration=1.0"});
+  const Directed before = direct_script(s);
+  const ScriptAction peer = action(s, "peer target=-1.5,1.6,2");
+  const Script edited = interrupt_action(s, before.state.performance, 1.0, peer, kFps);
+  const Directed a = resynthesized(before, edited, 1.0), b = resynthesized(before, edited, 1.0);
+  const int n = a.state.final_cut->clip->frames().frame_count;
+  ASSERT_EQ(n, b.state.final_cut->clip->frames().frame_count);
+  expect_same_prefix(a, b, n);
+}
+
+TEST(Resynthesis, BadInstantsAndStatesAreRefused) {
+  Script s = script_of({"peer target=-1,1.6,2"});
+  const Directed before = direct_script(s);
+  const motion::EmptyWorld world;
+  auto message = [&](double t, DirectorState state) {
+    try {
+      resynthesize(s, t, library(), world, state);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(
+      message(0.51, before.state),
+      "re-synthesis at 0.51 s: expected a frame time of the 30 fps final-cut at or after 0 s");
+  EXPECT_EQ(message(-1.0, before.state),
+            "re-synthesis at -1 s: expected a frame time of the 30 fps final-cut at or after 0 s");
+  EXPECT_EQ(message(100.0, before.state),
+            "re-synthesis at 100 s: the edited script ends at " +
+                format_number(before.state.final_cut->clip->interval().end) + " s");
+  EXPECT_EQ(message(0.5, DirectorState{}), "re-synthesis needs the actor directed once");
+  // An interrupt before the action has begun is refused by the edit.
+  Script two = script_of({"peer target=-1,1.6,2", "reach target=0.35,1.2,0.45"});
+  const Directed d = direct_script(two);
+  try {
+    interrupt_action(two, d.state.performance, 0.0, action(two, "shrug"), kFps);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot interrupt action 1 ('peer') at 0 s: it begins at 0 s");
+  }
+}
+
+}  // namespace
+}  // namespace shaker::script::test
