@@ -51,7 +51,11 @@ bool same_frames(const SampledPrimitive& a, const SampledPrimitive& b) {
 
 SceneState prepare_state(const SceneModel& scene) {
   SceneState state;
-  for (const ActorScript& s : scene.scripts) state.actors.push_back({s.script, {}, 0, {}});
+  for (const ActorScript& s : scene.scripts) {
+    ActorRun run{s.script, {}, 0, {}, {}};
+    for (const SceneAction& a : s.actions) run.action_ids.push_back(a.id);
+    state.actors.push_back(std::move(run));
+  }
   return state;
 }
 

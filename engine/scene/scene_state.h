@@ -4,6 +4,7 @@
 // others when it was directed.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "script/director.h"
@@ -16,6 +17,8 @@ struct ActorRun {
   int version = 0;  // how many times its final-cut was made
   // The versions of the actors it waits for or aims at, when it was last directed.
   std::vector<int> read_versions;
+  // Per action of `script`: its id (the file's, then those triggers' start-actions gave).
+  std::vector<std::string> action_ids;
 };
 
 struct SceneState {

@@ -7,3 +7,8 @@ shaker_test(scene_test
 shaker_test(trigger_test
   SOURCES trigger_test.cc trigger_file_test.cc
   DEPS shaker_scene)
+
+# triggers carried out in a running scene: script edits at t and the actors re-synthesised
+shaker_test(scene_triggers_test
+  SOURCES scene_triggers_test.cc
+  DEPS shaker_scene)

@@ -1,0 +1,189 @@
+// A scene's triggers carried out without physics: a time trigger at 1.0 s interrupts hero's
+// reach with a peer at bob, and bob's watch reaching its release-goal starts bob's own peer
+// after it. Each edited actor keeps every frame before its trigger and meets its new goal; the
+// frames loop as the physics loop will (facts, evaluate_triggers, apply_trigger_actions).
+#include "scene/scene_triggers.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "quality/action_metrics.h"
+#include "scene/run_scene.h"
+#include "scene/scene_file.h"
+#include "skeleton/humanoid.h"
+
+namespace shaker::scene {
+namespace {
+
+const std::string kStyles = std::string(SHAKER_SOURCE_DIR) + "/styles";
+
+const char* kScene = R"(version = 1
+[[actor]]
+name = "hero"
+  [[actor.action]]
+  id = "grab"
+  model = "reach"
+  target = [0.35, 1.2, 0.45]
+  hold-duration = 1.5
+[[actor]]
+name = "bob"
+position = [1.5, 0, 2]
+facing = 180
+  [[actor.action]]
+  id = "watch"
+  model = "check-watch"
+[[trigger]]
+name = "look-up"
+  [[trigger.when]]
+  kind = "time"
+  at = 1.0
+  [[trigger.do]]
+  kind = "start-action"
+  actor = "hero"
+  mode = "interrupt"
+  action = {id = "notice", model = "peer", target = "bob.Head.eyes"}
+[[trigger]]
+name = "watch-done"
+  [[trigger.when]]
+  kind = "key-time"
+  key-time = "bob.watch.release-goal"
+  [[trigger.do]]
+  kind = "start-action"
+  actor = "bob"
+  action = {id = "back", model = "peer", target = "hero.Head.eyes"}
+)";
+
+struct Loop {
+  SceneModel scene = parse_scene(kScene, "t.toml", {kStyles});
+  motion::StyleLibrary styles{kStyles, humanoid()};
+  SceneState state = prepare_state(scene);
+  script::DirectorOptions options;
+  std::vector<ScriptEditRecord> edits;
+  std::vector<FiredTrigger> fired;
+
+  Loop() { run_scene(scene, styles, state, options); }
+
+  // Every frame to the scene's end, which the edits move.
+  void run() {
+    TriggerState triggers = prepare_triggers(scene.triggers);
+    for (int f = 0; f / options.fps <= scene_end(scene, state); ++f) {
+      FrameFacts facts;
+      facts.time = f / options.fps;
+      facts.key_times =
+          key_time_facts(scene, state, f == 0 ? -1.0 : (f - 1) / options.fps, facts.time);
+      const std::vector<FiredTrigger> now = evaluate_triggers(scene.triggers, facts, triggers);
+      fired.insert(fired.end(), now.begin(), now.end());
+      const std::vector<ScriptEditRecord> e =
+          apply_trigger_actions(scene, now, facts.time, styles, state, options);
+      edits.insert(edits.end(), e.begin(), e.end());
+    }
+  }
+};
+
+void expect_same_prefix(const SampledPrimitive& a, const SampledPrimitive& b, int frames) {
+  const SampledFrames &x = a.frames(), &y = b.frames();
+  ASSERT_GE(x.frame_count, frames);
+  ASSERT_GE(y.frame_count, frames);
+  EXPECT_EQ(std::memcmp(x.root.data(), y.root.data(), sizeof(Vec3) * size_t(frames)), 0);
+  const size_t n = size_t(humanoid().bodypart_count()) * size_t(frames);
+  EXPECT_EQ(std::memcmp(x.rotations.data(), y.rotations.data(), sizeof(Vec3) * n), 0);
+}
+
+quality::Metrics metrics_of(const Loop& l, int actor, const TimeInterval& span) {
+  const ActorRun& run = l.state.actors[size_t(actor)];
+  const quality::ActorMeasureInputs all = quality::actor_measure_inputs(
+      run.script.actor, run.director.performance, *run.director.final_cut);
+  const quality::ActorMeasureInputs part = quality::slice_measure_inputs(all, span);
+  return quality::measure_motion(part.motion, part.plants, part.goals);
+}
+
+TEST(SceneTriggers, ATimeTriggerInterruptsAndAKeyTimeTriggerAppends) {
+  Loop l;
+  const auto hero_before = l.state.actors[0].director.final_cut->clip;
+  const auto bob_before = l.state.actors[1].director.final_cut->clip;
+  const script::PerformedAction& watch = l.state.actors[1].director.performance.actions[0];
+  const double lower = script::transition_start(watch, 0.0, l.options.fps);
+  l.run();
+  // Each fired once (max-count 1), though their conditions' facts went on; the records follow
+  // the frames.
+  ASSERT_EQ(l.fired.size(), 2u);
+  ASSERT_EQ(l.edits.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    const bool hero_edit = l.edits[i].trigger == "look-up";
+    EXPECT_EQ(l.edits[i].actor, hero_edit ? 0 : 1);
+    EXPECT_EQ(l.edits[i].from, hero_edit ? 1.0 : std::round(lower * 30) / 30);
+    EXPECT_EQ(l.fired[i].name, l.edits[i].trigger);
+  }
+  const ActorRun& hero = l.state.actors[0];
+  const ActorRun& bob = l.state.actors[1];
+  EXPECT_EQ(hero.action_ids, (std::vector<std::string>{"grab", "notice"}));
+  EXPECT_EQ(bob.action_ids, (std::vector<std::string>{"watch", "back"}));
+  expect_same_prefix(*hero_before, *hero.director.final_cut->clip, 30);
+  expect_same_prefix(*bob_before, *bob.director.final_cut->clip, int(std::lround(lower * 30)));
+  // hero's peer begins at 1.0 s and meets its gaze at bob's eyes; no pop at 1.0 s.
+  EXPECT_EQ(hero.director.performance.actions[1].window.start, 1.0);
+  const quality::Metrics all = metrics_of(l, 0, {0.0, 100.0});
+  int gazes = 0;
+  for (const quality::GoalResult& g : all.goals) {
+    if (!g.name.starts_with("2.")) continue;
+    ++gazes;
+    EXPECT_TRUE(g.met) << g.name << " " << g.error;
+    EXPECT_GT(g.frame, 30);
+  }
+  EXPECT_GT(gazes, 0);
+  EXPECT_LT(metrics_of(l, 0, {0.8, 1.2}).pop_ratio, 2.0);
+  EXPECT_LT(metrics_of(l, 1, {lower - 0.2, lower + 0.2}).pop_ratio, 2.0);
+}
+
+TEST(SceneTriggers, KeyTimesAreReachedOnceAndNotPastTheirWindow) {
+  Loop l;
+  // bob's check-watch: every key-time once over the whole run, in order.
+  std::vector<std::string> names;
+  for (int f = 0; f <= 300; ++f)
+    for (const KeyTimeFact& k :
+         key_time_facts(l.scene, l.state, f == 0 ? -1.0 : (f - 1) / 30.0, f / 30.0))
+      if (k.actor == "bob") names.push_back(k.key_time);
+  std::vector<std::string> expected;
+  for (const KeyTime& k : l.state.actors[1].director.performance.actions[0].output.key_times)
+    expected.push_back(k.name);
+  EXPECT_EQ(names, expected);
+  // After hero's interrupt at 1.0 s, the reach's key-times after 1.0 s are never reached.
+  l.run();
+  const script::PerformedAction& grab = l.state.actors[0].director.performance.actions[0];
+  const std::vector<KeyTimeFact> late = key_time_facts(l.scene, l.state, 1.0, 100.0);
+  for (const KeyTimeFact& k : late) EXPECT_FALSE(k.actor == "hero" && k.action == "grab");
+  EXPECT_GT(grab.output.key_times.back().seconds, 1.0);  // there were some to cut
+}
+
+TEST(SceneTriggers, AnEditThatCannotBeMadeNamesItsTrigger) {
+  std::string text = kScene;
+  text += R"([[trigger]]
+name = "too-late"
+  [[trigger.when]]
+  kind = "time"
+  at = 0.5
+  [[trigger.do]]
+  kind = "set-parameter"
+  actor = "hero"
+  action = "grab"
+  parameter = "hold-duration"
+  value = 0.5
+)";
+  const SceneModel scene = parse_scene(text, "t.toml", {kStyles});
+  motion::StyleLibrary styles{kStyles, humanoid()};
+  SceneState state = prepare_state(scene);
+  run_scene(scene, styles, state, {});
+  const std::vector<FiredTrigger> fired = {{2, "too-late", 0.5, scene.triggers[2].actions}};
+  try {
+    apply_trigger_actions(scene, fired, 0.5, styles, state, {});
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "trigger 'too-late' at 0.5 s, actor 'hero': set-parameter: action 'grab' of 'hero' "
+              "began at 0 s, not after 0.5 s");
+  }
+}
+
+}  // namespace
+}  // namespace shaker::scene
