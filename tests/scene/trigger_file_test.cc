@@ -2,6 +2,9 @@
 // closest valid name.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "scene/scene_file.h"
 
 namespace shaker::scene {
@@ -153,6 +156,33 @@ std::string with_when(const std::string& when) {
 }
 std::string with_do(const std::string& act) {
   return "[[trigger]]\nname = \"t\"\n" + std::string(kOk) + "  [[trigger.do]]\n" + act;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+TEST(TriggerFile, TheDocsExampleAndTheFuzzSeedRead) {
+  const std::string docs = read_text(std::string(SHAKER_SOURCE_DIR) + "/docs/scene-format.md");
+  const size_t section = docs.find("## Triggers");
+  ASSERT_NE(section, std::string::npos);
+  const size_t begin = docs.find("```toml\n", section) + 8, end = docs.find("```", begin);
+  const std::string example = docs.substr(begin, end - begin);
+  const std::string scene = std::string(kBase) + "name = \"cam\"\n[[prop]]\nname = \"box\"\n" +
+                            "size = [1, 1, 1]\nposition = [0, 0.5, 4]\n" + example;
+  const SceneModel s = parse_scene(scene, "docs.toml", {kStyles});
+  ASSERT_EQ(s.triggers.size(), 1u);
+  EXPECT_EQ(s.triggers[0].any.size(), 2u);
+  EXPECT_EQ(s.triggers[0].actions.size(), 2u);
+  const SceneModel seed = load_scene(
+      std::string(SHAKER_SOURCE_DIR) + "/tests/fuzz/corpus/scene/triggers.toml", {kStyles});
+  ASSERT_EQ(seed.triggers.size(), 1u);
+  EXPECT_EQ(seed.triggers[0].any.size(), 4u);
+  EXPECT_EQ(seed.triggers[0].any[0].all.size(), 5u);
+  EXPECT_EQ(seed.triggers[0].actions.size(), 7u);
 }
 
 TEST(TriggerFile, EachErrorHasItsLineColumnAndClosestName) {
