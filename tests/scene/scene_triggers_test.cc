@@ -11,6 +11,9 @@
 #include "quality/action_metrics.h"
 #include "scene/run_scene.h"
 #include "scene/scene_file.h"
+#include "scene/scene_world.h"
+#include "scene/trigger_loop.h"
+#include "skeleton/forward_kinematics.h"
 #include "skeleton/humanoid.h"
 
 namespace shaker::scene {
@@ -66,18 +69,9 @@ struct Loop {
 
   // Every frame to the scene's end, which the edits move.
   void run() {
-    TriggerState triggers = prepare_triggers(scene.triggers);
-    for (int f = 0; f / options.fps <= scene_end(scene, state); ++f) {
-      FrameFacts facts;
-      facts.time = f / options.fps;
-      facts.key_times =
-          key_time_facts(scene, state, f == 0 ? -1.0 : (f - 1) / options.fps, facts.time);
-      const std::vector<FiredTrigger> now = evaluate_triggers(scene.triggers, facts, triggers);
-      fired.insert(fired.end(), now.begin(), now.end());
-      const std::vector<ScriptEditRecord> e =
-          apply_trigger_actions(scene, now, facts.time, styles, state, options);
-      edits.insert(edits.end(), e.begin(), e.end());
-    }
+    TriggerLog log = run_triggers(scene, styles, state, options);
+    fired = std::move(log.fired);
+    edits = std::move(log.edits);
   }
 };
 
@@ -154,6 +148,56 @@ TEST(SceneTriggers, KeyTimesAreReachedOnceAndNotPastTheirWindow) {
   const std::vector<KeyTimeFact> late = key_time_facts(l.scene, l.state, 1.0, 100.0);
   for (const KeyTimeFact& k : late) EXPECT_FALSE(k.actor == "hero" && k.action == "grab");
   EXPECT_GT(grab.output.key_times.back().seconds, 1.0);  // there were some to cut
+}
+
+TEST(SceneTriggers, AHandEnteringARegionFiresOnItsFirstFrameInside) {
+  // hero's left wrist comes within 0.15 m of the reach's target: bob peers at it.
+  std::string text = kScene;
+  text += R"([[trigger]]
+name = "near"
+  [[trigger.when]]
+  kind = "enter-region"
+  entity = "hero.L_Hand"
+  min = [0.1, 0.95, 0.2]
+  max = [0.5, 1.35, 0.6]
+  [[trigger.do]]
+  kind = "start-action"
+  actor = "bob"
+  mode = "interrupt"
+  action = {id = "see", model = "peer", target = "hero.L_Hand.palm"}
+)";
+  const SceneModel scene = parse_scene(text, "t.toml", {kStyles});
+  motion::StyleLibrary styles{kStyles, humanoid()};
+  SceneState state = prepare_state(scene);
+  run_scene(scene, styles, state, {});
+  // The first frame the wrist is inside, from the final-cut as directed.
+  const CharacterModel& m = humanoid();
+  const int wrist = m.find_bodypart("L_Hand");
+  int first = -1;
+  for (int f = 0; f < 90 && first < 0; ++f) {
+    const Vec3 p = world_point(m, actor_pose(scene, state, 0, f / 30.0), wrist, Vec3(0.0));
+    if (p.x >= 0.1 && p.x <= 0.5 && p.y >= 0.95 && p.y <= 1.35 && p.z >= 0.2 && p.z <= 0.6)
+      first = f;
+  }
+  ASSERT_GT(first, 0);  // outside at first: an edge to rise
+  const script::PerformedAction& watch = state.actors[1].director.performance.actions[0];
+  ASSERT_LT(first / 30.0, script::transition_start(watch, 0.0, 30.0));
+  const FrameFacts facts = kinematic_facts(scene, state, first / 30.0, 1 / 30.0);
+  ASSERT_EQ(facts.entities.size(), 1u);
+  EXPECT_EQ(facts.entities[0].name, "hero.L_Hand");
+  EXPECT_GT(facts.entities[0].speed, 0.01);  // still moving as it arrives
+  const TriggerLog log = run_triggers(scene, styles, state, {});
+  int near = 0;
+  for (const FiredTrigger& f : log.fired) {
+    if (f.name != "near") continue;
+    ++near;
+    EXPECT_EQ(f.time, first / 30.0);
+  }
+  EXPECT_EQ(near, 1);
+  // bob's watch, interrupted before it is lowered, never reaches its release-goal: watch-done
+  // does not fire.
+  EXPECT_EQ(log.fired.size(), 2u);  // look-up and near
+  EXPECT_EQ(state.actors[1].action_ids, (std::vector<std::string>{"watch", "see"}));
 }
 
 TEST(SceneTriggers, AnEditThatCannotBeMadeNamesItsTrigger) {
