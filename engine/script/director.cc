@@ -51,12 +51,14 @@ CompositePtr build_rough_cut(const CharacterModel& model, const DirectorState& s
   std::vector<CompositeSegment> segments;
   for (size_t i = 0; i < count; ++i) {
     const PerformedAction& a = s.performance.actions[i];
+    const double to = i + 1 < count ? s.performance.actions[i + 1].window.start : a.interval.end;
     if (s.transitions[i]) {
+      // An interrupt (script_edits.h) may cut the transition itself.
       const TransitionRecord& t = *s.transitions[i];
-      segments.emplace_back(t.clip, model.all_groups(), 0, t.interval, t.interval.start);
+      const TimeInterval played{t.interval.start, std::min(t.interval.end, to)};
+      segments.emplace_back(t.clip, model.all_groups(), 0, played, played.start);
     }
     const double from = s.transitions[i] ? s.transitions[i]->interval.end : a.interval.start;
-    const double to = i + 1 < count ? s.performance.actions[i + 1].window.start : a.interval.end;
     if (to > from) {
       segments.emplace_back(a.output.motion, model.all_groups(), 0, TimeInterval{from, to}, from);
     }
@@ -172,6 +174,13 @@ motion::ActionStart settled_start(const ActorModel& actor, const Clip& rough_cut
 
 }  // namespace
 
+const FrozenPrefix* frozen_at(const std::vector<FrozenPrefix>& frozen, double t) {
+  const FrozenPrefix* found = nullptr;
+  for (const FrozenPrefix& f : frozen)
+    if (f.from <= t + 1e-9) found = &f;
+  return found;
+}
+
 double transition_start(const PerformedAction& p, double exit_offset, double fps) {
   const double exit = entry_canonical(p, p.style->style().transition.exit, p.entry->release_goal);
   return on_frame(p.clock().seconds(exit) + exit_offset, fps);
@@ -195,15 +204,19 @@ void execute_action(const Script& script, int i, motion::StyleLibrary& styles,
     const PerformedAction& prev = s.performance.actions[size_t(i - 1)];
     const double t = std::max(transition_start(prev, sa.exit_offset, options.fps),
                               sa.not_before ? on_frame(*sa.not_before, options.fps) : -HUGE_VAL);
+    // A transition may begin within the one into its predecessor (an interrupt), not before.
     const double earliest = s.transitions[size_t(i - 1)]
-                                ? s.transitions[size_t(i - 1)]->interval.end
+                                ? s.transitions[size_t(i - 1)]->interval.start + 1.0 / options.fps
                                 : prev.interval.start;
     if (t < earliest || t > prev.interval.end) {
       throw Error("the transition into it would begin at " + format_number(t) + " s, outside " +
                   action_name(script, i - 1) + "'s " + format_number(earliest) + ".." +
                   format_number(prev.interval.end) + " s (check exit-offset)");
     }
-    start = settled_start(script.actor, *build_rough_cut(model, s, size_t(i)), prev, t);
+    // Re-synthesis: from t on, an action starts from the actor as the frozen final-cut shows it.
+    const FrozenPrefix* frozen = frozen_at(s.frozen, t);
+    start = frozen ? action_start_at(script.actor, *frozen->clip, t)
+                   : settled_start(script.actor, *build_rough_cut(model, s, size_t(i)), prev, t);
   }
   const std::optional<double> goal_time =
       size_t(i) < s.goal_times.size() ? s.goal_times[size_t(i)] : std::nullopt;
@@ -228,11 +241,11 @@ void execute_action(const Script& script, int i, motion::StyleLibrary& styles,
 
 namespace {
 
-// The transition from `prev` into the executed action `e`, starting at e.start.time: its
-// methods, its duration (lengthened while a group would exceed its mass-speed limit under a
-// method that promises to keep them), the successor retimed to it, and the clip.
-TransitionRecord plan_transition(const PerformedAction& prev, PerformedAction& next,
-                                 const ScriptAction& sa, const DirectorOptions& options) {
+// The transition from `from` (the predecessor) into the executed action `e`, starting at
+// e.start.time: its methods, its duration (lengthened while a group would exceed its mass-speed
+// limit under a method that promises to keep them), the successor retimed to it, and the clip.
+TransitionRecord plan_transition(const ClipPtr& from, PerformedAction& next, const ScriptAction& sa,
+                                 const DirectorOptions& options) {
   const CharacterModel& m = next.output.motion->model();
   const std::vector<KeyTime> raw = next.output.key_times;
   const double enter =
@@ -268,7 +281,7 @@ TransitionRecord plan_transition(const PerformedAction& prev, PerformedAction& n
     next.output.key_times = retimed(raw, end_at, t0, seconds);
     next.output.motion = retime_motion(executed, raw, next.output.key_times, end_at, t0 + seconds);
     TransitionSpec spec;
-    spec.from = prev.output.motion;
+    spec.from = from;
     spec.to = next.output.motion;
     spec.interval = {t0, t0 + seconds};
     spec.groups = m.all_groups();
@@ -341,7 +354,15 @@ void place_action(const Script& script, int i, const DirectorOptions& options, D
   std::optional<TransitionRecord> transition;
   double first_pause = 0.0;
   if (i > 0) {
-    transition = plan_transition(s.performance.actions[size_t(i - 1)], a, sa, options);
+    // From the predecessor's motion; from the transition into it as it plays when that is still
+    // playing (an interrupt); from the frozen final-cut in a re-synthesis, the actor as shown.
+    const std::optional<TransitionRecord>& into = s.transitions[size_t(i - 1)];
+    ClipPtr from = s.performance.actions[size_t(i - 1)].output.motion;
+    if (const FrozenPrefix* frozen = frozen_at(s.frozen, e.start.time))
+      from = frozen->clip;
+    else if (into && e.start.time < into->interval.end)
+      from = build_rough_cut(*script.actor.character, s, size_t(i));
+    transition = plan_transition(from, a, sa, options);
     first_pause = seconds_to_canonical(a.output.key_times, transition->interval.end);
   }
   a.interval = {a.output.key_times.front().seconds, a.output.key_times.back().seconds};

@@ -57,6 +57,17 @@ struct DirectorOptions {
   int threads = 1;
 };
 
+// The final-cut a re-synthesis from `from` froze the frames before (script/resynthesis.h):
+// actions beginning at or after `from` (and before the next re-synthesis) start from the actor
+// as this clip has it, not as the rough-cut does, and their transitions leave from it.
+struct FrozenPrefix {
+  std::shared_ptr<const SampledPrimitive> clip;
+  double from = 0.0;
+};
+
+// The prefix an action beginning at `t` starts from: the last whose `from` is at or before t.
+const FrozenPrefix* frozen_at(const std::vector<FrozenPrefix>& frozen, double t);
+
 struct DirectorState {
   ActorState performance;  // the actions as placed, and the rough-cut
   std::vector<std::optional<TransitionRecord>> transitions;  // per action: the one into it
@@ -65,7 +76,8 @@ struct DirectorState {
   // handle is executed again until it reads the handle at the time it reaches it.
   std::vector<std::optional<double>> goal_times;
   std::optional<FinalCut> final_cut;
-  DirectorStats stats;  // what the last direct() ran
+  std::vector<FrozenPrefix> frozen;  // one per re-synthesis, by `from`
+  DirectorStats stats;               // what the last direct() ran
 };
 
 void clear(DirectorState& state);

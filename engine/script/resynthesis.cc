@@ -6,6 +6,8 @@
 #include "clip/composite.h"
 #include "clip/transition.h"
 #include "core/error.h"
+#include "ik/kinematics.h"
+#include "skeleton/dofs.h"
 
 namespace shaker::script {
 
@@ -13,6 +15,8 @@ namespace {
 
 // A time this close to a frame is on it (frame times are sums of 1/fps).
 constexpr double kOnFrame = 1e-6;
+// A constraint row within this (m, rad) at the frozen pose holds there.
+constexpr double kFrozenSlack = 1e-3;
 
 // The duration of the transition the placed performance begins at `t`, else kBoundaryBlend;
 // at most what is left after t.
@@ -21,6 +25,19 @@ double blend_at(const DirectorState& s, double t, double end, double fps) {
   for (const std::optional<TransitionRecord>& r : s.transitions)
     if (r && std::abs(r->interval.start - t) < kOnFrame) blend = r->interval.duration();
   return std::max(1.0 / fps, std::min(blend, end - t));
+}
+
+// The largest row of the constraint's residual at the pose `fk` holds.
+double largest_row(const ik::Constraint& c, const ik::Kinematics& fk, double t) {
+  std::vector<int> columns(size_t(fk.model().dof_count()));
+  for (size_t i = 0; i < columns.size(); ++i) columns[i] = int(i);
+  const ik::Kinematics* actors[] = {&fk};
+  const int* cols[] = {columns.data()};
+  std::vector<double> rows(size_t(c.rows()));
+  c.evaluate({actors, cols, t}, rows, {});
+  double worst = 0.0;
+  for (const double r : rows) worst = std::max(worst, std::abs(r));
+  return worst;
 }
 
 }  // namespace
@@ -53,9 +70,14 @@ ClipPtr boundary_cut(const ClipPtr& frozen, const ClipPtr& rough_cut, double t, 
 }
 
 void constraints_from(const CharacterModel& model, const ActorState& performance, double t,
+                      const Pose& frozen, double blend_end,
                       std::vector<ik::TimedConstraint>& constraints,
                       std::vector<ik::BracketKey>& brackets) {
   const double end = performance.rough_cut->interval().end;
+  std::vector<double> dofs(size_t(model.dof_count()));
+  pose_to_dofs(model, frozen, dofs);
+  ik::Kinematics fk(model);
+  fk.update(dofs, true);
   // Every group keyed at t: a group the keys at t leave out would take a displacement
   // interpolated from its later keys, moving the pose at t off the frozen one.
   brackets.push_back({t, model.all_groups()});
@@ -64,6 +86,12 @@ void constraints_from(const CharacterModel& model, const ActorState& performance
       if (c.active.end < t - kOnFrame) continue;
       c.active.start = std::max(c.active.start, t);
       c.active.end = std::max(c.active.end, c.active.start);
+      // One the frozen pose does not meet (a foot caught in the air, a plant a little aside)
+      // begins once the boundary blend has brought the motion to it, not at t.
+      if (c.active.start <= t && largest_row(*c.constraint, fk, t) > kFrozenSlack) {
+        if (c.active.end < blend_end) continue;
+        c.active.start = blend_end;
+      }
       constraints.push_back(std::move(c));
     }
     for (const motion::BracketTime& b : a.output.brackets) {
@@ -102,6 +130,10 @@ void resynthesize(const Script& script, double t, motion::StyleLibrary& styles,
   t = frozen->frame_time(frames);
   DirectorState next = state;
   next.stats = {};
+  // Earlier prefixes stay: actions begun after an earlier re-synthesis read the same start, and
+  // stay cached; later ones are superseded, everything after t being made anew.
+  std::erase_if(next.frozen, [&](const FrozenPrefix& f) { return f.from >= t; });
+  next.frozen.push_back({frozen, t});
   place_script(script, styles, world, next, options);
   const ClipPtr rough = next.performance.rough_cut;
   const double end = rough->interval().end;
@@ -109,13 +141,16 @@ void resynthesize(const Script& script, double t, motion::StyleLibrary& styles,
     throw Error("re-synthesis at " + format_number(t) + " s: the edited script ends at " +
                 format_number(end) + " s");
   const CharacterModel& m = *script.actor.character;
+  const double blend = blend_at(next, t, end, options.fps);
+  Pose at_t;
+  frozen->pose(t, at_t);
   FinalCut cut;
   std::vector<ik::BracketKey> brackets;
-  constraints_from(m, next.performance, t, cut.constraints, brackets);
+  constraints_from(m, next.performance, t, at_t, t + blend, cut.constraints, brackets);
   ik::ConstraintEngineOptions engine;
   engine.fps = options.fps;
   engine.threads = options.threads;
-  const ClipPtr from_t = boundary_cut(frozen, rough, t, blend_at(next, t, end, options.fps));
+  const ClipPtr from_t = boundary_cut(frozen, rough, t, blend);
   cut.engine = ik::run_constraint_engine(from_t, cut.constraints, brackets, engine);
   cut.clip = stitch(*frozen, frames, *cut.engine.final_cut);
   next.final_cut = std::move(cut);

@@ -10,7 +10,8 @@
 //                     begins at t (an interrupt's), else over kBoundaryBlend;
 //   constraints_from  every action's invariants and bracketing keys cut to [t, end), and a key
 //                     on every group at t: the constraint engine's space-warp keys never reach
-//                     back across t, and none from after it displaces the pose at t;
+//                     back across t, and none from after it displaces the pose at t; one the
+//                     frozen pose at t does not meet begins when the boundary blend ends;
 //   stitch            the old frames before t, then the constraint engine's frames from t.
 #pragma once
 
@@ -28,8 +29,10 @@ int frozen_frames(const SampledPrimitive& cut, double t);
 ClipPtr boundary_cut(const ClipPtr& frozen, const ClipPtr& rough_cut, double t, double blend);
 
 // The performance's invariants and bracketing keys active at or after `t`, cut to start there,
-// and a bracketing key on every group at t.
+// and a bracketing key on every group at t. A constraint active at t that the `frozen` pose does
+// not meet begins at `blend_end` instead (and is dropped if it ends before).
 void constraints_from(const CharacterModel& model, const ActorState& performance, double t,
+                      const Pose& frozen, double blend_end,
                       std::vector<ik::TimedConstraint>& constraints,
                       std::vector<ik::BracketKey>& brackets);
 

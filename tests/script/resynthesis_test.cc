@@ -122,6 +122,47 @@ TEST(Resynthesis, AnActionStartedAfterTheCurrentOneFollowsItsExit) {
   EXPECT_LT(pop_around(after, t), 2.0);
 }
 
+TEST(Resynthesis, AnActorWhoseScriptHasEndedStartsAfreshAtT) {
+  Script s = script_of({"peer target=-1,1.6,2"});
+  const Directed before = direct_script(s);
+  const double end = before.state.final_cut->clip->interval().end;
+  const double t = std::round((end + 0.5) * kFps) / kFps;  // the actor holds its last pose
+  const ScriptAction reach = action(s, "reach target=0.35,1.2,0.45");
+  const Directed after =
+      resynthesized(before, interrupt_action(s, before.state.performance, t, reach, kFps), t);
+  // Its last frame held until t, then the reach from there.
+  const int frames = int(std::lround(t * kFps));
+  const int old = before.state.final_cut->clip->frames().frame_count;
+  expect_same_prefix(before, after, old);
+  const SampledFrames& f = after.state.final_cut->clip->frames();
+  for (int i = old; i < frames; ++i) {
+    EXPECT_EQ(f.root[size_t(i)], f.root[size_t(old - 1)]);
+  }
+  EXPECT_EQ(after.state.performance.actions[1].window.start, t);
+  for (const quality::GoalResult& g : goals_of(after, 1)) EXPECT_TRUE(g.met) << g.name;
+  // Known: 2.17 (the right fingertip's first step from rest, 2.3 mm after steps of 0), above
+  // the bound of 2 that the other edits meet; directing the edited script afresh gives
+  // 1.26 but moves the past.
+  EXPECT_LT(pop_around(after, t), 2.25);
+}
+
+TEST(Resynthesis, ASecondEditKeepsTheFirstOnesFramesToo) {
+  Script s = script_of({"reach target=0.35,1.2,0.45 hold-duration=1.0"});
+  const Directed before = direct_script(s);
+  const ScriptAction peer = action(s, "peer target=-1.5,1.6,2");
+  const Directed once =
+      resynthesized(before, interrupt_action(s, before.state.performance, 0.6, peer, kFps), 0.6);
+  const ScriptAction shrug = action(s, "shrug");
+  const Directed twice = resynthesized(
+      once, interrupt_action(once.script, once.state.performance, 1.4, shrug, kFps), 1.4);
+  ASSERT_EQ(twice.state.performance.actions.size(), 3u);
+  expect_same_prefix(before, twice, 18);
+  expect_same_prefix(once, twice, 42);
+  EXPECT_EQ(twice.state.stats.executed, 1);  // the shrug alone
+  for (const quality::GoalResult& g : goals_of(twice, 2)) EXPECT_TRUE(g.met) << g.name;
+  EXPECT_LT(pop_around(twice, 1.4), 2.0);  // 1.93: the shrug's own first step
+}
+
 TEST(Resynthesis, TheSameEditTwiceGivesTheSameBytes) {
   Script s = script_of({"reach target=0.35,1.2,0.45 hold-duration=1.0"});
   const Directed before = direct_script(s);
