@@ -17,8 +17,9 @@ namespace shaker::script {
 int current_action(const ActorState& performance, double t);
 
 // `action` placed after the current action, its transition beginning at `t` (the current one
-// cut there, on a frame of `fps`); the script's later actions follow it. Throws when t falls
-// before the current action's own transition into it has ended.
+// cut there, on a frame of `fps`, even within the transition into it; an actor whose script
+// has ended holds its last pose until t); the script's later actions follow it. Throws when t
+// is not after the current action's window begins.
 Script interrupt_action(const Script& script, const ActorState& performance, double t,
                         ScriptAction action, double fps);
 
