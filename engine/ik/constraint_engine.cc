@@ -197,11 +197,21 @@ ConstraintEngineResult run_constraint_engine(const ClipPtr& rough_cut,
     }
   });
   SpaceWarpKeys keys;
+  GroupSet keyed_after_start = kNoGroups;  // ease_from_start: groups keyed past frame 0
   for (const KeyFrame& k : key_list) {
-    if (k.zero)
-      keys.zero(m, fr.time(k.frame), k.groups);
-    else
-      keys.pose(m, fr.time(k.frame), k.pose, k.groups);
+    GroupSet eased = kNoGroups;
+    if (options.ease_from_start && k.frame > 0) {
+      eased = k.groups & ~keyed_after_start;
+      keyed_after_start |= k.groups;
+    }
+    for (const auto& [groups, tangents] : {std::pair{k.groups & ~eased, WarpTangents::kSmooth},
+                                           std::pair{eased, WarpTangents::kG1}}) {
+      if (groups == kNoGroups) continue;
+      if (k.zero)
+        keys.zero(m, fr.time(k.frame), groups, tangents);
+      else
+        keys.pose(m, fr.time(k.frame), k.pose, groups, tangents);
+    }
   }
   result.warp_keys = int(key_list.size());
   SpaceWarpOptions warp_options;

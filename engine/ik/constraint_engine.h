@@ -47,6 +47,10 @@ struct ConstraintEngineOptions {
   double fps = 30.0;  // frame rate of the final-cut, frame 0 at the rough-cut's start
   int threads = 1;    // per-frame solves in parallel; 0: every hardware thread
   SolverOptions solver;
+  // The warp leaves the first frame with no displacement velocity (a re-synthesis continuing a
+  // frozen motion there): each group's first key after it takes G1 tangents, so that the
+  // first key keeps its held (zero) outside tangent.
+  bool ease_from_start = false;
 };
 
 struct ConstraintEngineResult {

@@ -172,3 +172,39 @@ TEST(ConstraintEngine, ChainGroupsRunToTheRoot) {
 
 }  // namespace
 }  // namespace shaker::ik
+
+namespace shaker::ik {
+namespace {
+
+// ease_from_start: the warp leaves the first frame with no displacement velocity, so a motion
+// continued from a frozen one (a re-synthesis) does not jerk at its first frame.
+TEST(ConstraintEngine, EaseFromStartLeavesTheFirstFrameWithoutDisplacementVelocity) {
+  const ClipPtr rough = example_reach(H());
+  const ActorPoint palm = actor_point(H(), "R_Hand.palm");
+  const Vec3 target = handle_at(*rough, palm, kReachGoal) + Vec3(0.0, 0.1, 0.0);
+  const GroupSet arm = chain_groups(H(), kRHand);
+  const TimedConstraint nail{
+      std::make_shared<NailConstraint>(palm, target), {kReachGoal, kReachGoal}, arm};
+  const double start = rough->interval().start;
+  const BracketKey brackets[] = {{start, H().all_groups()}};
+  // The palm's displacement from the rough-cut one frame in, and the miss at the goal.
+  auto run = [&](bool ease, double& miss_mm) {
+    ConstraintEngineOptions opt;
+    opt.ease_from_start = ease;
+    const ConstraintEngineResult r =
+        run_constraint_engine(rough, std::span(&nail, 1), brackets, opt);
+    miss_mm = 1000.0 * glm::length(handle_at(*r.final_cut, palm, kReachGoal) - target);
+    EXPECT_EQ(handle_at(*r.final_cut, palm, start), handle_at(*rough, palm, start));
+    const double t1 = start + 1.0 / opt.fps;
+    return glm::length(handle_at(*r.final_cut, palm, t1) - handle_at(*rough, palm, t1));
+  };
+  double miss_plain = 0.0, miss_eased = 0.0;
+  const double plain = run(false, miss_plain), eased = run(true, miss_eased);
+  EXPECT_GT(plain, 1e-4);  // 0.1 mm: the smooth warp starts moving at once
+  EXPECT_LT(eased, 0.25 * plain);
+  EXPECT_LT(miss_plain, 1.0);
+  EXPECT_LT(miss_eased, 1.0);
+}
+
+}  // namespace
+}  // namespace shaker::ik

@@ -102,7 +102,7 @@ TEST(Resynthesis, AChangedParameterOfAFutureActionReExecutesOnlyIt) {
   // The new target, not the old one: the palm at the touch is by the new point.
   EXPECT_NE(after.state.performance.actions[1].output.goals[0].target,
             before.state.performance.actions[1].output.goals[0].target);
-  EXPECT_LT(pop_around(after, t), 2.0);
+  EXPECT_LT(pop_around(after, t), 1.5);
 }
 
 TEST(Resynthesis, AnActionStartedAfterTheCurrentOneFollowsItsExit) {
@@ -119,7 +119,7 @@ TEST(Resynthesis, AnActionStartedAfterTheCurrentOneFollowsItsExit) {
   EXPECT_GT(after.state.performance.actions[1].window.start, t);
   expect_same_prefix(before, after, 12);
   for (const quality::GoalResult& g : goals_of(after, 1)) EXPECT_TRUE(g.met) << g.name;
-  EXPECT_LT(pop_around(after, t), 2.0);
+  EXPECT_LT(pop_around(after, t), 1.5);
 }
 
 TEST(Resynthesis, AnActorWhoseScriptHasEndedStartsAfreshAtT) {
@@ -140,10 +140,8 @@ TEST(Resynthesis, AnActorWhoseScriptHasEndedStartsAfreshAtT) {
   }
   EXPECT_EQ(after.state.performance.actions[1].window.start, t);
   for (const quality::GoalResult& g : goals_of(after, 1)) EXPECT_TRUE(g.met) << g.name;
-  // Known: 2.17 (the right fingertip's first step from rest, 2.3 mm after steps of 0), above
-  // the bound of 2 that the other edits meet; directing the edited script afresh gives
-  // 1.26 but moves the past.
-  EXPECT_LT(pop_around(after, t), 2.25);
+  // From rest: the warp leaves t with no displacement velocity (ease_from_start).
+  EXPECT_LT(pop_around(after, t), 1.0);
 }
 
 TEST(Resynthesis, ASecondEditKeepsTheFirstOnesFramesToo) {
@@ -160,7 +158,7 @@ TEST(Resynthesis, ASecondEditKeepsTheFirstOnesFramesToo) {
   expect_same_prefix(once, twice, 42);
   EXPECT_EQ(twice.state.stats.executed, 1);  // the shrug alone
   for (const quality::GoalResult& g : goals_of(twice, 2)) EXPECT_TRUE(g.met) << g.name;
-  EXPECT_LT(pop_around(twice, 1.4), 2.0);  // 1.93: the shrug's own first step
+  EXPECT_LT(pop_around(twice, 1.4), 2.0);  // 1.94: the shrug's own step after t
 }
 
 TEST(Resynthesis, TheSameEditTwiceGivesTheSameBytes) {
