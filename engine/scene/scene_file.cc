@@ -8,14 +8,15 @@
 #include "scene/scene_script_file.h"
 #include "scene/scene_text.h"
 #include "scene/scene_toml.h"
+#include "scene/scene_triggers_file.h"
 #include "skeleton/humanoid.h"
 
 namespace shaker::scene {
 
 namespace {
 
-constexpr const char* kTopKeys[] = {"version", "fps",  "duration", "actor",
-                                    "prop",    "body", "camera",   "light"};
+constexpr const char* kTopKeys[] = {"version", "fps",    "duration", "actor",  "prop",
+                                    "body",    "camera", "light",    "trigger"};
 constexpr const char* kActorKeys[] = {"name",   "character", "position",
                                       "facing", "colour",    "action"};
 constexpr const char* kPropKeys[] = {"name", "shape", "size", "position", "facing", "colour"};
@@ -46,20 +47,6 @@ struct CameraModeName {
 constexpr CameraModeName kCameraModes[] = {{"frame-all", CameraMode::kFrameAll},
                                            {"follow", CameraMode::kFollow},
                                            {"fixed", CameraMode::kFixed}};
-
-template <typename Row, size_t N>
-auto keyword(const TomlReader& r, const toml::node& n, std::string_view key, const Row (&rows)[N]) {
-  const std::string& word = r.text(n, key);
-  std::vector<std::string> names;
-  for (const Row& row : rows) {
-    if (word == row.name) return row;
-    names.push_back(row.name);
-  }
-  std::string list;
-  for (const std::string& s : names) list += (list.empty() ? "" : ", ") + s;
-  r.fail(n, "'" + std::string(key) + "': expected one of " + list + ", got " +
-                describe_token(word) + did_you_mean(word, names));
-}
 
 // Names are referenced as NAME or NAME.PART and become file names (DIR/<actor>.bvh).
 void check_name(const TomlReader& r, const toml::node& n, const SceneModel& scene) {
@@ -337,6 +324,7 @@ SceneModel parse_scene(std::string_view text, const std::string& source,
   if (int(scene.scripts.size()) > kMaxActors)
     throw Error(source + ": more than " + std::to_string(kMaxActors) + " actors");
   read_scripts(r, root, scene, options);
+  read_triggers(r, root, scene, options);
   return scene;
 }
 

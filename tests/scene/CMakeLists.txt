@@ -6,3 +6,13 @@ shaker_test(scene_test
 shaker_test(scene_physics_test
   SOURCES scene_physics_test.cc
   DEPS shaker_scene shaker_physics)
+
+# triggers (issue 14): their evaluation from frame facts and their syntax in scene files
+shaker_test(trigger_test
+  SOURCES trigger_test.cc trigger_file_test.cc
+  DEPS shaker_scene)
+
+# triggers carried out in a running scene: script edits at t and the actors re-synthesised
+shaker_test(scene_triggers_test
+  SOURCES scene_triggers_test.cc
+  DEPS shaker_scene)
