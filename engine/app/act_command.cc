@@ -1,11 +1,13 @@
-// `shaker act MODEL [--style S] [NAME=VALUE ...] [then MODEL ...] [--out DIR] [--no-render]
+// `shaker act MODEL [--style S] [NAME=VALUE ...] [then|and MODEL ...] [--out DIR] [--no-render]
 // [--gltf]`: a script of segued actions from rest at the origin facing +Z (targets in the actor's
 // frame at the script's start), through the director (parameters, clip expressions, transitions,
 // rough-cut, invariants, constraint engine, final-cut), measured by the quality metrics: one
 // `act:` line per action over its span (from the transition into it to the transition out of
 // it), then a `script:` line over the whole final-cut; --out DIR's metrics.json is the
 // layout `shaker run` writes. The reserved names of script/script.h
-// (transition-duration, pause, ...) set the transition into the action they follow.
+// (transition-duration, pause, ...) set the transition into the action they follow. `and`
+// layers the next action on the last one before it (script/layer.h: start=, groups=); its
+// `act:` line carries layer=, level= and resumption_s=.
 #include <unistd.h>
 
 #include <filesystem>
@@ -41,7 +43,7 @@ struct ActOptions {
 };
 
 const char kUsage[] =
-    "usage: shaker act MODEL [--style S] [NAME=VALUE ...] [then MODEL ...] (see --help)";
+    "usage: shaker act MODEL [--style S] [NAME=VALUE ...] [then|and MODEL ...] (see --help)";
 
 ActOptions parse(std::span<const std::string> args) {
   ActOptions o;
@@ -62,16 +64,17 @@ ActOptions parse(std::span<const std::string> args) {
       o.gltf = true;
     } else if (a.rfind("--", 0) == 0) {
       throw Error("unknown option '" + a + "'" + did_you_mean(a, known));
-    } else if (a == "then") {
+    } else if (a == "then" || a == "and") {
       if (current.model.empty())
-        throw Error("'then' must follow an action: " + std::string(kUsage));
+        throw Error("'" + a + "' must follow an action: " + std::string(kUsage));
       o.actions.emplace_back();
+      o.actions.back().layered = a == "and";
     } else if (current.model.empty()) {
       current.model = a;
     } else if (a.find('=') != std::string::npos) {
       current.settings.push_back(a);
     } else {
-      throw Error("expected NAME=VALUE or 'then', found '" + a + "'");
+      throw Error("expected NAME=VALUE, 'then' or 'and', found '" + a + "'");
     }
   }
   if (o.actions.back().model.empty()) throw Error(kUsage);
@@ -115,10 +118,20 @@ void render_frames(const std::string& dir, const Clip& final_cut, double fps) {
   render::write_frames(renderer, seq, w);
 }
 
+// `i` counts level 0's actions, then the layered ones.
 std::string span_fields(const script::DirectorState& d, size_t i) {
-  const script::PerformedAction& a = d.performance.actions[i];
+  const size_t n = d.performance.actions.size();
+  const script::PerformedAction& a =
+      i < n ? d.performance.actions[i] : d.performance.layered[i - n];
   std::string s = " from_s=" + fixed(a.window.start, 3) + " to_s=" + fixed(a.window.end, 3);
-  if (d.transitions[i]) s += " transition_s=" + fixed(d.transitions[i]->interval.duration(), 3);
+  if (i < n && d.transitions[i])
+    s += " transition_s=" + fixed(d.transitions[i]->interval.duration(), 3);
+  if (i >= n) {
+    const script::PlacedLayer& l = d.layers[i - n];
+    s += " layer=" + std::to_string(i - n + 1) + " level=" + std::to_string(l.level) +
+         " transition_s=" + fixed(l.transition_in.duration(), 3) +
+         " resumption_s=" + fixed(l.resumption.duration(), 3);
+  }
   return s;
 }
 
@@ -164,14 +177,15 @@ int run_act(std::span<const std::string> args, std::ostream& out, std::ostream& 
     write_atomically(o.out_dir + "/metrics.json", scene::scene_metrics_json(f));
     write_output_files(gltf);
   }
-  for (size_t i = 0; i < state.performance.actions.size(); ++i) {
-    const script::PerformedAction& a = state.performance.actions[i];
+  const std::vector<const script::PerformedAction*> all = script::all_actions(state.performance);
+  for (size_t i = 0; i < all.size(); ++i) {
+    const script::PerformedAction& a = *all[i];
     const quality::ActorMeasureInputs part = quality::slice_measure_inputs(in, a.window);
     const quality::Metrics am = quality::measure_motion(part.motion, part.plants, part.goals);
     out << "act: model=" << a.entry->name << " style=" << a.style->name() << " frames=" << am.frames
         << " " << quality::format_metrics(am) << span_fields(state, i) << "\n";
   }
-  out << "script: actions=" << state.performance.actions.size() << " frames=" << m.frames << " "
+  out << "script: actions=" << all.size() << " frames=" << m.frames << " "
       << quality::format_metrics(m) << "\n";
   return 0;
 }

@@ -73,7 +73,9 @@ ActorMeasureInputs actor_measure_inputs(const script::ActorModel& actor,
                                         const script::FinalCut& cut) {
   ActorMeasureInputs in;
   in.motion = sample_clip(*cut.clip, cut.clip->frames().fps);
-  for (const script::PerformedAction& a : state.actions) {
+  const std::vector<const script::PerformedAction*> actions = script::all_actions(state);
+  for (size_t i = 0; i < actions.size(); ++i) {
+    const script::PerformedAction& a = *actions[i];
     for (const motion::ActionInvariant& inv : a.output.invariants) {
       if (!inv.plant) continue;
       const std::optional<TimeInterval> s = script::active_seconds(a, inv);
@@ -84,10 +86,9 @@ ActorMeasureInputs actor_measure_inputs(const script::ActorModel& actor,
     }
     for (const motion::ActionGoal& g : a.output.goals) {
       in.goals.push_back(to_goal(*actor.character, in.motion, g, a.clock()));
-      // Goal names are unique over the script: "2.palm" is the second action's palm.
-      if (state.actions.size() > 1) {
-        in.goals.back().name = std::to_string(&a - state.actions.data() + 1) + "." + g.name;
-      }
+      // Goal names are unique over the script: "2.palm" is the second action's palm (the
+      // layered actions numbered after level 0's).
+      if (actions.size() > 1) in.goals.back().name = std::to_string(i + 1) + "." + g.name;
     }
   }
   in.plants = merge_plants(std::move(in.plants));

@@ -42,10 +42,45 @@ void add_action(Script& s, const ActionWords& w) {
   s.actions.push_back(std::move(a));
 }
 
+void add_layer(Script& s, const ActionWords& w) {
+  if (s.actions.empty())
+    throw Error("'" + w.model + "' is layered ('and') on nothing: a layer follows an action");
+  const motion::MotionModelEntry& entry = motion::motion_model_entry(w.model);
+  ScriptLayer layer;
+  layer.spec.under = int(s.actions.size()) - 1;
+  layer.spec.groups = default_layer_groups(*s.actor.character);
+  ScriptAction a;
+  a.action = {entry.name, w.style, {}};
+  for (const std::string& arg : w.settings) {
+    const size_t eq = arg.find('=');
+    if (eq == std::string::npos) throw Error("expected NAME=VALUE, found '" + arg + "'");
+    const std::string name = arg.substr(0, eq);
+    const std::string_view value = std::string_view(arg).substr(eq + 1);
+    if (name == "start") {
+      layer.spec.start = parse_layer_start(value, *s.actor.character);
+    } else if (name == "groups") {
+      layer.spec.groups = parse_layer_groups(value, *s.actor.character);
+    } else if (name == "start-position" || name == "start-facing") {
+      throw Error("parameter '" + name + "': a layered action starts where the motion " +
+                  "beneath it is; it cannot set the actor's start");
+    } else {
+      add_setting(s, a, name, value);
+    }
+  }
+  layer.actions.push_back(std::move(a));
+  s.layers.push_back(std::move(layer));
+}
+
 Script make_script(const ActorModel& actor, const std::vector<ActionWords>& actions) {
   Script s;
   s.actor = actor;
-  for (const ActionWords& w : actions) add_action(s, w);
+  for (const ActionWords& w : actions) {
+    if (w.layered) {
+      add_layer(s, w);
+    } else {
+      add_action(s, w);
+    }
+  }
   return s;
 }
 

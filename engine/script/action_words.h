@@ -14,6 +14,9 @@ namespace shaker::script {
 struct ActionWords {
   std::string model, style = "default";
   std::vector<std::string> settings;  // NAME=VALUE
+  // Layered (`and`) on the last level-0 action before it rather than segued after it; its
+  // start=... and groups=... are the layer's (script/layer.h).
+  bool layered = false;
 };
 
 // The actor `actor` (at the origin facing +Z unless the first action sets its start). Throws
@@ -24,6 +27,10 @@ Script make_script(const ActorModel& actor, const std::vector<ActionWords>& acti
 // set the actor's start in script.actor). Throws as make_script does.
 void add_setting(Script& script, ScriptAction& action, const std::string& name,
                  std::string_view value);
+
+// One more layer on the script's last level-0 action, holding this one action. Throws as
+// make_script does, and for a script with no action to layer on.
+void add_layer(Script& script, const ActionWords& action);
 
 // One more action at the end of `script`.
 void add_action(Script& script, const ActionWords& action);

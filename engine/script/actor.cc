@@ -55,10 +55,28 @@ void perform(const ActorModel& actor, ActorState& state, const Action& action,
   state.actions.push_back(std::move(done));
 }
 
+std::vector<const PerformedAction*> all_actions(const ActorState& state) {
+  std::vector<const PerformedAction*> out;
+  for (const PerformedAction& a : state.actions) out.push_back(&a);
+  for (const PerformedAction& a : state.layered) out.push_back(&a);
+  return out;
+}
+
 std::optional<TimeInterval> active_seconds(const PerformedAction& a,
                                            const motion::ActionInvariant& inv) {
   const TimeInterval s = motion::invariant_seconds(inv, a.clock());
-  const TimeInterval cut{std::max(s.start, a.window.start), std::min(s.end, a.window.end)};
+  TimeInterval cut{std::max(s.start, a.window.start), std::min(s.end, a.window.end)};
+  const int group = a.output.motion->model().bodypart(inv.handle.bodypart).group;
+  if (!has_group(a.groups, group)) return std::nullopt;
+  for (const GroupYield& y : a.yields) {
+    if (!has_group(y.groups, group) || cut.end <= y.span.start || cut.start >= y.span.end) continue;
+    // What lies before the layer is kept, else what lies after it.
+    if (cut.start < y.span.start) {
+      cut.end = y.span.start;
+    } else {
+      cut.start = y.span.end;
+    }
+  }
   if (cut.end < cut.start || (cut.end == cut.start && s.end > s.start)) return std::nullopt;
   return cut;
 }
@@ -84,7 +102,8 @@ FinalCut solve_final_cut(const ActorModel& actor, const ActorState& state,
   }
   FinalCut out;
   std::vector<ik::BracketKey> brackets;
-  for (const PerformedAction& a : state.actions) {
+  for (const PerformedAction* ap : all_actions(state)) {
+    const PerformedAction& a = *ap;
     const std::vector<ik::TimedConstraint> c = action_constraints(*actor.character, a);
     out.constraints.insert(out.constraints.end(), c.begin(), c.end());
     for (const motion::BracketTime& b : a.output.brackets) {

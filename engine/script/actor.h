@@ -34,6 +34,12 @@ struct ActorModel {
   std::optional<Pose> pose;  // its world pose at time 0; the rest pose at `start` when empty
 };
 
+// A layer's claim on an underlying action's groups over a span of animation time.
+struct GroupYield {
+  GroupSet groups = kNoGroups;
+  TimeInterval span;
+};
+
 struct PerformedAction {
   Action action;
   const motion::MotionModelEntry* entry = nullptr;
@@ -45,11 +51,16 @@ struct PerformedAction {
   // The span over which its invariants hold: from the start of the transition into it to the
   // start of the transition out of it (its whole interval when it stands alone).
   TimeInterval window;
+  // The groups whose invariants it holds: a layered action only its own (thesis 6.2.3.2).
+  GroupSet groups = ~GroupSet(0);
+  // Spans over which a layer above has taken some of its groups: its invariants on them let go.
+  std::vector<GroupYield> yields;
 
   motion::ActionClock clock() const { return {output.key_times, pauses}; }
 };
 
-// An invariant's interval in seconds, cut to the action's window; nullopt when nothing is left.
+// An invariant's interval in seconds, cut to the action's window and, when its bodypart's group
+// is not the action's or is yielded to a layer, around that; nullopt when nothing is left.
 std::optional<TimeInterval> active_seconds(const PerformedAction& action,
                                            const motion::ActionInvariant& invariant);
 
@@ -58,9 +69,13 @@ std::vector<ik::TimedConstraint> action_constraints(const CharacterModel& model,
                                                     const PerformedAction& action);
 
 struct ActorState {
-  std::vector<PerformedAction> actions;
-  CompositePtr rough_cut;  // the clip-composite of every action's motion (thesis A.8)
+  std::vector<PerformedAction> actions;  // level 0
+  std::vector<PerformedAction> layered;  // above it, in the order the layers were added
+  CompositePtr rough_cut;                // the clip-composite of every action's motion (thesis A.8)
 };
+
+// Level 0's actions, then the layered ones.
+std::vector<const PerformedAction*> all_actions(const ActorState& state);
 
 // The actor's pose at time 0: `pose`, else the rest pose at its start frame.
 Pose start_pose(const ActorModel& actor);

@@ -10,6 +10,7 @@
 #include "ik/mass_speed.h"
 #include "ik/solver.h"
 #include "motion/base_motion_blend.h"
+#include "script/layer_placement.h"
 #include "style/canonical_time.h"
 
 namespace shaker::script {
@@ -34,7 +35,8 @@ bool same_start(const motion::ActionStart& a, const motion::ActionStart& b) {
              0;
 }
 
-// The canonical time named by the style's transition block, else by the model's key-time name.
+}  // namespace
+
 double entry_canonical(const PerformedAction& a, const std::optional<double>& style_time,
                        const std::string& key_time) {
   if (style_time) return *style_time;
@@ -44,6 +46,8 @@ double entry_canonical(const PerformedAction& a, const std::optional<double>& st
   }
   throw Error("motion model '" + a.entry->name + "' has no key-time '" + key_time + "'");
 }
+
+namespace {
 
 // The rough-cut of the first `count` placed actions, each body cut where the next one's
 // transition begins.
@@ -180,6 +184,7 @@ double transition_start(const PerformedAction& p, double exit_offset, double fps
 void clear(DirectorState& s) {
   s.performance = {};
   s.transitions.clear();
+  s.layers.clear();
   s.final_cut.reset();
 }
 
@@ -403,6 +408,17 @@ void direct(const Script& script, motion::StyleLibrary& styles, const motion::Wo
     s.transitions.resize(n);
     s.performance.actions.back().window.end = s.performance.actions.back().interval.end;
     s.performance.rough_cut = build_rough_cut(*script.actor.character, s, n);
+    replaced = true;
+  }
+  if (!script.layers.empty() || !s.layers.empty()) {
+    // Layers go on after everything beneath them (thesis 7.1.2), onto level 0 alone.
+    try {
+      s.performance.rough_cut = build_rough_cut(*script.actor.character, s, n);
+      place_layers(script, styles, world, options, s);
+    } catch (const Error&) {
+      clear(s);
+      throw;
+    }
     replaced = true;
   }
   if (!replaced && s.final_cut) return;

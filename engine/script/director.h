@@ -64,6 +64,7 @@ struct DirectorState {
   // Per action, when its goal is due as last placed: an action aiming at another actor's
   // handle is executed again until it reads the handle at the time it reaches it.
   std::vector<std::optional<double>> goal_times;
+  std::vector<PlacedLayer> layers;  // per script layer (layer_placement.h)
   std::optional<FinalCut> final_cut;
   DirectorStats stats;  // what the last direct() ran
 };
@@ -85,6 +86,10 @@ void direct(const Script& script, motion::StyleLibrary& styles, const motion::Wo
 // direct() runs only the clean-up. Throws for an action or invariant that does not exist.
 void set_invariant_point(DirectorState& state, int index, std::string_view invariant,
                          const Vec3& point);
+
+// The canonical time named by the style's transition block, else by the model's key-time name.
+double entry_canonical(const PerformedAction& action, const std::optional<double>& style_time,
+                       const std::string& key_time);
 
 // Where the transition out of a placed action begins (its exit, or release-goal, plus the
 // successor's exit offset), on a frame.

@@ -12,6 +12,7 @@
 #include "motion/action_clock.h"
 #include "motion/transition_plan.h"
 #include "script/actor.h"
+#include "script/layer.h"
 
 namespace shaker::script {
 
@@ -28,9 +29,18 @@ struct ScriptAction {
   bool operator==(const ScriptAction&) const = default;
 };
 
+// A level above 0 (layer.h): how it sits on level 0 and its stream of actions, whose
+// positions are in the underlying action's frame at that action's start.
+struct ScriptLayer {
+  LayerSpec spec;
+  std::vector<ScriptAction> actions;
+  bool operator==(const ScriptLayer&) const = default;
+};
+
 struct Script {
   ActorModel actor;
   std::vector<ScriptAction> actions;
+  std::vector<ScriptLayer> layers;
 };
 
 // The script-level parameters of an action, reserved for every motion model (no model may

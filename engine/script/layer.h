@@ -1,0 +1,93 @@
+// Layering (thesis 6.2): an action performed on top of the actions of level 0, on the
+// bodypart-groups it takes. Per group a combination method — replace (the layer's motion),
+// blend (with a weight: (1 - w) underlying + w layer) or differential (the layer's change since
+// its start added onto the underlying, at a weight); a start method (6.2.3.1) placing either the
+// layer's start or its goal on the underlying action's timeline; and (script.h) the stream of
+// its actions.
+// When the layer ends, a resumption (6.2.3.3) hands its groups back to the motion beneath.
+// The static half: what the script says. layer_placement.h places it.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "clip/clip.h"
+
+namespace shaker::script {
+
+enum class LayerCombination { kReplace, kBlend, kDifferential };
+const char* layer_combination_name(LayerCombination c);
+
+// One group a layer takes. A weight of 0 takes nothing: the group stays the underlying's.
+struct LayerGroup {
+  int group = 0;
+  LayerCombination combination = LayerCombination::kReplace;
+  double weight = 1.0;  // kBlend, kDifferential; kReplace is weight 1
+  bool operator==(const LayerGroup&) const = default;
+};
+
+// What of the layer a start method places: its first frame, or its goal (its achieve-goal).
+enum class LayerAnchor { kStart, kGoal };
+
+// Where on the underlying action's timeline (thesis 6.2.3.1).
+enum class LayerTime {
+  kOffset,           // `value` seconds after the underlying action begins
+  kCanonical,        // the underlying action's canonical time `value` (or its key-time `key_time`)
+  kAbsolute,         // animation time `value`
+  kClosestApproach,  // when the underlying motion brings `handle` closest to `target`
+  kLeastVelocity,    // when `handle`'s velocity in the underlying motion is least
+};
+
+struct LayerStart {
+  LayerAnchor anchor = LayerAnchor::kStart;
+  LayerTime time = LayerTime::kOffset;
+  double value = 0.0;
+  std::string key_time;  // kCanonical by name ("apex")
+  std::string handle;    // kClosestApproach, kLeastVelocity: "R_Hand.palm"
+  Vec3 target{0.0};      // kClosestApproach: in the underlying action's frame at its start
+  bool operator==(const LayerStart&) const = default;
+};
+
+// How a layer sits on level 0 (script.h's ScriptLayer adds its stream of actions).
+struct LayerSpec {
+  int under = 0;  // the level-0 action it is layered on (index into Script::actions)
+  std::vector<LayerGroup> groups;
+  LayerStart start;
+  bool operator==(const LayerSpec&) const = default;
+};
+
+// What the director made of a layer (layer_placement.h): its level in the rough-cut, the groups
+// it took, and its spans in animation time.
+struct PlacedLayer {
+  int level = 0;
+  GroupSet groups = kNoGroups;
+  double anchor = 0.0;         // where its start method put its start or goal
+  TimeInterval transition_in;  // from the underlying into the layer, ending at its achieve-goal
+  TimeInterval body;           // the layer as its groups' motion
+  TimeInterval resumption;     // back to the underlying, from its release-goal
+};
+
+// The words a layered action takes besides its model's parameters.
+inline constexpr const char* kLayerWords[] = {"start", "groups"};
+bool is_layer_word(std::string_view name);
+
+// "goal:1.5", "0.5", "canonical:apex", "at:2", "goal:closest:R_Hand.palm:0.4,0.8,2",
+// "least-velocity:R_Hand.palm". Throws shaker::Error listing the forms, with the closest
+// handle name for an unknown handle.
+LayerStart parse_layer_start(std::string_view text, const CharacterModel& model);
+// "Left_Arm,Head_Neck:blend:0.5,Waist:differential:1" (method replace and weight 1 unless
+// given). Throws for an unknown group (with the closest name), method or weight outside [0, 1],
+// and a group named twice.
+std::vector<LayerGroup> parse_layer_groups(std::string_view text, const CharacterModel& model);
+// The groups a layer takes by default: every group but the root's and the legs' (those carry
+// the underlying motion's support).
+std::vector<LayerGroup> default_layer_groups(const CharacterModel& model);
+// The groups with weight > 0.
+GroupSet taken_groups(const std::vector<LayerGroup>& groups);
+
+// The start methods, one line each, for `shaker describe`.
+std::vector<std::string> layer_start_forms();
+
+}  // namespace shaker::script

@@ -1,0 +1,331 @@
+#include "script/layer_placement.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "clip/mix.h"
+#include "clip/transition.h"
+#include "core/error.h"
+#include "skeleton/forward_kinematics.h"
+#include "style/canonical_time.h"
+
+namespace shaker::script {
+
+namespace {
+
+constexpr int kGoalIterations = 4;
+constexpr int kMaxResumptionFrames = 60;
+
+double frame_time(double t, double fps) { return std::round(t * fps) / fps; }
+
+double underlying_canonical(const LayerStart& s, const PerformedAction& under) {
+  const std::vector<KeyTime>& k = under.output.key_times;
+  if (s.key_time.empty()) {
+    const double last = double(k.size()) - 1.0;
+    if (s.value > last)
+      throw Error("start: canonical time " + format_number(s.value) + " is past " +
+                  under.entry->name + "'s last, " + format_number(last));
+    return s.value;
+  }
+  std::vector<std::string> names;
+  for (size_t i = 0; i < k.size(); ++i) {
+    if (k[i].name == s.key_time) return double(i);
+    names.push_back(k[i].name);
+  }
+  throw Error("start: " + under.entry->name + " has no key-time '" + s.key_time + "'" +
+              did_you_mean(s.key_time, names));
+}
+
+Vec3 handle_point(const Clip& clip, const Handle& h, double t) {
+  Pose p;
+  clip.pose(t, p);
+  return world_point(clip.model(), p, h.bodypart, h.point);
+}
+
+// The frame of the underlying action's window that minimises `cost` (the first of equals).
+template <typename Cost>
+double best_frame(const PerformedAction& under, double fps, Cost cost) {
+  const int first = int(std::ceil(under.window.start * fps - 1e-9));
+  const int last = int(std::floor(under.window.end * fps + 1e-9));
+  double best = HUGE_VAL, at = first / fps;
+  for (int f = first; f <= last; ++f) {
+    const double c = cost(f / fps);
+    if (c < best) best = c, at = f / fps;
+  }
+  return at;
+}
+
+// One setting's positions moved from the underlying action's frame into the layer's own.
+void reframe(const motion::ParameterDecl& d, const motion::ActorFrame& from,
+             const motion::ActorFrame& to, motion::ParameterValue& v) {
+  auto point = [&](const Vec3& p) { return to.to_local(from.to_world(p)); };
+  const Quat turn = glm::inverse(to.rotation()) * from.rotation();
+  switch (d.type) {
+    case motion::ParameterType::kPosition:
+      v.vector = point(v.vector);
+      break;
+    case motion::ParameterType::kDirection:
+      v.vector = turn * v.vector;
+      break;
+    case motion::ParameterType::kPath:
+      for (Vec3& p : v.path) p = point(p), p.y = 0.0;
+      break;
+    case motion::ParameterType::kTarget:
+      if (v.target.kind == motion::TargetRef::Kind::kPoint) v.target.point = point(v.target.point);
+      break;
+    default:
+      break;
+  }
+}
+
+struct LayerExecution {
+  motion::PreparedStylePtr style;
+  const motion::MotionModelEntry* entry = nullptr;
+  motion::ActionStart start;
+  motion::MotionModelOutput output;
+};
+
+LayerExecution execute_layered(const Script& script, const ScriptAction& sa,
+                               const PerformedAction& under, double t0,
+                               motion::StyleLibrary& styles, const motion::WorldView& world,
+                               const DirectorOptions& options, DirectorState& s) {
+  LayerExecution e;
+  e.entry = &motion::motion_model_entry(sa.action.motion_model);
+  e.style = styles.load(*e.entry, sa.action.style);
+  e.start = action_start_at(script.actor, *s.performance.rough_cut, t0);
+  std::vector<motion::ParameterSetting> settings = sa.action.settings;
+  for (motion::ParameterSetting& p : settings) {
+    if (const motion::ParameterDecl* d = motion::find_decl(e.entry->parameters, p.name))
+      reframe(*d, under.start.frame, e.start.frame, p.value);
+  }
+  const motion::ActionInputs in{
+      script.actor.character, e.style.get(), settings, e.start, &world, options.fps};
+  e.output = e.entry->factory()->execute(in);
+  ++s.stats.executed;
+  return e;
+}
+
+double achieve_seconds(const LayerExecution& e) {
+  PerformedAction a;
+  a.entry = e.entry;
+  a.style = e.style;
+  a.output = e.output;
+  return a.clock().seconds(
+      entry_canonical(a, e.style->style().transition.enter, e.entry->achieve_goal));
+}
+
+// The layer's groups combined with the composite beneath: replace and blend through one
+// blend-mix, differential through a second, each over the groups it covers.
+struct Combined {
+  ClipPtr blend, differential;
+  GroupSet blend_groups = kNoGroups, differential_groups = kNoGroups;
+};
+
+Combined combine(const CompositePtr& below, const ClipPtr& layer,
+                 const std::vector<LayerGroup>& groups, double reference) {
+  const CharacterModel& m = below->model();
+  std::vector<double> wb(size_t(m.group_count()), 0.0), wd = wb;
+  Combined c;
+  for (const LayerGroup& g : groups) {
+    if (!(g.weight > 0.0)) continue;
+    const bool diff = g.combination == LayerCombination::kDifferential;
+    (diff ? wd : wb)[size_t(g.group)] = g.weight;
+    (diff ? c.differential_groups : c.blend_groups) |= group_bit(g.group);
+  }
+  if (c.blend_groups) c.blend = make_mix(below, layer, wb);
+  if (c.differential_groups) {
+    MixOptions o;
+    o.mode = MixMode::kDifferential;
+    o.reference_time = reference;
+    c.differential = make_mix(c.blend ? c.blend : ClipPtr(below), layer, wd, o);
+  }
+  return c;
+}
+
+// The layer's clip over all its groups: the differential mix reads the blend-mix when both are
+// there, so it holds every group.
+ClipPtr combined_clip(const Combined& c) { return c.differential ? c.differential : c.blend; }
+
+ClipPtr transition_clip(ClipPtr from, ClipPtr to, const TimeInterval& i, GroupSet groups) {
+  TransitionSpec spec;
+  spec.from = std::move(from);
+  spec.to = std::move(to);
+  spec.interval = i;
+  spec.groups = groups;
+  spec.shapes.fill(TransitionShape::kBlend);
+  spec.from_source = i;  // both sides play on in real time
+  return make_transition(std::move(spec));
+}
+
+// The resumption's duration (thesis 6.2.3.3): its end pose floats with it, so durations are
+// sampled frame by frame and the one closest to what the pose distance asks for is taken.
+double resumption_seconds(const LayerExecution& e, const ScriptAction& sa, const Clip& layer,
+                          const Clip& below, GroupSet groups, double t, double fps) {
+  const CharacterModel& m = below.model();
+  const motion::TransitionMethods methods =
+      motion::choose_methods(*e.entry, e.style->style().transition, sa.transition);
+  if (methods.seconds) return std::max(1.0, std::round(*methods.seconds * fps)) / fps;
+  const std::vector<double> limits = motion::mass_speed_limits(m);
+  motion::DurationInputs in;
+  in.model = &m;
+  in.groups = groups;
+  layer.pose(t, in.start);
+  below.pose(t, in.proto_start);
+  in.limits = limits;
+  in.fps = fps;
+  double best = HUGE_VAL, seconds = 1.0 / fps;
+  for (int f = 2; f <= kMaxResumptionFrames; ++f) {
+    in.proto_seconds = f / fps;
+    below.pose(t + in.proto_seconds, in.end);
+    const double miss = std::abs(motion::transition_duration(in, methods).seconds - f / fps);
+    if (miss < best) best = miss, seconds = f / fps;
+  }
+  return seconds;
+}
+
+// The underlying actions let go of the invariants on the layer's groups while it plays.
+void yield_groups(DirectorState& s, GroupSet groups, const TimeInterval& span) {
+  for (PerformedAction& a : s.performance.actions) {
+    if (a.window.end > span.start && a.window.start < span.end) a.yields.push_back({groups, span});
+  }
+  for (PerformedAction& a : s.performance.layered) {
+    if (a.window.end > span.start && a.window.start < span.end) a.yields.push_back({groups, span});
+  }
+}
+
+// The layer's start: its anchor, or for a goal-positioned layer the start that puts its goal
+// there, re-executing until the start stops moving.
+LayerExecution execute_at_anchor(const Script& script, const ScriptLayer& layer,
+                                 const PerformedAction& under, motion::StyleLibrary& styles,
+                                 const motion::WorldView& world, const DirectorOptions& options,
+                                 DirectorState& s, double& anchor) {
+  const ScriptAction& sa = layer.actions.front();
+  anchor = layer_anchor(layer.spec, under, *s.performance.rough_cut, options.fps);
+  double t0 = anchor;
+  LayerExecution e = execute_layered(script, sa, under, t0, styles, world, options, s);
+  if (layer.spec.start.anchor != LayerAnchor::kGoal) return e;
+  for (int k = 0; k < kGoalIterations; ++k) {
+    const double next = frame_time(anchor - (achieve_seconds(e) - t0), options.fps);
+    if (next == t0) break;
+    if (next < 0.0)
+      throw Error("its goal at " + format_number(anchor) + " s would need it to begin at " +
+                  format_number(next) + " s, before the animation does");
+    t0 = next;
+    e = execute_layered(script, sa, under, t0, styles, world, options, s);
+  }
+  return e;
+}
+
+}  // namespace
+
+double layer_anchor(const LayerSpec& layer, const PerformedAction& under, const Clip& below,
+                    double fps) {
+  const LayerStart& s = layer.start;
+  const CharacterModel& m = below.model();
+  switch (s.time) {
+    case LayerTime::kOffset:
+      return frame_time(under.start.time + s.value, fps);
+    case LayerTime::kCanonical:
+      return frame_time(under.clock().seconds(underlying_canonical(s, under)), fps);
+    case LayerTime::kAbsolute:
+      return frame_time(s.value, fps);
+    case LayerTime::kClosestApproach: {
+      const Handle& h = m.handle(s.handle);
+      const Vec3 target = under.start.frame.to_world(s.target);
+      return best_frame(under, fps,
+                        [&](double t) { return glm::length(handle_point(below, h, t) - target); });
+    }
+    case LayerTime::kLeastVelocity: {
+      const Handle& h = m.handle(s.handle);
+      return best_frame(under, fps, [&](double t) {
+        return glm::length(handle_point(below, h, t + 0.5 / fps) -
+                           handle_point(below, h, t - 0.5 / fps));
+      });
+    }
+  }
+  return 0.0;
+}
+
+void place_layer(const Script& script, int index, motion::StyleLibrary& styles,
+                 const motion::WorldView& world, const DirectorOptions& options, DirectorState& s) {
+  const ScriptLayer& layer = script.layers.at(size_t(index));
+  if (layer.actions.empty()) throw Error("the layer has no action");
+  if (layer.actions.size() > 1)
+    throw Error("a layer's stream holds one action in this version, found " +
+                std::to_string(layer.actions.size()));
+  if (layer.spec.under < 0 || size_t(layer.spec.under) >= s.performance.actions.size())
+    throw Error("it is layered on action " + std::to_string(layer.spec.under + 1) +
+                ", which the script lacks (it has " + std::to_string(s.performance.actions.size()) +
+                ")");
+  const GroupSet groups = taken_groups(layer.spec.groups);
+  const CompositePtr below = s.performance.rough_cut;
+  const PerformedAction& under = s.performance.actions[size_t(layer.spec.under)];
+  double anchor = 0.0;
+  const LayerExecution e =
+      execute_at_anchor(script, layer, under, styles, world, options, s, anchor);
+  const ScriptAction& sa = layer.actions.front();
+  PerformedAction a;
+  a.action = sa.action;
+  a.entry = e.entry;
+  a.style = e.style;
+  a.start = e.start;
+  a.output = e.output;
+  a.groups = groups;
+  a.interval = {a.output.key_times.front().seconds, a.output.key_times.back().seconds};
+  const double t0 = e.start.time;
+  const double t_in = std::max(t0, frame_time(achieve_seconds(e), options.fps));
+  const double t_out =
+      std::max(t_in, frame_time(a.clock().seconds(entry_canonical(
+                                    a, e.style->style().transition.exit, e.entry->release_goal)),
+                                options.fps));
+  PlacedLayer placed;
+  placed.anchor = anchor;
+  placed.groups = groups;
+  placed.level = below->next_free_level(groups);
+  const Combined c = combine(below, a.output.motion, layer.spec.groups, t0);
+  std::vector<CompositeSegment> segments;
+  if (groups != kNoGroups) {
+    const ClipPtr layered = combined_clip(c);
+    const double back = resumption_seconds(e, sa, *layered, *below, groups, t_out, options.fps);
+    placed.transition_in = {t0, t_in};
+    placed.body = {t_in, t_out};
+    placed.resumption = {t_out, t_out + back};
+    if (t_in > t0)
+      segments.emplace_back(transition_clip(below, layered, placed.transition_in, groups), groups,
+                            placed.level, placed.transition_in, t0);
+    for (const auto& [clip, set] :
+         {std::pair{c.blend, c.blend_groups}, std::pair{c.differential, c.differential_groups}}) {
+      if (set && t_out > t_in) segments.emplace_back(clip, set, placed.level, placed.body, t_in);
+    }
+    segments.emplace_back(transition_clip(layered, below, placed.resumption, groups), groups,
+                          placed.level, placed.resumption, t_out);
+    yield_groups(s, groups, {t0, placed.resumption.end});
+    s.performance.rough_cut = below->with_segments(segments);
+  }
+  // Its invariants hold until the resumption begins (thesis 6.2.3.3: it lets go of them there).
+  a.window = {t0, t_out};
+  a.output.motion = s.performance.rough_cut;
+  s.performance.layered.push_back(std::move(a));
+  s.layers.push_back(placed);
+  ++s.stats.placed;
+}
+
+void place_layers(const Script& script, motion::StyleLibrary& styles,
+                  const motion::WorldView& world, const DirectorOptions& options,
+                  DirectorState& s) {
+  s.layers.clear();
+  s.performance.layered.clear();
+  for (PerformedAction& a : s.performance.actions) a.yields.clear();
+  for (size_t k = 0; k < script.layers.size(); ++k) {
+    try {
+      place_layer(script, int(k), styles, world, options, s);
+    } catch (const Error& err) {
+      const std::vector<ScriptAction>& acts = script.layers[k].actions;
+      throw Error("layer " + std::to_string(k + 1) +
+                  (acts.empty() ? "" : " ('" + acts.front().action.motion_model + "')") + ": " +
+                  err.what());
+    }
+  }
+}
+
+}  // namespace shaker::script
