@@ -159,6 +159,36 @@ ConstraintEngineResult run_constraint_engine(const ClipPtr& rough_cut,
     return g;
   };
 
+  // The constraints a key at frame f solves and keys: those switching there and, through shared
+  // groups, every active one that touches them or the bracketing key's groups. A persistent
+  // constraint on groups nothing keyed there shares is left to its own keys: keying it would
+  // bend its groups' warp between them (a layer's switch on the arms must not move the walking
+  // legs). Constraints that reach the root, and bracketing keys on every group, share the root's
+  // group, so a script without layers keys every active constraint.
+  auto keyed_at = [&](int f, GroupSet g, std::vector<ConstraintPtr>& out) {
+    std::vector<char> in(constraints.size(), 0);
+    for (size_t i = 0; i < constraints.size(); ++i) {
+      if (f != spans[i].first && f != spans[i].last) continue;
+      in[i] = 1;
+      g |= constraints[i].groups;
+    }
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (size_t i = 0; i < constraints.size(); ++i) {
+        if (in[i] || f < spans[i].first || f > spans[i].last || !(constraints[i].groups & g))
+          continue;
+        in[i] = 1;
+        g |= constraints[i].groups;
+        grew = true;
+      }
+    }
+    out.clear();
+    for (size_t i = 0; i < constraints.size(); ++i) {
+      if (in[i]) out.push_back(constraints[i].constraint);
+    }
+    return g;
+  };
+
   // ---- 1. Warp keys at bracketing and (de)activation frames. Every constraint active at such
   // a frame is either switching there or persistent, so its groups are keyed.
   std::map<int, GroupSet> key_frames;
@@ -179,7 +209,7 @@ ConstraintEngineResult run_constraint_engine(const ClipPtr& rough_cut,
   std::vector<KeyFrame> key_list;
   for (const auto& [f, bracket_groups] : key_frames) {
     std::vector<ConstraintPtr> active;
-    const GroupSet g = bracket_groups | active_at(f, active);
+    const GroupSet g = keyed_at(f, bracket_groups, active);
     if (g != kNoGroups) key_list.push_back({f, g, Pose(), active.empty()});
   }
   // The key solves are independent of each other too.
@@ -191,7 +221,7 @@ ConstraintEngineResult run_constraint_engine(const ClipPtr& rough_cut,
       KeyFrame& k = key_list[i];
       if (k.zero) continue;
       const double t = fr.time(k.frame);
-      active_at(k.frame, active);
+      keyed_at(k.frame, k.groups, active);
       rough_cut->pose(t, rough);
       solve_frame(solver, m, rough, k.groups, active, t, k.pose);
     }

@@ -88,7 +88,9 @@ std::vector<ik::TimedConstraint> action_constraints(const CharacterModel& model,
   std::vector<ik::TimedConstraint> out;
   for (size_t i = 0; i < all.size(); ++i) {
     const std::optional<TimeInterval> cut = active_seconds(a, a.output.invariants[i]);
-    if (!cut) continue;
+    // A layered action moves only the groups it took.
+    all[i].groups &= a.groups;
+    if (!cut || all[i].groups == kNoGroups) continue;
     all[i].active = *cut;
     out.push_back(std::move(all[i]));
   }
@@ -108,7 +110,11 @@ FinalCut solve_final_cut(const ActorModel& actor, const ActorState& state,
     out.constraints.insert(out.constraints.end(), c.begin(), c.end());
     for (const motion::BracketTime& b : a.output.brackets) {
       const double t = a.clock().seconds(b.canonical);
-      if (a.window.contains(t)) brackets.push_back({t, b.groups});
+      if (a.window.contains(t) && (b.groups & a.groups))
+        brackets.push_back({t, b.groups & a.groups});
+    }
+    for (double t : a.handover_keys) {
+      if (state.rough_cut->interval().contains(t)) brackets.push_back({t, a.groups});
     }
   }
   ik::ConstraintEngineOptions engine;

@@ -55,6 +55,9 @@ struct PerformedAction {
   GroupSet groups = ~GroupSet(0);
   // Spans over which a layer above has taken some of its groups: its invariants on them let go.
   std::vector<GroupYield> yields;
+  // Seconds, outside its window, at which its groups are keyed to the rough-cut: where a layer's
+  // resumption ends, so what its invariants moved eases back over the resumption.
+  std::vector<double> handover_keys;
 
   motion::ActionClock clock() const { return {output.key_times, pauses}; }
 };

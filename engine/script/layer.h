@@ -67,6 +67,7 @@ struct PlacedLayer {
   TimeInterval transition_in;  // from the underlying into the layer, ending at its achieve-goal
   TimeInterval body;           // the layer as its groups' motion
   TimeInterval resumption;     // back to the underlying, from its release-goal
+  ClipPtr motion;              // its motion model's, before it is combined with the underlying
 };
 
 // The words a layered action takes besides its model's parameters.

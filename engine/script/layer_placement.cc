@@ -14,7 +14,8 @@ namespace shaker::script {
 namespace {
 
 constexpr int kGoalIterations = 4;
-constexpr int kMaxResumptionFrames = 60;
+constexpr int kMinResumptionFrames = 6;
+constexpr int kRefineSteps = 10;  // per frame, for an optimised start
 
 double frame_time(double t, double fps) { return std::round(t * fps) / fps; }
 
@@ -42,17 +43,19 @@ Vec3 handle_point(const Clip& clip, const Handle& h, double t) {
   return world_point(clip.model(), p, h.bodypart, h.point);
 }
 
-// The frame of the underlying action's window that minimises `cost` (the first of equals).
+// The frame nearest the time in the underlying action's window that minimises `cost`, searched
+// a tenth of a frame apart (a walking head bobs between frames), the first of equals.
 template <typename Cost>
 double best_frame(const PerformedAction& under, double fps, Cost cost) {
-  const int first = int(std::ceil(under.window.start * fps - 1e-9));
-  const int last = int(std::floor(under.window.end * fps + 1e-9));
-  double best = HUGE_VAL, at = first / fps;
-  for (int f = first; f <= last; ++f) {
-    const double c = cost(f / fps);
-    if (c < best) best = c, at = f / fps;
+  const double step = 1.0 / (fps * kRefineSteps);
+  const int first = int(std::ceil(under.window.start / step - 1e-9));
+  const int last = int(std::floor(under.window.end / step + 1e-9));
+  double best = HUGE_VAL, at = first * step;
+  for (int k = first; k <= last; ++k) {
+    const double c = cost(k * step);
+    if (c < best) best = c, at = k * step;
   }
-  return at;
+  return frame_time(at, fps);
 }
 
 // One setting's positions moved from the underlying action's frame into the layer's own.
@@ -85,21 +88,35 @@ struct LayerExecution {
   motion::MotionModelOutput output;
 };
 
+// The actor's frame at `goal` as the layered action, which executes as if the body beneath it
+// stood still from `t0`, has to read its positions: where the underlying motion carries the body
+// by the goal (raised with its root, for a layer on a jump).
+motion::ActorFrame frame_at_goal(const Clip& below, double t0, double goal, double floor) {
+  Pose p0, p1;
+  below.pose(t0, p0);
+  below.pose(goal, p1);
+  motion::ActorFrame f = motion::frame_of_pose(p1, floor);
+  f.origin.y += p1.root.y - p0.root.y;
+  return f;
+}
+
 LayerExecution execute_layered(const Script& script, const ScriptAction& sa,
-                               const PerformedAction& under, double t0,
+                               const PerformedAction& under, double t0, double goal,
                                motion::StyleLibrary& styles, const motion::WorldView& world,
                                const DirectorOptions& options, DirectorState& s) {
   LayerExecution e;
   e.entry = &motion::motion_model_entry(sa.action.motion_model);
   e.style = styles.load(*e.entry, sa.action.style);
-  e.start = action_start_at(script.actor, *s.performance.rough_cut, t0);
+  const Clip& below = *s.performance.rough_cut;
+  e.start = action_start_at(script.actor, below, t0);
+  const motion::ActorFrame moving = frame_at_goal(below, t0, goal, script.actor.start.origin.y);
   std::vector<motion::ParameterSetting> settings = sa.action.settings;
   for (motion::ParameterSetting& p : settings) {
     if (const motion::ParameterDecl* d = motion::find_decl(e.entry->parameters, p.name))
-      reframe(*d, under.start.frame, e.start.frame, p.value);
+      reframe(*d, under.start.frame, moving, p.value);
   }
   const motion::ActionInputs in{
-      script.actor.character, e.style.get(), settings, e.start, &world, options.fps};
+      script.actor.character, e.style.get(), settings, e.start, &world, options.fps, std::nullopt};
   e.output = e.entry->factory()->execute(in);
   ++s.stats.executed;
   return e;
@@ -158,9 +175,11 @@ ClipPtr transition_clip(ClipPtr from, ClipPtr to, const TimeInterval& i, GroupSe
 }
 
 // The resumption's duration (thesis 6.2.3.3): its end pose floats with it, so durations are
-// sampled frame by frame and the one closest to what the pose distance asks for is taken.
+// sampled frame by frame, from half to twice the transition into the layer (`in_seconds`), and
+// the one closest to what the pose distance asks for is taken.
 double resumption_seconds(const LayerExecution& e, const ScriptAction& sa, const Clip& layer,
-                          const Clip& below, GroupSet groups, double t, double fps) {
+                          const Clip& below, GroupSet groups, double t, double in_seconds,
+                          double fps) {
   const CharacterModel& m = below.model();
   const motion::TransitionMethods methods =
       motion::choose_methods(*e.entry, e.style->style().transition, sa.transition);
@@ -173,8 +192,10 @@ double resumption_seconds(const LayerExecution& e, const ScriptAction& sa, const
   below.pose(t, in.proto_start);
   in.limits = limits;
   in.fps = fps;
-  double best = HUGE_VAL, seconds = 1.0 / fps;
-  for (int f = 2; f <= kMaxResumptionFrames; ++f) {
+  const int first = std::max(kMinResumptionFrames, int(std::lround(0.5 * in_seconds * fps)));
+  const int last = std::max(first, int(std::lround(2.0 * in_seconds * fps)));
+  double best = HUGE_VAL, seconds = first / fps;
+  for (int f = first; f <= last; ++f) {
     in.proto_seconds = f / fps;
     below.pose(t + in.proto_seconds, in.end);
     const double miss = std::abs(motion::transition_duration(in, methods).seconds - f / fps);
@@ -201,17 +222,19 @@ LayerExecution execute_at_anchor(const Script& script, const ScriptLayer& layer,
                                  DirectorState& s, double& anchor) {
   const ScriptAction& sa = layer.actions.front();
   anchor = layer_anchor(layer.spec, under, *s.performance.rough_cut, options.fps);
+  const bool goal_anchor = layer.spec.start.anchor == LayerAnchor::kGoal;
   double t0 = anchor;
-  LayerExecution e = execute_layered(script, sa, under, t0, styles, world, options, s);
-  if (layer.spec.start.anchor != LayerAnchor::kGoal) return e;
+  LayerExecution e = execute_layered(script, sa, under, t0, t0, styles, world, options, s);
   for (int k = 0; k < kGoalIterations; ++k) {
-    const double next = frame_time(anchor - (achieve_seconds(e) - t0), options.fps);
-    if (next == t0) break;
+    const double lead = frame_time(achieve_seconds(e), options.fps) - t0;
+    const double next = goal_anchor ? anchor - lead : t0;
     if (next < 0.0)
       throw Error("its goal at " + format_number(anchor) + " s would need it to begin at " +
                   format_number(next) + " s, before the animation does");
+    if (k > 0 && next == t0) break;
     t0 = next;
-    e = execute_layered(script, sa, under, t0, styles, world, options, s);
+    e = execute_layered(script, sa, under, t0, t0 + lead, styles, world, options, s);
+    if (!goal_anchor) break;
   }
   return e;
 }
@@ -282,11 +305,13 @@ void place_layer(const Script& script, int index, motion::StyleLibrary& styles,
   placed.anchor = anchor;
   placed.groups = groups;
   placed.level = below->next_free_level(groups);
+  placed.motion = a.output.motion;
   const Combined c = combine(below, a.output.motion, layer.spec.groups, t0);
   std::vector<CompositeSegment> segments;
   if (groups != kNoGroups) {
     const ClipPtr layered = combined_clip(c);
-    const double back = resumption_seconds(e, sa, *layered, *below, groups, t_out, options.fps);
+    const double back =
+        resumption_seconds(e, sa, *layered, *below, groups, t_out, t_in - t0, options.fps);
     placed.transition_in = {t0, t_in};
     placed.body = {t_in, t_out};
     placed.resumption = {t_out, t_out + back};
@@ -304,6 +329,7 @@ void place_layer(const Script& script, int index, motion::StyleLibrary& styles,
   }
   // Its invariants hold until the resumption begins (thesis 6.2.3.3: it lets go of them there).
   a.window = {t0, t_out};
+  if (groups != kNoGroups) a.handover_keys = {placed.resumption.end};
   a.output.motion = s.performance.rough_cut;
   s.performance.layered.push_back(std::move(a));
   s.layers.push_back(placed);

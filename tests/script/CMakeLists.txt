@@ -12,3 +12,8 @@ shaker_test(gesture_segues_test
 shaker_test(gestures_b_segues_test
   SOURCES gestures_b_segues_test.cc
   DEPS shaker_quality shaker_script shaker_motion)
+
+# issue 15: layering, resumptions and holds
+shaker_test(layer_test
+  SOURCES layer_test.cc
+  DEPS shaker_quality shaker_script shaker_motion)
