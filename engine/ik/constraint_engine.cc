@@ -9,6 +9,7 @@
 #include "clip/recorder.h"
 #include "clip/space_warp.h"
 #include "core/error.h"
+#include "ik/constraint_parts.h"
 #include "skeleton/dofs.h"
 
 namespace shaker::ik {
@@ -147,26 +148,14 @@ ConstraintEngineResult run_constraint_engine(const ClipPtr& rough_cut,
                   " names groups the model lacks");
   }
 
-  // Active constraints and their groups at frame f.
-  auto active_at = [&](int f, std::vector<ConstraintPtr>& out) {
-    out.clear();
-    GroupSet g = kNoGroups;
-    for (size_t i = 0; i < constraints.size(); ++i) {
-      if (f < spans[i].first || f > spans[i].last) continue;
-      out.push_back(constraints[i].constraint);
-      g |= constraints[i].groups;
-    }
-    return g;
-  };
-
   // The constraints a key at frame f solves and keys: those switching there and, through shared
   // groups, every active one that touches them or the bracketing key's groups. A persistent
   // constraint on groups nothing keyed there shares is left to its own keys: keying it would
   // bend its groups' warp between them (a layer's switch on the arms must not move the walking
   // legs). Constraints that reach the root, and bracketing keys on every group, share the root's
   // group, so a script without layers keys every active constraint.
-  auto keyed_at = [&](int f, GroupSet g, std::vector<ConstraintPtr>& out) {
-    std::vector<char> in(constraints.size(), 0);
+  auto keyed_at = [&](int f, GroupSet g, std::vector<char>& in) {
+    in.assign(constraints.size(), 0);
     for (size_t i = 0; i < constraints.size(); ++i) {
       if (f != spans[i].first && f != spans[i].last) continue;
       in[i] = 1;
@@ -182,11 +171,26 @@ ConstraintEngineResult run_constraint_engine(const ClipPtr& rough_cut,
         grew = true;
       }
     }
-    out.clear();
-    for (size_t i = 0; i < constraints.size(); ++i) {
-      if (in[i]) out.push_back(constraints[i].constraint);
-    }
     return g;
+  };
+  // The constraints of `in`, solved from `reference` into `pose`: in one solve over `live` when
+  // they are one part (constraint_parts.h), else part after part, each over its own groups.
+  auto solve_chosen = [&](Solver& solver, const std::vector<char>& in, GroupSet live,
+                          const Pose& reference, double t, std::vector<ConstraintPart>& parts,
+                          Pose& pose) {
+    split_parts(constraints, in, parts);
+    IkResult all;
+    all.solved = true;
+    Pose from = reference;
+    for (const ConstraintPart& part : parts) {
+      const IkResult r = solve_frame(solver, m, from, parts.size() == 1 ? live : part.groups,
+                                     part.constraints, t, pose);
+      all.solved = all.solved && r.solved;
+      all.iterations += r.iterations;
+      all.residuals.insert(all.residuals.end(), r.residuals.begin(), r.residuals.end());
+      from = pose;
+    }
+    return all;
   };
 
   // ---- 1. Warp keys at bracketing and (de)activation frames. Every constraint active at such
@@ -208,22 +212,24 @@ ConstraintEngineResult run_constraint_engine(const ClipPtr& rough_cut,
   };
   std::vector<KeyFrame> key_list;
   for (const auto& [f, bracket_groups] : key_frames) {
-    std::vector<ConstraintPtr> active;
-    const GroupSet g = keyed_at(f, bracket_groups, active);
-    if (g != kNoGroups) key_list.push_back({f, g, Pose(), active.empty()});
+    std::vector<char> in;
+    const GroupSet g = keyed_at(f, bracket_groups, in);
+    const bool none = std::find(in.begin(), in.end(), 1) == in.end();
+    if (g != kNoGroups) key_list.push_back({f, g, Pose(), none});
   }
   // The key solves are independent of each other too.
   parallel_blocks(int(key_list.size()), threads, [&](int begin, int end) {
     Solver solver(options.solver);
-    std::vector<ConstraintPtr> active;
+    std::vector<char> in;
+    std::vector<ConstraintPart> parts;
     Pose rough = m.rest_pose();
     for (int i = begin; i < end; ++i) {
       KeyFrame& k = key_list[i];
       if (k.zero) continue;
       const double t = fr.time(k.frame);
-      keyed_at(k.frame, k.groups, active);
+      keyed_at(k.frame, k.groups, in);
       rough_cut->pose(t, rough);
-      solve_frame(solver, m, rough, k.groups, active, t, k.pose);
+      solve_chosen(solver, in, k.groups, rough, t, parts, k.pose);
     }
   });
   SpaceWarpKeys keys;
@@ -246,18 +252,23 @@ ConstraintEngineResult run_constraint_engine(const ClipPtr& rough_cut,
   std::vector<int> iterations(fr.count, 0);
   auto run_block = [&](int begin, int end) {
     Solver s(options.solver);
-    std::vector<ConstraintPtr> act;
+    std::vector<char> in(constraints.size(), 0);
+    std::vector<ConstraintPart> parts;
     Pose base = m.rest_pose(), out = base;
     for (int f = begin; f < end; ++f) {
       const double t = fr.time(f);
       warped->pose(t, base);
-      const GroupSet g = active_at(f, act);
-      if (act.empty()) {
+      GroupSet g = kNoGroups;
+      for (size_t i = 0; i < constraints.size(); ++i) {
+        in[i] = f >= spans[i].first && f <= spans[i].last;
+        if (in[i]) g |= constraints[i].groups;
+      }
+      if (g == kNoGroups) {
         clamp_pose(m, base);
         recorder.record(f, base);
         continue;
       }
-      const IkResult r = solve_frame(s, m, base, g, act, t, out);
+      const IkResult r = solve_chosen(s, in, g, base, t, parts, out);
       constrained[f] = 1;
       ok[f] = r.solved;
       iterations[f] = r.iterations;

@@ -14,7 +14,7 @@ namespace shaker::scene {
 
 namespace {
 
-constexpr const char* kActionKeys[] = {"id", "model", "style", "after"};
+constexpr const char* kActionKeys[] = {"id", "model", "style", "after", "layered"};
 
 // NAME.PART as a target parameter's text: ACTOR:HANDLE for an actor's handle, body:NAME or
 // body:NAME.top for a prop or a rigid body (its centre, the centre of its top).
@@ -103,9 +103,39 @@ bool is_action_key(std::string_view k) {
   return false;
 }
 
+// `layered = true`: the action goes on a layer over the last action before it (script/layer.h),
+// its `start` and `groups` the layer's; it has no id or after (its start method times it).
+void read_layered(const TomlReader& r, const toml::table& t, const SceneModel& scene,
+                  const motion::MotionModelEntry& entry, ActorScript& out) {
+  for (const char* k : {"id", "after"}) {
+    if (const toml::node* n = t.get(k))
+      r.fail(*n, "a layered action is timed by its 'start', it takes no '" + std::string(k) + "'");
+  }
+  script::ActionWords w;
+  w.model = entry.name;
+  w.layered = true;
+  if (const toml::node* n = t.get("style")) w.style = r.text(*n, "style");
+  for (auto&& [key, value] : t) {
+    if (is_action_key(key.str())) continue;
+    const motion::ParameterDecl* decl = motion::find_decl(entry.parameters, key.str());
+    w.settings.push_back(std::string(key.str()) + "=" +
+                         value_text(r, value, key.str(), decl, scene));
+  }
+  try {
+    script::add_layer(out.script, w);
+  } catch (const Error& e) {
+    throw Error(r.at(t), e.what());
+  }
+}
+
 void read_action(const TomlReader& r, const toml::table& t, const SceneModel& scene,
                  const SceneLoadOptions& o, ActorScript& out) {
   const motion::MotionModelEntry& entry = model_of(r, r.required(t, "model", "an action"));
+  if (const toml::node* n = t.get("layered"); n && r.boolean(*n, "layered")) {
+    if (const toml::node* st = t.get("style")) check_style(r, *st, entry.name, o);
+    read_layered(r, t, scene, entry, out);
+    return;
+  }
   script::ScriptAction a;
   a.action = {entry.name, "default", {}};
   if (const toml::node* n = t.get("style")) {

@@ -100,6 +100,19 @@ motion::ActorFrame frame_at_goal(const Clip& below, double t0, double goal, doub
   return f;
 }
 
+// The model placed its goals and invariants in the world as if the body stood still at its start
+// frame; the body is at `moving` by the goal, so they go where `moving` carries them.
+void carry_outputs(const motion::ActorFrame& start, const motion::ActorFrame& moving,
+                   motion::MotionModelOutput& out) {
+  const Quat turn = moving.rotation() * glm::inverse(start.rotation());
+  auto carry = [&](const Vec3& p) { return moving.to_world(start.to_local(p)); };
+  for (motion::ActionGoal& g : out.goals) g.target = carry(g.target);
+  for (motion::ActionInvariant& inv : out.invariants) {
+    inv.point = carry(inv.point);
+    inv.orientation = turn * inv.orientation;
+  }
+}
+
 LayerExecution execute_layered(const Script& script, const ScriptAction& sa,
                                const PerformedAction& under, double t0, double goal,
                                motion::StyleLibrary& styles, const motion::WorldView& world,
@@ -112,12 +125,23 @@ LayerExecution execute_layered(const Script& script, const ScriptAction& sa,
   const motion::ActorFrame moving = frame_at_goal(below, t0, goal, script.actor.start.origin.y);
   std::vector<motion::ParameterSetting> settings = sa.action.settings;
   for (motion::ParameterSetting& p : settings) {
-    if (const motion::ParameterDecl* d = motion::find_decl(e.entry->parameters, p.name))
-      reframe(*d, under.start.frame, moving, p.value);
+    const motion::ParameterDecl* d = motion::find_decl(e.entry->parameters, p.name);
+    if (!d) continue;
+    reframe(*d, under.start.frame, moving, p.value);
+    // A body or another actor's handle, read where it is at the goal, as a point in the frame
+    // the layered action reads (a missing one is left for the model to report).
+    motion::TargetRef& ref = p.value.target;
+    if (d->type != motion::ParameterType::kTarget || ref.kind == motion::TargetRef::Kind::kPoint)
+      continue;
+    const std::optional<Vec3> at = ref.kind == motion::TargetRef::Kind::kRigidBody
+                                       ? world.rigid_body(ref.entity, goal)
+                                       : world.actor_handle(ref.entity, ref.handle, goal);
+    if (at) ref = {motion::TargetRef::Kind::kPoint, moving.to_local(*at), "", ""};
   }
   const motion::ActionInputs in{
       script.actor.character, e.style.get(), settings, e.start, &world, options.fps, std::nullopt};
   e.output = e.entry->factory()->execute(in);
+  carry_outputs(e.start.frame, moving, e.output);
   ++s.stats.executed;
   return e;
 }

@@ -67,7 +67,7 @@ TEST(Layer, ReplaceReproducesTheLayeredMotionOnItsGroupsAndTheUnderlyingElsewher
 
 constexpr const char* kWatch =
     "check-watch start=goal:1.5 groups=Left_Arm,Head_Neck,Torso:blend:0.5";
-constexpr const char* kTable = "0.45,0.85,2";
+constexpr const char* kTable = "0.5,1,2";  // a newspaper on a counter
 
 // The layered action's achieve-goal, in animation seconds.
 double goal_seconds(const Directed& d) {
@@ -135,7 +135,7 @@ TEST(Layer, GoalPositioningPutsTheGoalWhereAskedWithinOneFrame) {
 
 TEST(Layer, TheOptimisedStartFindsTheWalksClosestApproachToATableWithinOneFrame) {
   const Directed base = direct_script(script_of({kWalk}));
-  const Vec3 table(0.45, 0.85, 2.0);
+  const Vec3 table(0.5, 1.0, 2.0);
   // Brute force at 300 fps over the walk.
   const PerformedAction& walk = base.state.performance.actions[0];
   double best = HUGE_VAL, when = 0.0;
