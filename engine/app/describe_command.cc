@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "motion/motion_model.h"
 #include "motion/style_library.h"
+#include "script/layer.h"
 #include "script/script.h"
 #include "skeleton/humanoid.h"
 
@@ -68,6 +69,10 @@ int run_describe(std::span<const std::string> args, std::ostream& out, std::ostr
   out << "script parameters:";
   for (const char* r : script::kReservedParameters) out << " " << r;
   out << "\n";
+  out << "layered (shaker act ... and " << e.name
+      << " ..., a scene's layered = true): groups=GROUP[:replace|blend:W|differential:W],..."
+         " (default: all but the root's and the legs'), and a start method:\n";
+  for (const std::string& f : script::layer_start_forms()) out << "  " << f << "\n";
   out << "styles:";
   for (const std::string& s : styles.style_names(e.name)) out << " " << s;
   out << "\n";

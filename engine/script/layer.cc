@@ -35,7 +35,7 @@ const char* kStartForms[] = {
     "(the underlying action's frame)",
     "start=least-velocity:HANDLE     when HANDLE moves slowest in the underlying motion",
     "start=goal:FORM                 any form above, placing the layer's goal (its achieve-goal) "
-    "there instead of its start: goal:1.5, goal:canonical:apex, goal:closest:...",
+    "there instead of its start: goal:1.5, goal:canonical:land, goal:closest:...",
 };
 
 std::optional<double> number(std::string_view s) {

@@ -44,7 +44,7 @@ struct LayerStart {
   LayerAnchor anchor = LayerAnchor::kStart;
   LayerTime time = LayerTime::kOffset;
   double value = 0.0;
-  std::string key_time;  // kCanonical by name ("apex")
+  std::string key_time;  // kCanonical by name ("land")
   std::string handle;    // kClosestApproach, kLeastVelocity: "R_Hand.palm"
   Vec3 target{0.0};      // kClosestApproach: in the underlying action's frame at its start
   bool operator==(const LayerStart&) const = default;
@@ -74,7 +74,7 @@ struct PlacedLayer {
 inline constexpr const char* kLayerWords[] = {"start", "groups"};
 bool is_layer_word(std::string_view name);
 
-// "goal:1.5", "0.5", "canonical:apex", "at:2", "goal:closest:R_Hand.palm:0.4,0.8,2",
+// "goal:1.5", "0.5", "canonical:land", "at:2", "goal:closest:R_Hand.palm:0.4,0.8,2",
 // "least-velocity:R_Hand.palm". Throws shaker::Error listing the forms, with the closest
 // handle name for an unknown handle.
 LayerStart parse_layer_start(std::string_view text, const CharacterModel& model);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "script/layer.h"
+
 namespace shaker::scene {
 namespace {
 
@@ -136,6 +138,32 @@ TEST(SceneFile, EachErrorClassHasItsMessageLineAndColumn) {
   EXPECT_EQ(error_of(replaced("fps = 30", "fps = [30")).substr(0, 11), "s.toml:4:1:");
   EXPECT_EQ(error_of(replaced("hand = \"right\"", "hand = \"middle\"")),
             "s.toml:35:3: parameter 'hand': expected one of left|right, found 'middle'");
+}
+
+// Layers (issue 15): a layered action's table, read into the script's layers, and its errors
+// at the action's line and column.
+TEST(SceneFile, ALayeredActionGoesOnALayerOverTheActionBeforeIt) {
+  const std::string layer =
+      "  hand = \"right\"\n\n  [[actor.action]]\n  model = \"peer\"\n  layered = true\n";
+  const SceneModel s = parse(
+      replaced("  hand = \"right\"\n", layer + "  start = \"goal:canonical:look\"\n  groups = "
+                                               "\"Head_Neck,Torso:blend:0.25\"\n"));
+  const script::Script& bob = s.scripts[1].script;
+  ASSERT_EQ(bob.actions.size(), 1u);
+  ASSERT_EQ(bob.layers.size(), 1u);
+  EXPECT_EQ(bob.layers[0].spec.under, 0);
+  EXPECT_EQ(bob.layers[0].spec.start.anchor, script::LayerAnchor::kGoal);
+  EXPECT_EQ(bob.layers[0].spec.start.key_time, "look");
+  ASSERT_EQ(bob.layers[0].spec.groups.size(), 2u);
+  EXPECT_EQ(bob.layers[0].spec.groups[1].combination, script::LayerCombination::kBlend);
+  EXPECT_EQ(bob.layers[0].spec.groups[1].weight, 0.25);
+  EXPECT_EQ(error_of(replaced("  hand = \"right\"\n", layer + "  groups = \"Hed_Neck\"\n")),
+            "s.toml:37:3: groups: unknown bodypart-group 'Hed_Neck', did you mean 'Head_Neck'?");
+  EXPECT_EQ(error_of(replaced("  hand = \"right\"\n", layer + "  id = \"p\"\n")),
+            "s.toml:40:8: a layered action is timed by its 'start', it takes no 'id'");
+  EXPECT_EQ(
+      error_of(replaced("  hand = \"right\"\n", layer + "  start = \"soon\"\n")).substr(0, 39),
+      "s.toml:37:3: start: expected a number i");
 }
 
 TEST(SceneFile, ACycleOfWaitsIsRefusedListingIt) {
