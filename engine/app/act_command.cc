@@ -126,11 +126,17 @@ std::string span_fields(const script::DirectorState& d, size_t i) {
   std::string s = " from_s=" + fixed(a.window.start, 3) + " to_s=" + fixed(a.window.end, 3);
   if (i < n && d.transitions[i])
     s += " transition_s=" + fixed(d.transitions[i]->interval.duration(), 3);
-  if (i >= n) {
+  const size_t layers = d.layers.size();
+  if (i >= n && i - n < layers) {
     const script::PlacedLayer& l = d.layers[i - n];
     s += " layer=" + std::to_string(i - n + 1) + " level=" + std::to_string(l.level) +
          " transition_s=" + fixed(l.transition_in.duration(), 3) +
          " resumption_s=" + fixed(l.resumption.duration(), 3);
+  } else if (i >= n + layers) {
+    // A hold's own line: what it keeps in the world, over its span.
+    const script::PlacedLayer& h = d.holds[i - n - layers];
+    s += " hold=" + std::to_string(i - n - layers + 1) + " level=" + std::to_string(h.level) +
+         " resumption_s=" + fixed(h.resumption.duration(), 3);
   }
   return s;
 }

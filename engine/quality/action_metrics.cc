@@ -85,6 +85,8 @@ ActorMeasureInputs actor_measure_inputs(const script::ActorModel& actor,
       }
     }
     for (const motion::ActionGoal& g : a.output.goals) {
+      // A goal on a group the script gave to a layer or a hold is not measured against it.
+      if (script::gave_away(a, g.handle.bodypart, a.clock().seconds(g.canonical))) continue;
       in.goals.push_back(to_goal(*actor.character, in.motion, g, a.clock()));
       // Goal names are unique over the script: "2.palm" is the second action's palm (the
       // layered actions numbered after level 0's).

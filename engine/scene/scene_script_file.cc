@@ -152,6 +152,16 @@ void read_action(const TomlReader& r, const toml::table& t, const SceneModel& sc
   if (const toml::node* n = t.get("after")) sa.after = parse_after(r.text(*n, "after"), r.at(*n));
   for (auto&& [key, value] : t) {
     if (is_action_key(key.str())) continue;
+    if (key.str() == "hold-until") continue;  // an action's id, read once they all are
+    if (script::is_hold_word(key.str())) {
+      try {
+        script::add_hold_word(out.script, int(out.script.actions.size()), std::string(key.str()),
+                              r.text(value, key.str()));
+      } catch (const Error& e) {
+        throw Error(r.at(key.source()), e.what());
+      }
+      continue;
+    }
     if (key.str() == "start-position" || key.str() == "start-facing") {
       throw Error(r.at(key.source()), "'" + std::string(key.str()) +
                                           "': set the actor's 'position' and 'facing' instead");
@@ -166,6 +176,31 @@ void read_action(const TomlReader& r, const toml::table& t, const SceneModel& sc
   }
   out.script.actions.push_back(std::move(a));
   out.actions.push_back(std::move(sa));
+}
+
+// Each `hold-until = "ID"`: the hold released at the end of that later action of the actor.
+void read_releases(const TomlReader& r, const std::vector<const toml::table*>& tables,
+                   ActorScript& out) {
+  int action = 0;
+  for (const toml::table* t : tables) {
+    const toml::node* layered = t->get("layered");
+    if (layered && r.boolean(*layered, "layered")) continue;
+    if (const toml::node* n = t->get("hold-until")) {
+      const std::string& id = r.text(*n, "hold-until");
+      std::vector<std::string> ids;
+      int found = -1;
+      for (size_t i = 0; i < out.actions.size(); ++i) {
+        ids.push_back(out.actions[i].id);
+        if (out.actions[i].id == id) found = int(i);
+      }
+      if (found <= action)
+        r.fail(*n, "'hold-until': expected the id of a later action of the actor, got " +
+                       describe_token(id) + (found < 0 ? did_you_mean(id, ids) : ""));
+      if (!t->get("hold")) r.fail(*n, "'hold-until' needs 'hold': the groups held");
+      script::add_hold_word(out.script, action, "hold-until", std::to_string(found + 1));
+    }
+    ++action;
+  }
 }
 
 }  // namespace
@@ -184,6 +219,7 @@ void read_scripts(const TomlReader& r, const toml::table& root, SceneModel& scen
     if (int(tables.size()) > kMaxActionsPerActor)
       r.fail(*n, "more than " + std::to_string(kMaxActionsPerActor) + " actions");
     for (const toml::table* t : tables) read_action(r, *t, scene, options, s);
+    read_releases(r, tables, s);
   }
   resolve_afters(scene);
 }

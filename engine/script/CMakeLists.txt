@@ -1,3 +1,3 @@
 shaker_module(script
-  SOURCES actor.cc script.cc director.cc action_words.cc layer.cc layer_placement.cc
+  SOURCES actor.cc script.cc director.cc action_words.cc layer.cc layer_placement.cc hold_placement.cc
   DEPS shaker_motion shaker_ik shaker_style shaker_clip shaker_skeleton)

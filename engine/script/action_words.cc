@@ -1,5 +1,9 @@
 #include "script/action_words.h"
 
+#include <algorithm>
+#include <charconv>
+#include <iterator>
+
 #include "core/error.h"
 
 namespace shaker::script {
@@ -30,14 +34,65 @@ void add_setting(Script& s, ScriptAction& a, const std::string& name, std::strin
   }
 }
 
+namespace {
+
+void set_hold_word(HoldSpec& h, const std::string& name, std::string_view value,
+                   const CharacterModel& model) {
+  if (name == "hold") {
+    const std::vector<LayerGroup> groups = parse_layer_groups(value, model);
+    for (const LayerGroup& g : groups) {
+      if (g.combination != LayerCombination::kReplace)
+        throw Error("hold: a hold keeps the pose; expected GROUP,GROUP,..., found " +
+                    describe_token(value));
+    }
+    h.groups = taken_groups(groups);
+  } else if (name == "hold-at") {
+    h.at = std::string(value);
+  } else {
+    int n = 0;
+    const auto [p, ec] = std::from_chars(value.data(), value.data() + value.size(), n);
+    if (ec != std::errc() || p != value.data() + value.size() || n < 1)
+      throw Error("hold-until: expected the number of a later action (from 1), found " +
+                  describe_token(value));
+    h.until = n - 1;
+  }
+}
+
+}  // namespace
+
+void add_hold_word(Script& s, int action, const std::string& name, std::string_view value) {
+  auto it = std::find_if(s.holds.begin(), s.holds.end(),
+                         [&](const HoldSpec& h) { return h.action == action; });
+  if (it == s.holds.end()) {
+    s.holds.emplace_back().action = action;
+    it = s.holds.end() - 1;
+  }
+  set_hold_word(*it, name, value, *s.actor.character);
+}
+
+bool is_hold_word(std::string_view name) {
+  return std::find(std::begin(kHoldWords), std::end(kHoldWords), name) != std::end(kHoldWords);
+}
+
 void add_action(Script& s, const ActionWords& w) {
   const motion::MotionModelEntry& entry = motion::motion_model_entry(w.model);
   ScriptAction a;
   a.action = {entry.name, w.style, {}};
+  const int index = int(s.actions.size());
   for (const std::string& arg : w.settings) {
     const size_t eq = arg.find('=');
     if (eq == std::string::npos) throw Error("expected NAME=VALUE, found '" + arg + "'");
-    add_setting(s, a, arg.substr(0, eq), std::string_view(arg).substr(eq + 1));
+    const std::string name = arg.substr(0, eq);
+    const std::string_view value = std::string_view(arg).substr(eq + 1);
+    if (is_hold_word(name)) {
+      add_hold_word(s, index, name, value);
+    } else {
+      add_setting(s, a, name, value);
+    }
+  }
+  for (const HoldSpec& h : s.holds) {
+    if (h.action == index && h.groups == kNoGroups)
+      throw Error("hold-at and hold-until need hold=GROUPS: the groups held");
   }
   s.actions.push_back(std::move(a));
 }

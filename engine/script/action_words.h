@@ -28,6 +28,11 @@ Script make_script(const ActorModel& actor, const std::vector<ActionWords>& acti
 void add_setting(Script& script, ScriptAction& action, const std::string& name,
                  std::string_view value);
 
+// One of a hold's words (script/layer.h's kHoldWords) for level-0 action `action` of `script`,
+// whose hold it makes on first use. Throws shaker::Error for a bad group list or action number.
+void add_hold_word(Script& script, int action, const std::string& name, std::string_view value);
+bool is_hold_word(std::string_view name);
+
 // One more layer on the script's last level-0 action, holding this one action. Throws as
 // make_script does, and for a script with no action to layer on.
 void add_layer(Script& script, const ActionWords& action);

@@ -81,6 +81,15 @@ std::optional<TimeInterval> active_seconds(const PerformedAction& a,
   return cut;
 }
 
+bool gave_away(const PerformedAction& a, int bodypart, double t) {
+  const int group = a.output.motion->model().bodypart(bodypart).group;
+  if (!has_group(a.groups, group)) return true;
+  for (const GroupYield& y : a.yields) {
+    if (has_group(y.groups, group) && y.span.contains(t)) return true;
+  }
+  return false;
+}
+
 std::vector<ik::TimedConstraint> action_constraints(const CharacterModel& model,
                                                     const PerformedAction& a) {
   std::vector<ik::TimedConstraint> all =

@@ -67,6 +67,10 @@ struct PerformedAction {
 std::optional<TimeInterval> active_seconds(const PerformedAction& action,
                                            const motion::ActionInvariant& invariant);
 
+// Whether `bodypart`'s group is not the action's at animation time t: a layered action's other
+// groups, or groups it yields to a layer or hold then. Its goals there are not its to meet.
+bool gave_away(const PerformedAction& action, int bodypart, double t);
+
 // The action's invariants as the constraint engine takes them, each cut to its window.
 std::vector<ik::TimedConstraint> action_constraints(const CharacterModel& model,
                                                     const PerformedAction& action);

@@ -10,6 +10,7 @@
 #include "ik/mass_speed.h"
 #include "ik/solver.h"
 #include "motion/base_motion_blend.h"
+#include "script/hold_placement.h"
 #include "script/layer_placement.h"
 #include "style/canonical_time.h"
 
@@ -185,6 +186,7 @@ void clear(DirectorState& s) {
   s.performance = {};
   s.transitions.clear();
   s.layers.clear();
+  s.holds.clear();
   s.final_cut.reset();
 }
 
@@ -410,11 +412,12 @@ void direct(const Script& script, motion::StyleLibrary& styles, const motion::Wo
     s.performance.rough_cut = build_rough_cut(*script.actor.character, s, n);
     replaced = true;
   }
-  if (!script.layers.empty() || !s.layers.empty()) {
-    // Layers go on after everything beneath them (thesis 7.1.2), onto level 0 alone.
+  if (!script.layers.empty() || !s.layers.empty() || !script.holds.empty() || !s.holds.empty()) {
+    // Layers go on after everything beneath them (thesis 7.1.2), onto level 0 alone; holds last.
     try {
       s.performance.rough_cut = build_rough_cut(*script.actor.character, s, n);
       place_layers(script, styles, world, options, s);
+      place_holds(script, options, s);
     } catch (const Error&) {
       clear(s);
       throw;

@@ -65,6 +65,7 @@ struct DirectorState {
   // handle is executed again until it reads the handle at the time it reaches it.
   std::vector<std::optional<double>> goal_times;
   std::vector<PlacedLayer> layers;  // per script layer (layer_placement.h)
+  std::vector<PlacedLayer> holds;   // per script hold (hold_placement.h)
   std::optional<FinalCut> final_cut;
   DirectorStats stats;  // what the last direct() ran
 };

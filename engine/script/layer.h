@@ -58,6 +58,16 @@ struct LayerSpec {
   bool operator==(const LayerSpec&) const = default;
 };
 
+// A hold (thesis 6.3.2): groups kept in the pose a level-0 action reached, across the actions
+// after it, until released — a hand still on the door handle through a peer and a shrug.
+struct HoldSpec {
+  int action = 0;  // the level-0 action whose pose is held
+  GroupSet groups = kNoGroups;
+  std::string at;            // its key-time held; empty: its achieve-goal
+  std::optional<int> until;  // released at the end of this level-0 action; unset: never
+  bool operator==(const HoldSpec&) const = default;
+};
+
 // What the director made of a layer (layer_placement.h): its level in the rough-cut, the groups
 // it took, and its spans in animation time.
 struct PlacedLayer {
@@ -72,6 +82,9 @@ struct PlacedLayer {
 
 // The words a layered action takes besides its model's parameters.
 inline constexpr const char* kLayerWords[] = {"start", "groups"};
+// And the words of a hold, on the action whose pose is held: hold=GROUPS (replace, weight 1),
+// hold-at=KEY-TIME, hold-until=N (the action, from 1, at whose end it is released).
+inline constexpr const char* kHoldWords[] = {"hold", "hold-at", "hold-until"};
 bool is_layer_word(std::string_view name);
 
 // "goal:1.5", "0.5", "canonical:land", "at:2", "goal:closest:R_Hand.palm:0.4,0.8,2",

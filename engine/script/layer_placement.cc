@@ -6,6 +6,7 @@
 #include "clip/mix.h"
 #include "clip/transition.h"
 #include "core/error.h"
+#include "script/layer_clips.h"
 #include "skeleton/forward_kinematics.h"
 #include "style/canonical_time.h"
 
@@ -16,8 +17,6 @@ namespace {
 constexpr int kGoalIterations = 4;
 constexpr int kMinResumptionFrames = 6;
 constexpr int kRefineSteps = 10;  // per frame, for an optimised start
-
-double frame_time(double t, double fps) { return std::round(t * fps) / fps; }
 
 double underlying_canonical(const LayerStart& s, const PerformedAction& under) {
   const std::vector<KeyTime>& k = under.output.key_times;
@@ -187,57 +186,6 @@ Combined combine(const CompositePtr& below, const ClipPtr& layer,
 // there, so it holds every group.
 ClipPtr combined_clip(const Combined& c) { return c.differential ? c.differential : c.blend; }
 
-ClipPtr transition_clip(ClipPtr from, ClipPtr to, const TimeInterval& i, GroupSet groups) {
-  TransitionSpec spec;
-  spec.from = std::move(from);
-  spec.to = std::move(to);
-  spec.interval = i;
-  spec.groups = groups;
-  spec.shapes.fill(TransitionShape::kBlend);
-  spec.from_source = i;  // both sides play on in real time
-  return make_transition(std::move(spec));
-}
-
-// The resumption's duration (thesis 6.2.3.3): its end pose floats with it, so durations are
-// sampled frame by frame, from half to twice the transition into the layer (`in_seconds`), and
-// the one closest to what the pose distance asks for is taken.
-double resumption_seconds(const LayerExecution& e, const ScriptAction& sa, const Clip& layer,
-                          const Clip& below, GroupSet groups, double t, double in_seconds,
-                          double fps) {
-  const CharacterModel& m = below.model();
-  const motion::TransitionMethods methods =
-      motion::choose_methods(*e.entry, e.style->style().transition, sa.transition);
-  if (methods.seconds) return std::max(1.0, std::round(*methods.seconds * fps)) / fps;
-  const std::vector<double> limits = motion::mass_speed_limits(m);
-  motion::DurationInputs in;
-  in.model = &m;
-  in.groups = groups;
-  layer.pose(t, in.start);
-  below.pose(t, in.proto_start);
-  in.limits = limits;
-  in.fps = fps;
-  const int first = std::max(kMinResumptionFrames, int(std::lround(0.5 * in_seconds * fps)));
-  const int last = std::max(first, int(std::lround(2.0 * in_seconds * fps)));
-  double best = HUGE_VAL, seconds = first / fps;
-  for (int f = first; f <= last; ++f) {
-    in.proto_seconds = f / fps;
-    below.pose(t + in.proto_seconds, in.end);
-    const double miss = std::abs(motion::transition_duration(in, methods).seconds - f / fps);
-    if (miss < best) best = miss, seconds = f / fps;
-  }
-  return seconds;
-}
-
-// The underlying actions let go of the invariants on the layer's groups while it plays.
-void yield_groups(DirectorState& s, GroupSet groups, const TimeInterval& span) {
-  for (PerformedAction& a : s.performance.actions) {
-    if (a.window.end > span.start && a.window.start < span.end) a.yields.push_back({groups, span});
-  }
-  for (PerformedAction& a : s.performance.layered) {
-    if (a.window.end > span.start && a.window.start < span.end) a.yields.push_back({groups, span});
-  }
-}
-
 // The layer's start: its anchor, or for a goal-positioned layer the start that puts its goal
 // there, re-executing until the start stops moving.
 LayerExecution execute_at_anchor(const Script& script, const ScriptLayer& layer,
@@ -264,6 +212,51 @@ LayerExecution execute_at_anchor(const Script& script, const ScriptLayer& layer,
 }
 
 }  // namespace
+
+ClipPtr transition_clip(ClipPtr from, ClipPtr to, const TimeInterval& i, GroupSet groups) {
+  TransitionSpec spec;
+  spec.from = std::move(from);
+  spec.to = std::move(to);
+  spec.interval = i;
+  spec.groups = groups;
+  spec.shapes.fill(TransitionShape::kBlend);
+  spec.from_source = i;  // both sides play on in real time
+  return make_transition(std::move(spec));
+}
+
+double resumption_seconds(const motion::TransitionMethods& methods, const Clip& layer,
+                          const Clip& below, GroupSet groups, double t, double in_seconds,
+                          double fps) {
+  const CharacterModel& m = below.model();
+  if (methods.seconds) return std::max(1.0, std::round(*methods.seconds * fps)) / fps;
+  const std::vector<double> limits = motion::mass_speed_limits(m);
+  motion::DurationInputs in;
+  in.model = &m;
+  in.groups = groups;
+  layer.pose(t, in.start);
+  below.pose(t, in.proto_start);
+  in.limits = limits;
+  in.fps = fps;
+  const int first = std::max(kMinResumptionFrames, int(std::lround(0.5 * in_seconds * fps)));
+  const int last = std::max(first, int(std::lround(2.0 * in_seconds * fps)));
+  double best = HUGE_VAL, seconds = first / fps;
+  for (int f = first; f <= last; ++f) {
+    in.proto_seconds = f / fps;
+    below.pose(t + in.proto_seconds, in.end);
+    const double miss = std::abs(motion::transition_duration(in, methods).seconds - f / fps);
+    if (miss < best) best = miss, seconds = f / fps;
+  }
+  return seconds;
+}
+
+void yield_groups(DirectorState& s, GroupSet groups, const TimeInterval& span) {
+  for (PerformedAction& a : s.performance.actions) {
+    if (a.window.end > span.start && a.window.start < span.end) a.yields.push_back({groups, span});
+  }
+  for (PerformedAction& a : s.performance.layered) {
+    if (a.window.end > span.start && a.window.start < span.end) a.yields.push_back({groups, span});
+  }
+}
 
 double layer_anchor(const LayerSpec& layer, const PerformedAction& under, const Clip& below,
                     double fps) {
@@ -334,8 +327,9 @@ void place_layer(const Script& script, int index, motion::StyleLibrary& styles,
   std::vector<CompositeSegment> segments;
   if (groups != kNoGroups) {
     const ClipPtr layered = combined_clip(c);
-    const double back =
-        resumption_seconds(e, sa, *layered, *below, groups, t_out, t_in - t0, options.fps);
+    const double back = resumption_seconds(
+        motion::choose_methods(*e.entry, e.style->style().transition, sa.transition), *layered,
+        *below, groups, t_out, t_in - t0, options.fps);
     placed.transition_in = {t0, t_in};
     placed.body = {t_in, t_out};
     placed.resumption = {t_out, t_out + back};

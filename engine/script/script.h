@@ -41,6 +41,7 @@ struct Script {
   ActorModel actor;
   std::vector<ScriptAction> actions;
   std::vector<ScriptLayer> layers;
+  std::vector<HoldSpec> holds;
 };
 
 // The script-level parameters of an action, reserved for every motion model (no model may

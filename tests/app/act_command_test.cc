@@ -39,6 +39,30 @@ TEST(ActCommand, WritesTheRunLayoutWithIdenticalBytesTwice) {
   EXPECT_TRUE(has(slurp(a + "/metrics.json"), "\"scene\": \"act\",\n  \"fps\": 30.0000"));
 }
 
+// `and` layers the next action on the one before it (issue 15): one act: line per action, the
+// layer's with its level and its transition's and resumption's seconds, the same bytes twice.
+TEST(ActCommand, AndLayersTheNextActionOnTheOneBeforeIt) {
+  const std::string a = scratch_folder("act", "layer_a"), b = scratch_folder("act", "layer_b");
+  const std::string words =
+      "act walk path=0,4 and check-watch start=goal:1.5 groups=Left_Arm,Head_Neck --no-render "
+      "--out ";
+  const CommandResult ra = run_shaker(words + a), rb = run_shaker(words + b);
+  ASSERT_EQ(ra.status, 0) << ra.err;
+  EXPECT_EQ(ra.out, rb.out);
+  EXPECT_EQ(slurp(a + "/actor.bvh"), slurp(b + "/actor.bvh"));
+  EXPECT_TRUE(std::regex_search(
+      ra.out, std::regex("act: model=check-watch .* from_s=0\\.400 to_s=2\\.700 layer=1 level=1 "
+                         "transition_s=1\\.100 resumption_s=0\\.\\d{3}\n")))
+      << ra.out;
+  EXPECT_TRUE(has(ra.out, "script: actions=2 "));
+  const CommandResult bad = run_shaker("act and check-watch");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_TRUE(has(bad.err, "'and' must follow an action")) << bad.err;
+  const CommandResult group = run_shaker("act walk and check-watch groups=Left_Leg:mix");
+  EXPECT_NE(group.status, 0);
+  EXPECT_TRUE(has(group.err, "expected replace|blend|differential, found 'mix'")) << group.err;
+}
+
 TEST(ActCommand, GltfAddsTheAnimatedSceneBesideTheBvh) {
   const std::string d = scratch_folder("act", "gltf"), again = scratch_folder("act", "gltf_again");
   const CommandResult r = run_shaker("act check-watch --no-render --gltf --out " + d);

@@ -15,5 +15,5 @@ shaker_test(gestures_b_segues_test
 
 # issue 15: layering, resumptions and holds
 shaker_test(layer_test
-  SOURCES layer_test.cc
+  SOURCES layer_test.cc hold_test.cc
   DEPS shaker_quality shaker_script shaker_motion)
