@@ -85,7 +85,18 @@ void add_action(Script& s, const ActionWords& w) {
     const std::string name = arg.substr(0, eq);
     const std::string_view value = std::string_view(arg).substr(eq + 1);
     if (is_hold_word(name)) {
-      add_hold_word(s, index, name, value);
+      try {
+        add_hold_word(s, index, name, value);
+      } catch (const Error& hold) {
+        // hold=2 may mean a hold-duration: say both.
+        std::string as_parameter;
+        try {
+          add_setting(s, a, name, value);
+        } catch (const Error& e) {
+          as_parameter = std::string(e.what()) + "; as a hold (hold=GROUP,...): ";
+        }
+        throw Error(as_parameter + hold.what());
+      }
     } else {
       add_setting(s, a, name, value);
     }

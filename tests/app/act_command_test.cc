@@ -107,7 +107,7 @@ TEST(ActCommand, BadInputNamesWhatIsWrongAndWritesNothing) {
       {"act check-watch --style nosuch", "has no style 'nosuch'"},
       {"act check-watch --stlye impatient", "unknown option '--stlye', did you mean '--style'?"},
       {"act check-watch --out ''", "--out needs a directory"},
-      {"act check-watch hand", "expected NAME=VALUE or 'then', found 'hand'"},
+      {"act check-watch hand", "expected NAME=VALUE, 'then' or 'and', found 'hand'"},
   };
   for (const Case& c : cases) {
     const CommandResult r = run_shaker(c.args + " --out " + d);

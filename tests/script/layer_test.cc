@@ -156,6 +156,27 @@ TEST(Layer, TheOptimisedStartFindsTheWalksClosestApproachToATableWithinOneFrame)
   EXPECT_LT(d.metrics.skate_mm, 1.0);
 }
 
+TEST(Layer, TheLeastVelocityStartFindsWhenTheHandMovesSlowestWithinOneFrame) {
+  const Directed base = direct_script(script_of({kWalk}));
+  const PerformedAction& walk = base.state.performance.actions[0];
+  const Clip& rough = *base.state.performance.rough_cut;
+  double best = HUGE_VAL, when = 0.0;
+  for (double t = walk.window.start; t <= walk.window.end; t += 1.0 / 300) {
+    const double step = glm::length(point_at(rough, "L_Hand.palm", t + 0.5 / 30) -
+                                    point_at(rough, "L_Hand.palm", t - 0.5 / 30));
+    if (step < best) best = step, when = t;
+  }
+  const Directed d = direct_script(
+      layered({kWalk}, "check-watch groups=Left_Arm start=least-velocity:L_Hand.palm"));
+  EXPECT_NEAR(d.state.layers[0].anchor, when, 1.0 / 30);
+  EXPECT_DOUBLE_EQ(d.state.layers[0].transition_in.start, d.state.layers[0].anchor);
+  // Slower there than on average over the walk.
+  EXPECT_LT(best, 0.5 *
+                      glm::length(point_at(rough, "L_Hand.palm", walk.window.end) -
+                                  point_at(rough, "L_Hand.palm", walk.window.start)) /
+                      (walk.window.duration() * 30));
+}
+
 TEST(Layer, OffsetCanonicalAndAbsoluteStartsPlaceTheLayersStart) {
   const Directed base = direct_script(script_of({kWalk}));
   const PerformedAction& walk = base.state.performance.actions[0];
