@@ -14,7 +14,7 @@ namespace shaker::scene {
 
 namespace {
 
-constexpr const char* kActionKeys[] = {"id", "model", "style", "after"};
+constexpr const char* kActionKeys[] = {"id", "model", "style", "after", "layered"};
 
 // NAME.PART as a target parameter's text: ACTOR:HANDLE for an actor's handle, body:NAME or
 // body:NAME.top for a prop or a rigid body (its centre, the centre of its top).
@@ -103,6 +103,56 @@ bool is_action_key(std::string_view k) {
   return false;
 }
 
+// `layered = true`: the action goes on a layer over the last action before it (script/layer.h),
+// its `start` and `groups` the layer's; it has no id or after (its start method times it).
+void read_layered(const TomlReader& r, const toml::table& t, const SceneModel& scene,
+                  const motion::MotionModelEntry& entry, ActorScript& out) {
+  for (const char* k : {"id", "after"}) {
+    if (const toml::node* n = t.get(k))
+      r.fail(*n, "a layered action is timed by its 'start', it takes no '" + std::string(k) + "'");
+  }
+  script::ActionWords w;
+  w.model = entry.name;
+  w.layered = true;
+  if (const toml::node* n = t.get("style")) w.style = r.text(*n, "style");
+  for (auto&& [key, value] : t) {
+    if (is_action_key(key.str())) continue;
+    const motion::ParameterDecl* decl = motion::find_decl(entry.parameters, key.str());
+    w.settings.push_back(std::string(key.str()) + "=" +
+                         value_text(r, value, key.str(), decl, scene));
+  }
+  try {
+    script::add_layer(out.script, w);
+  } catch (const Error& e) {
+    throw Error(r.at(t), e.what());
+  }
+}
+
+// Each `hold-until = "ID"`: the hold released at the end of that later action of the actor.
+void read_releases(const TomlReader& r, const std::vector<const toml::table*>& tables,
+                   ActorScript& out) {
+  int action = 0;
+  for (const toml::table* t : tables) {
+    const toml::node* layered = t->get("layered");
+    if (layered && r.boolean(*layered, "layered")) continue;
+    if (const toml::node* n = t->get("hold-until")) {
+      const std::string& id = r.text(*n, "hold-until");
+      std::vector<std::string> ids;
+      int found = -1;
+      for (size_t i = 0; i < out.actions.size(); ++i) {
+        ids.push_back(out.actions[i].id);
+        if (out.actions[i].id == id) found = int(i);
+      }
+      if (found <= action)
+        r.fail(*n, "'hold-until': expected the id of a later action of the actor, got " +
+                       describe_token(id) + (found < 0 ? did_you_mean(id, ids) : ""));
+      if (!t->get("hold")) r.fail(*n, "'hold-until' needs 'hold': the groups held");
+      script::add_hold_word(out.script, action, "hold-until", std::to_string(found + 1));
+    }
+    ++action;
+  }
+}
+
 }  // namespace
 
 std::string setting_text(const TomlReader& r, const toml::node& value, std::string_view key,
@@ -128,6 +178,11 @@ void read_setting(const TomlReader& r, const toml::key& key, const toml::node& v
 void read_action(const TomlReader& r, const toml::table& t, const SceneModel& scene,
                  const SceneLoadOptions& o, ActorScript& out) {
   const motion::MotionModelEntry& entry = model_of(r, r.required(t, "model", "an action"));
+  if (const toml::node* n = t.get("layered"); n && r.boolean(*n, "layered")) {
+    if (const toml::node* st = t.get("style")) check_style(r, *st, entry.name, o);
+    read_layered(r, t, scene, entry, out);
+    return;
+  }
   script::ScriptAction a;
   a.action = {entry.name, "default", {}};
   if (const toml::node* n = t.get("style")) {
@@ -143,7 +198,18 @@ void read_action(const TomlReader& r, const toml::table& t, const SceneModel& sc
       r.fail(t.get("id") ? *t.get("id") : t, "a second action with id " + describe_token(sa.id));
   if (const toml::node* n = t.get("after")) sa.after = parse_after(r.text(*n, "after"), r.at(*n));
   for (auto&& [key, value] : t) {
-    if (!is_action_key(key.str())) read_setting(r, key, value, scene, out.script, a);
+    if (is_action_key(key.str())) continue;
+    if (key.str() == "hold-until") continue;  // an action's id, read once they all are
+    if (script::is_hold_word(key.str())) {
+      try {
+        script::add_hold_word(out.script, int(out.script.actions.size()), std::string(key.str()),
+                              r.text(value, key.str()));
+      } catch (const Error& e) {
+        throw Error(r.at(key.source()), e.what());
+      }
+      continue;
+    }
+    read_setting(r, key, value, scene, out.script, a);
   }
   out.script.actions.push_back(std::move(a));
   out.actions.push_back(std::move(sa));
@@ -163,6 +229,7 @@ void read_scripts(const TomlReader& r, const toml::table& root, SceneModel& scen
     if (int(tables.size()) > kMaxActionsPerActor)
       r.fail(*n, "more than " + std::to_string(kMaxActionsPerActor) + " actions");
     for (const toml::table* t : tables) read_action(r, *t, scene, options, s);
+    read_releases(r, tables, s);
   }
   resolve_afters(scene);
 }

@@ -17,3 +17,8 @@ shaker_test(gestures_b_segues_test
 shaker_test(resynthesis_test
   SOURCES resynthesis_test.cc
   DEPS shaker_quality shaker_script shaker_motion)
+
+# issue 15: layering, resumptions and holds
+shaker_test(layer_test
+  SOURCES layer_test.cc hold_test.cc
+  DEPS shaker_quality shaker_script shaker_motion)
