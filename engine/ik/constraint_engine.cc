@@ -156,6 +156,14 @@ ConstraintEngineResult run_constraint_engine(const ClipPtr& rough_cut,
   // group, so a script without layers keys every active constraint.
   auto keyed_at = [&](int f, GroupSet g, std::vector<char>& in) {
     in.assign(constraints.size(), 0);
+    if (!options.split_parts) {  // one solve: every active constraint keyed
+      for (size_t i = 0; i < constraints.size(); ++i) {
+        if (f < spans[i].first || f > spans[i].last) continue;
+        in[i] = 1;
+        g |= constraints[i].groups;
+      }
+      return g;
+    }
     for (size_t i = 0; i < constraints.size(); ++i) {
       if (f != spans[i].first && f != spans[i].last) continue;
       in[i] = 1;
@@ -178,7 +186,13 @@ ConstraintEngineResult run_constraint_engine(const ClipPtr& rough_cut,
   auto solve_chosen = [&](Solver& solver, const std::vector<char>& in, GroupSet live,
                           const Pose& reference, double t, std::vector<ConstraintPart>& parts,
                           Pose& pose) {
-    split_parts(constraints, in, parts);
+    if (options.split_parts) {
+      split_parts(constraints, in, parts);
+    } else {
+      parts.assign(1, ConstraintPart{});
+      for (size_t i = 0; i < in.size(); ++i)
+        if (in[i]) parts[0].constraints.push_back(constraints[i].constraint);
+    }
     IkResult all;
     all.solved = true;
     Pose from = reference;

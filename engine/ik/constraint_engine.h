@@ -51,6 +51,11 @@ struct ConstraintEngineOptions {
   // frozen motion there): each group's first key after it takes G1 tangents, so that the
   // first key keeps its held (zero) outside tangent.
   bool ease_from_start = false;
+  // Constraints that share no group are solved one part after another, each over its own groups
+  // (constraint_parts.h): a layered action's hand then leaves the root that the feet beneath
+  // hang from, and a key at a switch keys only the constraints sharing groups with it. Off, every
+  // frame's and key's active constraints are one solve (the importer's clean-up).
+  bool split_parts = false;
 };
 
 struct ConstraintEngineResult {

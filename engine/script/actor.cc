@@ -129,6 +129,7 @@ FinalCut solve_final_cut(const ActorModel& actor, const ActorState& state,
   ik::ConstraintEngineOptions engine;
   engine.fps = options.fps;
   engine.threads = options.threads;
+  engine.split_parts = true;  // layers' constraints apart from those beneath (thesis 6.2)
   out.engine = ik::run_constraint_engine(state.rough_cut, out.constraints, brackets, engine);
   out.clip = out.engine.final_cut;
   return out;

@@ -151,6 +151,7 @@ void resynthesize(const Script& script, double t, motion::StyleLibrary& styles,
   engine.fps = options.fps;
   engine.threads = options.threads;
   engine.ease_from_start = true;  // the frozen motion's velocity carries on through t
+  engine.split_parts = true;
   const ClipPtr from_t = boundary_cut(frozen, rough, t, blend);
   cut.engine = ik::run_constraint_engine(from_t, cut.constraints, brackets, engine);
   cut.clip = stitch(*frozen, frames, *cut.engine.final_cut);
