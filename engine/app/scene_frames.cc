@@ -7,6 +7,7 @@
 #include "render/draw_list.h"
 #include "scene/run_scene.h"
 #include "scene/scene_file.h"
+#include "scene/scene_physics.h"
 #include "scene/scene_world.h"
 #include "skeleton/humanoid.h"
 
@@ -69,7 +70,7 @@ std::vector<render::Solid> scene_solids(const scene::SceneModel& scene) {
     s.colour = colour_of(p.colour);
     out.push_back(std::move(s));
   });
-  // Until the physics sandbox moves them, rigid bodies rest where they are declared.
+  // Rigid bodies where they are declared; scene_sequence moves them frame by frame.
   scene.registry.each<scene::RigidBodyComponent>(
       [&](scene::Entity e, const scene::RigidBodyComponent& b) {
         render::Solid s = solid(scene, e, b.shape, b.size);
@@ -96,6 +97,7 @@ DirectedScene direct_scene(scene::SceneModel model) {
   script::DirectorOptions o;
   o.fps = d.model.fps;
   scene::run_scene(d.model, styles, d.state, o);
+  scene::simulate_bodies(d.model, d.state);
   return d;
 }
 
@@ -121,6 +123,12 @@ render::FrameSequence scene_sequence(const scene::SceneModel& scene,
       d.actors.push_back(std::move(f));
     }
     d.solids = solids;
+    for (render::Solid& s : d.solids) {
+      if (!s.rigid_body) continue;
+      const physics::BodyState b = scene::body_state(scene, state, scene.find(s.entity), d.time);
+      s.centre = b.position;
+      s.rotation = b.rotation;
+    }
     d.show_names = true;
     return d;
   };

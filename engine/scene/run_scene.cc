@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "scene/coordination.h"
+#include "scene/scene_connections.h"
 #include "scene/scene_world.h"
 
 namespace shaker::scene {
@@ -117,6 +118,8 @@ double scene_end(const SceneModel& scene, const SceneState& state) {
   double end = 0.0;
   for (const ActorRun& a : state.actors)
     if (a.director.final_cut) end = std::max(end, a.director.final_cut->clip->interval().end);
+  // What is thrown is seen to land (and a little after).
+  if (const std::optional<double> land = last_landing(state)) end = std::max(end, *land + 0.5);
   return end;
 }
 

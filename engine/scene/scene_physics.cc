@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "scene/run_scene.h"
+#include "scene/scene_connections.h"
 #include "scene/scene_world.h"
 #include "skeleton/forward_kinematics.h"
 
@@ -86,6 +87,19 @@ SceneSimulation simulate_scene(const SceneModel& scene, const SceneState& state,
   }
   out.steps = physics::step_count(world);
   return out;
+}
+
+void simulate_bodies(const SceneModel& scene, SceneState& state) {
+  bool any = false;
+  scene.registry.each<RigidBodyComponent>([&](Entity, const RigidBodyComponent&) { any = true; });
+  if (!any) return;
+  SceneBodies b;
+  b.connections = planned_connections(scene, state);
+  SceneSimulation sim = simulate_scene(scene, state, b.connections);
+  b.trajectories = std::move(sim.bodies);
+  b.events = std::move(sim.events);
+  b.steps = sim.steps;
+  state.bodies = std::move(b);
 }
 
 }  // namespace shaker::scene

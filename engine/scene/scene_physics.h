@@ -32,4 +32,8 @@ struct SceneSimulation {
 SceneSimulation simulate_scene(const SceneModel& scene, const SceneState& state,
                                std::span<const physics::Connection> connections = {});
 
+// The stage after run_scene: a scene with rigid bodies simulated with the connections its actions
+// plan (scene_connections.h), into state.bodies; without bodies, nothing.
+void simulate_bodies(const SceneModel& scene, SceneState& state);
+
 }  // namespace shaker::scene

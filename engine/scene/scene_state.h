@@ -4,9 +4,12 @@
 // others when it was directed.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "physics/body_trajectory.h"
+#include "physics/contact.h"
 #include "script/director.h"
 
 namespace shaker::scene {
@@ -21,9 +24,19 @@ struct ActorRun {
   std::vector<std::string> action_ids;
 };
 
+// What the physics world made of a directed scene (scene_physics.h's simulate stage): every
+// rigid body frame by frame, the contact events, and the connections the actions planned.
+struct SceneBodies {
+  std::vector<physics::BodyTrajectory> trajectories;  // per rigid body, in entity order
+  std::vector<physics::ContactEvent> events;          // in time order
+  std::vector<physics::Connection> connections;       // grasps and releases made
+  long steps = 0;
+};
+
 struct SceneState {
-  std::vector<ActorRun> actors;  // per script of the model
-  int passes = 0;                // over the actors, until nothing changed
+  std::vector<ActorRun> actors;       // per script of the model
+  int passes = 0;                     // over the actors, until nothing changed
+  std::optional<SceneBodies> bodies;  // once simulated: the scene has rigid bodies
 };
 
 }  // namespace shaker::scene

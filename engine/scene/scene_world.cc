@@ -4,6 +4,24 @@
 
 namespace shaker::scene {
 
+Vec3 body_position(const SceneModel& scene, const SceneState& state, Entity body, double t) {
+  const RigidBodyComponent& b = scene.registry.get<RigidBodyComponent>(body);
+  if (!state.bodies) return b.position;
+  for (const physics::BodyTrajectory& tr : state.bodies->trajectories)
+    if (tr.name == scene.name_of(body)) return tr.at(t).position;
+  return b.position;
+}
+
+physics::BodyState body_state(const SceneModel& scene, const SceneState& state, Entity body,
+                              double t) {
+  const RigidBodyComponent& b = scene.registry.get<RigidBodyComponent>(body);
+  if (state.bodies) {
+    for (const physics::BodyTrajectory& tr : state.bodies->trajectories)
+      if (tr.name == scene.name_of(body)) return tr.at(t);
+  }
+  return {b.position, b.rotation, b.velocity, b.angular_velocity};
+}
+
 Pose actor_pose(const SceneModel& scene, const SceneState& state, int s, double t) {
   const ActorRun* run = size_t(s) < state.actors.size() ? &state.actors[size_t(s)] : nullptr;
   const script::ActorModel& actor = scene.scripts[size_t(s)].script.actor;
@@ -27,7 +45,7 @@ std::optional<Vec3> SceneWorld::actor_handle(std::string_view actor, std::string
   return std::nullopt;
 }
 
-std::optional<Vec3> SceneWorld::rigid_body(std::string_view body, double) const {
+std::optional<Vec3> SceneWorld::rigid_body(std::string_view body, double t) const {
   const size_t dot = body.find('.');
   const std::string_view name = body.substr(0, dot);
   const bool top = dot != std::string_view::npos;
@@ -40,7 +58,7 @@ std::optional<Vec3> SceneWorld::rigid_body(std::string_view body, double) const 
   }
   if (scene_.registry.has<RigidBodyComponent>(e)) {
     const RigidBodyComponent& b = scene_.registry.get<RigidBodyComponent>(e);
-    return b.position + Vec3(0.0, top ? 0.5 * b.size.y : 0.0, 0.0);
+    return body_position(scene_, state_, e, t) + Vec3(0.0, top ? 0.5 * b.size.y : 0.0, 0.0);
   }
   return std::nullopt;
 }

@@ -1,7 +1,8 @@
 // The world as one actor of a running scene sees it (motion/world_view.h): the other actors'
 // handles where their final-cuts put them at the time asked — standing at their start before
-// they have been directed — and the props and rigid bodies where the scene declares them (their
-// centre; NAME.top the centre of their top face).
+// they have been directed — the props where the scene declares them and the rigid bodies where
+// the simulation put them at that time, once simulated (their centre; NAME.top the centre of
+// their top face).
 #pragma once
 
 #include "motion/world_view.h"
@@ -24,6 +25,11 @@ class SceneWorld final : public motion::WorldView {
   const SceneModel& scene_;
   const SceneState& state_;
 };
+
+// A rigid body at time t: where the simulation put it (state.bodies), else where it is declared.
+Vec3 body_position(const SceneModel& scene, const SceneState& state, Entity body, double t);
+physics::BodyState body_state(const SceneModel& scene, const SceneState& state, Entity body,
+                              double t);
 
 // An actor's pose at time t: its final-cut's (held at its ends), else its start pose.
 Pose actor_pose(const SceneModel& scene, const SceneState& state, int script, double t);

@@ -39,11 +39,39 @@ TEST(RunCommand, WritesHandlesAndRecordsOverrides) {
                                      "--set actor.reach.hold-duration=2 --out " +
                                      d);
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(files_in(d),
-            (std::vector<std::string>{"actor.bvh", "actor.handles.csv", "metrics.json"}));
+  EXPECT_EQ(files_in(d), (std::vector<std::string>{"actor.bvh", "actor.handles.csv", "events.jsonl",
+                                                   "metrics.json"}));
+  EXPECT_EQ(slurp(d + "/events.jsonl"), "");  // no rigid bodies, no events
   const std::string csv = slurp(d + "/actor.handles.csv");
   EXPECT_EQ(csv.substr(0, 47), "time,L_Foot.ball.x,L_Foot.ball.y,L_Foot.ball.z,");
   EXPECT_TRUE(has(slurp(d + "/metrics.json"), "\"overrides\": [\"actor.reach.hold-duration=2\"]"));
+}
+
+// The physics world under `shaker run` (issue 14): the throw's ball is held from the start,
+// released at the throw's release key-time, flies and lands; the log holds each in time order,
+// and two runs write the same bytes.
+TEST(RunCommand, AThrownBallIsReleasedFliesAndLandsInTheEventLog) {
+  const std::string a = scratch_folder("run", "throw-a"), b = scratch_folder("run", "throw-b");
+  for (const std::string& d : {a, b}) {
+    const CommandResult r = run_shaker("run " + kScenes + "throw.toml --no-render --out " + d);
+    ASSERT_EQ(r.status, 0) << r.err;
+  }
+  const std::string log = slurp(a + "/events.jsonl");
+  EXPECT_EQ(log, slurp(b + "/events.jsonl"));
+  const size_t grasp = log.find(
+      "{\"t\": 0, \"type\": \"grasp\", \"body\": \"ball\", \"actor\": "
+      "\"actor\", \"bodypart\": \"R_Hand\"}");
+  const size_t release = log.find("\"type\": \"release\", \"body\": \"ball\"");
+  const size_t land = log.find("\"type\": \"contact-begin\", \"a\": \"ball\"");
+  ASSERT_NE(grasp, std::string::npos) << log;
+  ASSERT_NE(release, std::string::npos) << log;
+  ASSERT_NE(land, std::string::npos) << log;
+  EXPECT_LT(grasp, release);
+  EXPECT_LT(release, land);
+  // Released at 0.9333 s (the key-time on its frame); it lands over a second later, metres away.
+  EXPECT_NE(log.find("{\"t\": 0.9333, \"type\": \"release\""), std::string::npos) << log;
+  const double t_land = std::stod(log.substr(log.rfind("{\"t\": ", land) + 6));
+  EXPECT_GT(t_land, 0.9333 + 1.0) << log;
 }
 
 TEST(RunCommand, BadInputGetsAClearErrorAndLeavesNoOutput) {
