@@ -14,6 +14,8 @@ namespace shaker::physics {
 // for triggers, and rounding keeps the text short while still telling 240 Hz substeps apart.
 inline constexpr int kEventDecimals = 4;
 
+// A number of the log, rounded so (every line of DIR/events.jsonl writes its numbers with it).
+std::string event_number(double v);
 std::string event_line(const ContactEvent& e);                     // no newline
 std::string event_lines(const std::vector<ContactEvent>& events);  // each ending in '\n'
 

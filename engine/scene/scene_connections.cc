@@ -1,7 +1,6 @@
 #include "scene/scene_connections.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "core/error.h"
 #include "core/json_text.h"
@@ -61,15 +60,15 @@ std::string connection_line(const physics::Connection& c,
       if (g.kind == physics::ConnectionKind::kGrasp && g.grasp.body == c.grasp.body && g.t <= c.t)
         by = &g.grasp;
   }
-  const double t = std::round(c.t * 1e4) / 1e4;
-  return "{\"t\": " + json_number(t) + ", \"type\": " + json_string(grasp ? "grasp" : "release") +
+  return "{\"t\": " + physics::event_number(c.t) +
+         ", \"type\": " + json_string(grasp ? "grasp" : "release") +
          ", \"body\": " + json_string(c.grasp.body) + ", \"actor\": " + json_string(by->actor) +
          ", \"bodypart\": " + json_string(by->bodypart) + "}\n";
 }
 
 }  // namespace
 
-std::string events_jsonl(const SceneModel&, const SceneBodies& bodies) {
+std::string events_jsonl(const SceneBodies& bodies) {
   std::string out;
   size_t c = 0;
   for (const physics::ContactEvent& e : bodies.events) {

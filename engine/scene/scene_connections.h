@@ -22,7 +22,7 @@ std::vector<physics::Connection> planned_connections(const SceneModel& scene,
 // DIR/events.jsonl (docs/events.md): the contact events and the connections made, one JSON object
 // a line in time order (a connection before the contacts of its time), e.g. {"t": 0.8333, "type":
 // "release", "body": "ball", "actor": "hero", "bodypart": "R_Hand"}.
-std::string events_jsonl(const SceneModel& scene, const SceneBodies& bodies);
+std::string events_jsonl(const SceneBodies& bodies);
 
 // When the last planned flight lands (release time plus its flight time), if any action plans
 // one: the scene runs on until then, so what is thrown is seen to arrive.

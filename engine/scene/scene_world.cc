@@ -4,14 +4,6 @@
 
 namespace shaker::scene {
 
-Vec3 body_position(const SceneModel& scene, const SceneState& state, Entity body, double t) {
-  const RigidBodyComponent& b = scene.registry.get<RigidBodyComponent>(body);
-  if (!state.bodies) return b.position;
-  for (const physics::BodyTrajectory& tr : state.bodies->trajectories)
-    if (tr.name == scene.name_of(body)) return tr.at(t).position;
-  return b.position;
-}
-
 physics::BodyState body_state(const SceneModel& scene, const SceneState& state, Entity body,
                               double t) {
   const RigidBodyComponent& b = scene.registry.get<RigidBodyComponent>(body);
@@ -20,6 +12,10 @@ physics::BodyState body_state(const SceneModel& scene, const SceneState& state, 
       if (tr.name == scene.name_of(body)) return tr.at(t);
   }
   return {b.position, b.rotation, b.velocity, b.angular_velocity};
+}
+
+Vec3 body_position(const SceneModel& scene, const SceneState& state, Entity body, double t) {
+  return body_state(scene, state, body, t).position;
 }
 
 Pose actor_pose(const SceneModel& scene, const SceneState& state, int s, double t) {
