@@ -1,6 +1,6 @@
 add_executable(shaker
   main.cc commands.cc skeleton_command.cc demo_command.cc
-  bench_command.cc bench_timing.cc bench_clip.cc bench_ik.cc bench_cleanup.cc bench_render.cc bench_ground_truth.cc
+  bench_command.cc bench_timing.cc bench_clip.cc bench_ik.cc bench_cleanup.cc bench_render.cc bench_ground_truth.cc bench_preview.cc
   bench_import_bvh.cc validate_command.cc preview_command.cc preview_motions.cc
   import_bvh_command.cc export_mjcf_command.cc export_motion_command.cc cli_options.cc
   bench_export_motion.cc bench_parse.cc act_command.cc describe_command.cc data_paths.cc

@@ -20,6 +20,7 @@ int bench_export_motion(std::span<const std::string> args, std::ostream& out, st
 int bench_ground_truth(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_parse(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_sandbox(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int bench_preview(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 
 namespace {
 
@@ -52,6 +53,10 @@ const Benchmark kBenchmarks[] = {
      "shaker bench ground-truth [--device NAME] [--frames N] — the render scene with and without "
      "--ground-truth",
      bench_ground_truth},
+    {"preview",
+     "shaker bench preview [--device NAME] — preview --out of the check-watch style at 1280x720, "
+     "one camera, against rendering the same frames unwritten; then with the MP4",
+     bench_preview},
     {"import-bvh",
      "shaker bench import-bvh FILE — parse + retarget + resample (to 30 fps) of one BVH file, "
      "then --clean on the result",

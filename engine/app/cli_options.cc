@@ -1,5 +1,7 @@
 #include "app/cli_options.h"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <exception>
 #include <ostream>
@@ -55,6 +57,18 @@ void progress_bar(std::ostream& err, int done, int total) {
   const int width = 30, filled = total > 0 ? done * width / total : width;
   err << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] " << done
       << "/" << total << (done == total ? "\n" : "") << std::flush;
+}
+
+void progress_lines(std::ostream& err, int done, int total) {
+  if (total <= 0 || done <= 0 || done > total) return;
+  const int tenth = done * 10 / total;
+  if (tenth == (done - 1) * 10 / total) return;  // no tenth crossed by this image
+  err << "rendered " << tenth * 10 << "% (" << done << "/" << total << " images)\n" << std::flush;
+}
+
+std::function<void(int done, int total)> render_progress(std::ostream& err) {
+  if (isatty(STDERR_FILENO)) return [&err](int d, int t) { progress_bar(err, d, t); };
+  return [&err](int d, int t) { progress_lines(err, d, t); };
 }
 
 }  // namespace shaker::app

@@ -1,6 +1,7 @@
 // Option values the commands share.
 #pragma once
 
+#include <functional>
 #include <iosfwd>
 #include <span>
 #include <string>
@@ -29,5 +30,9 @@ ImageSize parse_image_size(const std::string& value);
 // "[#########...........]  45/120" on `err`, redrawn in place (commands call it only on a
 // terminal).
 void progress_bar(std::ostream& err, int done, int total);
+// "rendered 30% (27/91 images)" on `err`, one line at each tenth (a log or CI keeps them).
+void progress_lines(std::ostream& err, int done, int total);
+// The bar on a terminal, the lines otherwise: what a rendering command reports as it goes.
+std::function<void(int done, int total)> render_progress(std::ostream& err);
 
 }  // namespace shaker::app

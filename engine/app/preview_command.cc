@@ -1,7 +1,6 @@
 // `shaker preview FILE [--out DIR | --window]`: draws what a file holds (a style's base motions
 // one after another, a BVH file, or the built-in demo) headless into DIR with the frame-output
 // layout, or in the viewer.
-#include <unistd.h>
 
 #include <cstdio>
 #include <ostream>
@@ -220,7 +219,7 @@ std::shared_ptr<const render::ValidationLog> run_headless(
   w.to_time = o.to;
   w.video = o.video;
   w.ground_truth = o.ground_truth;
-  if (isatty(STDERR_FILENO)) w.progress = [&err](int d, int t) { progress_bar(err, d, t); };
+  w.progress = render_progress(err);
   const render::OutputReport r = render::write_frames(renderer, seq, w);
   out << "preview: " << motions.size() << " motion(s) from '" << o.file << "', " << r.frames.size()
       << " frames at " << o.width << "x" << o.height << " on '" << gpu.device_name() << "'\n";

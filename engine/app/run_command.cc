@@ -3,7 +3,6 @@
 // stages — every actor directed in coordination order — into BVH files, metrics.json and the
 // frames of every camera; with no SCENE the shipped default scene into out/ (the README's main
 // job). Prints the figures as a short table.
-#include <unistd.h>
 
 #include <filesystem>
 #include <ostream>
@@ -171,7 +170,7 @@ void render_scene(const RunOptions& o, const scene::SceneModel& scene,
   w.dir = o.out_dir;
   w.cameras = scene_cameras(scene);
   w.every = o.every;
-  if (isatty(STDERR_FILENO)) w.progress = [&err](int d, int t) { progress_bar(err, d, t); };
+  w.progress = render_progress(err);
   render::write_frames(renderer, seq, w);
 }
 

@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "core/text_file.h"
+#include "render/background_writer.h"
 #include "render/contact_sheet.h"
 #include "render/ground_truth_writer.h"
 #include "render/output_guard.h"
@@ -75,6 +76,69 @@ struct Staging {
   }
 };
 
+// What one camera's pass needs: the run's choices and where its files go.
+struct CameraPass {
+  const FrameSequence& seq;
+  const OutputOptions& o;
+  const std::vector<int>& frames;
+  const std::vector<int>& sheet_picks;
+  const InterruptGuard& interrupts;
+  GroundTruthWriter* truth;  // null without ground truth
+  std::string ffmpeg;        // "" without video
+  int total = 0;             // images of the whole run, for progress
+  int* done = nullptr;
+};
+
+// Renders one camera's frames into `folder` (and `video` when ffmpeg runs): PNG encoding and
+// the video pipe run on a worker thread while the next frame is drawn.
+void render_camera(Renderer& renderer, const CameraPass& p, const Camera& camera,
+                   const fs::path& folder, const fs::path& video_path) {
+  const SequenceFraming framing(p.seq, camera);
+  const int w = renderer.width(), h = renderer.height();
+  ContactSheet sheet(w, h, p.o.contact_columns, p.o.contact_rows);
+  ContactSheet truth_sheet(w, h, p.o.contact_columns, p.o.contact_rows);
+  std::optional<VideoStream> video;
+  if (!p.ffmpeg.empty()) video.emplace(p.ffmpeg, w, h, p.seq.fps / p.o.every, video_path);
+  BackgroundWriter writer;  // after the video: joined before the video goes
+  size_t next_pick = 0;
+  if (p.truth) p.truth->begin_camera(camera.name, folder);
+  for (size_t k = 0; k < p.frames.size(); ++k) {
+    p.interrupts.check();
+    const DrawList list = frame_at(p.seq, p.frames[k]);
+    const CameraView view = resolve_camera(camera, framing.framing(list), double(w) / h);
+    GroundTruth gt;
+    Image image = p.truth ? renderer.render(list, view, gt) : renderer.render(list, view);
+    std::vector<ActorKeypoints> keypoints;
+    if (p.truth) keypoints = p.truth->add_frame(p.frames[k], list, view, gt);
+    if (next_pick < p.sheet_picks.size() && p.sheet_picks[next_pick] == int(k)) {
+      sheet.add(image, p.frames[k]);
+      if (p.truth) truth_sheet.add(truth_picture(gt, keypoints), p.frames[k]);
+      ++next_pick;
+    }
+    writer.submit([&video, path = (folder / frame_file_name(p.frames[k])).string(),
+                   image = std::move(image)] {
+      write_png(image, path);
+      if (video) video->add(image);
+    });
+    if (p.o.progress) p.o.progress(++*p.done, p.total);
+  }
+  writer.finish();
+  write_png(sheet.finish(), (folder / "contact.png").string());
+  if (p.truth) {
+    write_png(truth_sheet.finish(), (folder / "contact_truth.png").string());
+    p.truth->end_camera();
+  }
+  if (video) video->finish();
+}
+
+// Moves a staged file or folder onto `target`, replacing what an earlier run left there.
+void move_into_place(const fs::path& staged, const fs::path& target) {
+  std::error_code ec;
+  fs::remove_all(target, ec);
+  fs::rename(staged, target, ec);
+  if (ec) throw Error("cannot move '" + target.string() + "' into place: " + ec.message());
+}
+
 }  // namespace
 
 OutputReport write_frames(Renderer& renderer, const FrameSequence& seq, const OutputOptions& o) {
@@ -88,91 +152,52 @@ OutputReport write_frames(Renderer& renderer, const FrameSequence& seq, const Ou
   staging.made = create_parent_folders((dir / "frames").string());
   remove_stale_staging(o.dir);
   const InterruptGuard interrupts;
-  const std::string ffmpeg = o.video ? find_ffmpeg() : "";
 
   OutputReport report;
   report.frames = frames;
+  const std::string ffmpeg = o.video ? find_ffmpeg() : "";
   if (!o.video) report.video_note = "video not asked for";
   if (o.video && ffmpeg.empty()) report.video_note = "ffmpeg is not on the PATH: no video written";
-  const std::string tag = kStagingPrefix + std::to_string(getpid()) + "-";
-  for (const Camera& c : o.cameras) {
-    staging.paths.push_back(dir / (tag + c.name));
-    fs::create_directories(staging.paths.back());
-  }
   // Segment ids come from the first frame; every later one is checked against them.
   std::optional<GroundTruthWriter> truth;
   if (o.ground_truth) truth.emplace(frame_at(seq, frames[0]));
   const std::vector<int> sheet_picks =
       evenly_spaced(int(frames.size()), o.contact_columns * o.contact_rows);
-  const int total = int(frames.size() * o.cameras.size());
   int done = 0;
-  for (size_t ci = 0; ci < o.cameras.size(); ++ci) {
-    const Camera& camera = o.cameras[ci];
-    const SequenceFraming framing(seq, camera);
-    ContactSheet sheet(renderer.width(), renderer.height(), o.contact_columns, o.contact_rows);
-    ContactSheet truth_sheet(renderer.width(), renderer.height(), o.contact_columns,
-                             o.contact_rows);
-    size_t next_pick = 0;
-    if (truth) truth->begin_camera(camera.name, staging.paths[ci]);
-    for (size_t k = 0; k < frames.size(); ++k) {
-      interrupts.check();
-      const DrawList list = frame_at(seq, frames[k]);
-      const CameraView view = resolve_camera(camera, framing.framing(list),
-                                             double(renderer.width()) / renderer.height());
-      GroundTruth gt;
-      const Image image = truth ? renderer.render(list, view, gt) : renderer.render(list, view);
-      std::vector<ActorKeypoints> keypoints;
-      if (truth) keypoints = truth->add_frame(frames[k], list, view, gt);
-      write_png(image, (staging.paths[ci] / frame_file_name(frames[k])).string());
-      if (next_pick < sheet_picks.size() && sheet_picks[next_pick] == int(k)) {
-        sheet.add(image, frames[k]);
-        if (truth) truth_sheet.add(truth_picture(gt, keypoints), frames[k]);
-        ++next_pick;
-      }
-      if (o.progress) o.progress(++done, total);
-    }
-    write_png(sheet.finish(), (staging.paths[ci] / "contact.png").string());
-    if (truth) {
-      write_png(truth_sheet.finish(), (staging.paths[ci] / "contact_truth.png").string());
-      truth->end_camera();
-    }
-    if (!ffmpeg.empty()) {
-      const fs::path video = dir / (tag + camera.name + ".mp4");
-      staging.paths.push_back(video);
-      encode_video(ffmpeg, staging.paths[ci].string(), seq.fps / o.every, video.string());
-    }
+  const CameraPass pass{seq,        o,
+                        frames,     sheet_picks,
+                        interrupts, truth ? &*truth : nullptr,
+                        ffmpeg,     int(frames.size() * o.cameras.size()),
+                        &done};
+  const std::string tag = kStagingPrefix + std::to_string(getpid()) + "-";
+  std::vector<std::pair<fs::path, fs::path>> moves;  // staged -> final
+  auto stage = [&](const std::string& name) {
+    staging.paths.push_back(dir / (tag + name));
+    moves.emplace_back(staging.paths.back(), dir / name);
+    return staging.paths.back();
+  };
+  for (const Camera& c : o.cameras) {
+    const fs::path folder = stage(c.name);
+    fs::create_directories(folder);
+    const fs::path video = ffmpeg.empty() ? fs::path() : stage(c.name + ".mp4");
+    render_camera(renderer, pass, c, folder, video);
+    report.folders.push_back((dir / c.name).string());
+    if (!ffmpeg.empty()) report.videos.push_back((dir / (c.name + ".mp4")).string());
   }
   const char* run_files[] = {"cameras.json", "segments.json"};
   if (truth) {
-    for (const char* f : run_files) staging.paths.push_back(dir / (tag + f));
-    truth->write_cameras_json(dir / (tag + run_files[0]));
-    truth->write_segments_json(dir / (tag + run_files[1]));
+    truth->write_cameras_json(stage(run_files[0]));
+    truth->write_segments_json(stage(run_files[1]));
   }
   interrupts.check();
   // Everything exists: move it into place, replacing the outputs of an earlier run (a run
   // without ground truth removes an earlier run's, which would not match its frames).
-  for (size_t ci = 0; ci < o.cameras.size(); ++ci) {
-    const fs::path folder = dir / o.cameras[ci].name;
-    std::error_code ec;
-    fs::remove_all(folder, ec);
-    fs::rename(staging.paths[ci], folder, ec);
-    if (ec) throw Error("cannot move frames into '" + folder.string() + "': " + ec.message());
-    report.folders.push_back(folder.string());
-    if (!ffmpeg.empty()) {
-      const fs::path video = dir / (o.cameras[ci].name + ".mp4");
-      fs::rename(dir / (tag + o.cameras[ci].name + ".mp4"), video, ec);
-      if (ec) throw Error("cannot move the video to '" + video.string() + "': " + ec.message());
-      report.videos.push_back(video.string());
-    }
-  }
-  for (const char* f : run_files) {
-    std::error_code ec;
-    if (!truth) {
+  for (const auto& [staged, target] : moves) move_into_place(staged, target);
+  if (!truth) {
+    for (const char* f : run_files) {
+      std::error_code ec;
       fs::remove(dir / f, ec);
-      continue;
     }
-    fs::rename(dir / (tag + f), dir / f, ec);
-    if (ec) throw Error("cannot move '" + (dir / f).string() + "' into place: " + ec.message());
   }
   staging.done = true;
   return report;

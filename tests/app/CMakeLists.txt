@@ -41,3 +41,9 @@ shaker_test(bench_sandbox_test
   SOURCES bench_sandbox_test.cc
   DEPS shaker_core shaker_cli_runner)
 add_dependencies(bench_sandbox_test shaker)
+
+# the preview benchmark of issue 10 through the command line
+shaker_test(bench_preview_test
+  SOURCES bench_preview_test.cc
+  DEPS shaker_render shaker_cli_runner)
+add_dependencies(bench_preview_test shaker)

@@ -42,8 +42,16 @@ TEST(PreviewCommand, StyleFileIntoTheFrameLayout) {
     EXPECT_FALSE(fs::exists(dir / camera / "frame_000001.png"));
     EXPECT_TRUE(fs::exists(dir / camera / "contact.png"));
   }
-  // No progress bar when stderr is not a terminal.
+  // Not a terminal: no bar, one line at each tenth of the 14 images (7 frames, 2 cameras).
   EXPECT_EQ(r.output.find("[###"), std::string::npos);
+  EXPECT_NE(r.output.find("rendered 10% (2/14 images)\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("rendered 50% (7/14 images)\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("rendered 100% (14/14 images)\n"), std::string::npos) << r.output;
+  size_t lines = 0;
+  for (size_t at = r.output.find("rendered "); at != std::string::npos;
+       at = r.output.find("rendered ", at + 1))
+    ++lines;
+  EXPECT_EQ(lines, 10u) << r.output;
 }
 
 TEST(PreviewCommand, GoalKeyedStylesAreSolvedBeforeTheyAreDrawn) {

@@ -6,7 +6,7 @@ shaker_test(render_sphere_mesh_test
   SOURCES sphere_mesh_test.cc
   DEPS shaker_render)
 shaker_test(render_output_test
-  SOURCES render_fixture.cc frame_writer_test.cc
+  SOURCES render_fixture.cc frame_writer_test.cc background_writer_test.cc
   DEPS shaker_render)
 shaker_test(render_ground_truth_test
   SOURCES render_fixture.cc json_reader.cc ground_truth_test.cc ground_truth_files_test.cc
