@@ -2,7 +2,7 @@
 layout(set = 0, binding = 0) uniform Globals {
   mat4 view_proj;
   mat4 light_view_proj;
-  vec4 light_dir;   // xyz: unit vector towards the light
+  vec4 light_dir;   // xyz: unit vector towards the light; w: the shadow lookup's normal offset (m)
   vec4 camera_pos;  // xyz
   vec4 floor_area;  // centre x, centre z, half size, grid spacing (metres)
   vec4 viewport;    // width, height, 1/width, 1/height (pixels)

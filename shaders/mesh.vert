@@ -28,7 +28,8 @@ void main() {
   vec3 inv_sq = vec3(1.0 / dot(a[0], a[0]), 1.0 / dot(a[1], a[1]), 1.0 / dot(a[2], a[2]));
   world_normal = a * (in_normal * inv_sq);
   colour = in_colour.rgb;
-  light_coord = shadow_coord(world_pos);
+  // Normal offset (renderer.cc: 1.5 shadow texels): against acne on slanted lit surfaces.
+  light_coord = shadow_coord(world_pos + normalize(world_normal) * g.light_dir.w);
   half_vector = normalize(normalize(g.camera_pos.xyz - world_pos) + g.light_dir.xyz);
   gl_Position = g.view_proj * vec4(world_pos, 1.0);
 }

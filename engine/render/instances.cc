@@ -7,6 +7,7 @@
 
 #include "render/face.h"
 #include "render/font.h"
+#include "render/joint_ball.h"
 #include "skeleton/forward_kinematics.h"
 
 namespace shaker::render {
@@ -94,6 +95,16 @@ void add_face(const Figure& f, const Transform* world, int first_id, FrameInstan
   add(kNose, Vec3(0.2, 0.3, 0.35) * unit, f.colour * 0.65f);
 }
 
+// The joint balls (joint_ball.h), each in its child bodypart's segment.
+void add_joint_balls(const Figure& f, const Transform* world, int first_id, FrameInstances& out) {
+  for (int i = 0; i < f.model->bodypart_count(); ++i) {
+    const double r = joint_ball_radius(*f.model, i);
+    if (r <= 0.0) continue;
+    add_shape(SolidShape::kEllipsoid, world[i], Vec3(r),
+              side_colour(f.model->bodypart(i).name, f.colour), first_id + i, out);
+  }
+}
+
 void add_figure(const Figure& f, int& next_id, FrameInstances& out) {
   Transform world[kMaxBodyparts];
   const int n = f.model->bodypart_count();
@@ -106,6 +117,7 @@ void add_figure(const Figure& f, int& next_id, FrameInstances& out) {
     add_shape(solid_shape(s.kind), at, 0.5 * s.extent, side_colour(b.name, f.colour), next_id++,
               out);
   }
+  add_joint_balls(f, world, first_id, out);
   add_face(f, world, first_id, out);
 }
 

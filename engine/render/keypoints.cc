@@ -5,6 +5,8 @@
 
 #include "core/json_text.h"
 #include "render/face.h"
+#include "render/joint_ball.h"
+#include "render/joint_ball.h"
 #include "skeleton/forward_kinematics.h"
 
 namespace shaker::render {
@@ -69,8 +71,11 @@ double depth_inside(const Pose3& pose, const std::vector<int>& parts, const Vec3
   return deepest;
 }
 
+// `ball`: the radius of the joint ball drawn round the point (joint_ball.h), which hides its
+// centre by as much.
 Keypoint make_keypoint(const std::string& name, const Vec3& world, const Pose3& pose,
-                       const std::vector<int>& own, const Pinhole& cam, const GroundTruth& truth) {
+                       const std::vector<int>& own, const Pinhole& cam, const GroundTruth& truth,
+                       double ball = 0.0) {
   Keypoint k;
   k.name = name;
   k.world = world;
@@ -82,8 +87,8 @@ Keypoint make_keypoint(const std::string& name, const Vec3& world, const Pose3& 
   k.in_image = true;
   const Vec3 eye = -(glm::transpose(cam.R) * cam.t);
   const uint16_t seen = truth.depth_at(x, y);
-  k.visible =
-      seen == 0 || seen * 1e-3 >= c.z - depth_inside(pose, own, eye, world, c.z) - kDepthAllowance;
+  const double inside = std::max(depth_inside(pose, own, eye, world, c.z), ball);
+  k.visible = seen == 0 || seen * 1e-3 >= c.z - inside - kDepthAllowance;
   return k;
 }
 
@@ -105,7 +110,8 @@ ActorKeypoints actor_keypoints(const Figure& actor, const std::string& entity,
   auto joint = [&](int b) {
     std::vector<int> own = {b};
     if (m.bodypart(b).parent >= 0) own.push_back(m.bodypart(b).parent);
-    return make_keypoint(m.bodypart(b).name, pose.world[b].translation, pose, own, camera, truth);
+    return make_keypoint(m.bodypart(b).name, pose.world[b].translation, pose, own, camera, truth,
+                         joint_ball_radius(m, b));
   };
   for (int b = 0; b < m.bodypart_count(); ++b) out.points.push_back(joint(b));
   for (const Handle& h : m.handles()) {

@@ -398,7 +398,12 @@ void Renderer::prepare(const DrawList& list, const CameraView& view) {
   GpuGlobals g{};
   g.view_proj = view.view_proj;
   g.light_view_proj = light;
-  g.light_dir = glm::vec4(glm::vec3(light_), 0.0f);
+  // w: how far a surface's shadow lookup moves out along its normal, in metres — 1.5 shadow
+  // texels (the map's side spans 2 / |row 0| metres), so a slanted lit surface no longer
+  // shadows itself in stripes (acne) and curved ones get a clean terminator.
+  const float texel = 2.0f / (glm::length(glm::vec3(light[0][0], light[1][0], light[2][0])) *
+                              float(settings_.shadow_map_size));
+  g.light_dir = glm::vec4(glm::vec3(light_), draw_shadows_ ? 1.5f * texel : 0.0f);
   g.camera_pos = glm::vec4(glm::vec3(view.eye), 1.0f);
   // The floor is centred on the grid line nearest to the middle of what is drawn.
   const Vec3 c = inst.casters.empty() ? Vec3(0.0) : inst.casters.centre();

@@ -291,10 +291,11 @@ TEST(Pinhole, OpenCvConventionFromTheView) {
 class Keypoints : public RenderTest {};
 
 // Every visible keypoint's pixel, or one of its neighbours, shows one of its own bodyparts (a
-// joint's: either bodypart it joins) -- or, for joints at the tips of coarse meshes, the point
-// lies in front of whatever its pixel shows. Most are on their own bodypart.
+// joint's: either bodypart it joins) -- issue 18's rule, without exceptions since the renderer
+// draws a ball at each joint (joint_ball.h): before them, joints at the narrowing tips of the
+// ellipsoids fell just off their limbs and the test accepted 80%.
 void expect_visible_on_own_ids(const ActorKeypoints& k, const CharacterModel& m, int first_id,
-                               const Pinhole& cam, const GroundTruth& t) {
+                               const GroundTruth& t) {
   int visible = 0, on_own = 0;
   for (const Keypoint& p : k.points) {
     if (!p.visible) continue;
@@ -316,13 +317,11 @@ void expect_visible_on_own_ids(const ActorKeypoints& k, const CharacterModel& m,
       }
     }
     on_own += found;
-    const double z_mm = 1000.0 * to_camera(cam, p.world).z;
-    EXPECT_TRUE(found || t.depth_at(x, y) == 0 || t.depth_at(x, y) > z_mm)
-        << p.name << " is visible at " << p.u << "," << p.v << " but segment " << t.segment_at(x, y)
-        << " is drawn there " << z_mm - t.depth_at(x, y) << " mm in front of it";
+    EXPECT_TRUE(found) << p.name << " at " << p.u << "," << p.v << " shows segment "
+                       << t.segment_at(x, y);
   }
   EXPECT_GT(visible, 12);
-  EXPECT_GE(on_own, 0.8 * visible);
+  EXPECT_EQ(on_own, visible);
 }
 
 TEST_F(Keypoints, VisibleOnesLieOnTheirOwnBodypart) {
@@ -338,7 +337,7 @@ TEST_F(Keypoints, VisibleOnesLieOnTheirOwnBodypart) {
     const ActorKeypoints k = actor_keypoints(d.actors[a], "a", cam, t);
     EXPECT_EQ(k.points.size(), 21u + 9u);  // the joints and the standard handles
     ASSERT_TRUE(k.has_coco);
-    expect_visible_on_own_ids(k, humanoid(), table.first_actor_id[a], cam, t);
+    expect_visible_on_own_ids(k, humanoid(), table.first_actor_id[a], t);
   }
 }
 
