@@ -27,7 +27,7 @@ const Command kCommands[] = {
     {"run",
      "run a scene file: every actor's script, measured, written and rendered (shaker run SCENE)",
      "usage: shaker run [SCENE] [--out DIR] [--no-render] [--set ACTOR.ACTION.PARAM=VALUE]...\n"
-     "                  [--every N] [--size WxH] [--export-handles] [--gltf]\n\n"
+     "                  [--every N] [--size WxH] [--export-handles] [--gltf] [--ground-truth]\n\n"
      "Loads SCENE (docs/scene-format.md; default: the shipped scenes/default.toml, written to\n"
      "out/), directs every actor in the order their `after`s and references make, and prints\n"
      "each actor's quality metrics (docs/metrics.md), each action's span and goal errors, and\n"
@@ -37,16 +37,20 @@ const Command kCommands[] = {
      "when ffmpeg is present); --every N renders every Nth frame, --size WxH sets the image size\n"
      "(default 1280x720); --export-handles adds DIR/<actor>.handles.csv (the standard handles'\n"
      "positions per frame), --gltf DIR/scene.gltf + scene.bin (the animated scene for Blender,\n"
-     "three.js and glTF viewers, docs/gltf-export.md). --set ACTOR.ACTION.PARAM=VALUE (repeatable) "
+     "three.js and glTF viewers, docs/gltf-export.md), --ground-truth every camera's depth,\n"
+     "segment ids, keypoints and COCO file with DIR/cameras.json and segments.json\n"
+     "(docs/ground-truth.md). --set ACTOR.ACTION.PARAM=VALUE (repeatable) "
      "overrides a value of\n"
      "the action with that id without editing the file; the overrides are recorded in\n"
      "metrics.json.\n",
      run_run},
     {"frame", "one frame of a scene as a PNG (shaker frame SCENE --time T --out FILE.png)",
      "usage: shaker frame SCENE --time T [--camera NAME] [--size WxH] [--set A.ACTION.P=V]...\n"
-     "                    --out FILE.png\n\n"
+     "                    [--ground-truth] --out FILE.png\n\n"
      "Runs SCENE as `shaker run` does and renders the frame nearest T seconds through camera\n"
-     "NAME (default: the scene's first), framed as `shaker run` frames it.\n",
+     "NAME (default: the scene's first), framed as `shaker run` frames it. --ground-truth adds\n"
+     "FILE.depth.png, FILE.segment.png, FILE.keypoints.jsonl, FILE.coco.json, FILE.cameras.json\n"
+     "and FILE.segments.json (FILE without .png; docs/ground-truth.md).\n",
      run_frame},
     {"view", "a scene in the GLFW viewer (shaker view SCENE)",
      "usage: shaker view SCENE [--set A.ACTION.P=V]...\n\n"

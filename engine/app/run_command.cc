@@ -35,19 +35,19 @@ namespace {
 
 struct RunOptions {
   std::string scene, out_dir;
-  bool render = true, handles = false, gltf = false;
+  bool render = true, handles = false, gltf = false, ground_truth = false;
   std::vector<std::string> overrides;
   int every = 1, width = 1280, height = 720;
 };
 
 const char kUsage[] =
     "usage: shaker run [SCENE] [--out DIR] [--no-render] [--set ACTOR.ACTION.PARAM=VALUE]... "
-    "[--every N] [--size WxH] [--export-handles] [--gltf]";
+    "[--every N] [--size WxH] [--export-handles] [--gltf] [--ground-truth]";
 
 RunOptions parse(std::span<const std::string> args) {
   RunOptions o;
-  const std::vector<std::string> known = {"--out",  "--no-render",      "--set", "--every",
-                                          "--size", "--export-handles", "--gltf"};
+  const std::vector<std::string> known = {"--out",  "--no-render",      "--set",  "--every",
+                                          "--size", "--export-handles", "--gltf", "--ground-truth"};
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--out") {
@@ -58,6 +58,8 @@ RunOptions parse(std::span<const std::string> args) {
       o.handles = true;
     } else if (a == "--gltf") {
       o.gltf = true;
+    } else if (a == "--ground-truth") {
+      o.ground_truth = true;
     } else if (a == "--set") {
       o.overrides.push_back(option_value(args, i));
     } else if (a == "--every") {
@@ -80,8 +82,10 @@ RunOptions parse(std::span<const std::string> args) {
     o.scene = (std::filesystem::path(data_dir()) / "scenes" / "default.toml").string();
     if (o.out_dir.empty()) o.out_dir = "out";
   }
-  if ((o.gltf || o.handles) && o.out_dir.empty())
-    throw Error("--gltf and --export-handles write files: they need --out DIR");
+  if ((o.gltf || o.handles || o.ground_truth) && o.out_dir.empty())
+    throw Error("--gltf, --export-handles and --ground-truth write files: they need --out DIR");
+  if (o.ground_truth && !o.render)
+    throw Error("--ground-truth comes with the rendered frames: it cannot go with --no-render");
   return o;
 }
 
@@ -170,6 +174,7 @@ void render_scene(const RunOptions& o, const scene::SceneModel& scene,
   w.dir = o.out_dir;
   w.cameras = scene_cameras(scene);
   w.every = o.every;
+  w.ground_truth = o.ground_truth;
   w.progress = render_progress(err);
   render::write_frames(renderer, seq, w);
 }

@@ -2,6 +2,8 @@
 // render included), and the errors of bad scenes and options, with no output left behind.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -105,6 +107,54 @@ TEST(RunCommand, BadInputGetsAClearErrorAndLeavesNoOutput) {
   r = run_shaker("run " + kScenes + "reach.toml --gltf");
   EXPECT_NE(r.status, 0);
   EXPECT_TRUE(has(r.err, "need --out DIR")) << r.err;
+}
+
+// Issue 18's ground truth from the scene commands: a run's files beside its frames, naming the
+// scene's entities (the thrown ball a rigid body, the crate a prop), and one frame's renamed
+// after its PNG; the option's misuse refused before anything is written.
+TEST(RunCommand, GroundTruthBesideTheFramesNamesTheScenesEntities) {
+  const std::string d = scratch_folder("run", "truth");
+  CommandResult r = run_shaker("run " + kScenes + "throw.toml --out " + d +
+                               " --ground-truth --every 20 --size 160x96");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string segments = slurp(d + "/segments.json");
+  EXPECT_TRUE(has(segments, "\"entity\": \"ball\", \"bodypart\": null, \"kind\": \"rigid_body\"}"))
+      << segments;
+  EXPECT_TRUE(has(segments, "\"entity\": \"crate\", \"bodypart\": null, \"kind\": \"prop\"}"))
+      << segments;
+  EXPECT_TRUE(
+      has(slurp(d + "/cameras.json"), "{\"name\": \"wide\", \"width\": 160, \"height\": 96"));
+  for (int f = 0; f <= 80; f += 20) {
+    char name[64];
+    std::snprintf(name, sizeof name, "/wide/depth_%06d.png", f);
+    EXPECT_TRUE(std::filesystem::exists(d + name)) << name;
+    std::snprintf(name, sizeof name, "/wide/segment_%06d.png", f);
+    EXPECT_TRUE(std::filesystem::exists(d + name)) << name;
+  }
+  // One line per rendered frame for its one actor: frames 0, 20, ..., 80.
+  const std::string lines = slurp(d + "/wide/keypoints.jsonl");
+  EXPECT_EQ(std::count(lines.begin(), lines.end(), '\n'), 5) << lines.substr(0, 200);
+  EXPECT_TRUE(has(slurp(d + "/wide/coco.json"), "\"num_keypoints\""));
+  r = run_shaker("run " + kScenes + "throw.toml --out " + d + "/x --ground-truth --no-render");
+  EXPECT_NE(r.status, 0);
+  EXPECT_TRUE(has(r.err, "it cannot go with --no-render")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(d + "/x"));
+}
+
+TEST(FrameCommand, GroundTruthOfOneFrameIsNamedAfterItsPng) {
+  const std::string d = scratch_folder("run", "frame-truth");
+  const CommandResult r = run_shaker("frame " + kScenes + "reach.toml --time 1 --ground-truth " +
+                                     "--size 160x96 --out " + d + "/shot.png");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"shot.png", "shot.depth.png", "shot.segment.png", "shot.keypoints.jsonl",
+                        "shot.coco.json", "shot.cameras.json", "shot.segments.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(d + "/" + f)) << f;
+  }
+  EXPECT_TRUE(has(slurp(d + "/shot.keypoints.jsonl"), "{\"frame\": 30, \"actor\": \"actor\""));
+  // Nothing else: the staging folder is gone.
+  int entries = 0;
+  for (const auto& e : std::filesystem::directory_iterator(d)) entries += !e.path().empty();
+  EXPECT_EQ(entries, 7);
 }
 
 TEST(FrameCommand, WritesOneFrameThroughTheNamedCamera) {
