@@ -105,6 +105,12 @@ JointMap parse_joint_map(std::string_view text, const std::string& source) {
                   "expected 'BODYPART SOURCE_JOINT' (or 'name MAP_NAME'), found " +
                       std::to_string(words.size()) + " words");
     if (words[0].first == "name") {
+      // The name stands for the file in later messages: a bounded one keeps them short.
+      if (words[1].first.size() > kMaxJointMapNameBytes)
+        throw Error(SourceLocation{source, line_no, words[1].second},
+                    "expected a map name of at most " + std::to_string(kMaxJointMapNameBytes) +
+                        " bytes, found " + std::to_string(words[1].first.size()) + " (" +
+                        describe_token(words[1].first) + ")");
       map.name = words[1].first;
     } else {
       map.entries.emplace_back(words[0].first, words[1].first);

@@ -36,6 +36,8 @@ const std::vector<JointMap>& shipped_joint_maps();
 // Parses a map file; errors are "source:line:column: ...".
 JointMap parse_joint_map(std::string_view text, const std::string& source);
 inline constexpr size_t kMaxJointMapBytes = size_t(1) << 20;
+// A `name` line's name: it stands for the file in later messages.
+inline constexpr size_t kMaxJointMapNameBytes = 64;
 JointMap read_joint_map_file(const std::string& path);
 
 // The shipped map all of whose source joints the file has (the one with most entries when

@@ -62,6 +62,15 @@ TEST(JointMap, ParsesUserMapFiles) {
             "m.map:1:1: expected 'BODYPART SOURCE_JOINT' (or 'name MAP_NAME'), found 1 words");
   EXPECT_EQ(error_of([] { parse_joint_map("# nothing\n", "m.map"); }),
             "m.map: the map has no entries");
+  // A name stands for the file in later messages: over 64 bytes it is refused, its echo cut.
+  const std::string long_name = "name " + std::string(100000, 'n') + "\nWaist Hips\n";
+  const std::string e = error_of([&] { parse_joint_map(long_name, "m.map"); });
+  EXPECT_EQ(e.rfind("m.map:1:6: expected a map name of at most 64 bytes, found 100000 ('nnnn", 0),
+            0u)
+      << e.substr(0, 200);
+  EXPECT_LT(e.size(), 200u);
+  EXPECT_EQ(parse_joint_map("name " + std::string(64, 'n') + "\nWaist Hips\n", "m.map").name.size(),
+            64u);
 }
 
 TEST(JointMap, BindingValidatesBothSkeletons) {
