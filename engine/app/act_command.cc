@@ -8,10 +8,8 @@
 // (transition-duration, pause, ...) set the transition into the action they follow. `and`
 // layers the next action on the last one before it (script/layer.h: start=, groups=); its
 // `act:` line carries layer=, level= and resumption_s=.
-#include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 #include <ostream>
 #include <span>
 #include <string>
@@ -81,20 +79,6 @@ ActOptions parse(std::span<const std::string> args) {
   if (o.actions.back().model.empty()) throw Error(kUsage);
   if (o.gltf && o.out_dir.empty()) throw Error("--gltf writes DIR/scene.gltf: it needs --out DIR");
   return o;
-}
-
-// Written beside its final name and renamed into place: a failed run leaves no partial file.
-void write_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp-" + std::to_string(getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    f << text;
-    if (!f) {
-      std::filesystem::remove(tmp);
-      throw Error("cannot write '" + path + "'");
-    }
-  }
-  std::filesystem::rename(tmp, path);
 }
 
 void render_frames(const std::string& dir, const Clip& final_cut, double fps) {
@@ -169,20 +153,21 @@ int run_act(std::span<const std::string> args, std::ostream& out, std::ostream& 
 
   if (!o.out_dir.empty()) {
     // The glTF export is formatted (and its input checked) before anything is written.
-    const std::vector<OutputFile> gltf =
+    std::vector<OutputFile> files =
         o.gltf ? gltf_output_files(
                      {{{"actor", &humanoid(), GltfCharacter{}.colour, cut.clip->frames()}}, {}},
                      o.out_dir + "/scene.gltf")
                : std::vector<OutputFile>{};
-    if (o.render) render_frames(o.out_dir, *cut.clip, cut.clip->frames().fps);
-    write_atomically(o.out_dir + "/actor.bvh", format_bvh(*cut.clip, cut.clip->frames().fps));
+    files.push_back({o.out_dir + "/actor.bvh", format_bvh(*cut.clip, cut.clip->frames().fps)});
     // The layout `shaker run` writes (docs/scene-format.md), one actor, no pairs.
     scene::SceneFigures f;
     f.scene = "act";
     f.fps = cut.clip->frames().fps;
     f.actors.push_back(scene::measure_actor(script, state, {}));
-    write_atomically(o.out_dir + "/metrics.json", scene::scene_metrics_json(f));
-    write_output_files(gltf);
+    files.push_back({o.out_dir + "/metrics.json", scene::scene_metrics_json(f)});
+    if (o.render) render_frames(o.out_dir, *cut.clip, cut.clip->frames().fps);
+    // One rule for every command's --out: missing folders made, all files or none.
+    write_output_files(files);
   }
   const std::vector<const script::PerformedAction*> all = script::all_actions(state.performance);
   for (size_t i = 0; i < all.size(); ++i) {

@@ -37,6 +37,11 @@ TEST(ActCommand, WritesTheRunLayoutWithIdenticalBytesTwice) {
   EXPECT_TRUE(has(slurp(a + "/metrics.json"), "\"limit_violations\": 0"));
   // The layout shaker run writes (docs/scene-format.md), one actor.
   EXPECT_TRUE(has(slurp(a + "/metrics.json"), "\"scene\": \"act\",\n  \"fps\": 30.0000"));
+  // The one --out rule: missing folders are made, without rendering too (issue 10).
+  const std::string deep = a + "/new/folder";
+  const CommandResult rc = run_shaker("act check-watch --no-render --out " + deep);
+  ASSERT_EQ(rc.status, 0) << rc.err;
+  EXPECT_EQ(files_in(deep), (std::vector<std::string>{"actor.bvh", "metrics.json"}));
 }
 
 // `and` layers the next action on the one before it (issue 15): one act: line per action, the
