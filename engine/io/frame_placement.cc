@@ -32,6 +32,25 @@ std::vector<char> chains_that_push_up(const CharacterModel& t, const std::array<
 
 }  // namespace
 
+std::vector<double> eased_sole_raise(const std::vector<char>& planted,
+                                     const std::vector<double>& raise, int ease_frames) {
+  const int n = int(planted.size());
+  std::vector<double> out(n, 0.0);
+  auto fade = [&](int edge, int step) {
+    for (int d = 1; d <= ease_frames; ++d) {
+      const int f = edge + step * d;
+      if (f < 0 || f >= n || planted[f]) return;
+      out[f] += raise[edge] * 0.5 * (1.0 + std::cos(kPi * d / (ease_frames + 1)));
+    }
+  };
+  for (int f = 0; f < n; ++f) {
+    if (!planted[f]) continue;
+    if (f > 0 && !planted[f - 1]) fade(f, -1);
+    if (f + 1 < n && !planted[f + 1]) fade(f, 1);
+  }
+  return out;
+}
+
 FramePlacement::FramePlacement(const CharacterModel& t, const BoundJointMap& m,
                                const std::array<Leg, 2>& l, std::vector<Quat> a)
     : target(t),
@@ -142,7 +161,13 @@ void FramePlacement::place_leg(const SourcePoser& source, const SourceFeet& feet
   // The ankle goes to the source's; when the ankle's limits keep our foot from pitching as far
   // as the source's (a deep squat with the heel down) and so push our toes into the floor, the
   // ankle is raised until they are out of it.
-  const Vec3 source_ankle = source.position[map.source[ft]] + Vec3(0.0, foot_lift[side], 0.0);
+  // Only a raise eases out, the whole foot (ankle and ball) lifted as a planted one: a planted
+  // foot pulled down is mostly held at the leg's full reach (07_01's right ankle 33 mm under its
+  // goal at frame 70 at 120 fps), which an eased pull-down leaves in one frame all the same.
+  const double eased = planted[side] ? 0.0 : std::max(0.0, ease_raise[side]);
+  const Vec3 source_ankle =
+      source.position[map.source[ft]] + Vec3(0.0, foot_lift[side] + eased, 0.0);
+  ball_height += eased;
   const double source_ball = ball_height;
   Vec3 ankle_goal = source_ankle;
   bool on_floor = planted[side];
@@ -195,6 +220,7 @@ void FramePlacement::place_leg(const SourcePoser& source, const SourceFeet& feet
     if (sole > low) ball_height += sole;
   }
   foot_turn[side] = turn;
+  planted_raise[side] = on_floor ? at[ft].y - source_ankle.y : 0.0;
 }
 
 // Is the foot's pitch (a ball joint's sx) at one of its limits?

@@ -15,6 +15,14 @@ namespace shaker {
 
 inline constexpr double kPlantedSole = 0.008;   // metres
 inline constexpr double kPlantedReach = 0.045;  // metres
+inline constexpr double kSoleEase = 0.15;       // seconds the sole correction eases over
+
+// Per frame, the raise a foot not planted there takes (FramePlacement::ease_raise): the
+// planted_raise of the nearest planted frame within ease_frames, faded over them to none
+// (raised cosine); where two plants are that near, both add. planted and raise have one entry a
+// frame.
+std::vector<double> eased_sole_raise(const std::vector<char>& planted,
+                                     const std::vector<double>& raise, int ease_frames);
 
 struct FramePlacement {
   const CharacterModel& target;
@@ -30,6 +38,14 @@ struct FramePlacement {
   // Per foot, this frame: planted in the source, so our foot's sole is kept on the floor (between
   // 0 and kPlantedSole above it; a capture's feet sink up to 4 cm into its floor or hover over it).
   std::array<bool, 2> planted{};
+  // Per foot, this frame, when not planted: how far its ankle and ball are raised over the
+  // source's (eased_sole_raise: the correction of the nearest planted frame, easing to none), so
+  // a sole lifted onto the floor does not drop back into it in one frame as the plant ends
+  // (35_01 at 120 fps: 9.8 mm into the floor next to its plants, 0.5 mm eased).
+  std::array<double, 2> ease_raise{};
+  // Per foot, out: how far the frame placed last has a planted foot's ankle above (< 0: below)
+  // the source's, 0 when not planted or when the correction gave up.
+  std::array<double, 2> planted_raise{};
   bool floor_known = false;  // a captured ball below the floor is put on it
   // Per foot, the pitch pitch_foot gave it in the frame placed last (0 before the first): the
   // next frame's pitch follows on from it while the foot is not planted. Frames are placed in

@@ -254,17 +254,35 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
   std::vector<std::vector<Quat>> placed_from(leaves.size(), std::vector<Quat>(frames));
   const std::array<std::vector<char>, 2> planted = {planted_frames(shift.plants, 0, frames),
                                                     planted_frames(shift.plants, 1, frames)};
-  for (int f = 0; f < frames; ++f) {
-    source.pose(f, needed, false);
-    for (int s = 0; s < 2; ++s) place.planted[s] = planted[s][f];
-    for (int s = 0; s < 2; ++s) {
-      out.source_heel[s][f] = source.position[feet.heel[s]] + Vec3(0, shift.heel[s], 0);
-      out.source_ball[s][f] = source.position[feet.ball[s]] + Vec3(0, shift.ball[s], 0);
+  // Twice: once for each planted frame's sole correction, then with the corrections eased in and
+  // out around the plants (only this placement is kept).
+  std::array<std::vector<double>, 2> raise = {std::vector<double>(frames),
+                                              std::vector<double>(frames)};
+  const int ease = std::max(1, int(std::lround(kSoleEase * rep.source_fps)));
+  const bool any_planted = !shift.plants.empty();
+  for (int pass = any_planted ? 0 : 1; pass < 2; ++pass) {
+    std::array<std::vector<double>, 2> eased;
+    for (int s = 0; s < 2; ++s)
+      eased[s] =
+          pass == 0 ? std::vector<double>(frames) : eased_sole_raise(planted[s], raise[s], ease);
+    place.foot_turn = {};
+    for (int f = 0; f < frames; ++f) {
+      source.pose(f, needed, false);
+      for (int s = 0; s < 2; ++s) {
+        place.planted[s] = planted[s][f];
+        place.ease_raise[s] = eased[s][f];
+      }
+      Vec3* rot = out.frames.rotations.data() + size_t(f) * target.bodypart_count();
+      out.frames.root[f] = place.place_frame(source, feet, rot);
+      for (int s = 0; s < 2; ++s) raise[s][f] = place.planted_raise[s];
+      if (pass == 0) continue;
+      for (int s = 0; s < 2; ++s) {
+        out.source_heel[s][f] = source.position[feet.heel[s]] + Vec3(0, shift.heel[s], 0);
+        out.source_ball[s][f] = source.position[feet.ball[s]] + Vec3(0, shift.ball[s], 0);
+      }
+      tally_clamps(place.moved, f, out);
+      for (size_t i = 0; i < leaves.size(); ++i) placed_from[i][f] = place.wanted[leaves[i]];
     }
-    Vec3* rot = out.frames.rotations.data() + size_t(f) * target.bodypart_count();
-    out.frames.root[f] = place.place_frame(source, feet, rot);
-    tally_clamps(place.moved, f, out);
-    for (size_t i = 0; i < leaves.size(); ++i) placed_from[i][f] = place.wanted[leaves[i]];
   }
   rep.leaf_calibration_degrees.assign(target.bodypart_count(), 0.0);
   calibrate_leaves(leaves, placed_from, place, out);
