@@ -66,12 +66,16 @@ void PrintTo(const Trial& t, std::ostream* os) { *os << t.key(); }
 // Where a trial misses a goal, the figure measured (rounded up) and why; every other trial meets
 // the goals. pop: the most any standard handle's pop ratio rises over the uncleaned motion's.
 // penetration: the quality module's, over every bodypart and frame. planted: the deepest a foot's
-// sole reaches below the floor on the result's own contact frames (mm).
+// sole reaches below the floor on the result's own contact frames (mm). source: where the
+// penetration is the capture's own, the uncleaned motion's (mm, rounded down), which the cleaned
+// one may not pass by more than kSourceMargin.
 struct Known {
   double pop = 0.0, penetration = 5.0, planted = 5.0;
   int broken = 0;  // handles under 2 at 30 fps uncleaned, over it after
+  double source = 0.0;
   const char* why = "";
 };
+constexpr double kSourceMargin = 2.0;  // mm (131_01 at 120 fps: 37.4 -> 38.9)
 const char* const kRoot =
     "a nail the leg cannot reach alone takes the root along, and the whole body moves a little "
     "where it switches";
@@ -87,40 +91,50 @@ const char* const kPivot =
     "sole's far corner dips as the foot pitches about it";
 const std::map<std::string, Known>& known() {
   static const std::map<std::string, Known> table = {
-      {"02_04.bvh@30", {0.32, 5.0, 5.0, 0, kRoot}},
-      {"02_04.bvh@120", {1.72, 5.0, 5.0, 0, kSpike}},
-      {"02_06.bvh@30", {1.42, 46.9, 5.0, 0, kSunk}},
-      {"02_06.bvh@120", {0.59, 44.1, 5.0, 0, kSunk}},
-      {"05_03.bvh@30", {2.08, 22.1, 5.0, 0, kSunk}},
-      {"05_03.bvh@120", {0.36, 22.5, 22.5, 0, kSunk}},
-      {"06_14.bvh@30", {3.32, 5.0, 5.0, 0, kSpike}},
-      {"06_14.bvh@120", {1.16, 5.0, 5.0, 0, kSpike}},
-      {"07_01.bvh@30", {0.02, 5.0, 5.0, 0, kSpike}},
-      {"07_01.bvh@120", {1.40, 5.4, 5.0, 0, kSunk}},
-      {"131_01.bvh@30", {5.67, 37.5, 37.5, 0, kSunk}},
-      {"131_01.bvh@120", {8.22, 39.1, 38.7, 0, kSunk}},
-      {"13_11.bvh@30", {7.42, 5.0, 5.0, 0, kSpike}},
-      {"13_11.bvh@120", {0.03, 5.0, 5.0, 0, kRoot}},
-      {"13_26.bvh@30", {1.47, 14.8, 5.0, 0, kSunk}},
-      {"13_26.bvh@120", {0.34, 15.6, 5.0, 0, kSunk}},
-      {"16_01.bvh@120", {0.09, 5.0, 5.0, 0, kSpike}},
-      {"16_11.bvh@30", {4.13, 6.3, 5.0, 0, kSunk}},
-      {"16_11.bvh@120", {0.32, 6.7, 5.0, 0, kSunk}},
-      {"16_15.bvh@120", {0.19, 5.0, 5.0, 0, kSpike}},
-      {"21_01.bvh@30", {2.06, 6.4, 5.0, 0, kSunk}},
-      {"33_01.bvh@30", {7.44, 11.2, 5.0, 0, kSunk}},
-      {"33_01.bvh@120", {2.90, 14.8, 5.0, 0, kSunk}},
-      {"35_01.bvh@30", {0.00, 6.8, 5.0, 0, kSunk}},
-      {"35_01.bvh@120", {1.22, 10.0, 5.0, 0, kSunk}},
-      {"49_02.bvh@30", {0.28, 68.7, 28.6, 1, kSunk}},
-      {"49_02.bvh@120", {0.17, 75.4, 7.2, 0, kSunk}},
-      {"49_04.bvh@30", {0.14, 8.0, 8.0, 0, kSunk}},
-      {"79_08.bvh@30", {0.07, 5.0, 5.0, 0, kSpike}},
-      {"79_08.bvh@120", {0.47, 5.0, 5.0, 0, kSpike}},
-      {"79_70.bvh@120", {0.43, 5.0, 5.0, 0, kSpike}},
-      {"79_71.bvh@30", {0.56, 5.0, 5.0, 1, kSpike}},
-      {"79_91.bvh@30", {0.57, 6.6, 6.6, 0, kPivot}},
-      {"79_91.bvh@120", {0.97, 29.5, 29.5, 0, kPivot}},
+      {"02_04.bvh@30", {.pop = 0.32, .why = kRoot}},
+      {"02_04.bvh@120", {.pop = 1.72, .why = kSpike}},
+      {"02_06.bvh@30", {.pop = 1.42, .penetration = 46.8, .source = 46.1, .why = kSunk}},
+      {"02_06.bvh@120", {.pop = 0.59, .penetration = 44.0, .source = 48.7, .why = kSunk}},
+      {"05_03.bvh@30", {.pop = 2.08, .penetration = 22.0, .source = 21.4, .why = kSunk}},
+      {"05_03.bvh@120",
+       {.pop = 0.36, .penetration = 22.4, .planted = 22.4, .source = 21.8, .why = kSunk}},
+      {"06_14.bvh@30", {.pop = 3.32, .why = kSpike}},
+      {"06_14.bvh@120", {.pop = 1.16, .why = kSpike}},
+      {"07_01.bvh@30", {.pop = 0.02, .why = kSpike}},
+      {"07_01.bvh@120", {.pop = 1.40, .penetration = 5.3, .source = 5.2, .why = kSunk}},
+      {"131_01.bvh@30",
+       {.pop = 5.67, .penetration = 37.4, .planted = 37.4, .source = 37.0, .why = kSunk}},
+      {"131_01.bvh@120",
+       {.pop = 8.22, .penetration = 39.0, .planted = 38.6, .source = 37.3, .why = kSunk}},
+      {"13_11.bvh@30", {.pop = 7.42, .why = kSpike}},
+      {"13_11.bvh@120", {.pop = 0.03, .why = kRoot}},
+      {"13_26.bvh@30", {.pop = 1.47, .penetration = 14.8, .source = 14.7, .why = kSunk}},
+      {"13_26.bvh@120", {.pop = 0.34, .penetration = 15.5, .source = 15.4, .why = kSunk}},
+      {"16_01.bvh@120", {.pop = 0.09, .why = kSpike}},
+      {"16_11.bvh@30", {.pop = 4.13, .why = kSpike}},
+      {"16_11.bvh@120", {.pop = 0.32, .why = kSpike}},
+      {"16_15.bvh@120", {.pop = 0.19, .why = kSpike}},
+      {"21_01.bvh@30", {.pop = 2.06, .penetration = 6.3, .source = 14.3, .why = kSunk}},
+      {"33_01.bvh@30", {.pop = 7.44, .why = kSpike}},
+      {"33_01.bvh@120", {.pop = 2.90, .why = kSpike}},
+      {"35_01.bvh@120", {.pop = 1.22, .why = kSpike}},
+      {"49_02.bvh@30",
+       {.pop = 0.28,
+        .penetration = 68.6,
+        .planted = 28.5,
+        .broken = 1,
+        .source = 68.5,
+        .why = kSunk}},
+      {"49_02.bvh@120",
+       {.pop = 0.17, .penetration = 75.3, .planted = 7.1, .source = 75.2, .why = kSunk}},
+      {"49_04.bvh@30",
+       {.pop = 0.14, .penetration = 7.9, .planted = 7.9, .source = 7.8, .why = kSunk}},
+      {"79_08.bvh@30", {.pop = 0.07, .why = kSpike}},
+      {"79_08.bvh@120", {.pop = 0.47, .why = kSpike}},
+      {"79_70.bvh@120", {.pop = 0.43, .why = kSpike}},
+      {"79_71.bvh@30", {.pop = 0.56, .broken = 1, .why = kSpike}},
+      {"79_91.bvh@30", {.pop = 0.57, .penetration = 6.5, .planted = 6.5, .why = kPivot}},
+      {"79_91.bvh@120", {.pop = 0.97, .penetration = 29.4, .planted = 29.4, .why = kPivot}},
   };
   return table;
 }
@@ -194,6 +208,10 @@ TEST_P(CleanedTrial, MeasuredOnTheWrittenFile) {
   EXPECT_LE(rise, k.pop + 1e-6) << t.key() << ": " << where << "; " << k.why;
   EXPECT_LT(qa.penetration_mm, k.penetration) << t.key() << ": " << k.why;
   EXPECT_LT(depth, k.planted) << t.key() << ": " << k.why;
+  if (k.source > 0.0) {
+    EXPECT_NEAR(qb.penetration_mm, k.source, 0.1) << t.key() << ": the capture's own depth";
+    EXPECT_LT(qa.penetration_mm, qb.penetration_mm + kSourceMargin) << t.key();
+  }
 }
 
 std::vector<Trial> trials() {
