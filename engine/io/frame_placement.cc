@@ -161,13 +161,18 @@ void FramePlacement::place_leg(const SourcePoser& source, const SourceFeet& feet
   // The ankle goes to the source's; when the ankle's limits keep our foot from pitching as far
   // as the source's (a deep squat with the heel down) and so push our toes into the floor, the
   // ankle is raised until they are out of it.
-  // Only a raise eases out, the whole foot (ankle and ball) lifted as a planted one: a planted
-  // foot pulled down is mostly held at the leg's full reach (07_01's right ankle 33 mm under its
-  // goal at frame 70 at 120 fps), which an eased pull-down leaves in one frame all the same.
+  // Only an ankle's raise eases out: a planted foot pulled down is mostly held at the leg's full
+  // reach (07_01's right ankle 33 mm under its goal at frame 70 at 120 fps), which an eased
+  // pull-down leaves in one frame all the same. The ball's goal eases on its own (a foot on its
+  // toes: 79_71's right ankle raised 26 mm, its ball lowered 43 mm, pitched 41 degrees the other
+  // way the frame after when both took the ankle's raise).
   const double eased = planted[side] ? 0.0 : std::max(0.0, ease_raise[side]);
   const Vec3 source_ankle =
       source.position[map.source[ft]] + Vec3(0.0, foot_lift[side] + eased, 0.0);
-  ball_height += eased;
+  const double unplanted_ball = ball_height;
+  // (A ball eased down stops at the floor; a foot far from any plant keeps its own goal.)
+  if (!planted[side] && ease_ball_raise[side] != 0.0)
+    ball_height = std::max(ball_height + ease_ball_raise[side], our_ball);
   const double source_ball = ball_height;
   Vec3 ankle_goal = source_ankle;
   bool on_floor = planted[side];
@@ -221,6 +226,7 @@ void FramePlacement::place_leg(const SourcePoser& source, const SourceFeet& feet
   }
   foot_turn[side] = turn;
   planted_raise[side] = on_floor ? at[ft].y - source_ankle.y : 0.0;
+  planted_ball_raise[side] = on_floor ? ball_height - unplanted_ball : 0.0;
 }
 
 // Is the foot's pitch (a ball joint's sx) at one of its limits?

@@ -38,14 +38,16 @@ struct FramePlacement {
   // Per foot, this frame: planted in the source, so our foot's sole is kept on the floor (between
   // 0 and kPlantedSole above it; a capture's feet sink up to 4 cm into its floor or hover over it).
   std::array<bool, 2> planted{};
-  // Per foot, this frame, when not planted: how far its ankle and ball are raised over the
-  // source's (eased_sole_raise: the correction of the nearest planted frame, easing to none), so
+  // Per foot, this frame, when not planted: how far its ankle (ease_raise) and its ball's goal
+  // height (ease_ball_raise) are moved from the source's (eased_sole_raise: the correction of the
+  // nearest planted frame, easing to none), so
   // a sole lifted onto the floor does not drop back into it in one frame as the plant ends
   // (35_01 at 120 fps: 9.8 mm into the floor next to its plants, 0.5 mm eased).
-  std::array<double, 2> ease_raise{};
+  std::array<double, 2> ease_raise{}, ease_ball_raise{};
   // Per foot, out: how far the frame placed last has a planted foot's ankle above (< 0: below)
   // the source's, 0 when not planted or when the correction gave up.
-  std::array<double, 2> planted_raise{};
+  // planted_ball_raise: how far its ball's goal height moved with it.
+  std::array<double, 2> planted_raise{}, planted_ball_raise{};
   bool floor_known = false;  // a captured ball below the floor is put on it
   // Per foot, the pitch pitch_foot gave it in the frame placed last (0 before the first): the
   // next frame's pitch follows on from it while the foot is not planted. Frames are placed in

@@ -256,25 +256,32 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
                                                     planted_frames(shift.plants, 1, frames)};
   // Twice: once for each planted frame's sole correction, then with the corrections eased in and
   // out around the plants (only this placement is kept).
-  std::array<std::vector<double>, 2> raise = {std::vector<double>(frames),
-                                              std::vector<double>(frames)};
+  std::array<std::vector<double>, 2> raise, ball_raise;  // per foot, per frame
+  for (int s = 0; s < 2; ++s) raise[s] = ball_raise[s] = std::vector<double>(frames);
   const int ease = std::max(1, int(std::lround(kSoleEase * rep.source_fps)));
   const bool any_planted = !shift.plants.empty();
   for (int pass = any_planted ? 0 : 1; pass < 2; ++pass) {
-    std::array<std::vector<double>, 2> eased;
-    for (int s = 0; s < 2; ++s)
-      eased[s] =
-          pass == 0 ? std::vector<double>(frames) : eased_sole_raise(planted[s], raise[s], ease);
+    std::array<std::vector<double>, 2> eased, eased_ball;
+    for (int s = 0; s < 2; ++s) {
+      eased[s] = eased_ball[s] = std::vector<double>(frames);
+      if (pass == 0) continue;
+      eased[s] = eased_sole_raise(planted[s], raise[s], ease);
+      eased_ball[s] = eased_sole_raise(planted[s], ball_raise[s], ease);
+    }
     place.foot_turn = {};
     for (int f = 0; f < frames; ++f) {
       source.pose(f, needed, false);
       for (int s = 0; s < 2; ++s) {
         place.planted[s] = planted[s][f];
         place.ease_raise[s] = eased[s][f];
+        place.ease_ball_raise[s] = eased_ball[s][f];
       }
       Vec3* rot = out.frames.rotations.data() + size_t(f) * target.bodypart_count();
       out.frames.root[f] = place.place_frame(source, feet, rot);
-      for (int s = 0; s < 2; ++s) raise[s][f] = place.planted_raise[s];
+      for (int s = 0; s < 2; ++s) {
+        raise[s][f] = place.planted_raise[s];
+        ball_raise[s][f] = place.planted_ball_raise[s];
+      }
       if (pass == 0) continue;
       for (int s = 0; s < 2; ++s) {
         out.source_heel[s][f] = source.position[feet.heel[s]] + Vec3(0, shift.heel[s], 0);

@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "io/bvh_writer.h"
 #include "io/footsteps.h"
+#include "io/frame_placement.h"
 #include "io/import_bvh.h"
 #include "io/resample.h"
 #include "io/style_export.h"
@@ -15,6 +16,26 @@
 
 namespace shaker {
 namespace {
+
+// The planted-sole correction eases out over ease_frames beside each plant (raised cosine from
+// the plant's edge frame), none inside a plant or beyond; two plants that near both add.
+TEST(EasedSoleRaise, FadesFromEachPlantEdge) {
+  const std::vector<char> planted = {0, 0, 0, 1, 1, 0, 0, 0, 0, 1};
+  const std::vector<double> raise = {0, 0, 0, 0.02, 0.03, 0, 0, 0, 0, -0.04};
+  const std::vector<double> e = eased_sole_raise(planted, raise, 2);
+  ASSERT_EQ(e.size(), planted.size());
+  EXPECT_DOUBLE_EQ(e[0], 0.0);
+  EXPECT_NEAR(e[1], 0.02 * 0.25, 1e-15);
+  EXPECT_NEAR(e[2], 0.02 * 0.75, 1e-15);
+  EXPECT_DOUBLE_EQ(e[3], 0.0);
+  EXPECT_DOUBLE_EQ(e[4], 0.0);
+  EXPECT_NEAR(e[5], 0.03 * 0.75, 1e-15);
+  EXPECT_NEAR(e[6], 0.03 * 0.25, 1e-15);
+  EXPECT_NEAR(e[7], -0.04 * 0.25, 1e-15);
+  EXPECT_NEAR(e[8], -0.04 * 0.75, 1e-15);
+  EXPECT_DOUBLE_EQ(e[9], 0.0);
+  EXPECT_TRUE(eased_sole_raise({}, {}, 3).empty());
+}
 
 const std::string kFixtures = std::string(SHAKER_SOURCE_DIR) + "/tests/io/fixtures/";
 
