@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "clip/mirror.h"
+#include "clip/recorder.h"
 #include "core/error.h"
 #include "ik/position_constraints.h"
 #include "motion/ballistic.h"
@@ -24,14 +25,14 @@ namespace {
 constexpr const char* kKeyTimes[] = {"start", "windup", "release", "follow", "end"};
 constexpr int kWindup = 1, kRelease = 2, kFollow = 3;
 constexpr double kPalmTolerance = 0.01;
-// The hand's velocity at release is its central difference over one step of the physics loop
-// (240 Hz), the step over which the released body takes it.
+// The captured release velocity: the palm's central difference over one 240 Hz step. What the
+// body takes is the final-cut's (final_cut_velocity).
 constexpr double kVelocityStep = 1.0 / 480.0;
-// Keys this far either side of the release pin the hand's velocity there (the inner pair) and
-// over the final-cut's frames around it (the outer pair, one frame).
-constexpr double kInnerKey = 1.0 / 480.0;
-// Corrections of the inner keys until the release velocity is within this fraction.
-constexpr int kVelocityPasses = 8;
+// The physics loop's release differences the final-cut over this many seconds either side of
+// the release (physics/connections.cc): well inside a frame, the final-cut's own velocity there.
+constexpr double kReleaseDifference = 1e-4;
+// Corrections of the keyed frames until the final-cut's release velocity is within this fraction.
+constexpr int kVelocityPasses = 16;
 constexpr double kVelocityTolerance = 0.0005;
 constexpr std::string_view kHead[] = {"Head.eyes"};
 
@@ -76,35 +77,52 @@ ActorFrame facing_target(ActorFrame frame, const Vec3& p_cap, const Vec3& v_cap,
 }
 
 // The base motion's key-times from `start`, its arm's throw (windup to follow) played `rate`
-// times faster.
+// times faster. The release falls midway between two frames of the final-cut: there the
+// final-cut's slerp moves the hand smoothly (at a frame its velocity jumps from one arc to the
+// next), and the frames either side lie half a frame from it, within the arm's reach.
 std::vector<KeyTime> throw_times(const BaseMotion& b, double start, double rate, double fps) {
   std::vector<KeyTime> t = shifted_key_times(b, start);
   const double saved = (t[kFollow].seconds - t[kWindup].seconds) * (1.0 - 1.0 / rate);
   t[kRelease].seconds = t[kWindup].seconds + (t[kRelease].seconds - t[kWindup].seconds) / rate;
   for (size_t k = kFollow; k < t.size(); ++k) t[k].seconds -= saved;
   snap_to_frames(t, start, fps);
+  t[kRelease].seconds += 0.5 / fps;
   return t;
 }
 
-// IK keys around the release: the palm on p0 + v (t - t_r) at t_r and ±inner, ±outer (the
-// inner pair moved by `correction`, what the velocity still lacked), the feet on their plants.
+// The palm at the release t (midway between two frames) as the final-cut has it: the clip's
+// frames either side slerped joint by joint as the final-cut is (clip/sampled_primitive.h), its
+// velocity differenced as the physics loop's release does. The palm arcs between frames: its
+// velocity is not the chord's, nor its position the keys' midpoint.
+struct CutRelease {
+  Vec3 position{0.0};
+  Vec3 velocity{0.0};
+};
+
+CutRelease final_cut_release(const Clip& clip, const Handle& palm, double t, double fps) {
+  FrameRecorder recorder(clip.model(), fps, t - 0.5 / fps, 2, clip.model().all_groups());
+  recorder.record_clip(clip);
+  const std::shared_ptr<const SampledPrimitive> frames = recorder.finish();
+  const double at = frames->frame_time(0) + 0.5 / fps;
+  return {palm_at(*frames, palm, at), (palm_at(*frames, palm, at + kReleaseDifference) -
+                                       palm_at(*frames, palm, at - kReleaseDifference)) /
+                                          (2.0 * kReleaseDifference)};
+}
+
+// IK keys at the frames either side of the release (t_r -+ half): the palm on p0 + chord (t -
+// t_r), the feet on their plants, the head where the motion has it.
 std::vector<GoalKey> release_keys(const Clip& motion, const ik::ActorPoint& palm, double tr,
                                   std::span<const ik::ConstraintPtr> feet, const Vec3& p0,
-                                  const Vec3& v, const Vec3& correction, double outer) {
+                                  const Vec3& chord, double half) {
   std::vector<GoalKey> keys;
-  for (double dt : {-outer, -kInnerKey, 0.0, kInnerKey, outer}) {
+  for (double dt : {-half, half}) {
     GoalKey key{tr + dt, {feet.begin(), feet.end()}};
-    // Over the physics step of the release the head goes where the motion takes it; the outer
-    // keys leave it free, or the arm could not make the planned line over a frame either side.
-    if (std::abs(dt) != outer) {
-      Pose p;
-      motion.pose(tr + dt, p);
-      for (ik::ConstraintPtr& c : hold_handles(motion.model(), p, kHead)) {
-        key.constraints.push_back(std::move(c));
-      }
+    Pose p;
+    motion.pose(tr + dt, p);
+    for (ik::ConstraintPtr& c : hold_handles(motion.model(), p, kHead)) {
+      key.constraints.push_back(std::move(c));
     }
-    const Vec3 shift = std::abs(dt) == kInnerKey ? correction * dt : Vec3(0.0);
-    key.constraints.push_back(std::make_shared<ik::NailConstraint>(palm, p0 + v * dt + shift, 1));
+    key.constraints.push_back(std::make_shared<ik::NailConstraint>(palm, p0 + chord * dt, 1));
     keys.push_back(std::move(key));
   }
   return keys;
@@ -179,30 +197,52 @@ ThrowMotion throw_motion(const ActionInputs& in, Handedness hand, const Vec3& to
   return t;
 }
 
-// The motion warped so that the palm leaves p0 with velocity v at the release: the inner keys
-// corrected until the measured velocity is within kVelocityTolerance.
-GoalWarp deliver_velocity(const ClipPtr& motion, const CharacterModel& m, const std::string& palm,
-                          std::span<const KeyTime> times,
-                          std::span<const ActionInvariant> invariants, const Vec3& p0,
-                          const Vec3& v, double fps) {
+struct Delivered {
+  GoalWarp warp;
+  CutRelease release;      // the final-cut's palm at the release
+  BallisticLaunch launch;  // planned from release.position
+};
+
+// The motion warped so that the final-cut's palm leaves with the launch planned from where it
+// really is at the release: the chord keyed over the frames either side corrected (and the
+// launch planned again) until the final-cut's velocity is the launch's within
+// kVelocityTolerance (the palm's arc between frames is faster than the chord).
+Delivered deliver_velocity(const ThrowMotion& t, const CharacterModel& m, const std::string& palm,
+                           std::span<const ActionInvariant> invariants, const Vec3& to, double arc,
+                           const LaunchSpeeds& speeds, double fps) {
+  const ClipPtr& motion = t.gesture.motion;
+  const std::vector<KeyTime>& times = t.gesture.key_times;
   const ik::ActorPoint point = ik::actor_point(m, palm);
   const Handle& handle = m.handle(palm);
   const double tr = times[kRelease].seconds;
-  const double outer = std::min(
-      {1.0 / fps, (tr - times[kWindup].seconds) / 2.0, (times[kFollow].seconds - tr) / 2.0});
+  const double half = std::min(
+      {0.5 / fps, (tr - times[kWindup].seconds) / 2.0, (times[kFollow].seconds - tr) / 2.0});
   const double zeros[] = {times[kWindup].seconds, times[kFollow].seconds};
   const std::vector<ik::ConstraintPtr> feet = plant_nails(invariants, kRelease);
-  Vec3 correction(0.0);
-  GoalWarp w;
+  // The IK's redundancy makes the velocity a rough function of the chord: the best pass is
+  // kept, and a step that made things worse is taken again at half the gain.
+  Delivered best;
+  double best_miss = 0.0;
+  Vec3 chord = t.launch.velocity;
   for (int pass = 0; pass < kVelocityPasses; ++pass) {
-    const std::vector<GoalKey> keys =
-        release_keys(*motion, point, tr, feet, p0, v, correction, outer);
-    w = warp_to_goals(motion, keys, zeros, m.all_groups(), fps);
-    const Vec3 miss = v - palm_velocity(*w.clip, handle, tr);
-    if (glm::length(miss) <= kVelocityTolerance * glm::length(v)) break;
-    correction += miss;
+    Delivered d;
+    d.warp =
+        warp_to_goals(motion, release_keys(*motion, point, tr, feet, t.release_point, chord, half),
+                      zeros, m.all_groups(), fps);
+    d.release = final_cut_release(*d.warp.clip, handle, tr, fps);
+    d.launch = plan_launch(d.release.position, to, arc, speeds);
+    const Vec3 miss = d.launch.velocity - d.release.velocity;
+    const double size = glm::length(miss) / d.launch.speed;
+    const Vec3 step = miss * (glm::length(chord) / std::max(glm::length(d.release.velocity), 1e-6));
+    if (pass == 0 || size < best_miss) {
+      best = std::move(d);
+      best_miss = size;
+    }
+    if (best_miss <= kVelocityTolerance) break;
+    // The arc's gain over the chord, taken as a scale: a Newton step on the speed.
+    chord += step;
   }
-  return w;
+  return best;
 }
 
 MotionModelOutput Throw::run(const ActionInputs& in, std::vector<BoundParameter> params) const {
@@ -215,35 +255,38 @@ MotionModelOutput Throw::run(const ActionInputs& in, std::vector<BoundParameter>
   MotionModelOutput out;
   out.invariants =
       footstep_invariants(m, *t.gesture.motion, times, t.gesture.phases, t.gesture.overrides);
-  const GoalWarp warped = deliver_velocity(t.gesture.motion, m, palm, times, out.invariants,
-                                           t.release_point, t.launch.velocity, in.fps);
-  out.motion = warped.clip;
+  const double arc = bound(params, "arc").value.number;
+  const Delivered d =
+      deliver_velocity(t, m, palm, out.invariants, to, arc,
+                       style_speeds(*in.style->base_motions().front().source), in.fps);
+  out.motion = d.warp.clip;
   out.key_times = times;
   out.reports = t.gesture.notes;
-  if (t.launch.report) out.reports.push_back(*t.launch.report);
-  if (!warped.solved) out.reports.push_back("the IK did not meet every goal at its key");
+  if (d.launch.report) out.reports.push_back(*d.launch.report);
+  if (!d.warp.solved) out.reports.push_back("the IK did not meet every goal at its key");
+  // The frames either side of the release keep the rough-cut's poses, so that the final-cut's
+  // slerp between them is the one planned; quality measures goals at frames, so the
+  // release-point goal is the palm at the frame before the release, where it was keyed.
+  const double tr = times[kRelease].seconds, half = 0.5 / in.fps;
+  const double before = kRelease - half / (tr - times[kWindup].seconds);
+  out.brackets = {{before, m.all_groups()},
+                  {kRelease + half / (times[kFollow].seconds - tr), m.all_groups()}};
   const Handle& h = m.handle(palm);
   ActionGoal goal;
   goal.name = "release-point";
   goal.handle = {palm, h.bodypart, h.point};
-  goal.canonical = kRelease;
-  goal.target = t.release_point;
+  goal.canonical = before;
+  goal.target = palm_at(*d.warp.clip, h, tr - half);
   goal.tolerance = kPalmTolerance;
   out.goals.push_back(goal);
-  // The frames either side of the release keep the rough-cut's poses, so that the final-cut's
-  // frames carry the planned velocity too.
-  const double tr = times[kRelease].seconds, frame = 1.0 / in.fps;
-  out.brackets = {{kRelease - frame / (tr - times[kWindup].seconds), m.all_groups()},
-                  {double(kRelease), m.all_groups()},
-                  {kRelease + frame / (times[kFollow].seconds - tr), m.all_groups()}};
   ReleasePlan plan;
   plan.time = tr;
   plan.hand = palm;
   plan.object = bound(params, "object").value.target.entity;
-  plan.position = t.release_point;
-  plan.velocity = t.launch.velocity;
+  plan.position = d.release.position;
+  plan.velocity = d.launch.velocity;
   plan.target = to;
-  plan.flight_time = t.launch.flight_time;
+  plan.flight_time = d.launch.flight_time;
   out.release = plan;
   return out;
 }
