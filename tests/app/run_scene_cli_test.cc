@@ -2,6 +2,8 @@
 // render included), and the errors of bad scenes and options, with no output left behind.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -62,16 +64,23 @@ TEST(RunCommand, AThrownBallIsReleasedFliesAndLandsInTheEventLog) {
       "{\"t\": 0, \"type\": \"grasp\", \"body\": \"ball\", \"actor\": "
       "\"actor\", \"bodypart\": \"R_Hand\"}");
   const size_t release = log.find("\"type\": \"release\", \"body\": \"ball\"");
-  const size_t land = log.find("\"type\": \"contact-begin\", \"a\": \"ball\"");
+  const size_t land = log.find("\"type\": \"contact-begin\", \"a\": \"ball\", \"b\": \"crate\"");
   ASSERT_NE(grasp, std::string::npos) << log;
   ASSERT_NE(release, std::string::npos) << log;
   ASSERT_NE(land, std::string::npos) << log;
   EXPECT_LT(grasp, release);
   EXPECT_LT(release, land);
-  // Released at 0.9333 s (the key-time on its frame); it lands over a second later, metres away.
-  EXPECT_NE(log.find("{\"t\": 0.9333, \"type\": \"release\""), std::string::npos) << log;
-  const double t_land = std::stod(log.substr(log.rfind("{\"t\": ", land) + 6));
-  EXPECT_GT(t_land, 0.9333 + 1.0) << log;
+  // Released at 0.95 s (the key-time midway between two frames); it lands over a second later
+  // on the crate's top, within 10 cm of its centre (2, 0.5, 7.8), the throw's target.
+  EXPECT_NE(log.find("{\"t\": 0.95, \"type\": \"release\""), std::string::npos) << log;
+  const size_t line = log.rfind("{\"t\": ", land);
+  const double t_land = std::stod(log.substr(line + 6));
+  EXPECT_GT(t_land, 0.95 + 1.0) << log;
+  const size_t point = log.find("\"point\": [", land) + 10;
+  double x = 0.0, y = 0.0, z = 0.0;
+  ASSERT_EQ(std::sscanf(log.c_str() + point, "%lf, %lf, %lf", &x, &y, &z), 3) << log;
+  EXPECT_LT(std::hypot(x - 2.0, z - 7.8), 0.10) << log;
+  EXPECT_NEAR(y, 0.5, 0.02) << log;
 }
 
 TEST(RunCommand, BadInputGetsAClearErrorAndLeavesNoOutput) {
