@@ -102,7 +102,6 @@ struct Sweep {
   double worst_velocity = 0.0;  // fraction of the planned speed
   double worst_exact = 0.0;     // the same over a 240 Hz step either side
   double worst_landing = 0.0;   // m
-  double worst_highest = 0.0;   // m, arc 1
   int throws = 0;
 };
 
@@ -135,16 +134,12 @@ void check_throw(const std::string& style, double distance, double azimuth_deg, 
                                   << v.z;
   const Vec3 down = landing(palm_at(*cut, r.hand, r.time), v, height);
   const double landing_error = glm::length(down - target);
-  // The highest arc at the top speed flies 3 s or more: reported, not held (throw_flight_test).
-  if (arc < 1.0) {
-    EXPECT_LT(landing_error, 0.10);
-  }
+  EXPECT_LT(landing_error, 0.10);
   EXPECT_LT(glm::length(r.target - target), 1e-6);
   EXPECT_GT(r.flight_time, 0.0);
   EXPECT_LT(glm::length(ballistic_position(r.position, r.velocity, r.flight_time) - target), 1e-6);
   sweep.worst_velocity = std::max(sweep.worst_velocity, velocity_error);
-  double& worst = arc < 1.0 ? sweep.worst_landing : sweep.worst_highest;
-  worst = std::max(worst, landing_error);
+  sweep.worst_landing = std::max(sweep.worst_landing, landing_error);
   ++sweep.throws;
 }
 
@@ -162,10 +157,9 @@ TEST(ThrowModel, ReleaseVelocityAndLandingOverTheSweep) {
     check_throw(style, 6.0, 0.0, 0.5, 1.5, sweep);  // a raised target (a box on a platform)
     std::printf(
         "throw %s: %d throws, the clip at 30 fps: release velocity within %.3f%% (at the "
-        "release), %.3f%% (over a 240 Hz step either side), landing within %.1f mm (arc 1: %.1f "
-        "mm)\n",
+        "release), %.3f%% (over a 240 Hz step either side), landing within %.1f mm\n",
         style.c_str(), sweep.throws, 100.0 * sweep.worst_velocity, 100.0 * sweep.worst_exact,
-        1000.0 * sweep.worst_landing, 1000.0 * sweep.worst_highest);
+        1000.0 * sweep.worst_landing);
   }
 }
 

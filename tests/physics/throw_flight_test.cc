@@ -4,7 +4,7 @@
 // with the hand's velocity at that substep (physics::release), and Bullet flies it. For every
 // style over distances 3..12 m, several directions, arcs from the fastest (0) to the highest (1)
 // and a raised target: the velocity the ball leaves with is the plan's within 2%, and the ball
-// comes down through the target's height within 10 cm of it (arc 1: reported).
+// comes down through the target's height within 10 cm of it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -112,7 +112,6 @@ struct Worst {
   double velocity = 0.0;  // fraction of the planned speed
   double landing = 0.0;   // m
   double release_point = 0.0;
-  double highest_landing = 0.0;  // m, arc 1
   int throws = 0;
 };
 
@@ -137,12 +136,6 @@ void check(const std::string& style, double distance, double azimuth_deg, double
   worst.velocity = std::max(worst.velocity, velocity_error);
   worst.release_point = std::max(worst.release_point, point_error);
   ++worst.throws;
-  // The highest arc at the style's top speed goes up almost vertically and flies 3 s or more:
-  // 0.1% of its speed is 5 cm on the ground. Its landing is reported, not held.
-  if (arc == 1.0) {
-    worst.highest_landing = std::max(worst.highest_landing, landing_error);
-    return;
-  }
   EXPECT_LT(landing_error, 0.10) << "landed at " << f.landing.x << "," << f.landing.y << ","
                                  << f.landing.z;
   worst.landing = std::max(worst.landing, landing_error);
@@ -158,10 +151,9 @@ TEST(ThrowFlight, TheFinalCutDeliversThePlanAndBulletLandsOnTheTarget) {
     check(style, 6.0, -20.0, 0.5, 1.5, worst);  // a raised target
     std::printf(
         "throw flight %s: %d throws through the director and Bullet; release velocity within "
-        "%.3f%% of the plan, release point within %.1f mm, landing within %.1f mm (arc 1: "
-        "%.1f mm)\n",
+        "%.3f%% of the plan, release point within %.1f mm, landing within %.1f mm\n",
         style.c_str(), worst.throws, 100.0 * worst.velocity, 1000.0 * worst.release_point,
-        1000.0 * worst.landing, 1000.0 * worst.highest_landing);
+        1000.0 * worst.landing);
   }
 }
 

@@ -109,6 +109,19 @@ CutRelease final_cut_release(const Clip& clip, const Handle& palm, double t, dou
                                           (2.0 * kReleaseDifference)};
 }
 
+// Every invariant active at t as the clean-up enforces it (motion/invariant.h's bridge): the
+// feet's nails and their flat orientation. Keyed with all of them, the frames about the release
+// are ones the clean-up leaves as they are.
+std::vector<ik::ConstraintPtr> invariants_at(const CharacterModel& m,
+                                             std::span<const ActionInvariant> invariants,
+                                             std::span<const KeyTime> times, const ClipPtr& motion,
+                                             double t) {
+  std::vector<ik::ConstraintPtr> out;
+  for (const ik::TimedConstraint& c : to_timed_constraints(m, invariants, times, 0, motion))
+    if (c.active.start <= t && t <= c.active.end) out.push_back(c.constraint);
+  return out;
+}
+
 // IK keys at the frames either side of the release (t_r -+ half): the palm on p0 + chord (t -
 // t_r), the feet on their plants, the head where the motion has it.
 std::vector<GoalKey> release_keys(const Clip& motion, const ik::ActorPoint& palm, double tr,
@@ -218,7 +231,7 @@ Delivered deliver_velocity(const ThrowMotion& t, const CharacterModel& m, const 
   const double half = std::min(
       {0.5 / fps, (tr - times[kWindup].seconds) / 2.0, (times[kFollow].seconds - tr) / 2.0});
   const double zeros[] = {times[kWindup].seconds, times[kFollow].seconds};
-  const std::vector<ik::ConstraintPtr> feet = plant_nails(invariants, kRelease);
+  const std::vector<ik::ConstraintPtr> feet = invariants_at(m, invariants, times, motion, tr);
   // The IK's redundancy makes the velocity a rough function of the chord: the best pass is
   // kept, and a step that made things worse is taken again at half the gain.
   Delivered best;
