@@ -93,7 +93,7 @@ TEST(RunScene, EveryShippedSceneMeetsItsGoalsAndTheQualityBounds) {
       // 3.76 at this corner; 3.48 at the right hand 1.63 s into a straight walk, whatever is
       // layered on it); held so that it does not grow. So does the throw (issue 14: the head
       // whipped forward with the trunk when its release fell on a frame, 10.2; released between
-      // frames, 2.0013 at the palm in the follow-through).
+      // frames, 2.0007 at the palm in the follow-through).
       const bool walks = f.stem() == "walk" || f.stem() == "walk-and-check-watch" ||
                          f.stem() == "reach-while-walking";
       const double pop = walks ? 3.8 : f.stem() == "throw" ? 2.01 : 2.0;
