@@ -84,7 +84,11 @@ class Registry {
     for (auto& [type, pool] : pools_) pool->remove(e.index);
     ++generations_[e.index];
     free_.push_back(e.index);
+    ++destroyed_;
   }
+
+  // How many entities were destroyed so far: caches over a pool's order check it.
+  size_t destroyed() const { return destroyed_; }
 
   bool valid(Entity e) const {
     return e.index < generations_.size() && generations_[e.index] == e.generation;
@@ -129,6 +133,18 @@ class Registry {
     }
   }
 
+  // Calls f(entity, T&) for the T components from the `first`-th added on, in order (until a
+  // destroy reorders a pool, the k-th added stays the k-th).
+  template <typename T, typename F>
+  void each_from(size_t first, F&& f) const {
+    const Pool<T>* p = find_pool<T>();
+    if (!p) return;
+    for (size_t k = first; k < p->owners().size(); ++k) {
+      const uint32_t index = p->owners()[k];
+      f(Entity{index, generations_[index]}, p->get(index));
+    }
+  }
+
   // How many entities have a T.
   template <typename T>
   size_t count() const {
@@ -154,6 +170,7 @@ class Registry {
 
   std::vector<uint32_t> generations_;
   std::vector<uint32_t> free_;
+  size_t destroyed_ = 0;
   std::unordered_map<std::type_index, std::unique_ptr<PoolBase>> pools_;
 };
 

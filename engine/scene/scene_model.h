@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "core/error.h"
@@ -53,10 +54,16 @@ struct SceneModel {
   std::vector<ActorScript> scripts;  // in the file's order of actors
   std::vector<Trigger> triggers;     // in the file's order
 
-  // The entity named `name`, or kNoEntity.
+  // The entity named `name`, or kNoEntity. Through an index of the names extended as entities
+  // are named: the parser looks up every name it adds and every reference, and a scan each time
+  // made a scene of 65 000 props take 11 s to validate (issue 16: linear work on every input).
   Entity find(std::string_view name) const;
   std::vector<std::string> names() const;
   const std::string& name_of(Entity e) const { return registry.get<Named>(e).name; }
+
+  // find's index (a cache: names are never changed in place; a destroy rebuilds it).
+  mutable std::unordered_map<std::string, Entity> name_index_;
+  mutable size_t names_indexed_ = 0, index_destroyed_ = 0;
 };
 
 }  // namespace shaker::scene

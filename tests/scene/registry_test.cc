@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "scene/scene_model.h"
+
 namespace shaker::scene {
 namespace {
 
@@ -77,6 +79,47 @@ TEST(Registry, RefusesASecondComponentOfAType) {
   EXPECT_THROW(r.add(a, Position{2.0}), Error);
   EXPECT_THROW(r.get<Label>(a), Error);
   EXPECT_FALSE(r.valid(kNoEntity));
+}
+
+TEST(Registry, EachFromVisitsTheComponentsAddedSinceAndDestroysAreCounted) {
+  Registry r;
+  std::vector<Entity> e;
+  for (int i = 0; i < 5; ++i) {
+    e.push_back(r.create());
+    r.add(e.back(), Label{"l" + std::to_string(i)});
+  }
+  std::string seen;
+  r.each_from<Label>(3, [&](Entity, const Label& l) { seen += l.text; });
+  EXPECT_EQ(seen, "l3l4");
+  r.each_from<Position>(0, [&](Entity, const Position&) { seen += "?"; });  // no pool: nothing
+  EXPECT_EQ(r.destroyed(), 0u);
+  r.destroy(e[1]);
+  EXPECT_EQ(r.destroyed(), 1u);
+}
+
+// SceneModel::find through its incremental index (issue 16: the parser's look-up of every name
+// it adds was a scan): names added after a look-up are found, the last of a name wins as a scan
+// would have it, and a destroy (which reorders the pool) rebuilds the index.
+TEST(SceneModelFind, FindsNamesAddedAfterEarlierLookUpsAndSurvivesADestroy) {
+  SceneModel m;
+  std::vector<Entity> e;
+  for (int i = 0; i < 20000; ++i) {
+    e.push_back(m.registry.create());
+    m.registry.add(e.back(), Named{"p" + std::to_string(i)});
+    ASSERT_EQ(m.find("p" + std::to_string(i)), e.back());
+    ASSERT_EQ(m.find("p" + std::to_string(i + 1)), kNoEntity);
+  }
+  EXPECT_EQ(m.find("p0"), e[0]);
+  EXPECT_EQ(m.find("p19999"), e[19999]);
+  const Entity again = m.registry.create();
+  m.registry.add(again, Named{"p7"});
+  EXPECT_EQ(m.find("p7"), again);
+  m.registry.destroy(e[5]);
+  EXPECT_EQ(m.find("p5"), kNoEntity);
+  EXPECT_EQ(m.find("p19999"), e[19999]);
+  const Entity reused = m.registry.create();  // the destroyed slot, a new generation
+  m.registry.add(reused, Named{"p5"});
+  EXPECT_EQ(m.find("p5"), reused);
 }
 
 }  // namespace
