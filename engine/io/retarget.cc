@@ -178,8 +178,8 @@ void calibrate_leaves(const std::vector<int>& leaves,
 }
 
 // Counts frame f's clamps into the report and the per-frame flags.
-void tally_clamps(const std::vector<double>& moved, int f, Retargeted& out) {
-  for (size_t b = 0; b < moved.size(); ++b) {
+void tally_clamps(const double* moved, int n, int f, Retargeted& out) {
+  for (int b = 0; b < n; ++b) {
     if (moved[b] < 0.0) continue;
     out.clamped[f] |= uint64_t(1) << b;
     ClampStats& c = out.report.clamping[b];
@@ -214,6 +214,73 @@ SampledFrames empty_frames(const CharacterModel& target, double fps, int frames)
   sf.rotations.resize(size_t(frames) * target.bodypart_count());
   return sf;
 }
+
+// Per foot and frame, how far a sole is raised: its ankle's and its ball goal's.
+struct SoleRaise {
+  std::array<std::vector<double>, 2> ankle, ball;
+};
+
+// What the placement kept of each frame leaves for after the passes: how far the limits moved
+// each bodypart, the wanted rotation of each calibrated leaf, and each foot's pitch
+// (FramePlacement::foot_turn) after it.
+struct PlacedFrames {
+  PlacedFrames(int frames, int n, size_t leaves)
+      : bodyparts(n),
+        moved(size_t(frames) * n),
+        wanted(leaves, std::vector<Quat>(frames)),
+        turn(frames) {}
+  const double* moved_at(int f) const { return moved.data() + size_t(f) * bodyparts; }
+
+  int bodyparts;
+  std::vector<double> moved;                // frame-major
+  std::vector<std::vector<Quat>> wanted;    // per calibrated leaf, per frame
+  std::vector<std::array<double, 2>> turn;  // per frame, per foot
+};
+
+// A pass placing frames in order, each with given sole raises, into out and placed.
+struct FramePass {
+  const std::array<std::vector<char>, 2>& planted;
+  const SourceFeet& feet;
+  const FloorPass& shift;
+  const std::vector<int>& needed;
+  const std::vector<int>& leaves;
+  SourcePoser& source;
+  FramePlacement& place;
+  PlacedFrames& placed;
+  Retargeted& out;
+
+  // Places frame f (after f - 1) with the raises eased; each planted foot's own goes to raised.
+  void place_at(int f, const SoleRaise& eased, SoleRaise& raised) {
+    source.pose(f, needed, false);
+    for (int s = 0; s < 2; ++s) {
+      place.planted[s] = planted[s][f];
+      place.ease_raise[s] = eased.ankle[s][f];
+      place.ease_ball_raise[s] = eased.ball[s][f];
+    }
+    const size_t n = place.moved.size();
+    out.frames.root[f] = place.place_frame(source, feet, out.frames.rotations.data() + f * n);
+    std::copy(place.moved.begin(), place.moved.end(), placed.moved.begin() + f * n);
+    for (size_t i = 0; i < leaves.size(); ++i) placed.wanted[i][f] = place.wanted[leaves[i]];
+    placed.turn[f] = place.foot_turn;
+    for (int s = 0; s < 2; ++s) {
+      raised.ankle[s][f] = place.planted_raise[s];
+      raised.ball[s][f] = place.planted_ball_raise[s];
+      out.source_heel[s][f] = source.position[feet.heel[s]] + Vec3(0, shift.heel[s], 0);
+      out.source_ball[s][f] = source.position[feet.ball[s]] + Vec3(0, shift.ball[s], 0);
+    }
+  }
+
+  // Would frame f be placed as the first pass placed it: no raise eased there, and the feet
+  // pitched (in the frame before) as the first pass had them?
+  bool same_as_first(int f, const SoleRaise& eased,
+                     const std::vector<std::array<double, 2>>& first_turn) const {
+    for (int s = 0; s < 2; ++s) {
+      if (eased.ankle[s][f] != 0.0 || eased.ball[s][f] != 0.0) return false;
+      if (f > 0 && place.foot_turn[s] != first_turn[f - 1][s]) return false;
+    }
+    return true;
+  }
+};
 
 }  // namespace
 
@@ -251,48 +318,38 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
     rep.source_ball_height = place.our_ball;
   }
   out.clamped.assign(frames, 0);
-  std::vector<std::vector<Quat>> placed_from(leaves.size(), std::vector<Quat>(frames));
   const std::array<std::vector<char>, 2> planted = {planted_frames(shift.plants, 0, frames),
                                                     planted_frames(shift.plants, 1, frames)};
+  PlacedFrames placed(frames, target.bodypart_count(), leaves.size());
+  FramePass pass{planted, feet, shift, needed, leaves, source, place, placed, out};
   // Twice: once for each planted frame's sole correction, then with the corrections eased in and
-  // out around the plants (only this placement is kept).
-  std::array<std::vector<double>, 2> raise, ball_raise;  // per foot, per frame
-  for (int s = 0; s < 2; ++s) raise[s] = ball_raise[s] = std::vector<double>(frames);
-  const int ease = std::max(1, int(std::lround(kSoleEase * rep.source_fps)));
-  const bool any_planted = !shift.plants.empty();
-  for (int pass = any_planted ? 0 : 1; pass < 2; ++pass) {
-    std::array<std::vector<double>, 2> eased, eased_ball;
+  // out around the plants (only this placement is kept). The second places again only the frames
+  // the eases reach, and those after them until the feet's pitch is the first pass's again: the
+  // rest it would place as the first did.
+  SoleRaise none;
+  for (int s = 0; s < 2; ++s) none.ankle[s] = none.ball[s] = std::vector<double>(frames);
+  SoleRaise first_raise = none;
+  for (int f = 0; f < frames; ++f) pass.place_at(f, none, first_raise);
+  if (!shift.plants.empty()) {
+    const int ease = std::max(1, int(std::lround(kSoleEase * rep.source_fps)));
+    SoleRaise eased, unused = none;
     for (int s = 0; s < 2; ++s) {
-      eased[s] = eased_ball[s] = std::vector<double>(frames);
-      if (pass == 0) continue;
-      eased[s] = eased_sole_raise(planted[s], raise[s], ease);
-      eased_ball[s] = eased_sole_raise(planted[s], ball_raise[s], ease);
+      eased.ankle[s] = eased_sole_raise(planted[s], first_raise.ankle[s], ease);
+      eased.ball[s] = eased_sole_raise(planted[s], first_raise.ball[s], ease);
     }
+    const std::vector<std::array<double, 2>> first_turn = placed.turn;
     place.foot_turn = {};
     for (int f = 0; f < frames; ++f) {
-      source.pose(f, needed, false);
-      for (int s = 0; s < 2; ++s) {
-        place.planted[s] = planted[s][f];
-        place.ease_raise[s] = eased[s][f];
-        place.ease_ball_raise[s] = eased_ball[s][f];
+      if (pass.same_as_first(f, eased, first_turn)) {
+        place.foot_turn = first_turn[f];
+        continue;
       }
-      Vec3* rot = out.frames.rotations.data() + size_t(f) * target.bodypart_count();
-      out.frames.root[f] = place.place_frame(source, feet, rot);
-      for (int s = 0; s < 2; ++s) {
-        raise[s][f] = place.planted_raise[s];
-        ball_raise[s][f] = place.planted_ball_raise[s];
-      }
-      if (pass == 0) continue;
-      for (int s = 0; s < 2; ++s) {
-        out.source_heel[s][f] = source.position[feet.heel[s]] + Vec3(0, shift.heel[s], 0);
-        out.source_ball[s][f] = source.position[feet.ball[s]] + Vec3(0, shift.ball[s], 0);
-      }
-      tally_clamps(place.moved, f, out);
-      for (size_t i = 0; i < leaves.size(); ++i) placed_from[i][f] = place.wanted[leaves[i]];
+      pass.place_at(f, eased, unused);
     }
   }
+  for (int f = 0; f < frames; ++f) tally_clamps(placed.moved_at(f), placed.bodyparts, f, out);
   rep.leaf_calibration_degrees.assign(target.bodypart_count(), 0.0);
-  calibrate_leaves(leaves, placed_from, place, out);
+  calibrate_leaves(leaves, placed.wanted, place, out);
   out.source_plants = options.level_floor ? std::move(shift.plants)
                                           : source_plants(out.source_heel, out.source_ball, rep);
   total_clamps(rep);
