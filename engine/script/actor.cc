@@ -107,7 +107,7 @@ std::vector<ik::TimedConstraint> action_constraints(const CharacterModel& model,
 }
 
 FinalCut solve_final_cut(const ActorModel& actor, const ActorState& state,
-                         const FinalCutOptions& options) {
+                         const FinalCutOptions& options, const CleanupAdditions* additions) {
   if (!state.rough_cut || state.actions.empty()) {
     throw Error("actor '" + actor.name + "' has performed no action");
   }
@@ -126,11 +126,22 @@ FinalCut solve_final_cut(const ActorModel& actor, const ActorState& state,
       if (state.rough_cut->interval().contains(t)) brackets.push_back({t, a.groups});
     }
   }
+  ClipPtr rough_cut = state.rough_cut;
+  if (additions) {
+    out.constraints.insert(out.constraints.end(), additions->constraints.begin(),
+                           additions->constraints.end());
+    if (additions->rough_cut) rough_cut = additions->rough_cut;
+    if (const auto& map = additions->to_final_time) {
+      for (ik::TimedConstraint& c : out.constraints)
+        c.active = {map(c.active.start), map(c.active.end)};
+      for (ik::BracketKey& b : brackets) b.time = map(b.time);
+    }
+  }
   ik::ConstraintEngineOptions engine;
   engine.fps = options.fps;
   engine.threads = options.threads;
   engine.split_parts = true;  // layers' constraints apart from those beneath (thesis 6.2)
-  out.engine = ik::run_constraint_engine(state.rough_cut, out.constraints, brackets, engine);
+  out.engine = ik::run_constraint_engine(rough_cut, out.constraints, brackets, engine);
   out.clip = out.engine.final_cut;
   return out;
 }

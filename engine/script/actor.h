@@ -6,6 +6,7 @@
 // joins the rough-cut), solve_final_cut (invariants enforced over the whole animation).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -109,9 +110,20 @@ struct FinalCut {
   std::vector<ik::TimedConstraint> constraints;  // what was enforced, in seconds
 };
 
+// What the user's tweaks (tweak_cleanup.h) add to the clean-up: the rough-cut under it with
+// their warp and time adjustments, their keys and nails beside the invariants (in the
+// rough-cut's time), and the time-warp whose forward map takes every constraint's and key's
+// time into the final-cut's (thesis 7.4.2.2).
+struct CleanupAdditions {
+  ClipPtr rough_cut;
+  std::vector<ik::TimedConstraint> constraints;
+  std::function<double(double)> to_final_time;  // empty: the identity
+};
+
 // Every action's invariants through the bridge (motion/invariant.h) and its bracketing keys,
 // then the constraint engine over the rough-cut (thesis 7.3.2).
 FinalCut solve_final_cut(const ActorModel& actor, const ActorState& state,
-                         const FinalCutOptions& options = {});
+                         const FinalCutOptions& options = {},
+                         const CleanupAdditions* additions = nullptr);
 
 }  // namespace shaker::script

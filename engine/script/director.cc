@@ -12,6 +12,7 @@
 #include "motion/base_motion_blend.h"
 #include "script/hold_placement.h"
 #include "script/layer_placement.h"
+#include "script/tweak_cleanup.h"
 #include "style/canonical_time.h"
 
 namespace shaker::script {
@@ -391,7 +392,16 @@ void solve(const Script& script, const DirectorOptions& options, DirectorState& 
   FinalCutOptions o;
   o.fps = options.fps;
   o.threads = options.threads;
-  s.final_cut = solve_final_cut(script.actor, s.performance, o);
+  s.final_cut.reset();  // a failure leaves none
+  s.tweaked.clear();
+  if (script.tweaks.empty()) {
+    s.final_cut = solve_final_cut(script.actor, s.performance, o);
+  } else {
+    const CleanupAdditions added =
+        tweak_cleanup(script.actor, s.performance, script.tweaks, options.fps);
+    s.final_cut = solve_final_cut(script.actor, s.performance, o, &added);
+  }
+  s.tweaked = script.tweaks;
   ++s.stats.solved;
 }
 
@@ -451,7 +461,8 @@ bool place_script(const Script& script, motion::StyleLibrary& styles,
 void direct(const Script& script, motion::StyleLibrary& styles, const motion::WorldView& world,
             DirectorState& s, const DirectorOptions& options) {
   s.stats = {};
-  if (!place_script(script, styles, world, s, options) && s.final_cut) return;
+  const bool placed = place_script(script, styles, world, s, options);
+  if (!placed && s.final_cut && s.tweaked == script.tweaks) return;
   solve(script, options, s);
 }
 

@@ -10,7 +10,8 @@
 //   solve            step 3: every action's invariants and bracketing keys, each cut to the span
 //                    its action holds, through the constraint engine to the final-cut.
 // `direct` runs them in order. A changed parameter re-executes that action and those after it
-// whose start it moves; a changed invariant value (set_invariant_point) re-runs only `solve`.
+// whose start it moves; a changed invariant value (set_invariant_point) or a tweak-only edit
+// (script.tweaks, tweak.h) re-runs only `solve`.
 // The script (script.h) is the static model; DirectorState is what running it computes.
 #pragma once
 
@@ -79,6 +80,7 @@ struct DirectorState {
   std::vector<PlacedLayer> holds;   // per script hold (hold_placement.h)
   std::optional<FinalCut> final_cut;
   std::vector<FrozenPrefix> frozen;  // one per re-synthesis, by `from`
+  std::vector<Tweak> tweaked;        // the tweaks the final-cut was solved with
   DirectorStats stats;               // what the last direct() ran
 };
 

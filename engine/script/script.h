@@ -13,6 +13,7 @@
 #include "motion/transition_plan.h"
 #include "script/actor.h"
 #include "script/layer.h"
+#include "script/tweak.h"
 
 namespace shaker::script {
 
@@ -42,6 +43,7 @@ struct Script {
   std::vector<ScriptAction> actions;
   std::vector<ScriptLayer> layers;
   std::vector<HoldSpec> holds;
+  std::vector<Tweak> tweaks;  // the user's hand on the result (tweak.h): the clean-up's alone
 };
 
 // The script-level parameters of an action, reserved for every motion model (no model may
