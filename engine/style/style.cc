@@ -50,6 +50,16 @@ const char* transition_geometry_name(TransitionGeometry g) {
                                                : keyword_of(kTransitionGeometryWords, g, "?");
 }
 
+const char* group_importance_name(GroupImportance i) {
+  return keyword_of(kGroupImportanceWords, i, "?");
+}
+
+GroupImportance Style::importance_of(std::string_view group) const {
+  for (const ImportanceTag& t : importance)
+    if (t.group == group) return t.importance;
+  return GroupImportance::kFree;
+}
+
 const char* transition_resolve_name(TransitionResolve r) {
   return r == TransitionResolve::kUnspecified ? "unspecified"
                                               : keyword_of(kTransitionResolveWords, r, "?");

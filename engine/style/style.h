@@ -162,17 +162,31 @@ struct ParameterDefault {
   bool operator==(const ParameterDefault&) const = default;
 };
 
+// How much a motion needs a bodypart-group for its goals (thesis 6.2.1, "feasibility of
+// layering"): whether a layer above it may take the group. kFree: any combination; kShared: a
+// blend or a differential, which keep the motion's share of it, never a replace; kExclusive:
+// no layer may take it (a walk's legs).
+enum class GroupImportance { kFree, kShared, kExclusive };
+
+struct ImportanceTag {
+  std::string group;  // a bodypart-group of the character
+  GroupImportance importance = GroupImportance::kFree;
+  bool operator==(const ImportanceTag&) const = default;
+};
+
 struct Style {
   std::string name;
   std::string motion_model;
   std::string character = "humanoid";  // the character class the curves are authored on
   TransitionPreferences transition;
   std::vector<ParameterDefault> defaults;
+  std::vector<ImportanceTag> importance;  // groups not listed are kFree
   std::vector<Invariant> invariants;
   std::vector<BaseMotion> base_motions;
 
   const BaseMotion* find_base_motion(std::string_view name) const;
   bool has_goals() const;  // some key of some base motion gives a goal
+  GroupImportance importance_of(std::string_view group) const;  // kFree when untagged
   bool operator==(const Style&) const = default;
 };
 
@@ -182,5 +196,6 @@ const char* key_goal_kind_name(KeyGoalKind k);
 const char* transition_duration_name(TransitionDuration d);
 const char* transition_geometry_name(TransitionGeometry g);
 const char* transition_resolve_name(TransitionResolve r);
+const char* group_importance_name(GroupImportance i);
 
 }  // namespace shaker

@@ -69,6 +69,12 @@ inline constexpr Keyword<TransitionGeometry> kTransitionGeometryWords[] = {
     {"warp-named", TransitionGeometry::kWarpNamed},
 };
 
+inline constexpr Keyword<GroupImportance> kGroupImportanceWords[] = {
+    {"free", GroupImportance::kFree},
+    {"shared", GroupImportance::kShared},
+    {"exclusive", GroupImportance::kExclusive},
+};
+
 inline constexpr Keyword<TransitionResolve> kTransitionResolveWords[] = {
     {"mean", TransitionResolve::kMean},
     {"fastest-legal", TransitionResolve::kFastestLegal},

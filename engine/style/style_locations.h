@@ -59,6 +59,7 @@ struct StyleLocations {
   SourceLocation transition_enter, transition_exit;
   std::vector<SourceLocation> transition_warp_groups;  // one per warp-named group
   std::vector<SourceLocation> defaults;
+  std::vector<SourceLocation> importance;  // each tag's group name
   std::vector<InvariantLocations> invariants;
   std::vector<BaseMotionLocations> base_motions;
 };

@@ -107,6 +107,28 @@ void parse_defaults(Cursor& c, const StyleLine& open, std::vector<ParameterDefau
   c.expected_at_end_of_file("'end' closing 'defaults' (line " + std::to_string(open.number) + ")");
 }
 
+// `importance ... end`: one `GROUP free|shared|exclusive` line each (the groups checked by the
+// validator, which knows the character's names).
+void parse_importance(Cursor& c, const StyleLine& open, std::vector<ImportanceTag>& out,
+                      StyleLocations& where) {
+  c.expect_end(open, 1, "'importance'");
+  while (!c.at_end()) {
+    const StyleLine& l = c.next();
+    if (l.tokens[0].text == "end") {
+      c.expect_end(l, 1, "'end'");
+      return;
+    }
+    ImportanceTag t;
+    t.group = c.name(l, 0, "a bodypart-group or 'end'");
+    t.importance = c.keyword(l, 1, kGroupImportanceWords, "an importance").value;
+    c.expect_end(l, 2, "the importance");
+    where.importance.push_back(c.at(l, 0));
+    out.push_back(std::move(t));
+  }
+  c.expected_at_end_of_file("'end' closing 'importance' (line " + std::to_string(open.number) +
+                            ")");
+}
+
 enum class InvariantKey { kKind, kHandle, kTarget, kAxis, kDuring, kEnd };
 constexpr Keyword<InvariantKey> kInvariantKeys[] = {
     {"kind", InvariantKey::kKind},     {"handle", InvariantKey::kHandle},
@@ -186,17 +208,15 @@ enum class StyleKey {
   kName,  // style, motion-model, character: one name each (kNameLines)
   kTransition,
   kDefaults,
+  kImportance,
   kInvariant,
   kBaseMotion,
 };
 constexpr Keyword<StyleKey> kStyleKeys[] = {
-    {"style", StyleKey::kName},
-    {"motion-model", StyleKey::kName},
-    {"character", StyleKey::kName},
-    {"transition", StyleKey::kTransition},
-    {"defaults", StyleKey::kDefaults},
-    {"invariant", StyleKey::kInvariant},
-    {"base-motion", StyleKey::kBaseMotion},
+    {"style", StyleKey::kName},          {"motion-model", StyleKey::kName},
+    {"character", StyleKey::kName},      {"transition", StyleKey::kTransition},
+    {"defaults", StyleKey::kDefaults},   {"importance", StyleKey::kImportance},
+    {"invariant", StyleKey::kInvariant}, {"base-motion", StyleKey::kBaseMotion},
 };
 
 // The top-level lines that give one name, each required: the field they set, where the file
@@ -252,6 +272,10 @@ ParsedStyle parse_style_syntax(std::string_view text, const std::string& file,
       case StyleKey::kDefaults:
         seen.once(c, l, k.word);
         parse_defaults(c, l, s.defaults, where);
+        break;
+      case StyleKey::kImportance:
+        seen.once(c, l, k.word);
+        parse_importance(c, l, s.importance, where);
         break;
       case StyleKey::kInvariant:
         parse_invariant(c, l, s.invariants, where);

@@ -102,6 +102,23 @@ void check_defaults(const Style& s, const StyleLocations* w, Report& r) {
   }
 }
 
+void check_importance(const Style& s, const CharacterModel& m, const StyleLocations* w, Report& r) {
+  const std::vector<char> repeated = style_rules::repeated_names(
+      s.importance, [](const ImportanceTag& t) -> const std::string& { return t.group; });
+  for (size_t i = 0; i < s.importance.size(); ++i) {
+    const std::string& g = s.importance[i].group;
+    const SourceLocation* at = w ? item(&w->importance, i) : nullptr;
+    if (m.find_group(g) < 0) {
+      r.add(at, "importance",
+            "expected a bodypart-group of " + m.class_name() + ", found '" + g + "'" +
+                did_you_mean(g, m.group_names()));
+    } else if (repeated[i]) {
+      r.add(at, "importance",
+            "expected a new bodypart-group, found " + quoted(g) + " a second time");
+    }
+  }
+}
+
 void check_requirements(const Style& s, const MotionModelRequirements& q, const StyleLocations* w,
                         Report& r) {
   if (s.motion_model != q.motion_model) {
@@ -196,6 +213,7 @@ std::vector<Error> validate_style(const Style& s, const CharacterModel& m,
       s.base_motions.empty() ? 0.0 : double(s.base_motions.front().key_times.size()) - 1.0;
   check_transition(s.transition, m, last_canonical, w, r);
   check_defaults(s, w, r);
+  check_importance(s, m, w, r);
   check_invariants(s, m, last_canonical, w, r);
   const std::vector<char> repeated = style_rules::repeated_names(
       s.base_motions, [](const BaseMotion& b) -> const std::string& { return b.name; });

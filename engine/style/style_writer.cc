@@ -143,6 +143,12 @@ std::string write_style(const Style& s, const CharacterModel& m, std::string_vie
     }
     w.line(0).word("end");
   }
+  if (!s.importance.empty()) {
+    w.line(0).line(0).word("importance");
+    for (const ImportanceTag& t : s.importance)
+      w.line(1).word(t.group).word(group_importance_name(t.importance));
+    w.line(0).word("end");
+  }
   for (const Invariant& inv : s.invariants) {
     w.line(0).line(0).word("invariant").word(inv.name);
     w.line(1).word("kind").word(invariant_kind_name(inv.kind));

@@ -7,6 +7,11 @@ shaker_test(style_test
   DEPS shaker_style shaker_cli_runner)
 add_dependencies(style_test shaker)  # validate_command_test runs the CLI
 
+# issue 15: importance tags per bodypart-group (thesis 6.2.1)
+shaker_test(style_importance_test
+  SOURCES style_importance_test.cc
+  DEPS shaker_style)
+
 # `shaker validate` over every shipped style (styles/CMakeLists.txt collects them).
 add_test(NAME style_validate_shipped COMMAND shaker validate ${SHAKER_STYLE_FILES})
 set_tests_properties(style_validate_shipped PROPERTIES
