@@ -126,6 +126,7 @@ void add_layer(Script& s, const ActionWords& w) {
       layer.spec.start = parse_layer_start(value, *s.actor.character);
     } else if (name == "groups") {
       layer.spec.groups = parse_layer_groups(value, *s.actor.character);
+      layer.spec.groups_given = true;
     } else if (name == "start-position" || name == "start-facing") {
       throw Error("parameter '" + name + "': a layered action starts where the motion " +
                   "beneath it is; it cannot set the actor's start");

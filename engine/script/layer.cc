@@ -200,6 +200,26 @@ std::vector<LayerGroup> default_layer_groups(const CharacterModel& m) {
   return out;
 }
 
+std::vector<LayerGroup> granted_groups(const LayerSpec& spec, const Style& underlying,
+                                       const CharacterModel& m) {
+  std::vector<LayerGroup> out;
+  for (const LayerGroup& g : spec.groups) {
+    const GroupImportance i = underlying.importance_of(m.group_name(g.group));
+    const bool kept =
+        i == GroupImportance::kExclusive ||
+        (i == GroupImportance::kShared && g.combination == LayerCombination::kReplace);
+    if (!kept || g.weight == 0.0) {
+      out.push_back(g);
+    } else if (spec.groups_given) {
+      throw Error("groups: '" + m.group_name(g.group) + "' is " + group_importance_name(i) +
+                  " to the underlying style '" + underlying.motion_model + "/" + underlying.name +
+                  "' (its importance tags)" +
+                  (i == GroupImportance::kShared ? ": blend or differential it, not replace" : ""));
+    }
+  }
+  return out;
+}
+
 GroupSet taken_groups(const std::vector<LayerGroup>& groups) {
   GroupSet s = kNoGroups;
   for (const LayerGroup& g : groups) {

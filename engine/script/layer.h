@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "clip/clip.h"
+#include "style/style.h"
 
 namespace shaker::script {
 
@@ -54,6 +55,7 @@ struct LayerStart {
 struct LayerSpec {
   int under = 0;  // the level-0 action it is layered on (index into Script::actions)
   std::vector<LayerGroup> groups;
+  bool groups_given = false;  // the script named them (groups=), rather than the defaults
   LayerStart start;
   bool operator==(const LayerSpec&) const = default;
 };
@@ -98,6 +100,15 @@ std::vector<LayerGroup> parse_layer_groups(std::string_view text, const Characte
 // The groups a layer takes by default: every group but the root's and the legs' (those carry
 // the underlying motion's support).
 std::vector<LayerGroup> default_layer_groups(const CharacterModel& model);
+// What the layer gets of `spec.groups` on an action of style `underlying`, by the style's
+// importance tags (thesis 6.2.1: a motion lower in the stack keeps the groups its goals need).
+// A group the script asked for that the style keeps — exclusive, or shared under replace — is
+// refused: the layer could not do what it was asked, and a silently different motion would
+// hide it. A default group the style keeps is left to the underlying motion. Throws
+// shaker::Error naming the group, its importance and the underlying style.
+std::vector<LayerGroup> granted_groups(const LayerSpec& spec, const Style& underlying,
+                                       const CharacterModel& model);
+
 // The groups with weight > 0.
 GroupSet taken_groups(const std::vector<LayerGroup>& groups);
 

@@ -297,9 +297,11 @@ void place_layer(const Script& script, int index, motion::StyleLibrary& styles,
     throw Error("it is layered on action " + std::to_string(layer.spec.under + 1) +
                 ", which the script lacks (it has " + std::to_string(s.performance.actions.size()) +
                 ")");
-  const GroupSet groups = taken_groups(layer.spec.groups);
-  const CompositePtr below = s.performance.rough_cut;
   const PerformedAction& under = s.performance.actions[size_t(layer.spec.under)];
+  const std::vector<LayerGroup> granted =
+      granted_groups(layer.spec, under.style->style(), *script.actor.character);
+  const GroupSet groups = taken_groups(granted);
+  const CompositePtr below = s.performance.rough_cut;
   double anchor = 0.0;
   const LayerExecution e =
       execute_at_anchor(script, layer, under, styles, world, options, s, anchor);
@@ -323,7 +325,7 @@ void place_layer(const Script& script, int index, motion::StyleLibrary& styles,
   placed.groups = groups;
   placed.level = below->next_free_level(groups);
   placed.motion = a.output.motion;
-  const Combined c = combine(below, a.output.motion, layer.spec.groups, t0);
+  const Combined c = combine(below, a.output.motion, granted, t0);
   std::vector<CompositeSegment> segments;
   if (groups != kNoGroups) {
     const ClipPtr layered = combined_clip(c);
