@@ -9,6 +9,7 @@
 #include "scene/scene_text.h"
 #include "scene/scene_toml.h"
 #include "scene/scene_triggers_file.h"
+#include "scene/scene_tweaks_file.h"
 #include "skeleton/humanoid.h"
 
 namespace shaker::scene {
@@ -17,8 +18,8 @@ namespace {
 
 constexpr const char* kTopKeys[] = {"version", "fps",    "duration", "actor",  "prop",
                                     "body",    "camera", "light",    "trigger"};
-constexpr const char* kActorKeys[] = {"name",   "character", "position",
-                                      "facing", "colour",    "action"};
+constexpr const char* kActorKeys[] = {"name",   "character", "position", "facing",
+                                      "colour", "action",    "tweak"};
 constexpr const char* kPropKeys[] = {"name", "shape", "size", "position", "facing", "colour"};
 constexpr const char* kBodyKeys[] = {"name",     "shape",    "size",        "mass",
                                      "position", "rotation", "velocity",    "angular-velocity",
@@ -324,6 +325,7 @@ SceneModel parse_scene(std::string_view text, const std::string& source,
   if (int(scene.scripts.size()) > kMaxActors)
     throw Error(source + ": more than " + std::to_string(kMaxActors) + " actors");
   read_scripts(r, root, scene, options);
+  read_tweaks(r, root, scene);
   read_triggers(r, root, scene, options);
   return scene;
 }

@@ -16,3 +16,8 @@ shaker_test(trigger_test
 shaker_test(scene_triggers_test
   SOURCES scene_triggers_test.cc
   DEPS shaker_scene)
+
+# issue 15: tweaks in scene files, read and honoured by a run
+shaker_test(scene_tweaks_test
+  SOURCES scene_tweaks_test.cc
+  DEPS shaker_scene)
