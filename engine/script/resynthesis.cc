@@ -7,6 +7,7 @@
 #include "clip/transition.h"
 #include "core/error.h"
 #include "ik/kinematics.h"
+#include "script/tweak_cleanup.h"
 #include "skeleton/dofs.h"
 
 namespace shaker::script {
@@ -38,6 +39,24 @@ double largest_row(const ik::Constraint& c, const ik::Kinematics& fk, double t) 
   double worst = 0.0;
   for (const double r : rows) worst = std::max(worst, std::abs(r));
   return worst;
+}
+
+// The script's tweaks over the future (tweak_cleanup.h): their warps on the rough-cut, their
+// keys and nails from the end of the boundary blend on. A time adjustment would move the
+// future against the frozen past, so a script with one is refused.
+ClipPtr tweaks_from(const Script& script, const DirectorState& s, double blend_end,
+                    const DirectorOptions& options, std::vector<ik::TimedConstraint>& out) {
+  CleanupAdditions add = tweak_cleanup(script.actor, s.performance, script.tweaks, options.fps);
+  if (add.to_final_time)
+    throw Error(
+        "re-synthesis: the script's time adjustments (tweak kind 'time') cannot be "
+        "re-synthesised; remove them or the trigger");
+  for (ik::TimedConstraint& c : add.constraints) {
+    if (c.active.end < blend_end) continue;
+    c.active.start = std::max(c.active.start, blend_end);
+    out.push_back(std::move(c));
+  }
+  return add.rough_cut;
 }
 
 }  // namespace
@@ -135,7 +154,7 @@ void resynthesize(const Script& script, double t, motion::StyleLibrary& styles,
   std::erase_if(next.frozen, [&](const FrozenPrefix& f) { return f.from >= t; });
   next.frozen.push_back({frozen, t});
   place_script(script, styles, world, next, options);
-  const ClipPtr rough = next.performance.rough_cut;
+  ClipPtr rough = next.performance.rough_cut;
   const double end = rough->interval().end;
   if (t + 1.0 / options.fps > end + kOnFrame)
     throw Error("re-synthesis at " + format_number(t) + " s: the edited script ends at " +
@@ -147,6 +166,8 @@ void resynthesize(const Script& script, double t, motion::StyleLibrary& styles,
   FinalCut cut;
   std::vector<ik::BracketKey> brackets;
   constraints_from(m, next.performance, t, at_t, t + blend, cut.constraints, brackets);
+  if (!script.tweaks.empty())
+    rough = tweaks_from(script, next, t + blend, options, cut.constraints);
   ik::ConstraintEngineOptions engine;
   engine.fps = options.fps;
   engine.threads = options.threads;

@@ -172,6 +172,31 @@ TEST(Resynthesis, TheSameEditTwiceGivesTheSameBytes) {
   expect_same_prefix(a, b, n);
 }
 
+// A tweak on a later action (tweak.h) is held in the re-synthesised future as it was.
+TEST(Resynthesis, TheTweaksOfTheFutureHoldAfterT) {
+  Script s = script_of({"shrug", "peer target=1.5,1.6,2"});
+  s.tweaks = {parse_tweak("key:2:1.5:R_Bicep:rotate=0,0,10", humanoid())};
+  const Directed before = direct_script(s);
+  const Directed after = resynthesized(before, s, 0.5);
+  const int bicep = humanoid().bodypart_index("R_Bicep");
+  const double t =
+      std::round(after.state.performance.actions[1].clock().seconds(1.5) * kFps) / kFps;
+  Pose rough, final;
+  after.state.performance.rough_cut->pose(t, rough);
+  after.state.final_cut->clip->pose(t, final);
+  const Quat want = rough.rotations[size_t(bicep)] * quat_exp(glm::radians(Vec3{0.0, 0.0, 10.0}));
+  EXPECT_LT(angle_between(final.rotations[size_t(bicep)], want) * kRadToDeg, 0.1);
+  s.tweaks.push_back(parse_tweak("time:2:0.5..1:scale=1.5", humanoid()));
+  try {
+    resynthesized(direct_script(s), s, 0.5);
+    ADD_FAILURE() << "a time adjustment re-synthesised";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("time adjustments (tweak kind 'time') cannot be"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Resynthesis, BadInstantsAndStatesAreRefused) {
   Script s = script_of({"peer target=-1,1.6,2"});
   const Directed before = direct_script(s);
