@@ -7,7 +7,8 @@
 // layout `shaker run` writes. The reserved names of script/script.h
 // (transition-duration, pause, ...) set the transition into the action they follow. `and`
 // layers the next action on the last one before it (script/layer.h: start=, groups=); its
-// `act:` line carries layer=, level= and resumption_s=.
+// `act:` line carries layer=, level= and resumption_s=. tweak=KIND:ACTION:... (script/tweak.h,
+// anywhere among the words) adds a tweak to the result.
 #include <unistd.h>
 
 #include <filesystem>
@@ -30,6 +31,7 @@
 #include "scene/scene_metrics.h"
 #include "script/action_words.h"
 #include "script/director.h"
+#include "script/tweak.h"
 #include "skeleton/humanoid.h"
 
 namespace shaker::app {
@@ -40,7 +42,8 @@ struct ActOptions {
   std::vector<script::ActionWords> actions;  // separated by `then`
   std::string out_dir;
   bool render = true;
-  bool gltf = false;  // DIR/scene.gltf + DIR/scene.bin
+  bool gltf = false;                // DIR/scene.gltf + DIR/scene.bin
+  std::vector<std::string> tweaks;  // tweak=KIND:ACTION:... (script/tweak.h), any action's
 };
 
 const char kUsage[] =
@@ -72,6 +75,8 @@ ActOptions parse(std::span<const std::string> args) {
       o.actions.back().layered = a == "and";
     } else if (current.model.empty()) {
       current.model = a;
+    } else if (a.starts_with("tweak=")) {
+      o.tweaks.push_back(a.substr(6));
     } else if (a.find('=') != std::string::npos) {
       current.settings.push_back(a);
     } else {
@@ -146,8 +151,8 @@ std::string span_fields(const script::DirectorState& d, size_t i) {
 
 int run_act(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
   const ActOptions o = parse(args);
-  const script::Script script =
-      script::make_script({"actor", &humanoid(), {}, std::nullopt}, o.actions);
+  script::Script script = script::make_script({"actor", &humanoid(), {}, std::nullopt}, o.actions);
+  for (const std::string& t : o.tweaks) script.tweaks.push_back(script::parse_tweak(t, humanoid()));
   if (!o.out_dir.empty()) render::check_output_dir(o.out_dir);
 
   motion::StyleLibrary styles(styles_dir(), humanoid());

@@ -11,6 +11,7 @@
 #include "motion/style_library.h"
 #include "script/layer.h"
 #include "script/script.h"
+#include "script/tweak.h"
 #include "skeleton/humanoid.h"
 
 namespace shaker::app {
@@ -73,6 +74,10 @@ int run_describe(std::span<const std::string> args, std::ostream& out, std::ostr
       << " ..., a scene's layered = true): groups=GROUP[:replace|blend:W|differential:W],..."
          " (default: all but the root's and the legs'), and a start method:\n";
   for (const std::string& f : script::layer_start_forms()) out << "  " << f << "\n";
+  out << "tweaks (shaker act ... tweak=KIND:ACTION:AT[..UNTIL][:TARGET][:FIELD=VALUE...], a "
+         "scene's [[actor.tweak]]; the clean-up alone re-runs, docs/scene-format.md):\n";
+  for (const script::TweakForm& f : script::tweak_forms())
+    out << "  " << f.name << "  " << f.fields << "\n      " << f.meaning << "\n";
   out << "styles:";
   for (const std::string& s : styles.style_names(e.name)) out << " " << s;
   out << "\n";

@@ -63,6 +63,26 @@ TEST(ActCommand, AndLayersTheNextActionOnTheOneBeforeIt) {
   EXPECT_TRUE(has(group.err, "expected replace|blend|differential, found 'mix'")) << group.err;
 }
 
+TEST(ActCommand, TakesTweaksAndDescribeListsTheirKinds) {
+  const CommandResult r = run_shaker(
+      "act shrug tweak=key:1:1.5:R_Bicep:rotate=0,0,10 then peer target=1.5,1.6,2 "
+      "tweak=nail:2:1..2:L_Hand.palm");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "script: actions=2 ")) << r.out;
+  const CommandResult bad = run_shaker("act shrug tweak=kee:1:1.5:R_Bicep");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_TRUE(has(bad.err, "tweak: unknown kind 'kee', did you mean 'key'?")) << bad.err;
+  const CommandResult late = run_shaker("act shrug tweak=key:1:7:R_Bicep:rotate=0,0,5");
+  EXPECT_NE(late.status, 0);
+  EXPECT_TRUE(has(late.err, "canonical time 7 is outside action 1 ('shrug')'s 0..3")) << late.err;
+  const CommandResult d = run_shaker("describe shrug");
+  ASSERT_EQ(d.status, 0) << d.err;
+  for (const char* kind :
+       {"\n  key  action at target", "\n  nail  action at until target",
+        "\n  time  action at until shift=S scale=K", "\n  warp  action at target"})
+    EXPECT_TRUE(has(d.out, kind)) << kind << "\n" << d.out;
+}
+
 TEST(ActCommand, GltfAddsTheAnimatedSceneBesideTheBvh) {
   const std::string d = scratch_folder("act", "gltf"), again = scratch_folder("act", "gltf_again");
   const CommandResult r = run_shaker("act check-watch --no-render --gltf --out " + d);
