@@ -20,12 +20,13 @@ bool frame_range(const MotionFrames& m, double from, double to, int& first, int&
 }
 
 Goal to_goal(const CharacterModel& model, const MotionFrames& m, const motion::ActionGoal& g,
-             const motion::ActionClock& clock) {
+             const motion::ActionClock& clock, const script::FinalCut& cut) {
   Goal q;
   q.name = g.name;
   q.kind = g.kind == motion::GoalKind::kPosition ? GoalKind::kPosition : GoalKind::kDirection;
   q.handle = g.handle.handle;
   q.time = clock.seconds(g.canonical);
+  if (cut.to_final_time) q.time = cut.to_final_time(q.time);
   q.target = g.target;
   q.axis = g.axis;
   q.tolerance = g.tolerance;
@@ -78,7 +79,9 @@ ActorMeasureInputs actor_measure_inputs(const script::ActorModel& actor,
     const script::PerformedAction& a = *actions[i];
     for (const motion::ActionInvariant& inv : a.output.invariants) {
       if (!inv.plant) continue;
-      const std::optional<TimeInterval> s = script::active_seconds(a, inv);
+      std::optional<TimeInterval> s = script::active_seconds(a, inv);
+      if (s && cut.to_final_time)
+        s = TimeInterval{cut.to_final_time(s->start), cut.to_final_time(s->end)};
       Plant p{inv.handle.handle, 0, 0, plant_surface(*actor.character, inv)};
       if (s && frame_range(in.motion, s->start, s->end, p.first_frame, p.last_frame)) {
         in.plants.push_back(p);
@@ -87,7 +90,7 @@ ActorMeasureInputs actor_measure_inputs(const script::ActorModel& actor,
     for (const motion::ActionGoal& g : a.output.goals) {
       // A goal on a group the script gave to a layer or a hold is not measured against it.
       if (script::gave_away(a, g.handle.bodypart, a.clock().seconds(g.canonical))) continue;
-      in.goals.push_back(to_goal(*actor.character, in.motion, g, a.clock()));
+      in.goals.push_back(to_goal(*actor.character, in.motion, g, a.clock(), cut));
       // Goal names are unique over the script: "2.palm" is the second action's palm (the
       // layered actions numbered after level 0's).
       if (actions.size() > 1) in.goals.back().name = std::to_string(i + 1) + "." + g.name;

@@ -131,6 +131,7 @@ FinalCut solve_final_cut(const ActorModel& actor, const ActorState& state,
     out.constraints.insert(out.constraints.end(), additions->constraints.begin(),
                            additions->constraints.end());
     if (additions->rough_cut) rough_cut = additions->rough_cut;
+    out.to_final_time = additions->to_final_time;
     if (const auto& map = additions->to_final_time) {
       for (ik::TimedConstraint& c : out.constraints)
         c.active = {map(c.active.start), map(c.active.end)};

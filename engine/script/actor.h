@@ -108,6 +108,9 @@ struct FinalCut {
   std::shared_ptr<const SampledPrimitive> clip;
   ik::ConstraintEngineResult engine;
   std::vector<ik::TimedConstraint> constraints;  // what was enforced, in seconds
+  // The tweaks' time adjustments (tweak_cleanup.h): an action's times (its clock's seconds)
+  // into the final-cut's; empty: the same.
+  std::function<double(double)> to_final_time;
 };
 
 // What the user's tweaks (tweak_cleanup.h) add to the clean-up: the rough-cut under it with

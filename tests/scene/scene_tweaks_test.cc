@@ -5,6 +5,7 @@
 #include "motion/style_library.h"
 #include "scene/run_scene.h"
 #include "scene/scene_file.h"
+#include "scene/scene_metrics.h"
 #include "skeleton/forward_kinematics.h"
 #include "skeleton/humanoid.h"
 
@@ -29,7 +30,7 @@ name = "ann"
   at = 1
   until = 2
   target = "R_Hand.palm"
-  point = [-0.2, 0.9, 0.15]
+  # no point: where the motion has the palm at the up
 
   [[actor.tweak]]
   kind = "key"
@@ -70,7 +71,7 @@ TEST(SceneTweaks, ReadsEveryFieldIntoTheActorsScript) {
   EXPECT_EQ(t[0].at, 1.0);
   EXPECT_EQ(t[0].until, 2.0);
   EXPECT_EQ(t[0].target, "R_Hand.palm");
-  EXPECT_EQ(*t[0].point, Vec3(-0.2, 0.9, 0.15));
+  EXPECT_FALSE(t[0].point);
   EXPECT_EQ(t[1].kind, script::TweakKind::kKey);
   EXPECT_EQ(t[1].rotate, Vec3(0.0, 0.0, -10.0));
   EXPECT_EQ(t[2].kind, script::TweakKind::kTime);
@@ -119,9 +120,14 @@ TEST(SceneTweaks, ARunHonoursThem) {
   const double grown = 0.5 * (a.clock().seconds(1.0) - a.clock().seconds(0.0));
   EXPECT_NEAR(d.final_cut->clip->interval().end, d.performance.rough_cut->interval().end + grown,
               1.0 / 30);
+  const Vec3 held = palm(*d.performance.rough_cut, a.clock().seconds(1.0));
   const double from = a.clock().seconds(1.0) + grown, to = a.clock().seconds(2.0) + grown;
   for (double t = std::ceil(from * 30) / 30; t <= to; t += 1.0 / 30)
-    EXPECT_LT(glm::length(palm(*d.final_cut->clip, t) - Vec3(-0.2, 0.9, 0.15)), 0.001) << t;
+    EXPECT_LT(glm::length(palm(*d.final_cut->clip, t) - held), 0.001) << t;
+  // The shrug's goals are measured where the time adjustment moved them: still met.
+  const SceneFigures f = measure_scene(m, state, {});
+  ASSERT_EQ(f.actors.size(), 1u);
+  EXPECT_LT(*f.actors[0].metrics.goal_error_mm, 5.0);
 }
 
 }  // namespace
