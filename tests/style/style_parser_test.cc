@@ -33,7 +33,7 @@ TEST(StyleParser, UnknownKeysSuggestTheClosest) {
   t[0] = "stlye test";
   EXPECT_EQ(parse_error(t),
             "t.style:1:1: expected a style key (style, motion-model, character, transition, "
-            "defaults, invariant, base-motion), found 'stlye', did you mean 'style'?");
+            "defaults, importance, invariant, base-motion), found 'stlye', did you mean 'style'?");
   t = small_style();
   t[4] = "  fsp 30";
   EXPECT_EQ(parse_error(t),
