@@ -1,10 +1,13 @@
 // `shaker bench sandbox [--stress] [--scene FILE]`: a scene directed (not timed), then its
-// physics half timed: the world built from the scene and stepped at 240 Hz to the scene's end,
-// every actor's final-cut driving its proxies, contacts merged per frame, every body recorded.
+// sandbox loop timed: the world built from the scene and stepped at 240 Hz to the scene's end,
+// every actor's final-cut driving its proxies, contacts merged per frame, every body recorded,
+// the triggers evaluated and carried out.
 // The default scene is scenes/balls-at-a-box.toml when it exists, else scenes/reach.toml with
 // a stack of crates on the table and balls dropped beside it. --stress: 10 copies of the scene,
 // 3 m apart, each with 10 bodies (10 actors, 100 bodies when the scene has one actor).
-// Triggers and re-syntheses count 0 until the trigger loop lands.
+// Timed: the sandbox loop (scene/sandbox_loop.h's run_loop: the simulation, the triggers, their
+// re-syntheses), from the scene directed and its flights predicted (not timed). The stress
+// copies keep the actors and bodies, not the triggers (their names would need the suffix).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -17,6 +20,7 @@
 #include "app/data_paths.h"
 #include "core/error.h"
 #include "scene/run_scene.h"
+#include "scene/sandbox_loop.h"
 #include "scene/scene_file.h"
 #include "scene/scene_physics.h"
 #include "skeleton/humanoid.h"
@@ -94,7 +98,8 @@ void add_copy(const scene::SceneModel& base, int k, scene::SceneModel& out) {
 }
 
 scene::SceneModel bench_scene_model(const std::string& path, bool stress, bool add_bodies) {
-  const scene::SceneModel base = scene::load_scene(path, {styles_dir(), {}});
+  scene::SceneModel base = scene::load_scene(path, {styles_dir(), {}});
+  if (!stress && !add_bodies) return base;  // the scene itself, its triggers too
   scene::SceneModel out;
   out.source = base.source;
   out.fps = base.fps;
@@ -144,20 +149,27 @@ int bench_sandbox(std::span<const std::string> args, std::ostream& out, std::ost
   }
   const scene::SceneModel model = bench_scene_model(path, stress, add_bodies);
   motion::StyleLibrary styles(styles_dir(), humanoid());
-  scene::SceneState state = scene::prepare_state(model);
-  scene::run_scene(model, styles, state, {});
+  script::DirectorOptions options;
+  options.fps = model.fps;
+  scene::SceneState directed = scene::prepare_state(model);
+  std::vector<scene::FailureRecord> failures;
+  scene::direct_tolerant(model, styles, directed, options, failures);
+  scene::predict_flights(model, styles, directed, options, failures);
   double best = HUGE_VAL;
-  scene::SceneSimulation sim;
+  scene::SceneState state;
   for (int run = 0; run < 3; ++run) {
+    state = directed;
     const double t0 = thread_cpu_seconds();
-    sim = scene::simulate_scene(model, state);
+    scene::run_loop(model, styles, state, options, failures);
     best = std::min(best, thread_cpu_seconds() - t0);
   }
-  const double simulated = sim.frames / model.fps;
-  out << "sandbox: frames=" << sim.frames << " steps=" << sim.steps
-      << " bodies=" << sim.bodies.size() << " triggers=0 resyntheses=0"
-      << " ms=" << fixed(1000.0 * best, 1) << " actors=" << model.scripts.size()
-      << " events=" << sim.events.size() << " steps_per_s=" << fixed(sim.steps / best, 0)
+  const scene::SceneBodies& b = *state.bodies;
+  const double simulated = b.frames / model.fps;
+  out << "sandbox: frames=" << b.frames << " steps=" << b.steps
+      << " bodies=" << b.trajectories.size() << " triggers=" << b.fired.size()
+      << " resyntheses=" << b.resyntheses.size() << " ms=" << fixed(1000.0 * best, 1)
+      << " actors=" << model.scripts.size() << " events=" << b.events.size()
+      << " failures=" << b.failures.size() << " steps_per_s=" << fixed(b.steps / best, 0)
       << " realtime=" << fixed(simulated / best, 2) << "\n";
   return 0;
 }

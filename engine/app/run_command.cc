@@ -22,8 +22,8 @@
 #include "quality/metrics.h"
 #include "render/frame_writer.h"
 #include "render/output_guard.h"
+#include "scene/loop_events.h"
 #include "scene/run_scene.h"
-#include "scene/scene_connections.h"
 #include "scene/scene_file.h"
 #include "scene/scene_metrics.h"
 #include "scene/scene_world.h"
@@ -224,7 +224,7 @@ int run_run(std::span<const std::string> args, std::ostream& out, std::ostream& 
     }
     files.push_back({o.out_dir + "/metrics.json", scene::scene_metrics_json(figures)});
     files.push_back({o.out_dir + "/events.jsonl",
-                     state.bodies ? scene::events_jsonl(*state.bodies) : std::string()});
+                     state.bodies ? scene::events_jsonl(model, *state.bodies) : std::string()});
     if (o.gltf) {
       for (OutputFile& f : gltf_output_files(gltf_scene(model, state), o.out_dir + "/scene.gltf"))
         files.push_back(std::move(f));

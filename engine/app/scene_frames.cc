@@ -6,6 +6,7 @@
 #include "app/data_paths.h"
 #include "render/draw_list.h"
 #include "scene/run_scene.h"
+#include "scene/sandbox_loop.h"
 #include "scene/scene_file.h"
 #include "scene/scene_physics.h"
 #include "scene/scene_world.h"
@@ -96,8 +97,7 @@ DirectedScene direct_scene(scene::SceneModel model) {
   d.state = scene::prepare_state(d.model);
   script::DirectorOptions o;
   o.fps = d.model.fps;
-  scene::run_scene(d.model, styles, d.state, o);
-  scene::simulate_bodies(d.model, d.state);
+  scene::run_sandbox(d.model, styles, d.state, o);
   return d;
 }
 

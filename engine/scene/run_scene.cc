@@ -5,6 +5,7 @@
 #include "scene/coordination.h"
 #include "scene/scene_connections.h"
 #include "scene/scene_world.h"
+#include "script/action_failure.h"
 
 namespace shaker::scene {
 
@@ -87,6 +88,9 @@ void direct_actor(const SceneModel& scene, int s, motion::StyleLibrary& styles, 
   const SceneWorld world(scene, state);
   try {
     script::direct(run.script, styles, world, run.director, options);
+  } catch (const script::ActionFailure& f) {
+    throw script::ActionFailure(f.actor(), f.action(), f.model(),
+                                "actor '" + run.script.actor.name + "', " + f.what());
   } catch (const Error& e) {
     throw Error("actor '" + run.script.actor.name + "', " + e.what());
   }

@@ -1,6 +1,7 @@
 #include "scene/scene_connections.h"
 
 #include <algorithm>
+#include <map>
 
 #include "core/error.h"
 #include "core/json_text.h"
@@ -50,6 +51,28 @@ void add_action(const SceneModel& scene, int actor, const script::PerformedActio
   }
 }
 
+// A throw after a catch of the same body by the same hand holds it already: its grasp at the
+// throw's start is not made again (the world refuses a grasp of a held body).
+std::vector<physics::Connection> without_regrasps(const std::vector<physics::Connection>& in) {
+  std::vector<physics::Connection> out;
+  std::map<std::string, const physics::Grasp*> held;
+  for (const physics::Connection& c : in) {
+    if (c.kind == physics::ConnectionKind::kRelease) {
+      held.erase(c.grasp.body);
+    } else {
+      const auto it = held.find(c.grasp.body);
+      if (it != held.end() && it->second->actor == c.grasp.actor &&
+          it->second->bodypart == c.grasp.bodypart)
+        continue;
+      held[c.grasp.body] = &c.grasp;
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string connection_line(const physics::Connection& c,
                             const std::vector<physics::Connection>& all) {
   const bool grasp = c.kind == physics::ConnectionKind::kGrasp;
@@ -66,21 +89,6 @@ std::string connection_line(const physics::Connection& c,
          ", \"bodypart\": " + json_string(by->bodypart) + "}\n";
 }
 
-}  // namespace
-
-std::string events_jsonl(const SceneBodies& bodies) {
-  std::string out;
-  size_t c = 0;
-  for (const physics::ContactEvent& e : bodies.events) {
-    for (; c < bodies.connections.size() && bodies.connections[c].t <= e.t; ++c)
-      out += connection_line(bodies.connections[c], bodies.connections);
-    out += physics::event_line(e) + "\n";
-  }
-  for (; c < bodies.connections.size(); ++c)
-    out += connection_line(bodies.connections[c], bodies.connections);
-  return out;
-}
-
 std::vector<physics::Connection> planned_connections(const SceneModel& scene,
                                                      const SceneState& state) {
   std::vector<physics::Connection> out;
@@ -94,7 +102,7 @@ std::vector<physics::Connection> planned_connections(const SceneModel& scene,
                      if (a.t != b.t) return a.t < b.t;
                      return a.kind == physics::ConnectionKind::kRelease && b.kind != a.kind;
                    });
-  return out;
+  return without_regrasps(out);
 }
 
 std::optional<double> last_landing(const SceneState& state) {

@@ -19,10 +19,11 @@ namespace shaker::scene {
 std::vector<physics::Connection> planned_connections(const SceneModel& scene,
                                                      const SceneState& state);
 
-// DIR/events.jsonl (docs/events.md): the contact events and the connections made, one JSON object
-// a line in time order (a connection before the contacts of its time), e.g. {"t": 0.8333, "type":
-// "release", "body": "ball", "actor": "hero", "bodypart": "R_Hand"}.
-std::string events_jsonl(const SceneBodies& bodies);
+// One grasp or release line of DIR/events.jsonl (docs/events.md), e.g. {"t": 0.8333, "type":
+// "release", "body": "ball", "actor": "hero", "bodypart": "R_Hand"}; `all` the connections made,
+// in time order (a release names the holder its grasp before it named).
+std::string connection_line(const physics::Connection& c,
+                            const std::vector<physics::Connection>& all);
 
 // When the last planned flight lands (release time plus its flight time), if any action plans
 // one: the scene runs on until then, so what is thrown is seen to arrive.

@@ -55,7 +55,9 @@ std::string actor_json(const ActorFigures& a) {
   for (size_t i = 0; i < a.actions.size(); ++i)
     s += std::string(i ? "," : "") + "\n" + action_json(a.actions[i]);
   // The keys in its order, then ours.
-  return s + "\n      ],\n      \"jerk_p95\": " + fixed4(m.jerk_p95) + "}";
+  s += "\n      ],\n      \"jerk_p95\": " + fixed4(m.jerk_p95);
+  if (a.sandbox) s += ",\n      " + sandbox_json(*a.sandbox);
+  return s + "}";
 }
 
 }  // namespace
@@ -95,6 +97,7 @@ SceneFigures measure_scene(const SceneModel& scene, const SceneState& state,
     for (const SceneAction& a : scene.scripts[s].actions) ids.push_back(a.id);
     f.actors.push_back(
         measure_actor(state.actors[s].script, state.actors[s].director, ids, &frames[s]));
+    if (state.bodies) f.actors.back().sandbox = sandbox_figures(scene, state, int(s));
   }
   const std::vector<quality::PairMeasures> pairs = quality::measure_pairs(frames);
   size_t k = 0;

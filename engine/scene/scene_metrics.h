@@ -10,6 +10,7 @@
 
 #include "quality/metrics.h"
 #include "quality/pairs.h"
+#include "scene/sandbox_metrics.h"
 #include "scene/scene_model.h"
 #include "scene/scene_state.h"
 
@@ -26,6 +27,7 @@ struct ActorFigures {
   std::string name;
   quality::Metrics metrics;
   std::vector<ActionFigures> actions;
+  std::optional<SandboxFigures> sandbox;  // a simulated scene's (sandbox_metrics.h)
 };
 
 struct PairFigures {

@@ -10,6 +10,7 @@
 
 #include "physics/body_trajectory.h"
 #include "physics/contact.h"
+#include "scene/trigger.h"
 #include "script/director.h"
 
 namespace shaker::scene {
@@ -24,13 +25,41 @@ struct ActorRun {
   std::vector<std::string> action_ids;
 };
 
-// What the physics world made of a directed scene (scene_physics.h's simulate stage): every
-// rigid body frame by frame, the contact events, and the connections the actions planned.
+// A trigger that fired (the loop's, scene/sandbox_loop.h), at a frame's time.
+struct FiredRecord {
+  double t = 0.0;
+  std::string name;
+  std::vector<TriggerAction> actions;
+};
+
+// An actor re-synthesised from `from` (a frame) because a trigger fired at t.
+struct ResynthesisRecord {
+  double t = 0.0;
+  std::string actor;
+  double from = 0.0;
+};
+
+// An action that could not meet its goal in the world (a catch out of reach): the director left
+// it out (the actor holds still in its place) and the triggers heard of it at t.
+struct FailureRecord {
+  double t = 0.0;
+  int actor = 0;       // script index
+  std::string action;  // its id
+  std::string message;
+};
+
+// What the physics world made of a directed scene (scene_physics.h's simulate stage, the loop's
+// last pass): every rigid body frame by frame, the contact events, the connections made, and the
+// triggers that fired, the re-syntheses they caused and the actions that failed.
 struct SceneBodies {
   std::vector<physics::BodyTrajectory> trajectories;  // per rigid body, in entity order
   std::vector<physics::ContactEvent> events;          // in time order
-  std::vector<physics::Connection> connections;       // grasps and releases made
+  std::vector<physics::Connection> connections;       // grasps and releases made, in time order
+  std::vector<FiredRecord> fired;                     // in time order
+  std::vector<ResynthesisRecord> resyntheses;         // in time order
+  std::vector<FailureRecord> failures;                // in time order
   long steps = 0;
+  int frames = 0;  // simulated beyond frame 0
 };
 
 struct SceneState {

@@ -102,6 +102,9 @@ int action_index(const TomlReader& r, const toml::node& n, std::string_view key,
                 describe_token(id) + did_you_mean(id, ids));
 }
 
+// The physics world's floor, which a contact's `b` may name (docs/events.md).
+constexpr const char* kFloorName = "floor";
+
 // NAME or NAME.PART, PART one of an actor's bodyparts; bodies and props have no parts.
 std::string entity_ref(const TomlReader& r, const toml::node& n, std::string_view key,
                        const SceneModel& scene) {
@@ -177,7 +180,8 @@ void read_condition_fields(const TomlReader& r, const toml::table& t, const Scen
     case ConditionKind::kContactBegin:
     case ConditionKind::kContactEnd:
       c.a = entity_ref(r, r.required(t, "a", "a contact condition"), "a", scene);
-      if (const toml::node* n = t.get("b")) c.b = entity_ref(r, *n, "b", scene);
+      if (const toml::node* n = t.get("b"))
+        c.b = r.text(*n, "b") == kFloorName ? kFloorName : entity_ref(r, *n, "b", scene);
       break;
     case ConditionKind::kEnterRegion:
     case ConditionKind::kLeaveRegion:
@@ -388,6 +392,18 @@ void read_triggers(const TomlReader& r, const toml::table& root, SceneModel& sce
     if (scene.triggers[i].any.empty())
       r.fail(when, "a trigger needs at least one [[trigger.when]]");
   }
+}
+
+const char* trigger_action_kind_name(TriggerActionKind kind) {
+  for (const ActionKindName& k : kActionKinds)
+    if (k.kind == kind) return k.name;
+  return "?";
+}
+
+const char* start_mode_name(StartMode mode) {
+  for (const ModeName& m : kModes)
+    if (m.mode == mode) return m.name;
+  return "?";
 }
 
 }  // namespace shaker::scene

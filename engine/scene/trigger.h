@@ -90,4 +90,8 @@ struct Trigger {
   SourceLocation where;
 };
 
+// The scene file's words for them ("start-action", "interrupt"): the event log writes them too.
+const char* trigger_action_kind_name(TriggerActionKind kind);
+const char* start_mode_name(StartMode mode);
+
 }  // namespace shaker::scene

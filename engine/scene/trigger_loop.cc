@@ -19,8 +19,7 @@ Vec3 entity_position(const SceneModel& scene, const SceneState& state, const std
         dot == std::string::npos ? 0 : a.character->find_bodypart(name.substr(dot + 1));
     return world_point(*a.character, actor_pose(scene, state, a.script, t), part, Vec3(0.0));
   }
-  if (scene.registry.has<RigidBodyComponent>(e))
-    return scene.registry.get<RigidBodyComponent>(e).position;
+  if (scene.registry.has<RigidBodyComponent>(e)) return body_position(scene, state, e, t);
   return scene.registry.get<PropComponent>(e).centre;
 }
 

@@ -1,9 +1,10 @@
 // A scene's triggers run over its directed final-cuts with no physics (issue 14, until the
 // Bullet loop drives them): each frame's facts are its time, the key-times its actions reach
 // and where the entities the conditions name are — an actor's bodyparts as its final-cut puts
-// them, bodies and props where the scene declares them, at rest — with no contacts. What fires
-// is carried out by apply_trigger_actions (scene_triggers.h). The physics loop fills the same
-// FrameFacts from its own events and bodies.
+// them, bodies where the simulation put them (state.bodies) else where declared, props where
+// the scene declares them — with no contacts. What fires
+// is carried out by apply_trigger_actions (scene_triggers.h). The sandbox loop
+// (sandbox_loop.h) adds the simulation's contacts and failures to the same FrameFacts.
 #pragma once
 
 #include <vector>

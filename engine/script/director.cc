@@ -9,7 +9,9 @@
 #include "core/error.h"
 #include "ik/mass_speed.h"
 #include "ik/solver.h"
+#include "motion/action_failed.h"
 #include "motion/base_motion_blend.h"
+#include "script/action_failure.h"
 #include "script/hold_placement.h"
 #include "script/layer_placement.h"
 #include "style/canonical_time.h"
@@ -421,6 +423,10 @@ bool place_script(const Script& script, motion::StyleLibrary& styles,
         place_action(script, int(i), options, s);
         s.executions[i].action = script.actions[i];
       }
+    } catch (const motion::ActionFailed& err) {
+      clear(s);  // well-formed but unmeetable: the scene's loop may answer it
+      throw ActionFailure(script.actor.name, int(i), err.model(),
+                          action_name(script, int(i)) + ": " + err.what());
     } catch (const Error& err) {
       clear(s);
       throw Error(action_name(script, int(i)) + ": " + err.what());

@@ -16,3 +16,8 @@ shaker_test(trigger_test
 shaker_test(scene_triggers_test
   SOURCES scene_triggers_test.cc
   DEPS shaker_scene)
+
+# the sandbox loop (issue 14): the simulation feeding the triggers, re-synthesis from their frame
+shaker_test(sandbox_loop_test
+  SOURCES sandbox_loop_test.cc
+  DEPS shaker_scene shaker_physics)

@@ -8,6 +8,7 @@
 
 #include "io/bvh_writer.h"
 #include "scene/coordination.h"
+#include "scene/sandbox_loop.h"
 #include "scene/scene_file.h"
 #include "scene/scene_metrics.h"
 #include "scene/scene_world.h"
@@ -29,7 +30,9 @@ Ran run(SceneModel model) {
   static motion::StyleLibrary styles(kSource + "/styles", humanoid());
   Ran r{std::move(model), {}, {}};
   r.state = prepare_state(r.model);
-  run_scene(r.model, styles, r.state, {});
+  script::DirectorOptions o;
+  o.fps = r.model.fps;
+  run_sandbox(r.model, styles, r.state, o);  // shaker run's loop: triggers, catches, physics
   r.figures = measure_scene(r.model, r.state, {});
   return r;
 }
@@ -91,11 +94,15 @@ TEST(RunScene, EveryShippedSceneMeetsItsGoalsAndTheQualityBounds) {
       EXPECT_EQ(a.metrics.limit_violations, 0) << what;
       // The walk misses the pop bar (issue 12's notes: the capture's sole snaps at lift-off,
       // 3.76 at this corner; 3.48 at the right hand 1.63 s into a straight walk, whatever is
-      // layered on it); held so that it does not grow. So does the throw (issue 14: the head
-      // whips forward with the trunk in the frame of release, 10.2).
+      // layered on it); held so that it does not grow. So does every scene that throws (issue
+      // 14: the head whips forward with the trunk in the frame of release, 10.2).
       const bool walks = f.stem() == "walk" || f.stem() == "walk-and-check-watch" ||
                          f.stem() == "reach-while-walking";
-      const double pop = walks ? 3.8 : f.stem() == "throw" ? 10.5 : 2.0;
+      bool throws = false;
+      for (const script::PerformedAction& p :
+           r.state.actors[&a - &r.figures.actors[0]].director.performance.actions)
+        throws = throws || p.entry->name == "throw";
+      const double pop = walks ? 3.8 : throws ? 10.5 : 2.0;
       EXPECT_LT(a.metrics.pop_ratio, pop) << what << " at " << a.metrics.pop.handle;
     }
   }

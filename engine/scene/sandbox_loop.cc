@@ -1,0 +1,288 @@
+#include "scene/sandbox_loop.h"
+
+#include <cmath>
+
+#include "physics/body_trajectory.h"
+#include "scene/coordination.h"
+#include "scene/loop_body_actions.h"
+#include "scene/run_scene.h"
+#include "scene/scene_connections.h"
+#include "scene/scene_physics.h"
+#include "scene/scene_triggers.h"
+#include "scene/trigger_loop.h"
+#include "script/action_failure.h"
+
+namespace shaker::scene {
+
+namespace {
+
+int script_of(const SceneModel& scene, const std::string& actor) {
+  for (size_t s = 0; s < scene.scripts.size(); ++s)
+    if (scene.name_of(scene.scripts[s].actor) == actor) return int(s);
+  throw Error("no actor '" + actor + "'");
+}
+
+bool has_bodies(const SceneModel& scene) { return scene.registry.count<RigidBodyComponent>() > 0; }
+
+// The failed action replaced by holding still (its not_before kept), the director to start anew.
+void stand_in(const script::ActionFailure& f, const SceneModel& scene, SceneState& state,
+              std::vector<FailureRecord>& failures) {
+  if (failures.size() >= size_t(kMaxFailures)) throw f;
+  const int s = script_of(scene, f.actor());
+  ActorRun& run = state.actors[size_t(s)];
+  run.script.actions.at(size_t(f.action())).action = script::Action{kFailedStandIn, "default", {}};
+  run.director = {};
+  failures.push_back({0.0, s, run.action_ids.at(size_t(f.action())), f.what()});
+}
+
+int action_of(const ActorRun& run, const std::string& id) {
+  for (size_t i = 0; i < run.action_ids.size(); ++i)
+    if (run.action_ids[i] == id) return int(i);
+  return -1;
+}
+
+// A failure is heard when its stand-in begins (on a frame).
+void time_failures(const SceneModel& scene, const SceneState& state,
+                   std::vector<FailureRecord>& failures) {
+  for (FailureRecord& f : failures) {
+    const ActorRun& run = state.actors[size_t(f.actor)];
+    const int i = action_of(run, f.action);
+    const double start = run.director.performance.actions.at(size_t(i)).window.start;
+    f.t = std::round(start * scene.fps) / scene.fps;
+  }
+}
+
+// Whether the actor's direction reads a body's flight: an action that grasps a body at a key-time
+// (a catch), or one that failed.
+bool reads_flights(const SceneState& state, int s, const std::vector<FailureRecord>& failures) {
+  for (const FailureRecord& f : failures)
+    if (f.actor == s) return true;
+  for (const script::PerformedAction* a :
+       script::all_actions(state.actors[size_t(s)].director.performance))
+    if (a->output.grasp && !a->output.grasp->object.empty()) return true;
+  return false;
+}
+
+bool same_cut(const std::shared_ptr<const SampledPrimitive>& a,
+              const std::shared_ptr<const SampledPrimitive>& b) {
+  if (!a || !b) return a == b;
+  const SampledFrames &x = a->frames(), &y = b->frames();
+  return x.start == y.start && x.frame_count == y.frame_count && x.root == y.root &&
+         x.rotations == y.rotations;
+}
+
+// The catcher directed afresh against the prediction in state.bodies, its failed actions given
+// back their own model first. True when its final-cut changed.
+bool redirect_catcher(const SceneModel& scene, int s, motion::StyleLibrary& styles,
+                      SceneState& state, const script::DirectorOptions& options,
+                      std::vector<FailureRecord>& failures) {
+  ActorRun& run = state.actors[size_t(s)];
+  const std::shared_ptr<const SampledPrimitive> before =
+      run.director.final_cut ? run.director.final_cut->clip : nullptr;
+  std::erase_if(failures, [&](const FailureRecord& f) {
+    if (f.actor != s) return false;
+    const int i = action_of(run, f.action);
+    run.script.actions[size_t(i)].action =
+        scene.scripts[size_t(s)].script.actions[size_t(i)].action;
+    return true;
+  });
+  for (;;) {
+    run.director = {};  // the director's cache does not see the bodies' new future
+    try {
+      direct_actor(scene, s, styles, state, options);
+      break;
+    } catch (const script::ActionFailure& f) {
+      stand_in(f, scene, state, failures);
+    }
+  }
+  return !same_cut(before, run.director.final_cut->clip);
+}
+
+// The frame's contacts that began and ended, as the triggers name them.
+void add_contacts(const std::vector<physics::ContactEvent>& events, FrameFacts& facts) {
+  for (const physics::ContactEvent& e : events) {
+    if (e.phase == physics::ContactPhase::kBegin) facts.began.push_back({e.a, e.b});
+    if (e.phase == physics::ContactPhase::kEnd) facts.ended.push_back({e.a, e.b});
+  }
+}
+
+// Every body's state now as frame f of its trajectory (the prediction's frames after it kept:
+// a re-synthesis reads the bodies' future from them).
+void write_frame(const physics::PhysicsState& world, int f,
+                 std::vector<physics::BodyTrajectory>& trajectories) {
+  for (int b = 0; b < physics::body_count(world); ++b) {
+    std::vector<physics::BodyState>& frames = trajectories[size_t(b)].frames;
+    if (frames.size() <= size_t(f)) frames.resize(size_t(f) + 1);
+    frames[size_t(f)] = physics::body_state(world, b);
+  }
+}
+
+// The connections of `schedule` made over the steps [from, to) (advance_frame's rule).
+void note_made(std::span<const physics::Connection> schedule, long from, long to, double dt,
+               std::vector<physics::Connection>& made) {
+  for (const physics::Connection& c : schedule) {
+    if (c.t < -0.5 * dt) continue;
+    const long k = std::llround(c.t / dt);
+    if (k >= from && k < to) made.push_back(c);
+  }
+}
+
+// The schedule without the grasps of bodies their hand holds already (a trigger's grasp before
+// the throw that plans one at its start).
+std::vector<physics::Connection> not_held(const SceneModel& scene,
+                                          const physics::PhysicsState& world,
+                                          const std::vector<physics::Connection>& schedule) {
+  std::vector<physics::Connection> out;
+  for (const physics::Connection& c : schedule) {
+    if (c.kind == physics::ConnectionKind::kGrasp) {
+      const std::optional<std::pair<int, int>> by =
+          physics::holder(world, physics::body_index(world, c.grasp.body));
+      const int s = script_of(scene, c.grasp.actor);
+      const CharacterModel& m =
+          *scene.registry.get<ActorComponent>(scene.scripts[size_t(s)].actor).character;
+      if (by && by->first == s && by->second == m.find_bodypart(c.grasp.bodypart)) continue;
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+// A planned grasp up to kEarlyGrasp ahead whose body has just struck the grasping hand (a catch
+// whose hand waits where the ball will be, met on the ball's way there) is made now, at the
+// frame: the hand takes what touches it rather than batting it away.
+void grasp_on_touch(const std::vector<physics::ContactEvent>& events, double t,
+                    physics::PhysicsState& world, const std::vector<physics::Connection>& schedule,
+                    std::vector<physics::Connection>& made) {
+  for (const physics::Connection& c : schedule) {
+    if (c.kind != physics::ConnectionKind::kGrasp || c.t <= t || c.t > t + kEarlyGrasp) continue;
+    const std::string hand = c.grasp.actor + "." + c.grasp.bodypart;
+    for (const physics::ContactEvent& e : events) {
+      if (e.phase != physics::ContactPhase::kBegin) continue;
+      if (!((e.a == c.grasp.body && e.b == hand) || (e.b == c.grasp.body && e.a == hand))) continue;
+      if (physics::holder(world, physics::body_index(world, c.grasp.body))) break;
+      physics::Connection now = c;
+      now.t = t;
+      physics::grasp(world, now.grasp);
+      made.push_back(now);
+      break;
+    }
+  }
+}
+
+int last_frame(const SceneModel& scene, const SceneState& state) {
+  return int(std::floor(scene_end(scene, state) * scene.fps + 1e-9));
+}
+
+// What the fired triggers do at frame time t: the body actions on the world, then the script
+// edits with their re-syntheses, logged.
+void carry_out(const SceneModel& scene, std::span<const FiredTrigger> fired, double t,
+               motion::StyleLibrary& styles, SceneState& state,
+               const script::DirectorOptions& options, physics::PhysicsState& world,
+               std::vector<physics::Connection>& schedule) {
+  SceneBodies& b = *state.bodies;
+  for (const FiredTrigger& f : fired) b.fired.push_back({t, f.name, f.actions});
+  apply_body_actions(scene, state, fired, t, world, b.connections);
+  const std::vector<ScriptEditRecord> edits =
+      apply_trigger_actions(scene, fired, t, styles, state, options);
+  for (const ScriptEditRecord& e : edits)
+    b.resyntheses.push_back({t, scene.name_of(scene.scripts[size_t(e.actor)].actor), e.from});
+  // The final-cuts before t are as they were, so the drive (which reads the state) goes on
+  // smoothly; the connections still to come are the edited plan's.
+  if (!edits.empty()) schedule = planned_connections(scene, state);
+}
+
+}  // namespace
+
+void direct_tolerant(const SceneModel& scene, motion::StyleLibrary& styles, SceneState& state,
+                     const script::DirectorOptions& options, std::vector<FailureRecord>& failures) {
+  for (;;) {
+    try {
+      run_scene(scene, styles, state, options);
+      return;
+    } catch (const script::ActionFailure& f) {
+      stand_in(f, scene, state, failures);
+    }
+  }
+}
+
+void predict_flights(const SceneModel& scene, motion::StyleLibrary& styles, SceneState& state,
+                     const script::DirectorOptions& options, std::vector<FailureRecord>& failures) {
+  if (!has_bodies(scene)) return;
+  for (int pass = 0; pass < kMaxPredictionPasses; ++pass) {
+    std::vector<int> catchers;
+    for (const int s : actor_order(scene))
+      if (reads_flights(state, s, failures)) catchers.push_back(s);
+    if (catchers.empty()) return;
+    simulate_loop(scene, styles, state, options, failures, false);  // the prediction
+    bool changed = false;
+    for (const int s : catchers)
+      changed = redirect_catcher(scene, s, styles, state, options, failures) || changed;
+    direct_tolerant(scene, styles, state, options, failures);  // those that wait on them
+    if (!changed) return;
+  }
+}
+
+void run_loop(const SceneModel& scene, motion::StyleLibrary& styles, SceneState& state,
+              const script::DirectorOptions& options, std::vector<FailureRecord> failures) {
+  simulate_loop(scene, styles, state, options, std::move(failures), true);
+}
+
+void simulate_loop(const SceneModel& scene, motion::StyleLibrary& styles, SceneState& state,
+                   const script::DirectorOptions& options, std::vector<FailureRecord> failures,
+                   bool triggered) {
+  check_loop_actions(scene);
+  time_failures(scene, state, failures);
+  physics::PhysicsState world =
+      physics::build_world(physics_model(scene), final_cut_drive(scene, state));
+  const double step = 1.0 / physics::model(world).step_hz;
+  SceneBodies run;
+  run.trajectories = physics::start_trajectories(world, scene.fps);
+  if (state.bodies && state.bodies->trajectories.size() == run.trajectories.size())
+    for (size_t b = 0; b < run.trajectories.size(); ++b)
+      run.trajectories[b].frames = state.bodies->trajectories[b].frames;
+  write_frame(world, 0, run.trajectories);
+  run.failures = std::move(failures);
+  state.bodies = std::move(run);  // read (SceneWorld, the facts) as it is made
+  SceneBodies& b = *state.bodies;
+  TriggerState triggers = prepare_triggers(scene.triggers);
+  std::vector<physics::Connection> schedule = planned_connections(scene, state);
+  const double dt = 1.0 / scene.fps;
+  int f = 0;
+  for (;; ++f) {
+    const double t = f * dt;
+    std::vector<physics::ContactEvent> events;
+    if (f > 0) {
+      const long from = physics::step_count(world);
+      const std::vector<physics::Connection> due = not_held(scene, world, schedule);
+      events = physics::advance_frame(world, t, due);
+      note_made(due, from, physics::step_count(world), step, b.connections);
+      write_frame(world, f, b.trajectories);
+      b.events.insert(b.events.end(), events.begin(), events.end());
+      grasp_on_touch(events, t, world, schedule, b.connections);
+    }
+    if (triggered && !scene.triggers.empty()) {
+      FrameFacts facts = kinematic_facts(scene, state, t, dt);
+      add_contacts(events, facts);
+      for (const FailureRecord& x : b.failures)
+        if (x.t > t - 0.5 * dt && x.t <= t + 0.5 * dt)
+          facts.failed.push_back({scene.name_of(scene.scripts[size_t(x.actor)].actor), x.action});
+      const std::vector<FiredTrigger> fired = evaluate_triggers(scene.triggers, facts, triggers);
+      if (!fired.empty()) carry_out(scene, fired, t, styles, state, options, world, schedule);
+    }
+    if (f >= last_frame(scene, state)) break;
+  }
+  for (physics::BodyTrajectory& tr : b.trajectories) tr.frames.resize(size_t(f) + 1);
+  b.steps = physics::step_count(world);
+  b.frames = f;
+}
+
+void run_sandbox(const SceneModel& scene, motion::StyleLibrary& styles, SceneState& state,
+                 const script::DirectorOptions& options) {
+  std::vector<FailureRecord> failures;
+  direct_tolerant(scene, styles, state, options, failures);
+  if (!has_bodies(scene) && scene.triggers.empty()) return;
+  predict_flights(scene, styles, state, options, failures);
+  run_loop(scene, styles, state, options, std::move(failures));
+}
+
+}  // namespace shaker::scene

@@ -1,0 +1,277 @@
+// The sandbox loop (issue 14): the simulation's events feed the triggers, whose actions edit
+// scripts (the actors re-synthesised from the frame) and act on bodies; every frame and event
+// before a trigger's time is byte for byte the run without it; the log's trigger and
+// re-synthesis lines; a catch directed against the simulated flight, and one that cannot be
+// reached reported as action-failed for a trigger to answer.
+#include "scene/sandbox_loop.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "physics/event_log.h"
+#include "scene/loop_events.h"
+#include "scene/run_scene.h"
+#include "scene/scene_file.h"
+#include "scene/scene_metrics.h"
+#include "scene/scene_world.h"
+#include "skeleton/forward_kinematics.h"
+#include "skeleton/humanoid.h"
+
+namespace shaker::scene {
+namespace {
+
+const std::string kStyles = std::string(SHAKER_SOURCE_DIR) + "/styles";
+
+// A ball dropped beside a reaching actor lands at about 0.45 s; the trigger makes the actor peer
+// at it (interrupting the reach) and knocks the crate away.
+const char* kDrop = R"(version = 1
+[[body]]
+name = "ball"
+shape = "sphere"
+size = [0.1, 0.1, 0.1]
+position = [0.6, 1.0, 0.8]
+restitution = 0.3
+[[body]]
+name = "crate"
+size = [0.3, 0.3, 0.3]
+position = [-1.0, 0.15, 1.0]
+[[actor]]
+name = "hero"
+  [[actor.action]]
+  id = "reach"
+  model = "reach"
+  target = [-0.3, 1.1, 0.45]
+  hold-duration = 1.0
+)";
+
+const char* kTrigger = R"([[trigger]]
+name = "ball-lands"
+  [[trigger.when]]
+  kind = "contact-begin"
+  a = "ball"
+  b = "floor"
+  [[trigger.do]]
+  kind = "start-action"
+  actor = "hero"
+  mode = "interrupt"
+  action = {id = "look", model = "peer", target = "ball"}
+  [[trigger.do]]
+  kind = "apply-impulse"
+  body = "crate"
+  impulse = [0, 0, 2]
+)";
+
+struct Ran {
+  SceneModel model;
+  SceneState state;
+  std::string log;
+};
+
+Ran run(const std::string& text) {
+  static motion::StyleLibrary styles(kStyles, humanoid());
+  Ran r{parse_scene(text, "s.toml", {kStyles, {}}), {}, {}};
+  r.state = prepare_state(r.model);
+  script::DirectorOptions o;
+  o.fps = r.model.fps;
+  run_sandbox(r.model, styles, r.state, o);
+  r.log = r.state.bodies ? events_jsonl(r.model, *r.state.bodies) : "";
+  return r;
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    run(text);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::vector<std::string> lines_before(const std::string& log, double t) {
+  std::vector<std::string> out;
+  size_t at = 0;
+  while (at < log.size()) {
+    const size_t end = log.find('\n', at);
+    const std::string line = log.substr(at, end - at);
+    if (std::stod(line.substr(line.find(':') + 1)) >= t) break;
+    out.push_back(line);
+    at = end + 1;
+  }
+  return out;
+}
+
+TEST(SandboxLoop, ATriggerFedByTheSimulationResynthesisesFromItsFrame) {
+  const Ran r = run(std::string(kDrop) + kTrigger);
+  const SceneBodies& b = *r.state.bodies;
+  ASSERT_EQ(b.fired.size(), 1u);
+  const double t = b.fired[0].t;
+  // Dropped from 0.95 m above the floor (its centre 1.0, radius 0.05): sqrt(2 * 0.95 / 9.81).
+  EXPECT_NEAR(t, 0.4667, 1e-3);
+  EXPECT_NEAR(t * 30.0, std::round(t * 30.0), 1e-9);  // on a frame
+  ASSERT_EQ(b.resyntheses.size(), 1u);
+  EXPECT_EQ(b.resyntheses[0].actor, "hero");
+  EXPECT_EQ(b.resyntheses[0].from, t);
+  EXPECT_EQ(r.state.actors[0].action_ids, (std::vector<std::string>{"reach", "look"}));
+  // The log's lines, keys as the issue writes them.
+  const std::string fired =
+      "{\"t\": 0.4667, \"type\": \"trigger\", \"name\": \"ball-lands\", "
+      "\"actions\": [{\"kind\": \"start-action\", \"actor\": \"hero\", "
+      "\"action\": \"look\", \"model\": \"peer\", \"mode\": \"interrupt\"}, "
+      "{\"kind\": \"apply-impulse\", \"body\": \"crate\", \"impulse\": "
+      "[0, 0, 2]}]}\n"
+      "{\"t\": 0.4667, \"type\": \"resynthesis\", \"actor\": \"hero\", "
+      "\"from\": 0.4667}\n";
+  EXPECT_NE(r.log.find(fired), std::string::npos) << r.log;
+  // The impulse (2 N s on 1 kg) sets the crate sliding at about 2 m/s the frame after.
+  const physics::BodyTrajectory& crate = b.trajectories[1];
+  EXPECT_EQ(crate.name, "crate");
+  const int k = int(std::round(t * 30.0));
+  EXPECT_LT(glm::length(crate.frames[size_t(k)].velocity), 1e-3);
+  EXPECT_GT(crate.frames[size_t(k) + 1].velocity.z, 1.5);
+  EXPECT_LT(crate.frames[size_t(k) + 1].velocity.z, 2.0 + 1e-9);
+}
+
+TEST(SandboxLoop, EverythingBeforeTheTriggerIsTheRunWithoutIt) {
+  const Ran with = run(std::string(kDrop) + kTrigger), without = run(kDrop);
+  const double t = with.state.bodies->fired.at(0).t;
+  const int k = int(std::round(t * 30.0));
+  // Every event line before t, byte for byte, and the same lines at t up to the trigger's.
+  EXPECT_EQ(lines_before(with.log, t), lines_before(without.log, t));
+  EXPECT_FALSE(lines_before(with.log, t).empty());
+  EXPECT_NE(with.log, without.log);
+  // Every frame of the final-cut before t.
+  const SampledFrames& a = with.state.actors[0].director.final_cut->clip->frames();
+  const SampledFrames& c = without.state.actors[0].director.final_cut->clip->frames();
+  const size_t per_frame = a.rotations.size() / size_t(a.frame_count);
+  ASSERT_GT(c.frame_count, k);
+  EXPECT_EQ(std::memcmp(a.root.data(), c.root.data(), sizeof(a.root[0]) * size_t(k)), 0);
+  EXPECT_EQ(std::memcmp(a.rotations.data(), c.rotations.data(),
+                        sizeof(a.rotations[0]) * per_frame * size_t(k)),
+            0);
+  EXPECT_NE(std::memcmp(a.root.data(), c.root.data(), sizeof(a.root[0]) * size_t(k + 20)), 0);
+  // Every body's state at every frame up to and including t's (the actions act after it).
+  for (size_t i = 0; i < 2; ++i)
+    for (int f = 0; f <= k; ++f) {
+      const physics::BodyState &x = with.state.bodies->trajectories[i].frames[size_t(f)],
+                               &y = without.state.bodies->trajectories[i].frames[size_t(f)];
+      EXPECT_EQ(std::memcmp(&x, &y, sizeof x), 0) << i << " frame " << f;
+    }
+}
+
+TEST(SandboxLoop, TheLogIsTheSameBytesTwice) {
+  const Ran a = run(std::string(kDrop) + kTrigger), b = run(std::string(kDrop) + kTrigger);
+  EXPECT_EQ(a.log, b.log);
+  EXPECT_GT(a.log.size(), 300u);
+}
+
+TEST(SandboxLoop, ABodyLessSceneWithoutTriggersIsNotSimulated) {
+  const Ran r = run(R"(version = 1
+[[actor]]
+name = "hero"
+  [[actor.action]]
+  model = "peer"
+  target = [0, 1.6, 2]
+)");
+  EXPECT_FALSE(r.state.bodies);
+}
+
+TEST(SandboxLoop, TheWorldRefusesWhatItCannotDo) {
+  std::string far = std::string(kDrop) + kTrigger;
+  far.replace(far.find("  kind = \"apply-impulse\""), 0,
+              "  kind = \"grasp\"\n  actor = \"hero\"\n  body = \"crate\"\n  [[trigger.do]]\n");
+  EXPECT_NE(error_of(far).find("s.toml:"), std::string::npos) << error_of(far);
+  EXPECT_NE(
+      error_of(far).find("trigger 'ball-lands' at 0.466666667 s: grasp: hero's right palm is 1.04"),
+      std::string::npos)
+      << error_of(far);
+  std::string move = std::string(kDrop) + kTrigger;
+  const std::string impulse = "kind = \"apply-impulse\"\n  body = \"crate\"\n  impulse = [0, 0, 2]";
+  move.replace(move.find(impulse), impulse.size(),
+               "kind = \"move-prop\"\n  body = \"crate\"\n  path = [[1, 0, 1]]");
+  EXPECT_NE(error_of(move).find("move-prop is not carried out yet"), std::string::npos)
+      << error_of(move);
+}
+
+// A catch of a ball tossed up in front of the actor: the catch reads the simulated flight, so
+// the palm meets the ball where the world flies it, and the hand holds it from the grasp.
+TEST(SandboxLoop, ACatchIsDirectedAgainstTheSimulatedFlight) {
+  const Ran r = run(R"(version = 1
+[[body]]
+name = "ball"
+shape = "sphere"
+size = [0.07, 0.07, 0.07]
+position = [-0.3, 1.0, 0.5]
+velocity = [0, 4, 0]
+mass = 0.15
+[[actor]]
+name = "actor"
+  [[actor.action]]
+  id = "catch"
+  model = "catch"
+  object = "ball"
+  hand = "right"
+)");
+  const SceneBodies& b = *r.state.bodies;
+  EXPECT_TRUE(b.failures.empty());
+  ASSERT_EQ(b.connections.size(), 1u);
+  EXPECT_EQ(b.connections[0].kind, physics::ConnectionKind::kGrasp);
+  const motion::GraspPlan& plan = *r.state.actors[0].director.performance.actions[0].output.grasp;
+  // Taken at the planned key-time, or when the ball struck the waiting hand a little before.
+  const double grasp = b.connections[0].t;
+  EXPECT_LE(grasp, plan.time + 1e-9);
+  EXPECT_GE(grasp, plan.time - kEarlyGrasp - 1e-9);
+  // Held from then on: it ends in the palm and never reaches the floor.
+  const Handle& palm = humanoid().handle("R_Hand.palm");
+  const double end = b.frames / 30.0;
+  const Vec3 hand =
+      world_point(humanoid(), actor_pose(r.model, r.state, 0, end), palm.bodypart, palm.point);
+  EXPECT_LT(glm::length(b.trajectories[0].frames.back().position - hand), 0.06);
+  for (const physics::ContactEvent& e : b.events) EXPECT_NE(e.b, "floor") << e.t;
+  const SandboxFigures f = sandbox_figures(r.model, r.state, 0);
+  EXPECT_EQ(f.grasps, 1);
+  EXPECT_TRUE(f.throws.empty());
+}
+
+// A ball that never comes within reach: the catch fails (the actor holds still in its place)
+// and the trigger answering action-failed makes it shrug.
+TEST(SandboxLoop, ACatchOutOfReachIsAnActionFailedATriggerAnswers) {
+  const Ran r = run(R"(version = 1
+[[body]]
+name = "ball"
+shape = "sphere"
+size = [0.07, 0.07, 0.07]
+position = [4, 1.0, 4]
+[[actor]]
+name = "actor"
+  [[actor.action]]
+  id = "catch"
+  model = "catch"
+  object = "ball"
+  horizon = 1.0
+[[trigger]]
+name = "missed"
+  [[trigger.when]]
+  kind = "action-failed"
+  action = "actor.catch"
+  [[trigger.do]]
+  kind = "start-action"
+  actor = "actor"
+  action = {id = "sorry", model = "shrug"}
+)");
+  const SceneBodies& b = *r.state.bodies;
+  ASSERT_EQ(b.failures.size(), 1u);
+  EXPECT_EQ(b.failures[0].t, 0.0);
+  EXPECT_EQ(b.failures[0].action, "catch");
+  EXPECT_NE(b.failures[0].message.find("catch"), std::string::npos);
+  ASSERT_EQ(b.fired.size(), 1u);
+  EXPECT_EQ(b.fired[0].name, "missed");
+  EXPECT_EQ(r.state.actors[0].director.performance.actions[0].entry->name, "motionless");
+  EXPECT_EQ(r.state.actors[0].director.performance.actions[1].entry->name, "shrug");
+  EXPECT_NE(r.log.find("\"type\": \"action-failed\", \"actor\": \"actor\", \"action\": \"catch\""),
+            std::string::npos)
+      << r.log;
+}
+
+}  // namespace
+}  // namespace shaker::scene
