@@ -9,8 +9,10 @@
 #include "scene/scene_connections.h"
 #include "scene/scene_physics.h"
 #include "scene/scene_triggers.h"
+#include "scene/scene_world.h"
 #include "scene/trigger_loop.h"
 #include "script/action_failure.h"
+#include "skeleton/forward_kinematics.h"
 
 namespace shaker::scene {
 
@@ -127,21 +129,39 @@ void note_made(std::span<const physics::Connection> schedule, long from, long to
   }
 }
 
+// Whether the hand of a planned grasp can take its body: one at rest anywhere (picked up), one
+// in flight only within kPlannedGraspReach of the palm at the grasp's time — a throw planned
+// after a catch that failed does not snatch the ball out of the air.
+bool within_reach(const SceneModel& scene, const SceneState& state,
+                  const physics::PhysicsState& world, const physics::Connection& c, int s) {
+  const CharacterModel& m =
+      *scene.registry.get<ActorComponent>(scene.scripts[size_t(s)].actor).character;
+  const Vec3 at = c.grasp.offset ? c.grasp.offset->translation : Vec3(0.0);
+  const Vec3 palm =
+      world_point(m, actor_pose(scene, state, s, c.t), m.find_bodypart(c.grasp.bodypart), at);
+  const int body = physics::body_index(world, c.grasp.body);
+  // A body at rest is picked up where it lies (a throw's object, held from its start).
+  if (glm::length(physics::body_state(world, body).velocity) < kFlyingSpeed) return true;
+  return physics::surface_distance(world, body, palm) <= kPlannedGraspReach;
+}
+
 // The schedule without the grasps of bodies their hand holds already (a trigger's grasp before
-// the throw that plans one at its start).
-std::vector<physics::Connection> not_held(const SceneModel& scene,
+// the throw that plans one at its start), held by another, or out of the hand's reach, and the
+// releases of bodies not held.
+std::vector<physics::Connection> makeable(const SceneModel& scene, const SceneState& state,
                                           const physics::PhysicsState& world,
-                                          const std::vector<physics::Connection>& schedule) {
+                                          const std::vector<physics::Connection>& schedule,
+                                          double from, double to) {
   std::vector<physics::Connection> out;
   for (const physics::Connection& c : schedule) {
-    if (c.kind == physics::ConnectionKind::kGrasp) {
-      const std::optional<std::pair<int, int>> by =
-          physics::holder(world, physics::body_index(world, c.grasp.body));
-      const int s = script_of(scene, c.grasp.actor);
-      const CharacterModel& m =
-          *scene.registry.get<ActorComponent>(scene.scripts[size_t(s)].actor).character;
-      if (by && by->first == s && by->second == m.find_bodypart(c.grasp.bodypart)) continue;
+    if (c.kind == physics::ConnectionKind::kGrasp && c.t > from - 1e-9 && c.t < to + 1e-9) {
+      if (physics::holder(world, physics::body_index(world, c.grasp.body))) continue;
+      if (!within_reach(scene, state, world, c, script_of(scene, c.grasp.actor))) continue;
     }
+    // A release of what the hand never took (its grasp was not made) lets go of nothing.
+    if (c.kind == physics::ConnectionKind::kRelease && c.t > from - 1e-9 && c.t < to + 1e-9 &&
+        !physics::holder(world, physics::body_index(world, c.grasp.body)))
+      continue;
     out.push_back(c);
   }
   return out;
@@ -253,7 +273,8 @@ void simulate_loop(const SceneModel& scene, motion::StyleLibrary& styles, SceneS
     std::vector<physics::ContactEvent> events;
     if (f > 0) {
       const long from = physics::step_count(world);
-      const std::vector<physics::Connection> due = not_held(scene, world, schedule);
+      const std::vector<physics::Connection> due =
+          makeable(scene, state, world, schedule, t - dt, t);
       events = physics::advance_frame(world, t, due);
       note_made(due, from, physics::step_count(world), step, b.connections);
       write_frame(world, f, b.trajectories);
@@ -269,7 +290,9 @@ void simulate_loop(const SceneModel& scene, motion::StyleLibrary& styles, SceneS
       const std::vector<FiredTrigger> fired = evaluate_triggers(scene.triggers, facts, triggers);
       if (!fired.empty()) carry_out(scene, fired, t, styles, state, options, world, schedule);
     }
-    if (f >= last_frame(scene, state)) break;
+    // A prediction flies on past the scene's end, so a catch finds the whole of a long flight.
+    const int extra = triggered ? 0 : int(std::ceil(kPredictionBeyond * scene.fps));
+    if (f >= last_frame(scene, state) + extra) break;
   }
   for (physics::BodyTrajectory& tr : b.trajectories) tr.frames.resize(size_t(f) + 1);
   b.steps = physics::step_count(world);

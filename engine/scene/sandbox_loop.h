@@ -33,6 +33,12 @@ inline constexpr int kMaxPredictionPasses = 4;  // simulate, re-direct the catch
 inline constexpr const char* kFailedStandIn = "motionless";
 // s: how early a planned grasp is made when its body strikes the grasping hand first.
 inline constexpr double kEarlyGrasp = 0.25;
+// s a prediction runs past the scene's end (a catch's horizon is at most this far).
+inline constexpr double kPredictionBeyond = 5.0;
+// m from the palm to a body's surface within which a planned grasp is made (the world checks
+// when the time comes; where the body is then is the world's business, not the plan's).
+inline constexpr double kPlannedGraspReach = 0.3;
+inline constexpr double kFlyingSpeed = 0.5;  // m/s: a body this fast is in flight
 
 void direct_tolerant(const SceneModel& scene, motion::StyleLibrary& styles, SceneState& state,
                      const script::DirectorOptions& options, std::vector<FailureRecord>& failures);

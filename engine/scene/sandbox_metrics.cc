@@ -10,7 +10,9 @@ namespace shaker::scene {
 
 namespace {
 
-constexpr double kLandingWait = 1.0;  // s past the planned flight a throw's first touch is sought
+constexpr double kLandingWait = 1.0;
+constexpr double kOwnThrow = 0.5;  // s after a release its body's touches are not hits  // s past
+                                   // the planned flight a throw's first touch is sought
 
 bool is_part_of(const std::string& object, const std::string& actor) {
   return object.size() > actor.size() && object.compare(0, actor.size(), actor) == 0 &&
@@ -45,6 +47,20 @@ std::optional<double> throw_error(const SceneBodies& b, const motion::ReleasePla
   return std::nullopt;
 }
 
+// Whether the actor let the body go within kOwnThrow before t: its own throw leaving the hand.
+bool just_released(const SceneBodies& b, const std::string& body, const std::string& actor,
+                   double t) {
+  const physics::Grasp* by = nullptr;
+  for (const physics::Connection& c : b.connections) {
+    if (c.t > t || c.grasp.body != body) continue;
+    if (c.kind == physics::ConnectionKind::kGrasp) by = &c.grasp;
+    if (c.kind == physics::ConnectionKind::kRelease && by && by->actor == actor &&
+        t - c.t <= kOwnThrow)
+      return true;
+  }
+  return false;
+}
+
 double release_time(const script::PerformedAction& a) {
   for (const KeyTime& k : a.output.key_times)
     if (k.name == a.output.release->key_time) return k.seconds;
@@ -64,7 +80,9 @@ SandboxFigures sandbox_figures(const SceneModel& scene, const SceneState& state,
     if (!a_part && !b_part) continue;
     ++f.contacts;
     const std::string& other = a_part ? e.b : e.a;
-    if (is_body(scene, other) && e.contact.speed >= kHitSpeed) ++f.hits;
+    if (is_body(scene, other) && e.contact.speed >= kHitSpeed &&
+        !just_released(b, other, name, e.t))
+      ++f.hits;
   }
   for (const physics::Connection& c : b.connections)
     if (c.kind == physics::ConnectionKind::kGrasp && c.grasp.actor == name) ++f.grasps;

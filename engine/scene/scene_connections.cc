@@ -79,9 +79,11 @@ std::string connection_line(const physics::Connection& c,
   // A release names the holder: the grasp of the same body before it.
   const physics::Grasp* by = &c.grasp;
   if (!grasp) {
-    for (const physics::Connection& g : all)
+    for (const physics::Connection& g : all) {
+      if (&g == &c) break;  // a hand-over's grasp at the same time comes after its release
       if (g.kind == physics::ConnectionKind::kGrasp && g.grasp.body == c.grasp.body && g.t <= c.t)
         by = &g.grasp;
+    }
   }
   return "{\"t\": " + physics::event_number(c.t) +
          ", \"type\": " + json_string(grasp ? "grasp" : "release") +

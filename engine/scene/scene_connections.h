@@ -20,8 +20,8 @@ std::vector<physics::Connection> planned_connections(const SceneModel& scene,
                                                      const SceneState& state);
 
 // One grasp or release line of DIR/events.jsonl (docs/events.md), e.g. {"t": 0.8333, "type":
-// "release", "body": "ball", "actor": "hero", "bodypart": "R_Hand"}; `all` the connections made,
-// in time order (a release names the holder its grasp before it named).
+// "release", "body": "ball", "actor": "hero", "bodypart": "R_Hand"}; `all` the connections made
+// in time order, `c` one of them (a release names the holder of the grasp before it in `all`).
 std::string connection_line(const physics::Connection& c,
                             const std::vector<physics::Connection>& all);
 

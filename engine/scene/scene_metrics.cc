@@ -93,8 +93,10 @@ SceneFigures measure_scene(const SceneModel& scene, const SceneState& state,
   f.overrides = overrides;
   std::vector<quality::MotionFrames> frames(state.actors.size());
   for (size_t s = 0; s < state.actors.size(); ++s) {
-    std::vector<std::string> ids;
-    for (const SceneAction& a : scene.scripts[s].actions) ids.push_back(a.id);
+    // The run's ids: the file's, with those triggers' start-actions gave where they went in.
+    std::vector<std::string> ids = state.actors[s].action_ids;
+    if (ids.empty())
+      for (const SceneAction& a : scene.scripts[s].actions) ids.push_back(a.id);
     f.actors.push_back(
         measure_actor(state.actors[s].script, state.actors[s].director, ids, &frames[s]));
     if (state.bodies) f.actors.back().sandbox = sandbox_figures(scene, state, int(s));
