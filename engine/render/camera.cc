@@ -17,7 +17,12 @@ Bounds camera_framing(const Camera& camera, const DrawList& list) {
     return figure_bounds(list.actors[camera.actor]);
   }
   Bounds b = draw_list_bounds(list, true);
-  return b.empty() ? draw_list_bounds(list, false) : b;
+  if (b.empty()) return draw_list_bounds(list, false);
+  // The rigid bodies too: over a sequence the framing then holds every body's path (a thrown
+  // ball's flight, a box knocked off a table), not only where the actors stand.
+  for (const Solid& s : list.solids)
+    if (s.rigid_body) b.add(s.centre, 0.5 * glm::length(s.extent));
+  return b;
 }
 
 CameraView resolve_camera(const Camera& c, const Bounds& framing, double aspect) {
