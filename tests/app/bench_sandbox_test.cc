@@ -1,5 +1,6 @@
 // `shaker bench sandbox`: its line's fields in the order, a step count of 8 a frame
-// (240 Hz at 30 fps), the stress variant's 100 bodies, and bad usage refused.
+// (240 Hz at 30 fps), balls-at-a-box's triggers and re-synthesis counted, the stress variant's
+// 10 throwing actors and 100 bodies, and bad usage refused.
 #include <gtest/gtest.h>
 
 #include <regex>
@@ -10,8 +11,9 @@ namespace shaker::test {
 namespace {
 
 const std::regex kLine(
-    "sandbox: frames=([0-9]+) steps=([0-9]+) bodies=([0-9]+) triggers=0 resyntheses=0 "
-    "ms=[0-9]+\\.[0-9] actors=([0-9]+) events=[0-9]+ steps_per_s=[0-9]+ realtime=[0-9.]+\n");
+    "sandbox: frames=([0-9]+) steps=([0-9]+) bodies=([0-9]+) triggers=([0-9]+) "
+    "resyntheses=([0-9]+) ms=[0-9]+\\.[0-9] actors=([0-9]+) events=[0-9]+ failures=0 "
+    "steps_per_s=[0-9]+ realtime=[0-9.]+\n");
 
 TEST(BenchSandbox, PrintsFramesStepsBodiesAndTime) {
   const CommandResult r = run_shaker("bench sandbox");
@@ -20,7 +22,12 @@ TEST(BenchSandbox, PrintsFramesStepsBodiesAndTime) {
   ASSERT_TRUE(std::regex_match(r.out, m, kLine)) << r.out;
   EXPECT_GT(std::stoi(m[1]), 30);
   EXPECT_EQ(std::stoi(m[2]), 8 * std::stoi(m[1]));
-  EXPECT_GE(std::stoi(m[3]), 1);
+  // balls-at-a-box: a box and two balls; a grasp, two dodges and the head-shake fire, and the
+  // head-shake re-synthesises the hero.
+  EXPECT_EQ(std::stoi(m[3]), 3);
+  EXPECT_EQ(std::stoi(m[4]), 4);
+  EXPECT_EQ(std::stoi(m[5]), 1);
+  EXPECT_EQ(std::stoi(m[6]), 1);
 }
 
 TEST(BenchSandbox, TheStressVariantHasTenCopiesAndAHundredBodies) {
@@ -29,7 +36,7 @@ TEST(BenchSandbox, TheStressVariantHasTenCopiesAndAHundredBodies) {
   std::smatch m;
   ASSERT_TRUE(std::regex_match(r.out, m, kLine)) << r.out;
   EXPECT_EQ(std::stoi(m[3]), 100);
-  EXPECT_EQ(std::stoi(m[4]) % 10, 0);
+  EXPECT_EQ(std::stoi(m[6]), 10);
 }
 
 TEST(BenchSandbox, BadUsageIsRefused) {
