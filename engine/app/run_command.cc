@@ -109,7 +109,22 @@ Shape solid_shape(scene::Shape kind, const Vec3& size) {
   return s;
 }
 
-// The whole animated scene for glTF: every actor's final-cut, the props and (resting) bodies.
+// A rigid body's pose at every frame the world simulated (one pose: it was not simulated).
+std::vector<Transform> body_poses(const scene::SceneModel& scene, const scene::SceneState& state,
+                                  scene::Entity e) {
+  const scene::RigidBodyComponent& b = scene.registry.get<scene::RigidBodyComponent>(e);
+  if (state.bodies)
+    for (const physics::BodyTrajectory& tr : state.bodies->trajectories)
+      if (tr.name == scene.name_of(e)) {
+        std::vector<Transform> out;
+        for (const physics::BodyState& f : tr.frames) out.push_back({f.position, f.rotation});
+        return out;
+      }
+  return {Transform{b.position, b.rotation}};
+}
+
+// The whole animated scene for glTF: every actor's final-cut, the props, and the bodies as the
+// world flew them.
 GltfScene gltf_scene(const scene::SceneModel& scene, const scene::SceneState& state) {
   GltfScene g;
   for (size_t s = 0; s < state.actors.size(); ++s) {
@@ -128,12 +143,8 @@ GltfScene gltf_scene(const scene::SceneModel& scene, const scene::SceneState& st
   });
   scene.registry.each<scene::RigidBodyComponent>(
       [&](scene::Entity e, const scene::RigidBodyComponent& b) {
-        g.solids.push_back({scene.name_of(e),
-                            solid_shape(b.shape, b.size),
-                            b.colour,
-                            scene.fps,
-                            0.0,
-                            {Transform{b.position, b.rotation}}});
+        g.solids.push_back({scene.name_of(e), solid_shape(b.shape, b.size), b.colour, scene.fps,
+                            0.0, body_poses(scene, state, e)});
       });
   return g;
 }

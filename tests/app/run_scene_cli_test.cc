@@ -74,6 +74,44 @@ TEST(RunCommand, AThrownBallIsReleasedFliesAndLandsInTheEventLog) {
   EXPECT_GT(t_land, 0.9333 + 1.0) << log;
 }
 
+// balls-at-a-box through the loop: the triggers' and re-synthesis's lines in the log, the
+// same bytes twice, metrics.json's sandbox keys, and the glTF animating the bodies.
+TEST(RunCommand, TheSandboxLoopLogsItsTriggersAndAnimatesTheBodies) {
+  const std::string a = scratch_folder("run", "box-a"), b = scratch_folder("run", "box-b");
+  for (const std::string& d : {a, b}) {
+    const CommandResult r =
+        run_shaker("run " + kScenes + "balls-at-a-box.toml --no-render --gltf --out " + d);
+    ASSERT_EQ(r.status, 0) << r.err;
+  }
+  const std::string log = slurp(a + "/events.jsonl");
+  EXPECT_EQ(log, slurp(b + "/events.jsonl"));
+  EXPECT_EQ(slurp(a + "/scene.gltf"), slurp(b + "/scene.gltf"));
+  EXPECT_TRUE(has(log,
+                  "\"type\": \"trigger\", \"name\": \"take-ball1\", \"actions\": [{\"kind\": "
+                  "\"grasp\", \"actor\": \"hero\", \"hand\": \"right\", \"body\": \"ball1\"}]}"))
+      << log;
+  const size_t dodge = log.find("\"name\": \"box-dodges\"");
+  const size_t shake = log.find("\"name\": \"second-miss\"");
+  ASSERT_NE(dodge, std::string::npos);
+  ASSERT_NE(shake, std::string::npos);
+  EXPECT_LT(dodge, shake);
+  EXPECT_NE(log.find("\"name\": \"box-dodges\"", dodge + 1), std::string::npos);  // twice
+  EXPECT_TRUE(has(log.substr(shake), "\"type\": \"resynthesis\", \"actor\": \"hero\", \"from\": "));
+  const std::string metrics = slurp(a + "/metrics.json");
+  EXPECT_TRUE(
+      has(metrics, "\"grasps\": 2, \"throws\": [{\"id\": \"throw1\", \"target_error_mm\": "))
+      << metrics;
+  EXPECT_TRUE(has(metrics, "\"hits\": 0}")) << metrics;
+  // The bodies fly: each of the three gets a translation channel beside the hero's root.
+  const std::string gltf = slurp(a + "/scene.gltf");
+  EXPECT_TRUE(has(gltf, "{\"name\": \"ball1\""));
+  int translations = 0;
+  for (size_t at = gltf.find("\"path\": \"translation\""); at != std::string::npos;
+       at = gltf.find("\"path\": \"translation\"", at + 1))
+    ++translations;
+  EXPECT_EQ(translations, 4);
+}
+
 TEST(RunCommand, BadInputGetsAClearErrorAndLeavesNoOutput) {
   const std::string d = scratch_folder("run", "bad");
   const std::string bad = d + "/bad.toml";
