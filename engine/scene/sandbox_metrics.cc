@@ -1,6 +1,7 @@
 #include "scene/sandbox_metrics.h"
 
 #include <cmath>
+#include <map>
 
 #include "core/error.h"
 #include "core/json_text.h"
@@ -11,8 +12,10 @@ namespace shaker::scene {
 namespace {
 
 constexpr double kLandingWait = 1.0;
-constexpr double kOwnThrow = 0.5;  // s after a release its body's touches are not hits  // s past
-                                   // the planned flight a throw's first touch is sought
+constexpr double kOwnThrow = 0.5;
+constexpr double kOneImpact =
+    0.25;  // s: a body's touches this close together are one hit  // s after a release its body's
+           // touches are not hits  // s past the planned flight a throw's first touch is sought
 
 bool is_part_of(const std::string& object, const std::string& actor) {
   return object.size() > actor.size() && object.compare(0, actor.size(), actor) == 0 &&
@@ -61,6 +64,14 @@ bool just_released(const SceneBodies& b, const std::string& body, const std::str
   return false;
 }
 
+// Whether the body itself came at kHitSpeed or more (a frame before the touch): a hand reaching
+// a resting ball touches it, the ball does not hit the hand.
+bool flying_at(const SceneBodies& b, const std::string& body, double t) {
+  for (const physics::BodyTrajectory& tr : b.trajectories)
+    if (tr.name == body) return glm::length(tr.at(t - 1.0 / tr.fps).velocity) >= kHitSpeed;
+  return false;
+}
+
 double release_time(const script::PerformedAction& a) {
   for (const KeyTime& k : a.output.key_times)
     if (k.name == a.output.release->key_time) return k.seconds;
@@ -74,15 +85,19 @@ SandboxFigures sandbox_figures(const SceneModel& scene, const SceneState& state,
   const SceneBodies& b = *state.bodies;
   const std::string name = scene.name_of(scene.scripts[size_t(actor)].actor);
   SandboxFigures f;
+  std::map<std::string, double> last_hit;  // per body, its last touch counted toward a hit
   for (const physics::ContactEvent& e : b.events) {
     if (e.phase != physics::ContactPhase::kBegin) continue;
     const bool a_part = is_part_of(e.a, name), b_part = is_part_of(e.b, name);
     if (!a_part && !b_part) continue;
     ++f.contacts;
     const std::string& other = a_part ? e.b : e.a;
-    if (is_body(scene, other) && e.contact.speed >= kHitSpeed &&
-        !just_released(b, other, name, e.t))
-      ++f.hits;
+    if (!is_body(scene, other) || !flying_at(b, other, e.t) || just_released(b, other, name, e.t))
+      continue;
+    // One impact touches several bodyparts (head, neck, chest) within moments: one hit.
+    const auto last = last_hit.find(other);
+    if (last == last_hit.end() || e.t - last->second > kOneImpact) ++f.hits;
+    last_hit[other] = e.t;
   }
   for (const physics::Connection& c : b.connections)
     if (c.kind == physics::ConnectionKind::kGrasp && c.grasp.actor == name) ++f.grasps;

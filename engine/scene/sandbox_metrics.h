@@ -11,7 +11,8 @@
 
 namespace shaker::scene {
 
-// A body touching a bodyparts at this relative speed or more hit it (a rolling ball does not).
+// A body that touches a bodypart moving at this speed or more hit it (a hand reaching a resting
+// ball is not hit by it).
 inline constexpr double kHitSpeed = 0.5;  // m/s
 
 struct ThrowFigures {
@@ -23,7 +24,7 @@ struct SandboxFigures {
   int contacts = 0;  // contact-begins naming one of its bodyparts
   int grasps = 0;    // grasps it made
   std::vector<ThrowFigures> throws;
-  int hits = 0;  // contact-begins of a body against its bodyparts at kHitSpeed or more
+  int hits = 0;  // contact-begins of a body coming at kHitSpeed or more against its bodyparts
 };
 
 // Throws shaker::Error for a state that was not simulated.

@@ -275,3 +275,35 @@ name = "missed"
 
 }  // namespace
 }  // namespace shaker::scene
+
+namespace shaker::scene {
+namespace {
+
+// A ball thrown at a standing actor hits it (its metrics' `hits`); one its hand reaches for at
+// rest does not.
+TEST(SandboxLoop, ABallThrownAtAnActorIsAHit) {
+  const Ran r = run(R"(version = 1
+[[body]]
+name = "ball"
+shape = "sphere"
+size = [0.1, 0.1, 0.1]
+position = [0, 1.45, 2]
+velocity = [0, 1.5, -6]
+[[actor]]
+name = "hero"
+  [[actor.action]]
+  model = "motionless"
+)");
+  const SandboxFigures f = sandbox_figures(r.model, r.state, 0);
+  // It strikes the chest at 6.2 m/s (0.31 s), drops and lands on both feet and toes at once
+  // (0.74 s): five bodyparts touched, two impacts.
+  EXPECT_EQ(f.contacts, 5);
+  EXPECT_EQ(f.hits, 2);
+  EXPECT_EQ(f.grasps, 0);
+  const Ran rest = run(std::string(kDrop));
+  const SandboxFigures g = sandbox_figures(rest.model, rest.state, 0);
+  EXPECT_EQ(g.hits, 0);
+}
+
+}  // namespace
+}  // namespace shaker::scene
