@@ -21,8 +21,8 @@
 #include "quality/metrics.h"
 #include "render/frame_writer.h"
 #include "render/output_guard.h"
+#include "scene/loop_events.h"
 #include "scene/run_scene.h"
-#include "scene/scene_connections.h"
 #include "scene/scene_file.h"
 #include "scene/scene_metrics.h"
 #include "scene/scene_world.h"
@@ -112,7 +112,22 @@ Shape solid_shape(scene::Shape kind, const Vec3& size) {
   return s;
 }
 
-// The whole animated scene for glTF: every actor's final-cut, the props and (resting) bodies.
+// A rigid body's pose at every frame the world simulated (one pose: it was not simulated).
+std::vector<Transform> body_poses(const scene::SceneModel& scene, const scene::SceneState& state,
+                                  scene::Entity e) {
+  const scene::RigidBodyComponent& b = scene.registry.get<scene::RigidBodyComponent>(e);
+  if (state.bodies)
+    for (const physics::BodyTrajectory& tr : state.bodies->trajectories)
+      if (tr.name == scene.name_of(e)) {
+        std::vector<Transform> out;
+        for (const physics::BodyState& f : tr.frames) out.push_back({f.position, f.rotation});
+        return out;
+      }
+  return {Transform{b.position, b.rotation}};
+}
+
+// The whole animated scene for glTF: every actor's final-cut, the props, and the bodies as the
+// world flew them.
 GltfScene gltf_scene(const scene::SceneModel& scene, const scene::SceneState& state) {
   GltfScene g;
   for (size_t s = 0; s < state.actors.size(); ++s) {
@@ -131,12 +146,8 @@ GltfScene gltf_scene(const scene::SceneModel& scene, const scene::SceneState& st
   });
   scene.registry.each<scene::RigidBodyComponent>(
       [&](scene::Entity e, const scene::RigidBodyComponent& b) {
-        g.solids.push_back({scene.name_of(e),
-                            solid_shape(b.shape, b.size),
-                            b.colour,
-                            scene.fps,
-                            0.0,
-                            {Transform{b.position, b.rotation}}});
+        g.solids.push_back({scene.name_of(e), solid_shape(b.shape, b.size), b.colour, scene.fps,
+                            0.0, body_poses(scene, state, e)});
       });
   return g;
 }
@@ -228,7 +239,7 @@ int run_run(std::span<const std::string> args, std::ostream& out, std::ostream& 
     }
     files.push_back({o.out_dir + "/metrics.json", scene::scene_metrics_json(figures)});
     files.push_back({o.out_dir + "/events.jsonl",
-                     state.bodies ? scene::events_jsonl(*state.bodies) : std::string()});
+                     state.bodies ? scene::events_jsonl(model, *state.bodies) : std::string()});
     if (o.gltf) {
       for (OutputFile& f : gltf_output_files(gltf_scene(model, state), o.out_dir + "/scene.gltf"))
         files.push_back(std::move(f));
