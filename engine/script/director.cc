@@ -218,7 +218,8 @@ void execute_action(const Script& script, int i, motion::StyleLibrary& styles,
     const double earliest = s.transitions[size_t(i - 1)]
                                 ? s.transitions[size_t(i - 1)]->interval.start + 1.0 / options.fps
                                 : prev.interval.start;
-    if (t < earliest || t > prev.interval.end) {
+    // Within a microsecond: frame-rounded times at an interval's end compare equal.
+    if (t < earliest - 1e-6 || t > prev.interval.end + 1e-6) {
       throw Error("the transition into it would begin at " + format_number(t) + " s, outside " +
                   action_name(script, i - 1) + "'s " + format_number(earliest) + ".." +
                   format_number(prev.interval.end) + " s (check exit-offset)");
