@@ -51,8 +51,10 @@ class CheckWatch final : public MotionModel {
     const Handedness hand = hand_of(bound(params, "hand").value.word);
     GestureMotion g = gesture_motion(*in.style, in.start, hand, times);
     if (hold < authored) {
+      // Steadied in full from half the authored hold down: the texture of a hold squeezed more
+      // than that plays too fast to read and pops (impatient at 0.1 s: 4.1 in proportion, 1.57).
       g.motion = steadied_hold(g.motion, g.key_times[kLook].seconds, g.key_times[kLower].seconds,
-                               1.0 - hold / authored);
+                               std::min(1.0, 2.0 * (1.0 - hold / authored)));
     }
 
     MotionModelOutput out;
