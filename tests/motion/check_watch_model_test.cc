@@ -145,13 +145,13 @@ TEST(CheckWatchModel, SweepsHandsAndHoldsInEveryStyleWithinTheQualityBounds) {
         EXPECT_LT(m.penetration_mm, 5.0);
         EXPECT_EQ(m.limit_violations, 0);
         // A hold shorter than the style's own (default 1.2 s, impatient 0.5 s) plays the motion
-        // authored inside it faster; the model steadies it, fully below half the style's hold
-        // (gesture.h), which keeps every hold from 0.1 s under 2 (impatient 0.1: 1.57, 0.2:
-        // 1.21, 0.4: 1.85; 4.1 / 3.3 / 2.1 when the steadying was in proportion). Impatient's
-        // hold of 0 s — look and lower on one frame, the flick reversing there — still reaches
-        // 2.75 (issue 9's notes).
-        const bool instant = style == "impatient" && hold < 0.1;
-        EXPECT_LT(m.pop_ratio, instant ? 2.8 : 2.0) << m.pop.handle << " frame " << m.pop.frame;
+        // authored inside it faster; the model steadies it, fully below half the style's hold,
+        // and under three frames a frame either side of it (gesture.h, check_watch.cc). Impatient
+        // at 0 / 0.1 / 0.2 / 0.4 s: 1.83 / 1.57 / 1.21 / 1.85 (2.75 / 4.1 / 3.3 / 2.1 when the
+        // steadying was in proportion and the reversal at look was left alone). Between these
+        // samples a dense sweep (0..0.7 s by 0.02) still finds impatient over 2 at 0.12-0.14 s
+        // (2.78: a four-frame hold) and 0.38 s (2.11) — issue 9's notes.
+        EXPECT_LT(m.pop_ratio, 2.0) << m.pop.handle << " frame " << m.pop.frame;
         EXPECT_EQ(m.com_outside_frames, 0);
         EXPECT_TRUE(cut.engine.unsolved_frames.empty());
       }

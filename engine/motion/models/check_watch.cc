@@ -53,7 +53,11 @@ class CheckWatch final : public MotionModel {
     if (hold < authored) {
       // Steadied in full from half the authored hold down: the texture of a hold squeezed more
       // than that plays too fast to read and pops (impatient at 0.1 s: 4.1 in proportion, 1.57).
-      g.motion = steadied_hold(g.motion, g.key_times[kLook].seconds, g.key_times[kLower].seconds,
+      // Under three frames the reversal at look itself is the pop: the bridge reaches out either
+      // side, continuous in the hold, by at most a frame (more turns the eyes past the goal's 2°).
+      const double pad = std::min(1.0 / in.fps, 0.5 * std::max(0.0, 3.0 / in.fps - hold));
+      g.motion = steadied_hold(g.motion, g.key_times[kLook].seconds - pad,
+                               g.key_times[kLower].seconds + pad,
                                std::min(1.0, 2.0 * (1.0 - hold / authored)));
     }
 
