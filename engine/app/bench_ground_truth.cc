@@ -4,7 +4,6 @@
 // alternating so both see the same load. PNG encoding, which the frame writer adds to both, is
 // timed apart.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <ostream>
@@ -13,6 +12,7 @@
 #include <vector>
 
 #include "app/bench_render_set.h"
+#include "app/bench_timing.h"
 #include "core/error.h"
 #include "render/image.h"
 #include "render/keypoints.h"
@@ -25,9 +25,8 @@ namespace {
 
 using namespace shaker::render;
 
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
+// Milliseconds since `t0` (bench_timing.h's wall clock, seconds).
+double ms_since(double t0) { return 1e3 * (wall_seconds() - t0); }
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -73,20 +72,20 @@ int bench_ground_truth(std::span<const std::string> args, std::ostream& out, std
   for (int i = 0; i < 5; ++i) r.render(list, view), with_truth();  // warm-up
   std::vector<double> colour_ms, all_ms;
   for (int i = 0; i < frames; ++i) {
-    auto t0 = std::chrono::steady_clock::now();
+    double t0 = wall_seconds();
     r.render(list, view);
     colour_ms.push_back(ms_since(t0));
-    t0 = std::chrono::steady_clock::now();
+    t0 = wall_seconds();
     with_truth();
     all_ms.push_back(ms_since(t0));
   }
   // PNG encoding of one frame's files, the colour frame's and the two 16-bit images'.
   const Image image = with_truth();
   const std::string tmp = (std::filesystem::temp_directory_path() / "shaker-bench-gt-").string();
-  auto t0 = std::chrono::steady_clock::now();
+  double t0 = wall_seconds();
   write_png(image, tmp + "colour.png");
   const double colour_png = ms_since(t0);
-  t0 = std::chrono::steady_clock::now();
+  t0 = wall_seconds();
   write_png16(truth.depth_mm, width, height, tmp + "depth.png");
   write_png16(truth.segment, width, height, tmp + "segment.png");
   const double truth_png = ms_since(t0);

@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <ostream>
@@ -13,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "app/bench_timing.h"
 #include "app/cli_options.h"
 #include "app/data_paths.h"
 #include "app/preview_motions.h"
@@ -27,11 +27,8 @@ namespace shaker::app {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+// Milliseconds since `t0` (bench_timing.h's wall clock, seconds).
+double ms_since(double t0) { return 1e3 * (wall_seconds() - t0); }
 
 struct RenderOnly {
   double render_ms = 0.0;  // drawing and readback of every frame
@@ -45,13 +42,13 @@ RenderOnly render_only(render::Renderer& r, const render::FrameSequence& seq,
   const double aspect = double(r.width()) / r.height();
   RenderOnly out;
   render::Image last;
-  const auto t0 = Clock::now();
+  const double t0 = wall_seconds();
   for (int i = 0; i < seq.frame_count; ++i) {
     const render::DrawList list = render::frame_at(seq, i);
     last = r.render(list, render::resolve_camera(camera, framing.framing(list), aspect));
   }
   out.render_ms = ms_since(t0);
-  const auto t1 = Clock::now();
+  const double t1 = wall_seconds();
   for (int k = 0; k < 5; ++k) render::write_png(last, png_path);
   out.png_ms = ms_since(t1) / 5 * seq.frame_count;
   std::remove(png_path.c_str());
@@ -64,7 +61,7 @@ double write_all(render::Renderer& r, const render::FrameSequence& seq,
   o.dir = dir;
   o.cameras = {camera};
   o.video = video;
-  const auto t0 = Clock::now();
+  const double t0 = wall_seconds();
   render::write_frames(r, seq, o);
   const double ms = ms_since(t0);
   fs::remove_all(dir);
