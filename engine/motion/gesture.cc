@@ -1,6 +1,9 @@
 #include "motion/gesture.h"
 
+#include <cmath>
+
 #include "clip/composite.h"
+#include "clip/hold.h"
 #include "clip/mirror.h"
 #include "clip/mix.h"
 #include "clip/pivot.h"
@@ -40,6 +43,35 @@ ClipPtr steadied_hold(const ClipPtr& motion, double from, double to, double weig
   if (i.end > to) steady.emplace_back(motion, m.all_groups(), 0, TimeInterval{to, i.end});
   return make_mix(motion, make_composite(m, std::move(steady)),
                   uniform_weights(m, std::min(weight, 1.0)));
+}
+
+ClipPtr frozen_hold(const ClipPtr& motion, double from, double to, double settle, double weight) {
+  if (!motion) throw Error("frozen hold: no motion");
+  const TimeInterval i = motion->interval();
+  if (!std::isfinite(from) || !std::isfinite(to) || !std::isfinite(settle) || from < i.start ||
+      to < from || settle <= to || settle > i.end) {
+    throw Error("frozen hold: needs " + format_number(i.start) + " <= from <= to < settle <= " +
+                format_number(i.end) + " (the motion's interval), got " + format_number(from) +
+                ", " + format_number(to) + ", " + format_number(settle));
+  }
+  if (!(weight >= 0.0 && weight <= 1.0)) throw Error("frozen hold: weight must lie in 0..1");
+  if (weight == 0.0) return motion;
+  const CharacterModel& m = motion->model();
+  // Held still at `from`; what the motion moved over [from, to] is then carried by a space-warp
+  // easing out over [to, settle], where the motion moves fast enough to hide it.
+  std::vector<CompositeSegment> held;
+  if (from > i.start) held.emplace_back(motion, m.all_groups(), 0, TimeInterval{i.start, from});
+  ClipPtr still = make_hold(motion, from, TimeInterval{from, to});
+  if (to > from) held.emplace_back(still, m.all_groups(), 0, TimeInterval{from, to});
+  TransitionSpec settle_in;
+  settle_in.from = still;
+  settle_in.to = motion;
+  settle_in.interval = {to, settle};
+  settle_in.groups = m.all_groups();
+  settle_in.shapes.fill(TransitionShape::kWarp);
+  held.emplace_back(make_transition(settle_in), m.all_groups(), 0, TimeInterval{to, settle});
+  if (i.end > settle) held.emplace_back(motion, m.all_groups(), 0, TimeInterval{settle, i.end});
+  return make_mix(motion, make_composite(m, std::move(held)), uniform_weights(m, weight));
 }
 
 Handedness performed_hand(const BaseMotion& b) {

@@ -45,6 +45,11 @@ GestureMotion gesture_motion(const PreparedStyle& style, const ActionStart& star
 // shortening keeps that texture from turning into a flicker.
 ClipPtr steadied_hold(const ClipPtr& motion, double from, double to, double weight);
 
+// `motion` held still at its pose at `from` over [from, to], mixed in by `weight` in [0, 1]; the
+// displacement the hold skipped eases out over [to, settle] (a space-warp). A hold too short to
+// read is still, with no Hermite bump between the poses at its ends.
+ClipPtr frozen_hold(const ClipPtr& motion, double from, double to, double settle, double weight);
+
 // The handedness a base motion is performed with, `kRight` when the style says none.
 Handedness performed_hand(const BaseMotion& base_motion);
 

@@ -1,7 +1,8 @@
 # tests of the motion module (and the script module's actor, which runs motion models end to end)
 shaker_test(motion_test
   SOURCES parameter_test.cc base_motion_weights_test.cc base_motion_blend_test.cc
-          invariant_test.cc footsteps_test.cc check_watch_model_test.cc reach_model_test.cc
+          invariant_test.cc footsteps_test.cc check_watch_model_test.cc frozen_hold_test.cc
+          reach_model_test.cc
           peer_model_test.cc foot_shuffle_model_test.cc
   DEPS shaker_quality shaker_script shaker_motion)
 

@@ -125,11 +125,22 @@ TEST(CheckWatchModel, BothHandsLookAtTheWatchWithFeetPlanted) {
   }
 }
 
+// Every 0.02 s up to 0.7 s (the impatient style's short holds, where a four-frame hold once
+// popped), every 0.1 s up to 1.4 s (the default style's), and two long stretches.
+std::vector<double> sweep_holds() {
+  std::vector<double> h;
+  for (int i = 0; i <= 35; ++i) h.push_back(0.02 * i);
+  for (int i = 8; i <= 14; ++i) h.push_back(0.1 * i);
+  h.push_back(2.7);
+  h.push_back(6.0);
+  return h;
+}
+
 TEST(CheckWatchModel, SweepsHandsAndHoldsInEveryStyleWithinTheQualityBounds) {
   Fixture f;
   for (const std::string& style : f.styles.style_names("check-watch")) {
     for (const char* hand : {"left", "right"}) {
-      for (double hold : {0.0, 0.1, 0.2, 0.4, 1.0, 2.7, 6.0}) {
+      for (double hold : sweep_holds()) {
         SCOPED_TRACE(style + " " + hand + " " + std::to_string(hold));
         script::ActorModel actor{"a", &humanoid(), {}, std::nullopt};
         script::ActorState state;
@@ -144,13 +155,9 @@ TEST(CheckWatchModel, SweepsHandsAndHoldsInEveryStyleWithinTheQualityBounds) {
         EXPECT_LT(m.skate_mm, 1.0);
         EXPECT_LT(m.penetration_mm, 5.0);
         EXPECT_EQ(m.limit_violations, 0);
-        // A hold shorter than the style's own (default 1.2 s, impatient 0.5 s) plays the motion
-        // authored inside it faster; the model steadies it, fully below half the style's hold,
-        // and under three frames a frame either side of it (gesture.h, check_watch.cc). Impatient
-        // at 0 / 0.1 / 0.2 / 0.4 s: 1.83 / 1.57 / 1.21 / 1.85 (2.75 / 4.1 / 3.3 / 2.1 when the
-        // steadying was in proportion and the reversal at look was left alone). Between these
-        // samples a dense sweep (0..0.7 s by 0.02) still finds impatient over 2 at 0.12-0.14 s
-        // (2.78: a four-frame hold) and 0.38 s (2.11) — issue 9's notes.
+        // A hold shorter than the style's own (default 1.2 s, impatient 0.5 s) is held still at
+        // look (frozen_hold, check_watch.cc). With the Hermite steadying it had, this dense sweep
+        // found impatient at 0.12-0.14 s 2.78 and 0.38 s 2.11; now 1.88 at most (0-0.04 s).
         EXPECT_LT(m.pop_ratio, 2.0) << m.pop.handle << " frame " << m.pop.frame;
         EXPECT_EQ(m.com_outside_frames, 0);
         EXPECT_TRUE(cut.engine.unsolved_frames.empty());

@@ -14,7 +14,7 @@ namespace shaker::motion {
 namespace {
 
 constexpr const char* kKeyTimes[] = {"start", "raise", "look", "lower", "end"};
-constexpr int kLook = 2, kLower = 3;
+constexpr int kLook = 2, kLower = 3, kEnd = 4;
 
 MotionModelEntry make_entry();
 
@@ -51,14 +51,14 @@ class CheckWatch final : public MotionModel {
     const Handedness hand = hand_of(bound(params, "hand").value.word);
     GestureMotion g = gesture_motion(*in.style, in.start, hand, times);
     if (hold < authored) {
-      // Steadied in full from half the authored hold down: the texture of a hold squeezed more
-      // than that plays too fast to read and pops (impatient at 0.1 s: 4.1 in proportion, 1.57).
-      // Under three frames the reversal at look itself is the pop: the bridge reaches out either
-      // side, continuous in the hold, by at most a frame (more turns the eyes past the goal's 2°).
-      const double pad = std::min(1.0 / in.fps, 0.5 * std::max(0.0, 3.0 / in.fps - hold));
-      g.motion = steadied_hold(g.motion, g.key_times[kLook].seconds - pad,
-                               g.key_times[kLower].seconds + pad,
-                               std::min(1.0, 2.0 * (1.0 - hold / authored)));
+      // A shortened hold would play the texture authored inside it (the impatient head shake)
+      // faster, and a Hermite between the poses at look and lower bulges in a hold of a few
+      // frames (impatient at 0.12 s: 2.78); the eyes, kept on the watch by the IK, drag the
+      // forearm along (0.38 s: 2.11). Held still at look instead, fully from 7/8 of the authored
+      // hold down, what the hold skipped eased out while the arm lowers.
+      g.motion =
+          frozen_hold(g.motion, g.key_times[kLook].seconds, g.key_times[kLower].seconds,
+                      g.key_times[kEnd].seconds, std::min(1.0, 8.0 * (1.0 - hold / authored)));
     }
 
     MotionModelOutput out;
