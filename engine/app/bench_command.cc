@@ -14,6 +14,7 @@ int bench_ik(std::span<const std::string> args, std::ostream& out, std::ostream&
 int bench_cleanup(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_render(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_library(std::span<const std::string> args, std::ostream& out, std::ostream& err);
+int bench_act(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_script(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_scene(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 int bench_export_motion(std::span<const std::string> args, std::ostream& out, std::ostream& err);
@@ -31,6 +32,10 @@ const Benchmark kBenchmarks[] = {
      "shaker bench library [MODEL] — synthesis plus clean-up (parameters to final-cut) of each "
      "motion model's default action in its default style, one thread; ms per second of motion",
      bench_library},
+    {"act",
+     "shaker bench act [MODEL] — parameters to final-cut of one action (default: the 2 s reach), "
+     "one thread, best of 10, the style loaded before the timing",
+     bench_act},
     {"script",
      "shaker bench script — synthesis plus clean-up of a 20-action segued script, one thread",
      bench_script},

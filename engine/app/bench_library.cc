@@ -38,30 +38,41 @@ std::vector<motion::ParameterSetting> bench_settings(const motion::MotionModelEn
   return {{"object", motion::parse_value(*object, "body:ball", humanoid())}};
 }
 
-// One line per model: parameters to final-cut (execute the model, assemble the rough-cut, the
-// constraint engine), one thread, best of 10; the style is loaded and aligned before the timing,
-// as an interactive edit has it cached.
-void bench_model(const std::string& model, std::ostream& out) {
+struct Timed {
+  int frames = 0;
+  double fps = 30.0;
+  double best_s = HUGE_VAL;
+  double seconds() const { return frames > 1 ? (frames - 1) / fps : 0.0; }
+};
+
+// Parameters to final-cut (execute the model, assemble the rough-cut, the constraint engine) of a
+// model's default action in its default style, one thread, best of 10; the style is loaded and
+// aligned before the timing, as an interactive edit has it cached.
+Timed time_default_action(const std::string& model) {
   motion::StyleLibrary styles(styles_dir(), humanoid());
   const motion::MotionModelEntry& entry = motion::motion_model_entry(model);
   styles.load(entry, "default");
   const BenchWorld world;
   const script::ActorModel actor{"actor", &humanoid(), {}, std::nullopt};
-  double best = HUGE_VAL;
-  int frames = 0;
-  double cut_fps = 30.0;
+  Timed t;
   for (int run = 0; run < 10; ++run) {
     const double t0 = thread_cpu_seconds();
     script::ActorState state;
     script::perform(actor, state, {model, "default", bench_settings(entry)}, styles, world);
     const script::FinalCut cut = script::solve_final_cut(actor, state);
-    best = std::min(best, thread_cpu_seconds() - t0);
-    frames = cut.clip->frames().frame_count;
-    cut_fps = cut.clip->frames().fps;
+    t.best_s = std::min(t.best_s, thread_cpu_seconds() - t0);
+    t.frames = cut.clip->frames().frame_count;
+    t.fps = cut.clip->frames().fps;
   }
-  const double seconds = frames > 1 ? (frames - 1) / cut_fps : 0.0;
-  out << "library: model=" << model << " frames=" << frames << " ms=" << fixed(1000.0 * best, 2)
-      << " ms_per_s=" << (seconds > 0.0 ? fixed(1000.0 * best / seconds, 2) : "none") << "\n";
+  return t;
+}
+
+void bench_model(const std::string& model, std::ostream& out) {
+  const Timed t = time_default_action(model);
+  out << "library: model=" << model << " frames=" << t.frames
+      << " ms=" << fixed(1000.0 * t.best_s, 2)
+      << " ms_per_s=" << (t.seconds() > 0.0 ? fixed(1000.0 * t.best_s / t.seconds(), 2) : "none")
+      << "\n";
 }
 
 }  // namespace
@@ -74,6 +85,21 @@ int bench_library(std::span<const std::string> args, std::ostream& out, std::ost
     return 0;
   }
   for (const motion::MotionModelEntry& e : motion::motion_models()) bench_model(e.name, out);
+  return 0;
+}
+
+}  // namespace shaker::app
+
+namespace shaker::app {
+
+// The motion models' interactive figure: one action, parameters to final-cut, as every edit
+// re-synthesises it (default: the reach, 2.8 s of motion).
+int bench_act(std::span<const std::string> args, std::ostream& out, std::ostream&) {
+  if (args.size() > 1) throw Error("usage: shaker bench act [MODEL]");
+  const std::string model = args.empty() ? "reach" : args[0];
+  const Timed t = time_default_action(model);
+  out << "act-bench: model=" << model << " frames=" << t.frames
+      << " ms=" << fixed(1000.0 * t.best_s, 2) << "\n";
   return 0;
 }
 

@@ -258,5 +258,21 @@ TEST(BenchLibrary, OneLinePerModelWithItsCostPerSecondOfMotion) {
   EXPECT_TRUE(has(bad.err, "check-watch")) << bad.err;
 }
 
+TEST(BenchAct, OneReachFromParametersToFinalCut) {
+  const CommandResult r = run_shaker("bench act");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_match(
+      r.out, m, std::regex("act-bench: model=reach frames=(\\d+) ms=\\d+\\.\\d\\d\n")))
+      << r.out;
+  EXPECT_EQ(std::stoi(m[1]), 85);  // the default reach's 2.8 s at 30 fps
+  const CommandResult two = run_shaker("bench act reach check-watch");
+  EXPECT_NE(two.status, 0);
+  EXPECT_TRUE(has(two.err, "usage: shaker bench act [MODEL]")) << two.err;
+  const CommandResult bad = run_shaker("bench act reahc");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_TRUE(has(bad.err, "did you mean 'reach'?")) << bad.err;
+}
+
 }  // namespace
 }  // namespace shaker::test
