@@ -10,6 +10,7 @@
 #include "ik/position_constraints.h"
 #include "io/leg_fit.h"
 #include "io/legs.h"
+#include "io/nail_ramps.h"
 #include "skeleton/forward_kinematics.h"
 
 namespace shaker {
@@ -115,7 +116,8 @@ struct StretchNails {
     while (f + 1 <= last && (*touch[h])[f + 1]) ++f;
     return f;
   }
-  void add(const SampledPrimitive& rough, std::vector<ik::TimedConstraint>& nails) const {
+  void add(const SampledPrimitive& rough, std::vector<ik::TimedConstraint>& nails,
+           std::vector<NailRun>& held) const {
     struct Run {
       int handle, a, b;
     };
@@ -151,6 +153,7 @@ struct StretchNails {
       const TimeInterval active{rough.frame_time(r.a), rough.frame_time(r.b)};
       nails.push_back(
           {std::make_shared<ik::NailConstraint>(points[r.handle], target), active, kNoGroups});
+      held.push_back({.handle = r.handle, .first = r.a, .last = r.b});
     }
   }
 };
@@ -158,7 +161,7 @@ struct StretchNails {
 }  // namespace
 
 PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames,
-                        const std::vector<FootPlant>& plants, int threads) {
+                        const std::vector<FootPlant>& plants, int threads, Releases releases) {
   for (const FootPlant& p : plants) {
     if (p.foot < 0 || p.foot > 1 || p.first_frame < 0 || p.last_frame < p.first_frame ||
         p.last_frame >= frames.frame_count)
@@ -177,6 +180,7 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
   const HandleContacts contacts =
       bridged_contacts(handle_contacts(model, frames), plants, frames.fps);
   std::array<std::vector<ik::TimedConstraint>, 2> nails;  // per foot
+  std::array<std::vector<NailRun>, 2> runs;
   // One nail per run of contact frames of one handle inside a plant: the heel from heel-strike
   // until it rises, the ball from toe-strike until lift-off, so the heel still peels off before
   // toe-off and the body is left alone.
@@ -198,7 +202,7 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
       int b = a;
       while (b + 1 <= p.last_frame && ((*touch[0])[b + 1] || (*touch[1])[b + 1])) ++b;
       const StretchNails stretch{model, frames, points, touch, legs[p.foot].foot, a, b};
-      stretch.add(*rough, nails[p.foot]);
+      stretch.add(*rough, nails[p.foot], runs[p.foot]);
       a = b + 1;
     }
     ++out.feet[p.foot].plants;
@@ -238,6 +242,13 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
     ik::ConstraintEngineResult r = run(0);
     for (int with = 1; with <= 2 && !r.unsolved_frames.empty(); ++with) r = run(with);
     out.frames = r.final_cut->frames();
+    if (releases == Releases::kRamped) {
+      RampedNails ramped = ramp_releases(model, out.frames, foot, runs[foot],
+                                         leg_groups(model, legs[foot].foot), threads);
+      out.frames = std::move(ramped.frames);
+      out.ramps += ramped.ramps;
+      out.dropped_ramps += ramped.dropped;
+    }
     if (out.frames.frame_count != frames.frame_count)
       throw Error("pin plants: the final-cut has " + std::to_string(out.frames.frame_count) +
                   " frames, the motion " + std::to_string(frames.frame_count));
@@ -291,7 +302,10 @@ CleanedPlants clean_plants(const CharacterModel& model, const SampledFrames& fra
   CleanedPlants out;
   out.capture = pin_plants(model, frames, plants, threads);
   out.own_plants = detect_footsteps(model, out.capture.frames);
-  out.own = pin_plants(model, out.capture.frames, out.own_plants, threads);
+  // Only the result's releases are ramped: ramps in the first pass moved the feet the second
+  // pass detects and pins (21_01's right sole 11 mm into the floor at frame 410 at 120 fps, where
+  // the second pass had lifted it out).
+  out.own = pin_plants(model, out.capture.frames, out.own_plants, threads, Releases::kRamped);
   lift_toes(model, out.own.frames);
   return out;
 }

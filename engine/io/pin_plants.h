@@ -27,23 +27,31 @@ struct PinnedPlants {
   SampledFrames frames;  // the final-cut, as many frames as the input at the same rate
   int nails = 0;         // one per run of contact frames of a handle inside a plant
   std::array<FootPinning, 2> feet;
+  int ramps = 0;          // nail releases eased (Releases::kRamped)
+  int dropped_ramps = 0;  // ramps the leg could not follow, left out
   int warp_keys = 0;
   int constrained_frames = 0;        // frames solved by IK
   std::vector<int> unsolved_frames;  // frames where some nail was not met (the solver's tolerance)
   double max_residual = 0.0;         // metres, worst nail row over every solved frame
 };
 
+// Where a nail lets go: the handle takes the motion's speed in one frame, or eases into it
+// (io/nail_ramps.h).
+enum class Releases { kStep, kRamped };
+
 // Requires "L_Foot.heel", "L_Foot.ball" (and R_) handles on the feet of `model`, frames that
 // define every group, and plants within the frames. threads as ConstraintEngineOptions (0:
 // every hardware thread); the result is the same for any thread count. Without plants, or with
 // a single frame, the frames come back unchanged.
 PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames,
-                        const std::vector<FootPlant>& plants, int threads = 1);
+                        const std::vector<FootPlant>& plants, int threads = 1,
+                        Releases releases = Releases::kStep);
 
 // `import-bvh --clean`: pin_plants on the motion's plants, then once more on the plants the
 // result's own feet show (detect_footsteps on it) and their own contacts: a foot the first pass
 // left resting on the floor without a nail (13_26 at 30 fps: 762 frame pairs, 326 mm of travel)
 // is pinned as well, so that the result does not skate on its own contacts (io/import_quality.h).
+// The second pass ramps its releases.
 struct CleanedPlants {
   PinnedPlants capture;               // the pass on the given plants (the capture's)
   PinnedPlants own;                   // the pass on the result's own; own.frames is the result

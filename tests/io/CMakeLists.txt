@@ -2,6 +2,7 @@
 shaker_test(io_bvh_parser_test SOURCES bvh_parser_test.cc DEPS shaker_io)
 shaker_test(io_retarget_test SOURCES retarget_test.cc DEPS shaker_io_adopt)
 shaker_test(io_pin_plants_test SOURCES pin_plants_test.cc DEPS shaker_io_adopt)
+shaker_test(io_nail_ramps_test SOURCES nail_ramps_test.cc DEPS shaker_io_adopt)
 shaker_test(io_segment_export_test SOURCES segment_export_test.cc DEPS shaker_io_adopt)
 shaker_test(io_cmu_files_test SOURCES cmu_files_test.cc DEPS shaker_io_adopt)
 shaker_test(io_clean_quality_test SOURCES clean_quality_test.cc DEPS shaker_io_adopt)

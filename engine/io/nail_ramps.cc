@@ -1,0 +1,242 @@
+#include "io/nail_ramps.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "core/error.h"
+#include "ik/constraint_engine.h"
+#include "ik/position_constraints.h"
+#include "io/footsteps.h"
+#include "io/legs.h"
+#include "io/retarget.h"
+#include "skeleton/forward_kinematics.h"
+
+namespace shaker {
+
+namespace {
+
+// The ramp after a nail's last frame `edge`: `inner` frames on their way, then frame end() on
+// the path; turning about the foot's other handle, or with the handle moving on its own.
+struct Ramp {
+  int handle = 0;
+  int edge = 0;
+  int inner = 0;
+  bool turn = false;
+  int end() const { return edge + inner + 1; }
+};
+
+using Paths = std::array<std::vector<Vec3>, 2>;  // per handle, per frame, world positions
+
+std::array<std::vector<char>, 2> nailed_frames(const std::vector<NailRun>& runs, int frames) {
+  std::array<std::vector<char>, 2> nailed = {std::vector<char>(frames, 0),
+                                             std::vector<char>(frames, 0)};
+  for (const NailRun& r : runs)
+    std::fill(nailed[r.handle].begin() + r.first, nailed[r.handle].begin() + r.last + 1, 1);
+  return nailed;
+}
+
+// Each release's ramp, as long as it may be (up to `longest` inner frames), in frame order: its
+// frames free of the handle's nails and of other ramps' inner frames, and of the other handle's
+// nails unless it turns about that handle, when that one is nailed through to the ramp's end.
+std::vector<Ramp> fit_ramps(const std::vector<NailRun>& runs, int frames, int longest) {
+  std::vector<NailRun> order = runs;
+  std::sort(order.begin(), order.end(), [](const NailRun& a, const NailRun& b) {
+    return a.last != b.last ? a.last < b.last : a.handle < b.handle;
+  });
+  const std::array<std::vector<char>, 2> nailed = nailed_frames(runs, frames);
+  std::vector<char> taken(frames, 0);
+  std::vector<Ramp> ramps;
+  for (const NailRun& n : order) {
+    const int h = n.handle, o = 1 - h;
+    Ramp r{h, n.last, 0, n.last + 1 < frames && nailed[o][n.last] && nailed[o][n.last + 1]};
+    // Into a short gap before the handle's next nail, half of it: a ramp lags behind the path
+    // and catches up at its end (02_04's left heel 27.5 mm in one frame at 30 fps where a ramp
+    // filled the four frames between two nails).
+    int gap = 0;
+    while (n.last + gap + 1 < frames && !nailed[h][n.last + gap + 1]) ++gap;
+    const bool shared = n.last + gap + 1 < frames;
+    const int most = std::min(longest, shared ? (gap - 1) / 2 : gap - 1);
+    for (int k = 1; k <= most; ++k) {
+      const int f = n.last + k, e = f + 1;
+      if (taken[f] || taken[e]) break;
+      if (r.turn ? !(nailed[o][f] && nailed[o][e]) : bool(nailed[o][f])) break;
+      r.inner = k;
+    }
+    if (r.inner == 0) continue;
+    for (int f = r.edge + 1; f < r.end(); ++f) taken[f] = 1;
+    ramps.push_back(r);
+  }
+  return ramps;
+}
+
+// 0 at 0 and 1 at 1 with zero slope at both: the ramp leaves the nail at rest and joins the path
+// at its speed.
+double smoothstep(double u) { return u * u * (3.0 - 2.0 * u); }
+
+// The handle's target on each frame from the ramp's edge (the pinned point) to its end (the
+// path): the path's offset from the pinned point scaled by the smoothstep, or, turning, the
+// handle's arm from the other handle turned that far from the pinned arm toward the path's.
+std::vector<Vec3> ramp_targets(const Ramp& r, const Paths& path) {
+  const std::vector<Vec3>& p = path[r.handle];
+  const std::vector<Vec3>& o = path[1 - r.handle];
+  const Vec3 pinned = p[r.edge], arm = pinned - o[r.edge];
+  std::vector<Vec3> out;
+  for (int f = r.edge; f <= r.end(); ++f) {
+    const double s = smoothstep(double(f - r.edge) / double(r.inner + 1));
+    if (!r.turn) {
+      out.push_back(pinned + s * (p[f] - pinned));
+      continue;
+    }
+    const Vec3 to = p[f] - o[f];
+    const Quat part =
+        glm::slerp(identity_quat(), rotation_between(glm::normalize(arm), glm::normalize(to)), s);
+    const double stretch = 1.0 + s * (glm::length(to) / glm::length(arm) - 1.0);
+    out.push_back(o[f] + (part * arm) * stretch);
+  }
+  return out;
+}
+
+// A nail on frames [first, first + targets - 1] following `targets`, one per frame.
+ik::TimedConstraint following(const ik::ActorPoint& point, std::vector<Vec3> targets, int first,
+                              const SampledFrames& f, GroupSet groups) {
+  const double t0 = f.start + first / f.fps, fps = f.fps;
+  const int last = int(targets.size()) - 1;
+  auto at = [targets = std::move(targets), t0, fps, last](double t) {
+    return targets[std::clamp(int(std::lround((t - t0) * fps)), 0, last)];
+  };
+  return {std::make_shared<ik::NailConstraint>(point, at), {t0, t0 + last / fps}, groups};
+}
+
+Paths handle_paths(const CharacterModel& model, const SampledFrames& f,
+                   const std::array<ik::ActorPoint, 2>& points) {
+  Paths path;
+  Pose pose;
+  for (int i = 0; i < f.frame_count; ++i) {
+    sampled_pose(f, i, model.bodypart_count(), pose);
+    for (int h = 0; h < 2; ++h)
+      path[h].push_back(world_point(model, pose, points[h].bodypart, points[h].local));
+  }
+  return path;
+}
+
+// The ramps through the constraint engine: each ramp's handle following its targets and, turning,
+// the other handle held where it is nailed, so that turning about it leaves it be. Every
+// constraint is met by `pinned` at both ends of its ramp, so the engine's keys there are the
+// pinned poses and the frames outside the ramps stay as they were.
+ik::ConstraintEngineResult solve_ramps(const CharacterModel& model, const SampledFrames& pinned,
+                                       const std::array<ik::ActorPoint, 2>& points,
+                                       const Paths& path, const std::vector<Ramp>& ramps,
+                                       GroupSet groups, int threads) {
+  std::vector<ik::TimedConstraint> constraints;
+  for (const Ramp& r : ramps) {
+    constraints.push_back(
+        following(points[r.handle], ramp_targets(r, path), r.edge, pinned, groups));
+    if (r.turn)
+      constraints.push_back(following(points[1 - r.handle],
+                                      std::vector<Vec3>(r.inner + 2, path[1 - r.handle][r.edge]),
+                                      r.edge, pinned, groups));
+  }
+  ik::ConstraintEngineOptions options;
+  options.fps = pinned.fps;
+  options.threads = threads;
+  return ik::run_constraint_engine(std::make_shared<SampledPrimitive>(model, pinned), constraints,
+                                   {}, options);
+}
+
+// Per frame, how far the foot's sole (foot and toes solids) reaches below the floor.
+std::vector<double> sole_depths(const CharacterModel& model, const SampledFrames& f, int foot) {
+  std::vector<double> depth(f.frame_count);
+  Pose pose;
+  std::vector<Transform> world(model.bodypart_count());
+  for (int i = 0; i < f.frame_count; ++i) {
+    sampled_pose(f, i, model.bodypart_count(), pose);
+    world_transforms(model, pose, world);
+    depth[i] = std::max(0.0, -foot_lowest_point(model, world, foot));
+  }
+  return depth;
+}
+
+// The largest turn of any joint between two frames' poses.
+double widest_turn(const CharacterModel& model, const SampledFrames& a, const SampledFrames& b,
+                   int f) {
+  const int n = model.bodypart_count();
+  double widest = 0.0;
+  for (int j = 0; j < n; ++j) {
+    const size_t at = size_t(f) * n + j;
+    widest = std::max(widest, angle_between(quat_exp(a.rotations[at]), quat_exp(b.rotations[at])));
+  }
+  return widest;
+}
+
+// The frames a ramp left unmet, where it put the sole deeper into the floor than the pinned
+// motion has it (a foot turned about its other handle dips a corner), or where it turned a joint
+// more than kMaxRampTurn from the pinned pose (a heel held back while the path pulls away: 49_02's
+// left foot 20.8 degrees from the capture's at frame 1280 at 120 fps), sorted.
+std::vector<int> failed_frames(const CharacterModel& model, const SampledFrames& pinned,
+                               const ik::ConstraintEngineResult& r, int foot,
+                               const std::vector<Ramp>& ramps) {
+  std::vector<int> failed = r.unsolved_frames;
+  const std::vector<double> before = sole_depths(model, pinned, foot);
+  const std::vector<double> after = sole_depths(model, r.final_cut->frames(), foot);
+  for (const Ramp& ramp : ramps)
+    for (int f = ramp.edge + 1; f < ramp.end(); ++f)
+      if (after[f] > before[f] + kRampSink ||
+          widest_turn(model, pinned, r.final_cut->frames(), f) > kMaxRampTurn)
+        failed.push_back(f);
+  std::sort(failed.begin(), failed.end());
+  return failed;
+}
+
+// Removes the ramps over any of the (sorted) failed frames; returns how many.
+int drop_failed(std::vector<Ramp>& ramps, const std::vector<int>& failed) {
+  const size_t before = ramps.size();
+  std::erase_if(ramps, [&](const Ramp& r) {
+    const auto it = std::lower_bound(failed.begin(), failed.end(), r.edge);
+    return it != failed.end() && *it <= r.end();
+  });
+  return int(before - ramps.size());
+}
+
+}  // namespace
+
+RampedNails ramp_releases(const CharacterModel& model, const SampledFrames& pinned, int foot,
+                          const std::vector<NailRun>& runs, GroupSet groups, int threads) {
+  if (foot < 0 || foot > 1)
+    throw Error("nail ramps: foot " + std::to_string(foot) + " is neither 0 (left) nor 1 (right)");
+  for (const NailRun& r : runs)
+    if (r.handle < 0 || r.handle > 1 || r.first < 0 || r.last <= r.first ||
+        r.last >= pinned.frame_count)
+      throw Error("nail ramps: a nail of handle " + std::to_string(r.handle) + " over frames " +
+                  std::to_string(r.first) + ".." + std::to_string(r.last) +
+                  " is not a heel (0) or ball (1) nail within the " +
+                  std::to_string(pinned.frame_count) + " frames");
+  RampedNails out;
+  out.frames = pinned;
+  const int longest = std::max(1, int(std::lround(kNailRamp * pinned.fps)));
+  std::vector<Ramp> ramps = fit_ramps(runs, pinned.frame_count, longest);
+  if (ramps.empty()) return out;
+  const Leg leg = character_legs(model)[foot];
+  const std::array<ik::ActorPoint, 2> points = {ik::actor_point(model, leg.heel->name),
+                                                ik::actor_point(model, leg.ball->name)};
+  const Paths path = handle_paths(model, pinned, points);
+  // A ramp the leg cannot follow (the hip moving on pulls the leg straight while the heel is
+  // still low: 06_14's left heel at frame 60 at 30 fps) is dropped, and the others solved again.
+  for (int attempt = 0; attempt < kRampAttempts && !ramps.empty(); ++attempt) {
+    const ik::ConstraintEngineResult r =
+        solve_ramps(model, pinned, points, path, ramps, groups, threads);
+    const std::vector<int> failed = failed_frames(model, pinned, r, foot, ramps);
+    if (failed.empty()) {
+      out.frames = r.final_cut->frames();
+      out.ramps = int(ramps.size());
+      return out;
+    }
+    out.dropped += drop_failed(ramps, failed);
+  }
+  out.dropped += int(ramps.size());
+  return out;
+}
+
+}  // namespace shaker

@@ -1,0 +1,49 @@
+// A nailed foot's speed eased in where a nail lets go (issue 17): a nail holds its handle still,
+// and where it released the handle took the motion's speed in one frame (131_01's right heel
+// 11.3 mm in one frame at 120 fps after steps under 0.01 mm). After the constraint engine has
+// pinned a foot, each release gets a ramp a few frames long: the handle held on a target that
+// leaves the pinned point with zero velocity and joins the pinned motion's own path with its
+// velocity (a smoothstep in between), so position and speed are both continuous. Where the
+// foot's other handle stays nailed, the ramp turns the foot about it (the heel rising while the
+// ball holds), so that the two nails of one rigid foot agree.
+#pragma once
+
+#include <vector>
+
+#include "clip/sampled_primitive.h"
+#include "core/math.h"
+#include "skeleton/character_model.h"
+
+namespace shaker {
+
+// One nail of a foot: its handle ([0] heel, [1] ball) held over frames [first, last], first <
+// last.
+struct NailRun {
+  int handle = 0;
+  int first = 0, last = 0;
+};
+
+struct RampedNails {
+  SampledFrames frames;  // the pinned frames with the ramps
+  int ramps = 0;         // releases ramped
+  int dropped = 0;       // ramps the leg could not follow, left out
+};
+
+inline constexpr double kNailRamp = 0.15;    // seconds, the longest ramp
+inline constexpr double kRampSink = 0.5e-3;  // metres a ramp may sink the sole below the pinned
+inline constexpr int kRampAttempts = 3;      // solves, each without the ramps the last missed
+inline constexpr double kMaxRampTurn = 10.0 * kDegToRad;  // the most a ramp turns a joint
+
+// The releases of the nails `runs` of one foot (`foot`: 0 the left leg of io/legs.h, 1 the
+// right) over `pinned` (the engine's final-cut, in which the nails hold), each ramp at most
+// kNailRamp long and kept to frames where its handle is free and no other ramp lies, and, turning
+// about the other handle, where that one is nailed (else where it is free), solved through the
+// constraint engine moving `groups`. A ramp the leg cannot follow, one that turns a joint more
+// than kMaxRampTurn from `pinned`, or one that puts the sole more
+// than kRampSink deeper into the floor than `pinned` has it, is left out and the rest solved
+// again; after kRampAttempts solves that still miss, the frames come back unramped. Throws
+// shaker::Error for a foot other than 0 or 1 and a run with another handle or outside the frames.
+RampedNails ramp_releases(const CharacterModel& model, const SampledFrames& pinned, int foot,
+                          const std::vector<NailRun>& runs, GroupSet groups, int threads = 1);
+
+}  // namespace shaker

@@ -1,0 +1,140 @@
+// The releases of a foot's nails ramped (io/nail_ramps.h) on a motion built in code: the actor
+// stands still, walks off at 5 mm a frame, stands again and walks off again, rigidly (no leg
+// moves), with its left heel nailed while it stands.
+#include "io/nail_ramps.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/error.h"
+#include "ik/constraint_engine.h"
+#include "io/footsteps.h"
+#include "skeleton/forward_kinematics.h"
+#include "skeleton/humanoid.h"
+
+namespace shaker {
+namespace {
+
+constexpr int kFrames = 45;
+constexpr double kFps = 30.0;
+constexpr double kSpeed = 0.005;  // metres a frame while it moves
+
+// Still on frames 0..14 and 20..30, moving on 15..19 and 31..44.
+double travel(int f) {
+  if (f <= 14) return 0.0;
+  if (f <= 19) return kSpeed * (f - 14);
+  if (f <= 30) return kSpeed * 5;
+  return kSpeed * (5 + f - 30);
+}
+
+SampledFrames stand_and_go() {
+  const CharacterModel& h = humanoid();
+  SampledFrames f;
+  f.fps = kFps;
+  f.frame_count = kFrames;
+  f.groups = h.all_groups();
+  f.rotations.assign(size_t(kFrames) * h.bodypart_count(), Vec3(0.0));
+  for (int i = 0; i < kFrames; ++i) f.root.push_back(h.rest_pose().root + Vec3(0, 0, travel(i)));
+  return f;
+}
+
+const std::vector<NailRun> kHeelNails = {{.handle = 0, .first = 0, .last = 14},
+                                         {.handle = 0, .first = 20, .last = 30}};
+
+// The left heel's step into each frame (0 for frame 0), metres.
+std::vector<double> heel_steps(const SampledFrames& f) {
+  const CharacterModel& h = humanoid();
+  std::vector<double> steps(f.frame_count, 0.0);
+  Pose pose;
+  Vec3 last{0.0};
+  for (int i = 0; i < f.frame_count; ++i) {
+    sampled_pose(f, i, h.bodypart_count(), pose);
+    const Vec3 p = handle_position(h, pose, h.handle("L_Foot.heel"));
+    if (i > 0) steps[i] = glm::length(p - last);
+    last = p;
+  }
+  return steps;
+}
+
+// The left leg without the root, as --clean moves it.
+GroupSet left_leg(const CharacterModel& h) {
+  return ik::chain_groups(h, kLFoot) & ~group_bit(root_group(h));
+}
+
+bool same_frame(const SampledFrames& a, const SampledFrames& b, int f) {
+  const int n = humanoid().bodypart_count();
+  for (int j = 0; j < n; ++j)
+    if (a.rotations[size_t(f) * n + j] != b.rotations[size_t(f) * n + j]) return false;
+  return a.root[f] == b.root[f];
+}
+
+TEST(NailRamps, AReleasedHeelLeavesAtRestAndJoinsThePathAtItsSpeed) {
+  const CharacterModel& h = humanoid();
+  const SampledFrames in = stand_and_go();
+  const GroupSet leg = left_leg(h);
+  const RampedNails out = ramp_releases(h, in, 0, kHeelNails, leg);
+  EXPECT_EQ(out.ramps, 2);
+  EXPECT_EQ(out.dropped, 0);
+  const std::vector<double> before = heel_steps(in), after = heel_steps(out.frames);
+  EXPECT_NEAR(before[15], kSpeed, 1e-9);  // unramped, the heel takes the speed in one frame
+  EXPECT_NEAR(before[31], kSpeed, 1e-9);
+  // Between the two nails (four free frames) the ramp takes two, and the heel is on the path
+  // again from frame 17; after the second, five (kNailRamp at 30 fps), on the path from frame 36.
+  EXPECT_LT(after[15], 0.3 * kSpeed);
+  EXPECT_LT(after[31], 0.1 * kSpeed);
+  // Its speed rises through the ramp; starting at rest beside a path already moving, it falls
+  // behind and then outruns the path to join it (a smoothstep's 1.69 times its speed at most).
+  for (int f = 31; f < 35; ++f) EXPECT_GT(after[f + 1], after[f]) << "frame " << f;
+  for (int f = 0; f < kFrames; ++f) EXPECT_LT(after[f], 1.7 * kSpeed) << "frame " << f;
+  for (int f : {0, 14, 17, 18, 19, 20, 30, 36, 44})
+    EXPECT_TRUE(same_frame(in, out.frames, f)) << "frame " << f;
+  EXPECT_FALSE(same_frame(in, out.frames, 15));
+  // The same on two threads, bit for bit.
+  const RampedNails two = ramp_releases(h, in, 0, kHeelNails, leg, 2);
+  EXPECT_EQ(two.frames.rotations, out.frames.rotations);
+  EXPECT_EQ(two.frames.root, out.frames.root);
+}
+
+TEST(NailRamps, WithoutRoomOrNailsTheFramesStay) {
+  const CharacterModel& h = humanoid();
+  const SampledFrames in = stand_and_go();
+  const GroupSet leg = left_leg(h);
+  const RampedNails none = ramp_releases(h, in, 0, {}, leg);
+  EXPECT_EQ(none.ramps, 0);
+  EXPECT_EQ(none.frames.rotations, in.rotations);
+  // A nail to the last frame but one leaves no frame for a ramp to join the path on.
+  const RampedNails end = ramp_releases(h, in, 1, {{.handle = 1, .first = 30, .last = 43}}, leg);
+  EXPECT_EQ(end.ramps, 0);
+  EXPECT_EQ(end.frames.root, in.root);
+}
+
+std::string error_of(auto&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(NailRamps, RefusesAnotherFootOrNailsOutsideTheFrames) {
+  const CharacterModel& h = humanoid();
+  const SampledFrames in = stand_and_go();
+  const GroupSet leg = left_leg(h);
+  EXPECT_EQ(error_of([&] { ramp_releases(h, in, 2, kHeelNails, leg); }),
+            "nail ramps: foot 2 is neither 0 (left) nor 1 (right)");
+  EXPECT_EQ(
+      error_of([&] { ramp_releases(h, in, 0, {{.handle = 0, .first = 40, .last = 45}}, leg); }),
+      "nail ramps: a nail of handle 0 over frames 40..45 is not a heel (0) or ball (1) "
+      "nail within the 45 frames");
+  EXPECT_EQ(error_of([&] { ramp_releases(h, in, 0, {{.handle = 2, .first = 0, .last = 5}}, leg); }),
+            "nail ramps: a nail of handle 2 over frames 0..5 is not a heel (0) or ball (1) nail "
+            "within the 45 frames");
+  EXPECT_EQ(error_of([&] { ramp_releases(h, in, 0, {{.handle = 0, .first = 5, .last = 5}}, leg); }),
+            "nail ramps: a nail of handle 0 over frames 5..5 is not a heel (0) or ball (1) nail "
+            "within the 45 frames");
+}
+
+}  // namespace
+}  // namespace shaker
