@@ -100,7 +100,10 @@ void constraints_from(const CharacterModel& model, const ActorState& performance
   // Every group keyed at t: a group the keys at t leave out would take a displacement
   // interpolated from its later keys, moving the pose at t off the frozen one.
   brackets.push_back({t, model.all_groups()});
-  for (const PerformedAction& a : performance.actions) {
+  // Level 0 and the layers above it alike: a layered action's invariants hold after t as they
+  // did in the run that froze the past.
+  for (const PerformedAction* ap : all_actions(performance)) {
+    const PerformedAction& a = *ap;
     for (ik::TimedConstraint& c : action_constraints(model, a)) {
       if (c.active.end < t - kOnFrame) continue;
       c.active.start = std::max(c.active.start, t);
@@ -115,8 +118,12 @@ void constraints_from(const CharacterModel& model, const ActorState& performance
     }
     for (const motion::BracketTime& b : a.output.brackets) {
       const double when = a.clock().seconds(b.canonical);
-      if (a.window.contains(when) && when > t && when <= end) brackets.push_back({when, b.groups});
+      if (a.window.contains(when) && when > t && when <= end && (b.groups & a.groups))
+        brackets.push_back({when, b.groups & a.groups});
     }
+    // A layer's resumption keys its groups back to the rough-cut (solve_final_cut's rule).
+    for (const double when : a.handover_keys)
+      if (when > t && when <= end) brackets.push_back({when, a.groups});
   }
 }
 

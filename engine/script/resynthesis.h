@@ -8,7 +8,8 @@
 //                     t: a clip-transition (warp on every group) from the frozen final-cut into
 //                     the new rough-cut, its displacement easing out over the transition that
 //                     begins at t (an interrupt's), else over kBoundaryBlend;
-//   constraints_from  every action's invariants and bracketing keys cut to [t, end), and a key
+//   constraints_from  every action's invariants and bracketing keys (level 0's and the layers',
+//                     with their handover keys) cut to [t, end), and a key
 //                     on every group at t: the constraint engine's space-warp keys never reach
 //                     back across t, and none from after it displaces the pose at t; one the
 //                     frozen pose at t does not meet begins when the boundary blend ends;

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "director_fixture.h"
 #include "script/script_edits.h"
+#include "skeleton/forward_kinematics.h"
 
 namespace shaker::script::test {
 namespace {
@@ -194,6 +195,67 @@ TEST(Resynthesis, TheTweaksOfTheFutureHoldAfterT) {
     EXPECT_NE(std::string(e.what()).find("time adjustments (tweak kind 'time') cannot be"),
               std::string::npos)
         << e.what();
+  }
+}
+
+// A walk with a reach layered on it at its closest approach to a table (its left arm only): the
+// reach's touch is met by the layer's invariants, not by its rough motion alone.
+Script walk_with_layered_reach() {
+  Script s = script_of({"walk path=0,4"});
+  ActionWords w = action_words(
+      "reach target=0.5,1,2 hold-duration=0.5 look=false groups=Left_Arm "
+      "start=goal:closest:Head.eyes:0.5,1,2");
+  w.layered = true;
+  add_layer(s, w);
+  return s;
+}
+
+// The layered action's goal results (its goals are named after the level-0 actions').
+std::vector<quality::GoalResult> layered_goals(const Directed& d) {
+  const std::string prefix = std::to_string(d.state.performance.actions.size() + 1) + ".";
+  std::vector<quality::GoalResult> out;
+  for (const quality::GoalResult& r : d.metrics.goals)
+    if (r.name.starts_with(prefix)) out.push_back(r);
+  return out;
+}
+
+TEST(Resynthesis, ALayeredActionsInvariantsHoldAfterT) {
+  const Script s = walk_with_layered_reach();
+  const Directed before = direct_script(s);
+  const PlacedLayer& layer = before.state.layers.at(0);
+  const PerformedAction& reach = before.state.performance.layered.at(0);
+  ASSERT_FALSE(reach.output.goals.empty());
+  const Vec3 target = reach.output.goals[0].target;
+  const Handle& palm = humanoid().handle("L_Hand.palm");
+  // Before the layer begins, in its transition in, and while the palm holds the touch.
+  for (const double t :
+       {layer.transition_in.start - 0.3, layer.transition_in.start + 0.1, layer.body.start + 0.2}) {
+    const double on = std::round(t * kFps) / kFps;
+    const Directed after = resynthesized(before, s, on);
+    const int frames = int(std::lround(on * kFps));
+    expect_same_prefix(before, after, frames);
+    const std::vector<quality::GoalResult> touch = layered_goals(after);
+    ASSERT_FALSE(touch.empty()) << on;
+    for (const quality::GoalResult& g : touch) {
+      EXPECT_TRUE(g.met) << on << " s: " << g.name << " " << g.error << " > " << g.tolerance;
+      EXPECT_LT(g.error, 10.0) << on << " s: " << g.name;  // mm, as the run without a trigger
+    }
+    // The palm on the newspaper from the touch (or t) until the reach lets go (84 mm off when
+    // the layer's invariants were dropped).
+    for (int f = std::max(frames, int(std::lround(layer.body.start * kFps)));
+         f <= int(std::lround(layer.body.end * kFps)); ++f) {
+      Pose p;
+      after.state.final_cut->clip->pose(f / kFps, p);
+      EXPECT_LT(glm::length(world_point(humanoid(), p, palm.bodypart, palm.point) - target), 0.01)
+          << on << " s, frame " << f;
+    }
+    EXPECT_LT(after.metrics.skate_mm, 1.0) << on;
+    // No pop of its own at t: under 2, or the run without a trigger's there (the walk's arm
+    // swing: 2.50 at 0.63 s, 3.48 at 1.73 s).
+    EXPECT_LE(pop_around(after, on), std::max(2.0, 1.01 * pop_around(before, on))) << on;
+    // The same trigger twice: the same bytes.
+    const Directed again = resynthesized(before, s, on);
+    expect_same_prefix(after, again, after.state.final_cut->clip->frames().frame_count);
   }
 }
 
