@@ -112,6 +112,10 @@ void add_layer(Script& s, const ActionWords& w) {
   if (s.actions.empty())
     throw Error("'" + w.model + "' is layered ('and') on nothing: a layer follows an action");
   const motion::MotionModelEntry& entry = motion::motion_model_entry(w.model);
+  if (w.layer_then && (s.layers.empty() || s.layers.back().spec.under + 1 != int(s.actions.size())))
+    throw Error("'" + w.model + "' continues a layer's stream, but no layer is on action " +
+                std::to_string(s.actions.size()) + " ('" + s.actions.back().action.motion_model +
+                "') to continue");
   ScriptLayer layer;
   layer.spec.under = int(s.actions.size()) - 1;
   layer.spec.groups = default_layer_groups(*s.actor.character);
@@ -122,8 +126,14 @@ void add_layer(Script& s, const ActionWords& w) {
     if (eq == std::string::npos) throw Error("expected NAME=VALUE, found '" + arg + "'");
     const std::string name = arg.substr(0, eq);
     const std::string_view value = std::string_view(arg).substr(eq + 1);
-    if (name == "start") {
+    if (name == "start" && w.layer_then) {
+      a.layer_start = parse_layer_start(value, *s.actor.character);
+    } else if (name == "start") {
       layer.spec.start = parse_layer_start(value, *s.actor.character);
+    } else if (name == "groups" && w.layer_then) {
+      throw Error(
+          "parameter 'groups': a layer's later action plays on the groups its first "
+          "action took; set groups= there");
     } else if (name == "groups") {
       layer.spec.groups = parse_layer_groups(value, *s.actor.character);
       layer.spec.groups_given = true;
@@ -133,6 +143,10 @@ void add_layer(Script& s, const ActionWords& w) {
     } else {
       add_setting(s, a, name, value);
     }
+  }
+  if (w.layer_then) {
+    s.layers.back().actions.push_back(std::move(a));
+    return;
   }
   layer.actions.push_back(std::move(a));
   s.layers.push_back(std::move(layer));

@@ -17,6 +17,10 @@ struct ActionWords {
   // Layered (`and`) on the last level-0 action before it rather than segued after it; its
   // start=... and groups=... are the layer's (script/layer.h).
   bool layered = false;
+  // Layered, and the next action of the last layer's stream rather than a layer of its own: it
+  // segues from the layer's last action, or starts by its own start=...; the groups are the
+  // layer's.
+  bool layer_then = false;
 };
 
 // The actor `actor` (at the origin facing +Z unless the first action sets its start). Throws
@@ -33,8 +37,10 @@ void add_setting(Script& script, ScriptAction& action, const std::string& name,
 void add_hold_word(Script& script, int action, const std::string& name, std::string_view value);
 bool is_hold_word(std::string_view name);
 
-// One more layer on the script's last level-0 action, holding this one action. Throws as
-// make_script does, and for a script with no action to layer on.
+// One more layer on the script's last level-0 action, holding this one action (with
+// `layer_then`, one more action of the last layer's stream). Throws as make_script does, for a
+// script with no action to layer on, and for a stream's action with groups=, or with no layer
+// on the last level-0 action to continue.
 void add_layer(Script& script, const ActionWords& action);
 
 // One more action at the end of `script`.

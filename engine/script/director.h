@@ -76,8 +76,9 @@ struct DirectorState {
   // Per action, when its goal is due as last placed: an action aiming at another actor's
   // handle is executed again until it reads the handle at the time it reaches it.
   std::vector<std::optional<double>> goal_times;
-  std::vector<PlacedLayer> layers;  // per script layer (layer_placement.h)
-  std::vector<PlacedLayer> holds;   // per script hold (hold_placement.h)
+  std::vector<PlacedLayer>
+      layers;                      // per layered action, as performance.layered (layer_placement.h)
+  std::vector<PlacedLayer> holds;  // per script hold (hold_placement.h)
   std::optional<FinalCut> final_cut;
   std::vector<FrozenPrefix> frozen;  // one per re-synthesis, by `from`
   std::vector<Tweak> tweaked;        // the tweaks the final-cut was solved with

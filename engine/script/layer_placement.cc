@@ -186,15 +186,18 @@ Combined combine(const CompositePtr& below, const ClipPtr& layer,
 // there, so it holds every group.
 ClipPtr combined_clip(const Combined& c) { return c.differential ? c.differential : c.blend; }
 
-// The layer's start: its anchor, or for a goal-positioned layer the start that puts its goal
-// there, re-executing until the start stops moving.
-LayerExecution execute_at_anchor(const Script& script, const ScriptLayer& layer,
-                                 const PerformedAction& under, motion::StyleLibrary& styles,
+// The layered action's start: its anchor, or for a goal-positioned one the start that puts its
+// goal there, re-executing until the start stops moving. `below` is the composite beneath the
+// layer, on which the start method reads the underlying motion.
+LayerExecution execute_at_anchor(const Script& script, const LayerStart& start,
+                                 const ScriptAction& sa, const PerformedAction& under,
+                                 const Clip& below, motion::StyleLibrary& styles,
                                  const motion::WorldView& world, const DirectorOptions& options,
                                  DirectorState& s, double& anchor) {
-  const ScriptAction& sa = layer.actions.front();
-  anchor = layer_anchor(layer.spec, under, *s.performance.rough_cut, options.fps);
-  const bool goal_anchor = layer.spec.start.anchor == LayerAnchor::kGoal;
+  LayerSpec spec;
+  spec.start = start;
+  anchor = layer_anchor(spec, under, below, options.fps);
+  const bool goal_anchor = start.anchor == LayerAnchor::kGoal;
   double t0 = anchor;
   LayerExecution e = execute_layered(script, sa, under, t0, t0, styles, world, options, s);
   for (int k = 0; k < kGoalIterations; ++k) {
@@ -209,6 +212,105 @@ LayerExecution execute_at_anchor(const Script& script, const ScriptLayer& layer,
     if (!goal_anchor) break;
   }
   return e;
+}
+
+// One action of a layer's stream as placed: what it performed, its spans, and its motion
+// combined with the composite beneath.
+struct StreamStep {
+  PerformedAction action;
+  PlacedLayer placed;
+  Combined combined;
+};
+
+// The start method of stream action k: the layer's for the first; for a later one its own, else
+// a segue at its predecessor's release-goal.
+LayerStart step_start(const ScriptLayer& layer, size_t k, const std::vector<StreamStep>& done) {
+  if (k == 0) return layer.spec.start;
+  if (layer.actions[k].layer_start) return *layer.actions[k].layer_start;
+  LayerStart segue;
+  segue.time = LayerTime::kAbsolute;
+  segue.value = done.back().placed.body.end;
+  return segue;
+}
+
+// The body segments of a placed step over `span`, one per combination it uses.
+void add_body(const StreamStep& step, const TimeInterval& span,
+              std::vector<CompositeSegment>& out) {
+  const Combined& c = step.combined;
+  for (const auto& [clip, set] :
+       {std::pair{c.blend, c.blend_groups}, std::pair{c.differential, c.differential_groups}}) {
+    if (set && span.end > span.start)
+      out.emplace_back(clip, set, step.placed.level, span, step.placed.body.start);
+  }
+}
+
+// Stream action k executed and timed on the layer's level: the transition into it from the
+// composite beneath, or — when it begins before its predecessor's resumption would end — from
+// its predecessor, whose body then plays on until it begins and which resumes nothing.
+StreamStep place_step(const Script& script, const ScriptLayer& layer, size_t k,
+                      const std::vector<LayerGroup>& granted, const CompositePtr& below, int level,
+                      motion::StyleLibrary& styles, const motion::WorldView& world,
+                      const DirectorOptions& options, DirectorState& s,
+                      std::vector<StreamStep>& done) {
+  const ScriptAction& sa = layer.actions[k];
+  const PerformedAction& under = s.performance.actions[size_t(layer.spec.under)];
+  StreamStep step;
+  const LayerExecution e = execute_at_anchor(script, step_start(layer, k, done), sa, under, *below,
+                                             styles, world, options, s, step.placed.anchor);
+  PerformedAction& a = step.action;
+  a.action = sa.action;
+  a.entry = e.entry;
+  a.style = e.style;
+  a.start = e.start;
+  a.output = e.output;
+  a.groups = taken_groups(granted);
+  a.interval = {a.output.key_times.front().seconds, a.output.key_times.back().seconds};
+  const double t0 = e.start.time;
+  const double t_in = std::max(t0, frame_time(achieve_seconds(e), options.fps));
+  const double t_out =
+      std::max(t_in, frame_time(a.clock().seconds(entry_canonical(
+                                    a, e.style->style().transition.exit, e.entry->release_goal)),
+                                options.fps));
+  if (!done.empty() && t0 < done.back().placed.body.end)
+    throw Error("its action " + std::to_string(k + 1) + " ('" + sa.action.motion_model +
+                "') would begin at " + format_number(t0) + " s, before action " +
+                std::to_string(k) + " lets go at " + format_number(done.back().placed.body.end) +
+                " s");
+  PlacedLayer& placed = step.placed;
+  placed.groups = a.groups;
+  placed.level = level;
+  placed.motion = a.output.motion;
+  a.window = {t0, t_out};
+  // Its invariants hold until the resumption begins (thesis 6.2.3.3: it lets go of them there).
+  if (placed.groups == kNoGroups) return step;
+  step.combined = combine(below, a.output.motion, granted, t0);
+  const ClipPtr layered = combined_clip(step.combined);
+  const double back = resumption_seconds(
+      motion::choose_methods(*e.entry, e.style->style().transition, sa.transition), *layered,
+      *below, placed.groups, t_out, t_in - t0, options.fps);
+  placed.transition_in = {t0, t_in};
+  placed.body = {t_in, t_out};
+  placed.resumption = {t_out, t_out + back};
+  std::vector<CompositeSegment> segments;
+  ClipPtr from = below;
+  if (!done.empty() && t0 < done.back().placed.resumption.end) {
+    StreamStep& prev = done.back();
+    add_body(prev, {prev.placed.body.end, t0}, segments);
+    prev.placed.body.end = t0;
+    prev.placed.resumption = {t0, t0};
+    from = combined_clip(prev.combined);
+  } else if (!done.empty()) {
+    const PlacedLayer& p = done.back().placed;
+    segments.emplace_back(
+        transition_clip(combined_clip(done.back().combined), below, p.resumption, p.groups),
+        p.groups, level, p.resumption, p.resumption.start);
+  }
+  if (t_in > t0)
+    segments.emplace_back(transition_clip(from, layered, placed.transition_in, placed.groups),
+                          placed.groups, level, placed.transition_in, t0);
+  add_body(step, placed.body, segments);
+  s.performance.rough_cut = s.performance.rough_cut->with_segments(segments);
+  return step;
 }
 
 }  // namespace
@@ -290,9 +392,6 @@ void place_layer(const Script& script, int index, motion::StyleLibrary& styles,
                  const motion::WorldView& world, const DirectorOptions& options, DirectorState& s) {
   const ScriptLayer& layer = script.layers.at(size_t(index));
   if (layer.actions.empty()) throw Error("the layer has no action");
-  if (layer.actions.size() > 1)
-    throw Error("a layer's stream holds one action in this version, found " +
-                std::to_string(layer.actions.size()));
   if (layer.spec.under < 0 || size_t(layer.spec.under) >= s.performance.actions.size())
     throw Error("it is layered on action " + std::to_string(layer.spec.under + 1) +
                 ", which the script lacks (it has " + std::to_string(s.performance.actions.size()) +
@@ -302,58 +401,27 @@ void place_layer(const Script& script, int index, motion::StyleLibrary& styles,
       granted_groups(layer.spec, under.style->style(), *script.actor.character);
   const GroupSet groups = taken_groups(granted);
   const CompositePtr below = s.performance.rough_cut;
-  double anchor = 0.0;
-  const LayerExecution e =
-      execute_at_anchor(script, layer, under, styles, world, options, s, anchor);
-  const ScriptAction& sa = layer.actions.front();
-  PerformedAction a;
-  a.action = sa.action;
-  a.entry = e.entry;
-  a.style = e.style;
-  a.start = e.start;
-  a.output = e.output;
-  a.groups = groups;
-  a.interval = {a.output.key_times.front().seconds, a.output.key_times.back().seconds};
-  const double t0 = e.start.time;
-  const double t_in = std::max(t0, frame_time(achieve_seconds(e), options.fps));
-  const double t_out =
-      std::max(t_in, frame_time(a.clock().seconds(entry_canonical(
-                                    a, e.style->style().transition.exit, e.entry->release_goal)),
-                                options.fps));
-  PlacedLayer placed;
-  placed.anchor = anchor;
-  placed.groups = groups;
-  placed.level = below->next_free_level(groups);
-  placed.motion = a.output.motion;
-  const Combined c = combine(below, a.output.motion, granted, t0);
-  std::vector<CompositeSegment> segments;
+  const int level = below->next_free_level(groups);
+  std::vector<StreamStep> done;
+  for (size_t k = 0; k < layer.actions.size(); ++k)
+    done.push_back(
+        place_step(script, layer, k, granted, below, level, styles, world, options, s, done));
   if (groups != kNoGroups) {
-    const ClipPtr layered = combined_clip(c);
-    const double back = resumption_seconds(
-        motion::choose_methods(*e.entry, e.style->style().transition, sa.transition), *layered,
-        *below, groups, t_out, t_in - t0, options.fps);
-    placed.transition_in = {t0, t_in};
-    placed.body = {t_in, t_out};
-    placed.resumption = {t_out, t_out + back};
-    if (t_in > t0)
-      segments.emplace_back(transition_clip(below, layered, placed.transition_in, groups), groups,
-                            placed.level, placed.transition_in, t0);
-    for (const auto& [clip, set] :
-         {std::pair{c.blend, c.blend_groups}, std::pair{c.differential, c.differential_groups}}) {
-      if (set && t_out > t_in) segments.emplace_back(clip, set, placed.level, placed.body, t_in);
-    }
-    segments.emplace_back(transition_clip(layered, below, placed.resumption, groups), groups,
-                          placed.level, placed.resumption, t_out);
-    yield_groups(s, groups, {t0, placed.resumption.end});
-    s.performance.rough_cut = below->with_segments(segments);
+    const PlacedLayer& last = done.back().placed;
+    s.performance.rough_cut = s.performance.rough_cut->with_segment(
+        {transition_clip(combined_clip(done.back().combined), below, last.resumption, groups),
+         groups, level, last.resumption, last.resumption.start});
+    yield_groups(s, groups, {done.front().placed.transition_in.start, last.resumption.end});
   }
-  // Its invariants hold until the resumption begins (thesis 6.2.3.3: it lets go of them there).
-  a.window = {t0, t_out};
-  if (groups != kNoGroups) a.handover_keys = {placed.resumption.end};
-  a.output.motion = s.performance.rough_cut;
-  s.performance.layered.push_back(std::move(a));
-  s.layers.push_back(placed);
-  ++s.stats.placed;
+  for (StreamStep& step : done) {
+    // Its groups keyed back to the rough-cut where its resumption ends, if it has one.
+    if (groups != kNoGroups && step.placed.resumption.duration() > 0.0)
+      step.action.handover_keys = {step.placed.resumption.end};
+    step.action.output.motion = s.performance.rough_cut;
+    s.performance.layered.push_back(std::move(step.action));
+    s.layers.push_back(step.placed);
+    ++s.stats.placed;
+  }
 }
 
 void place_layers(const Script& script, motion::StyleLibrary& styles,

@@ -7,7 +7,10 @@
 //                  group with the composite beneath (replace, blend, differential), a transition
 //                  into it and a resumption out of it over its groups only, all on the
 //                  composite's next free level; the underlying actions yield the invariants on
-//                  those groups over its span.
+//                  those groups over its span. A layer's later actions go on the same level,
+//                  each segued from the one before it (a transition between the two layered
+//                  motions), or — started by a method of its own after that one's resumption —
+//                  with a resumption to the motion beneath between them.
 #pragma once
 
 #include "script/director.h"

@@ -27,11 +27,16 @@ struct ScriptAction {
   // until then its predecessor holds at its exit — a pause there — or, for the first action,
   // the action holds its first pose (a pause at canonical 0).
   std::optional<double> not_before;
+  // A later action of a layer's stream (ScriptLayer): its own start method on the underlying
+  // action's timeline; unset, it segues from the action before it at that one's exit.
+  std::optional<LayerStart> layer_start;
   bool operator==(const ScriptAction&) const = default;
 };
 
 // A level above 0 (layer.h): how it sits on level 0 and its stream of actions, whose
-// positions are in the underlying action's frame at that action's start.
+// positions are in the underlying action's frame at that action's start. The first starts by
+// spec.start; each later one segues from the one before it, or starts by its own layer_start —
+// when that leaves room, its groups resume the motion beneath in between (6.2.3.3).
 struct ScriptLayer {
   LayerSpec spec;
   std::vector<ScriptAction> actions;
