@@ -47,6 +47,9 @@ void resolve_segment(const CharacterModel& m, int i, CompositeSegment& s) {
 TimeInterval CompositeSegment::placement() const {
   const TimeInterval src = source.value_or(clip ? clip->interval() : TimeInterval{});
   const double at = start.value_or(src.start);
+  // Placed where its source lies: exactly there (at + duration may miss the end by an ulp, and
+  // a neighbour starting at that end would overlap it).
+  if (at == src.start) return src;
   return {at, at + src.duration()};
 }
 
