@@ -59,6 +59,10 @@ struct PerformedAction {
   // Seconds, outside its window, at which its groups are keyed to the rough-cut: where a layer's
   // resumption ends, so what its invariants moved eases back over the resumption.
   std::vector<double> handover_keys;
+  // A layered action's place in the script (tweaks attach to it by it): its layer and its place
+  // in that layer's stream; unset on level 0 and for holds.
+  std::optional<int> layer;
+  int stream_index = 0;
 
   motion::ActionClock clock() const { return {output.key_times, pauses}; }
 };

@@ -199,6 +199,8 @@ void clear(DirectorState& s) {
   s.transitions.clear();
   s.layers.clear();
   s.holds.clear();
+  s.placed_layers.clear();
+  s.placed_holds.clear();
   s.final_cut.reset();
 }
 
@@ -450,7 +452,11 @@ bool place_script(const Script& script, motion::StyleLibrary& styles,
     s.performance.rough_cut = build_rough_cut(*script.actor.character, s, n);
     replaced = true;
   }
-  if (!script.layers.empty() || !s.layers.empty() || !script.holds.empty() || !s.holds.empty()) {
+  const bool stacked =
+      !script.layers.empty() || !s.layers.empty() || !script.holds.empty() || !s.holds.empty();
+  const bool stack_current =
+      !replaced && script.layers == s.placed_layers && script.holds == s.placed_holds;
+  if (stacked && !stack_current) {
     // Layers go on after everything beneath them (thesis 7.1.2), onto level 0 alone; holds last.
     try {
       s.performance.rough_cut = build_rough_cut(*script.actor.character, s, n);
@@ -460,6 +466,8 @@ bool place_script(const Script& script, motion::StyleLibrary& styles,
       clear(s);
       throw;
     }
+    s.placed_layers = script.layers;
+    s.placed_holds = script.holds;
     replaced = true;
   }
   return replaced;

@@ -82,7 +82,11 @@ struct DirectorState {
   std::optional<FinalCut> final_cut;
   std::vector<FrozenPrefix> frozen;  // one per re-synthesis, by `from`
   std::vector<Tweak> tweaked;        // the tweaks the final-cut was solved with
-  DirectorStats stats;               // what the last direct() ran
+  // What the layers and holds were last placed from: the same again over an unchanged level 0,
+  // they are not placed again (a tweak-only edit of a layered script runs no motion model).
+  std::vector<ScriptLayer> placed_layers;
+  std::vector<HoldSpec> placed_holds;
+  DirectorStats stats;  // what the last direct() ran
 };
 
 void clear(DirectorState& state);

@@ -247,11 +247,12 @@ void add_body(const StreamStep& step, const TimeInterval& span,
 // Stream action k executed and timed on the layer's level: the transition into it from the
 // composite beneath, or — when it begins before its predecessor's resumption would end — from
 // its predecessor, whose body then plays on until it begins and which resumes nothing.
-StreamStep place_step(const Script& script, const ScriptLayer& layer, size_t k,
+StreamStep place_step(const Script& script, int layer_index, size_t k,
                       const std::vector<LayerGroup>& granted, const CompositePtr& below, int level,
                       motion::StyleLibrary& styles, const motion::WorldView& world,
                       const DirectorOptions& options, DirectorState& s,
                       std::vector<StreamStep>& done) {
+  const ScriptLayer& layer = script.layers[size_t(layer_index)];
   const ScriptAction& sa = layer.actions[k];
   const PerformedAction& under = s.performance.actions[size_t(layer.spec.under)];
   StreamStep step;
@@ -264,6 +265,8 @@ StreamStep place_step(const Script& script, const ScriptLayer& layer, size_t k,
   a.start = e.start;
   a.output = e.output;
   a.groups = taken_groups(granted);
+  a.layer = layer_index;
+  a.stream_index = int(k);
   a.interval = {a.output.key_times.front().seconds, a.output.key_times.back().seconds};
   const double t0 = e.start.time;
   const double t_in = std::max(t0, frame_time(achieve_seconds(e), options.fps));
@@ -405,7 +408,7 @@ void place_layer(const Script& script, int index, motion::StyleLibrary& styles,
   std::vector<StreamStep> done;
   for (size_t k = 0; k < layer.actions.size(); ++k)
     done.push_back(
-        place_step(script, layer, k, granted, below, level, styles, world, options, s, done));
+        place_step(script, index, k, granted, below, level, styles, world, options, s, done));
   if (groups != kNoGroups) {
     const PlacedLayer& last = done.back().placed;
     s.performance.rough_cut = s.performance.rough_cut->with_segment(

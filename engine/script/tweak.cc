@@ -106,7 +106,29 @@ void set_field(Tweak& t, std::string_view name, std::string_view value) {
   }
 }
 
+// "2" (level 0's action 2), "L1" (layer 1's first action), "L1.2" (its second): the action's
+// index from 0, and the layer's in `layer`.
+int action_number(std::string_view text, std::optional<int>& layer) {
+  auto from_one = [&](std::string_view s) {
+    const bool digits = !s.empty() && s.find_first_not_of("0123456789") == std::string_view::npos;
+    const double v = digits ? number("action", s, 1e6) : 0.0;
+    if (v < 1.0)
+      throw tweak_error("expected an action number from 1 (or LLAYER[.N]), found " +
+                        describe_token(text));
+    return int(v) - 1;
+  };
+  if (text.empty() || text.front() != 'L') return from_one(text);
+  const size_t dot = text.find('.');
+  layer = from_one(text.substr(1, dot == std::string_view::npos ? dot : dot - 1));
+  return dot == std::string_view::npos ? 0 : from_one(text.substr(dot + 1));
+}
+
 }  // namespace
+
+std::string tweak_action_name(const Tweak& t) {
+  return (t.layer ? "layer " + std::to_string(*t.layer + 1) + "'s action " : "action ") +
+         std::to_string(t.action + 1);
+}
 
 void check_tweak_target(const Tweak& t, const CharacterModel& m) {
   if (t.kind == TweakKind::kTime) {
@@ -144,7 +166,8 @@ int tweak_bodypart(const Tweak& t, const CharacterModel& m) {
 
 void check_tweak(const Tweak& t, const CharacterModel& m) {
   const char* kind = tweak_kind_name(t.kind);
-  if (t.action < 0) throw Error("tweak " + std::string(kind) + ": expected an action from 1");
+  if (t.action < 0 || (t.layer && *t.layer < 0))
+    throw Error("tweak " + std::string(kind) + ": expected an action from 1");
   for (double v : {t.at, t.until.value_or(0.0), t.shift, t.scale}) {
     if (!std::isfinite(v)) throw Error("tweak " + std::string(kind) + ": a value is not finite");
   }
@@ -182,9 +205,7 @@ Tweak parse_tweak(std::string_view text, const CharacterModel& model) {
     throw tweak_error("unknown kind " + describe_token(parts[0]) +
                       did_you_mean(parts[0], kind_names()));
   t.kind = kind->value;
-  t.action = int(number("action", parts[1], 1e6)) - 1;
-  if (t.action < 0 || double(t.action + 1) != number("action", parts[1], 1e6))
-    throw tweak_error("expected an action number from 1, found " + describe_token(parts[1]));
+  t.action = action_number(parts[1], t.layer);
   const size_t dots = parts[2].find("..");
   t.at = number("at", parts[2].substr(0, dots), kMaxCanonical);
   if (dots != std::string_view::npos)

@@ -28,10 +28,24 @@ struct Placed {
 double seconds_of(const PerformedAction& a, double canonical, const Tweak& t) {
   const double last = double(a.output.key_times.size()) - 1.0;
   if (canonical < 0.0 || canonical > last)
-    throw Error("canonical time " + format_number(canonical) + " is outside action " +
-                std::to_string(t.action + 1) + " ('" + a.action.motion_model + "')'s 0.." +
+    throw Error("canonical time " + format_number(canonical) + " is outside " +
+                tweak_action_name(t) + " ('" + a.action.motion_model + "')'s 0.." +
                 format_number(last));
   return a.clock().seconds(canonical);
+}
+
+// The performed action the tweak is attached to: level 0's, or a layer's (by its layer and its
+// place in the layer's stream, so that it follows that action wherever the layer puts it).
+const PerformedAction& attached_action(const ActorState& state, const Tweak& t) {
+  if (!t.layer) {
+    if (size_t(t.action) >= state.actions.size())
+      throw Error("it is attached to action " + std::to_string(t.action + 1) +
+                  ", which the script lacks (it has " + std::to_string(state.actions.size()) + ")");
+    return state.actions[size_t(t.action)];
+  }
+  for (const PerformedAction& a : state.layered)
+    if (a.layer == t.layer && a.stream_index == t.action) return a;
+  throw Error("it is attached to " + tweak_action_name(t) + ", which the script lacks");
 }
 
 // The action's key-times strictly either side of t (by half a frame), else the rough-cut's ends.
@@ -174,11 +188,7 @@ CleanupAdditions tweak_cleanup(const ActorModel& actor, const ActorState& state,
     const Tweak& t = tweaks[i];
     try {
       check_tweak(t, m);
-      if (size_t(t.action) >= state.actions.size())
-        throw Error("it is attached to action " + std::to_string(t.action + 1) +
-                    ", which the script lacks (it has " + std::to_string(state.actions.size()) +
-                    ")");
-      const PerformedAction& a = state.actions[size_t(t.action)];
+      const PerformedAction& a = attached_action(state, t);
       Placed p{&t, &a, seconds_of(a, t.at, t), 0.0};
       // A key or a warp holds at one frame: the one nearest its instant, where it is measured.
       if (t.kind == TweakKind::kKey || t.kind == TweakKind::kWarp)

@@ -25,5 +25,5 @@ shaker_test(layer_test
 
 # issue 15: tweaks (keyframes, IK constraints, time and warp adjustments) in the clean-up alone
 shaker_test(tweak_test
-  SOURCES tweak_test.cc
+  SOURCES tweak_test.cc layer_tweak_test.cc
   DEPS shaker_quality shaker_script shaker_motion)
