@@ -1,10 +1,14 @@
 // Scripts for the director's tests: actions from words, run through the director, measured.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "motion/parameter.h"
 #include "quality/action_metrics.h"
 #include "script/action_words.h"
@@ -68,6 +72,16 @@ inline double transition_boundary_pop(const Directed& d) {
     }
   }
   return worst;
+}
+
+// `f` throws a shaker::Error whose message holds `part`.
+inline void expect_error(const std::function<void()>& f, const std::string& part) {
+  try {
+    f();
+    ADD_FAILURE() << "no error, expected one mentioning '" << part << "'";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace shaker::script::test

@@ -57,15 +57,6 @@ TEST(Hold, AHoldWithoutReleaseLastsToTheEnd) {
   EXPECT_EQ(h.resumption.duration(), 0.0);
 }
 
-void expect_error(const std::function<void()>& f, const std::string& part) {
-  try {
-    f();
-    ADD_FAILURE() << "no error, expected one mentioning '" << part << "'";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-  }
-}
-
 TEST(Hold, EveryInvalidHoldIsAClearError) {
   expect_error([] { script_of({"reach hold=Right_Arn"}); }, "did you mean 'Right_Arm'");
   expect_error([] { script_of({"reach hold=Right_Arm:blend:0.5"}); }, "a hold keeps the pose");

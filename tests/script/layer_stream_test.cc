@@ -133,15 +133,6 @@ TEST(LayerStream, ALaterStartLeavesRoomForAResumptionBetweenThem) {
   expect_no_pop(d, walk);
 }
 
-void expect_error(const std::function<void()>& f, const std::string& part) {
-  try {
-    f();
-    ADD_FAILURE() << "no error, expected one mentioning '" << part << "'";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-  }
-}
-
 TEST(LayerStream, EveryInvalidStreamIsAClearError) {
   expect_error([] { direct_script(stream(kWatch, {"check-watch start=at:2.2"})); },
                "layer 1 ('check-watch'): its action 2 ('check-watch') would begin at 2.2 s, "

@@ -241,15 +241,6 @@ TEST(Layer, TheSameScriptTwiceGivesTheSameBytes) {
   for (size_t f = 0; f < pa.size(); ++f) ASSERT_TRUE(same_pose(pa[f], pb[f])) << f;
 }
 
-void expect_error(const std::function<void()>& f, const std::string& part) {
-  try {
-    f();
-    ADD_FAILURE() << "no error, expected one mentioning '" << part << "'";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-  }
-}
-
 TEST(Layer, EveryInvalidLayerInputIsAClearError) {
   const CharacterModel& m = humanoid();
   expect_error([&] { parse_layer_groups("Left_Arn", m); }, "did you mean 'Left_Arm'");

@@ -87,15 +87,6 @@ TEST(LayerTweak, ATweakOnlyEditOfALayeredScriptRunsNoMotionModel) {
   EXPECT_EQ(state.stats.solved, 1);
 }
 
-void expect_error(const std::function<void()>& f, const std::string& part) {
-  try {
-    f();
-    ADD_FAILURE() << "no error, expected one mentioning '" << part << "'";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-  }
-}
-
 TEST(LayerTweak, ATweakOnALayeredActionTheScriptLacksIsAClearError) {
   expect_error(
       [] { direct_script(layered_with("check-watch", {"key:L2:1:L_Bicep:rotate=0,0,5"})); },

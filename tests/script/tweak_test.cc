@@ -194,15 +194,6 @@ TEST(Tweak, TheSameTweaksGiveTheSameBytesTwice) {
             0);
 }
 
-void expect_error(const std::function<void()>& f, const std::string& part) {
-  try {
-    f();
-    ADD_FAILURE() << "no error, expected one mentioning '" << part << "'";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-  }
-}
-
 TEST(Tweak, EveryInvalidTweakIsAClearError) {
   const CharacterModel& m = humanoid();
   expect_error([&] { parse_tweak("kee:1:1:R_Bicep:rotate=0,0,1", m); }, "did you mean 'key'");
