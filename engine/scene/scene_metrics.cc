@@ -1,6 +1,7 @@
 #include "scene/scene_metrics.h"
 
 #include <cstdio>
+#include <functional>
 
 #include "core/json_text.h"
 #include "quality/action_metrics.h"
@@ -72,13 +73,16 @@ ActorFigures measure_actor(const script::Script& script, const script::DirectorS
   f.metrics = quality::measure_motion(in.motion, in.plants, in.goals);
   if (motion) *motion = in.motion;
   const std::vector<script::PerformedAction>& done = director.performance.actions;
+  // Spans in the final-cut's time: a time tweak moves them (FinalCut::to_final_time).
+  const std::function<double(double)>& to_final = director.final_cut->to_final_time;
+  auto final_time = [&](double t) { return to_final ? to_final(t) : t; };
   for (size_t i = 0; i < done.size(); ++i) {
     ActionFigures a;
     a.id = i < ids.size() ? ids[i] : "action-" + std::to_string(i + 1);
     a.model = done[i].entry->name;
     a.style = done[i].style->name();
-    a.start_s = done[i].window.start;
-    a.end_s = done[i].window.end;
+    a.start_s = final_time(done[i].window.start);
+    a.end_s = final_time(done[i].window.end);
     action_goals(f.metrics, i, done.size(), a);
     f.actions.push_back(a);
   }

@@ -18,7 +18,8 @@ namespace shaker::scene {
 
 struct ActionFigures {
   std::string id, model, style;
-  double start_s = 0.0, end_s = 0.0;  // its window: from the transition into it to the one out
+  // Its window, from the transition into it to the one out, in the final-cut's time.
+  double start_s = 0.0, end_s = 0.0;
   std::optional<double> goal_error_mm, goal_error_deg;
   std::optional<double> goal_tolerance_mm, goal_tolerance_deg;
 };

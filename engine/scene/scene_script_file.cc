@@ -14,7 +14,7 @@ namespace shaker::scene {
 
 namespace {
 
-constexpr const char* kActionKeys[] = {"id", "model", "style", "after", "layered"};
+constexpr const char* kActionKeys[] = {"id", "model", "style", "after", "layered", "then"};
 
 // NAME.PART as a target parameter's text: ACTOR:HANDLE for an actor's handle, body:NAME or
 // body:NAME.top for a prop or a rigid body (its centre, the centre of its top).
@@ -104,7 +104,8 @@ bool is_action_key(std::string_view k) {
 }
 
 // `layered = true`: the action goes on a layer over the last action before it (script/layer.h),
-// its `start` and `groups` the layer's; it has no id or after (its start method times it).
+// its `start` and `groups` the layer's; it has no id or after (its start method times it). With
+// `then = true` it is the next action of that layer's stream, on its groups.
 void read_layered(const TomlReader& r, const toml::table& t, const SceneModel& scene,
                   const motion::MotionModelEntry& entry, ActorScript& out) {
   for (const char* k : {"id", "after"}) {
@@ -114,6 +115,8 @@ void read_layered(const TomlReader& r, const toml::table& t, const SceneModel& s
   script::ActionWords w;
   w.model = entry.name;
   w.layered = true;
+  // `then = true`: the next action of the layer above, not a layer of its own.
+  if (const toml::node* n = t.get("then")) w.layer_then = r.boolean(*n, "then");
   if (const toml::node* n = t.get("style")) w.style = r.text(*n, "style");
   for (auto&& [key, value] : t) {
     if (is_action_key(key.str())) continue;
@@ -183,6 +186,8 @@ void read_action(const TomlReader& r, const toml::table& t, const SceneModel& sc
     read_layered(r, t, scene, entry, out);
     return;
   }
+  if (const toml::node* n = t.get("then"))
+    r.fail(*n, "'then' continues a layer's stream: it needs 'layered = true'");
   script::ScriptAction a;
   a.action = {entry.name, "default", {}};
   if (const toml::node* n = t.get("style")) {

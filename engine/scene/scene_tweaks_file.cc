@@ -1,5 +1,6 @@
 #include "scene/scene_tweaks_file.h"
 
+#include "motion/motion_model.h"
 #include "script/tweak.h"
 
 namespace shaker::scene {
@@ -17,7 +18,12 @@ constexpr KindRow kKinds[] = {{"key", script::TweakKind::kKey},
                               {"time", script::TweakKind::kTime},
                               {"warp", script::TweakKind::kWarp}};
 
-// The level-0 action the id names (a layered action takes no tweak: its timing is its layer's).
+// Keys a scene's tweak takes besides script::kTweakFields: `layer = N`, the N-th layered action
+// over `action` (in the file's order) rather than `action` itself.
+constexpr const char* kSceneTweakKeys[] = {"kind",   "action", "layer", "at",    "until", "target",
+                                           "rotate", "offset", "point", "shift", "scale"};
+
+// The level-0 action the id names.
 int action_of(const TomlReader& r, const toml::node& n, const ActorScript& s) {
   const std::string& id = r.text(n, "action");
   std::vector<std::string> ids;
@@ -29,14 +35,50 @@ int action_of(const TomlReader& r, const toml::node& n, const ActorScript& s) {
                 did_you_mean(id, ids));
 }
 
+// `layer = N`: the N-th layered action over level-0 action `under`, as the script's layer and
+// the action's place in its stream (w.layer, w.action); its model in `model`.
+void layered_of(const TomlReader& r, const toml::node& n, const ActorScript& s, int under,
+                script::Tweak& w, std::string& model) {
+  const double want = r.number_in(n, "layer", 1.0, 1e6, "");
+  int count = 0;
+  for (size_t l = 0; l < s.script.layers.size(); ++l) {
+    const script::ScriptLayer& layer = s.script.layers[l];
+    if (layer.spec.under != under) continue;
+    for (size_t k = 0; k < layer.actions.size(); ++k) {
+      if (++count != want) continue;
+      w.layer = int(l);
+      w.action = int(k);
+      model = layer.actions[k].action.motion_model;
+      return;
+    }
+  }
+  r.fail(n, "'layer': expected 1.." + std::to_string(count) + ", the layered actions over " +
+                describe_token(s.actions[size_t(under)].id) + ", got " + format_number(want));
+}
+
+// A canonical time of an action of motion model `model`: 0 up to its last key-time, which the
+// model declares, so that a tweak off its action is refused here rather than when directed.
+double canonical_in(const TomlReader& r, const toml::node& n, const char* key,
+                    const std::string& model) {
+  const std::vector<std::string>& k = motion::motion_model_entry(model).requirements.key_times;
+  const double last = k.empty() ? kMaxCanonical : double(k.size()) - 1.0;
+  const double v = r.number_in(n, key, 0.0, kMaxCanonical, "(canonical)");
+  if (v > last)
+    r.fail(n, "'" + std::string(key) + "': expected 0.." + format_number(last) +
+                  " (canonical: " + model + "'s key-times " + k.front() + ".." + k.back() +
+                  "), got " + format_number(v));
+  return v;
+}
+
 script::Tweak read_tweak(const TomlReader& r, const toml::table& t, const ActorScript& s) {
-  r.check_keys(t, script::kTweakFields, "a tweak");
+  r.check_keys(t, kSceneTweakKeys, "a tweak");
   script::Tweak w;
   w.kind = keyword(r, r.required(t, "kind", "a tweak"), "kind", kKinds).kind;
   w.action = action_of(r, r.required(t, "action", "a tweak"), s);
-  w.at = r.number_in(r.required(t, "at", "a tweak"), "at", 0.0, kMaxCanonical, "(canonical)");
-  if (const toml::node* n = t.get("until"))
-    w.until = r.number_in(*n, "until", 0.0, kMaxCanonical, "(canonical)");
+  std::string model = s.script.actions[size_t(w.action)].action.motion_model;
+  if (const toml::node* n = t.get("layer")) layered_of(r, *n, s, w.action, w, model);
+  w.at = canonical_in(r, r.required(t, "at", "a tweak"), "at", model);
+  if (const toml::node* n = t.get("until")) w.until = canonical_in(r, *n, "until", model);
   if (const toml::node* n = t.get("target")) {
     w.target = r.text(*n, "target");
     try {

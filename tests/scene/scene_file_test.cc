@@ -183,6 +183,27 @@ TEST(SceneFile, ALayeredActionGoesOnALayerOverTheActionBeforeIt) {
       "s.toml:37:3: start: expected a number i");
 }
 
+// `then = true` continues the layer above with a later action of its stream.
+TEST(SceneFile, ALayeredActionWithThenContinuesTheLayersStream) {
+  const std::string layer =
+      "  hand = \"right\"\n\n  [[actor.action]]\n  model = \"peer\"\n  layered = true\n"
+      "  groups = \"Head_Neck\"\n\n  [[actor.action]]\n  model = \"peer\"\n  layered = true\n"
+      "  then = true\n";
+  const SceneModel s = parse(replaced("  hand = \"right\"\n", layer + "  start = \"at:1.5\"\n"));
+  const script::Script& bob = s.scripts[1].script;
+  ASSERT_EQ(bob.layers.size(), 1u);
+  ASSERT_EQ(bob.layers[0].actions.size(), 2u);
+  EXPECT_FALSE(bob.layers[0].actions[0].layer_start);
+  ASSERT_TRUE(bob.layers[0].actions[1].layer_start);
+  EXPECT_EQ(bob.layers[0].actions[1].layer_start->time, script::LayerTime::kAbsolute);
+  EXPECT_EQ(bob.layers[0].actions[1].layer_start->value, 1.5);
+  EXPECT_EQ(error_of(replaced("  hand = \"right\"\n", layer + "  groups = \"Torso\"\n")),
+            "s.toml:42:3: parameter 'groups': a layer's later action plays on the groups its "
+            "first action took; set groups= there");
+  EXPECT_EQ(error_of(replaced("  hand = \"right\"\n", "  hand = \"right\"\n  then = true\n")),
+            "s.toml:36:10: 'then' continues a layer's stream: it needs 'layered = true'");
+}
+
 TEST(SceneFile, ACycleOfWaitsIsRefusedListingIt) {
   const std::string t =
       replaced("hand = \"right\"", "hand = \"right\"\n  after = \"ann.grab.achieve-goal\"");

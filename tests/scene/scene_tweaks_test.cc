@@ -100,6 +100,42 @@ TEST(SceneTweaks, EachErrorHasItsLineAndColumnAndTheClosestName) {
             "s.toml:26:3: tweak time: shift=S moves an instant, not a span");
 }
 
+// A canonical time past the action's last key-time is refused where it is written, not when the
+// scene is directed.
+TEST(SceneTweaks, ACanonicalTimeOffItsActionIsRefusedAtItsLineAndColumn) {
+  EXPECT_EQ(error_of(replaced("at = 1.5", "at = 4")),
+            "s.toml:22:8: 'at': expected 0..3 (canonical: shrug's key-times start..end), got 4");
+  EXPECT_EQ(error_of(replaced("until = 2", "until = 3.5")),
+            "s.toml:15:11: 'until': expected 0..3 (canonical: shrug's key-times start..end), got "
+            "3.5");
+}
+
+std::string swap(std::string s, const std::string& from, const std::string& to) {
+  s.replace(s.find(from), from.size(), to);
+  return s;
+}
+
+// `layer = N` attaches a tweak to the N-th layered action over `action`, in its canonical time.
+TEST(SceneTweaks, ALayerKeyAttachesItToALayeredAction) {
+  const std::string layered =
+      replaced("  model = \"shrug\"\n",
+               "  model = \"shrug\"\n\n  [[actor.action]]\n  model = "
+               "\"check-watch\"\n  layered = true\n  groups = \"Left_Arm\"\n");
+  EXPECT_FALSE(parse_scene(layered, "s.toml", {kStyles, {}}).scripts.at(0).script.tweaks[1].layer);
+  const std::string text =
+      swap(layered, "  target = \"L_Bicep\"\n", "  target = \"L_Bicep\"\n  layer = 1\n");
+  const SceneModel with = parse_scene(text, "s.toml", {kStyles, {}});
+  const script::Tweak& t = with.scripts.at(0).script.tweaks.at(1);
+  ASSERT_TRUE(t.layer);
+  EXPECT_EQ(*t.layer, 0);
+  EXPECT_EQ(t.action, 0);
+  EXPECT_EQ(error_of(swap(text, "layer = 1", "layer = 2")),
+            "s.toml:29:11: 'layer': expected 1..1, the layered actions over 'shrug', got 2");
+  EXPECT_EQ(error_of(swap(text, "at = 1.5", "at = 4.5")),
+            "s.toml:27:8: 'at': expected 0..4 (canonical: check-watch's key-times start..end), "
+            "got 4.5");
+}
+
 Vec3 palm(const Clip& c, double t) {
   Pose p;
   c.pose(t, p);
@@ -128,6 +164,11 @@ TEST(SceneTweaks, ARunHonoursThem) {
   const SceneFigures f = measure_scene(m, state, {});
   ASSERT_EQ(f.actors.size(), 1u);
   EXPECT_LT(*f.actors[0].metrics.goal_error_mm, 5.0);
+  // The action's span in the final-cut's time: it ends later by what the scale added.
+  ASSERT_EQ(f.actors[0].actions.size(), 1u);
+  EXPECT_EQ(f.actors[0].actions[0].start_s, 0.0);
+  EXPECT_NEAR(f.actors[0].actions[0].end_s, a.window.end + grown, 1e-9);
+  EXPECT_GT(f.actors[0].actions[0].end_s, a.window.end + 0.1);
 }
 
 }  // namespace
