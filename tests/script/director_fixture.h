@@ -74,6 +74,13 @@ inline double transition_boundary_pop(const Directed& d) {
   return worst;
 }
 
+// The clip's pose at t.
+inline Pose pose_at(const Clip& c, double t) {
+  Pose p;
+  c.pose(t, p);
+  return p;
+}
+
 // `f` throws a shaker::Error whose message holds `part`.
 inline void expect_error(const std::function<void()>& f, const std::string& part) {
   try {

@@ -29,12 +29,6 @@ Script stream(const std::string& first, const std::vector<std::string>& then) {
   return s;
 }
 
-Pose pose_at(const Clip& c, double t) {
-  Pose p;
-  c.pose(t, p);
-  return p;
-}
-
 double pop_at(const Directed& d, double t) {
   const quality::ActorMeasureInputs part =
       quality::slice_measure_inputs(d.inputs, {t - 0.2, t + 0.2});

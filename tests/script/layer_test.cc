@@ -29,12 +29,6 @@ bool same_pose(const Pose& a, const Pose& b) {
          std::memcmp(a.rotations.data(), b.rotations.data(), sizeof(a.rotations)) == 0;
 }
 
-Pose pose_at(const Clip& c, double t) {
-  Pose p;
-  c.pose(t, p);
-  return p;
-}
-
 Vec3 point_at(const Clip& c, const std::string& handle, double t) {
   const Handle& h = humanoid().handle(handle);
   return world_point(humanoid(), pose_at(c, t), h.bodypart, h.point);

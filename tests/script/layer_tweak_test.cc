@@ -23,12 +23,6 @@ Script layered_with(const std::string& layer, const std::vector<std::string>& tw
   return s;
 }
 
-Pose pose_at(const Clip& c, double t) {
-  Pose p;
-  c.pose(t, p);
-  return p;
-}
-
 double on_frame(double t) { return std::round(t * kFps) / kFps; }
 
 const size_t kBicep = size_t(humanoid().bodypart_index("L_Bicep"));

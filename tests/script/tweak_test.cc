@@ -23,12 +23,6 @@ Script tweaked(const std::vector<std::string>& actions, const std::vector<std::s
   return s;
 }
 
-Pose pose_at(const Clip& c, double t) {
-  Pose p;
-  c.pose(t, p);
-  return p;
-}
-
 Vec3 point_at(const Clip& c, const std::string& handle, double t) {
   const Handle& h = humanoid().handle(handle);
   return world_point(humanoid(), pose_at(c, t), h.bodypart, h.point);
