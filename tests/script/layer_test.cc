@@ -29,12 +29,6 @@ bool same_pose(const Pose& a, const Pose& b) {
          std::memcmp(a.rotations.data(), b.rotations.data(), sizeof(a.rotations)) == 0;
 }
 
-Pose pose_at(const Clip& c, double t) {
-  Pose p;
-  c.pose(t, p);
-  return p;
-}
-
 Vec3 point_at(const Clip& c, const std::string& handle, double t) {
   const Handle& h = humanoid().handle(handle);
   return world_point(humanoid(), pose_at(c, t), h.bodypart, h.point);
@@ -239,15 +233,6 @@ TEST(Layer, TheSameScriptTwiceGivesTheSameBytes) {
   const std::vector<Pose>& pb = b.inputs.motion.poses;
   ASSERT_EQ(pa.size(), pb.size());
   for (size_t f = 0; f < pa.size(); ++f) ASSERT_TRUE(same_pose(pa[f], pb[f])) << f;
-}
-
-void expect_error(const std::function<void()>& f, const std::string& part) {
-  try {
-    f();
-    ADD_FAILURE() << "no error, expected one mentioning '" << part << "'";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-  }
 }
 
 TEST(Layer, EveryInvalidLayerInputIsAClearError) {

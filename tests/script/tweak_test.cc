@@ -23,12 +23,6 @@ Script tweaked(const std::vector<std::string>& actions, const std::vector<std::s
   return s;
 }
 
-Pose pose_at(const Clip& c, double t) {
-  Pose p;
-  c.pose(t, p);
-  return p;
-}
-
 Vec3 point_at(const Clip& c, const std::string& handle, double t) {
   const Handle& h = humanoid().handle(handle);
   return world_point(humanoid(), pose_at(c, t), h.bodypart, h.point);
@@ -192,15 +186,6 @@ TEST(Tweak, TheSameTweaksGiveTheSameBytesTwice) {
   EXPECT_EQ(std::memcmp(x.root.data(), y.root.data(), x.root.size() * sizeof(Vec3)), 0);
   EXPECT_EQ(std::memcmp(x.rotations.data(), y.rotations.data(), x.rotations.size() * sizeof(Vec3)),
             0);
-}
-
-void expect_error(const std::function<void()>& f, const std::string& part) {
-  try {
-    f();
-    ADD_FAILURE() << "no error, expected one mentioning '" << part << "'";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-  }
 }
 
 TEST(Tweak, EveryInvalidTweakIsAClearError) {
