@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "core/error.h"
+#include "motion/footsteps.h"
 #include "motion/path_parameter.h"
 #include "quality/action_metrics.h"
 #include "script/action_words.h"
@@ -20,12 +21,13 @@
 namespace shaker::motion {
 namespace {
 
-// Not the bar of 2: measured over the sweep below, the pop ratio is 1.7-12.1 (worst: the
+// Not the bar of 2: measured over the sweep below, the pop ratio is 1.7-10.7 (worst: the
 // default style's 180-degree turn in place after a walk, L_Foot.ball) at the feet where a foot
 // leaves or meets its plant — the stance analyser's inserted steps of a turn in place (4.4), and
-// what remains of the retargeted capture's sole sliding and snapping back near lift-off (07_01,
-// 16_15) after the gait holds the plant past it. Held at the figure.
-constexpr double kPopBound = 13.0;
+// along a walk the stance's creep: the retargeted capture's root outruns its feet (by ~7% of its
+// advance over a stance, 07_01), so a foot nailed for a stance is 3-9 cm from where the rough-cut
+// has it at one end of it, more than the legs reach at a double support. Held at the figure.
+constexpr double kPopBound = 11.0;
 
 StyleLibrary& library() {
   static StyleLibrary styles(std::string(SHAKER_SOURCE_DIR) + "/styles", humanoid());
@@ -271,6 +273,42 @@ TEST(WalkModel, FootstepsArePlantedWithoutSkate) {
   EXPECT_LT(r.metrics.skate_mm, 1.0);
   EXPECT_LT(r.metrics.skate_p95_mm, 1.0);
   EXPECT_LT(r.metrics.float_mm, 1.0);
+}
+
+// A flat foot's nails and toes' heading are ones a rigid foot meets (the toes are a hinge: they
+// face where the foot does), so the clean-up solves every frame: read from the rough-cut at the
+// toe-strike they disagreed by up to 1.3 mm and 0.03 degrees, and 59 of a 4 m walk's 108 frames
+// ran the IK to its stall unsolved.
+TEST(WalkModel, FlatPlantsAreOnesARigidFootMeets) {
+  const CharacterModel& m = humanoid();
+  const Vec3 rest = handle_position(m, m.rest_pose(), m.handle("L_Foot.ball")) -
+                    handle_position(m, m.rest_pose(), m.handle("L_Foot.heel"));
+  for (const std::string& style : library().style_names("walk")) {
+    const Walked r = walk(style, {set("path", "0,4")});
+    const std::vector<ActionInvariant>& all = r.state.actions.front().output.invariants;
+    int flats = 0;
+    for (const ActionInvariant& heel : all) {
+      if (!heel.plant || heel.handle.handle.find(".heel") == std::string::npos) continue;
+      const ActionInvariant* ball = nullptr;
+      const ActionInvariant* toes = nullptr;
+      for (const ActionInvariant& o : all) {
+        if (o.from != heel.from || o.to != heel.to) continue;
+        if (o.plant && o.handle.bodypart == heel.handle.bodypart && &o != &heel) ball = &o;
+        if (o.kind == InvariantKind::kOrientation &&
+            o.handle.bodypart == toes_of(m, heel.handle.bodypart))
+          toes = &o;
+      }
+      if (!ball || !toes) continue;  // a heel-lock
+      ++flats;
+      const Vec3 d = ball->point - heel.point;
+      EXPECT_NEAR(std::hypot(d.x, d.z), std::hypot(rest.x, rest.z), 1e-9) << style;
+      const Vec3 ahead = toes->orientation * Vec3(0.0, 0.0, 1.0);
+      EXPECT_NEAR(std::atan2(ahead.x, ahead.z), std::atan2(d.x, d.z), 1e-9) << style;
+    }
+    EXPECT_GE(flats, 5) << style;
+    EXPECT_TRUE(r.cut.engine.unsolved_frames.empty())
+        << style << ": " << r.cut.engine.unsolved_frames.size() << " unsolved frames";
+  }
 }
 
 TEST(WalkModel, AStyleSwapKeepsTheGoals) {

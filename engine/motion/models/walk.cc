@@ -109,6 +109,35 @@ void place_plants(const CharacterModel& m,
   }
 }
 
+// A flat foot's nails and toes' heading, read from the rough-cut at the toe-strike where the sole
+// is not yet level, disagree by up to a millimetre with a rigid foot (the toes are a hinge, so
+// their heading is the foot's): no pose meets them, and the clean-up's IK runs to its stall at
+// every flat frame and jitters there. The ball is put at the heel's rest distance along the
+// heel-to-ball heading, and the toes face along it.
+void square_flat_plants(const CharacterModel& m, std::vector<ActionInvariant>& invariants) {
+  for (ActionInvariant& heel : invariants) {
+    if (!heel.plant || heel.handle.handle != heel_handle(m, heel.handle.bodypart)) continue;
+    const int foot = heel.handle.bodypart, toes = toes_of(m, foot);
+    ActionInvariant* ball = nullptr;
+    ActionInvariant* flat = nullptr;
+    for (ActionInvariant& other : invariants) {
+      if (std::abs(other.from - heel.from) > 1e-9 || std::abs(other.to - heel.to) > 1e-9) continue;
+      if (other.plant && other.handle.handle == ball_handle(m, foot)) ball = &other;
+      if (other.kind == InvariantKind::kOrientation && other.handle.bodypart == toes) flat = &other;
+    }
+    if (!ball || !flat) continue;  // a heel-lock
+    const Vec3 rest = handle_position(m, m.rest_pose(), m.handle(ball->handle.handle)) -
+                      handle_position(m, m.rest_pose(), m.handle(heel.handle.handle));
+    const double along = std::hypot(ball->point.x - heel.point.x, ball->point.z - heel.point.z);
+    if (along < 1e-6) continue;
+    const double h = std::atan2(ball->point.x - heel.point.x, ball->point.z - heel.point.z);
+    const double reach = std::hypot(rest.x, rest.z);
+    ball->point.x = heel.point.x + reach * std::sin(h);
+    ball->point.z = heel.point.z + reach * std::cos(h);
+    flat->orientation = axis_angle({0.0, 1.0, 0.0}, h - std::atan2(rest.x, rest.z));
+  }
+}
+
 // A plant that continues the foot's previous one (a heel-lock becoming flat, flat becoming a
 // toe-lock) keeps the handle the two share where it was: the later phase's points, read from the
 // rough-cut where the stride's scaling lets the foot creep, are moved with it, so that nothing
@@ -141,6 +170,59 @@ void continue_plants(const CharacterModel& m, std::vector<ActionInvariant>& inva
           std::abs(same.from - now.from) < 1e-9 &&
           same.handle.bodypart == toes_before->handle.bodypart)
         same.orientation = toes_before->orientation;
+    }
+  }
+}
+
+// A stance of the gait (a foot's chain of heel-lock, flat and toe-lock) is nailed where the
+// rough-cut has the foot at its strike, but the stride's scaling lets the rough-cut's foot creep
+// on from there (up to ~9 cm by the lift-off): held back that far, the leg cannot reach and the
+// clean-up pulls the root back, which leaps forward when the foot lets go. Each stance between
+// the walk's first and last (where the actor stands) is moved to the mean of where the rough-cut
+// has its nailed handles, halving the largest correction.
+void centre_stances(const CharacterModel& m, const Clip& motion, std::span<const KeyTime> times,
+                    std::vector<ActionInvariant>& invariants) {
+  const double last = double(times.size() - 1);
+  std::vector<char> done(invariants.size(), 0);
+  for (size_t i = 0; i < invariants.size(); ++i) {
+    if (!invariants[i].plant || done[i]) continue;
+    // The stance: every plant of this foot chained to this one.
+    const int foot = invariants[i].handle.bodypart;
+    double from = invariants[i].from, to = invariants[i].to;
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (const ActionInvariant& inv : invariants) {
+        if (!inv.plant || inv.handle.bodypart != foot) continue;
+        if (inv.to >= from - 1e-9 && inv.from < from - 1e-9) from = inv.from, grew = true;
+        if (inv.from <= to + 1e-9 && inv.to > to + 1e-9) to = inv.to, grew = true;
+      }
+    }
+    std::vector<size_t> members;
+    for (size_t j = 0; j < invariants.size(); ++j) {
+      const ActionInvariant& inv = invariants[j];
+      const bool on_foot =
+          inv.handle.bodypart == foot ||
+          (inv.kind == InvariantKind::kOrientation && inv.handle.bodypart == toes_of(m, foot));
+      if (on_foot && inv.from >= from - 1e-9 && inv.to <= to + 1e-9) members.push_back(j);
+    }
+    for (size_t j : members) done[j] = 1;
+    if (from <= 1e-9 || to >= last - 1e-9) continue;  // where the actor stands
+    Vec3 sum(0.0);
+    int count = 0;
+    Pose p;
+    for (size_t j : members) {
+      const ActionInvariant& inv = invariants[j];
+      if (!inv.plant) continue;
+      const TimeInterval s = invariant_seconds(inv, times);
+      for (double t = s.start; t <= s.end + 1e-9; t += 1.0 / 60.0) {
+        motion.pose(t, p);
+        sum += world_point(m, p, inv.handle.bodypart, inv.handle.point) - inv.point;
+        ++count;
+      }
+    }
+    if (count == 0) continue;
+    for (size_t j : members) {
+      if (invariants[j].plant) invariants[j].point += Vec3(sum.x / count, 0.0, sum.z / count);
     }
   }
 }
@@ -370,7 +452,9 @@ MotionModelOutput Walk::run(const ActionInputs& in, std::vector<BoundParameter> 
   }
   out.invariants = footstep_invariants(m, *out.motion, out.key_times, clean);
   place_plants(m, placed, out.invariants);
+  square_flat_plants(m, out.invariants);
   continue_plants(m, out.invariants);
+  centre_stances(m, *out.motion, out.key_times, out.invariants);
   out.motion = onto_plants(m, out.motion, out.invariants, out.key_times);
   add_sole_clearance(m, double(out.key_times.size() - 1), out.invariants);
 
