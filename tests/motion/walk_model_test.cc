@@ -304,6 +304,18 @@ TEST(WalkModel, FlatPlantsAreOnesARigidFootMeets) {
       EXPECT_NEAR(std::hypot(d.x, d.z), std::hypot(rest.x, rest.z), 1e-9) << style;
       const Vec3 ahead = toes->orientation * Vec3(0.0, 0.0, 1.0);
       EXPECT_NEAR(std::atan2(ahead.x, ahead.z), std::atan2(d.x, d.z), 1e-9) << style;
+      // The sole's corners are kept above the floor only off the flat phases (the nails hold
+      // them there): none of the foot's overlaps this one.
+      int corners = 0;
+      for (const ActionInvariant& o : all) {
+        if (o.name.find(".sole") == std::string::npos) continue;
+        const bool same_foot = o.handle.bodypart == heel.handle.bodypart ||
+                               o.handle.bodypart == toes_of(m, heel.handle.bodypart);
+        if (!same_foot) continue;
+        ++corners;
+        EXPECT_TRUE(o.to <= heel.from + 1e-9 || o.from >= heel.to - 1e-9) << o.name;
+      }
+      EXPECT_GE(corners, 8) << style;
     }
     EXPECT_GE(flats, 5) << style;
     EXPECT_TRUE(r.cut.engine.unsolved_frames.empty())

@@ -264,7 +264,23 @@ ClipPtr onto_plants(const CharacterModel& m, const ClipPtr& motion,
 // The soles' corners (of the foot's box and the toes' box, at the bottom) stay above the floor
 // all through the walk, as high as they stand at rest: a foot rolling onto its heel, blended
 // between a stride and standing, or swinging low would otherwise dip an edge into it.
+// While a foot is flat its nails and toes hold the sole level at its rest height, so the corners
+// are kept only between its flat phases: fewer rows in every frame's IK.
+std::vector<std::pair<double, double>> off_flat(std::span<const FootPhase> phases, int foot,
+                                                double last_canonical) {
+  std::vector<std::pair<double, double>> out;
+  double from = 0.0;
+  for (const FootPhase& f : phases) {  // each foot's phases in time order
+    if (f.foot != foot || f.state != FootState::kFlat) continue;
+    if (f.from > from + 1e-9) out.push_back({from, f.from});
+    from = std::max(from, f.to);
+  }
+  if (last_canonical > from + 1e-9) out.push_back({from, last_canonical});
+  return out;
+}
+
 void add_sole_clearance(const CharacterModel& m, double last_canonical,
+                        std::span<const FootPhase> phases,
                         std::vector<ActionInvariant>& invariants) {
   for (const char* name : {"L_Foot", "R_Foot"}) {
     const int foot = m.bodypart_index(name), toes = toes_of(m, foot);
@@ -286,9 +302,11 @@ void add_sole_clearance(const CharacterModel& m, double last_canonical,
       above.handle = corners[i];
       above.point.y =
           std::max(0.0, world_point(m, m.rest_pose(), corners[i].bodypart, corners[i].point).y);
-      above.from = 0.0;
-      above.to = last_canonical;
-      invariants.push_back(above);
+      for (const auto& [from, to] : off_flat(phases, foot, last_canonical)) {
+        above.from = from;
+        above.to = to;
+        invariants.push_back(above);
+      }
     }
   }
 }
@@ -456,7 +474,7 @@ MotionModelOutput Walk::run(const ActionInputs& in, std::vector<BoundParameter> 
   continue_plants(m, out.invariants);
   centre_stances(m, *out.motion, out.key_times, out.invariants);
   out.motion = onto_plants(m, out.motion, out.invariants, out.key_times);
-  add_sole_clearance(m, double(out.key_times.size() - 1), out.invariants);
+  add_sole_clearance(m, double(out.key_times.size() - 1), clean, out.invariants);
 
   // Goals: each ball where standing in the end frame puts it, and the left foot (heel to ball)
   // along the final facing.
