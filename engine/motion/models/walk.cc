@@ -230,8 +230,11 @@ void centre_stances(const CharacterModel& m, const Clip& motion, std::span<const
 // The rough-cut's feet put onto their plants (thesis 5.2.2.2, IK poses at key times through a
 // space-warp of the root and legs): keyed at each plant's ends and every kPlantKey seconds inside
 // it, so that the constraint engine's corrections stay small and a foot rolls off its plant from
-// where the plant held it.
-constexpr double kPlantKey = 1.0 / 30.0;
+// where the plant held it. Keys a frame apart made the warp follow each frame's IK, the root's
+// jumps where the other foot's keys (at other times) solve without it included: at four frames
+// apart the warp is smooth and the per-frame clean-up meets the nails in between (sweep's worst
+// pop 10.5 -> 3.3, a third of the IK solves).
+constexpr double kPlantKey = 1.0 / 7.5;
 ClipPtr onto_plants(const CharacterModel& m, const ClipPtr& motion,
                     std::span<const ActionInvariant> invariants, std::span<const KeyTime> times) {
   std::vector<GoalKey> keys;
