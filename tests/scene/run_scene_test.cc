@@ -107,20 +107,20 @@ TEST(RunScene, EveryShippedSceneMeetsItsGoalsAndTheQualityBounds) {
       EXPECT_LT(a.metrics.skate_mm, 1.0) << what;
       EXPECT_LT(a.metrics.penetration_mm, 5.0) << what;
       EXPECT_EQ(a.metrics.limit_violations, 0) << what;
-      // The walk misses the pop bar (issue 12's notes: the capture's sole snaps at lift-off,
-      // 3.76 at this corner; 3.48 at the right hand 1.63 s into a straight walk, whatever is
-      // layered on it); held so that it does not grow. So do the scenes that throw (issue 14:
-      // the head whipped forward with the trunk when its release fell on a frame, 10.2; released
-      // between frames, throw.toml 2.0007 at the palm in the follow-through; balls-at-a-box 3.00
-      // at the eyes in the second throw, catch.toml 3.37 at ann's heel where her failed catch's
-      // stand-in begins).
+      // The walk misses the pop bar at walk.toml's corner (2.09 at the right hand, 1.83 s, where
+      // the first leg stops before the turn in place; reach-while-walking 1.78 and
+      // walk-and-check-watch 1.68 meet it); held so that it does not grow. So do the scenes that
+      // throw (issue 14: the head whipped forward with the trunk when its release fell on a
+      // frame, 10.2; released between frames, throw.toml 2.0007 at the palm in the follow-through;
+      // balls-at-a-box 3.00 at the eyes in the second throw, catch.toml 3.37 at ann's heel where
+      // her failed catch's stand-in begins).
       const bool walks = f.stem() == "walk" || f.stem() == "walk-and-check-watch" ||
                          f.stem() == "reach-while-walking";
       bool throws = false;
       for (const script::PerformedAction& p :
            r.state.actors[&a - &r.figures.actors[0]].director.performance.actions)
         throws = throws || p.entry->name == "throw";
-      const double pop = walks ? 3.8 : throws ? 3.4 : 2.0;
+      const double pop = walks ? 2.1 : throws ? 3.4 : 2.0;
       EXPECT_LT(a.metrics.pop_ratio, pop) << what << " at " << a.metrics.pop.handle;
     }
   }
