@@ -1,5 +1,5 @@
-// `shaker act MODEL [--style S] [NAME=VALUE ...] [then|and MODEL ...] [--out DIR] [--no-render]
-// [--gltf]`: a script of segued actions from rest at the origin facing +Z (targets in the actor's
+// `shaker act MODEL [--style S] [NAME=VALUE ...] [then|and|and-then MODEL ...] [--out DIR]
+// [--no-render] [--gltf]`: a script of segued actions from rest at the origin facing +Z (targets in the actor's
 // frame at the script's start), through the director (parameters, clip expressions, transitions,
 // rough-cut, invariants, constraint engine, final-cut), measured by the quality metrics: one
 // `act:` line per action over its span (from the transition into it to the transition out of
@@ -7,7 +7,8 @@
 // layout `shaker run` writes. The reserved names of script/script.h
 // (transition-duration, pause, ...) set the transition into the action they follow. `and`
 // layers the next action on the last one before it (script/layer.h: start=, groups=); its
-// `act:` line carries layer=, level= and resumption_s=. tweak=KIND:ACTION:... (script/tweak.h,
+// `act:` line carries layer=, level= and resumption_s=; `and-then` adds the next action to that
+// layer's stream (segued from the layer's last action). tweak=KIND:ACTION:... (script/tweak.h,
 // anywhere among the words) adds a tweak to the result.
 
 #include <filesystem>
@@ -45,7 +46,8 @@ struct ActOptions {
 };
 
 const char kUsage[] =
-    "usage: shaker act MODEL [--style S] [NAME=VALUE ...] [then|and MODEL ...] (see --help)";
+    "usage: shaker act MODEL [--style S] [NAME=VALUE ...] [then|and|and-then MODEL ...] (see "
+    "--help)";
 
 ActOptions parse(std::span<const std::string> args) {
   ActOptions o;
@@ -66,11 +68,12 @@ ActOptions parse(std::span<const std::string> args) {
       o.gltf = true;
     } else if (a.rfind("--", 0) == 0) {
       throw Error("unknown option '" + a + "'" + did_you_mean(a, known));
-    } else if (a == "then" || a == "and") {
+    } else if (a == "then" || a == "and" || a == "and-then") {
       if (current.model.empty())
         throw Error("'" + a + "' must follow an action: " + std::string(kUsage));
       o.actions.emplace_back();
-      o.actions.back().layered = a == "and";
+      o.actions.back().layered = a != "then";
+      o.actions.back().layer_then = a == "and-then";
     } else if (current.model.empty()) {
       current.model = a;
     } else if (a.starts_with("tweak=")) {
@@ -78,7 +81,7 @@ ActOptions parse(std::span<const std::string> args) {
     } else if (a.find('=') != std::string::npos) {
       current.settings.push_back(a);
     } else {
-      throw Error("expected NAME=VALUE, 'then' or 'and', found '" + a + "'");
+      throw Error("expected NAME=VALUE, 'then', 'and' or 'and-then', found '" + a + "'");
     }
   }
   if (o.actions.back().model.empty()) throw Error(kUsage);

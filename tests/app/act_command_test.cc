@@ -132,7 +132,7 @@ TEST(ActCommand, BadInputNamesWhatIsWrongAndWritesNothing) {
       {"act check-watch --style nosuch", "has no style 'nosuch'"},
       {"act check-watch --stlye impatient", "unknown option '--stlye', did you mean '--style'?"},
       {"act check-watch --out ''", "option --out needs a value, got an empty one"},
-      {"act check-watch hand", "expected NAME=VALUE, 'then' or 'and', found 'hand'"},
+      {"act check-watch hand", "expected NAME=VALUE, 'then', 'and' or 'and-then', found 'hand'"},
   };
   for (const Case& c : cases) {
     const CommandResult r = run_shaker(c.args + " --out " + d);
@@ -241,6 +241,21 @@ TEST(ActCommand, WorksFromAnyDirectory) {
   EXPECT_NE(moved.status, 0);
   EXPECT_TRUE(has(moved.output, "has no style 'default' (in /nonexistent/styles/check-watch)"))
       << moved.output;
+}
+
+// `and-then` continues the last layer's stream (issue 15): the reach segues from the layer's
+// check-watch on the same groups, each with its act: line on the layer's level.
+TEST(ActCommand, AndThenContinuesTheLayersStream) {
+  const CommandResult r = run_shaker(
+      "act walk path=0,4 and check-watch start=goal:1.5 groups=Left_Arm,Head_Neck and-then reach "
+      "hand=left target=-0.3,1.2,0.5 --no-render");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("act: model=check-watch .* level=1 "))) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("act: model=reach .* level=1 "))) << r.out;
+  EXPECT_TRUE(has(r.out, "script: actions=3 ")) << r.out;
+  const CommandResult first = run_shaker("act walk and-then reach");
+  EXPECT_NE(first.status, 0);
+  EXPECT_TRUE(has(first.err, "layer")) << first.err;
 }
 
 TEST(BenchLibrary, OneLinePerModelWithItsCostPerSecondOfMotion) {
