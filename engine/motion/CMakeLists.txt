@@ -11,7 +11,7 @@ shaker_module(motion
           gesture_repeat.cc gesture_model.cc models/shrug.cc
           models/ah_ha.cc models/arms_akimbo.cc models/catch_breath.cc models/fist_shake.cc
           models/foot_stomp.cc
-          path_parameter.cc gait.cc walk_path.cc walk_pieces.cc models/walk.cc
+          path_parameter.cc gait.cc walk_path.cc walk_pieces.cc models/walk.cc models/walk_plants.cc
           ballistic.cc models/throw.cc reach_motion.cc models/catch.cc
           models/flinch.cc
   DEPS shaker_ik shaker_style shaker_clip shaker_skeleton)

@@ -1,0 +1,241 @@
+#include "motion/models/walk_plants.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ik/position_constraints.h"
+#include "motion/goal_warp.h"
+#include "skeleton/forward_kinematics.h"
+#include "style/canonical_time.h"
+
+namespace shaker::motion {
+
+namespace {
+
+// Keys inside a plant every four frames (onto_plants).
+constexpr double kPlantKey = 1.0 / 7.5;
+
+// The soles' corners (of the foot's box and the toes' box, at the bottom) stay above the floor
+// all through the walk, as high as they stand at rest: a foot rolling onto its heel, blended
+// between a stride and standing, or swinging low would otherwise dip an edge into it.
+// While a foot is flat its nails and toes hold the sole level at its rest height, so the corners
+// are kept only between its flat phases: fewer rows in every frame's IK.
+std::vector<std::pair<double, double>> off_flat(std::span<const FootPhase> phases, int foot,
+                                                double last_canonical) {
+  std::vector<std::pair<double, double>> out;
+  double from = 0.0;
+  for (const FootPhase& f : phases) {  // each foot's phases in time order
+    if (f.foot != foot || f.state != FootState::kFlat) continue;
+    if (f.from > from + 1e-9) out.push_back({from, f.from});
+    from = std::max(from, f.to);
+  }
+  if (last_canonical > from + 1e-9) out.push_back({from, last_canonical});
+  return out;
+}
+
+}  // namespace
+
+// Plants whose place a piece gave (a step in place) put there.
+void place_plants(const CharacterModel& m,
+                  std::span<const std::pair<FootPhase, FootPlacement>> placed,
+                  std::vector<ActionInvariant>& invariants) {
+  for (const auto& [phase, at] : placed) {
+    for (ActionInvariant& inv : invariants) {
+      if (std::abs(inv.from - phase.from) > 1e-9) continue;
+      const double y = inv.point.y;
+      if (inv.plant && inv.handle.handle == heel_handle(m, phase.foot)) inv.point = at.heel;
+      if (inv.plant && inv.handle.handle == ball_handle(m, phase.foot)) inv.point = at.ball;
+      if (inv.plant) inv.point.y = y;
+      if (inv.kind == InvariantKind::kOrientation && inv.handle.bodypart == toes_of(m, phase.foot))
+        inv.orientation = axis_angle({0.0, 1.0, 0.0}, at.heading);
+    }
+  }
+}
+
+// A flat foot's nails and toes' heading, read from the rough-cut at the toe-strike where the sole
+// is not yet level, disagree by up to a millimetre with a rigid foot (the toes are a hinge, so
+// their heading is the foot's): no pose meets them, and the clean-up's IK runs to its stall at
+// every flat frame and jitters there. The ball is put at the heel's rest distance along the
+// heel-to-ball heading, and the toes face along it.
+void square_flat_plants(const CharacterModel& m, std::vector<ActionInvariant>& invariants) {
+  for (ActionInvariant& heel : invariants) {
+    if (!heel.plant || heel.handle.handle != heel_handle(m, heel.handle.bodypart)) continue;
+    const int foot = heel.handle.bodypart, toes = toes_of(m, foot);
+    ActionInvariant* ball = nullptr;
+    ActionInvariant* flat = nullptr;
+    for (ActionInvariant& other : invariants) {
+      if (std::abs(other.from - heel.from) > 1e-9 || std::abs(other.to - heel.to) > 1e-9) continue;
+      if (other.plant && other.handle.handle == ball_handle(m, foot)) ball = &other;
+      if (other.kind == InvariantKind::kOrientation && other.handle.bodypart == toes) flat = &other;
+    }
+    if (!ball || !flat) continue;  // a heel-lock
+    const Vec3 rest = handle_position(m, m.rest_pose(), m.handle(ball->handle.handle)) -
+                      handle_position(m, m.rest_pose(), m.handle(heel.handle.handle));
+    const double along = std::hypot(ball->point.x - heel.point.x, ball->point.z - heel.point.z);
+    if (along < 1e-6) continue;
+    const double h = std::atan2(ball->point.x - heel.point.x, ball->point.z - heel.point.z);
+    const double reach = std::hypot(rest.x, rest.z);
+    ball->point.x = heel.point.x + reach * std::sin(h);
+    ball->point.z = heel.point.z + reach * std::cos(h);
+    flat->orientation = axis_angle({0.0, 1.0, 0.0}, h - std::atan2(rest.x, rest.z));
+  }
+}
+
+// A plant that continues the foot's previous one (a heel-lock becoming flat, flat becoming a
+// toe-lock) keeps the handle the two share where it was: the later phase's points, read from the
+// rough-cut where the stride's scaling lets the foot creep, are moved with it, so that nothing
+// jumps where one phase hands over to the next.
+void continue_plants(const CharacterModel& m, std::vector<ActionInvariant>& invariants) {
+  const auto toes_of_foot = [&](int foot) { return toes_of(m, foot); };
+  for (ActionInvariant& now : invariants) {
+    if (!now.plant) continue;
+    const ActionInvariant* before = nullptr;
+    for (const ActionInvariant& b : invariants) {
+      if (b.plant && b.handle.handle == now.handle.handle && std::abs(b.to - now.from) < 1e-9)
+        before = &b;
+    }
+    if (!before) continue;
+    const Vec3 shift = before->point - now.point;
+    for (ActionInvariant& same : invariants) {
+      if (same.plant && same.handle.bodypart == now.handle.bodypart &&
+          std::abs(same.from - now.from) < 1e-9 && &same != before)
+        same.point += Vec3(shift.x, 0.0, shift.z);
+    }
+    // The toes keep their heading too (an orientation on the foot's Toes, same instants).
+    const ActionInvariant* toes_before = nullptr;
+    for (const ActionInvariant& b : invariants) {
+      if (b.kind == InvariantKind::kOrientation && std::abs(b.to - now.from) < 1e-9 &&
+          b.handle.bodypart == toes_of_foot(now.handle.bodypart))
+        toes_before = &b;
+    }
+    for (ActionInvariant& same : invariants) {
+      if (toes_before && same.kind == InvariantKind::kOrientation &&
+          std::abs(same.from - now.from) < 1e-9 &&
+          same.handle.bodypart == toes_before->handle.bodypart)
+        same.orientation = toes_before->orientation;
+    }
+  }
+}
+
+// A stance of the gait (a foot's chain of heel-lock, flat and toe-lock) is nailed where the
+// rough-cut has the foot at its strike, but the stride's scaling lets the rough-cut's foot creep
+// on from there (up to ~9 cm by the lift-off): held back that far, the leg cannot reach and the
+// clean-up pulls the root back, which leaps forward when the foot lets go. Each stance between
+// the walk's first and last (where the actor stands) is moved to the mean of where the rough-cut
+// has its nailed handles, halving the largest correction.
+void centre_stances(const CharacterModel& m, const Clip& motion, std::span<const KeyTime> times,
+                    std::vector<ActionInvariant>& invariants) {
+  const double last = double(times.size() - 1);
+  std::vector<char> done(invariants.size(), 0);
+  for (size_t i = 0; i < invariants.size(); ++i) {
+    if (!invariants[i].plant || done[i]) continue;
+    // The stance: every plant of this foot chained to this one.
+    const int foot = invariants[i].handle.bodypart;
+    double from = invariants[i].from, to = invariants[i].to;
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (const ActionInvariant& inv : invariants) {
+        if (!inv.plant || inv.handle.bodypart != foot) continue;
+        if (inv.to >= from - 1e-9 && inv.from < from - 1e-9) from = inv.from, grew = true;
+        if (inv.from <= to + 1e-9 && inv.to > to + 1e-9) to = inv.to, grew = true;
+      }
+    }
+    std::vector<size_t> members;
+    for (size_t j = 0; j < invariants.size(); ++j) {
+      const ActionInvariant& inv = invariants[j];
+      const bool on_foot =
+          inv.handle.bodypart == foot ||
+          (inv.kind == InvariantKind::kOrientation && inv.handle.bodypart == toes_of(m, foot));
+      if (on_foot && inv.from >= from - 1e-9 && inv.to <= to + 1e-9) members.push_back(j);
+    }
+    for (size_t j : members) done[j] = 1;
+    if (from <= 1e-9 || to >= last - 1e-9) continue;  // where the actor stands
+    Vec3 sum(0.0);
+    int count = 0;
+    Pose p;
+    for (size_t j : members) {
+      const ActionInvariant& inv = invariants[j];
+      if (!inv.plant) continue;
+      const TimeInterval s = invariant_seconds(inv, times);
+      for (double t = s.start; t <= s.end + 1e-9; t += 1.0 / 60.0) {
+        motion.pose(t, p);
+        sum += world_point(m, p, inv.handle.bodypart, inv.handle.point) - inv.point;
+        ++count;
+      }
+    }
+    if (count == 0) continue;
+    for (size_t j : members) {
+      if (invariants[j].plant) invariants[j].point += Vec3(sum.x / count, 0.0, sum.z / count);
+    }
+  }
+}
+
+// The rough-cut's feet put onto their plants (thesis 5.2.2.2, IK poses at key times through a
+// space-warp of the root and legs): keyed at each plant's ends and every kPlantKey seconds inside
+// it, so that the constraint engine's corrections stay small and a foot rolls off its plant from
+// where the plant held it. Keys a frame apart made the warp follow each frame's IK, the root's
+// jumps where the other foot's keys (at other times) solve without it included: at four frames
+// apart the warp is smooth and the per-frame clean-up meets the nails in between (sweep's worst
+// pop 10.5 -> 3.3, a third of the IK solves).
+ClipPtr onto_plants(const CharacterModel& m, const ClipPtr& motion,
+                    std::span<const ActionInvariant> invariants, std::span<const KeyTime> times) {
+  std::vector<GoalKey> keys;
+  const auto key_at = [&](double t) -> GoalKey& {
+    for (GoalKey& k : keys) {
+      if (std::abs(k.time - t) < 1e-6) return k;
+    }
+    keys.push_back({t, {}});
+    return keys.back();
+  };
+  for (const ActionInvariant& inv : invariants) {
+    if (!inv.plant) continue;
+    const TimeInterval i = invariant_seconds(inv, times);
+    const int n = std::max(1, int(std::ceil(i.duration() / kPlantKey)));
+    for (int k = 0; k <= n; ++k) {
+      const double t =
+          motion->interval().clamp(std::round((i.start + i.duration() * k / n) * 240.0) / 240.0);
+      key_at(t).constraints.push_back(std::make_shared<ik::NailConstraint>(
+          ik::actor_point(m, inv.handle.handle), inv.point, 0));
+    }
+  }
+  std::sort(keys.begin(), keys.end(),
+            [](const GoalKey& a, const GoalKey& b) { return a.time < b.time; });
+  GroupSet lower = group_bit(root_group(m));
+  for (const char* foot : {"L_Foot", "R_Foot"})
+    lower |= group_bit(m.bodypart(m.bodypart_index(foot)).group);
+  return warp_to_goals(motion, keys, {}, lower).clip;
+}
+
+void add_sole_clearance(const CharacterModel& m, double last_canonical,
+                        std::span<const FootPhase> phases,
+                        std::vector<ActionInvariant>& invariants) {
+  for (const char* name : {"L_Foot", "R_Foot"}) {
+    const int foot = m.bodypart_index(name), toes = toes_of(m, foot);
+    std::vector<BodyPoint> corners;
+    for (int part : {foot, toes}) {
+      const Shape& box = m.bodypart(part).shape;
+      const Vec3 lo = box.centre - 0.5 * box.extent;  // a box's extent is its full size
+      const Vec3 hi = box.centre + 0.5 * box.extent;
+      for (double x : {lo.x, hi.x}) {
+        for (double z : {lo.z, hi.z}) {
+          corners.push_back({m.bodypart(part).name + ".sole", part, {x, lo.y, z}});
+        }
+      }
+    }
+    for (size_t i = 0; i < corners.size(); ++i) {
+      ActionInvariant above;
+      above.name = corners[i].handle + "-" + std::to_string(i + 1) + " above the floor";
+      above.kind = InvariantKind::kAboveFloor;
+      above.handle = corners[i];
+      above.point.y =
+          std::max(0.0, world_point(m, m.rest_pose(), corners[i].bodypart, corners[i].point).y);
+      for (const auto& [from, to] : off_flat(phases, foot, last_canonical)) {
+        above.from = from;
+        above.to = to;
+        invariants.push_back(above);
+      }
+    }
+  }
+}
+
+}  // namespace shaker::motion
