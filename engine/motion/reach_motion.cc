@@ -85,6 +85,16 @@ double reach_touch_seconds(std::span<const ReachCandidate> cs, const Vec3& local
   return times[kTouch].seconds - times.front().seconds;
 }
 
+ActionInputs standing_inputs(const ActionInputs& in) {
+  ActionInputs out = in;
+  const double floor_y = in.start.frame.origin.y;
+  if (stands_on_floor(*in.model, in.start.pose, floor_y)) {
+    out.start.frame =
+        frame_over_feet(*in.model, in.start.pose, stance_facing(*in.model, in.start.pose), floor_y);
+  }
+  return out;
+}
+
 MotionModelOutput reach_motion(const ActionInputs& in, std::span<const ReachCandidate> cs,
                                const ReachRequest& r) {
   const CharacterModel& m = *in.model;

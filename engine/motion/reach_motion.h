@@ -49,6 +49,13 @@ struct ReachRequest {
   const char* goal_name = "palm";
 };
 
+// `in` with the actor's frame over its feet when it stands on them (motion/stance.h's
+// frame_over_feet, facing as the feet do): the reaches are authored from the rest stance, and
+// the root's frame after a throw's follow-through (the hips turned 50 degrees over feet that
+// stayed put) would have the reach step round to face where the hips did, away from its
+// target. Otherwise (a foot in the air: a reach layered over a walk) `in` as it is.
+ActionInputs standing_inputs(const ActionInputs& in);
+
 // The reach's output: motion, key-times, invariants (plants, the palm nailed on the target from
 // touch to release, the gaze), the palm goal at touch, its bracket.
 MotionModelOutput reach_motion(const ActionInputs& in, std::span<const ReachCandidate> candidates,

@@ -138,6 +138,49 @@ std::vector<FootPlacement> measure_stance(const CharacterModel& m, const Pose& p
   return out;
 }
 
+namespace {
+
+Vec3 stance_centre(std::span<const FootPlacement> feet) {
+  Vec3 sum(0.0);
+  for (const FootPlacement& f : feet) sum += f.ball + f.heel;
+  return feet.empty() ? sum : sum / double(2 * feet.size());
+}
+
+}  // namespace
+
+ActorFrame frame_over_feet(const CharacterModel& m, const Pose& pose, double facing,
+                           double floor_y) {
+  ActorFrame f;
+  f.facing = facing;
+  const Vec3 real = stance_centre(measure_stance(m, pose));
+  const Vec3 rest = f.rotation() * stance_centre(measure_stance(m, m.rest_pose()));
+  f.origin = {real.x - rest.x, floor_y, real.z - rest.z};
+  return f;
+}
+
+double stance_facing(const CharacterModel& m, const Pose& pose) {
+  const std::vector<FootPlacement> real = measure_stance(m, pose);
+  const std::vector<FootPlacement> rest = measure_stance(m, m.rest_pose());
+  // Summed as unit vectors: headings either side of +-pi average to the one between them.
+  double s = 0.0, c = 0.0;
+  for (size_t i = 0; i < real.size(); ++i) {
+    s += std::sin(real[i].heading - rest[i].heading);
+    c += std::cos(real[i].heading - rest[i].heading);
+  }
+  return real.empty() ? 0.0 : std::atan2(s, c);
+}
+
+bool stands_on_floor(const CharacterModel& m, const Pose& pose, double floor_y, double tolerance) {
+  const std::vector<FootPlacement> real = measure_stance(m, pose);
+  const std::vector<FootPlacement> rest = measure_stance(m, m.rest_pose());
+  for (size_t i = 0; i < real.size(); ++i) {
+    if (std::abs(real[i].ball.y - floor_y - rest[i].ball.y) > tolerance ||
+        std::abs(real[i].heel.y - floor_y - rest[i].heel.y) > tolerance)
+      return false;
+  }
+  return true;
+}
+
 StanceFit fit_stance(const ClipPtr& motion, std::span<const KeyTime> key_times,
                      std::span<const FootPhase> phases, const Pose& start, const StanceOptions& o) {
   const CharacterModel& m = motion->model();

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "clip/clip.h"
+#include "motion/actor_frame.h"
 #include "motion/footsteps.h"
 
 namespace shaker::motion {
@@ -30,6 +31,22 @@ struct FootPlacement {
 
 // Every foot of the model (each bodypart with `.heel` and `.ball` handles), in `pose`.
 std::vector<FootPlacement> measure_stance(const CharacterModel& model, const Pose& pose);
+
+// The actor's frame over the feet of `pose` as the rest pose's frame (the origin) is over its
+// own: facing `facing`, its origin where the rest stance's centre (the mean of its balls and
+// heels), turned by `facing`, falls on the real stance's centre; origin.y = floor_y. An action
+// authored standing at rest, placed in it, stands on the feet where they are, wherever a crouch
+// or a turn of the hips has left the root.
+ActorFrame frame_over_feet(const CharacterModel& model, const Pose& pose, double facing,
+                           double floor_y);
+
+// The feet's heading in `pose` less their heading at rest, averaged over the feet (radians).
+double stance_facing(const CharacterModel& model, const Pose& pose);
+
+// Whether every foot of `pose` stands flat on the floor at floor_y: its ball and heel within
+// `tolerance` of their rest heights above it.
+bool stands_on_floor(const CharacterModel& model, const Pose& pose, double floor_y,
+                     double tolerance = 0.01);
 
 struct StanceOptions {
   double tolerance = 0.01;           // metres between real and authored ball or heel

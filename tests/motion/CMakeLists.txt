@@ -33,5 +33,5 @@ shaker_test(gestures_b_test
 # throw, catch and flinch (issue 14): release velocity and landing over a sweep, catches of a ballistic
 # flight, the flinch turning away from a hit; refusals
 shaker_test(throw_model_test
-  SOURCES throw_model_test.cc catch_model_test.cc flinch_model_test.cc
+  SOURCES throw_model_test.cc catch_model_test.cc flinch_model_test.cc throw_segue_test.cc
   DEPS shaker_quality shaker_script shaker_motion)

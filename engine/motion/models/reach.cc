@@ -97,7 +97,8 @@ Vec3 clamp_to_hand(const ReachBox& box, const Vec3& local, std::vector<std::stri
   return clamped;
 }
 
-MotionModelOutput Reach::run(const ActionInputs& in, std::vector<BoundParameter> params) const {
+MotionModelOutput Reach::run(const ActionInputs& given, std::vector<BoundParameter> params) const {
+  const ActionInputs in = standing_inputs(given);
   const std::string hand_word = bound(params, "hand").value.word;
   const Handedness hand = hand_of(hand_word);
   const std::vector<ReachCandidate> cs = reach_candidates(*in.style, hand);

@@ -63,10 +63,16 @@ LaunchSpeeds style_speeds(const BaseMotion& b) {
 
 double wrapped(double a) { return std::remainder(a, 2.0 * kPi); }
 
-// The actor's frame turned about its origin so that the captured release, played in it, sends
-// the hand horizontally at the target (a few fixed-point passes: the release point is off the
-// turning axis, so the direction to the target moves as the body turns).
-ActorFrame facing_target(ActorFrame frame, const Vec3& p_cap, const Vec3& v_cap, const Vec3& to) {
+// The actor's frame over its feet (motion/stance.h), turned about its origin so that the
+// captured release, played in it, sends the hand horizontally at the target. The throw has no
+// room for steps, so the feet stay where they stand, and a frame under the root would put the
+// whole throw behind them after a crouch (the hips back over the heels). A few fixed-point
+// passes: the release point is off the turning axis, so the direction to the target moves as
+// the body turns.
+ActorFrame facing_target(const CharacterModel& m, const ActionStart& start, const Vec3& p_cap,
+                         const Vec3& v_cap, const Vec3& to) {
+  ActorFrame frame =
+      frame_over_feet(m, start.pose, stance_facing(m, start.pose), start.frame.origin.y);
   for (int pass = 0; pass < 4; ++pass) {
     const Vec3 p = frame.to_world(p_cap);
     const Vec3 v = frame.direction_to_world(v_cap);
@@ -199,7 +205,7 @@ ThrowMotion throw_motion(const ActionInputs& in, Handedness hand, const Vec3& to
   const Vec3 p_cap = palm_at(*own, palm, tr);
   const Vec3 v_cap = palm_velocity(*own, palm, tr);
   ActionStart start = in.start;
-  start.frame = facing_target(in.start.frame, p_cap, v_cap, to);
+  start.frame = facing_target(*in.model, in.start, p_cap, v_cap, to);
   const LaunchSpeeds speeds = style_speeds(b);
   const BallisticLaunch first = plan_launch(start.frame.to_world(p_cap), to, arc, speeds);
   const double rate = first.speed / glm::length(v_cap);
