@@ -26,3 +26,8 @@ shaker_test(scene_tweaks_test
 shaker_test(sandbox_loop_test
   SOURCES sandbox_loop_test.cc
   DEPS shaker_scene shaker_physics)
+
+# balls-at-a-box (issue 14): its goals, the quality bounds and the triggers it fires
+shaker_test(balls_at_a_box_test
+  SOURCES balls_at_a_box_test.cc
+  DEPS shaker_scene shaker_physics)
