@@ -22,10 +22,10 @@ TEST(BenchSandbox, PrintsFramesStepsBodiesAndTime) {
   ASSERT_TRUE(std::regex_match(r.out, m, kLine)) << r.out;
   EXPECT_GT(std::stoi(m[1]), 30);
   EXPECT_EQ(std::stoi(m[2]), 8 * std::stoi(m[1]));
-  // balls-at-a-box: a box and two balls; a grasp, two dodges and the head-shake fire, and the
+  // balls-at-a-box: a box and two balls; two grasps, two dodges and the head-shake fire, and the
   // head-shake re-synthesises the hero.
   EXPECT_EQ(std::stoi(m[3]), 3);
-  EXPECT_EQ(std::stoi(m[4]), 4);
+  EXPECT_EQ(std::stoi(m[4]), 5);
   EXPECT_EQ(std::stoi(m[5]), 1);
   EXPECT_EQ(std::stoi(m[6]), 1);
 }

@@ -42,6 +42,16 @@ TEST(BallsAtABox, MeetsItsGoalsWithTheQualityBounds) {
   EXPECT_EQ(models, (std::vector<std::string>{"peer", "peer", "reach", "throw", "reach", "throw",
                                               "head-shake"}));
   ASSERT_TRUE(state.bodies);
+  // Each reach takes its ball at its touch (the second reach no longer ends 20 cm short of its
+  // ball, leaving the second throw to take it at its start).
+  const std::vector<script::PerformedAction>& done = state.actors[0].director.performance.actions;
+  std::vector<double> grasps;
+  for (const physics::Connection& c : state.bodies->connections)
+    if (c.kind == physics::ConnectionKind::kGrasp) grasps.push_back(c.t);
+  ASSERT_EQ(grasps.size(), 2u);
+  for (int k = 0; k < 2; ++k)
+    EXPECT_NEAR(grasps[size_t(k)], done[size_t(2 + 2 * k)].output.key_times[1].seconds, 1e-6)
+        << "reach" << k + 1;
   int dodges = 0;
   for (const FiredRecord& r : state.bodies->fired) dodges += r.name == "box-dodges";
   EXPECT_EQ(dodges, 2);
