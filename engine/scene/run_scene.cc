@@ -68,6 +68,9 @@ bool resolve_waits(const SceneModel& scene, int s, SceneState& state) {
   for (size_t i = 0; i < model.actions.size(); ++i) {
     std::optional<double> t;
     if (model.actions[i].after) t = wait_until(*model.actions[i].after, state);
+    const std::map<std::string, double>& earliest = state.actors[size_t(s)].earliest;
+    if (const auto e = earliest.find(model.actions[i].id); e != earliest.end() && e->second >= 0.0)
+      t = std::max(t.value_or(e->second), e->second);
     if (t) *t = std::max(*t, 0.0);
     changed = changed || script.actions[i].not_before != t;
     script.actions[i].not_before = t;

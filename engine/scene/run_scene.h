@@ -2,7 +2,8 @@
 // static SceneModel into the SceneState (MuJoCo's mj_step into mjData):
 //   prepare_state   the state for a model: each actor's script copied in, nothing directed;
 //   resolve_waits   an actor's not_before times from the actions its `after`s name, as the
-//                   others' last direction placed them;
+//                   others' last direction placed them, and the earliest starts the sandbox
+//                   loop gave its catches (ActorRun::earliest);
 //   direct_actor    the director over one actor's script, the world being the scene as it
 //                   stands (the others' final-cuts);
 //   run_scene       passes over the actors in actor_order until no actor's waits or readings

@@ -18,6 +18,9 @@ namespace shaker::scene {
 
 namespace {
 
+constexpr int kLeadAttempts = 4;  // direct, lead, and give back the leads that failed
+constexpr double kUnled = -1.0;   // earliest: led once and failed so; left to begin when it may
+
 int script_of(const SceneModel& scene, const std::string& actor) {
   for (size_t s = 0; s < scene.scripts.size(); ++s)
     if (scene.name_of(scene.scripts[s].actor) == actor) return int(s);
@@ -73,14 +76,68 @@ bool same_cut(const std::shared_ptr<const SampledPrimitive>& a,
          x.rotations == y.rotations;
 }
 
-// The catcher directed afresh against the prediction in state.bodies, its failed actions given
-// back their own model first. True when its final-cut changed.
-bool redirect_catcher(const SceneModel& scene, int s, motion::StyleLibrary& styles,
-                      SceneState& state, const script::DirectorOptions& options,
-                      std::vector<FailureRecord>& failures) {
+using ClipRef = std::shared_ptr<const SampledPrimitive>;
+
+std::vector<ClipRef> final_cuts(const SceneState& state) {
+  std::vector<ClipRef> out;
+  for (const ActorRun& run : state.actors)
+    out.push_back(run.director.final_cut ? run.director.final_cut->clip : nullptr);
+  return out;
+}
+
+bool same_cuts(const std::vector<ClipRef>& a, const std::vector<ClipRef>& b) {
+  for (size_t s = 0; s < a.size(); ++s)
+    if (!same_cut(a[s], b[s])) return false;
+  return true;
+}
+
+// The actor directed afresh (the director's cache does not see the bodies' new future), its
+// waits resolved, each failed action replaced by a stand-in.
+void direct_fresh(const SceneModel& scene, int s, motion::StyleLibrary& styles, SceneState& state,
+                  const script::DirectorOptions& options, std::vector<FailureRecord>& failures) {
   ActorRun& run = state.actors[size_t(s)];
-  const std::shared_ptr<const SampledPrimitive> before =
-      run.director.final_cut ? run.director.final_cut->clip : nullptr;
+  resolve_waits(scene, s, state);
+  for (;;) {
+    run.director = {};
+    try {
+      direct_actor(scene, s, styles, state, options);
+      return;
+    } catch (const script::ActionFailure& f) {
+      stand_in(f, scene, state, failures);
+    }
+  }
+}
+
+// Each catch after the first action that begins more than kCatchLead before its grasp made to
+// wait until then (its predecessor holds): a reach at its own pace, not one slowed to span the
+// whole wait for the body. True when a wait changed.
+bool lead_catches(const SceneModel& scene, int s, SceneState& state) {
+  ActorRun& run = state.actors[size_t(s)];
+  const std::vector<script::PerformedAction>& actions = run.director.performance.actions;
+  bool changed = false;
+  for (size_t i = 1; i < actions.size() && i < run.action_ids.size(); ++i) {
+    const std::optional<motion::GraspPlan>& g = actions[i].output.grasp;
+    if (!g || g->object.empty()) continue;
+    const double lead = std::round((g->time - kCatchLead) * scene.fps) / scene.fps;
+    const auto known = run.earliest.find(run.action_ids[i]);
+    if (known != run.earliest.end() && known->second == kUnled) continue;
+    if (lead <= actions[i].start.time + 0.5 / scene.fps) continue;
+    run.earliest[run.action_ids[i]] = lead;
+    changed = true;
+  }
+  return changed;
+}
+
+bool has_failed(const std::vector<FailureRecord>& failures, int s, const std::string& action) {
+  for (const FailureRecord& f : failures)
+    if (f.actor == s && f.action == action) return true;
+  return false;
+}
+
+// The actor's failed actions given back their own model.
+void restore_failed(const SceneModel& scene, int s, SceneState& state,
+                    std::vector<FailureRecord>& failures) {
+  ActorRun& run = state.actors[size_t(s)];
   std::erase_if(failures, [&](const FailureRecord& f) {
     if (f.actor != s) return false;
     const int i = action_of(run, f.action);
@@ -88,16 +145,26 @@ bool redirect_catcher(const SceneModel& scene, int s, motion::StyleLibrary& styl
         scene.scripts[size_t(s)].script.actions[size_t(i)].action;
     return true;
   });
-  for (;;) {
-    run.director = {};  // the director's cache does not see the bodies' new future
-    try {
-      direct_actor(scene, s, styles, state, options);
-      break;
-    } catch (const script::ActionFailure& f) {
-      stand_in(f, scene, state, failures);
+}
+
+// The catcher directed afresh against the prediction in state.bodies, its failed actions given
+// back their own model first, then again with its catches led in (lead_catches) — a catch that
+// fails so is given back its whole wait.
+void redirect_catcher(const SceneModel& scene, int s, motion::StyleLibrary& styles,
+                      SceneState& state, const script::DirectorOptions& options,
+                      std::vector<FailureRecord>& failures) {
+  ActorRun& run = state.actors[size_t(s)];
+  for (int attempt = 0; attempt < kLeadAttempts; ++attempt) {
+    restore_failed(scene, s, state, failures);
+    direct_fresh(scene, s, styles, state, options, failures);
+    bool unled = false;
+    for (auto& [id, t] : run.earliest) {
+      if (t < 0.0 || !has_failed(failures, s, id)) continue;
+      t = kUnled;
+      unled = true;
     }
+    if (!unled && !lead_catches(scene, s, state)) break;
   }
-  return !same_cut(before, run.director.final_cut->clip);
 }
 
 // The frame's contacts that began and ended, as the triggers name them.
@@ -233,12 +300,13 @@ void predict_flights(const SceneModel& scene, motion::StyleLibrary& styles, Scen
     for (const int s : actor_order(scene))
       if (reads_flights(state, s, failures)) catchers.push_back(s);
     if (catchers.empty()) return;
+    const std::vector<ClipRef> simulated = final_cuts(state);
     simulate_loop(scene, styles, state, options, failures, false);  // the prediction
-    bool changed = false;
-    for (const int s : catchers)
-      changed = redirect_catcher(scene, s, styles, state, options, failures) || changed;
+    for (const int s : catchers) redirect_catcher(scene, s, styles, state, options, failures);
     direct_tolerant(scene, styles, state, options, failures);  // those that wait on them
-    if (!changed) return;
+    // Stable when every final-cut is the one the prediction simulated: a catch that moved a
+    // later throw by a frame (its grasp a frame earlier) is directed against that throw anew.
+    if (same_cuts(simulated, final_cuts(state))) return;
   }
 }
 

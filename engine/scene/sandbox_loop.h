@@ -7,8 +7,8 @@
 //                     the plan as it stands (run_loop's simulation without the triggers), that
 //                     simulation the prediction the catchers are
 //                     directed against again (from the world, not from the thrower's intent),
-//                     repeated while a catcher's final-cut changes (the catch moves a throw
-//                     that another catch reads);
+//                     repeated until the final-cuts are the ones the prediction simulated (a
+//                     catch moves a throw that another catch reads);
 //   run_loop          frame by frame to the scene's end: simulate the frame; its facts (the
 //                     contacts that began and ended, every named entity where the world has
 //                     it, the key-times reached, the failures); a planned grasp made early
@@ -29,7 +29,7 @@
 namespace shaker::scene {
 
 inline constexpr int kMaxFailures = 64;         // stand-ins per run, before giving up
-inline constexpr int kMaxPredictionPasses = 4;  // simulate, re-direct the catchers
+inline constexpr int kMaxPredictionPasses = 8;  // simulate, re-direct the catchers
 inline constexpr const char* kFailedStandIn = "motionless";
 // s: how early a planned grasp is made when its body strikes the grasping hand first.
 inline constexpr double kEarlyGrasp = 0.25;
@@ -39,6 +39,9 @@ inline constexpr double kPredictionBeyond = 5.0;
 // when the time comes; where the body is then is the world's business, not the plan's).
 inline constexpr double kPlannedGraspReach = 0.3;
 inline constexpr double kFlyingSpeed = 0.5;  // m/s: a body this fast is in flight
+// s before its grasp a catch begins (its predecessor holding until then) when it may begin
+// earlier: the transition into the reach and the reach at about their own pace.
+inline constexpr double kCatchLead = 1.0;
 
 void direct_tolerant(const SceneModel& scene, motion::StyleLibrary& styles, SceneState& state,
                      const script::DirectorOptions& options, std::vector<FailureRecord>& failures);

@@ -4,6 +4,7 @@
 // others when it was directed.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +24,9 @@ struct ActorRun {
   std::vector<int> read_versions;
   // Per action of `script`: its id (the file's, then those triggers' start-actions gave).
   std::vector<std::string> action_ids;
+  // Action id -> the earliest it may begin, beside its `after`: a catch begun a natural lead
+  // before its grasp (sandbox_loop.h), not a slow-motion reach from the moment it may.
+  std::map<std::string, double> earliest;
 };
 
 // A trigger that fired (the loop's, scene/sandbox_loop.h), at a frame's time.

@@ -252,6 +252,25 @@ void execute_action(const Script& script, int i, motion::StyleLibrary& styles,
 
 namespace {
 
+// Whether the action's key-times are the world's: a grasp of a body at the instant its model
+// found the body there (a catch). Its transition may not move them.
+bool world_timed(const motion::MotionModelOutput& out) {
+  return out.grasp && !out.grasp->object.empty();
+}
+
+// The transition's seconds into a world-timed action: the model's own, so that its key-times
+// stay where the world put them, when that is no faster than the transition needs (`needed`).
+// Else the action cannot be in time: motion::ActionFailed.
+double pinned_seconds(const PerformedAction& next, std::span<const KeyTime> raw, double end_at,
+                      double needed, double fps) {
+  const double own = end_at - raw.front().seconds;
+  if (own + 0.5 / fps >= needed) return own;
+  throw motion::ActionFailed(next.entry->name, "the transition into it needs " +
+                                                   format_number(needed) + " s, but its " +
+                                                   next.output.grasp->key_time + " is due " +
+                                                   format_number(own) + " s after it begins");
+}
+
 // The transition from `from` (the predecessor) into the executed action `e`, starting at
 // e.start.time: its methods, its duration (lengthened while a group would exceed its mass-speed
 // limit under a method that promises to keep them), the successor retimed to it, and the clip.
@@ -287,6 +306,8 @@ TransitionRecord plan_transition(const ClipPtr& from, PerformedAction& next, con
                        ? r.timing.seconds
                        : std::max(r.timing.seconds,
                                   std::ceil(r.steps_seconds * options.fps - 1e-9) / options.fps);
+  const bool pinned = world_timed(next.output);
+  if (pinned) seconds = pinned_seconds(next, raw, end_at, seconds, options.fps);
   for (int iteration = 0;; ++iteration) {
     const double t0 = next.start.time;
     next.output.key_times = retimed(raw, end_at, t0, seconds);
@@ -300,7 +321,7 @@ TransitionRecord plan_transition(const ClipPtr& from, PerformedAction& next, con
     r.clip = make_transition(std::move(spec));
     r.interval = {t0, t0 + seconds};
     r.peak_speed_ratio = peak_speed_ratio(*r.clip, r.interval, limits, options.fps);
-    if (!keep_limits || r.peak_speed_ratio <= 1.0 || iteration == kSpeedIterations) break;
+    if (pinned || !keep_limits || r.peak_speed_ratio <= 1.0 || iteration == kSpeedIterations) break;
     seconds = std::ceil(seconds * r.peak_speed_ratio * options.fps - 1e-9) / options.fps;
   }
   r.timing.seconds = seconds;

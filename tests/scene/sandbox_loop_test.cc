@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <fstream>
+#include <sstream>
 
 #include "physics/event_log.h"
 #include "scene/loop_events.h"
@@ -303,6 +305,68 @@ name = "hero"
   const Ran rest = run(std::string(kDrop));
   const SandboxFigures g = sandbox_figures(rest.model, rest.state, 0);
   EXPECT_EQ(g.hits, 0);
+}
+
+}  // namespace
+}  // namespace shaker::scene
+
+namespace shaker::scene {
+namespace {
+
+std::string shipped(const std::string& name) {
+  std::ifstream in(std::string(SHAKER_SOURCE_DIR) + "/scenes/" + name);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The ball's centre at the grasp's instant as it flew: the grasp is made at the frame's time,
+// after its state was written (the step to the next frame carries it on the palm).
+Vec3 flying_at_grasp(const physics::BodyTrajectory& ball, double t) {
+  return ball.frames.at(size_t(std::lround(t * 30.0))).position;
+}
+
+// scenes/catch.toml: three throws, three catches — bob's of ann's throw, ann's of bob's (which
+// follows his catch: its flight is known only once his catch is), bob's of ann's second — each
+// palm where the ball flies at the grasp; the catches begin a second before their grasps.
+TEST(SandboxLoop, TheCatchScenePlaysCatchThreeTimes) {
+  const Ran r = run(shipped("catch.toml"));
+  const SceneBodies& b = *r.state.bodies;
+  EXPECT_TRUE(b.failures.empty()) << (b.failures.empty() ? "" : b.failures[0].message);
+  std::vector<const physics::Connection*> catches;
+  int releases = 0;
+  for (const physics::Connection& c : b.connections) {
+    if (c.kind == physics::ConnectionKind::kRelease) ++releases;
+    if (c.kind == physics::ConnectionKind::kGrasp && c.t > 0.0) catches.push_back(&c);
+  }
+  EXPECT_EQ(releases, 3);
+  ASSERT_EQ(catches.size(), 3u);
+  const char* catchers[] = {"bob", "ann", "bob"};
+  const double times[] = {1.9667, 4.4667, 6.9};
+  for (size_t k = 0; k < 3; ++k) {
+    const physics::Connection& c = *catches[k];
+    EXPECT_EQ(c.grasp.actor, catchers[k]);
+    EXPECT_NEAR(c.t, times[k], 1e-3) << k;
+    const int s = c.grasp.actor == "ann" ? 0 : 1;
+    const Vec3 palm =
+        world_point(humanoid(), actor_pose(r.model, r.state, s, c.t),
+                    humanoid().find_bodypart(c.grasp.bodypart), c.grasp.offset->translation);
+    // Each ball strikes the waiting hand a frame before its planned grasp (its centre 8-13 cm from
+    // the palm: the hand's box reaches 11 cm past it, the ball's radius is 3.5 cm), taken there.
+    const double gap = glm::length(flying_at_grasp(b.trajectories[0], c.t) - palm);
+    EXPECT_LT(gap, 0.14) << k;
+  }
+  // The last catch holds the ball to the end: it never reaches the floor after the first throw.
+  for (const physics::ContactEvent& e : b.events) EXPECT_NE(e.b, "floor") << e.t;
+  // Each catch after a throw waits, then reaches: it begins at most kCatchLead before its grasp
+  // (here its predecessor's exit is a frame later).
+  for (const int s : {0, 1}) {
+    const script::PerformedAction& caught =
+        r.state.actors[size_t(s)].director.performance.actions.at(s == 0 ? 1 : 2);
+    const double lead = caught.output.grasp->time - caught.window.start;
+    EXPECT_LE(lead, kCatchLead + 1e-9) << s;
+    EXPECT_GE(lead, kCatchLead - 0.034) << s;
+  }
 }
 
 }  // namespace
