@@ -271,8 +271,10 @@ void carry_out(const SceneModel& scene, std::span<const FiredTrigger> fired, dou
   apply_body_actions(scene, state, fired, t, world, b.connections);
   const std::vector<ScriptEditRecord> edits =
       apply_trigger_actions(scene, fired, t, styles, state, options);
-  for (const ScriptEditRecord& e : edits)
+  for (const ScriptEditRecord& e : edits) {
     b.resyntheses.push_back({t, scene.name_of(scene.scripts[size_t(e.actor)].actor), e.from});
+    b.failures.insert(b.failures.end(), e.failures.begin(), e.failures.end());
+  }
   // The final-cuts before t are as they were, so the drive (which reads the state) goes on
   // smoothly; the connections still to come are the edited plan's.
   if (!edits.empty()) schedule = planned_connections(scene, state);

@@ -30,7 +30,6 @@ namespace shaker::scene {
 
 inline constexpr int kMaxFailures = 64;         // stand-ins per run, before giving up
 inline constexpr int kMaxPredictionPasses = 8;  // simulate, re-direct the catchers
-inline constexpr const char* kFailedStandIn = "motionless";
 // s: how early a planned grasp is made when its body strikes the grasping hand first.
 inline constexpr double kEarlyGrasp = 0.25;
 // s a prediction runs past the scene's end (a catch's horizon is at most this far).

@@ -43,6 +43,9 @@ struct ResynthesisRecord {
   double from = 0.0;
 };
 
+// The model an action that cannot meet its goal is replaced by: the actor holds still.
+inline constexpr const char* kFailedStandIn = "motionless";
+
 // An action that could not meet its goal in the world (a catch out of reach): the director left
 // it out (the actor holds still in its place) and the triggers heard of it at t.
 struct FailureRecord {

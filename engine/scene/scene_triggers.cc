@@ -1,8 +1,10 @@
 #include "scene/scene_triggers.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "scene/scene_world.h"
+#include "script/action_failure.h"
 #include "script/resynthesis.h"
 #include "script/script_edits.h"
 
@@ -11,11 +13,17 @@ namespace shaker::scene {
 namespace {
 
 constexpr double kKeyTimeSlack = 1e-9;  // s: a key-time at its window's end is reached
+constexpr int kMaxStandIns = 16;        // per edit, before giving up
+
+int action_index_of(const std::vector<std::string>& ids, const std::string& id,
+                    const std::string& actor) {
+  for (size_t i = 0; i < ids.size(); ++i)
+    if (ids[i] == id) return int(i);
+  throw Error("actor '" + actor + "' has no action '" + id + "'");
+}
 
 int action_index_of(const ActorRun& run, const std::string& id, const std::string& actor) {
-  for (size_t i = 0; i < run.action_ids.size(); ++i)
-    if (run.action_ids[i] == id) return int(i);
-  throw Error("actor '" + actor + "' has no action '" + id + "'");
+  return action_index_of(run.action_ids, id, actor);
 }
 
 // The edited script for one action; `ids` follows it.
@@ -38,6 +46,33 @@ script::Script edited_script(const TriggerAction& a, double t, const ActorRun& r
   return a.mode == StartMode::kInterrupt
              ? script::interrupt_action(run.script, placed, t, a.start, options.fps)
              : script::start_after_current(run.script, placed, t, a.start, options.fps);
+}
+
+// The actor re-synthesised from t with `edited`, each action that fails its goal in the world
+// replaced by holding still (the director state as it was before each attempt) and recorded.
+void resynthesize_standing_in(const SceneModel& scene, script::Script& edited,
+                              const std::vector<std::string>& ids, double t,
+                              motion::StyleLibrary& styles, const SceneState& state, ActorRun& run,
+                              const script::DirectorOptions& options, ScriptEditRecord& record) {
+  for (;;) {
+    try {
+      const SceneWorld world(scene, state);
+      script::resynthesize(edited, t, styles, world, run.director, options);
+      break;
+    } catch (const script::ActionFailure& f) {
+      if (record.failures.size() >= size_t(kMaxStandIns)) throw;
+      edited.actions.at(size_t(f.action())).action = script::Action{kFailedStandIn, "default", {}};
+      record.failures.push_back({0.0, record.actor, ids.at(size_t(f.action())),
+                                 "actor '" + f.actor() + "', " + f.what()});
+    }
+  }
+  // Heard when the stand-in begins; the triggers of frame t have been heard already.
+  for (FailureRecord& x : record.failures) {
+    const int i = action_index_of(ids, x.action, edited.actor.name);
+    const double start = run.director.performance.actions.at(size_t(i)).window.start;
+    x.t =
+        std::max(std::round(start * options.fps), std::round(t * options.fps) + 1.0) / options.fps;
+  }
 }
 
 }  // namespace
@@ -71,19 +106,19 @@ std::vector<ScriptEditRecord> apply_trigger_actions(const SceneModel& scene,
       if (a.kind != TriggerActionKind::kStartAction && a.kind != TriggerActionKind::kSetParameter)
         continue;
       ActorRun& run = state.actors.at(size_t(a.actor_script));
+      ScriptEditRecord record{a.actor_script, t, f.name, a.kind, {}};
       try {
         std::vector<std::string> ids = run.action_ids;
-        const script::Script edited = edited_script(a, t, run, options, ids);
-        const SceneWorld world(scene, state);
-        script::resynthesize(edited, t, styles, world, run.director, options);
-        run.script = edited;
+        script::Script edited = edited_script(a, t, run, options, ids);
+        resynthesize_standing_in(scene, edited, ids, t, styles, state, run, options, record);
+        run.script = std::move(edited);
         run.action_ids = std::move(ids);
         ++run.version;
       } catch (const Error& e) {
         throw Error("trigger '" + f.name + "' at " + format_number(t) + " s, actor '" + a.actor +
                     "': " + e.what());
       }
-      done.push_back({a.actor_script, t, f.name, a.kind});
+      done.push_back(std::move(record));
     }
   }
   return done;

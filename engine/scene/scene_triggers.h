@@ -22,20 +22,24 @@ namespace shaker::scene {
 std::vector<KeyTimeFact> key_time_facts(const SceneModel& scene, const SceneState& state,
                                         double after, double upto);
 
-// One re-synthesis made: which actor, from when, and why.
+// One re-synthesis made: which actor, from when, and why; the actions of the edited script
+// that could not meet their goals (script::ActionFailure), each stood in for (kFailedStandIn)
+// and heard by the triggers when its stand-in begins, or on the next frame if that is t.
 struct ScriptEditRecord {
   int actor = 0;  // script index
   double from = 0.0;
   std::string trigger;
   TriggerActionKind kind = TriggerActionKind::kStartAction;
+  std::vector<FailureRecord> failures;
 };
 
 // The script edits of `fired` (start-action, set-parameter), in order, each on the actor's
 // script as it stands and followed by that actor's re-synthesis from t (on a frame of
-// options.fps). Other actors are not re-directed, even those that read an edited one. Throws
+// options.fps). Other actors are not re-directed, even those that read an edited one. An
+// action that fails its goal in the world is stood in for (ScriptEditRecord::failures). Throws
 // shaker::Error naming the trigger for an edit that cannot be made (a parameter of an action
 // that has begun by t, an interrupt before the current action has begun) or a re-synthesis
-// that fails; the actors re-synthesised before it keep their new state.
+// that fails otherwise; the actors re-synthesised before it keep their new state.
 std::vector<ScriptEditRecord> apply_trigger_actions(const SceneModel& scene,
                                                     std::span<const FiredTrigger> fired, double t,
                                                     motion::StyleLibrary& styles, SceneState& state,

@@ -371,3 +371,58 @@ TEST(SandboxLoop, TheCatchScenePlaysCatchThreeTimes) {
 
 }  // namespace
 }  // namespace shaker::scene
+
+namespace shaker::scene {
+namespace {
+
+// A trigger's start-action that cannot meet its goal (a catch of a crate out of reach, started
+// when the ball lands) does not stop the run: it is an action-failed the second trigger hears
+// (the actor holding still in the catch's place), answered with a shrug.
+TEST(SandboxLoop, ATriggersActionThatFailsIsAnActionFailedOtherTriggersHear) {
+  const Ran r = run(std::string(kDrop) + R"([[trigger]]
+name = "ball-lands"
+  [[trigger.when]]
+  kind = "contact-begin"
+  a = "ball"
+  b = "floor"
+  [[trigger.do]]
+  kind = "start-action"
+  actor = "hero"
+  action = {id = "grab", model = "catch", object = "crate", horizon = 1.0}
+[[trigger]]
+name = "missed"
+  [[trigger.when]]
+  kind = "action-failed"
+  action = "hero.grab"
+  [[trigger.do]]
+  kind = "start-action"
+  actor = "hero"
+  action = {id = "sorry", model = "shrug"}
+)");
+  const SceneBodies& b = *r.state.bodies;
+  ASSERT_EQ(b.failures.size(), 1u);
+  EXPECT_EQ(b.failures[0].action, "grab");
+  EXPECT_NE(b.failures[0].message.find("body 'crate' comes within no hand's reach"),
+            std::string::npos)
+      << b.failures[0].message;
+  ASSERT_EQ(b.fired.size(), 2u);
+  EXPECT_EQ(b.fired[0].name, "ball-lands");
+  EXPECT_NEAR(b.fired[0].t, 0.4667, 1e-3);
+  EXPECT_EQ(b.fired[1].name, "missed");
+  // Heard when the stand-in begins (after the reach: the start-action is after-current).
+  const script::ActorState& hero = r.state.actors[0].director.performance;
+  ASSERT_EQ(hero.actions.size(), 3u);
+  EXPECT_EQ(r.state.actors[0].action_ids, (std::vector<std::string>{"reach", "grab", "sorry"}));
+  EXPECT_EQ(hero.actions[1].entry->name, "motionless");
+  EXPECT_EQ(hero.actions[2].entry->name, "shrug");
+  EXPECT_NEAR(b.failures[0].t, hero.actions[1].window.start, 0.5 / 30.0);
+  EXPECT_GT(b.failures[0].t, b.fired[0].t);
+  EXPECT_EQ(b.fired[1].t, b.failures[0].t);
+  EXPECT_NE(r.log.find("\"type\": \"action-failed\", \"actor\": \"hero\", \"action\": \"grab\""),
+            std::string::npos)
+      << r.log;
+  EXPECT_EQ(b.resyntheses.size(), 2u);
+}
+
+}  // namespace
+}  // namespace shaker::scene
