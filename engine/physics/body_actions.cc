@@ -21,6 +21,10 @@ btRigidBody& free_body(PhysicsState& state, int body, const char* call) {
   if (w.holds[body].actor >= 0)
     throw Error(std::string(call) + ": body " + describe_token(w.names[body]) +
                 " is held; release it first");
+  if (w.paths[body].moving())
+    throw Error(std::string(call) + ": body " + describe_token(w.names[body]) +
+                " is moving along a path until " + format_number(w.paths[body].times.back()) +
+                " s");
   return *w.objects[body];
 }
 

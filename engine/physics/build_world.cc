@@ -136,6 +136,7 @@ PhysicsState build_world(const PhysicsModel& model, ProxyDrive drive) {
   }
   w->holds.assign(model.bodies.size(), {});
   w->gaps.assign(model.bodies.size(), {});
+  w->paths.assign(model.bodies.size(), {});
   w->drive_out.resize(model.actors.size());
   for (size_t a = 0; a < model.actors.size(); ++a)
     w->drive_out[a].assign(model.actors[a].character->bodypart_count(), Transform{});

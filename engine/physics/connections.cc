@@ -30,6 +30,23 @@ int body_of(const PhysicsState& state, std::string_view name, const char* call) 
   }
 }
 
+// The bodypart's linear velocity at its frame's origin and its angular velocity, at t.
+std::pair<Vec3, Vec3> bodypart_velocity(PhysicsState::Impl& w, int actor, int part, double t) {
+  ActorTransforms before = w.drive_out, after = w.drive_out;
+  w.drive(t - kVelocityStep, before);
+  w.drive(t + kVelocityStep, after);
+  const Transform& x0 = before[actor][part];
+  const Transform& x1 = after[actor][part];
+  const Vec3 linear = (x1.translation - x0.translation) / (2.0 * kVelocityStep);
+  const Quat turn = glm::normalize(x1.rotation) * glm::inverse(glm::normalize(x0.rotation));
+  const Vec3 angular = quat_log(canonical(turn)) / (2.0 * kVelocityStep);
+  if (!is_finite(linear) || !is_finite(angular))
+    throw Error("release: the drive's velocity is not finite");
+  return {linear, angular};
+}
+
+}  // namespace
+
 void set_dynamic(PhysicsState::Impl& w, int body) {
   btRigidBody& b = *w.objects[body];
   b.setCollisionFlags(b.getCollisionFlags() & ~btCollisionObject::CF_KINEMATIC_OBJECT);
@@ -47,23 +64,6 @@ void set_kinematic(PhysicsState::Impl& w, int body) {
   b.updateInertiaTensor();
   b.forceActivationState(DISABLE_DEACTIVATION);
 }
-
-// The bodypart's linear velocity at its frame's origin and its angular velocity, at t.
-std::pair<Vec3, Vec3> bodypart_velocity(PhysicsState::Impl& w, int actor, int part, double t) {
-  ActorTransforms before = w.drive_out, after = w.drive_out;
-  w.drive(t - kVelocityStep, before);
-  w.drive(t + kVelocityStep, after);
-  const Transform& x0 = before[actor][part];
-  const Transform& x1 = after[actor][part];
-  const Vec3 linear = (x1.translation - x0.translation) / (2.0 * kVelocityStep);
-  const Quat turn = glm::normalize(x1.rotation) * glm::inverse(glm::normalize(x0.rotation));
-  const Vec3 angular = quat_log(canonical(turn)) / (2.0 * kVelocityStep);
-  if (!is_finite(linear) || !is_finite(angular))
-    throw Error("release: the drive's velocity is not finite");
-  return {linear, angular};
-}
-
-}  // namespace
 
 void grasp(PhysicsState& state, const Grasp& g) {
   PhysicsState::Impl& w = state.impl();
@@ -94,6 +94,7 @@ void grasp(PhysicsState& state, const Grasp& g) {
   }
   set_kinematic(w, body);
   w.holds[body] = {actor, part, offset};
+  w.paths[body] = {};  // a hand takes it off its path
   w.gaps[body] = {};
   btRigidBody& b = *w.objects[body];
   b.setWorldTransform(to_bt(hand * offset));

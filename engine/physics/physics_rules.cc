@@ -50,7 +50,8 @@ class Filter : public btOverlapFilterCallback {
 bool is_kinematic(const PhysicsState::Impl& w, int id) {
   const ObjectInfo& x = w.info[id];
   return x.kind == ObjectKind::kProxy ||
-         (x.kind == ObjectKind::kBody && w.holds[x.index].actor >= 0);
+         (x.kind == ObjectKind::kBody &&
+          (w.holds[x.index].actor >= 0 || w.paths[x.index].moving()));
 }
 
 bool rules_collide(const PhysicsState::Impl& w, int a, int b) {

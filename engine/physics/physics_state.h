@@ -104,6 +104,11 @@ std::optional<std::pair<int, int>> holder(const PhysicsState& state, int body);
 // impulse in N s at a world point.
 void set_body_velocity(PhysicsState& state, int body, const Vec3& linear, const Vec3& angular);
 void apply_impulse(PhysicsState& state, int body, const Vec3& impulse, const Vec3& point);
+// A free body moved kinematically from where it is now through `points` (world) at `speed`
+// m/s, its orientation kept: each substep it is placed on the polyline at the step's end with
+// the velocity that takes it there (so it pushes what it meets as a moving body would), gravity
+// and contacts moving it not at all; at the last point it is dynamic again, at rest.
+void move_body(PhysicsState& state, int body, std::span<const Vec3> points, double speed);
 // Metres from a world point to the body's surface, negative inside (a grasp's tolerance test:
 // the palm within a few centimetres of the body).
 double surface_distance(const PhysicsState& state, int body, const Vec3& point);

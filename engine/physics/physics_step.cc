@@ -170,6 +170,7 @@ void drive_proxies(PhysicsState& state, double t) {
   PhysicsState::Impl& w = state.impl();
   evaluate_drive(w, t, w.drive_out);
   place_kinematics(w, true);
+  place_paths(w, t);
 }
 
 void step(PhysicsState& state) {
@@ -178,6 +179,7 @@ void step(PhysicsState& state) {
   save_velocities(w);
   w.world->stepSimulation(w.dt, 0, w.dt);  // exactly one step of dt
   ++w.steps;
+  end_paths(w, time(state));
   check_finite_bodies(w);
   collect_contacts(w);
   close_release_gaps(w);

@@ -37,6 +37,15 @@ struct Hold {
   Transform offset;  // the body in the bodypart's frame
 };
 
+// A body moved kinematically along a polyline (prop_path.cc): the points from where it was when
+// it began, and the times it reaches each.
+struct PropPath {
+  std::vector<Vec3> points;   // world, the first where it began
+  std::vector<double> times;  // s of world time, per point
+  bool moving() const { return !points.empty(); }
+  Vec3 at(double t) const;
+};
+
 // After a release the body ignores its releasing actor until it is `distance` from the hand.
 struct ReleaseGap {
   int actor = -1;  // -1: none
@@ -79,6 +88,7 @@ struct PhysicsState::Impl {
   std::vector<btVector3> inertia;            // per body, local
   ActorTransforms drive_out;                 // the bodyparts at the current time
   std::vector<Hold> holds;                   // per body
+  std::vector<PropPath> paths;               // per body
   std::vector<ReleaseGap> gaps;              // per body
   std::vector<Contact> touching;
   std::vector<btVector3> pre_linear, pre_angular;  // per object, before the step
@@ -100,5 +110,11 @@ inline int object_id(const btCollisionObject* o) { return o->getUserIndex(); }
 // Forgets every contact point the body has (after its collision rules changed).
 void clear_manifolds(PhysicsState::Impl& w, const btCollisionObject* o);
 bool is_kinematic(const PhysicsState::Impl& w, int id);
+// A body made kinematic (held, or moved along a path) and dynamic again (connections.cc).
+void set_kinematic(PhysicsState::Impl& w, int body);
+void set_dynamic(PhysicsState::Impl& w, int body);
+// The bodies moving along paths placed at t, and those whose path has ended by t let go at rest.
+void place_paths(PhysicsState::Impl& w, double t);
+void end_paths(PhysicsState::Impl& w, double t);
 
 }  // namespace shaker::physics

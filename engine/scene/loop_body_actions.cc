@@ -1,5 +1,7 @@
 #include "scene/loop_body_actions.h"
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "scene/scene_world.h"
 #include "skeleton/forward_kinematics.h"
@@ -51,6 +53,18 @@ void release_body(const SceneModel& scene, const TriggerAction& a, double t,
   }
 }
 
+// m/s: the action's speed, or its path's length from `from` over its duration.
+double move_speed(const TriggerAction& a, const Vec3& from) {
+  if (!a.duration) return a.speed;
+  double length = 0.0;
+  Vec3 at = from;
+  for (const Vec3& p : a.path) {
+    length += glm::length(p - at);
+    at = p;
+  }
+  return std::max(length, 1e-9) / *a.duration;
+}
+
 void apply_one(const SceneModel& scene, const SceneState& state, const TriggerAction& a, double t,
                physics::PhysicsState& world, std::vector<physics::Connection>& made) {
   switch (a.kind) {
@@ -62,6 +76,11 @@ void apply_one(const SceneModel& scene, const SceneState& state, const TriggerAc
       const int b = physics::body_index(world, a.body);
       physics::apply_impulse(world, b, a.impulse,
                              a.point.value_or(physics::body_state(world, b).position));
+      break;
+    }
+    case TriggerActionKind::kMoveProp: {
+      const int b = physics::body_index(world, a.body);
+      physics::move_body(world, b, a.path, move_speed(a, physics::body_state(world, b).position));
       break;
     }
     case TriggerActionKind::kGrasp:
@@ -89,15 +108,6 @@ void apply_body_actions(const SceneModel& scene, const SceneState& state,
       }
     }
   }
-}
-
-void check_loop_actions(const SceneModel& scene) {
-  for (const Trigger& t : scene.triggers)
-    for (const TriggerAction& a : t.actions)
-      if (a.kind == TriggerActionKind::kMoveProp)
-        throw Error(a.where, "trigger '" + t.name +
-                                 "': move-prop is not carried out yet; set-velocity or "
-                                 "apply-impulse moves a body");
 }
 
 }  // namespace shaker::scene

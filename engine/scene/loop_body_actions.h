@@ -1,7 +1,7 @@
 // What fired triggers do to the physics world at a frame (issue 14): set a body's velocity, push
-// it with an impulse, a hand's grasp (the body where it is, within kTriggerGraspReach of the
-// palm) and release. The script edits are scene_triggers.h's; moving a prop along a path is not
-// done yet (the loop refuses it when the scene starts).
+// it with an impulse, move it kinematically along a path (physics::move_body, at its speed or
+// over its duration), a hand's grasp (the body where it is, within kTriggerGraspReach of the
+// palm) and release. The script edits are scene_triggers.h's.
 #pragma once
 
 #include <span>
@@ -22,8 +22,5 @@ inline constexpr double kTriggerGraspReach = 0.15;  // m from the palm to the bo
 void apply_body_actions(const SceneModel& scene, const SceneState& state,
                         std::span<const FiredTrigger> fired, double t, physics::PhysicsState& world,
                         std::vector<physics::Connection>& made);
-
-// The trigger actions the loop cannot carry out (move-prop): refused up front, at their line.
-void check_loop_actions(const SceneModel& scene);
 
 }  // namespace shaker::scene

@@ -47,9 +47,14 @@ std::string action_object(const TriggerAction& a) {
       o += key("body", json_string(a.body)) + key("impulse", vec3(a.impulse));
       if (a.point) o += key("point", vec3(*a.point));
       break;
-    case TriggerActionKind::kMoveProp:
-      o += key("body", json_string(a.body)) + key("speed", physics::event_number(a.speed));
+    case TriggerActionKind::kMoveProp: {
+      std::string path;
+      for (const Vec3& p : a.path) path += (path.empty() ? "" : ", ") + vec3(p);
+      o += key("body", json_string(a.body)) + key("path", "[" + path + "]") +
+           (a.duration ? key("duration", physics::event_number(*a.duration))
+                       : key("speed", physics::event_number(a.speed)));
       break;
+    }
   }
   return o + "}";
 }

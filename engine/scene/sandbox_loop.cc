@@ -320,7 +320,6 @@ void run_loop(const SceneModel& scene, motion::StyleLibrary& styles, SceneState&
 void simulate_loop(const SceneModel& scene, motion::StyleLibrary& styles, SceneState& state,
                    const script::DirectorOptions& options, std::vector<FailureRecord> failures,
                    bool triggered) {
-  check_loop_actions(scene);
   time_failures(scene, state, failures);
   physics::PhysicsState world =
       physics::build_world(physics_model(scene), final_cut_drive(scene, state));

@@ -52,7 +52,7 @@ const ActionKindName kActionKinds[] = {
     {"release", TriggerActionKind::kRelease, {"actor", "hand"}},
     {"set-velocity", TriggerActionKind::kSetVelocity, {"body", "velocity", "angular-velocity"}},
     {"apply-impulse", TriggerActionKind::kApplyImpulse, {"body", "impulse", "point"}},
-    {"move-prop", TriggerActionKind::kMoveProp, {"body", "path", "speed"}},
+    {"move-prop", TriggerActionKind::kMoveProp, {"body", "path", "speed", "duration"}},
 };
 
 struct ModeName {
@@ -319,6 +319,11 @@ void read_body_fields(const TomlReader& r, const toml::table& t, TriggerAction& 
       a.path = read_path(r, r.required(t, "path", "a move-prop"));
       if (const toml::node* n = t.get("speed"))
         a.speed = r.number_in(*n, "speed", 1e-3, 100.0, "m/s");
+      if (const toml::node* n = t.get("duration")) {
+        if (t.contains("speed"))
+          r.fail(*n, "'duration': a move-prop takes a speed or a duration, not both");
+        a.duration = r.number_in(*n, "duration", 1e-3, 3600.0, "s");
+      }
       break;
     default:
       break;
@@ -344,6 +349,10 @@ TriggerAction read_trigger_action(const TomlReader& r, const toml::table& t,
   if (const toml::node* n = t.get("body")) a.body = body_ref(r, *n, scene);
   if (!by_actor || a.kind == TriggerActionKind::kGrasp)
     r.required(t, "body", std::string("a ") + k.name);
+  if (a.kind == TriggerActionKind::kMoveProp &&
+      scene.registry.has<PropComponent>(scene.find(a.body)))
+    r.fail(*t.get("body"), "'body': move-prop moves a [[body]] (kinematically while it moves); " +
+                               describe_token(a.body) + " is a static prop");
   if (a.kind == TriggerActionKind::kStartAction) read_start_action(r, t, scene, o, scripts, a);
   if (a.kind == TriggerActionKind::kSetParameter) read_set_parameter(r, t, scene, scripts, a);
   read_body_fields(r, t, a);

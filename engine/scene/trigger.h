@@ -57,7 +57,7 @@ enum class TriggerActionKind {
   kRelease,       // `actor`'s `hand` lets go
   kSetVelocity,   // `body`'s linear (and angular) velocity
   kApplyImpulse,  // an impulse (N s) on `body`, at its centre or at `point`
-  kMoveProp,      // `body` (kinematic) along `path` at `speed`
+  kMoveProp,      // `body` (kinematic) along `path` at `speed` or over `duration`
 };
 
 enum class StartMode { kAfterCurrent, kInterrupt };
@@ -76,9 +76,10 @@ struct TriggerAction {
   std::string body;              // kGrasp and the body actions
   Vec3 velocity{0.0}, angular_velocity{0.0};
   Vec3 impulse{0.0};
-  std::optional<Vec3> point;  // kApplyImpulse: world point, else the centre
-  std::vector<Vec3> path;     // kMoveProp: world points, from where the body is
-  double speed = 1.0;         // kMoveProp, m/s
+  std::optional<Vec3> point;       // kApplyImpulse: world point, else the centre
+  std::vector<Vec3> path;          // kMoveProp: world points, from where the body is
+  double speed = 1.0;              // kMoveProp, m/s
+  std::optional<double> duration;  // kMoveProp: s over the whole path, instead of the speed
   SourceLocation where;
 };
 

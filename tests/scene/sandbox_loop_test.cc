@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -187,12 +188,6 @@ TEST(SandboxLoop, TheWorldRefusesWhatItCannotDo) {
       error_of(far).find("trigger 'ball-lands' at 0.466666667 s: grasp: hero's right palm is 1.04"),
       std::string::npos)
       << error_of(far);
-  std::string move = std::string(kDrop) + kTrigger;
-  const std::string impulse = "kind = \"apply-impulse\"\n  body = \"crate\"\n  impulse = [0, 0, 2]";
-  move.replace(move.find(impulse), impulse.size(),
-               "kind = \"move-prop\"\n  body = \"crate\"\n  path = [[1, 0, 1]]");
-  EXPECT_NE(error_of(move).find("move-prop is not carried out yet"), std::string::npos)
-      << error_of(move);
 }
 
 // A catch of a ball tossed up in front of the actor: the catch reads the simulated flight, so
@@ -422,6 +417,126 @@ name = "missed"
             std::string::npos)
       << r.log;
   EXPECT_EQ(b.resyntheses.size(), 2u);
+}
+
+}  // namespace
+}  // namespace shaker::scene
+
+namespace shaker::scene {
+namespace {
+
+// A crate moved kinematically along a path when the ball lands: 2 m along x at 1 m/s, pushing a
+// box that stands in its way.
+const char* kMover = R"(version = 1
+[[body]]
+name = "ball"
+shape = "sphere"
+size = [0.1, 0.1, 0.1]
+position = [0.6, 1.0, 0.8]
+restitution = 0.3
+[[body]]
+name = "pusher"
+size = [0.3, 0.3, 0.3]
+position = [-1.0, 0.15, 2.0]
+[[body]]
+name = "box"
+size = [0.2, 0.2, 0.2]
+position = [0.0, 0.1, 2.0]
+[[prop]]
+name = "table"
+size = [0.5, 0.7, 0.5]
+position = [2, 0, -2]
+[[actor]]
+name = "hero"
+  [[actor.action]]
+  model = "motionless"
+  duration = 3.5
+[[trigger]]
+name = "ball-lands"
+  [[trigger.when]]
+  kind = "contact-begin"
+  a = "ball"
+  b = "floor"
+  [[trigger.do]]
+  kind = "move-prop"
+  body = "pusher"
+  path = [[1.0, 0.15, 2.0]]
+  speed = 1.0
+)";
+
+TEST(SandboxLoop, AMovePropCarriesItsBodyAlongThePathAndPushesWhatItMeets) {
+  const Ran r = run(kMover);
+  const SceneBodies& b = *r.state.bodies;
+  ASSERT_EQ(b.fired.size(), 1u);
+  const double t0 = b.fired[0].t;
+  const int f0 = int(std::lround(t0 * 30.0));
+  const physics::BodyTrajectory& pusher = b.trajectories[1];
+  const physics::BodyTrajectory& box = b.trajectories[2];
+  ASSERT_EQ(pusher.name, "pusher");
+  // Where the path puts it, within 1 mm, every frame of the move (x = -1 + (t - t0) m/s).
+  for (int k = 0; k <= 60; ++k) {
+    const Vec3 at = pusher.frames.at(size_t(f0 + k)).position;
+    EXPECT_NEAR(at.x, -1.0 + k / 30.0, 1e-3) << k;
+    EXPECT_NEAR(at.y, 0.15, 1e-3) << k;
+    EXPECT_NEAR(at.z, 2.0, 1e-3) << k;
+  }
+  EXPECT_NEAR(pusher.frames.at(size_t(f0 + 15)).velocity.x, 1.0, 1e-6);
+  // At rest where the path ends (it is dynamic again), the box pushed ahead of it at its speed.
+  const physics::BodyState& end = pusher.frames.back();
+  EXPECT_NEAR(end.position.x, 1.0, 1e-3);
+  EXPECT_LT(glm::length(end.velocity), 1e-3);
+  EXPECT_NEAR(box.frames.at(size_t(f0 + 15)).position.x, 0.0, 1e-3);  // not reached yet
+  EXPECT_NEAR(box.frames.at(size_t(f0 + 45)).velocity.x, 1.0, 0.05);
+  EXPECT_GT(box.frames.back().position.x, 1.25 - 1e-3);  // in front of the pusher's face
+  EXPECT_NE(r.log.find("{\"kind\": \"move-prop\", \"body\": \"pusher\", \"path\": [[1, 0.15, 2]], "
+                       "\"speed\": 1}"),
+            std::string::npos)
+      << r.log;
+  EXPECT_EQ(run(kMover).log, r.log);
+}
+
+TEST(SandboxLoop, AMovePropOverADurationTakesThatLong) {
+  std::string text = kMover;
+  text.replace(text.find("speed = 1.0"), 11, "duration = 4.0");  // 2 m: 0.5 m/s
+  const Ran r = run(text);
+  const SceneBodies& b = *r.state.bodies;
+  const int f0 = int(std::lround(b.fired.at(0).t * 30.0));
+  EXPECT_NEAR(b.trajectories[1].frames.at(size_t(f0 + 30)).position.x, -0.5, 1e-3);
+}
+
+// The line and column (1-based) of `key` in `text`, `skip` characters on, as errors name them.
+std::string where(const std::string& text, const std::string& key, size_t skip = 0) {
+  const size_t at = text.find(key) + skip;
+  const size_t line_start = text.rfind('\n', at) + 1;
+  const long line = std::count(text.begin(), text.begin() + long(at), '\n') + 1;
+  return "s.toml:" + std::to_string(line) + ":" + std::to_string(at - line_start + 1) + ":";
+}
+
+TEST(SandboxLoop, AMovePropRefusesWhatItCannotMove) {
+  std::string both = kMover;
+  both.replace(both.find("  speed = 1.0"), 0, "  duration = 2.0\n");
+  const std::string e1 = error_of(both);
+  EXPECT_NE(
+      e1.find(where(both, "duration = 2.0", 11) + " 'duration': a move-prop takes a speed or a "
+                                                  "duration, not both"),
+      std::string::npos)
+      << e1;
+  std::string prop = kMover;
+  prop.replace(prop.find("body = \"pusher\""), 15, "body = \"table\"");
+  const std::string e2 = error_of(prop);
+  EXPECT_NE(e2.find(where(prop, "body = \"table\"", 7) + " 'body': move-prop moves a [[body]]"),
+            std::string::npos)
+      << e2;
+  std::string empty = kMover;
+  empty.replace(empty.find("[[1.0, 0.15, 2.0]]"), 18, "[]");
+  EXPECT_NE(
+      error_of(empty).find(where(empty, "path = []", 7) + " 'path': expected an array of points"),
+      std::string::npos)
+      << error_of(empty);
+  std::string slow = kMover;
+  slow.replace(slow.find("speed = 1.0"), 11, "speed = 0");
+  EXPECT_NE(error_of(slow).find(where(slow, "speed = 0", 8) + " 'speed'"), std::string::npos)
+      << error_of(slow);
 }
 
 }  // namespace
