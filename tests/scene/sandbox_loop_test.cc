@@ -7,7 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 
 #include "physics/event_log.h"
 #include "scene/loop_events.h"
@@ -185,12 +188,6 @@ TEST(SandboxLoop, TheWorldRefusesWhatItCannotDo) {
       error_of(far).find("trigger 'ball-lands' at 0.466666667 s: grasp: hero's right palm is 1.04"),
       std::string::npos)
       << error_of(far);
-  std::string move = std::string(kDrop) + kTrigger;
-  const std::string impulse = "kind = \"apply-impulse\"\n  body = \"crate\"\n  impulse = [0, 0, 2]";
-  move.replace(move.find(impulse), impulse.size(),
-               "kind = \"move-prop\"\n  body = \"crate\"\n  path = [[1, 0, 1]]");
-  EXPECT_NE(error_of(move).find("move-prop is not carried out yet"), std::string::npos)
-      << error_of(move);
 }
 
 // A catch of a ball tossed up in front of the actor: the catch reads the simulated flight, so
@@ -303,6 +300,243 @@ name = "hero"
   const Ran rest = run(std::string(kDrop));
   const SandboxFigures g = sandbox_figures(rest.model, rest.state, 0);
   EXPECT_EQ(g.hits, 0);
+}
+
+}  // namespace
+}  // namespace shaker::scene
+
+namespace shaker::scene {
+namespace {
+
+std::string shipped(const std::string& name) {
+  std::ifstream in(std::string(SHAKER_SOURCE_DIR) + "/scenes/" + name);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The ball's centre at the grasp's instant as it flew: the grasp is made at the frame's time,
+// after its state was written (the step to the next frame carries it on the palm).
+Vec3 flying_at_grasp(const physics::BodyTrajectory& ball, double t) {
+  return ball.frames.at(size_t(std::lround(t * 30.0))).position;
+}
+
+// scenes/catch.toml: three throws, three catches — bob's of ann's throw, ann's of bob's (which
+// follows his catch: its flight is known only once his catch is), bob's of ann's second — each
+// palm where the ball flies at the grasp; the catches begin a second before their grasps.
+TEST(SandboxLoop, TheCatchScenePlaysCatchThreeTimes) {
+  const Ran r = run(shipped("catch.toml"));
+  const SceneBodies& b = *r.state.bodies;
+  EXPECT_TRUE(b.failures.empty()) << (b.failures.empty() ? "" : b.failures[0].message);
+  std::vector<const physics::Connection*> catches;
+  int releases = 0;
+  for (const physics::Connection& c : b.connections) {
+    if (c.kind == physics::ConnectionKind::kRelease) ++releases;
+    if (c.kind == physics::ConnectionKind::kGrasp && c.t > 0.0) catches.push_back(&c);
+  }
+  EXPECT_EQ(releases, 3);
+  ASSERT_EQ(catches.size(), 3u);
+  const char* catchers[] = {"bob", "ann", "bob"};
+  const double times[] = {1.9667, 4.4667, 6.9};
+  for (size_t k = 0; k < 3; ++k) {
+    const physics::Connection& c = *catches[k];
+    EXPECT_EQ(c.grasp.actor, catchers[k]);
+    EXPECT_NEAR(c.t, times[k], 1e-3) << k;
+    const int s = c.grasp.actor == "ann" ? 0 : 1;
+    const Vec3 palm =
+        world_point(humanoid(), actor_pose(r.model, r.state, s, c.t),
+                    humanoid().find_bodypart(c.grasp.bodypart), c.grasp.offset->translation);
+    // Each ball strikes the waiting hand a frame before its planned grasp (its centre 8-13 cm from
+    // the palm: the hand's box reaches 11 cm past it, the ball's radius is 3.5 cm), taken there.
+    const double gap = glm::length(flying_at_grasp(b.trajectories[0], c.t) - palm);
+    EXPECT_LT(gap, 0.14) << k;
+  }
+  // The last catch holds the ball to the end: it never reaches the floor after the first throw.
+  for (const physics::ContactEvent& e : b.events) EXPECT_NE(e.b, "floor") << e.t;
+  // Each catch after a throw waits, then reaches: it begins at most kCatchLead before its grasp
+  // (here its predecessor's exit is a frame later).
+  for (const int s : {0, 1}) {
+    const script::PerformedAction& caught =
+        r.state.actors[size_t(s)].director.performance.actions.at(s == 0 ? 1 : 2);
+    const double lead = caught.output.grasp->time - caught.window.start;
+    EXPECT_LE(lead, kCatchLead + 1e-9) << s;
+    EXPECT_GE(lead, kCatchLead - 0.034) << s;
+  }
+}
+
+}  // namespace
+}  // namespace shaker::scene
+
+namespace shaker::scene {
+namespace {
+
+// A trigger's start-action that cannot meet its goal (a catch of a crate out of reach, started
+// when the ball lands) does not stop the run: it is an action-failed the second trigger hears
+// (the actor holding still in the catch's place), answered with a shrug.
+TEST(SandboxLoop, ATriggersActionThatFailsIsAnActionFailedOtherTriggersHear) {
+  const Ran r = run(std::string(kDrop) + R"([[trigger]]
+name = "ball-lands"
+  [[trigger.when]]
+  kind = "contact-begin"
+  a = "ball"
+  b = "floor"
+  [[trigger.do]]
+  kind = "start-action"
+  actor = "hero"
+  action = {id = "grab", model = "catch", object = "crate", horizon = 1.0}
+[[trigger]]
+name = "missed"
+  [[trigger.when]]
+  kind = "action-failed"
+  action = "hero.grab"
+  [[trigger.do]]
+  kind = "start-action"
+  actor = "hero"
+  action = {id = "sorry", model = "shrug"}
+)");
+  const SceneBodies& b = *r.state.bodies;
+  ASSERT_EQ(b.failures.size(), 1u);
+  EXPECT_EQ(b.failures[0].action, "grab");
+  EXPECT_NE(b.failures[0].message.find("body 'crate' comes within no hand's reach"),
+            std::string::npos)
+      << b.failures[0].message;
+  ASSERT_EQ(b.fired.size(), 2u);
+  EXPECT_EQ(b.fired[0].name, "ball-lands");
+  EXPECT_NEAR(b.fired[0].t, 0.4667, 1e-3);
+  EXPECT_EQ(b.fired[1].name, "missed");
+  // Heard when the stand-in begins (after the reach: the start-action is after-current).
+  const script::ActorState& hero = r.state.actors[0].director.performance;
+  ASSERT_EQ(hero.actions.size(), 3u);
+  EXPECT_EQ(r.state.actors[0].action_ids, (std::vector<std::string>{"reach", "grab", "sorry"}));
+  EXPECT_EQ(hero.actions[1].entry->name, "motionless");
+  EXPECT_EQ(hero.actions[2].entry->name, "shrug");
+  EXPECT_NEAR(b.failures[0].t, hero.actions[1].window.start, 0.5 / 30.0);
+  EXPECT_GT(b.failures[0].t, b.fired[0].t);
+  EXPECT_EQ(b.fired[1].t, b.failures[0].t);
+  EXPECT_NE(r.log.find("\"type\": \"action-failed\", \"actor\": \"hero\", \"action\": \"grab\""),
+            std::string::npos)
+      << r.log;
+  EXPECT_EQ(b.resyntheses.size(), 2u);
+}
+
+}  // namespace
+}  // namespace shaker::scene
+
+namespace shaker::scene {
+namespace {
+
+// A crate moved kinematically along a path when the ball lands: 2 m along x at 1 m/s, pushing a
+// box that stands in its way.
+const char* kMover = R"(version = 1
+[[body]]
+name = "ball"
+shape = "sphere"
+size = [0.1, 0.1, 0.1]
+position = [0.6, 1.0, 0.8]
+restitution = 0.3
+[[body]]
+name = "pusher"
+size = [0.3, 0.3, 0.3]
+position = [-1.0, 0.15, 2.0]
+[[body]]
+name = "box"
+size = [0.2, 0.2, 0.2]
+position = [0.0, 0.1, 2.0]
+[[prop]]
+name = "table"
+size = [0.5, 0.7, 0.5]
+position = [2, 0, -2]
+[[actor]]
+name = "hero"
+  [[actor.action]]
+  model = "motionless"
+  duration = 3.5
+[[trigger]]
+name = "ball-lands"
+  [[trigger.when]]
+  kind = "contact-begin"
+  a = "ball"
+  b = "floor"
+  [[trigger.do]]
+  kind = "move-prop"
+  body = "pusher"
+  path = [[1.0, 0.15, 2.0]]
+  speed = 1.0
+)";
+
+TEST(SandboxLoop, AMovePropCarriesItsBodyAlongThePathAndPushesWhatItMeets) {
+  const Ran r = run(kMover);
+  const SceneBodies& b = *r.state.bodies;
+  ASSERT_EQ(b.fired.size(), 1u);
+  const double t0 = b.fired[0].t;
+  const int f0 = int(std::lround(t0 * 30.0));
+  const physics::BodyTrajectory& pusher = b.trajectories[1];
+  const physics::BodyTrajectory& box = b.trajectories[2];
+  ASSERT_EQ(pusher.name, "pusher");
+  // Where the path puts it, within 1 mm, every frame of the move (x = -1 + (t - t0) m/s).
+  for (int k = 0; k <= 60; ++k) {
+    const Vec3 at = pusher.frames.at(size_t(f0 + k)).position;
+    EXPECT_NEAR(at.x, -1.0 + k / 30.0, 1e-3) << k;
+    EXPECT_NEAR(at.y, 0.15, 1e-3) << k;
+    EXPECT_NEAR(at.z, 2.0, 1e-3) << k;
+  }
+  EXPECT_NEAR(pusher.frames.at(size_t(f0 + 15)).velocity.x, 1.0, 1e-6);
+  // At rest where the path ends (it is dynamic again), the box pushed ahead of it at its speed.
+  const physics::BodyState& end = pusher.frames.back();
+  EXPECT_NEAR(end.position.x, 1.0, 1e-3);
+  EXPECT_LT(glm::length(end.velocity), 1e-3);
+  EXPECT_NEAR(box.frames.at(size_t(f0 + 15)).position.x, 0.0, 1e-3);  // not reached yet
+  EXPECT_NEAR(box.frames.at(size_t(f0 + 45)).velocity.x, 1.0, 0.05);
+  EXPECT_GT(box.frames.back().position.x, 1.25 - 1e-3);  // in front of the pusher's face
+  EXPECT_NE(r.log.find("{\"kind\": \"move-prop\", \"body\": \"pusher\", \"path\": [[1, 0.15, 2]], "
+                       "\"speed\": 1}"),
+            std::string::npos)
+      << r.log;
+  EXPECT_EQ(run(kMover).log, r.log);
+}
+
+TEST(SandboxLoop, AMovePropOverADurationTakesThatLong) {
+  std::string text = kMover;
+  text.replace(text.find("speed = 1.0"), 11, "duration = 4.0");  // 2 m: 0.5 m/s
+  const Ran r = run(text);
+  const SceneBodies& b = *r.state.bodies;
+  const int f0 = int(std::lround(b.fired.at(0).t * 30.0));
+  EXPECT_NEAR(b.trajectories[1].frames.at(size_t(f0 + 30)).position.x, -0.5, 1e-3);
+}
+
+// The line and column (1-based) of `key` in `text`, `skip` characters on, as errors name them.
+std::string where(const std::string& text, const std::string& key, size_t skip = 0) {
+  const size_t at = text.find(key) + skip;
+  const size_t line_start = text.rfind('\n', at) + 1;
+  const long line = std::count(text.begin(), text.begin() + long(at), '\n') + 1;
+  return "s.toml:" + std::to_string(line) + ":" + std::to_string(at - line_start + 1) + ":";
+}
+
+TEST(SandboxLoop, AMovePropRefusesWhatItCannotMove) {
+  std::string both = kMover;
+  both.replace(both.find("  speed = 1.0"), 0, "  duration = 2.0\n");
+  const std::string e1 = error_of(both);
+  EXPECT_NE(
+      e1.find(where(both, "duration = 2.0", 11) + " 'duration': a move-prop takes a speed or a "
+                                                  "duration, not both"),
+      std::string::npos)
+      << e1;
+  std::string prop = kMover;
+  prop.replace(prop.find("body = \"pusher\""), 15, "body = \"table\"");
+  const std::string e2 = error_of(prop);
+  EXPECT_NE(e2.find(where(prop, "body = \"table\"", 7) + " 'body': move-prop moves a [[body]]"),
+            std::string::npos)
+      << e2;
+  std::string empty = kMover;
+  empty.replace(empty.find("[[1.0, 0.15, 2.0]]"), 18, "[]");
+  EXPECT_NE(
+      error_of(empty).find(where(empty, "path = []", 7) + " 'path': expected an array of points"),
+      std::string::npos)
+      << error_of(empty);
+  std::string slow = kMover;
+  slow.replace(slow.find("speed = 1.0"), 11, "speed = 0");
+  EXPECT_NE(error_of(slow).find(where(slow, "speed = 0", 8) + " 'speed'"), std::string::npos)
+      << error_of(slow);
 }
 
 }  // namespace
