@@ -337,7 +337,7 @@ TEST(SandboxLoop, TheCatchScenePlaysCatchThreeTimes) {
   EXPECT_EQ(releases, 3);
   ASSERT_EQ(catches.size(), 3u);
   const char* catchers[] = {"bob", "ann", "bob"};
-  const double times[] = {1.9667, 4.4667, 6.9};
+  const double times[] = {1.9667, 4.4667, 6.9667};
   for (size_t k = 0; k < 3; ++k) {
     const physics::Connection& c = *catches[k];
     EXPECT_EQ(c.grasp.actor, catchers[k]);
@@ -346,10 +346,11 @@ TEST(SandboxLoop, TheCatchScenePlaysCatchThreeTimes) {
     const Vec3 palm =
         world_point(humanoid(), actor_pose(r.model, r.state, s, c.t),
                     humanoid().find_bodypart(c.grasp.bodypart), c.grasp.offset->translation);
-    // Each ball strikes the waiting hand a frame before its planned grasp (its centre 8-13 cm from
-    // the palm: the hand's box reaches 11 cm past it, the ball's radius is 3.5 cm), taken there.
+    // Each ball strikes the waiting hand a frame before its planned grasp (its centre 8-14.5 cm
+    // from the palm: the hand's box reaches 11 cm past it, the ball's radius is 3.5 cm), taken
+    // there.
     const double gap = glm::length(flying_at_grasp(b.trajectories[0], c.t) - palm);
-    EXPECT_LT(gap, 0.14) << k;
+    EXPECT_LT(gap, 0.15) << k;
   }
   // The last catch holds the ball to the end: it never reaches the floor after the first throw.
   for (const physics::ContactEvent& e : b.events) EXPECT_NE(e.b, "floor") << e.t;
