@@ -44,7 +44,7 @@ struct ActionInputs {
   // When the action's goal is due, as the director placed it (nullopt before it has been):
   // a target naming another actor's handle means where that handle is then, so models read
   // moving targets at it (target_time below).
-  std::optional<double> goal_time;
+  std::optional<double> goal_time = std::nullopt;
 };
 
 // The time moving targets are read at: the goal's, else the action's start.

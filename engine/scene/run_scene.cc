@@ -54,7 +54,8 @@ bool same_frames(const SampledPrimitive& a, const SampledPrimitive& b) {
 SceneState prepare_state(const SceneModel& scene) {
   SceneState state;
   for (const ActorScript& s : scene.scripts) {
-    ActorRun run{s.script, {}, 0, {}, {}};
+    ActorRun run;
+    run.script = s.script;
     for (const SceneAction& a : s.actions) run.action_ids.push_back(a.id);
     state.actors.push_back(std::move(run));
   }

@@ -25,7 +25,7 @@ struct SceneLoadOptions {
   // "ACTOR.ACTION.PARAM=VALUE" (`shaker run --set`): VALUE, read as a TOML value (else as a
   // string), replaces or adds the key PARAM of that action's table before it is read. ACTION is
   // the action's id.
-  std::vector<std::string> overrides;
+  std::vector<std::string> overrides = {};
 };
 
 SceneModel parse_scene(std::string_view text, const std::string& source,

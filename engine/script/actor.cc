@@ -42,7 +42,11 @@ void perform(const ActorModel& actor, ActorState& state, const Action& action,
   done.entry = &entry;
   done.style = styles.load(entry, action.style);
   done.start = action_start(actor, state);
-  motion::ActionInputs in{actor.character, done.style.get(), action.settings, done.start, &world};
+  motion::ActionInputs in{.model = actor.character,
+                          .style = done.style.get(),
+                          .settings = action.settings,
+                          .start = done.start,
+                          .world = &world};
   done.output = entry.factory()->execute(in);
   done.interval = {done.output.key_times.front().seconds, done.output.key_times.back().seconds};
   done.window = done.interval;

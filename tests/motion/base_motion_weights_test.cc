@@ -84,7 +84,9 @@ TEST(LatticeWeights, ReproducesLinearFunctionsExactly) {
     Vec3 mean(0.0);
     for (size_t i = 0; i < w.size(); ++i) {
       EXPECT_GT(w[i].weight, 0.0);
-      if (i > 0) EXPECT_GE(w[i - 1].weight, w[i].weight);
+      if (i > 0) {
+        EXPECT_GE(w[i - 1].weight, w[i].weight);
+      }
       mean += w[i].weight * lattice[size_t(w[i].index)];
     }
     EXPECT_NEAR(glm::length(mean - q), 0.0, 1e-12);

@@ -24,7 +24,11 @@ struct Fixture {
 
   ActionInputs inputs(std::vector<ParameterSetting> settings = {}) {
     script::ActorModel a{"a", &humanoid(), {}, std::nullopt};
-    return {&humanoid(), style.get(), std::move(settings), script::action_start(a, {}), &world};
+    return {.model = &humanoid(),
+            .style = style.get(),
+            .settings = std::move(settings),
+            .start = script::action_start(a, {}),
+            .world = &world};
   }
 };
 

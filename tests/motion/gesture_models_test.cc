@@ -40,8 +40,11 @@ std::string findings(const std::string& model, std::vector<ParameterSetting> set
   const PreparedStylePtr style = library().load(e, "default");
   const EmptyWorld world;
   script::ActorModel a{"a", &humanoid(), {}, std::nullopt};
-  const ActionInputs in{&humanoid(), style.get(), std::move(settings), script::action_start(a, {}),
-                        &world};
+  const ActionInputs in{.model = &humanoid(),
+                        .style = style.get(),
+                        .settings = std::move(settings),
+                        .start = script::action_start(a, {}),
+                        .world = &world};
   std::string s;
   for (const Finding& x : e.factory()->validate(in))
     s += (x.error ? "error: " : "note: ") + x.message + "\n";

@@ -177,8 +177,11 @@ TEST(JumpModel, FindingsOneInvalidInputAtATime) {
   const std::unique_ptr<MotionModel> m = e.factory();
   const auto findings = [&](std::vector<ParameterSetting> settings) {
     const script::ActorModel a{"a", &humanoid(), {}, std::nullopt};
-    const ActionInputs in{&humanoid(), s.get(), std::move(settings), script::action_start(a, {}),
-                          &world};
+    const ActionInputs in{.model = &humanoid(),
+                          .style = s.get(),
+                          .settings = std::move(settings),
+                          .start = script::action_start(a, {}),
+                          .world = &world};
     std::string out;
     for (const Finding& f : m->validate(in))
       out += (f.error ? "error: " : "note: ") + f.message + "\n";
@@ -208,8 +211,11 @@ TEST(JumpModel, FindingsOneInvalidInputAtATime) {
   EXPECT_THROW(parse_value(*find_decl(e.parameters, "height"), "high", humanoid()), Error);
   // execute refuses what validate finds, before any work.
   const script::ActorModel a{"a", &humanoid(), {}, std::nullopt};
-  const ActionInputs bad{
-      &humanoid(), s.get(), {set("height", "0.8")}, script::action_start(a, {}), &world};
+  const ActionInputs bad{.model = &humanoid(),
+                         .style = s.get(),
+                         .settings = {set("height", "0.8")},
+                         .start = script::action_start(a, {}),
+                         .world = &world};
   EXPECT_THROW(m->execute(bad), Error);
 }
 

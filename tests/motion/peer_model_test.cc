@@ -101,8 +101,11 @@ TEST(PeerModel, FindingsOneInvalidInputAtATime) {
   const std::unique_ptr<MotionModel> m = e.factory();
   const auto findings = [&](std::vector<ParameterSetting> settings) {
     const script::ActorModel a{"a", &humanoid(), {}, std::nullopt};
-    const ActionInputs in{&humanoid(), s.get(), std::move(settings), script::action_start(a, {}),
-                          &world};
+    const ActionInputs in{.model = &humanoid(),
+                          .style = s.get(),
+                          .settings = std::move(settings),
+                          .start = script::action_start(a, {}),
+                          .world = &world};
     std::string out;
     for (const Finding& f : m->validate(in))
       out += (f.error ? "error: " : "note: ") + f.message + "\n";

@@ -25,8 +25,11 @@ std::string findings(const std::string& model, std::vector<motion::ParameterSett
   const motion::PreparedStylePtr style = library().load(e, "default");
   const motion::EmptyWorld world;
   ActorModel a{"a", &humanoid(), {}, std::nullopt};
-  const motion::ActionInputs in{&humanoid(), style.get(), std::move(settings), action_start(a, {}),
-                                &world};
+  const motion::ActionInputs in{.model = &humanoid(),
+                                .style = style.get(),
+                                .settings = std::move(settings),
+                                .start = action_start(a, {}),
+                                .world = &world};
   std::string s;
   for (const motion::Finding& x : e.factory()->validate(in))
     s += (x.error ? "error: " : "note: ") + x.message + "\n";

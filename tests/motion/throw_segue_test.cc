@@ -52,7 +52,9 @@ TEST(ThrowSegue, PicksAndThrowsStandOnTheFeet) {
   }
   // Its palm on its ball at touch.
   for (const quality::GoalResult& g : d.metrics.goals) {
-    if (g.name.starts_with("3.")) EXPECT_LT(g.error, 1.0) << g.name;
+    if (g.name.starts_with("3.")) {
+      EXPECT_LT(g.error, 1.0) << g.name;
+    }
   }
 }
 

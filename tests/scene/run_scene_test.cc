@@ -97,13 +97,17 @@ TEST(RunScene, EveryShippedSceneMeetsItsGoalsAndTheQualityBounds) {
       for (const quality::GoalResult& g : a.metrics.goals) {
         bool stand_in = false;
         for (const std::string& p : stand_ins) stand_in = stand_in || g.name.starts_with(p);
-        if (!stand_in) EXPECT_TRUE(g.met) << what << " " << g.name;
+        if (!stand_in) {
+          EXPECT_TRUE(g.met) << what << " " << g.name;
+        }
       }
       // Each action reports its own goals' errors (a one-action script's goals are unprefixed).
       size_t reported = 0;
       for (const ActionFigures& x : a.actions)
         reported += (x.goal_error_mm || x.goal_error_deg) ? 1 : 0;
-      if (!a.metrics.goals.empty()) EXPECT_GE(reported, 1u) << what;
+      if (!a.metrics.goals.empty()) {
+        EXPECT_GE(reported, 1u) << what;
+      }
       EXPECT_LT(a.metrics.skate_mm, 1.0) << what;
       EXPECT_LT(a.metrics.penetration_mm, 5.0) << what;
       EXPECT_EQ(a.metrics.limit_violations, 0) << what;

@@ -48,7 +48,9 @@ facing = -90
   hand = "right"
 )";
 
-SceneModel parse(const std::string& text) { return parse_scene(text, "s.toml", {kStyles}); }
+SceneModel parse(const std::string& text) {
+  return parse_scene(text, "s.toml", {.styles_dir = kStyles});
+}
 
 std::string error_of(const std::string& text) {
   try {

@@ -58,7 +58,7 @@ name = "watch-done"
 )";
 
 struct Loop {
-  SceneModel scene = parse_scene(kScene, "t.toml", {kStyles});
+  SceneModel scene = parse_scene(kScene, "t.toml", {.styles_dir = kStyles});
   motion::StyleLibrary styles{kStyles, humanoid()};
   SceneState state = prepare_state(scene);
   script::DirectorOptions options;
@@ -166,7 +166,7 @@ name = "near"
   mode = "interrupt"
   action = {id = "see", model = "peer", target = "hero.L_Hand.palm"}
 )";
-  const SceneModel scene = parse_scene(text, "t.toml", {kStyles});
+  const SceneModel scene = parse_scene(text, "t.toml", {.styles_dir = kStyles});
   motion::StyleLibrary styles{kStyles, humanoid()};
   SceneState state = prepare_state(scene);
   run_scene(scene, styles, state, {});
@@ -214,7 +214,7 @@ name = "too-late"
   parameter = "hold-duration"
   value = 0.5
 )";
-  const SceneModel scene = parse_scene(text, "t.toml", {kStyles});
+  const SceneModel scene = parse_scene(text, "t.toml", {.styles_dir = kStyles});
   motion::StyleLibrary styles{kStyles, humanoid()};
   SceneState state = prepare_state(scene);
   run_scene(scene, styles, state, {});

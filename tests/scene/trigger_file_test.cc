@@ -28,7 +28,8 @@ name = "hero"
 )";
 
 SceneModel parse(const std::string& triggers) {
-  return parse_scene(std::string(kBase) + "name = \"cam\"\n" + triggers, "s.toml", {kStyles});
+  return parse_scene(std::string(kBase) + "name = \"cam\"\n" + triggers, "s.toml",
+                     {.styles_dir = kStyles});
 }
 
 std::string error_of(const std::string& triggers) {
@@ -173,12 +174,13 @@ TEST(TriggerFile, TheDocsExampleAndTheFuzzSeedRead) {
   const std::string example = docs.substr(begin, end - begin);
   const std::string scene = std::string(kBase) + "name = \"cam\"\n[[prop]]\nname = \"box\"\n" +
                             "size = [1, 1, 1]\nposition = [0, 0.5, 4]\n" + example;
-  const SceneModel s = parse_scene(scene, "docs.toml", {kStyles});
+  const SceneModel s = parse_scene(scene, "docs.toml", {.styles_dir = kStyles});
   ASSERT_EQ(s.triggers.size(), 1u);
   EXPECT_EQ(s.triggers[0].any.size(), 2u);
   EXPECT_EQ(s.triggers[0].actions.size(), 2u);
-  const SceneModel seed = load_scene(
-      std::string(SHAKER_SOURCE_DIR) + "/tests/fuzz/corpus/scene/triggers.toml", {kStyles});
+  const SceneModel seed =
+      load_scene(std::string(SHAKER_SOURCE_DIR) + "/tests/fuzz/corpus/scene/triggers.toml",
+                 {.styles_dir = kStyles});
   ASSERT_EQ(seed.triggers.size(), 1u);
   EXPECT_EQ(seed.triggers[0].any.size(), 4u);
   EXPECT_EQ(seed.triggers[0].any[0].all.size(), 5u);

@@ -48,7 +48,7 @@ struct Frames {
   SceneModel scene;
   TriggerState state;
   explicit Frames(const std::string& triggers)
-      : scene(parse_scene(scene_with(triggers), "t.toml", {kStyles})),
+      : scene(parse_scene(scene_with(triggers), "t.toml", {.styles_dir = kStyles})),
         state(prepare_triggers(scene.triggers)) {}
   // The names of the triggers that fire on `facts`.
   std::vector<std::string> step(const FrameFacts& facts) {
