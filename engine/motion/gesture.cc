@@ -25,10 +25,26 @@ ClipPtr place_in_frame(const ClipPtr& clip, const ActorFrame& frame) {
   return make_pivot(clip, Vec3(0.0), frame.rotation(), frame.origin);
 }
 
+namespace {
+
+// The motion outside the span `pieces` cover (each piece placed where its source lies, in order)
+// and the pieces inside it, mixed over the motion at `weight`.
+ClipPtr spliced(const ClipPtr& motion, std::vector<CompositeSegment> pieces, double weight) {
+  const CharacterModel& m = motion->model();
+  const TimeInterval i = motion->interval();
+  const double from = pieces.front().source->start, to = pieces.back().source->end;
+  std::vector<CompositeSegment> segments;
+  if (from > i.start) segments.emplace_back(motion, m.all_groups(), 0, TimeInterval{i.start, from});
+  for (CompositeSegment& p : pieces) segments.push_back(std::move(p));
+  if (i.end > to) segments.emplace_back(motion, m.all_groups(), 0, TimeInterval{to, i.end});
+  return make_mix(motion, make_composite(m, std::move(segments)), uniform_weights(m, weight));
+}
+
+}  // namespace
+
 ClipPtr steadied_hold(const ClipPtr& motion, double from, double to, double weight) {
   if (!(weight > 0.0) || !(to > from)) return motion;
   const CharacterModel& m = motion->model();
-  const TimeInterval i = motion->interval();
   // The steady version: the motion itself outside [from, to], and inside a Hermite from its pose
   // and velocity at `from` to those at `to` (C1 at both ends, none of the texture in between).
   TransitionSpec bridge;
@@ -38,11 +54,8 @@ ClipPtr steadied_hold(const ClipPtr& motion, double from, double to, double weig
   bridge.groups = m.all_groups();
   bridge.shapes.fill(TransitionShape::kPoseToPose);
   std::vector<CompositeSegment> steady;
-  if (from > i.start) steady.emplace_back(motion, m.all_groups(), 0, TimeInterval{i.start, from});
   steady.emplace_back(make_transition(bridge), m.all_groups(), 0, TimeInterval{from, to});
-  if (i.end > to) steady.emplace_back(motion, m.all_groups(), 0, TimeInterval{to, i.end});
-  return make_mix(motion, make_composite(m, std::move(steady)),
-                  uniform_weights(m, std::min(weight, 1.0)));
+  return spliced(motion, std::move(steady), std::min(weight, 1.0));
 }
 
 ClipPtr frozen_hold(const ClipPtr& motion, double from, double to, double settle, double weight) {
@@ -60,7 +73,6 @@ ClipPtr frozen_hold(const ClipPtr& motion, double from, double to, double settle
   // Held still at `from`; what the motion moved over [from, to] is then carried by a space-warp
   // easing out over [to, settle], where the motion moves fast enough to hide it.
   std::vector<CompositeSegment> held;
-  if (from > i.start) held.emplace_back(motion, m.all_groups(), 0, TimeInterval{i.start, from});
   ClipPtr still = make_hold(motion, from, TimeInterval{from, to});
   if (to > from) held.emplace_back(still, m.all_groups(), 0, TimeInterval{from, to});
   TransitionSpec settle_in;
@@ -70,8 +82,7 @@ ClipPtr frozen_hold(const ClipPtr& motion, double from, double to, double settle
   settle_in.groups = m.all_groups();
   settle_in.shapes.fill(TransitionShape::kWarp);
   held.emplace_back(make_transition(settle_in), m.all_groups(), 0, TimeInterval{to, settle});
-  if (i.end > settle) held.emplace_back(motion, m.all_groups(), 0, TimeInterval{settle, i.end});
-  return make_mix(motion, make_composite(m, std::move(held)), uniform_weights(m, weight));
+  return spliced(motion, std::move(held), weight);
 }
 
 Handedness performed_hand(const BaseMotion& b) {
