@@ -18,13 +18,14 @@
 #include "scene/scene_file.h"
 #include "scene/scene_metrics.h"
 #include "scene/scene_world.h"
+#include "scene_fixture.h"
 #include "skeleton/forward_kinematics.h"
 #include "skeleton/humanoid.h"
 
 namespace shaker::scene {
 namespace {
 
-const std::string kStyles = std::string(SHAKER_SOURCE_DIR) + "/styles";
+using namespace fixture;
 
 // A ball dropped beside a reaching actor lands at about 0.45 s; the trigger makes the actor peer
 // at it (interrupting the reach) and knocks the crate away.
@@ -73,7 +74,7 @@ struct Ran {
 
 Ran run(const std::string& text) {
   static motion::StyleLibrary styles(kStyles, humanoid());
-  Ran r{parse_scene(text, "s.toml", {kStyles, {}}), {}, {}};
+  Ran r{parse_text(text), {}, {}};
   r.state = prepare_state(r.model);
   script::DirectorOptions o;
   o.fps = r.model.fps;
@@ -83,12 +84,7 @@ Ran run(const std::string& text) {
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    run(text);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return message_of([&] { run(text); });
 }
 
 std::vector<std::string> lines_before(const std::string& log, double t) {

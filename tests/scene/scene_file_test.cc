@@ -4,12 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include "scene_fixture.h"
 #include "script/layer.h"
 
 namespace shaker::scene {
 namespace {
 
-const std::string kStyles = std::string(SHAKER_SOURCE_DIR) + "/styles";
+using namespace fixture;
 
 const char* kTwo = R"(version = 1
 fps = 30
@@ -48,21 +49,12 @@ facing = -90
   hand = "right"
 )";
 
-SceneModel parse(const std::string& text) {
-  return parse_scene(text, "s.toml", {.styles_dir = kStyles});
-}
-
 std::string error_of(const std::string& text) {
-  try {
-    parse(text);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return message_of([&] { parse_text(text); });
 }
 
 TEST(SceneFile, ReadsEntitiesScriptsAndReferences) {
-  const SceneModel s = parse(kTwo);
+  const SceneModel s = parse_text(kTwo);
   EXPECT_EQ(s.version, 1);
   EXPECT_DOUBLE_EQ(s.fps, 30.0);
   ASSERT_EQ(s.scripts.size(), 2u);
@@ -100,9 +92,7 @@ std::string head(int n) {
 }
 
 std::string replaced(const std::string& from, const std::string& to) {
-  std::string t = kTwo;
-  t.replace(t.find(from), from.size(), to);
-  return t;
+  return fixture::replaced(kTwo, from, to);
 }
 
 TEST(SceneFile, EachErrorClassHasItsMessageLineAndColumn) {
@@ -144,7 +134,7 @@ TEST(SceneFile, EachErrorClassHasItsMessageLineAndColumn) {
 
 TEST(SceneFile, TheLightIsReadAndAnImpossibleOneRefused) {
   const std::string lit = "[[light]]\nname = \"sun\"\ndirection = [1, -2, 0]\nintensity = 0.7\n";
-  const SceneModel s = parse(std::string(kTwo) + lit);
+  const SceneModel s = parse_text(std::string(kTwo) + lit);
   const LightComponent& l = s.registry.get<LightComponent>(s.find("sun"));
   EXPECT_EQ(l.direction, Vec3(1, -2, 0));
   EXPECT_DOUBLE_EQ(l.intensity, 0.7);
@@ -164,7 +154,7 @@ TEST(SceneFile, TheLightIsReadAndAnImpossibleOneRefused) {
 TEST(SceneFile, ALayeredActionGoesOnALayerOverTheActionBeforeIt) {
   const std::string layer =
       "  hand = \"right\"\n\n  [[actor.action]]\n  model = \"peer\"\n  layered = true\n";
-  const SceneModel s = parse(
+  const SceneModel s = parse_text(
       replaced("  hand = \"right\"\n", layer + "  start = \"goal:canonical:look\"\n  groups = "
                                                "\"Head_Neck,Torso:blend:0.25\"\n"));
   const script::Script& bob = s.scripts[1].script;
@@ -191,7 +181,8 @@ TEST(SceneFile, ALayeredActionWithThenContinuesTheLayersStream) {
       "  hand = \"right\"\n\n  [[actor.action]]\n  model = \"peer\"\n  layered = true\n"
       "  groups = \"Head_Neck\"\n\n  [[actor.action]]\n  model = \"peer\"\n  layered = true\n"
       "  then = true\n";
-  const SceneModel s = parse(replaced("  hand = \"right\"\n", layer + "  start = \"at:1.5\"\n"));
+  const SceneModel s =
+      parse_text(replaced("  hand = \"right\"\n", layer + "  start = \"at:1.5\"\n"));
   const script::Script& bob = s.scripts[1].script;
   ASSERT_EQ(bob.layers.size(), 1u);
   ASSERT_EQ(bob.layers[0].actions.size(), 2u);

@@ -7,12 +7,13 @@
 #include "physics/event_log.h"
 #include "scene/run_scene.h"
 #include "scene/scene_file.h"
+#include "scene_fixture.h"
 #include "skeleton/humanoid.h"
 
 namespace shaker::scene {
 namespace {
 
-const std::string kStyles = std::string(SHAKER_SOURCE_DIR) + "/styles";
+using namespace fixture;
 
 // reach.toml's actor reaching for the table top, a crate in the hand's way and a ball that
 // drops onto the table.
@@ -54,21 +55,12 @@ name = "actor"
   hold-duration = 1.0
 )";
 
-SceneModel parse(const std::string& text) { return parse_scene(text, "s.toml", {kStyles, {}}); }
-
 std::string error_of(const std::string& from, const std::string& to) {
-  std::string text = kReach;
-  text.replace(text.find(from), from.size(), to);
-  try {
-    parse(text);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return message_of([&] { parse_text(replaced(kReach, from, to)); });
 }
 
 TEST(ScenePhysics, BodiesCarryTheirPhysicsFields) {
-  const SceneModel s = parse(kReach);
+  const SceneModel s = parse_text(kReach);
   const RigidBodyComponent& ball = s.registry.get<RigidBodyComponent>(s.find("ball1"));
   EXPECT_EQ(ball.restitution, 0.5);
   EXPECT_EQ(ball.rolling_friction, 0.01);
@@ -98,7 +90,7 @@ TEST(ScenePhysics, BadPhysicsFieldsHaveTheirLineAndColumn) {
 }
 
 TEST(ScenePhysics, TheModelListsBodiesPropsAndActorsInEntityOrder) {
-  const physics::PhysicsModel m = physics_model(parse(kReach));
+  const physics::PhysicsModel m = physics_model(parse_text(kReach));
   ASSERT_EQ(m.bodies.size(), 4u);
   EXPECT_EQ(m.bodies[0].name, "crate");
   EXPECT_EQ(m.bodies[0].material.friction, 0.4);
@@ -117,7 +109,7 @@ struct Simulated {
 
 Simulated simulate() {
   static motion::StyleLibrary styles(kStyles, humanoid());
-  Simulated r{parse(kReach), {}, {}};
+  Simulated r{parse_text(kReach), {}, {}};
   r.state = prepare_state(r.model);
   run_scene(r.model, styles, r.state, {});
   r.sim = simulate_scene(r.model, r.state);

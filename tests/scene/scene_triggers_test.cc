@@ -13,13 +13,14 @@
 #include "scene/scene_file.h"
 #include "scene/scene_world.h"
 #include "scene/trigger_loop.h"
+#include "scene_fixture.h"
 #include "skeleton/forward_kinematics.h"
 #include "skeleton/humanoid.h"
 
 namespace shaker::scene {
 namespace {
 
-const std::string kStyles = std::string(SHAKER_SOURCE_DIR) + "/styles";
+using namespace fixture;
 
 const char* kScene = R"(version = 1
 [[actor]]
@@ -58,7 +59,7 @@ name = "watch-done"
 )";
 
 struct Loop {
-  SceneModel scene = parse_scene(kScene, "t.toml", {.styles_dir = kStyles});
+  SceneModel scene = parse_text(kScene, "t.toml");
   motion::StyleLibrary styles{kStyles, humanoid()};
   SceneState state = prepare_state(scene);
   script::DirectorOptions options;
@@ -166,7 +167,7 @@ name = "near"
   mode = "interrupt"
   action = {id = "see", model = "peer", target = "hero.L_Hand.palm"}
 )";
-  const SceneModel scene = parse_scene(text, "t.toml", {.styles_dir = kStyles});
+  const SceneModel scene = parse_text(text, "t.toml");
   motion::StyleLibrary styles{kStyles, humanoid()};
   SceneState state = prepare_state(scene);
   run_scene(scene, styles, state, {});
@@ -214,7 +215,7 @@ name = "too-late"
   parameter = "hold-duration"
   value = 0.5
 )";
-  const SceneModel scene = parse_scene(text, "t.toml", {.styles_dir = kStyles});
+  const SceneModel scene = parse_text(text, "t.toml");
   motion::StyleLibrary styles{kStyles, humanoid()};
   SceneState state = prepare_state(scene);
   run_scene(scene, styles, state, {});

@@ -6,13 +6,14 @@
 #include "scene/run_scene.h"
 #include "scene/scene_file.h"
 #include "scene/scene_metrics.h"
+#include "scene_fixture.h"
 #include "skeleton/forward_kinematics.h"
 #include "skeleton/humanoid.h"
 
 namespace shaker::scene {
 namespace {
 
-const std::string kStyles = std::string(SHAKER_SOURCE_DIR) + "/styles";
+using namespace fixture;
 
 const char* kShrug = R"(version = 1
 fps = 30
@@ -48,22 +49,15 @@ name = "ann"
 )";
 
 std::string replaced(const std::string& from, const std::string& to) {
-  std::string s = kShrug;
-  s.replace(s.find(from), from.size(), to);
-  return s;
+  return fixture::replaced(kShrug, from, to);
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    parse_scene(text, "s.toml", {kStyles, {}});
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return message_of([&] { parse_text(text); });
 }
 
 TEST(SceneTweaks, ReadsEveryFieldIntoTheActorsScript) {
-  const SceneModel m = parse_scene(kShrug, "s.toml", {kStyles, {}});
+  const SceneModel m = parse_text(kShrug);
   const std::vector<script::Tweak>& t = m.scripts.at(0).script.tweaks;
   ASSERT_EQ(t.size(), 3u);
   EXPECT_EQ(t[0].kind, script::TweakKind::kNail);
@@ -121,10 +115,10 @@ TEST(SceneTweaks, ALayerKeyAttachesItToALayeredAction) {
       replaced("  model = \"shrug\"\n",
                "  model = \"shrug\"\n\n  [[actor.action]]\n  model = "
                "\"check-watch\"\n  layered = true\n  groups = \"Left_Arm\"\n");
-  EXPECT_FALSE(parse_scene(layered, "s.toml", {kStyles, {}}).scripts.at(0).script.tweaks[1].layer);
+  EXPECT_FALSE(parse_text(layered).scripts.at(0).script.tweaks[1].layer);
   const std::string text =
       swap(layered, "  target = \"L_Bicep\"\n", "  target = \"L_Bicep\"\n  layer = 1\n");
-  const SceneModel with = parse_scene(text, "s.toml", {kStyles, {}});
+  const SceneModel with = parse_text(text);
   const script::Tweak& t = with.scripts.at(0).script.tweaks.at(1);
   ASSERT_TRUE(t.layer);
   EXPECT_EQ(*t.layer, 0);
@@ -145,7 +139,7 @@ Vec3 palm(const Clip& c, double t) {
 
 TEST(SceneTweaks, ARunHonoursThem) {
   static motion::StyleLibrary styles(kStyles, humanoid());
-  const SceneModel m = parse_scene(kShrug, "s.toml", {kStyles, {}});
+  const SceneModel m = parse_text(kShrug);
   SceneState state = prepare_state(m);
   run_scene(m, styles, state, {});
   const script::DirectorState& d = state.actors.at(0).director;

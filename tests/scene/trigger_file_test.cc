@@ -6,11 +6,12 @@
 #include <sstream>
 
 #include "scene/scene_file.h"
+#include "scene_fixture.h"
 
 namespace shaker::scene {
 namespace {
 
-const std::string kStyles = std::string(SHAKER_SOURCE_DIR) + "/styles";
+using namespace fixture;
 
 // 13 lines with the camera's name: the triggers start on line 14.
 const char* kBase = R"(version = 1
@@ -28,17 +29,11 @@ name = "hero"
 )";
 
 SceneModel parse(const std::string& triggers) {
-  return parse_scene(std::string(kBase) + "name = \"cam\"\n" + triggers, "s.toml",
-                     {.styles_dir = kStyles});
+  return parse_text(std::string(kBase) + "name = \"cam\"\n" + triggers);
 }
 
 std::string error_of(const std::string& triggers) {
-  try {
-    parse(triggers);
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return message_of([&] { parse(triggers); });
 }
 
 TEST(TriggerFile, ReadsConditionsGroupsAndActions) {
@@ -174,7 +169,7 @@ TEST(TriggerFile, TheDocsExampleAndTheFuzzSeedRead) {
   const std::string example = docs.substr(begin, end - begin);
   const std::string scene = std::string(kBase) + "name = \"cam\"\n[[prop]]\nname = \"box\"\n" +
                             "size = [1, 1, 1]\nposition = [0, 0.5, 4]\n" + example;
-  const SceneModel s = parse_scene(scene, "docs.toml", {.styles_dir = kStyles});
+  const SceneModel s = parse_text(scene, "docs.toml");
   ASSERT_EQ(s.triggers.size(), 1u);
   EXPECT_EQ(s.triggers[0].any.size(), 2u);
   EXPECT_EQ(s.triggers[0].actions.size(), 2u);

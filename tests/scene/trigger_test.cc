@@ -4,11 +4,12 @@
 
 #include "scene/scene_file.h"
 #include "scene/trigger_eval.h"
+#include "scene_fixture.h"
 
 namespace shaker::scene {
 namespace {
 
-const std::string kStyles = std::string(SHAKER_SOURCE_DIR) + "/styles";
+using namespace fixture;
 
 // Two actors, a ball and a box; `triggers` is appended.
 std::string scene_with(const std::string& triggers) {
@@ -48,7 +49,7 @@ struct Frames {
   SceneModel scene;
   TriggerState state;
   explicit Frames(const std::string& triggers)
-      : scene(parse_scene(scene_with(triggers), "t.toml", {.styles_dir = kStyles})),
+      : scene(parse_text(scene_with(triggers), "t.toml")),
         state(prepare_triggers(scene.triggers)) {}
   // The names of the triggers that fire on `facts`.
   std::vector<std::string> step(const FrameFacts& facts) {
