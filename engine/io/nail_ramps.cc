@@ -30,6 +30,14 @@ struct Ramp {
 
 using Paths = std::array<std::vector<Vec3>, 2>;  // per handle, per frame, world positions
 
+// What a ramp is checked against: the foot's handles, their pinned paths, and how far below the
+// floor a ramp's sole may reach.
+struct RampFrames {
+  const std::array<ik::ActorPoint, 2>& points;
+  const Paths& path;
+  double deepest;
+};
+
 std::array<std::vector<char>, 2> nailed_frames(const std::vector<NailRun>& runs, int frames) {
   std::array<std::vector<char>, 2> nailed = {std::vector<char>(frames, 0),
                                              std::vector<char>(frames, 0)};
@@ -50,6 +58,7 @@ std::vector<Ramp> fit_ramps(const std::vector<NailRun>& runs, int frames, int lo
   std::vector<char> taken(frames, 0);
   std::vector<Ramp> ramps;
   for (const NailRun& n : order) {
+    if (!n.ramped) continue;
     const int h = n.handle, o = 1 - h;
     Ramp r{h, n.last, 0, n.last + 1 < frames && nailed[o][n.last] && nailed[o][n.last + 1]};
     // Into a short gap before the handle's next nail, half of it: a ramp lags behind the path
@@ -171,21 +180,37 @@ double widest_turn(const CharacterModel& model, const SampledFrames& a, const Sa
   return widest;
 }
 
+// The largest step of a handle into frames [first, last].
+double largest_step(const std::vector<Vec3>& path, int first, int last) {
+  double step = 0.0;
+  for (int f = std::max(1, first); f <= std::min(last, int(path.size()) - 1); ++f)
+    step = std::max(step, glm::length(path[f] - path[f - 1]));
+  return step;
+}
+
 // The frames a ramp left unmet, where it put the sole deeper into the floor than the pinned
-// motion has it (a foot turned about its other handle dips a corner), or where it turned a joint
-// more than kMaxRampTurn from the pinned pose (a heel held back while the path pulls away: 49_02's
-// left foot 20.8 degrees from the capture's at frame 1280 at 120 fps), sorted.
+// motion has it (a foot turned about its other handle dips a corner) or more than `deepest`
+// below the floor, where it turned a joint more than kMaxRampTurn from the pinned pose (a heel
+// held back while the path pulls away: 49_02's left foot 20.8 degrees from the capture's at frame
+// 1280 at 120 fps), or where its handle steps further in a frame than the release it eases (a
+// ramp leaving at rest beside a path already moving catches up faster than the path), sorted.
 std::vector<int> failed_frames(const CharacterModel& model, const SampledFrames& pinned,
                                const ik::ConstraintEngineResult& r, int foot,
-                               const std::vector<Ramp>& ramps) {
+                               const std::vector<Ramp>& ramps, const RampFrames& at) {
   std::vector<int> failed = r.unsolved_frames;
+  const SampledFrames& ramped = r.final_cut->frames();
   const std::vector<double> before = sole_depths(model, pinned, foot);
-  const std::vector<double> after = sole_depths(model, r.final_cut->frames(), foot);
-  for (const Ramp& ramp : ramps)
+  const std::vector<double> after = sole_depths(model, ramped, foot);
+  const Paths path = handle_paths(model, ramped, at.points);
+  for (const Ramp& ramp : ramps) {
+    if (largest_step(path[ramp.handle], ramp.edge + 1, ramp.end() + 1) >
+        largest_step(at.path[ramp.handle], ramp.edge + 1, ramp.end() + 1))
+      failed.push_back(ramp.edge + 1);
     for (int f = ramp.edge + 1; f < ramp.end(); ++f)
-      if (after[f] > before[f] + kRampSink ||
-          widest_turn(model, pinned, r.final_cut->frames(), f) > kMaxRampTurn)
+      if (after[f] > before[f] + kRampSink || after[f] > at.deepest ||
+          widest_turn(model, pinned, ramped, f) > kMaxRampTurn)
         failed.push_back(f);
+  }
   std::sort(failed.begin(), failed.end());
   return failed;
 }
@@ -203,7 +228,8 @@ int drop_failed(std::vector<Ramp>& ramps, const std::vector<int>& failed) {
 }  // namespace
 
 RampedNails ramp_releases(const CharacterModel& model, const SampledFrames& pinned, int foot,
-                          const std::vector<NailRun>& runs, GroupSet groups, int threads) {
+                          const std::vector<NailRun>& runs, GroupSet groups, int threads,
+                          double deepest) {
   if (foot < 0 || foot > 1)
     throw Error("nail ramps: foot " + std::to_string(foot) + " is neither 0 (left) nor 1 (right)");
   for (const NailRun& r : runs)
@@ -227,7 +253,8 @@ RampedNails ramp_releases(const CharacterModel& model, const SampledFrames& pinn
   for (int attempt = 0; attempt < kRampAttempts && !ramps.empty(); ++attempt) {
     const ik::ConstraintEngineResult r =
         solve_ramps(model, pinned, points, path, ramps, groups, threads);
-    const std::vector<int> failed = failed_frames(model, pinned, r, foot, ramps);
+    const std::vector<int> failed =
+        failed_frames(model, pinned, r, foot, ramps, {points, path, deepest});
     if (failed.empty()) {
       out.frames = r.final_cut->frames();
       out.ramps = int(ramps.size());

@@ -8,6 +8,7 @@
 // ball holds), so that the two nails of one rigid foot agree.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "clip/sampled_primitive.h"
@@ -17,10 +18,12 @@
 namespace shaker {
 
 // One nail of a foot: its handle ([0] heel, [1] ball) held over frames [first, last], first <
-// last.
+// last. A nail whose release is not to be ramped (another pass eased it) still keeps ramps off
+// its frames.
 struct NailRun {
   int handle = 0;
   int first = 0, last = 0;
+  bool ramped = true;
 };
 
 struct RampedNails {
@@ -39,11 +42,13 @@ inline constexpr double kMaxRampTurn = 10.0 * kDegToRad;  // the most a ramp tur
 // kNailRamp long and kept to frames where its handle is free and no other ramp lies, and, turning
 // about the other handle, where that one is nailed (else where it is free), solved through the
 // constraint engine moving `groups`. A ramp the leg cannot follow, one that turns a joint more
-// than kMaxRampTurn from `pinned`, or one that puts the sole more
-// than kRampSink deeper into the floor than `pinned` has it, is left out and the rest solved
+// than kMaxRampTurn from `pinned`, one whose handle steps further in a frame than the release it
+// eases, or one that puts the sole more than kRampSink deeper into the floor than `pinned` has it
+// or more than `deepest` below it, is left out and the rest solved
 // again; after kRampAttempts solves that still miss, the frames come back unramped. Throws
 // shaker::Error for a foot other than 0 or 1 and a run with another handle or outside the frames.
 RampedNails ramp_releases(const CharacterModel& model, const SampledFrames& pinned, int foot,
-                          const std::vector<NailRun>& runs, GroupSet groups, int threads = 1);
+                          const std::vector<NailRun>& runs, GroupSet groups, int threads = 1,
+                          double deepest = std::numeric_limits<double>::infinity());
 
 }  // namespace shaker

@@ -180,7 +180,6 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
   const HandleContacts contacts =
       bridged_contacts(handle_contacts(model, frames), plants, frames.fps);
   std::array<std::vector<ik::TimedConstraint>, 2> nails;  // per foot
-  std::array<std::vector<NailRun>, 2> runs;
   // One nail per run of contact frames of one handle inside a plant: the heel from heel-strike
   // until it rises, the ball from toe-strike until lift-off, so the heel still peels off before
   // toe-off and the body is left alone.
@@ -202,7 +201,7 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
       int b = a;
       while (b + 1 <= p.last_frame && ((*touch[0])[b + 1] || (*touch[1])[b + 1])) ++b;
       const StretchNails stretch{model, frames, points, touch, legs[p.foot].foot, a, b};
-      stretch.add(*rough, nails[p.foot], runs[p.foot]);
+      stretch.add(*rough, nails[p.foot], out.feet[p.foot].runs);
       a = b + 1;
     }
     ++out.feet[p.foot].plants;
@@ -243,11 +242,11 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
     for (int with = 1; with <= 2 && !r.unsolved_frames.empty(); ++with) r = run(with);
     out.frames = r.final_cut->frames();
     if (releases == Releases::kRamped) {
-      RampedNails ramped = ramp_releases(model, out.frames, foot, runs[foot],
+      RampedNails ramped = ramp_releases(model, out.frames, foot, out.feet[foot].runs,
                                          leg_groups(model, legs[foot].foot), threads);
       out.frames = std::move(ramped.frames);
-      out.ramps += ramped.ramps;
-      out.dropped_ramps += ramped.dropped;
+      out.feet[foot].ramps = ramped.ramps;
+      out.feet[foot].dropped_ramps = ramped.dropped;
     }
     if (out.frames.frame_count != frames.frame_count)
       throw Error("pin plants: the final-cut has " + std::to_string(out.frames.frame_count) +
@@ -295,6 +294,36 @@ void lift_toes(const CharacterModel& model, SampledFrames& frames) {
   }
 }
 
+// The first pass's releases that the second pass left free (no nail of the second holding that
+// handle on the release's frame), ramped on the result: the first pass's nails still hold there
+// and let go in one frame (13_26's left ball 11.2 mm at frame 452 at 30 fps). Ramped before the
+// second pass, they moved the feet it detects and pins (21_01's right sole 11 mm into the floor
+// at frame 410 at 120 fps, where the second pass had lifted it out). On the result a ramp may
+// not take the sole more than kFreedSole below the floor either: slowed there, a capture's foot
+// sunk in the floor off its contacts became a sunk contact (49_02's right sole 10.2 mm at frame
+// 1634 at 120 fps).
+constexpr double kFreedSole = 2e-3;  // metres
+
+void ramp_capture_releases(const CharacterModel& model, CleanedPlants& c, int threads) {
+  const std::array<Leg, 2> legs = character_legs(model);
+  for (int foot = 0; foot < 2; ++foot) {
+    const std::vector<NailRun>& own = c.own.feet[foot].runs;
+    std::vector<NailRun> runs = own;
+    for (NailRun& r : runs) r.ramped = false;
+    for (const NailRun& r : c.capture.feet[foot].runs) {
+      const bool held = std::any_of(own.begin(), own.end(), [&](const NailRun& o) {
+        return o.handle == r.handle && o.first <= r.last && r.last <= o.last;
+      });
+      if (!held) runs.push_back(r);
+    }
+    RampedNails ramped = ramp_releases(model, c.own.frames, foot, runs,
+                                       leg_groups(model, legs[foot].foot), threads, kFreedSole);
+    c.own.frames = std::move(ramped.frames);
+    c.capture.feet[foot].ramps = ramped.ramps;
+    c.capture.feet[foot].dropped_ramps = ramped.dropped;
+  }
+}
+
 }  // namespace
 
 CleanedPlants clean_plants(const CharacterModel& model, const SampledFrames& frames,
@@ -302,10 +331,10 @@ CleanedPlants clean_plants(const CharacterModel& model, const SampledFrames& fra
   CleanedPlants out;
   out.capture = pin_plants(model, frames, plants, threads);
   out.own_plants = detect_footsteps(model, out.capture.frames);
-  // Only the result's releases are ramped: ramps in the first pass moved the feet the second
-  // pass detects and pins (21_01's right sole 11 mm into the floor at frame 410 at 120 fps, where
-  // the second pass had lifted it out).
+  // The second pass ramps its releases, then the first pass's that it left free are ramped on
+  // its result (ramp_capture_releases).
   out.own = pin_plants(model, out.capture.frames, out.own_plants, threads, Releases::kRamped);
+  ramp_capture_releases(model, out, threads);
   lift_toes(model, out.own.frames);
   return out;
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "io/footsteps.h"
+#include "io/nail_ramps.h"
 
 namespace shaker {
 
@@ -18,6 +19,9 @@ namespace shaker {
 struct FootPinning {
   int plants = 0;  // its plants
   int nailed = 0;  // those with at least one nail (a heel or ball touching for two frames)
+  std::vector<NailRun> runs;  // its nails
+  int ramps = 0;              // releases of its nails eased (io/nail_ramps.h)
+  int dropped_ramps = 0;      // ramps the leg could not follow, left out
   // A foot is "not planted" when it has no nailed plant: it never stood still on the floor (or
   // hovered over it) where the motion says it stood.
   bool planted() const { return nailed > 0; }
@@ -27,8 +31,6 @@ struct PinnedPlants {
   SampledFrames frames;  // the final-cut, as many frames as the input at the same rate
   int nails = 0;         // one per run of contact frames of a handle inside a plant
   std::array<FootPinning, 2> feet;
-  int ramps = 0;          // nail releases eased (Releases::kRamped)
-  int dropped_ramps = 0;  // ramps the leg could not follow, left out
   int warp_keys = 0;
   int constrained_frames = 0;        // frames solved by IK
   std::vector<int> unsolved_frames;  // frames where some nail was not met (the solver's tolerance)
@@ -51,7 +53,8 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
 // result's own feet show (detect_footsteps on it) and their own contacts: a foot the first pass
 // left resting on the floor without a nail (13_26 at 30 fps: 762 frame pairs, 326 mm of travel)
 // is pinned as well, so that the result does not skate on its own contacts (io/import_quality.h).
-// The second pass ramps its releases.
+// The second pass ramps its releases; then the first pass's releases that the second left free
+// are ramped on the result (capture.feet[].ramps).
 struct CleanedPlants {
   PinnedPlants capture;               // the pass on the given plants (the capture's)
   PinnedPlants own;                   // the pass on the result's own; own.frames is the result

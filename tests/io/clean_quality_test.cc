@@ -93,12 +93,9 @@ const char* const kCut =
     "a heel's ramp cut short where the ball lets go too (io/nail_ramps.h): the heel joins the "
     "path in one frame (05_03's right heel 7.0 mm at frame 105 at 30 fps)";
 const char* const kFirstPass =
-    "a release of the first pass's nails where the second pass nails nothing, so none ramps it "
-    "(13_26's left ball 11.2 mm at frame 452 at 30 fps)";
-const char* const kLag =
-    "a ramp's catch-up: leaving at rest beside a path already moving, the handle falls behind and "
-    "outruns the path to join it (79_08's right ball 23.9 mm at frame 79 at 30 fps, the path "
-    "11.3 mm)";
+    "a first pass's ball nail letting go a frame before the second pass's heel nail: no ramp fits "
+    "(one turning about the heel would outlast its nail, one of the ball alone would cross it), "
+    "and the heel's own ramp outruns its release (13_26's left ball at frame 452 at 30 fps)";
 const std::map<std::string, Known>& known() {
   static const std::map<std::string, Known> table = {
       {"02_04.bvh@30", {.pop = 0.31, .why = kRoot}},
@@ -106,7 +103,7 @@ const std::map<std::string, Known>& known() {
       {"02_06.bvh@30", {.pop = 1.41, .penetration = 46.8, .source = 46.1, .why = kSunk}},
       {"02_06.bvh@120", {.pop = 0.58, .penetration = 44.0, .source = 48.7, .why = kSunk}},
       {"05_03.bvh@30",
-       {.pop = 2.02, .penetration = 22.0, .broken = 1, .source = 21.4, .why = kCut}},
+       {.pop = 2.07, .penetration = 22.0, .broken = 1, .source = 21.4, .why = kCut}},
       {"05_03.bvh@120",
        {.pop = 0.36, .penetration = 22.4, .planted = 22.4, .source = 21.8, .why = kSunk}},
       {"06_14.bvh@30", {.pop = 3.31, .why = kSpike}},
@@ -118,12 +115,12 @@ const std::map<std::string, Known>& known() {
        {.pop = 1.24, .penetration = 39.0, .planted = 38.6, .source = 37.3, .why = kSunk}},
       {"13_11.bvh@30", {.pop = 7.42, .why = kSpike}},
       {"13_11.bvh@120", {.pop = 0.02, .why = kRoot}},
-      {"13_26.bvh@30", {.pop = 1.82, .penetration = 14.8, .source = 14.7, .why = kFirstPass}},
+      {"13_26.bvh@30", {.pop = 1.56, .penetration = 14.8, .source = 14.7, .why = kFirstPass}},
       {"13_26.bvh@120", {.pop = 0.26, .penetration = 15.5, .source = 15.4, .why = kSunk}},
       {"16_01.bvh@120", {.pop = 0.11, .why = kSpike}},
       {"16_11.bvh@30", {.pop = 4.12, .why = kSpike}},
-      {"21_01.bvh@30", {.pop = 2.05, .penetration = 6.3, .source = 14.3, .why = kSunk}},
-      {"33_01.bvh@30", {.pop = 7.44, .why = kSpike}},
+      {"21_01.bvh@30", {.pop = 0.06, .penetration = 6.3, .source = 14.3, .why = kSunk}},
+      {"33_01.bvh@30", {.pop = 3.33, .why = kSpike}},
       {"35_01.bvh@30", {.pop = 0.30, .why = kSpike}},
       {"35_01.bvh@120", {.pop = 1.21, .why = kSpike}},
       {"49_02.bvh@30",
@@ -136,8 +133,6 @@ const std::map<std::string, Known>& known() {
       {"49_02.bvh@120", {.pop = 0.16, .penetration = 75.3, .source = 75.2, .why = kSunk}},
       {"49_04.bvh@30", {.penetration = 7.9, .planted = 7.9, .source = 7.8, .why = kSunk}},
       {"49_04.bvh@120", {.pop = 0.11, .why = kSpike}},
-      {"79_08.bvh@30", {.pop = 0.20, .why = kLag}},
-      {"79_70.bvh@120", {.pop = 0.42, .why = kSpike}},
       {"79_71.bvh@30", {.pop = 0.55, .broken = 1, .why = kSpike}},
       {"79_91.bvh@30", {.pop = 0.56, .penetration = 6.5, .planted = 6.5, .why = kPivot}},
       {"79_91.bvh@120", {.pop = 0.96, .penetration = 29.4, .planted = 29.4, .why = kPivot}},

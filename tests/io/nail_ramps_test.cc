@@ -1,6 +1,7 @@
 // The releases of a foot's nails ramped (io/nail_ramps.h) on a motion built in code: the actor
 // stands still, walks off at 5 mm a frame, stands again and walks off again, rigidly (no leg
-// moves), with its left heel nailed while it stands.
+// moves), with its left heel nailed while it stands; where it walks off it first jumps 20 mm
+// (a nail letting go where the capture's foot has moved on) or not at all.
 #include "io/nail_ramps.h"
 
 #include <gtest/gtest.h>
@@ -19,23 +20,26 @@ namespace {
 constexpr int kFrames = 45;
 constexpr double kFps = 30.0;
 constexpr double kSpeed = 0.005;  // metres a frame while it moves
+constexpr double kJump = 0.02;    // metres it jumps as it walks off
+constexpr double kRelease = kJump + kSpeed;
 
-// Still on frames 0..14 and 20..30, moving on 15..19 and 31..44.
-double travel(int f) {
+// Still on frames 0..14 and 20..30, moving on 15..19 and 31..44, jumping `jump` into 15 and 31.
+double travel(int f, double jump) {
   if (f <= 14) return 0.0;
-  if (f <= 19) return kSpeed * (f - 14);
-  if (f <= 30) return kSpeed * 5;
-  return kSpeed * (5 + f - 30);
+  if (f <= 19) return jump + kSpeed * (f - 14);
+  if (f <= 30) return jump + kSpeed * 5;
+  return 2 * jump + kSpeed * (5 + f - 30);
 }
 
-SampledFrames stand_and_go() {
+SampledFrames stand_and_go(double jump = kJump) {
   const CharacterModel& h = humanoid();
   SampledFrames f;
   f.fps = kFps;
   f.frame_count = kFrames;
   f.groups = h.all_groups();
   f.rotations.assign(size_t(kFrames) * h.bodypart_count(), Vec3(0.0));
-  for (int i = 0; i < kFrames; ++i) f.root.push_back(h.rest_pose().root + Vec3(0, 0, travel(i)));
+  for (int i = 0; i < kFrames; ++i)
+    f.root.push_back(h.rest_pose().root + Vec3(0, 0, travel(i, jump)));
   return f;
 }
 
@@ -77,16 +81,15 @@ TEST(NailRamps, AReleasedHeelLeavesAtRestAndJoinsThePathAtItsSpeed) {
   EXPECT_EQ(out.ramps, 2);
   EXPECT_EQ(out.dropped, 0);
   const std::vector<double> before = heel_steps(in), after = heel_steps(out.frames);
-  EXPECT_NEAR(before[15], kSpeed, 1e-9);  // unramped, the heel takes the speed in one frame
-  EXPECT_NEAR(before[31], kSpeed, 1e-9);
-  // Between the two nails (four free frames) the ramp takes two, and the heel is on the path
+  EXPECT_NEAR(before[15], kRelease, 1e-9);  // unramped, the heel jumps in one frame
+  EXPECT_NEAR(before[31], kRelease, 1e-9);
+  // Between the two nails (five free frames) the ramp takes two, and the heel is on the path
   // again from frame 17; after the second, five (kNailRamp at 30 fps), on the path from frame 36.
-  EXPECT_LT(after[15], 0.3 * kSpeed);
-  EXPECT_LT(after[31], 0.1 * kSpeed);
-  // Its speed rises through the ramp; starting at rest beside a path already moving, it falls
-  // behind and then outruns the path to join it (a smoothstep's 1.69 times its speed at most).
-  for (int f = 31; f < 35; ++f) EXPECT_GT(after[f + 1], after[f]) << "frame " << f;
-  for (int f = 0; f < kFrames; ++f) EXPECT_LT(after[f], 1.7 * kSpeed) << "frame " << f;
+  EXPECT_LT(after[15], 0.3 * kRelease);
+  EXPECT_LT(after[31], 0.1 * kRelease);
+  // Its speed rises through the ramp, and no step of it is as long as the jump it spreads.
+  for (int f = 31; f < 34; ++f) EXPECT_GT(after[f + 1], after[f]) << "frame " << f;
+  for (int f = 0; f < kFrames; ++f) EXPECT_LT(after[f], 0.7 * kRelease) << "frame " << f;
   for (int f : {0, 14, 17, 18, 19, 20, 30, 36, 44})
     EXPECT_TRUE(same_frame(in, out.frames, f)) << "frame " << f;
   EXPECT_FALSE(same_frame(in, out.frames, 15));
@@ -94,6 +97,43 @@ TEST(NailRamps, AReleasedHeelLeavesAtRestAndJoinsThePathAtItsSpeed) {
   const RampedNails two = ramp_releases(h, in, 0, kHeelNails, leg, 2);
   EXPECT_EQ(two.frames.rotations, out.frames.rotations);
   EXPECT_EQ(two.frames.root, out.frames.root);
+}
+
+// Walking off without a jump, the heel takes the path's speed in one frame; a ramp leaving at
+// rest would fall behind and outrun the path to join it, a longer step than the release's.
+TEST(NailRamps, ARampOutrunningTheReleaseIsLeftOut) {
+  const CharacterModel& h = humanoid();
+  const SampledFrames in = stand_and_go(0.0);
+  const RampedNails out = ramp_releases(h, in, 0, kHeelNails, left_leg(h));
+  EXPECT_EQ(out.ramps, 0);
+  EXPECT_EQ(out.dropped, 2);
+  EXPECT_EQ(out.frames.rotations, in.rotations);
+}
+
+// A nail whose release another pass eased keeps its frames from ramps but is not ramped itself.
+TEST(NailRamps, ANailNotToBeRampedIsNot) {
+  const CharacterModel& h = humanoid();
+  const SampledFrames in = stand_and_go();
+  std::vector<NailRun> nails = kHeelNails;
+  nails[1].ramped = false;
+  const RampedNails out = ramp_releases(h, in, 0, nails, left_leg(h));
+  EXPECT_EQ(out.ramps, 1);
+  EXPECT_EQ(out.dropped, 0);
+  const std::vector<double> before = heel_steps(in), after = heel_steps(out.frames);
+  EXPECT_LT(after[15], 0.3 * kRelease);
+  for (int f = 18; f < kFrames; ++f) EXPECT_NEAR(after[f], before[f], 1e-9) << "frame " << f;
+}
+
+// A ramp whose sole would reach further below the floor than the caller allows is left out: the
+// actor standing 10 mm low, any ramp of its heel keeps the sole 10 mm in the floor.
+TEST(NailRamps, ARampBelowTheDeepestAllowedIsLeftOut) {
+  const CharacterModel& h = humanoid();
+  SampledFrames in = stand_and_go();
+  for (Vec3& r : in.root) r.y -= 0.01;
+  const RampedNails deep = ramp_releases(h, in, 0, kHeelNails, left_leg(h), 1, 0.002);
+  EXPECT_EQ(deep.ramps, 0);
+  EXPECT_EQ(deep.dropped, 2);
+  EXPECT_EQ(ramp_releases(h, in, 0, kHeelNails, left_leg(h)).ramps, 2);
 }
 
 TEST(NailRamps, WithoutRoomOrNailsTheFramesStay) {
