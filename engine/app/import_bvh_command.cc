@@ -46,6 +46,22 @@ std::string clean_feet_line(const CharacterModel& h, const PinnedPlants& pinned)
   return line;
 }
 
+// How many nail releases --clean ramped and left out, per foot, the capture pass's and the
+// result's own (io/nail_ramps.h).
+std::string clean_ramps_line(const CharacterModel& h, const CleanedPlants& c) {
+  std::string line = "  --clean ramped releases:";
+  const std::array<Leg, 2> legs = character_legs(h);
+  for (int s = 0; s < 2; ++s) {
+    const FootPinning &a = c.capture.feet[s], &b = c.own.feet[s];
+    line += std::string(s == 0 ? " " : "; ") + h.bodypart(legs[s].foot).name + " " +
+            std::to_string(a.ramps + b.ramps) + " eased, " +
+            std::to_string(a.dropped_ramps + b.dropped_ramps) + " left out (capture's " +
+            std::to_string(a.ramps) + ", " + std::to_string(a.dropped_ramps) + "; result's " +
+            std::to_string(b.ramps) + ", " + std::to_string(b.dropped_ramps) + ")";
+  }
+  return line + "\n";
+}
+
 // The rest alignment: its largest residual, the bodyparts without a source direction, and the
 // hands (or other leaves) turned from the motion.
 std::string alignment_lines(const CharacterModel& h, const RetargetReport& r) {
@@ -87,6 +103,7 @@ void print_clean(std::ostream& out, const CharacterModel& h, const CleanReport& 
       << " warp keys, " << a.constrained_frames + b.constrained_frames << " frame solves, "
       << unsolved.size() << " unsolved, worst residual "
       << fixed(1000.0 * std::max(a.max_residual, b.max_residual), 4) << " mm\n";
+  out << clean_ramps_line(h, c.cleaned);
   out << "  foot skate on each motion's own contacts (mean, p95): " << fixed(c.before.skate_mm, 3)
       << ", " << fixed(c.before.skate_p95_mm, 3) << " mm per planted frame before; "
       << fixed(c.after.skate_mm, 3) << ", " << fixed(c.after.skate_p95_mm, 3) << " after\n";

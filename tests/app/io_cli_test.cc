@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <string>
 
 #include "cli_files.h"
@@ -102,6 +103,12 @@ TEST(ImportBvhCli, CleanPinsThePlantsOfARealWalk) {
       run_shaker("import-bvh " + walk + " --resample 30 --clean --out " + dir + "/walk.style");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(has(r.out, " unsolved, worst residual ")) << r.out;
+  // The releases it ramped and left out, per foot and pass.
+  const std::regex ramps(
+      "  --clean ramped releases: L_Foot [0-9]+ eased, [0-9]+ left out \\(capture's [0-9]+, "
+      "[0-9]+; result's [0-9]+, [0-9]+\\); R_Foot [0-9]+ eased, [0-9]+ left out \\(capture's "
+      "[0-9]+, [0-9]+; result's [0-9]+, [0-9]+\\)\n");
+  EXPECT_TRUE(std::regex_search(r.out, ramps)) << r.out;
   // Skate (mean, p95) on each motion's own contacts, as the quality line after it says.
   const std::string skate = "foot skate on each motion's own contacts (mean, p95): ";
   const size_t at = r.out.find(skate);
