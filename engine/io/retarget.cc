@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "io/floor_level.h"
 #include "io/footsteps.h"
+#include "io/frame_passes.h"
 #include "io/frame_placement.h"
 #include "io/leaf_calibration.h"
 #include "io/legs.h"
@@ -93,16 +94,6 @@ std::vector<int> calibrated_leaves(const CharacterModel& t, const BoundJointMap&
   return out;
 }
 
-// The floor pass: the source's feet over every frame give its floor, which levels the source
-// and lifts it so its ankles stand as high above the floor as ours; the rotations of the joints
-// above the feet are kept for the main pass.
-// How far each foot's recorded points are moved so that both feet's floors are one, per foot,
-// and the source's plants.
-struct FloorPass {
-  std::array<double, 2> heel{}, ball{};
-  std::vector<FootPlant> plants;
-};
-
 // The source's plants from its recorded feet (io/footsteps.h; each foot's points on one floor).
 std::vector<FootPlant> source_plants(const std::array<std::vector<Vec3>, 2>& heel,
                                      const std::array<std::vector<Vec3>, 2>& ball,
@@ -114,6 +105,9 @@ std::vector<FootPlant> source_plants(const std::array<std::vector<Vec3>, 2>& hee
   return detect_footsteps(feet, rep.source_fps, 0.0);
 }
 
+// The floor pass (io/frame_passes.h FloorPass): the source's feet over every frame give its
+// floor, which levels the source and lifts it so its ankles stand as high above the floor as
+// ours; the rotations of the joints above the feet are kept for the main pass.
 FloorPass fit_floor(const SourceFeet& feet, int frames, double our_heel, SourcePoser& source,
                     FramePlacement& place, RetargetReport& rep) {
   const std::vector<int> joints = joints_and_ancestors(
@@ -215,73 +209,6 @@ SampledFrames empty_frames(const CharacterModel& target, double fps, int frames)
   return sf;
 }
 
-// Per foot and frame, how far a sole is raised: its ankle's and its ball goal's.
-struct SoleRaise {
-  std::array<std::vector<double>, 2> ankle, ball;
-};
-
-// What the placement kept of each frame leaves for after the passes: how far the limits moved
-// each bodypart, the wanted rotation of each calibrated leaf, and each foot's pitch
-// (FramePlacement::foot_turn) after it.
-struct PlacedFrames {
-  PlacedFrames(int frames, int n, size_t leaves)
-      : bodyparts(n),
-        moved(size_t(frames) * n),
-        wanted(leaves, std::vector<Quat>(frames)),
-        turn(frames) {}
-  const double* moved_at(int f) const { return moved.data() + size_t(f) * bodyparts; }
-
-  int bodyparts;
-  std::vector<double> moved;                // frame-major
-  std::vector<std::vector<Quat>> wanted;    // per calibrated leaf, per frame
-  std::vector<std::array<double, 2>> turn;  // per frame, per foot
-};
-
-// A pass placing frames in order, each with given sole raises, into out and placed.
-struct FramePass {
-  const std::array<std::vector<char>, 2>& planted;
-  const SourceFeet& feet;
-  const FloorPass& shift;
-  const std::vector<int>& needed;
-  const std::vector<int>& leaves;
-  SourcePoser& source;
-  FramePlacement& place;
-  PlacedFrames& placed;
-  Retargeted& out;
-
-  // Places frame f (after f - 1) with the raises eased; each planted foot's own goes to raised.
-  void place_at(int f, const SoleRaise& eased, SoleRaise& raised) {
-    source.pose(f, needed, false);
-    for (int s = 0; s < 2; ++s) {
-      place.planted[s] = planted[s][f];
-      place.ease_raise[s] = eased.ankle[s][f];
-      place.ease_ball_raise[s] = eased.ball[s][f];
-    }
-    const size_t n = place.moved.size();
-    out.frames.root[f] = place.place_frame(source, feet, out.frames.rotations.data() + f * n);
-    std::copy(place.moved.begin(), place.moved.end(), placed.moved.begin() + f * n);
-    for (size_t i = 0; i < leaves.size(); ++i) placed.wanted[i][f] = place.wanted[leaves[i]];
-    placed.turn[f] = place.foot_turn;
-    for (int s = 0; s < 2; ++s) {
-      raised.ankle[s][f] = place.planted_raise[s];
-      raised.ball[s][f] = place.planted_ball_raise[s];
-      out.source_heel[s][f] = source.position[feet.heel[s]] + Vec3(0, shift.heel[s], 0);
-      out.source_ball[s][f] = source.position[feet.ball[s]] + Vec3(0, shift.ball[s], 0);
-    }
-  }
-
-  // Would frame f be placed as the first pass placed it: no raise eased there, and the feet
-  // pitched (in the frame before) as the first pass had them?
-  bool same_as_first(int f, const SoleRaise& eased,
-                     const std::vector<std::array<double, 2>>& first_turn) const {
-    for (int s = 0; s < 2; ++s) {
-      if (eased.ankle[s][f] != 0.0 || eased.ball[s][f] != 0.0) return false;
-      if (f > 0 && place.foot_turn[s] != first_turn[f - 1][s]) return false;
-    }
-    return true;
-  }
-};
-
 }  // namespace
 
 Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const CharacterModel& target,
@@ -322,31 +249,7 @@ Retargeted retarget(const BvhMotion& m, const BoundJointMap& map, const Characte
                                                     planted_frames(shift.plants, 1, frames)};
   PlacedFrames placed(frames, target.bodypart_count(), leaves.size());
   FramePass pass{planted, feet, shift, needed, leaves, source, place, placed, out};
-  // Twice: once for each planted frame's sole correction, then with the corrections eased in and
-  // out around the plants (only this placement is kept). The second places again only the frames
-  // the eases reach, and those after them until the feet's pitch is the first pass's again: the
-  // rest it would place as the first did.
-  SoleRaise none;
-  for (int s = 0; s < 2; ++s) none.ankle[s] = none.ball[s] = std::vector<double>(frames);
-  SoleRaise first_raise = none;
-  for (int f = 0; f < frames; ++f) pass.place_at(f, none, first_raise);
-  if (!shift.plants.empty()) {
-    const int ease = std::max(1, int(std::lround(kSoleEase * rep.source_fps)));
-    SoleRaise eased, unused = none;
-    for (int s = 0; s < 2; ++s) {
-      eased.ankle[s] = eased_sole_raise(planted[s], first_raise.ankle[s], ease);
-      eased.ball[s] = eased_sole_raise(planted[s], first_raise.ball[s], ease);
-    }
-    const std::vector<std::array<double, 2>> first_turn = placed.turn;
-    place.foot_turn = {};
-    for (int f = 0; f < frames; ++f) {
-      if (pass.same_as_first(f, eased, first_turn)) {
-        place.foot_turn = first_turn[f];
-        continue;
-      }
-      pass.place_at(f, eased, unused);
-    }
-  }
+  pass.place_all(frames, rep.source_fps);
   for (int f = 0; f < frames; ++f) tally_clamps(placed.moved_at(f), placed.bodyparts, f, out);
   rep.leaf_calibration_degrees.assign(target.bodypart_count(), 0.0);
   calibrate_leaves(leaves, placed.wanted, place, out);
