@@ -52,11 +52,12 @@ std::string clean_ramps_line(const CharacterModel& h, const CleanedPlants& c) {
   std::string line = "  --clean ramped releases:";
   const std::array<Leg, 2> legs = character_legs(h);
   for (int s = 0; s < 2; ++s) {
-    const FootPinning &a = c.capture.feet[s], &b = c.own.feet[s];
+    const FootPinning& b = c.own.feet[s];
+    const int capture = b.earlier_ramps, capture_dropped = b.earlier_dropped_ramps;
     line += std::string(s == 0 ? " " : "; ") + h.bodypart(legs[s].foot).name + " " +
-            std::to_string(a.ramps + b.ramps) + " eased, " +
-            std::to_string(a.dropped_ramps + b.dropped_ramps) + " left out (capture's " +
-            std::to_string(a.ramps) + ", " + std::to_string(a.dropped_ramps) + "; result's " +
+            std::to_string(capture + b.ramps) + " eased, " +
+            std::to_string(capture_dropped + b.dropped_ramps) + " left out (capture's " +
+            std::to_string(capture) + ", " + std::to_string(capture_dropped) + "; result's " +
             std::to_string(b.ramps) + ", " + std::to_string(b.dropped_ramps) + ")";
   }
   return line + "\n";

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <tuple>
 
 #include "core/error.h"
 #include "ik/constraint_engine.h"
@@ -21,6 +22,7 @@ namespace {
 // The ramp after a nail's last frame `edge`: `inner` frames on their way, then frame end() on
 // the path; turning about the foot's other handle, or with the handle moving on its own.
 struct Ramp {
+  int run = 0;  // its nail's index
   int handle = 0;
   int edge = 0;
   int inner = 0;
@@ -30,12 +32,11 @@ struct Ramp {
 
 using Paths = std::array<std::vector<Vec3>, 2>;  // per handle, per frame, world positions
 
-// What a ramp is checked against: the foot's handles, their pinned paths, and how far below the
-// floor a ramp's sole may reach.
+// What a ramp is checked against: the foot's handles, their pinned paths, and the nails.
 struct RampFrames {
   const std::array<ik::ActorPoint, 2>& points;
   const Paths& path;
-  double deepest;
+  const std::vector<NailRun>& runs;
 };
 
 std::array<std::vector<char>, 2> nailed_frames(const std::vector<NailRun>& runs, int frames) {
@@ -46,21 +47,25 @@ std::array<std::vector<char>, 2> nailed_frames(const std::vector<NailRun>& runs,
   return nailed;
 }
 
-// Each release's ramp, as long as it may be (up to `longest` inner frames), in frame order: its
+// Each release's ramp, as long as it may be (up to `longest` inner frames), in order of rank and
+// then of frames: its
 // frames free of the handle's nails and of other ramps' inner frames, and of the other handle's
 // nails unless it turns about that handle, when that one is nailed through to the ramp's end.
 std::vector<Ramp> fit_ramps(const std::vector<NailRun>& runs, int frames, int longest) {
-  std::vector<NailRun> order = runs;
-  std::sort(order.begin(), order.end(), [](const NailRun& a, const NailRun& b) {
-    return a.last != b.last ? a.last < b.last : a.handle < b.handle;
+  std::vector<int> order(runs.size());
+  for (size_t i = 0; i < runs.size(); ++i) order[i] = int(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const NailRun &x = runs[a], &y = runs[b];
+    return std::tie(x.rank, x.last, x.handle) < std::tie(y.rank, y.last, y.handle);
   });
   const std::array<std::vector<char>, 2> nailed = nailed_frames(runs, frames);
   std::vector<char> taken(frames, 0);
   std::vector<Ramp> ramps;
-  for (const NailRun& n : order) {
+  for (const int i : order) {
+    const NailRun& n = runs[i];
     if (!n.ramped) continue;
     const int h = n.handle, o = 1 - h;
-    Ramp r{h, n.last, 0, n.last + 1 < frames && nailed[o][n.last] && nailed[o][n.last + 1]};
+    Ramp r{i, h, n.last, 0, n.last + 1 < frames && nailed[o][n.last] && nailed[o][n.last + 1]};
     // Into a short gap before the handle's next nail, half of it: a ramp lags behind the path
     // and catches up at its end (02_04's left heel 27.5 mm in one frame at 30 fps where a ramp
     // filled the four frames between two nails).
@@ -75,7 +80,9 @@ std::vector<Ramp> fit_ramps(const std::vector<NailRun>& runs, int frames, int lo
       r.inner = k;
     }
     if (r.inner == 0) continue;
-    for (int f = r.edge + 1; f < r.end(); ++f) taken[f] = 1;
+    // Its end too: there its handle is back on the pinned path, which a ramp of the other handle
+    // passing through that frame has left (a foot held in two places at once).
+    for (int f = r.edge + 1; f <= r.end(); ++f) taken[f] = 1;
     ramps.push_back(r);
   }
   return ramps;
@@ -143,10 +150,15 @@ ik::ConstraintEngineResult solve_ramps(const CharacterModel& model, const Sample
   for (const Ramp& r : ramps) {
     constraints.push_back(
         following(points[r.handle], ramp_targets(r, path), r.edge, pinned, groups));
-    if (r.turn)
-      constraints.push_back(following(points[1 - r.handle],
-                                      std::vector<Vec3>(r.inner + 2, path[1 - r.handle][r.edge]),
-                                      r.edge, pinned, groups));
+    // The other handle on its own pinned path: where an earlier pass's nail held it, the path
+    // has moved a little since, and a point fixed at the edge, unmet at the ramp's end, keyed a
+    // warp that bent the frames after it (79_08's left foot at frame 400 at 120 fps).
+    if (r.turn) {
+      const std::vector<Vec3>& o = path[1 - r.handle];
+      constraints.push_back(following(
+          points[1 - r.handle], std::vector<Vec3>(o.begin() + r.edge, o.begin() + r.end() + 1),
+          r.edge, pinned, groups));
+    }
   }
   ik::ConstraintEngineOptions options;
   options.fps = pinned.fps;
@@ -155,17 +167,23 @@ ik::ConstraintEngineResult solve_ramps(const CharacterModel& model, const Sample
                                    {}, options);
 }
 
-// Per frame, how far the foot's sole (foot and toes solids) reaches below the floor.
-std::vector<double> sole_depths(const CharacterModel& model, const SampledFrames& f, int foot) {
-  std::vector<double> depth(f.frame_count);
+// The foot at frame f: how far its sole (foot and toes solids) reaches below the floor, and
+// where its handles are.
+struct FootFrame {
+  double depth = 0.0;
+  std::array<Vec3, 2> handle;
+};
+FootFrame foot_frame(const CharacterModel& model, const SampledFrames& frames, int f, int foot,
+                     const std::array<ik::ActorPoint, 2>& points) {
   Pose pose;
-  std::vector<Transform> world(model.bodypart_count());
-  for (int i = 0; i < f.frame_count; ++i) {
-    sampled_pose(f, i, model.bodypart_count(), pose);
-    world_transforms(model, pose, world);
-    depth[i] = std::max(0.0, -foot_lowest_point(model, world, foot));
-  }
-  return depth;
+  Transform world[kMaxBodyparts];
+  const int n = model.bodypart_count();
+  sampled_pose(frames, f, n, pose);
+  world_transforms(model, pose, std::span<Transform>(world, n));
+  FootFrame out;
+  out.depth = std::max(0.0, -foot_lowest_point(model, std::span<const Transform>(world, n), foot));
+  for (int h = 0; h < 2; ++h) out.handle[h] = world[points[h].bodypart].apply(points[h].local);
+  return out;
 }
 
 // The largest turn of any joint between two frames' poses.
@@ -180,14 +198,6 @@ double widest_turn(const CharacterModel& model, const SampledFrames& a, const Sa
   return widest;
 }
 
-// The largest step of a handle into frames [first, last].
-double largest_step(const std::vector<Vec3>& path, int first, int last) {
-  double step = 0.0;
-  for (int f = std::max(1, first); f <= std::min(last, int(path.size()) - 1); ++f)
-    step = std::max(step, glm::length(path[f] - path[f - 1]));
-  return step;
-}
-
 // The frames a ramp left unmet, where it put the sole deeper into the floor than the pinned
 // motion has it (a foot turned about its other handle dips a corner) or more than `deepest`
 // below the floor, where it turned a joint more than kMaxRampTurn from the pinned pose (a heel
@@ -199,37 +209,42 @@ std::vector<int> failed_frames(const CharacterModel& model, const SampledFrames&
                                const std::vector<Ramp>& ramps, const RampFrames& at) {
   std::vector<int> failed = r.unsolved_frames;
   const SampledFrames& ramped = r.final_cut->frames();
-  const std::vector<double> before = sole_depths(model, pinned, foot);
-  const std::vector<double> after = sole_depths(model, ramped, foot);
-  const Paths path = handle_paths(model, ramped, at.points);
   for (const Ramp& ramp : ramps) {
-    if (largest_step(path[ramp.handle], ramp.edge + 1, ramp.end() + 1) >
-        largest_step(at.path[ramp.handle], ramp.edge + 1, ramp.end() + 1))
-      failed.push_back(ramp.edge + 1);
-    for (int f = ramp.edge + 1; f < ramp.end(); ++f)
-      if (after[f] > before[f] + kRampSink || after[f] > at.deepest ||
+    const int h = ramp.handle, last = std::min(ramp.end() + 1, pinned.frame_count - 1);
+    Vec3 from = at.path[h][ramp.edge];
+    double step = 0.0, release = 0.0;  // the largest steps of the ramp and of the release
+    for (int f = ramp.edge + 1; f <= last; ++f) {
+      const FootFrame after = foot_frame(model, ramped, f, foot, at.points);
+      step = std::max(step, glm::length(after.handle[h] - from));
+      release = std::max(release, glm::length(at.path[h][f] - at.path[h][f - 1]));
+      from = after.handle[h];
+      if (f >= ramp.end()) continue;
+      const double before = foot_frame(model, pinned, f, foot, at.points).depth;
+      if (after.depth > before + kRampSink || after.depth > at.runs[ramp.run].deepest ||
           widest_turn(model, pinned, ramped, f) > kMaxRampTurn)
         failed.push_back(f);
+    }
+    if (step > release) failed.push_back(ramp.edge + 1);
   }
   std::sort(failed.begin(), failed.end());
   return failed;
 }
 
-// Removes the ramps over any of the (sorted) failed frames; returns how many.
-int drop_failed(std::vector<Ramp>& ramps, const std::vector<int>& failed) {
-  const size_t before = ramps.size();
+// Removes the ramps over any of the (sorted) failed frames, their nails' releases dropped.
+void drop_failed(std::vector<Ramp>& ramps, const std::vector<int>& failed, RampedNails& out) {
   std::erase_if(ramps, [&](const Ramp& r) {
     const auto it = std::lower_bound(failed.begin(), failed.end(), r.edge);
-    return it != failed.end() && *it <= r.end();
+    if (it == failed.end() || *it > r.end()) return false;
+    out.release[r.run] = Release::kDropped;
+    ++out.dropped;
+    return true;
   });
-  return int(before - ramps.size());
 }
 
 }  // namespace
 
 RampedNails ramp_releases(const CharacterModel& model, const SampledFrames& pinned, int foot,
-                          const std::vector<NailRun>& runs, GroupSet groups, int threads,
-                          double deepest) {
+                          const std::vector<NailRun>& runs, GroupSet groups, int threads) {
   if (foot < 0 || foot > 1)
     throw Error("nail ramps: foot " + std::to_string(foot) + " is neither 0 (left) nor 1 (right)");
   for (const NailRun& r : runs)
@@ -241,6 +256,7 @@ RampedNails ramp_releases(const CharacterModel& model, const SampledFrames& pinn
                   std::to_string(pinned.frame_count) + " frames");
   RampedNails out;
   out.frames = pinned;
+  out.release.assign(runs.size(), Release::kStep);
   const int longest = std::max(1, int(std::lround(kNailRamp * pinned.fps)));
   std::vector<Ramp> ramps = fit_ramps(runs, pinned.frame_count, longest);
   if (ramps.empty()) return out;
@@ -254,14 +270,16 @@ RampedNails ramp_releases(const CharacterModel& model, const SampledFrames& pinn
     const ik::ConstraintEngineResult r =
         solve_ramps(model, pinned, points, path, ramps, groups, threads);
     const std::vector<int> failed =
-        failed_frames(model, pinned, r, foot, ramps, {points, path, deepest});
+        failed_frames(model, pinned, r, foot, ramps, {points, path, runs});
     if (failed.empty()) {
       out.frames = r.final_cut->frames();
       out.ramps = int(ramps.size());
+      for (const Ramp& ramp : ramps) out.release[ramp.run] = Release::kRamped;
       return out;
     }
-    out.dropped += drop_failed(ramps, failed);
+    drop_failed(ramps, failed, out);
   }
+  for (const Ramp& ramp : ramps) out.release[ramp.run] = Release::kDropped;
   out.dropped += int(ramps.size());
   return out;
 }

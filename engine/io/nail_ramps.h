@@ -5,7 +5,8 @@
 // leaves the pinned point with zero velocity and joins the pinned motion's own path with its
 // velocity (a smoothstep in between), so position and speed are both continuous. Where the
 // foot's other handle stays nailed, the ramp turns the foot about it (the heel rising while the
-// ball holds), so that the two nails of one rigid foot agree.
+// ball holds), so that the two nails of one rigid foot agree. io/pin_plants.h ramps the second
+// pass's releases and those of the first's nails that the second leaves free.
 #pragma once
 
 #include <limits>
@@ -19,17 +20,24 @@ namespace shaker {
 
 // One nail of a foot: its handle ([0] heel, [1] ball) held over frames [first, last], first <
 // last. A nail whose release is not to be ramped (another pass eased it) still keeps ramps off
-// its frames.
+// its frames; a ramp of its release may take the sole at most `deepest` below the floor, and
+// fits in the frames that the ramps of nails of a higher rank (a lower number) leave free.
 struct NailRun {
   int handle = 0;
   int first = 0, last = 0;
   bool ramped = true;
+  double deepest = std::numeric_limits<double>::infinity();
+  int rank = 0;
 };
 
+// What became of a nail's release.
+enum class Release { kStep, kRamped, kDropped };
+
 struct RampedNails {
-  SampledFrames frames;  // the pinned frames with the ramps
-  int ramps = 0;         // releases ramped
-  int dropped = 0;       // ramps the leg could not follow, left out
+  SampledFrames frames;          // the pinned frames with the ramps
+  int ramps = 0;                 // releases ramped
+  int dropped = 0;               // ramps the leg could not follow, left out
+  std::vector<Release> release;  // per nail, in the order given
 };
 
 inline constexpr double kNailRamp = 0.15;    // seconds, the longest ramp
@@ -44,11 +52,10 @@ inline constexpr double kMaxRampTurn = 10.0 * kDegToRad;  // the most a ramp tur
 // constraint engine moving `groups`. A ramp the leg cannot follow, one that turns a joint more
 // than kMaxRampTurn from `pinned`, one whose handle steps further in a frame than the release it
 // eases, or one that puts the sole more than kRampSink deeper into the floor than `pinned` has it
-// or more than `deepest` below it, is left out and the rest solved
+// or more than its nail's `deepest` below it, is left out and the rest solved
 // again; after kRampAttempts solves that still miss, the frames come back unramped. Throws
 // shaker::Error for a foot other than 0 or 1 and a run with another handle or outside the frames.
 RampedNails ramp_releases(const CharacterModel& model, const SampledFrames& pinned, int foot,
-                          const std::vector<NailRun>& runs, GroupSet groups, int threads = 1,
-                          double deepest = std::numeric_limits<double>::infinity());
+                          const std::vector<NailRun>& runs, GroupSet groups, int threads = 1);
 
 }  // namespace shaker

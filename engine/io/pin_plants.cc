@@ -158,10 +158,46 @@ struct StretchNails {
   }
 };
 
+// Where a nail let go, the handle took the motion's speed in one frame (131_01's right heel
+// 11.3 mm at 120 fps after steps under 0.01 mm). The releases of a foot's nails are ramped on
+// this pass's frames, and so are the earlier pass's nails that no nail of this pass on their
+// handle overlaps (13_26's left ball 11.2 mm at frame 452 at 30 fps; one this pass holds again,
+// released a frame later, kept this pass's own from ramping: 131_01's right heel at frame 396 at
+// 120 fps). Ramped in the earlier pass, they moved the feet this pass detects and pins (21_01's
+// right sole 11 mm into the floor at frame 410 at 120 fps, where the second pass had lifted it
+// out). Ramped here, they fit in the frames this pass's ramps leave, and may not take the sole
+// more than kFreedSole below the floor: slowed there, a capture's foot sunk in the floor off its
+// contacts became a sunk contact (49_02's right sole 10.2 mm at frame 1634 at 120 fps).
+constexpr double kFreedSole = 2e-3;  // metres
+
+void ease_releases(const CharacterModel& model, int foot, GroupSet groups,
+                   const FootPinning* earlier, int threads, FootPinning& pinning,
+                   SampledFrames& frames) {
+  std::vector<NailRun> runs = pinning.runs;
+  for (const NailRun& r : earlier ? earlier->runs : std::vector<NailRun>{}) {
+    const bool held = std::any_of(pinning.runs.begin(), pinning.runs.end(), [&](const NailRun& o) {
+      return o.handle == r.handle && o.first <= r.last && r.first <= o.last;
+    });
+    if (held) continue;
+    runs.push_back(r);
+    runs.back().deepest = kFreedSole;
+    runs.back().rank = 1;
+  }
+  RampedNails ramped = ramp_releases(model, frames, foot, runs, groups, threads);
+  frames = std::move(ramped.frames);
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const bool own = i < pinning.runs.size();
+    (own ? pinning.ramps : pinning.earlier_ramps) += ramped.release[i] == Release::kRamped;
+    (own ? pinning.dropped_ramps : pinning.earlier_dropped_ramps) +=
+        ramped.release[i] == Release::kDropped;
+  }
+}
+
 }  // namespace
 
 PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames,
-                        const std::vector<FootPlant>& plants, int threads, Releases releases) {
+                        const std::vector<FootPlant>& plants, int threads,
+                        const PinnedPlants* earlier) {
   for (const FootPlant& p : plants) {
     if (p.foot < 0 || p.foot > 1 || p.first_frame < 0 || p.last_frame < p.first_frame ||
         p.last_frame >= frames.frame_count)
@@ -241,13 +277,9 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
     ik::ConstraintEngineResult r = run(0);
     for (int with = 1; with <= 2 && !r.unsolved_frames.empty(); ++with) r = run(with);
     out.frames = r.final_cut->frames();
-    if (releases == Releases::kRamped) {
-      RampedNails ramped = ramp_releases(model, out.frames, foot, out.feet[foot].runs,
-                                         leg_groups(model, legs[foot].foot), threads);
-      out.frames = std::move(ramped.frames);
-      out.feet[foot].ramps = ramped.ramps;
-      out.feet[foot].dropped_ramps = ramped.dropped;
-    }
+    if (earlier)
+      ease_releases(model, foot, leg_groups(model, legs[foot].foot), &earlier->feet[foot], threads,
+                    out.feet[foot], out.frames);
     if (out.frames.frame_count != frames.frame_count)
       throw Error("pin plants: the final-cut has " + std::to_string(out.frames.frame_count) +
                   " frames, the motion " + std::to_string(frames.frame_count));
@@ -294,36 +326,6 @@ void lift_toes(const CharacterModel& model, SampledFrames& frames) {
   }
 }
 
-// The first pass's releases that the second pass left free (no nail of the second holding that
-// handle on the release's frame), ramped on the result: the first pass's nails still hold there
-// and let go in one frame (13_26's left ball 11.2 mm at frame 452 at 30 fps). Ramped before the
-// second pass, they moved the feet it detects and pins (21_01's right sole 11 mm into the floor
-// at frame 410 at 120 fps, where the second pass had lifted it out). On the result a ramp may
-// not take the sole more than kFreedSole below the floor either: slowed there, a capture's foot
-// sunk in the floor off its contacts became a sunk contact (49_02's right sole 10.2 mm at frame
-// 1634 at 120 fps).
-constexpr double kFreedSole = 2e-3;  // metres
-
-void ramp_capture_releases(const CharacterModel& model, CleanedPlants& c, int threads) {
-  const std::array<Leg, 2> legs = character_legs(model);
-  for (int foot = 0; foot < 2; ++foot) {
-    const std::vector<NailRun>& own = c.own.feet[foot].runs;
-    std::vector<NailRun> runs = own;
-    for (NailRun& r : runs) r.ramped = false;
-    for (const NailRun& r : c.capture.feet[foot].runs) {
-      const bool held = std::any_of(own.begin(), own.end(), [&](const NailRun& o) {
-        return o.handle == r.handle && o.first <= r.last && r.last <= o.last;
-      });
-      if (!held) runs.push_back(r);
-    }
-    RampedNails ramped = ramp_releases(model, c.own.frames, foot, runs,
-                                       leg_groups(model, legs[foot].foot), threads, kFreedSole);
-    c.own.frames = std::move(ramped.frames);
-    c.capture.feet[foot].ramps = ramped.ramps;
-    c.capture.feet[foot].dropped_ramps = ramped.dropped;
-  }
-}
-
 }  // namespace
 
 CleanedPlants clean_plants(const CharacterModel& model, const SampledFrames& frames,
@@ -331,10 +333,7 @@ CleanedPlants clean_plants(const CharacterModel& model, const SampledFrames& fra
   CleanedPlants out;
   out.capture = pin_plants(model, frames, plants, threads);
   out.own_plants = detect_footsteps(model, out.capture.frames);
-  // The second pass ramps its releases, then the first pass's that it left free are ramped on
-  // its result (ramp_capture_releases).
-  out.own = pin_plants(model, out.capture.frames, out.own_plants, threads, Releases::kRamped);
-  ramp_capture_releases(model, out, threads);
+  out.own = pin_plants(model, out.capture.frames, out.own_plants, threads, &out.capture);
   lift_toes(model, out.own.frames);
   return out;
 }

@@ -19,9 +19,11 @@ namespace shaker {
 struct FootPinning {
   int plants = 0;  // its plants
   int nailed = 0;  // those with at least one nail (a heel or ball touching for two frames)
-  std::vector<NailRun> runs;  // its nails
-  int ramps = 0;              // releases of its nails eased (io/nail_ramps.h)
-  int dropped_ramps = 0;      // ramps the leg could not follow, left out
+  std::vector<NailRun> runs;      // its nails
+  int ramps = 0;                  // releases of its nails eased (with an earlier pass)
+  int dropped_ramps = 0;          // ramps the leg could not follow, left out
+  int earlier_ramps = 0;          // releases of the earlier pass's nails eased
+  int earlier_dropped_ramps = 0;  // and left out
   // A foot is "not planted" when it has no nailed plant: it never stood still on the floor (or
   // hovered over it) where the motion says it stood.
   bool planted() const { return nailed > 0; }
@@ -37,24 +39,21 @@ struct PinnedPlants {
   double max_residual = 0.0;         // metres, worst nail row over every solved frame
 };
 
-// Where a nail lets go: the handle takes the motion's speed in one frame, or eases into it
-// (io/nail_ramps.h).
-enum class Releases { kStep, kRamped };
-
+// With `earlier` (the pass that gave `frames`), each foot's releases, and the earlier pass's that
+// this one leaves free, are ramped (io/nail_ramps.h) once that foot is pinned; counted in feet[].
 // Requires "L_Foot.heel", "L_Foot.ball" (and R_) handles on the feet of `model`, frames that
 // define every group, and plants within the frames. threads as ConstraintEngineOptions (0:
 // every hardware thread); the result is the same for any thread count. Without plants, or with
 // a single frame, the frames come back unchanged.
 PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames,
                         const std::vector<FootPlant>& plants, int threads = 1,
-                        Releases releases = Releases::kStep);
+                        const PinnedPlants* earlier = nullptr);
 
 // `import-bvh --clean`: pin_plants on the motion's plants, then once more on the plants the
 // result's own feet show (detect_footsteps on it) and their own contacts: a foot the first pass
 // left resting on the floor without a nail (13_26 at 30 fps: 762 frame pairs, 326 mm of travel)
 // is pinned as well, so that the result does not skate on its own contacts (io/import_quality.h).
-// The second pass ramps its releases; then the first pass's releases that the second left free
-// are ramped on the result (capture.feet[].ramps).
+// The second pass ramps its releases and the first's that it leaves free (`earlier`).
 struct CleanedPlants {
   PinnedPlants capture;               // the pass on the given plants (the capture's)
   PinnedPlants own;                   // the pass on the result's own; own.frames is the result

@@ -119,6 +119,7 @@ TEST(NailRamps, ANailNotToBeRampedIsNot) {
   const RampedNails out = ramp_releases(h, in, 0, nails, left_leg(h));
   EXPECT_EQ(out.ramps, 1);
   EXPECT_EQ(out.dropped, 0);
+  EXPECT_EQ(out.release, (std::vector<Release>{Release::kRamped, Release::kStep}));
   const std::vector<double> before = heel_steps(in), after = heel_steps(out.frames);
   EXPECT_LT(after[15], 0.3 * kRelease);
   for (int f = 18; f < kFrames; ++f) EXPECT_NEAR(after[f], before[f], 1e-9) << "frame " << f;
@@ -130,9 +131,12 @@ TEST(NailRamps, ARampBelowTheDeepestAllowedIsLeftOut) {
   const CharacterModel& h = humanoid();
   SampledFrames in = stand_and_go();
   for (Vec3& r : in.root) r.y -= 0.01;
-  const RampedNails deep = ramp_releases(h, in, 0, kHeelNails, left_leg(h), 1, 0.002);
+  std::vector<NailRun> nails = kHeelNails;
+  for (NailRun& n : nails) n.deepest = 0.002;
+  const RampedNails deep = ramp_releases(h, in, 0, nails, left_leg(h));
   EXPECT_EQ(deep.ramps, 0);
   EXPECT_EQ(deep.dropped, 2);
+  EXPECT_EQ(deep.release, std::vector<Release>(2, Release::kDropped));
   EXPECT_EQ(ramp_releases(h, in, 0, kHeelNails, left_leg(h)).ramps, 2);
 }
 
