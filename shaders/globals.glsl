@@ -40,3 +40,15 @@ vec3 shadow_coord(vec3 p) {
 // map the sampler's white border (depth 1) reads as lit, and frames without shadows use a light
 // projection that puts everything outside.
 float light_visibility(vec3 c) { return texture(shadow_map, c); }
+
+// The same over a 3x3-texel tent: four bilinear comparison taps half a texel apart from c, so a
+// shadow's edge across a figure ramps over two texels instead of stepping by one where the
+// light grazes the surface (issue 10: a stepped self-shadow on the chest). The figures take it;
+// the floor, most of the image on lavapipe, keeps the single tap.
+float light_visibility_smooth(vec3 c) {
+  vec2 d = 0.5 / vec2(textureSize(shadow_map, 0));
+  return 0.25 * (texture(shadow_map, vec3(c.x - d.x, c.y - d.y, c.z)) +
+                 texture(shadow_map, vec3(c.x + d.x, c.y - d.y, c.z)) +
+                 texture(shadow_map, vec3(c.x - d.x, c.y + d.y, c.z)) +
+                 texture(shadow_map, vec3(c.x + d.x, c.y + d.y, c.z)));
+}

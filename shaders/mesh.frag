@@ -12,7 +12,8 @@ layout(location = 0) out vec4 out_colour;
 void main() {
   vec3 n = normalize(world_normal);
   float diffuse = max(dot(n, kLightDir), 0.0);
-  diffuse *= light_visibility(light_coord);
+  // Surfaces turned from the light need no lookup (about half of a figure's pixels).
+  if (diffuse > 0.0) diffuse *= light_visibility_smooth(light_coord);
   float ambient = kAmbient * (0.75 + 0.25 * n.y);
   vec3 h = normalize(half_vector);
   // (n.h)^24 by squaring: pow is costly on a CPU rasterizer.

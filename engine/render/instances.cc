@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <glm/gtc/matrix_transform.hpp>
 
 #include "render/face.h"
 #include "render/font.h"
@@ -169,51 +168,6 @@ std::vector<int> sphere_levels(const std::vector<GpuInstance>& spheres, const gl
 }
 
 Vec3 light_direction() { return glm::normalize(Vec3(-0.45, 1.0, 0.35)); }
-
-glm::mat4 light_view_proj(const Bounds& casters, const Vec3& light) {
-  const Vec3 c = casters.empty() ? Vec3(0.0) : casters.centre();
-  const double r = casters.empty() ? 1.0 : std::max(casters.radius(), 0.1);
-  const Vec3& l = light;
-  const Vec3 eye = c + (r + 0.5) * l;
-  // Far enough to reach the floor beneath the casters' sphere along the light.
-  const double far = (r + 0.5) + r + (std::max(c.y, 0.0) + r) / l.y + 1.0;
-  const glm::dmat4 view = glm::lookAtRH(eye, c, Vec3(0.0, 0.0, -1.0));
-  // Fitted to the casters' box as the light sees it rather than to their bounding sphere: a
-  // row of actors fills the map instead of a band across it, so a smaller map does as well.
-  Vec3 lo(1e300), hi(-1e300);
-  for (int i = 0; i < 8 && !casters.empty(); ++i) {
-    const Vec3 corner((i & 1) ? casters.max.x : casters.min.x,
-                      (i & 2) ? casters.max.y : casters.min.y,
-                      (i & 4) ? casters.max.z : casters.min.z);
-    const Vec3 v = Vec3(view * glm::dvec4(corner, 1.0));
-    lo = glm::min(lo, v), hi = glm::max(hi, v);
-  }
-  if (casters.empty()) lo = Vec3(-r), hi = Vec3(r);
-  // Square texels (the depth bias is tuned for them): the larger side for both.
-  const double m = 0.05;  // metres, so the 2x2 filter never reads past the edge
-  const double half = 0.5 * std::max(hi.x - lo.x, hi.y - lo.y) + m;
-  const double cx = 0.5 * (lo.x + hi.x), cy = 0.5 * (lo.y + hi.y);
-  const glm::dmat4 proj = glm::orthoRH_ZO(cx - half, cx + half, cy - half, cy + half, 0.0, far);
-  return glm::mat4(proj * view);
-}
-
-glm::vec4 shadow_footprint(const Bounds& casters, const Vec3& light) {
-  if (casters.empty()) return glm::vec4(0.0f);
-  const Vec3& l = light;
-  double x0 = casters.min.x, z0 = casters.min.z, x1 = casters.max.x, z1 = casters.max.z;
-  // The box's top corners land furthest from it; the bottom ones (clamped to the floor) nearer.
-  for (double y : {std::max(casters.min.y, 0.0), std::max(casters.max.y, 0.0)}) {
-    for (double x : {casters.min.x, casters.max.x}) {
-      for (double z : {casters.min.z, casters.max.z}) {
-        const double px = x - l.x / l.y * y, pz = z - l.z / l.y * y;
-        x0 = std::min(x0, px), x1 = std::max(x1, px);
-        z0 = std::min(z0, pz), z1 = std::max(z1, pz);
-      }
-    }
-  }
-  const double m = 0.1;  // metres: the 2x2 filter and the depth bias reach a little beyond
-  return glm::vec4(float(x0 - m), float(z0 - m), float(x1 + m), float(z1 + m));
-}
 
 std::string overlay_caption(const DrawList& list) {
   char buf[96];

@@ -1,6 +1,6 @@
 // The CPU half of a frame: a DrawList turned into GPU instances of the unit meshes (every
-// bodypart's shape placed by forward kinematics), the light's shadow frustum fitted around the
-// shadow casters, and the overlay's characters.
+// bodypart's shape placed by forward kinematics), the shadow casters' bounds (the light's frustum
+// is fitted to them in shadow_fit.h), and the overlay's characters.
 #pragma once
 
 #include <string>
@@ -46,14 +46,6 @@ std::vector<int> sphere_levels(const std::vector<GpuInstance>& spheres, const gl
 // in front of the actors and to their right, so shadows fall behind them and towards the default
 // cameras' side.
 Vec3 light_direction();
-
-// Orthographic view-projection of the light towards `light` (a unit vector with y > 0) covering
-// `casters` (Vulkan clip space).
-glm::mat4 light_view_proj(const Bounds& casters, const Vec3& light);
-
-// The rectangle of the floor (x0, z0, x1, z1) that shadows of `casters` can fall on: the
-// casters' box and its projection along the light onto y = 0, with a margin for the filter.
-glm::vec4 shadow_footprint(const Bounds& casters, const Vec3& light);
 
 // The text of the overlay: "frame N  t=S.SSS s" at the top left, and each actor's name centred
 // above it when the list asks for names.

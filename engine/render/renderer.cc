@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "render/font.h"
 #include "render/mesh.h"
+#include "render/shadow_fit.h"
 #include "render/sphere_mesh.h"
 
 namespace shaker::render {
@@ -343,7 +344,7 @@ void Renderer::prepare(const DrawList& list, const CameraView& view) {
   draw_shadows_ = list.shadows && !inst.casters.empty();
   // Without shadows the light's projection sends every point outside the map, onto its lit
   // border.
-  glm::mat4 light = light_view_proj(inst.casters, light_);
+  glm::mat4 light = light_view_proj(inst.casters, light_, view.proj_exact * view.view_exact);
   if (!draw_shadows_) {
     light = glm::mat4(0.0f);
     light[3] = glm::vec4(3.0f, 3.0f, 0.0f, 1.0f);
