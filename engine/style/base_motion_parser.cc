@@ -68,8 +68,9 @@ PoseKey parse_key(Cursor& c, const StyleLine& open, BaseMotionLocations& where) 
 void parse_frames(Cursor& c, const StyleLine& open, SampledCurves& s, BaseMotionLocations& where) {
   c.expect_end(open, 1, "'frames'");
   where.frames = c.at(open, 0);
-  s.frames.reserve(c.lines_before_end());
-  where.frame_lines.reserve(c.lines_before_end());
+  const size_t lines = c.lines_before_end();
+  s.frames.reserve(lines);
+  where.frame_lines.reserve(lines);
   const CharacterModel& m = c.model();
   // Without a `channels` line, a frame gives every bodypart in the model's order.
   auto all_channels = [&] {

@@ -1,6 +1,6 @@
 // The generic rules of one base motion (thesis 5.1.1): key-times, curves, footsteps, annotations.
 #include <algorithm>
-#include <cctype>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -12,11 +12,26 @@
 
 namespace shaker::style_rules {
 
+namespace {
+
+// The bytes of a style name, ASCII as the parser reads them (no locale call per byte: a style of
+// 10^6 defaults checks 5*10^7 of them).
+enum NameByte : unsigned char { kNotName, kLetter, kOtherName };
+constexpr auto kNameBytes = [] {
+  std::array<NameByte, 256> t{};
+  for (int c = 'a'; c <= 'z'; ++c) t[size_t(c)] = t[size_t(c - 'a' + 'A')] = kLetter;
+  for (int c = '0'; c <= '9'; ++c) t[size_t(c)] = kOtherName;
+  t['-'] = t['_'] = kOtherName;
+  return t;
+}();
+
+NameByte name_byte(char c) { return kNameBytes[static_cast<unsigned char>(c)]; }
+
+}  // namespace
+
 bool is_style_name(const std::string& s) {
-  if (s.empty() || s.size() > 64 || !std::isalpha(static_cast<unsigned char>(s[0]))) return false;
-  return std::all_of(s.begin(), s.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
-  });
+  if (s.empty() || s.size() > 64 || name_byte(s[0]) != kLetter) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) { return name_byte(c) != kNotName; });
 }
 
 std::string quoted(const std::string& name) {

@@ -77,8 +77,9 @@ void parse_transition(Cursor& c, const StyleLine& open, TransitionPreferences& t
 void parse_defaults(Cursor& c, const StyleLine& open, std::vector<ParameterDefault>& out,
                     StyleLocations& where) {
   c.expect_end(open, 1, "'defaults'");
-  out.reserve(c.lines_before_end());
-  where.defaults.reserve(c.lines_before_end());
+  const size_t lines = c.lines_before_end();
+  out.reserve(lines);
+  where.defaults.reserve(lines);
   while (!c.at_end()) {
     const StyleLine& l = c.next();
     if (l.tokens[0].text == "end") {

@@ -6,21 +6,15 @@
 namespace shaker::style_syntax {
 
 Cursor::Cursor(std::string_view text, std::string file, const CharacterModel& model)
-    : lexed_(tokenize_style(text, file)), file_(std::move(file)), model_(&model) {}
+    : lines_(text, file), file_(std::move(file)), model_(&model) {}
 
-size_t Cursor::lines_before_end() const {
-  size_t n = pos_;
-  while (n < lexed_.lines.size() && lexed_.lines[n].tokens[0].text != "end") ++n;
-  return n - pos_;
-}
+size_t Cursor::lines_before_end() const { return lines_.lines_before("end"); }
 
 SourceLocation Cursor::at(const StyleLine& l, size_t i) const {
   return {file_, l.number, i < l.tokens.size() ? l.column(i) : l.end_column};
 }
 
-SourceLocation Cursor::end_of_file() const {
-  return {file_, lexed_.lines.empty() ? 1 : lexed_.lines.back().number + 1, 1};
-}
+SourceLocation Cursor::end_of_file() const { return {file_, lines_.last_line() + 1, 1}; }
 
 void Cursor::expected(const StyleLine& l, size_t i, const std::string& what,
                       const std::string& suffix) const {

@@ -27,8 +27,9 @@ class Cursor {
  public:
   Cursor(std::string_view text, std::string file, const CharacterModel& model);
 
-  bool at_end() const { return pos_ >= lexed_.lines.size(); }
-  const StyleLine& next() { return lexed_.lines[pos_++]; }
+  bool at_end() const { return lines_.at_end(); }
+  // Read as `const StyleLine& l = c.next();`: the line lives as long as the reference.
+  StyleLine next() { return lines_.next(); }
   // The lines from here to the next `end` line (or the end of the file): what a block's vectors
   // reserve, so that a block of 10^6 lines does not grow them by doubling.
   size_t lines_before_end() const;
@@ -97,8 +98,7 @@ class Cursor {
   // nullptr on success, else what was wrong: " (a number)", " (a finite number)", ...
   const char* read_number(const StyleLine& l, size_t i, double& v) const;
 
-  StyleLines lexed_;  // its lines view its tokens, moved with it
-  size_t pos_ = 0;
+  StyleLineReader lines_;
   std::string file_;
   const CharacterModel* model_;
 };

@@ -89,13 +89,14 @@ TEST(InputMemory, StyleDefaultsOfSixtyFourBytesTakeUnderTenBytesPerByte) {
 
 TEST(InputMemory, StyleLinesCostAFixedNumberOfBytesEach) {
   humanoid();
-  // The shortest defaults lines of three values ("p12 0.125 -1.5 2.25", about 20 bytes): the
-  // bound is per line there (tokens, the entry, its location, the duplicate-name table), 260
-  // bytes, about 11 per input byte.
+  // The shortest defaults lines of three values ("p12 0.125 -1.5 2.25", about 23 bytes): the
+  // bound is per line there (the entry, its location, the duplicate-name table; the parser
+  // holds only the line it reads), 200 bytes, under 10 per input byte.
   const int lines = 100000;
   const std::string text = defaults_style(lines, 0);
   const size_t peak = style_peak(text);
-  EXPECT_LE(peak / lines, 260u);
+  EXPECT_LE(peak / lines, 200u);
+  EXPECT_LT(double(peak) / double(text.size()), 10.0);
   std::printf("short lines: %zu bytes per line, %.1f per input byte\n", peak / lines,
               double(peak) / double(text.size()));
 }
