@@ -5,8 +5,9 @@
 get_filename_component(_shaker_default_shared "${PROJECT_SOURCE_DIR}/../shared" ABSOLUTE)
 set(SHAKER_SHARED_DIR "${_shaker_default_shared}" CACHE PATH "The shared/ folder beside the project")
 
-# In the sanitizer build, leaks that system drivers keep for the process' life are suppressed
-# (tests/sanitizers/lsan.supp); every test and every process a test starts inherits this.
+# In the sanitizer build, LeakSanitizer reads tests/sanitizers/lsan.supp (suppressions by the
+# allocating function only, each with its reason; none is needed for the Vulkan stack); every
+# test and every process a test starts inherits this.
 set(SHAKER_TEST_ENVIRONMENT "")
 if(SHAKER_SANITIZE)
   set(SHAKER_TEST_ENVIRONMENT ENVIRONMENT

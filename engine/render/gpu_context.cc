@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "core/error.h"
+#include "render/sanitizer_pins.h"
 
 namespace shaker::render {
 
@@ -89,6 +90,7 @@ GpuContext::GpuContext(const GpuOptions& options) {
     if (options.make_surface) surface_ = options.make_surface(instance_);
     choose_device(options.device);
     create_device();
+    keep_loaded_libraries_for_sanitizers();
   } catch (...) {
     release();
     throw;

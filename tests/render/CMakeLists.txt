@@ -14,6 +14,29 @@ shaker_test(render_ground_truth_test
 shaker_test(render_viewer_test
   SOURCES render_fixture.cc viewer_test.cc
   DEPS shaker_render)
+# A Vulkan object the project forgets is caught at destruction (leak_probe.cc): by the layer's
+# object tracking in every build and, in the sanitizer build, by LeakSanitizer too: its report
+# names the driver's frames (render/sanitizer_pins.h keeps the driver mapped to the end) and no
+# suppression of tests/sanitizers/lsan.supp covers them. The same run with the buffer destroyed
+# is clean under both.
+add_executable(render_leak_probe leak_probe.cc)
+target_link_libraries(render_leak_probe PRIVATE shaker_render)
+set(_leak_env "")
+set(_leak_expect "VkBuffer[^\n]*has not been destroyed.*exit=1")
+if(SHAKER_SANITIZE)
+  set(_leak_env ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizers/lsan.supp:print_suppressions=0")
+  set(_leak_expect
+      "VkBuffer[^\n]*has not been destroyed.*ERROR: LeakSanitizer: detected memory leaks.*libvulkan_lvp[.]so.*exit=[1-9]")
+endif()
+add_test(NAME render_leak_probe_forgotten
+  COMMAND sh -c "\"$0\" forget 2>&1; echo \"exit=$?\"" $<TARGET_FILE:render_leak_probe>)
+set_tests_properties(render_leak_probe_forgotten PROPERTIES
+  PASS_REGULAR_EXPRESSION "${_leak_expect}" TIMEOUT 120 ${_leak_env})
+add_test(NAME render_leak_probe_destroyed COMMAND render_leak_probe destroy)
+set_tests_properties(render_leak_probe_destroyed PROPERTIES
+  FAIL_REGULAR_EXPRESSION "validation:|LeakSanitizer" TIMEOUT 120 ${_leak_env})
+
 # Regenerates tests/render/golden/*.png from the current renderer.
 add_custom_target(render_golden_update
   COMMAND ${CMAKE_COMMAND} -E env SHAKER_UPDATE_GOLDEN=1 $<TARGET_FILE:render_golden_test>

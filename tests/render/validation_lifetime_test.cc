@@ -10,6 +10,10 @@
 
 #include "render/gpu_context.h"
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/lsan_interface.h>
+#endif
+
 namespace shaker::render {
 namespace {
 
@@ -39,8 +43,15 @@ TEST(ValidationLifetime, AForgottenBufferIsReportedAtDestruction) {
   {
     GpuContext gpu(lavapipe_with_validation());
     log = gpu.shared_validation_log();
-    GpuBuffer forgotten = gpu.create_buffer(256, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-    (void)forgotten;
+    {
+#if defined(__SANITIZE_ADDRESS__)
+      // LeakSanitizer reports the forgotten buffer at exit as well (render_leak_probe_forgotten
+      // holds that it does); here the layer's report is the one under test.
+      __lsan::ScopedDisabler leak_expected;
+#endif
+      GpuBuffer forgotten = gpu.create_buffer(256, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+      (void)forgotten;
+    }
     before_destruction = log->messages().size();
   }
   EXPECT_EQ(before_destruction, 0u);
