@@ -1,6 +1,9 @@
 #include "scene/after.h"
 
 #include <charconv>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
 
 #include "motion/motion_model.h"
 #include "scene/coordination.h"
@@ -39,30 +42,45 @@ std::string key_time_of(const After& a, const motion::MotionModelEntry& e) {
   return model_key_time(e, a.actor + "." + a.action, a.key_time, a.where, "after");
 }
 
-void resolve(const SceneModel& scene, int own, After& a) {
+// Each actor's action ids, the first of an id winning as a scan in order would find it.
+using ActionIndex = std::vector<std::unordered_map<std::string_view, int>>;
+
+ActionIndex index_actions(const SceneModel& scene) {
+  ActionIndex out(scene.scripts.size());
+  for (size_t s = 0; s < scene.scripts.size(); ++s) {
+    const std::vector<SceneAction>& actions = scene.scripts[s].actions;
+    out[s].reserve(actions.size());
+    for (size_t i = 0; i < actions.size(); ++i) out[s].emplace(actions[i].id, int(i));
+  }
+  return out;
+}
+
+// Lookups by hash, and the lists a message suggests from built only for the message: a 16 MiB
+// scene of 10^5 references resolves in time linear in its size (tests/scene/scene_scaling_test).
+void resolve(const SceneModel& scene, const ActionIndex& index, int own, After& a) {
   const Entity e = scene.find(a.actor);
-  std::vector<std::string> actors;
-  for (const ActorScript& s : scene.scripts) actors.push_back(scene.name_of(s.actor));
-  if (e == kNoEntity || !scene.registry.has<ActorComponent>(e))
+  if (e == kNoEntity || !scene.registry.has<ActorComponent>(e)) {
+    std::vector<std::string> actors;
+    for (const ActorScript& s : scene.scripts) actors.push_back(scene.name_of(s.actor));
     throw Error(a.where,
                 "'after': no actor " + describe_token(a.actor) + did_you_mean(a.actor, actors));
+  }
   a.actor_script = scene.registry.get<ActorComponent>(e).script;
   if (a.actor_script == own)
     throw Error(a.where,
                 "'after': an actor's own actions follow one another already; name another actor");
   const ActorScript& other = scene.scripts[size_t(a.actor_script)];
-  std::vector<std::string> ids;
-  for (size_t i = 0; i < other.actions.size(); ++i) {
-    if (other.actions[i].id == a.action) {
-      a.action_index = int(i);
-      a.key_time =
-          key_time_of(a, motion::motion_model_entry(other.script.actions[i].action.motion_model));
-      return;
-    }
-    ids.push_back(other.actions[i].id);
+  const auto& ids = index[size_t(a.actor_script)];
+  if (const auto it = ids.find(a.action); it != ids.end()) {
+    a.action_index = it->second;
+    a.key_time = key_time_of(a, motion::motion_model_entry(
+                                    other.script.actions[size_t(it->second)].action.motion_model));
+    return;
   }
+  std::vector<std::string> names;
+  for (const SceneAction& action : other.actions) names.push_back(action.id);
   throw Error(a.where, "'after': actor '" + a.actor + "' has no action " +
-                           describe_token(a.action) + did_you_mean(a.action, ids));
+                           describe_token(a.action) + did_you_mean(a.action, names));
 }
 
 }  // namespace
@@ -101,9 +119,10 @@ After parse_after(std::string_view text, const SourceLocation& where) {
 }
 
 void resolve_afters(SceneModel& scene) {
+  const ActionIndex index = index_actions(scene);
   for (size_t s = 0; s < scene.scripts.size(); ++s)
     for (SceneAction& a : scene.scripts[s].actions)
-      if (a.after) resolve(scene, int(s), *a.after);
+      if (a.after) resolve(scene, index, int(s), *a.after);
   check_no_cycle(scene);
 }
 

@@ -1,6 +1,8 @@
 #include "scene/scene_script_file.h"
 
 #include <algorithm>
+#include <string>
+#include <unordered_set>
 
 #include "core/json_text.h"
 #include "motion/motion_model.h"
@@ -178,8 +180,12 @@ void read_setting(const TomlReader& r, const toml::key& key, const toml::node& v
   }
 }
 
-void read_action(const TomlReader& r, const toml::table& t, const SceneModel& scene,
-                 const SceneLoadOptions& o, ActorScript& out) {
+namespace {
+
+// read_action with `ids` the ids of out.actions, kept by the caller across an actor's actions.
+void read_action_with_ids(const TomlReader& r, const toml::table& t, const SceneModel& scene,
+                          const SceneLoadOptions& o, std::unordered_set<std::string>& ids,
+                          ActorScript& out) {
   const motion::MotionModelEntry& entry = model_of(r, r.required(t, "model", "an action"));
   if (const toml::node* n = t.get("layered"); n && r.boolean(*n, "layered")) {
     if (const toml::node* st = t.get("style")) check_style(r, *st, entry.name, o);
@@ -198,9 +204,9 @@ void read_action(const TomlReader& r, const toml::table& t, const SceneModel& sc
   sa.where = r.at(t);
   sa.id = "action-" + std::to_string(out.actions.size() + 1);
   if (const toml::node* n = t.get("id")) sa.id = r.text(*n, "id");
-  for (const SceneAction& other : out.actions)
-    if (other.id == sa.id)
-      r.fail(t.get("id") ? *t.get("id") : t, "a second action with id " + describe_token(sa.id));
+  // A hash set, not a scan of the actions before: 4096 actions an actor stay linear.
+  if (!ids.insert(sa.id).second)
+    r.fail(t.get("id") ? *t.get("id") : t, "a second action with id " + describe_token(sa.id));
   if (const toml::node* n = t.get("after")) sa.after = parse_after(r.text(*n, "after"), r.at(*n));
   for (auto&& [key, value] : t) {
     if (is_action_key(key.str())) continue;
@@ -220,6 +226,15 @@ void read_action(const TomlReader& r, const toml::table& t, const SceneModel& sc
   out.actions.push_back(std::move(sa));
 }
 
+}  // namespace
+
+void read_action(const TomlReader& r, const toml::table& t, const SceneModel& scene,
+                 const SceneLoadOptions& o, ActorScript& out) {
+  std::unordered_set<std::string> ids;
+  for (const SceneAction& a : out.actions) ids.insert(a.id);
+  read_action_with_ids(r, t, scene, o, ids, out);
+}
+
 void read_scripts(const TomlReader& r, const toml::table& root, SceneModel& scene,
                   const SceneLoadOptions& options) {
   const std::vector<const toml::table*> actors = r.tables(*root.get("actor"), "actor");
@@ -233,7 +248,9 @@ void read_scripts(const TomlReader& r, const toml::table& root, SceneModel& scen
     const std::vector<const toml::table*> tables = r.tables(*n, "action");
     if (int(tables.size()) > kMaxActionsPerActor)
       r.fail(*n, "more than " + std::to_string(kMaxActionsPerActor) + " actions");
-    for (const toml::table* t : tables) read_action(r, *t, scene, options, s);
+    std::unordered_set<std::string> ids;  // of the actions read so far
+    ids.reserve(tables.size());
+    for (const toml::table* t : tables) read_action_with_ids(r, *t, scene, options, ids, s);
     read_releases(r, tables, s);
   }
   resolve_afters(scene);

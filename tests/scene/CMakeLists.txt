@@ -2,6 +2,10 @@
 shaker_test(scene_test
   SOURCES registry_test.cc scene_file_test.cc run_scene_test.cc
   DEPS shaker_scene shaker_io)
+# scene files of references read in linear work (its own binary: it counts allocations)
+shaker_test(scene_scaling_test
+  SOURCES scene_scaling_test.cc
+  DEPS shaker_scene)
 # the physics half of a scene (issue 14)
 shaker_test(scene_physics_test
   SOURCES scene_physics_test.cc
