@@ -14,9 +14,24 @@ namespace {
 // The unrounded seconds of the current action's exit, as transition_start places it.
 double exit_seconds(const PerformedAction& a, double fps) { return transition_start(a, 0.0, fps); }
 
+// A level-0 index past `after` moved one on, to the same action after the insertion.
+void shift(int& index, int after) {
+  if (index > after) ++index;
+}
+
+// `action` inserted after level-0 action `after`: what the script attaches to its later actions
+// (layers, holds, tweaks) follows them to their new indices; a layer on the current action
+// stays on it, and placement moves it onto what lies beneath it later (layer_placement.h).
 Script inserted(const Script& script, int after, ScriptAction action) {
   Script out = script;
   out.actions.insert(out.actions.begin() + after + 1, std::move(action));
+  for (ScriptLayer& l : out.layers) shift(l.spec.under, after);
+  for (HoldSpec& h : out.holds) {
+    shift(h.action, after);
+    if (h.until) shift(*h.until, after);
+  }
+  for (Tweak& t : out.tweaks)
+    if (!t.layer) shift(t.action, after);
   return out;
 }
 

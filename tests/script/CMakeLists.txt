@@ -21,6 +21,7 @@ shaker_test(resynthesis_test
 # issue 15: layering, resumptions and holds
 shaker_test(layer_test
   SOURCES layer_test.cc hold_test.cc layer_importance_test.cc layer_stream_test.cc
+    upward_resumption_test.cc
   DEPS shaker_quality shaker_script shaker_motion)
 
 # issue 15: tweaks (keyframes, IK constraints, time and warp adjustments) in the clean-up alone
