@@ -79,7 +79,13 @@ ClipPtr boundary_cut(const ClipPtr& frozen, const ClipPtr& rough_cut, double t, 
   spec.to = rough_cut;
   spec.interval = {t, t + blend};
   spec.groups = m.all_groups();
-  spec.shapes.fill(TransitionShape::kWarp);
+  // The old final-cut playing on, blended into the new rough-cut: the motion leaves t as the old
+  // one was moving — a warp of the frozen pose alone would leave with the rough-cut's velocity,
+  // a turn at t wherever the old clean-up was bending a hand onto a goal (a pop of 3.4). Past
+  // its last frame, which a blend would hold back, its pose is warped onto the rough-cut.
+  const bool plays_on = frozen->interval().end >= t + blend;
+  spec.shapes.fill(plays_on ? TransitionShape::kBlend : TransitionShape::kWarp);
+  if (plays_on) spec.from_source = spec.interval;
   std::vector<CompositeSegment> segments;
   segments.emplace_back(make_transition(std::move(spec)), m.all_groups(), 0,
                         TimeInterval{t, t + blend}, t);

@@ -5,9 +5,10 @@
 //   place_script      the director's steps 1-2 over the edited script (cached executions of
 //                     the unchanged actions are kept), its rough-cut over the whole animation;
 //   boundary_cut      the rough-cut from t on, starting exactly at the old final-cut's pose at
-//                     t: a clip-transition (warp on every group) from the frozen final-cut into
-//                     the new rough-cut, its displacement easing out over the transition that
-//                     begins at t (an interrupt's), else over kBoundaryBlend;
+//                     t: a clip-transition on every group from the old final-cut, playing on
+//                     (a blend; a warp of its last pose past its end), into the new rough-cut,
+//                     over the transition that begins at t (an interrupt's), else over
+//                     kBoundaryBlend;
 //   constraints_from  every action's invariants and bracketing keys (level 0's and the layers',
 //                     with their handover keys) cut to [t, end), and a key
 //                     on every group at t: the constraint engine's space-warp keys never reach
@@ -25,8 +26,8 @@ inline constexpr double kBoundaryBlend = 0.5;  // seconds, when no transition be
 // The frames of `cut` before `t`, `t` on one of its frames (else throws): the frame index of t.
 int frozen_frames(const SampledPrimitive& cut, double t);
 
-// The rough-cut from `t` to `rough_cut`'s end, equal to `frozen` at t and to `rough_cut` from
-// t + blend on.
+// The rough-cut from `t` to `rough_cut`'s end, equal to `frozen` at t (and leaving it at its
+// velocity where `frozen` goes on past t + blend) and to `rough_cut` from t + blend on.
 ClipPtr boundary_cut(const ClipPtr& frozen, const ClipPtr& rough_cut, double t, double blend);
 
 // The performance's invariants and bracketing keys active at or after `t`, cut to start there,

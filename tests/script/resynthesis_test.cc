@@ -259,6 +259,24 @@ TEST(Resynthesis, ALayeredActionsInvariantsHoldAfterT) {
   }
 }
 
+// Wherever a re-synthesis falls on a layered reach — its transition in, its touch, its
+// resumption — the motion leaves the old final-cut continuously: the old clean-up's bending of the
+// arm onto the touch and back carries on through t (a boundary that warped the frozen pose onto
+// the new rough-cut left with the rough-cut's velocity: 3.43 at 2.47 s in the resumption, 2.70 a
+// frame before it, where the run without a trigger pops 1.42).
+TEST(Resynthesis, TheMotionLeavesTheOldFinalCutContinuously) {
+  const Script s = walk_with_layered_reach();
+  const Directed before = direct_script(s);
+  const PlacedLayer& layer = before.state.layers.at(0);
+  const int first = int(std::lround(layer.transition_in.start * kFps)) - 2;
+  const int last = int(std::lround(layer.resumption.end * kFps)) + 2;
+  for (int f = first; f <= last; ++f) {
+    const Directed after = resynthesized(before, s, f / kFps);
+    EXPECT_LT(pop_around(after, f / kFps), std::max(2.0, 1.01 * pop_around(before, f / kFps)))
+        << "re-synthesised at frame " << f << ", " << after.metrics.pop.handle;
+  }
+}
+
 TEST(Resynthesis, BadInstantsAndStatesAreRefused) {
   Script s = script_of({"peer target=-1,1.6,2"});
   const Directed before = direct_script(s);
