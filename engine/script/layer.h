@@ -70,6 +70,14 @@ struct HoldSpec {
   bool operator==(const HoldSpec&) const = default;
 };
 
+// Groups a layer gives back, while it plays, to a level-0 action that began beneath it
+// (layer_handback.h): their resumption from the layer to that action.
+struct LayerHandback {
+  int action = 0;  // the level-0 action taking the groups back
+  GroupSet groups = kNoGroups;
+  TimeInterval resumption;
+};
+
 // What the director made of a layer (layer_placement.h): its level in the rough-cut, the groups
 // it took, and its spans in animation time.
 struct PlacedLayer {
@@ -80,6 +88,11 @@ struct PlacedLayer {
   TimeInterval body;           // the layer as its groups' motion
   TimeInterval resumption;     // back to the underlying, from its release-goal
   ClipPtr motion;              // its motion model's, before it is combined with the underlying
+  // The level-0 action beneath it as it lets go: the one it was layered on, or the one that
+  // followed when that ended first (layer_handback.h).
+  int under = 0;
+  // The groups level-0 actions beginning beneath it while it plays took back (layer_handback.h).
+  std::vector<LayerHandback> handbacks;
 };
 
 // The words a layered action takes besides its model's parameters.
