@@ -1,15 +1,15 @@
 // `shaker act MODEL [--style S] [NAME=VALUE ...] [then|and|and-then MODEL ...] [--out DIR]
-// [--no-render] [--gltf]`: a script of segued actions from rest at the origin facing +Z (targets in the actor's
-// frame at the script's start), through the director (parameters, clip expressions, transitions,
-// rough-cut, invariants, constraint engine, final-cut), measured by the quality metrics: one
-// `act:` line per action over its span (from the transition into it to the transition out of
-// it), then a `script:` line over the whole final-cut; --out DIR's metrics.json is the
+// [--no-render] [--gltf]`: a script of segued actions from rest at the origin facing +Z (targets in
+// the actor's frame at the script's start), through the director (parameters, clip expressions,
+// transitions, rough-cut, invariants, constraint engine, final-cut), measured by the quality
+// metrics: one `act:` line per action over its span (from the transition into it to the transition
+// out of it), then a `script:` line over the whole final-cut; --out DIR's metrics.json is the
 // layout `shaker run` writes. The reserved names of script/script.h
 // (transition-duration, pause, ...) set the transition into the action they follow. `and`
 // layers the next action on the last one before it (script/layer.h: start=, groups=); its
-// `act:` line carries layer=, level= and resumption_s=; `and-then` adds the next action to that
-// layer's stream (segued from the layer's last action). tweak=KIND:ACTION:... (script/tweak.h,
-// anywhere among the words) adds a tweak to the result.
+// `act:` line carries layer=, level=, resumption_s=, under= and handback=; `and-then` adds the next
+// action to that layer's stream (segued from the layer's last action). tweak=KIND:ACTION:...
+// (script/tweak.h, anywhere among the words) adds a tweak to the result.
 
 #include <filesystem>
 #include <ostream>
@@ -111,6 +111,20 @@ void render_frames(const std::string& dir, const Clip& final_cut, double fps) {
   render::write_frames(renderer, seq, w);
 }
 
+// What a layered action gave back to level-0 actions that began beneath it (layer_handback.h):
+// " handback=ACTION:GROUP,GROUP:SECONDS" each, the action from 1.
+std::string handback_fields(const script::PlacedLayer& l) {
+  std::string s;
+  for (const script::LayerHandback& b : l.handbacks) {
+    std::string names;
+    for (int g = 0; g < humanoid().group_count(); ++g)
+      if (has_group(b.groups, g)) names += (names.empty() ? "" : ",") + humanoid().group_name(g);
+    s += " handback=" + std::to_string(b.action + 1) + ":" + names + ":" +
+         fixed(b.resumption.duration(), 3);
+  }
+  return s;
+}
+
 // `i` counts level 0's actions, then the layered ones.
 std::string span_fields(const script::DirectorState& d, size_t i) {
   const size_t n = d.performance.actions.size();
@@ -124,7 +138,8 @@ std::string span_fields(const script::DirectorState& d, size_t i) {
     const script::PlacedLayer& l = d.layers[i - n];
     s += " layer=" + std::to_string(i - n + 1) + " level=" + std::to_string(l.level) +
          " transition_s=" + fixed(l.transition_in.duration(), 3) +
-         " resumption_s=" + fixed(l.resumption.duration(), 3);
+         " resumption_s=" + fixed(l.resumption.duration(), 3) +
+         " under=" + std::to_string(l.under + 1) + handback_fields(l);
   } else if (i >= n + layers) {
     // A hold's own line: what it keeps in the world, over its span.
     const script::PlacedLayer& h = d.holds[i - n - layers];

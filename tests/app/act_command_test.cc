@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <regex>
+#include <string>
+#include <utility>
 
 #include "cli_files.h"
 #include "run_command.h"
@@ -57,7 +59,7 @@ TEST(ActCommand, AndLayersTheNextActionOnTheOneBeforeIt) {
   EXPECT_EQ(slurp(a + "/actor.bvh"), slurp(b + "/actor.bvh"));
   EXPECT_TRUE(std::regex_search(
       ra.out, std::regex("act: model=check-watch .* from_s=0\\.400 to_s=2\\.700 layer=1 level=1 "
-                         "transition_s=1\\.100 resumption_s=0\\.\\d{3}\n")))
+                         "transition_s=1\\.100 resumption_s=0\\.\\d{3} under=1\n")))
       << ra.out;
   EXPECT_TRUE(has(ra.out, "script: actions=2 "));
   const CommandResult bad = run_shaker("act and check-watch");
@@ -66,6 +68,26 @@ TEST(ActCommand, AndLayersTheNextActionOnTheOneBeforeIt) {
   const CommandResult group = run_shaker("act walk and check-watch groups=Left_Leg:mix");
   EXPECT_NE(group.status, 0);
   EXPECT_TRUE(has(group.err, "expected replace|blend|differential, found 'mix'")) << group.err;
+}
+
+// A layer outlasting the walk it is layered on lies on the peer after it, and gives the peer its
+// head over the peer's transition in (an upward resumption, script/layer_handback.h); `layer=`
+// numbers the layered actions, a stream's too.
+TEST(ActCommand, ALayerOutlastingItsActionLiesOnTheNextAndHandsItsGroupsBack) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"walk path=0,2 and check-watch start=goal:1.2 groups=Left_Arm,Head_Neck,Torso:blend:0.5 "
+       "then peer target=0,1.6,5",
+       "act: model=check-watch .* layer=1 level=1 .* under=2 handback=2:Head_Neck:0\\.\\d{3}\n"},
+      {"walk path=0,4 and check-watch start=0.3 groups=Left_Arm and-then reach "
+       "target=0.45,1.1,2.6 look=false",
+       "act: model=check-watch .* layer=1 level=1 .*\nact: model=reach .* layer=2 level=1 .* "
+       "under=1\n"},
+  };
+  for (const auto& [words, lines] : cases) {
+    const CommandResult r = run_shaker(std::string("act ") + words + " --no-render");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(std::regex_search(r.out, std::regex(lines))) << words << "\n" << r.out;
+  }
 }
 
 TEST(ActCommand, TakesTweaksAndDescribeListsTheirKinds) {

@@ -130,6 +130,62 @@ TEST(SceneTriggers, ATimeTriggerInterruptsAndAKeyTimeTriggerAppends) {
   EXPECT_LT(metrics_of(l, 1, {lower - 0.2, lower + 0.2}).pop_ratio, 2.0);
 }
 
+// A trigger interrupts the walk beneath a check-watch with a peer (issue 15's upward
+// resumption, script/layer_handback.h): the check-watch lies on the peer from then on and gives it
+// the head over the peer's transition in, keeping the arm; the frames before the trigger stay.
+TEST(SceneTriggers, AnInterruptBeneathALayerHandsTheLayersGroupsItNeedsToTheNewAction) {
+  const char* text = R"(version = 1
+[[actor]]
+name = "walker"
+  [[actor.action]]
+  id = "walk"
+  model = "walk"
+  path = [[0, 4]]
+  [[actor.action]]
+  model = "check-watch"
+  layered = true
+  start = "goal:1.2"
+  groups = "Left_Arm,Head_Neck,Torso:blend:0.5"
+[[trigger]]
+name = "look"
+  [[trigger.when]]
+  kind = "time"
+  at = 1.4
+  [[trigger.do]]
+  kind = "start-action"
+  actor = "walker"
+  mode = "interrupt"
+  action = {id = "notice", model = "peer", target = [1.5, 1.6, 3]}
+)";
+  const SceneModel scene = parse_scene(text, "t.toml", {.styles_dir = kStyles});
+  motion::StyleLibrary styles{kStyles, humanoid()};
+  SceneState state = prepare_state(scene);
+  run_scene(scene, styles, state, {});
+  const auto before = state.actors[0].director.final_cut->clip;
+  run_triggers(scene, styles, state, {});
+  const ActorRun& run = state.actors[0];
+  EXPECT_EQ(run.action_ids, (std::vector<std::string>{"walk", "notice"}));
+  expect_same_prefix(*before, *run.director.final_cut->clip, 42);
+  ASSERT_EQ(run.director.layers.size(), 1u);
+  const script::PlacedLayer& l = run.director.layers[0];
+  EXPECT_EQ(l.under, 1);
+  ASSERT_EQ(l.handbacks.size(), 1u);
+  EXPECT_EQ(l.handbacks[0].groups, group_bit(humanoid().group_index("Head_Neck")));
+  const quality::ActorMeasureInputs in = quality::actor_measure_inputs(
+      run.script.actor, run.director.performance, *run.director.final_cut);
+  const quality::Metrics m = quality::measure_motion(in.motion, in.plants, in.goals);
+  bool gaze = false;
+  for (const quality::GoalResult& g : m.goals) {
+    if (g.name != "2.gaze") continue;
+    gaze = true;
+    EXPECT_TRUE(g.met) << g.error;
+  }
+  EXPECT_TRUE(gaze);
+  EXPECT_LT(m.skate_mm, 1.0);
+  const quality::ActorMeasureInputs at = quality::slice_measure_inputs(in, {1.2, 1.6});
+  EXPECT_LT(quality::measure_motion(at.motion, at.plants, at.goals).pop_ratio, 2.0);
+}
+
 TEST(SceneTriggers, KeyTimesAreReachedOnceAndNotPastTheirWindow) {
   Loop l;
   // bob's check-watch: every key-time once over the whole run, in order.
