@@ -6,14 +6,13 @@
 // the layer lets go of its invariants on them there, and the action beneath holds its own from
 // the resumption's end. The layer keeps its other groups until its own resumption.
 //   plan_handbacks   which level-0 actions begin under a placed layer, and the groups each takes;
-//   (layer_placement.cc's place_handbacks puts their resumptions on the rough-cut, hands the
-//   invariants over, and moves each layered action's `under` to what lies beneath as it lets go.)
+//   place_handbacks  their resumptions on the rough-cut and the invariants handed over.
 #pragma once
 
+#include <span>
 #include <vector>
 
-#include "script/actor.h"
-#include "script/layer.h"
+#include "script/director.h"
 
 namespace shaker::script {
 
@@ -23,5 +22,20 @@ namespace shaker::script {
 // resumption begins where the action's window does and is not yet timed (its end = its start).
 std::vector<LayerHandback> plan_handbacks(const ActorState& performance, int under, GroupSet groups,
                                           const TimeInterval& span);
+
+// One action of a layer's stream as placed (layer_placement.cc), which place_handbacks amends.
+struct HandbackStep {
+  PerformedAction* action = nullptr;
+  PlacedLayer* placed = nullptr;
+};
+
+// plan_handbacks' resumptions on the rough-cut in `s` (the layer placed, `below` the composite
+// beneath it), each a level above the layer: from the layer as placed into `below`, then `below`,
+// on the groups taken back, until the layer ends at span's end. The actions beneath yield
+// `groups` over `span` but each group only until the resumption taking it back ends; the layer's
+// actions let go of it where that resumption begins; the step playing then records it.
+void place_handbacks(const ScriptLayer& layer, const CompositePtr& below, GroupSet groups,
+                     const TimeInterval& span, double fps, DirectorState& s,
+                     std::span<const HandbackStep> steps);
 
 }  // namespace shaker::script

@@ -318,63 +318,6 @@ StreamStep place_step(const Script& script, int layer_index, size_t k,
   return step;
 }
 
-// The stream action playing at t: the last whose transition in begins at or before it.
-size_t step_at(const std::vector<StreamStep>& done, double t) {
-  size_t k = 0;
-  for (size_t i = 0; i < done.size(); ++i)
-    if (done[i].placed.transition_in.start <= t) k = i;
-  return k;
-}
-
-// Where the resumption of `b` from the layer's stream action `step` ends: with the transition
-// into the action taking the groups back (the models timed it to reach that action's
-// achieve-goal, where its goals on them begin), else sampled as a layer's resumption is.
-double handback_end(const ScriptLayer& layer, const StreamStep& step, const Clip& layered,
-                    const Clip& below, const LayerHandback& b, const DirectorState& s, double fps) {
-  const std::optional<TransitionRecord>& into = s.transitions[size_t(b.action)];
-  const double u = b.resumption.start;
-  if (into && into->interval.end > u) return into->interval.end;
-  const PerformedAction& a = step.action;
-  const motion::TransitionMethods methods = motion::choose_methods(
-      *a.entry, a.style->style().transition, layer.actions[size_t(a.stream_index)].transition);
-  return u + resumption_seconds(methods, layered, below, b.groups, u,
-                                step.placed.transition_in.duration(), fps);
-}
-
-// plan_handbacks' resumptions on the rough-cut, each a level above the layer: from the layer as
-// placed into the composite beneath, then that composite, on the groups taken back, until the
-// layer ends. The actions beneath yield a group until the resumption taking it back ends; the
-// layer's actions let go of it where that resumption begins.
-void place_handbacks(const Script& script, int index, const CompositePtr& below, GroupSet groups,
-                     const TimeInterval& span, const DirectorOptions& options, DirectorState& s,
-                     std::vector<StreamStep>& done) {
-  const ScriptLayer& layer = script.layers[size_t(index)];
-  const CompositePtr layered = s.performance.rough_cut;
-  std::vector<CompositeSegment> segments;
-  double from = span.start;
-  GroupSet held = groups;
-  for (LayerHandback b : plan_handbacks(s.performance, layer.spec.under, groups, span)) {
-    const double u = b.resumption.start;
-    StreamStep& step = done[step_at(done, u)];
-    b.resumption.end = handback_end(layer, step, *layered, *below, b, s, options.fps);
-    const int level = layered->next_free_level(b.groups);
-    segments.emplace_back(transition_clip(layered, below, b.resumption, b.groups), b.groups, level,
-                          b.resumption, u);
-    if (span.end > b.resumption.end)
-      segments.emplace_back(below, b.groups, level, TimeInterval{b.resumption.end, span.end},
-                            b.resumption.end);
-    // Its own again on the frame the resumption ends, where its goals on them are due.
-    const double own = b.resumption.end - 0.5 / options.fps;
-    yield_groups(s, held, {from, own});
-    for (StreamStep& d : done) d.action.yields.push_back({b.groups, {u, span.end}});
-    held &= ~b.groups;
-    from = own;
-    step.placed.handbacks.push_back(b);
-  }
-  if (!segments.empty()) s.performance.rough_cut = layered->with_segments(segments);
-  if (held && span.end > from) yield_groups(s, held, {from, span.end});
-}
-
 }  // namespace
 
 ClipPtr transition_clip(ClipPtr from, ClipPtr to, const TimeInterval& i, GroupSet groups) {
@@ -473,9 +416,11 @@ void place_layer(const Script& script, int index, motion::StyleLibrary& styles,
     s.performance.rough_cut = s.performance.rough_cut->with_segment(
         {transition_clip(combined_clip(done.back().combined), below, last.resumption, groups),
          groups, level, last.resumption, last.resumption.start});
-    place_handbacks(script, index, below, groups,
-                    {done.front().placed.transition_in.start, last.resumption.end}, options, s,
-                    done);
+    std::vector<HandbackStep> steps;
+    for (StreamStep& d : done) steps.push_back({&d.action, &d.placed});
+    place_handbacks(layer, below, groups,
+                    {done.front().placed.transition_in.start, last.resumption.end}, options.fps, s,
+                    steps);
   }
   for (StreamStep& step : done) {
     step.placed.under = current_action(s.performance, step.placed.body.end);
