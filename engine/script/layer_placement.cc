@@ -190,15 +190,16 @@ ClipPtr combined_clip(const Combined& c) { return c.differential ? c.differentia
 
 // The layered action's start: its anchor, or for a goal-positioned one the start that puts its
 // goal there, re-executing until the start stops moving. `below` is the composite beneath the
-// layer, on which the start method reads the underlying motion.
+// layer, on which the start method reads the underlying motion, on `timeline`'s (the action
+// beneath); its positions are in `under`'s frame (the action it was layered on).
 LayerExecution execute_at_anchor(const Script& script, const LayerStart& start,
                                  const ScriptAction& sa, const PerformedAction& under,
-                                 const Clip& below, motion::StyleLibrary& styles,
-                                 const motion::WorldView& world, const DirectorOptions& options,
-                                 DirectorState& s, double& anchor) {
+                                 const PerformedAction& timeline, const Clip& below,
+                                 motion::StyleLibrary& styles, const motion::WorldView& world,
+                                 const DirectorOptions& options, DirectorState& s, double& anchor) {
   LayerSpec spec;
   spec.start = start;
-  anchor = layer_anchor(spec, under, below, options.fps);
+  anchor = layer_anchor(spec, timeline, below, options.fps);
   const bool goal_anchor = start.anchor == LayerAnchor::kGoal;
   double t0 = anchor;
   LayerExecution e = execute_layered(script, sa, under, t0, t0, styles, world, options, s);
@@ -257,9 +258,17 @@ StreamStep place_step(const Script& script, int layer_index, size_t k,
   const ScriptLayer& layer = script.layers[size_t(layer_index)];
   const ScriptAction& sa = layer.actions[k];
   const PerformedAction& under = s.performance.actions[size_t(layer.spec.under)];
+  // A later action's own start reads the action beneath as its predecessor lets go: the layer
+  // has moved onto the next when the one it was layered on ended first (layer_handback.h).
+  const PerformedAction& timeline =
+      k > 0 && sa.layer_start
+          ? s.performance
+                .actions[size_t(current_action(s.performance, done.back().placed.body.end))]
+          : under;
   StreamStep step;
-  const LayerExecution e = execute_at_anchor(script, step_start(layer, k, done), sa, under, *below,
-                                             styles, world, options, s, step.placed.anchor);
+  const LayerExecution e =
+      execute_at_anchor(script, step_start(layer, k, done), sa, under, timeline, *below, styles,
+                        world, options, s, step.placed.anchor);
   PerformedAction& a = step.action;
   a.action = sa.action;
   a.entry = e.entry;

@@ -172,5 +172,29 @@ TEST(UpwardResumption, AnInterruptedActionBeneathALayerHandsItsSuccessorTheGroup
   EXPECT_LT(after.metrics.skate_mm, 1.0);
 }
 
+// A layer's later action started by its own method reads the action beneath as its predecessor
+// lets go: the check-watch moved onto the peer when the walk ended, so the second one's
+// `canonical:away` is the peer's (the walk has no such key-time).
+TEST(UpwardResumption, ALaterStreamActionsStartReadsTheActionNowBeneath) {
+  Script s = script_of({"walk path=0,2"});
+  ActionWords first = action_words("check-watch start=0.1 groups=Left_Arm");
+  first.layered = true;
+  add_layer(s, first);
+  ActionWords second = action_words("check-watch start=canonical:away");
+  second.layered = true;
+  second.layer_then = true;
+  add_layer(s, second);
+  add_action(s, action_words("peer target=0,1.6,5 hold-duration=2"));
+  const Directed d = direct_script(s);
+  ASSERT_EQ(d.state.layers.size(), 2u);
+  const PerformedAction& peer = d.state.performance.actions.at(1);
+  EXPECT_EQ(d.state.layers[0].under, 1);
+  EXPECT_EQ(d.state.layers[1].anchor, std::round(peer.clock().seconds(2.0) * kFps) / kFps);
+  EXPECT_EQ(d.state.performance.layered.at(1).start.time, d.state.layers[1].anchor);
+  for (double at : {d.state.layers[1].transition_in.start, d.state.layers[1].resumption.end})
+    EXPECT_LT(pop_at(d, at), 2.0) << at << " s";
+  EXPECT_LT(d.metrics.skate_mm, 1.0);
+}
+
 }  // namespace
 }  // namespace shaker::script::test
