@@ -118,10 +118,7 @@ void release(PhysicsState& state, std::string_view name) {
   b.setInterpolationWorldTransform(b.getWorldTransform());
   b.setLinearVelocity(to_bt(linear + glm::cross(angular, at - hand)));
   b.setAngularVelocity(to_bt(angular));
-  const btVector3 proxy =
-      w.objects[w.first_proxy[h.actor] + h.bodypart]->getWorldTransform().getOrigin();
-  w.gaps[body] = {h.actor, h.bodypart,
-                  (b.getWorldTransform().getOrigin() - proxy).length() + kReleaseClearance};
+  w.gaps[body] = {h.actor, h.bodypart};
   clear_manifolds(w, &b);
 }
 

@@ -85,8 +85,8 @@ struct Grasp {
 };
 void grasp(PhysicsState& state, const Grasp& g);
 // The held body leaves with the bodypart's linear and angular velocity at this instant (the
-// drive's, central-differenced), and ignores the releasing actor until it is kReleaseClearance
-// further from the hand than it was at release.
+// drive's, central-differenced), and ignores the releasing actor until its bounding box, widened
+// by kReleaseClearance, is clear of the releasing bodypart's (a follow-through never touches it).
 inline constexpr double kReleaseClearance = 0.05;  // m
 void release(PhysicsState& state, std::string_view body);
 // A grasp or release the loop makes at time t (a hand-over: a release, then a grasp at one t).

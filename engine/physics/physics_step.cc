@@ -12,7 +12,8 @@ namespace shaker::physics {
 namespace {
 
 // A point closer than this to the other surface touches (Bullet's resting contacts hover about
-// zero distance; without a slop a resting ball would begin and end every few substeps).
+// zero distance; without a slop a resting ball would begin and end every few substeps), and so
+// does any point with an applied impulse.
 constexpr double kTouchSlop = 1e-3;  // m
 // One advance_frame covers at most this much time, so a bad frame time cannot hang the loop.
 constexpr double kMaxAdvance = 60.0;  // s
@@ -75,7 +76,9 @@ void add_manifold(const PhysicsState::Impl& w, const btPersistentManifold& m,
   const btManifoldPoint* best = nullptr;
   for (int j = 0; j < m.getNumContacts(); ++j) {
     const btManifoldPoint& pt = m.getContactPoint(j);
-    if (pt.getDistance() >= kTouchSlop) continue;
+    // A point the solver pushed on touched within the step, wherever the step left it: a fast
+    // body stopped and sent back in one step ends it centimetres from what it struck.
+    if (pt.getDistance() >= kTouchSlop && !(pt.getAppliedImpulse() > 0.0)) continue;
     impulse += pt.getAppliedImpulse();
     if (pt.getDistance() < deepest || !best) {
       deepest = pt.getDistance();
@@ -111,16 +114,24 @@ void collect_contacts(PhysicsState::Impl& w) {
   for (const auto& [key, value] : pairs) w.touching.push_back(value.first);
 }
 
+// Whether the body's box, widened by kReleaseClearance, still meets the releasing bodypart's:
+// measured from the hand's centre, a follow-through's fingers would reach the ball again.
+bool near_releasing_part(const PhysicsState::Impl& w, int body, const ReleaseGap& g) {
+  btVector3 body_lo, body_hi, part_lo, part_hi;
+  w.objects[body]->getCollisionShape()->getAabb(w.objects[body]->getWorldTransform(), body_lo,
+                                                body_hi);
+  const btRigidBody& part = *w.objects[w.first_proxy[g.actor] + g.bodypart];
+  part.getCollisionShape()->getAabb(part.getWorldTransform(), part_lo, part_hi);
+  const btVector3 clearance(kReleaseClearance, kReleaseClearance, kReleaseClearance);
+  return TestAabbAgainstAabb2(body_lo - clearance, body_hi + clearance, part_lo, part_hi);
+}
+
 void close_release_gaps(PhysicsState::Impl& w) {
   for (size_t i = 0; i < w.gaps.size(); ++i) {
     ReleaseGap& g = w.gaps[i];
-    if (g.actor < 0) continue;
-    const btVector3 hand =
-        w.objects[w.first_proxy[g.actor] + g.bodypart]->getWorldTransform().getOrigin();
-    if ((w.objects[i]->getWorldTransform().getOrigin() - hand).length() > g.distance) {
-      g.actor = -1;
-      clear_manifolds(w, w.objects[i].get());
-    }
+    if (g.actor < 0 || near_releasing_part(w, int(i), g)) continue;
+    g.actor = -1;
+    clear_manifolds(w, w.objects[i].get());
   }
 }
 

@@ -46,11 +46,11 @@ struct PropPath {
   Vec3 at(double t) const;
 };
 
-// After a release the body ignores its releasing actor until it is `distance` from the hand.
+// After a release the body ignores its releasing actor until it is kReleaseClearance clear of the
+// releasing bodypart's bounding box.
 struct ReleaseGap {
   int actor = -1;  // -1: none
   int bodypart = -1;
-  double distance = 0.0;
 };
 
 // The dispatcher asks the rules below for every pair, every substep.

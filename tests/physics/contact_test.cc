@@ -87,6 +87,46 @@ TEST(PhysicsContacts, ABouncingBallBeginsAndEndsOncePerTouch) {
   EXPECT_NEAR(all[0].contact.point.y, 0.0, 8e-3);
 }
 
+// The begins of a run, through advance_frame at 30 fps for `seconds`.
+std::vector<ContactEvent> begins_of(const PhysicsModel& m, double seconds) {
+  PhysicsState s = build_world(m);
+  std::vector<ContactEvent> out;
+  for (int f = 1; f <= int(seconds * 30.0); ++f)
+    for (const ContactEvent& e : advance_frame(s, f / 30.0))
+      if (e.phase == ContactPhase::kBegin) out.push_back(e);
+  return out;
+}
+
+// A fast ball that Bullet stops and sends back within one step ends the step centimetres from
+// the surface it struck: the touch is the solver's impulse, not the points' final distance.
+TEST(PhysicsContacts, AFastBallBouncedWithinOneStepBeginsOnce) {
+  PhysicsModel wall;
+  wall.floor = false;
+  wall.gravity = Vec3(0.0);
+  wall.props.push_back({"wall", {BodyShape::kBox, Vec3(1, 1, 0.01), {}}, {}, kStaticMaterial});
+  wall.bodies.push_back(ball("ball1", 0.035, Vec3(0, 0, -1), 0.15));
+  wall.bodies[0].velocity = Vec3(0, 0, 25);
+  wall.bodies[0].material.restitution = 0.8;
+  std::vector<ContactEvent> e = begins_of(wall, 0.5);
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].a, "ball1");
+  EXPECT_EQ(e[0].b, "wall");
+  // 0.965 m to the wall's face at 25 m/s: 38.6 ms, within a substep.
+  EXPECT_NEAR(e[0].t, 0.965 / 25.0, 1.5 / 240.0);
+  EXPECT_GT(e[0].contact.impulse, 0.0);
+  EXPECT_NEAR(e[0].contact.speed, 25.0, 0.5);
+
+  PhysicsModel floor;
+  floor.bodies.push_back(ball("ball1", 0.035, Vec3(0, 1.035, 0), 0.15));
+  floor.bodies[0].velocity = Vec3(0, -24, 0);
+  floor.bodies[0].material.restitution = 0.8;
+  e = begins_of(floor, 0.1);
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].b, "floor");
+  EXPECT_GT(e[0].contact.impulse, 0.0);
+  EXPECT_GT(e[0].contact.speed, 24.0);
+}
+
 TEST(PhysicsContacts, AnEventIsOneJsonLine) {
   ContactEvent e{3.46666666,
                  ContactPhase::kBegin,

@@ -52,6 +52,17 @@ TEST(BallsAtABox, MeetsItsGoalsWithTheQualityBounds) {
   for (int k = 0; k < 2; ++k)
     EXPECT_NEAR(grasps[size_t(k)], done[size_t(2 + 2 * k)].output.key_times[1].seconds, 1e-6)
         << "reach" << k + 1;
+  // After a release the ball never touches the hand that let it go: the follow-through touched
+  // it 29 ms after each release (the gap closed 5 cm from the wrist while the fingers were
+  // nearer).
+  std::vector<double> releases;
+  for (const physics::Connection& c : state.bodies->connections)
+    if (c.kind == physics::ConnectionKind::kRelease) releases.push_back(c.t);
+  ASSERT_EQ(releases.size(), 2u);
+  for (const physics::ContactEvent& e : state.bodies->events) {
+    const double released = e.a == "ball1" ? releases[0] : releases[1];
+    EXPECT_FALSE(e.b == "hero.R_Hand" && e.t > released) << e.a << " touches the hand at " << e.t;
+  }
   int dodges = 0;
   for (const FiredRecord& r : state.bodies->fired) dodges += r.name == "box-dodges";
   EXPECT_EQ(dodges, 2);
