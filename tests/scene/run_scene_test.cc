@@ -115,19 +115,18 @@ TEST(RunScene, EveryShippedSceneMeetsItsGoalsAndTheQualityBounds) {
       // the first leg stops before the turn in place; reach-while-walking 1.78 and
       // walk-and-check-watch 1.68 meet it); held so that it does not grow. So do the scenes that
       // throw (issue 14: the head whipped forward with the trunk when its release fell on a
-      // frame, 10.2; released between frames, throw.toml 2.0007 at the palm in the follow-through;
-      // balls-at-a-box 1.70 since its throws and reaches stand on the feet, catch.toml's bob 1.44).
-      // catch.toml's ann turns 52 degrees back towards bob in her second throw (the first left her
-      // turned so), and a throw turned by more than about 49 degrees snaps the eyes: 14.7 there
-      // (45 degrees: 3.45), the throw model's to mend (issue 14's notes).
+      // frame, 10.2; released between frames, throw.toml 2.01 at the palm in the follow-through;
+      // balls-at-a-box 1.73 since its throws and reaches stand on the feet; catch.toml's ann 1.72
+      // and bob 1.47 since a throw keys its feet onto their plants: ann's second throw, turned 52
+      // degrees back over her feet, snapped the eyes at one frame where the clean-up's IK alone
+      // twisted the legs, 14.7).
       const bool walks = f.stem() == "walk" || f.stem() == "walk-and-check-watch" ||
                          f.stem() == "reach-while-walking";
       bool throws = false;
       for (const script::PerformedAction& p :
            r.state.actors[&a - &r.figures.actors[0]].director.performance.actions)
         throws = throws || p.entry->name == "throw";
-      const bool turned_throw = f.stem() == "catch" && a.name == "ann";
-      const double pop = walks ? 2.1 : turned_throw ? 15.0 : throws ? 2.1 : 2.0;
+      const double pop = walks || throws ? 2.1 : 2.0;
       EXPECT_LT(a.metrics.pop_ratio, pop) << what << " at " << a.metrics.pop.handle;
     }
   }

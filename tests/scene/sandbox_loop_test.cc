@@ -337,7 +337,8 @@ TEST(SandboxLoop, TheCatchScenePlaysCatchThreeTimes) {
   EXPECT_EQ(releases, 3);
   ASSERT_EQ(catches.size(), 3u);
   const char* catchers[] = {"bob", "ann", "bob"};
-  const double times[] = {1.9667, 4.4667, 6.9667};
+  // (4.4667 and 6.9667 before the throws keyed their feet onto their plants.)
+  const double times[] = {1.9667, 4.4333, 7.0667};
   for (size_t k = 0; k < 3; ++k) {
     const physics::Connection& c = *catches[k];
     EXPECT_EQ(c.grasp.actor, catchers[k]);

@@ -15,6 +15,7 @@
 #include "motion/gesture.h"
 #include "motion/goal_warp.h"
 #include "motion/models/models.h"
+#include "motion/models/walk_plants.h"
 #include "motion/target_parameter.h"
 #include "skeleton/forward_kinematics.h"
 
@@ -189,12 +190,29 @@ class Throw final : public MotionModel {
 
 struct ThrowMotion {
   GestureMotion gesture;
+  std::vector<ActionInvariant> plants;  // the feet where they stand, the stance analyser's
   Vec3 release_point{0.0};
   BallisticLaunch launch;
 };
 
+// The captured throw played in `frame`, its arm `rate` times as fast, its feet keyed onto the
+// plants where they stand. Turned towards the target over feet that stay put, the captured legs
+// stand up to 50 degrees off the plants: left to the clean-up's per-frame IK alone, so large a
+// correction flips the knees between solutions from one frame to the next (a one-frame pop).
+void play_on_feet(const ActionInputs& in, Handedness hand, const ActorFrame& frame, double rate,
+                  ThrowMotion& t) {
+  const BaseMotion& b = *in.style->base_motions().front().source;
+  ActionStart start = in.start;
+  start.frame = frame;
+  t.gesture = gesture_motion(*in.style, start, hand, throw_times(b, in.start.time, rate, in.fps));
+  const GestureMotion& g = t.gesture;
+  t.plants = footstep_invariants(*in.model, *g.motion, g.key_times, g.phases, g.overrides);
+  t.gesture.motion = onto_plants(*in.model, g.motion, t.plants, g.key_times);
+}
+
 // The captured throw turned towards `to`, its arm time-scaled to the planned speed, and the
-// launch planned from the release point it really produces.
+// launch planned from the release point it really produces. The feet's keys turn the hips back
+// towards the feet a little: the frame is turned again by what that takes off the aim.
 ThrowMotion throw_motion(const ActionInputs& in, Handedness hand, const Vec3& to, double arc) {
   const PreparedBaseMotion& base = in.style->base_motions().front();
   const BaseMotion& b = *base.source;
@@ -204,14 +222,18 @@ ThrowMotion throw_motion(const ActionInputs& in, Handedness hand, const Vec3& to
   const double tr = b.key_times[kRelease].seconds;
   const Vec3 p_cap = palm_at(*own, palm, tr);
   const Vec3 v_cap = palm_velocity(*own, palm, tr);
-  ActionStart start = in.start;
-  start.frame = facing_target(*in.model, in.start, p_cap, v_cap, to);
+  ActorFrame frame = facing_target(*in.model, in.start, p_cap, v_cap, to);
   const LaunchSpeeds speeds = style_speeds(b);
-  const BallisticLaunch first = plan_launch(start.frame.to_world(p_cap), to, arc, speeds);
+  const BallisticLaunch first = plan_launch(frame.to_world(p_cap), to, arc, speeds);
   const double rate = first.speed / glm::length(v_cap);
   ThrowMotion t;
-  t.gesture = gesture_motion(*in.style, start, hand, throw_times(b, in.start.time, rate, in.fps));
-  t.release_point = palm_at(*t.gesture.motion, palm, t.gesture.key_times[kRelease].seconds);
+  play_on_feet(in, hand, frame, rate, t);
+  const double at = t.gesture.key_times[kRelease].seconds;
+  const Vec3 p = palm_at(*t.gesture.motion, palm, at);
+  const Vec3 v = palm_velocity(*t.gesture.motion, palm, at);
+  frame.facing = wrapped(frame.facing + std::atan2(to.x - p.x, to.z - p.z) - std::atan2(v.x, v.z));
+  play_on_feet(in, hand, frame, rate, t);
+  t.release_point = palm_at(*t.gesture.motion, palm, at);
   t.launch = plan_launch(t.release_point, to, arc, speeds);
   return t;
 }
@@ -241,8 +263,8 @@ Delivered deliver_velocity(const ThrowMotion& t, const CharacterModel& m, const 
   // The IK's redundancy makes the velocity a rough function of the chord: the best pass is
   // kept, and a step that made things worse is taken again at half the gain.
   Delivered best;
-  double best_miss = 0.0;
-  Vec3 chord = t.launch.velocity;
+  double best_miss = 0.0, gain = 1.0;
+  Vec3 chord = t.launch.velocity, best_chord = chord, best_step{0.0};
   for (int pass = 0; pass < kVelocityPasses; ++pass) {
     Delivered d;
     d.warp =
@@ -252,14 +274,18 @@ Delivered deliver_velocity(const ThrowMotion& t, const CharacterModel& m, const 
     d.launch = plan_launch(d.release.position, to, arc, speeds);
     const Vec3 miss = d.launch.velocity - d.release.velocity;
     const double size = glm::length(miss) / d.launch.speed;
-    const Vec3 step = miss * (glm::length(chord) / std::max(glm::length(d.release.velocity), 1e-6));
     if (pass == 0 || size < best_miss) {
+      // The arc's gain over the chord, taken as a scale: a Newton step on the speed.
+      best_step = miss * (glm::length(chord) / std::max(glm::length(d.release.velocity), 1e-6));
+      best_chord = chord;
       best = std::move(d);
       best_miss = size;
+      gain = 1.0;
+    } else {
+      gain *= 0.5;
     }
     if (best_miss <= kVelocityTolerance) break;
-    // The arc's gain over the chord, taken as a scale: a Newton step on the speed.
-    chord += step;
+    chord = best_chord + gain * best_step;
   }
   return best;
 }
@@ -272,8 +298,7 @@ MotionModelOutput Throw::run(const ActionInputs& in, std::vector<BoundParameter>
   const ThrowMotion t = throw_motion(in, hand, to, bound(params, "arc").value.number);
   const std::vector<KeyTime>& times = t.gesture.key_times;
   MotionModelOutput out;
-  out.invariants =
-      footstep_invariants(m, *t.gesture.motion, times, t.gesture.phases, t.gesture.overrides);
+  out.invariants = t.plants;
   const double arc = bound(params, "arc").value.number;
   const Delivered d =
       deliver_velocity(t, m, palm, out.invariants, to, arc,
