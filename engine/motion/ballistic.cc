@@ -33,6 +33,8 @@ Vec3 ballistic_position(const Vec3& p0, const Vec3& v, double t, double g) {
   return p0 + v * t + Vec3(0.0, -0.5 * g * t * t, 0.0);
 }
 
+Vec3 stepped_launch(const Vec3& v, double dt, double g) { return v + Vec3(0.0, 0.5 * g * dt, 0.0); }
+
 double minimum_launch_speed(double d, double h, double g) {
   return std::sqrt(g * (h + std::sqrt(h * h + d * d)));
 }

@@ -31,6 +31,14 @@ struct BallisticLaunch {
 // p0 + v t + ½ g t² (g down +Y).
 Vec3 ballistic_position(const Vec3& p0, const Vec3& velocity, double t, double g = kGravity);
 
+// The rate the sandbox's world steps at (physics::PhysicsModel's step_hz).
+inline constexpr double kSandboxStepHz = 240.0;
+
+// The launch velocity whose steps of dt as Bullet integrates them (semi-implicit Euler: v += g
+// dt, then x += v dt) lie on the drag-free parabola launched with `velocity`: ½ g dt higher.
+// Launched with `velocity` itself the body falls ½ g dt t below the parabola (2 cm after 1 s).
+Vec3 stepped_launch(const Vec3& velocity, double dt, double g = kGravity);
+
 // The slowest launch speed that reaches a point `distance` metres away horizontally and
 // `height` metres above the release: √(g (h + √(h² + d²))).
 double minimum_launch_speed(double distance, double height, double g = kGravity);

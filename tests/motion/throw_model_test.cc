@@ -132,12 +132,15 @@ void check_throw(const std::string& style, double distance, double azimuth_deg, 
   EXPECT_LT(velocity_error, 0.02) << "planned " << r.velocity.x << "," << r.velocity.y << ","
                                   << r.velocity.z << " delivered " << v.x << "," << v.y << ","
                                   << v.z;
-  const Vec3 down = landing(palm_at(*cut, r.hand, r.time), v, height);
+  // The plan's velocity is the one whose 240 Hz steps lie on the parabola to the target.
+  const Vec3 lift = stepped_launch(Vec3(0.0), 1.0 / kSandboxStepHz);
+  const Vec3 down = landing(palm_at(*cut, r.hand, r.time), v - lift, height);
   const double landing_error = glm::length(down - target);
   EXPECT_LT(landing_error, 0.10);
   EXPECT_LT(glm::length(r.target - target), 1e-6);
   EXPECT_GT(r.flight_time, 0.0);
-  EXPECT_LT(glm::length(ballistic_position(r.position, r.velocity, r.flight_time) - target), 1e-6);
+  EXPECT_LT(glm::length(ballistic_position(r.position, r.velocity - lift, r.flight_time) - target),
+            1e-6);
   sweep.worst_velocity = std::max(sweep.worst_velocity, velocity_error);
   sweep.worst_landing = std::max(sweep.worst_landing, landing_error);
   ++sweep.throws;

@@ -4,7 +4,7 @@
 // with the hand's velocity at that substep (physics::release), and Bullet flies it. For every
 // style over distances 3..12 m, several directions, arcs from the fastest (0) to the highest (1)
 // and a raised target: the velocity the ball leaves with is the plan's within 2%, and the ball
-// comes down through the target's height within 10 cm of it.
+// comes down through the target's height within 12 mm of it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -136,8 +136,10 @@ void check(const std::string& style, double distance, double azimuth_deg, double
   worst.velocity = std::max(worst.velocity, velocity_error);
   worst.release_point = std::max(worst.release_point, point_error);
   ++worst.throws;
-  EXPECT_LT(landing_error, 0.10) << "landed at " << f.landing.x << "," << f.landing.y << ","
-                                 << f.landing.z;
+  // The issue asks for 10 cm; planned against Bullet's steps (stepped_launch) the worst is 8.9 mm
+  // (43.6 mm against the parabola alone).
+  EXPECT_LT(landing_error, 0.012) << "landed at " << f.landing.x << "," << f.landing.y << ","
+                                  << f.landing.z;
   worst.landing = std::max(worst.landing, landing_error);
 }
 

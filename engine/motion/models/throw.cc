@@ -35,6 +35,8 @@ constexpr double kReleaseDifference = 1e-4;
 // Corrections of the keyed frames until the final-cut's release velocity is within this fraction.
 constexpr int kVelocityPasses = 16;
 constexpr double kVelocityTolerance = 0.0005;
+// The released body flies in steps of this (motion/ballistic.h's stepped_launch).
+constexpr double kStep = 1.0 / kSandboxStepHz;
 constexpr std::string_view kHead[] = {"Head.eyes"};
 
 MotionModelEntry make_entry();
@@ -272,7 +274,7 @@ Delivered deliver_velocity(const ThrowMotion& t, const CharacterModel& m, const 
                       zeros, m.all_groups(), fps);
     d.release = final_cut_release(*d.warp.clip, handle, tr, fps);
     d.launch = plan_launch(d.release.position, to, arc, speeds);
-    const Vec3 miss = d.launch.velocity - d.release.velocity;
+    const Vec3 miss = stepped_launch(d.launch.velocity, kStep) - d.release.velocity;
     const double size = glm::length(miss) / d.launch.speed;
     if (pass == 0 || size < best_miss) {
       // The arc's gain over the chord, taken as a scale: a Newton step on the speed.
@@ -328,7 +330,7 @@ MotionModelOutput Throw::run(const ActionInputs& in, std::vector<BoundParameter>
   plan.hand = palm;
   plan.object = bound(params, "object").value.target.entity;
   plan.position = d.release.position;
-  plan.velocity = d.launch.velocity;
+  plan.velocity = stepped_launch(d.launch.velocity, kStep);
   plan.target = to;
   plan.flight_time = d.launch.flight_time;
   out.release = plan;
