@@ -22,6 +22,9 @@ class WorldView {
                                            double t) const = 0;
   // World position of a rigid body's centre at time t; nullopt when unknown.
   virtual std::optional<Vec3> rigid_body(std::string_view body, double t) const = 0;
+  // How far a rigid body's lowest point lies below its centre as it is declared (a sphere's
+  // radius): a throw aims that point, the first to touch where it lands; nullopt when unknown.
+  virtual std::optional<double> rigid_body_below(std::string_view) const { return std::nullopt; }
   // Names for did-you-mean messages.
   virtual std::vector<std::string> actor_names() const = 0;
   virtual std::vector<std::string> rigid_body_names() const = 0;

@@ -1,5 +1,7 @@
 #include "scene/scene_world.h"
 
+#include <algorithm>
+
 #include "skeleton/forward_kinematics.h"
 
 namespace shaker::scene {
@@ -57,6 +59,17 @@ std::optional<Vec3> SceneWorld::rigid_body(std::string_view body, double t) cons
     return body_position(scene_, state_, e, t) + Vec3(0.0, top ? 0.5 * b.size.y : 0.0, 0.0);
   }
   return std::nullopt;
+}
+
+std::optional<double> SceneWorld::rigid_body_below(std::string_view body) const {
+  const Entity e = scene_.find(body);
+  if (e == kNoEntity || !scene_.registry.has<RigidBodyComponent>(e)) return std::nullopt;
+  const RigidBodyComponent& b = scene_.registry.get<RigidBodyComponent>(e);
+  if (b.shape == Shape::kSphere) return 0.5 * b.size.x;
+  if (b.shape != Shape::kConvexHull) return 0.5 * b.size.y;
+  double low = 0.0;
+  for (const Vec3& p : b.points) low = std::min(low, p.y);
+  return -low;
 }
 
 std::vector<std::string> SceneWorld::actor_names() const {

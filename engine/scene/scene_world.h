@@ -18,6 +18,7 @@ class SceneWorld final : public motion::WorldView {
   std::optional<Vec3> actor_handle(std::string_view actor, std::string_view handle,
                                    double t) const override;
   std::optional<Vec3> rigid_body(std::string_view body, double t) const override;
+  std::optional<double> rigid_body_below(std::string_view body) const override;
   std::vector<std::string> actor_names() const override;
   std::vector<std::string> rigid_body_names() const override;
 

@@ -337,8 +337,9 @@ TEST(SandboxLoop, TheCatchScenePlaysCatchThreeTimes) {
   EXPECT_EQ(releases, 3);
   ASSERT_EQ(catches.size(), 3u);
   const char* catchers[] = {"bob", "ann", "bob"};
-  // (4.4667 and 6.9667 before the throws keyed their feet onto their plants.)
-  const double times[] = {1.9667, 4.4333, 7.0667};
+  // (The third at 6.9667 before the throws keyed their feet onto their plants and aimed the
+  // ball's lowest point at the chest.)
+  const double times[] = {1.9667, 4.4667, 7.1333};
   for (size_t k = 0; k < 3; ++k) {
     const physics::Connection& c = *catches[k];
     EXPECT_EQ(c.grasp.actor, catchers[k]);

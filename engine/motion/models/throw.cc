@@ -296,7 +296,12 @@ MotionModelOutput Throw::run(const ActionInputs& in, std::vector<BoundParameter>
   const CharacterModel& m = *in.model;
   const Handedness hand = hand_of(bound(params, "hand").value.word);
   const std::string palm = palm_of(hand);
-  const Vec3 to = *target_world(bound(params, "target").value.target, in, target_time(in));
+  const Vec3 target = *target_world(bound(params, "target").value.target, in, target_time(in));
+  // The body's lowest point is aimed at the target, its centre as far above: where it lands it
+  // touches there first.
+  const std::string object = bound(params, "object").value.target.entity;
+  const std::optional<double> below = in.world ? in.world->rigid_body_below(object) : std::nullopt;
+  const Vec3 to = target + Vec3(0.0, below.value_or(0.0), 0.0);
   const ThrowMotion t = throw_motion(in, hand, to, bound(params, "arc").value.number);
   const std::vector<KeyTime>& times = t.gesture.key_times;
   MotionModelOutput out;
@@ -328,10 +333,10 @@ MotionModelOutput Throw::run(const ActionInputs& in, std::vector<BoundParameter>
   ReleasePlan plan;
   plan.time = tr;
   plan.hand = palm;
-  plan.object = bound(params, "object").value.target.entity;
+  plan.object = object;
   plan.position = d.release.position;
   plan.velocity = stepped_launch(d.launch.velocity, kStep);
-  plan.target = to;
+  plan.target = target;
   plan.flight_time = d.launch.flight_time;
   out.release = plan;
   return out;
