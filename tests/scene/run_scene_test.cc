@@ -115,9 +115,9 @@ TEST(RunScene, EveryShippedSceneMeetsItsGoalsAndTheQualityBounds) {
       // the first leg stops before the turn in place; reach-while-walking 1.78 and
       // walk-and-check-watch 1.68 meet it); held so that it does not grow. So do the scenes that
       // throw (issue 14: the head whipped forward with the trunk when its release fell on a
-      // frame, 10.2; released between frames, throw.toml 2.01 at the palm in the follow-through;
-      // balls-at-a-box 1.73 since its throws and reaches stand on the feet; catch.toml's ann 1.72
-      // and bob 1.47 since a throw keys its feet onto their plants: ann's second throw, turned 52
+      // frame, 10.2; released between frames, throw.toml 1.996 at the palm in the follow-through;
+      // balls-at-a-box 1.73 since its throws and reaches stand on the feet; catch.toml's ann 1.66
+      // and bob 1.63 since a throw keys its feet onto their plants: ann's second throw, turned 52
       // degrees back over her feet, snapped the eyes at one frame where the clean-up's IK alone
       // twisted the legs, 14.7).
       const bool walks = f.stem() == "walk" || f.stem() == "walk-and-check-watch" ||
