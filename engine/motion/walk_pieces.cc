@@ -76,20 +76,45 @@ double ball_z(const CharacterModel& m, const Pose& p, int foot) {
   return handle_at(m, p, ball_handle(m, foot)).z;
 }
 
-// The blend of a standing pose and a stride drags the swinging foot low over the floor: lifted
-// by kLift at the middle of the blend (the leg's IK, its displacement eased in and out).
+// The blend of a standing pose and a stride moves the swinging foot as neither does: it drags
+// low over the floor, and where the stride's foot slows for its strike while the blend still
+// pulls it towards the stance's, it stops and lurches on. The foot is steered instead along a
+// Hermite curve from where and how fast the blend has it at `from` to where and how fast it has
+// it at `to`, lifted by kLift at the middle (the leg's IK at kSwingKeys instants, its
+// displacement eased in and out).
 constexpr double kLift = 0.05;
-ClipPtr lifted(const ClipPtr& motion, int foot, double from, double to) {
+constexpr int kSwingKeys = 4;
+
+struct HandleMotion {
+  Vec3 at{0.0}, velocity{0.0};
+};
+
+HandleMotion handle_motion(const Clip& motion, const std::string& h, double t, double dt) {
+  const CharacterModel& m = motion.model();
+  Pose a, b;
+  motion.pose(t, a);
+  motion.pose(t + dt, b);
+  const Vec3 pa = handle_at(m, a, h), pb = handle_at(m, b, h);
+  return {pa, (pb - pa) / dt};
+}
+
+ClipPtr steered_swing(const ClipPtr& motion, int foot, double from, double to) {
   const CharacterModel& m = motion->model();
-  const double mid = 0.5 * (from + to);
-  Pose p;
-  motion->pose(mid, p);
-  std::vector<GoalKey> keys = {{mid, {}}};
+  constexpr double kDt = 1.0 / 240.0;
+  const double span = to - from;
+  std::vector<GoalKey> keys;
+  for (int k = 1; k <= kSwingKeys; ++k) keys.push_back({from + span * k / (kSwingKeys + 1), {}});
   for (const std::string& h : {ball_handle(m, foot), heel_handle(m, foot)}) {
-    Vec3 at = handle_at(m, p, h);
-    at.y = std::max(at.y, rest_height(m, h) + kLift);
-    keys[0].constraints.push_back(
-        std::make_shared<ik::NailConstraint>(ik::actor_point(m, h), at, 0));
+    const HandleMotion a = handle_motion(*motion, h, from, kDt);
+    const HandleMotion b = handle_motion(*motion, h, to - kDt, kDt);
+    const Vec3 b_at = b.at + b.velocity * kDt;
+    for (GoalKey& key : keys) {
+      const double s = (key.time - from) / span, s2 = s * s, s3 = s2 * s;
+      Vec3 at = (2 * s3 - 3 * s2 + 1) * a.at + (s3 - 2 * s2 + s) * span * a.velocity +
+                (-2 * s3 + 3 * s2) * b_at + (s3 - s2) * span * b.velocity;
+      at.y = std::max(at.y, rest_height(m, h)) + 4.0 * kLift * s * (1.0 - s);
+      key.constraints.push_back(std::make_shared<ik::NailConstraint>(ik::actor_point(m, h), at, 0));
+    }
   }
   const double zeros[] = {from, to};
   return warp_to_goals(motion, keys, zeros, group_bit(m.bodypart(foot).group)).clip;
@@ -194,11 +219,11 @@ std::optional<WalkPiece> walk_leg(const WalkSettings& s, const Pose& start, cons
       keys.empty() || zero >= keys.front().time - 1e-6
           ? bent
           : warp_to_goals(bent, keys, zeros, group_bit(m.bodypart(support).group)).clip;
-  const ClipPtr started = lifted(
+  const ClipPtr started = steered_swing(
       make_blend(still(m, start, {t0, t_hs}), steered, {t0, t_hs, 0.0, 0.0}), left, t0, t_hs);
   const ClipPtr stopped =
-      lifted(make_blend(started, still(m, stand, {t_w0, t_end}), {t_w0, t_w1, 0.0, 0.0}), swing,
-             t_w0, t_w1);
+      steered_swing(make_blend(started, still(m, stand, {t_w0, t_end}), {t_w0, t_w1, 0.0, 0.0}),
+                    swing, t_w0, t_w1);
 
   // Footsteps: both feet flat at the start, the left lifting as the blend takes it; the gait's
   // events in between; the support foot flat from its strike to the end, the swing foot landing
