@@ -206,6 +206,15 @@ ClipPtr onto_plants(const CharacterModel& m, const ClipPtr& motion,
   return warp_to_goals(motion, keys, {}, lower).clip;
 }
 
+// Toes flat on the floor (held there by the ball's nail and their orientation) put their corners
+// on their rest heights, within the half-planes' 1 mm margin: the rows bound there, redundant
+// with the nail, and stalled the clean-up's IK where a foot rolls onto its ball or down from its
+// heel (a quarter of the walk's IK). Their bound lies kSoleSlack lower, so flat toes leave them
+// inactive. The foot's own corners (at the floor at rest) keep theirs: slack there too halved the
+// walk's IK again but let the soles 1.5 mm into the floor and raised the pop ratio of the
+// scenes' walks (reach-while-walking 1.78 -> 2.26).
+constexpr double kSoleSlack = 0.0015;
+
 void add_sole_clearance(const CharacterModel& m, double last_canonical,
                         std::span<const FootPhase> phases,
                         std::vector<ActionInvariant>& invariants) {
@@ -228,7 +237,8 @@ void add_sole_clearance(const CharacterModel& m, double last_canonical,
       above.kind = InvariantKind::kAboveFloor;
       above.handle = corners[i];
       above.point.y =
-          std::max(0.0, world_point(m, m.rest_pose(), corners[i].bodypart, corners[i].point).y);
+          std::max(0.0, world_point(m, m.rest_pose(), corners[i].bodypart, corners[i].point).y) -
+          (corners[i].bodypart == toes ? kSoleSlack : 0.0);
       for (const auto& [from, to] : off_flat(phases, foot, last_canonical)) {
         above.from = from;
         above.to = to;
