@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "clip/space_warp.h"
 #include "ik/position_constraints.h"
+#include "ik/solver.h"
 #include "motion/goal_warp.h"
 #include "skeleton/forward_kinematics.h"
 #include "style/canonical_time.h"
@@ -179,12 +181,18 @@ void centre_stances(const CharacterModel& m, const Clip& motion, std::span<const
 // pop 10.5 -> 3.3, a third of the IK solves).
 ClipPtr onto_plants(const CharacterModel& m, const ClipPtr& motion,
                     std::span<const ActionInvariant> invariants, std::span<const KeyTime> times) {
-  std::vector<GoalKey> keys;
-  const auto key_at = [&](double t) -> GoalKey& {
-    for (GoalKey& k : keys) {
+  struct PlantKey {
+    double time;
+    GroupSet groups;  // the root's and the planted legs'
+    std::vector<ik::ConstraintPtr> nails;
+  };
+  std::vector<PlantKey> keys;
+  const GroupSet root = group_bit(root_group(m));
+  const auto key_at = [&](double t) -> PlantKey& {
+    for (PlantKey& k : keys) {
       if (std::abs(k.time - t) < 1e-6) return k;
     }
-    keys.push_back({t, {}});
+    keys.push_back({t, root, {}});
     return keys.back();
   };
   for (const ActionInvariant& inv : invariants) {
@@ -194,16 +202,28 @@ ClipPtr onto_plants(const CharacterModel& m, const ClipPtr& motion,
     for (int k = 0; k <= n; ++k) {
       const double t =
           motion->interval().clamp(std::round((i.start + i.duration() * k / n) * 240.0) / 240.0);
-      key_at(t).constraints.push_back(std::make_shared<ik::NailConstraint>(
+      PlantKey& key = key_at(t);
+      key.groups |= group_bit(m.bodypart(inv.handle.bodypart).group);
+      key.nails.push_back(std::make_shared<ik::NailConstraint>(
           ik::actor_point(m, inv.handle.handle), inv.point, 0));
     }
   }
   std::sort(keys.begin(), keys.end(),
-            [](const GoalKey& a, const GoalKey& b) { return a.time < b.time; });
-  GroupSet lower = group_bit(root_group(m));
-  for (const char* foot : {"L_Foot", "R_Foot"})
-    lower |= group_bit(m.bodypart(m.bodypart_index(foot)).group);
-  return warp_to_goals(motion, keys, {}, lower).clip;
+            [](const PlantKey& a, const PlantKey& b) { return a.time < b.time; });
+  // A leg is keyed only where its foot is planted: keyed at the other foot's keys too, a
+  // swinging leg's displacement was pulled back to the rough-cut's there, a frame or two after
+  // its lift-off, and the foot leapt (15 cm in a frame on a curve).
+  ik::Solver solver;
+  SpaceWarpKeys warp;
+  Pose p;
+  for (const PlantKey& k : keys) {
+    motion->pose(k.time, p);
+    const Pose reference = p;
+    ik::IkActor actor{&m, p, &reference, ik::live_dofs(m, k.groups)};
+    solver.solve(std::span(&actor, 1), k.nails, k.time);
+    warp.pose(m, k.time, actor.pose, k.groups, WarpTangents::kClamped);
+  }
+  return warp.empty() ? motion : make_space_warp(motion, warp);
 }
 
 // Toes flat on the floor (held there by the ball's nail and their orientation) put their corners
