@@ -78,7 +78,6 @@ ClipPtr with_inserted_steps(const ClipPtr& motion, const Pose& start,
                             std::span<const InsertedStep> steps, GroupSet still, double t0,
                             const StanceOptions& o) {
   constexpr double kWaitKey = 0.1;
-  constexpr int kStepKeys = 3;
   constexpr WarpTangents kRest = WarpTangents::kClamped;
   const CharacterModel& m = motion->model();
   const double last_strike = steps.back().strike;
@@ -96,16 +95,24 @@ ClipPtr with_inserted_steps(const ClipPtr& motion, const Pose& start,
       warp.pose(m, t, leg_pose(*rooted, foot, t, s.from.ball, s.from.heel), leg, kRest);
     if (s.lift > t0)
       warp.pose(m, s.lift, leg_pose(*rooted, foot, s.lift, s.from.ball, s.from.heel), leg, kRest);
-    // The foot keyed along its way (eased out and in, lifted by o.lift at the middle), not only
-    // at the middle: between keys the warp interpolates the leg's joints, and from one key the
-    // foot hung back and then rushed onto its place in the step's last frames.
-    for (int k = 1; k <= kStepKeys; ++k) {
-      const double u = double(k) / (kStepKeys + 1), e = u * u * (3.0 - 2.0 * u);
+    const Vec3 up(0.0, o.lift, 0.0);
+    const double mid = 0.5 * (s.lift + s.strike);
+    if (o.step_keys <= 1) {
+      warp.pose(m, mid,
+                leg_pose(*rooted, foot, mid, 0.5 * (s.from.ball + s.to.ball) + up,
+                         0.5 * (s.from.heel + s.to.heel) + up),
+                leg, kRest);
+    }
+    // More keys along the way (eased out and in, on a parabola o.lift high): between keys the
+    // warp interpolates the leg's joints, and from the middle one alone a foot stepping far hung
+    // back and then rushed onto its place in the step's last frames.
+    for (int k = 1; o.step_keys > 1 && k <= o.step_keys; ++k) {
+      const double u = double(k) / (o.step_keys + 1), e = u * u * (3.0 - 2.0 * u);
       const double t = s.lift + u * (s.strike - s.lift);
-      const Vec3 up(0.0, 4.0 * o.lift * u * (1.0 - u), 0.0);
+      const Vec3 arc(0.0, 4.0 * o.lift * u * (1.0 - u), 0.0);
       warp.pose(m, t,
-                leg_pose(*rooted, foot, t, s.from.ball + e * (s.to.ball - s.from.ball) + up,
-                         s.from.heel + e * (s.to.heel - s.from.heel) + up),
+                leg_pose(*rooted, foot, t, s.from.ball + e * (s.to.ball - s.from.ball) + arc,
+                         s.from.heel + e * (s.to.heel - s.from.heel) + arc),
                 leg, kRest);
     }
     warp.zero(m, s.strike, leg, kRest);

@@ -53,6 +53,7 @@ struct StanceOptions {
   double heading_tolerance = 0.087;  // radians (5 degrees)
   double step_seconds = 0.4;  // an inserted step (shortened, to 0.25 s, to fit the first phase)
   double lift = 0.05;         // metres the foot rises at mid-step
+  int step_keys = 1;          // the leg's keys along an inserted step (1: at its middle)
 };
 
 struct StanceFit {

@@ -269,6 +269,7 @@ WalkPiece step_in_place(const CharacterModel& m, const Pose& start, const ActorF
                                        {right, FootState::kFlat, 0.0, 2.0}};
   StanceOptions options;
   options.step_seconds = kStepSeconds;
+  options.step_keys = 2;  // a turn's steps go far: keyed at a third and two thirds of the way
   const StanceFit fit = fit_stance(motion, times, flat, start, options);
   WalkPiece piece;
   piece.clip = fit.motion;

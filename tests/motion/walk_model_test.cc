@@ -21,14 +21,15 @@
 namespace shaker::motion {
 namespace {
 
-// Not the bar of 2: measured over the sweep below, the pop ratio is 1.5-3.3 (11 of the 24
-// cases above 2; worst: the leisurely style's walk there and back, R_Foot.heel) at the feet where a
-// foot leaves or meets its plant — the stance analyser's inserted steps of a turn in place (4.4),
-// and along a walk the stance's creep: the retargeted capture's root outruns its feet (by ~7% of
-// its advance over a stance, 07_01), so a foot nailed for a stance is 3-9 cm from where the
-// rough-cut has it at one end of it, more than the legs reach at a double support. Held at the
-// figure.
-constexpr double kPopBound = 3.5;
+// Not yet the bar of 2: measured over the sweep below, the pop ratio is 1.5-2.24 (4 of the
+// 24 cases above 2; worst: the leisurely style's 90-degree arc, L_Hand.fingertip; then the
+// default style's one-metre walk, R_Foot.ball, and its slowest, L_Foot.heel) where the clean-up
+// jolts the root at a key frame: along a walk the stance's creep (the retargeted capture's root
+// outruns its feet by ~7% of its advance over a stance, 07_01, and the stride's scaling adds to
+// it), so a foot nailed for a stance is 3-9 cm from where the rough-cut has it at one end of it,
+// more than the legs reach at a double support. Held just above the figure (3.27 before the stop's
+// and start's swinging feet were steered and the inserted steps keyed along their way).
+constexpr double kPopBound = 2.3;
 
 StyleLibrary& library() {
   static StyleLibrary styles(std::string(SHAKER_SOURCE_DIR) + "/styles", humanoid());
