@@ -65,7 +65,8 @@ std::vector<TimedPhase> phases_from(const std::vector<std::pair<int, std::vector
       if (!out.empty() && out.back().foot == foot && out.back().state == ev[i].next) {
         out.back().to = to;
       } else {
-        out.push_back({foot, ev[i].next, ev[i].time, to});
+        out.push_back(
+            {.foot = foot, .state = ev[i].next, .from = ev[i].time, .to = to, .at = std::nullopt});
       }
     }
   }
@@ -277,8 +278,11 @@ WalkPiece step_in_place(const CharacterModel& m, const Pose& start, const ActorF
   piece.planted = t_steps;
   const std::vector<FootPlacement> placed = measure_stance(m, stand);
   for (const FootPhase& p : fit.phases) {
-    TimedPhase t{p.foot, p.state, canonical_to_seconds(times, p.from),
-                 canonical_to_seconds(times, p.to)};
+    TimedPhase t{.foot = p.foot,
+                 .state = p.state,
+                 .from = canonical_to_seconds(times, p.from),
+                 .to = canonical_to_seconds(times, p.to),
+                 .at = std::nullopt};
     for (const FootPlacement& f : placed) {
       if (f.foot == p.foot && p.from > 0.0 && p.state != FootState::kFree) t.at = f;
     }
