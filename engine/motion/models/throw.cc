@@ -209,7 +209,8 @@ void play_on_feet(const ActionInputs& in, Handedness hand, const ActorFrame& fra
   t.gesture = gesture_motion(*in.style, start, hand, throw_times(b, in.start.time, rate, in.fps));
   const GestureMotion& g = t.gesture;
   t.plants = footstep_invariants(*in.model, *g.motion, g.key_times, g.phases, g.overrides);
-  t.gesture.motion = onto_plants(*in.model, g.motion, t.plants, g.key_times);
+  t.gesture.motion =
+      onto_plants(*in.model, g.motion, t.plants, g.key_times, PlantKeying::kBothLegs);
 }
 
 // The captured throw turned towards `to`, its arm time-scaled to the planned speed, and the

@@ -180,19 +180,24 @@ void centre_stances(const CharacterModel& m, const Clip& motion, std::span<const
 // apart the warp is smooth and the per-frame clean-up meets the nails in between (sweep's worst
 // pop 10.5 -> 3.3, a third of the IK solves).
 ClipPtr onto_plants(const CharacterModel& m, const ClipPtr& motion,
-                    std::span<const ActionInvariant> invariants, std::span<const KeyTime> times) {
+                    std::span<const ActionInvariant> invariants, std::span<const KeyTime> times,
+                    PlantKeying keying) {
   struct PlantKey {
     double time;
     GroupSet groups;  // the root's and the planted legs'
     std::vector<ik::ConstraintPtr> nails;
   };
   std::vector<PlantKey> keys;
-  const GroupSet root = group_bit(root_group(m));
+  GroupSet every_key = group_bit(root_group(m));  // the groups each key moves
+  if (keying == PlantKeying::kBothLegs) {
+    for (const char* foot : {"L_Foot", "R_Foot"})
+      every_key |= group_bit(m.bodypart(m.bodypart_index(foot)).group);
+  }
   const auto key_at = [&](double t) -> PlantKey& {
     for (PlantKey& k : keys) {
       if (std::abs(k.time - t) < 1e-6) return k;
     }
-    keys.push_back({t, root, {}});
+    keys.push_back({t, every_key, {}});
     return keys.back();
   };
   for (const ActionInvariant& inv : invariants) {

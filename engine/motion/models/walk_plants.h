@@ -31,9 +31,15 @@ void continue_plants(const CharacterModel& m, std::vector<ActionInvariant>& inva
 void centre_stances(const CharacterModel& m, const Clip& motion, std::span<const KeyTime> times,
                     std::vector<ActionInvariant>& invariants);
 
+// Which legs a key of onto_plants moves: the walk's only where their own foot is planted (a
+// swinging leg keyed at the other foot's keys leapt); a throw's both at every key (its feet stay
+// put while it turns: keyed alone, the leg the other's keys left free snapped the hand, pop 6-8).
+enum class PlantKeying { kPlantedLegs, kBothLegs };
+
 // The rough-cut's feet keyed onto their plants through a space-warp of the root and legs.
 ClipPtr onto_plants(const CharacterModel& m, const ClipPtr& motion,
-                    std::span<const ActionInvariant> invariants, std::span<const KeyTime> times);
+                    std::span<const ActionInvariant> invariants, std::span<const KeyTime> times,
+                    PlantKeying keying = PlantKeying::kPlantedLegs);
 
 // The soles' corners kept above the floor between each foot's flat phases.
 void add_sole_clearance(const CharacterModel& m, double last_canonical,
