@@ -111,22 +111,11 @@ TEST(RunScene, EveryShippedSceneMeetsItsGoalsAndTheQualityBounds) {
       EXPECT_LT(a.metrics.skate_mm, 1.0) << what;
       EXPECT_LT(a.metrics.penetration_mm, 5.0) << what;
       EXPECT_EQ(a.metrics.limit_violations, 0) << what;
-      // The walk misses the pop bar at walk.toml's corner (2.09 at the right hand, 1.83 s, where
-      // the first leg stops before the turn in place; reach-while-walking 1.78 and
-      // walk-and-check-watch 1.68 meet it); held so that it does not grow. So do the scenes that
-      // throw (issue 14: the head whipped forward with the trunk when its release fell on a
-      // frame, 10.2; released between frames, throw.toml 1.996 at the palm in the follow-through;
-      // balls-at-a-box 1.73 since its throws and reaches stand on the feet; catch.toml's ann 1.66
-      // and bob 1.63 since a throw keys its feet onto their plants: ann's second throw, turned 52
-      // degrees back over her feet, snapped the eyes at one frame where the clean-up's IK alone
-      // twisted the legs, 14.7).
-      const bool walks = f.stem() == "walk" || f.stem() == "walk-and-check-watch" ||
-                         f.stem() == "reach-while-walking";
-      bool throws = false;
-      for (const script::PerformedAction& p :
-           r.state.actors[&a - &r.figures.actors[0]].director.performance.actions)
-        throws = throws || p.entry->name == "throw";
-      const double pop = walks || throws ? 2.1 : 2.0;
+      // Every scene meets the pop bar: walk.toml 1.89 (was 2.09 at its corner), throw.toml
+      // 1.996 at the palm in the follow-through, catch.toml's ann 1.66 since a throw keys its
+      // feet onto their plants (14.7: her throw turned 52 degrees back over her feet, where the
+      // clean-up's IK alone twisted the legs and snapped the eyes at one frame).
+      const double pop = 2.0;
       EXPECT_LT(a.metrics.pop_ratio, pop) << what << " at " << a.metrics.pop.handle;
     }
   }
