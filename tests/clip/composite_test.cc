@@ -8,11 +8,11 @@
 #include <cmath>
 #include <limits>
 
-#include "allocation_counter.h"
 #include "clip/blend.h"
 #include "clip/mix.h"
 #include "clip_fixtures.h"
 #include "core/error.h"
+#include "fixtures/allocation_counter.h"
 #include "fixtures/example_throw.h"
 #include "skeleton/rigid_body.h"
 

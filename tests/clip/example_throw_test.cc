@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "allocation_counter.h"
 #include "clip_fixtures.h"
+#include "fixtures/allocation_counter.h"
 
 namespace shaker::test {
 namespace {

@@ -6,13 +6,13 @@
 
 #include <gtest/gtest.h>
 
-#include "allocation_counter.h"
 #include "clip/hold.h"
 #include "clip/pause.h"
 #include "clip/pose_blend.h"
 #include "clip/time_warp.h"
 #include "clip_fixtures.h"
 #include "core/error.h"
+#include "fixtures/allocation_counter.h"
 
 namespace shaker::test {
 namespace {

@@ -5,7 +5,7 @@ shaker_test(scene_test
 # scene files of references read in linear work (its own binary: it counts allocations)
 shaker_test(scene_scaling_test
   SOURCES scene_scaling_test.cc
-  DEPS shaker_scene)
+  DEPS shaker_scene shaker_allocation_counter)
 # the physics half of a scene (issue 14)
 shaker_test(scene_physics_test
   SOURCES scene_physics_test.cc

@@ -1,38 +1,16 @@
 // Scene files of references read in time linear in their size (issue 16, docs/input-limits.md):
 // every action of every actor waits on an action of the actor before it, and the work of
-// reading the scene — counted as heap allocations, which this binary's operator new counts, not
+// reading the scene — counted as heap allocations (fixtures/allocation_counter.h), not
 // timed — is the same per action for 2048 actions as for 16384 on eight times the actors' and
 // actions' names to look through. While `after` listed every actor and every action id passed
 // over for each reference it grew with both (98.8 and 230.4 allocations per action).
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cstdio>
-#include <cstdlib>
-#include <new>
 #include <string>
 
+#include "fixtures/allocation_counter.h"
 #include "scene/scene_file.h"
-
-namespace {
-
-std::atomic<size_t> g_allocations{0};
-
-void* counted(size_t n) {
-  ++g_allocations;
-  void* p = std::malloc(n == 0 ? 1 : n);
-  if (!p) throw std::bad_alloc();
-  return p;
-}
-
-}  // namespace
-
-void* operator new(size_t n) { return counted(n); }
-void* operator new[](size_t n) { return counted(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, size_t) noexcept { std::free(p); }
-void operator delete[](void* p, size_t) noexcept { std::free(p); }
 
 namespace shaker::scene {
 namespace {
@@ -58,9 +36,9 @@ std::string chained_scene(int actors, int actions) {
 // Allocations per action of reading the scene.
 double allocations_per_action(int actors, int actions) {
   const std::string text = chained_scene(actors, actions);
-  const size_t before = g_allocations;
+  const long before = test::allocation_count();
   const SceneModel m = parse_scene(text, "chain.toml");
-  const size_t work = g_allocations - before;
+  const long work = test::allocation_count() - before;
   EXPECT_EQ(m.scripts.size(), size_t(actors));
   EXPECT_EQ(m.scripts.back().actions.size(), size_t(actions));
   EXPECT_EQ(m.scripts.back().actions.back().after->action_index, actions - 1);
