@@ -204,9 +204,9 @@ ik::ConstraintEngineResult lift_window(const WindowInput& in, int threads) {
 }
 
 // Does the lift pop: does any handle's pop ratio (quality/metrics.h) over the window and the
-// steps beside it, with `lifted` in place of the window's frames of `frames`, rise past both its
-// ratio there before and the smaller of kLiftPop and its worst over the whole motion (`whole`)?
-// The whole motion's ratios then never rise past `whole`. A lift that holds a hand on the floor
+// steps beside it, with `lifted` in place of the window's frames of `frames`, rise past
+// lift_pop_bound of its ratio there before and its worst over the whole motion (`whole`)? The
+// whole motion's ratios then never rise past `whole`. A lift that holds a hand on the floor
 // while the capture's hand slides over it can step where the capture did not (02_06's right palm
 // 6.7 against 2.9 at frame 149 at 120 fps): such a window is left as it was.
 constexpr int kPopContext = 6;  // frames: a step's pop ratio reads the two steps either side
@@ -224,10 +224,8 @@ bool pops(const CharacterModel& model, const SampledFrames& frames, const Window
       quality::handle_pop_ratios(quality_frames(model, before));
   const std::vector<quality::HandlePop> a =
       quality::handle_pop_ratios(quality_frames(model, after));
-  for (size_t i = 0; i < a.size(); ++i) {
-    const double bound = std::max(b[i].pop_ratio, std::min(kLiftPop, whole[i].pop_ratio));
-    if (a[i].pop_ratio > bound) return true;
-  }
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i].pop_ratio > lift_pop_bound(b[i].pop_ratio, whole[i].pop_ratio)) return true;
   return false;
 }
 
@@ -273,6 +271,10 @@ struct LiftContext {
 };
 
 }  // namespace
+
+double lift_pop_bound(double before, double worst) {
+  return std::max({before, std::min(kLiftPop, worst), std::min(before + kLiftPopSlack, worst)});
+}
 
 FloorLift lift_out_of_floor(const CharacterModel& model, const SampledFrames& frames, int threads,
                             const SampledFrames* reference) {

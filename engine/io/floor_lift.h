@@ -11,9 +11,9 @@
 // as the floor allows, so the lift moves what must move and not the whole body. Zero warp keys
 // kFloorEase before and after the stretch ease the lift in and out, and a body touching the
 // floor rests on it. A lift that would make a handle pop (its pop ratio, quality/metrics.h,
-// rising there past kLiftPop or past the motion's worst) is tried again with a longer and a
-// shorter ease, and the stretch left as it was when each pops; the frames outside the stretches
-// are left as they were.
+// rising there past kLiftPop or past the motion's worst, lift_pop_bound) is tried again with a
+// longer and a shorter ease, and the stretch left as it was when each pops; the frames outside the
+// stretches are left as they were.
 #pragma once
 
 #include <vector>
@@ -27,6 +27,7 @@ inline constexpr double kSinkTolerance = 1e-3;  // metres a solid may reach belo
 inline constexpr double kFloorEase = 0.2;       // seconds, the lift's ease in and out
 inline constexpr double kFloorNear = 0.1;       // metres: solids this near the floor are kept up
 inline constexpr double kLiftPop = 3.0;         // the pop ratio a lift may give a handle
+inline constexpr double kLiftPopSlack = 0.2;    // and the most it may raise one already past it
 
 struct FloorLift {
   SampledFrames frames;         // the motion, lifted
@@ -45,6 +46,14 @@ struct FloorLift {
 // count. Frames nowhere deeper than kSinkTolerance come back unchanged. With `reference` (the
 // motion the frames were cleaned from, as many frames), a handle's pop ratio may also reach its
 // ratio there.
+// The most a lift may make a handle's pop ratio over a window where it was `before`, `worst`
+// being the handle's worst over the whole motion (and its reference): `before`, or up to
+// kLiftPop where the motion itself reaches it, or `before` raised by at most kLiftPopSlack where
+// that stays within `worst` — so that a lift never raises the motion's worst for the handle,
+// and a rise of a few thousandths at a step already past kLiftPop no longer refuses it (49_02's
+// kneeling at 120 fps, its right ball 3.927 -> 3.931 where the motion reaches 51.9).
+double lift_pop_bound(double before, double worst);
+
 FloorLift lift_out_of_floor(const CharacterModel& model, const SampledFrames& frames,
                             int threads = 1, const SampledFrames* reference = nullptr);
 

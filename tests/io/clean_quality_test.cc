@@ -87,8 +87,8 @@ const char* const kSunk =
     "the uncleaned motion's own depth where the floor lift (io/floor_lift.h) leaves a stretch as "
     "it was because each of its lifts would pop a handle: a hand held on the floor while the "
     "capture's slides over it (02_06's right palm), toes pressed into the floor "
-    "(131_01's left toes at 30 fps, 05_03's right at 120 fps), a subject kneeling (49_02 at 120 "
-    "fps), or a still stance beside the motion's worst step (49_04 at 30 fps)";
+    "(131_01's left toes at 30 fps), or a still stance beside the motion's worst step (49_04 at "
+    "30 fps)";
 const char* const kPivot =
     "a foot pivoting on a nailed heel or ball: the handle stands 20 mm above the sole, so the "
     "sole's far corner dips as the foot pitches about it; the floor lift raises such a foot on "
@@ -104,9 +104,7 @@ const std::map<std::string, Known>& known() {
       {"02_04.bvh@120", {.pop = 1.71, .why = kSpike}},
       {"02_06.bvh@30", {.pop = 1.41, .penetration = 16.5, .source = 46.1, .why = kSunk}},
       {"02_06.bvh@120", {.pop = 0.58, .penetration = 44.0, .source = 48.7, .why = kSunk}},
-      {"05_03.bvh@30", {.penetration = 22.0, .source = 21.4, .why = kSunk}},
-      {"05_03.bvh@120",
-       {.pop = 0.35, .penetration = 22.4, .planted = 22.4, .source = 21.8, .why = kSunk}},
+      {"05_03.bvh@120", {.pop = 0.35, .why = kSunk}},
       {"06_14.bvh@30", {.pop = 3.17, .why = kSpike}},
       {"06_14.bvh@120", {.pop = 0.06, .why = kSpike}},
       {"07_01.bvh@120", {.pop = 1.38, .why = kSunk}},
@@ -123,7 +121,7 @@ const std::map<std::string, Known>& known() {
       {"33_01.bvh@30", {.pop = 3.33, .why = kSpike}},
       {"35_01.bvh@30", {.pop = 0.30, .why = kSpike}},
       {"49_02.bvh@30", {.pop = 0.27, .broken = 1, .why = kSunk}},
-      {"49_02.bvh@120", {.pop = 0.16, .penetration = 75.3, .source = 75.2, .why = kSunk}},
+      {"49_02.bvh@120", {.pop = 0.16, .why = kSunk}},
       {"49_04.bvh@30", {.penetration = 7.9, .planted = 7.9, .source = 7.8, .why = kSunk}},
       {"49_04.bvh@120", {.pop = 0.10, .why = kSpike}},
       {"79_08.bvh@30", {.pop = 0.03, .why = kSpike}},

@@ -133,5 +133,17 @@ TEST(FloorLift, RejectsFramesThatAreNotTheModelsPoses) {
   }
 }
 
+// A lift may not give a handle a new pop, nor raise its worst over the motion; past kLiftPop a
+// rise of a few hundredths within the worst is allowed (49_02 at 120 fps: 3.927 -> 3.931).
+TEST(FloorLift, PopBoundAllowsASmallRiseWithinTheMotionsWorst) {
+  EXPECT_DOUBLE_EQ(lift_pop_bound(1.5, 8.0), kLiftPop);  // up to kLiftPop where the motion pops
+  EXPECT_DOUBLE_EQ(lift_pop_bound(1.5, 1.9), 1.9);       // or to its own worst, if that is less
+  EXPECT_DOUBLE_EQ(lift_pop_bound(1.9, 1.9), 1.9);       // never past the worst
+  EXPECT_DOUBLE_EQ(lift_pop_bound(3.9266, 51.9), 3.9266 + kLiftPopSlack);
+  EXPECT_DOUBLE_EQ(lift_pop_bound(9.75, 9.8), 9.8);
+  EXPECT_DOUBLE_EQ(lift_pop_bound(9.8, 9.8), 9.8);
+  EXPECT_DOUBLE_EQ(kLiftPopSlack, 0.2);
+}
+
 }  // namespace
 }  // namespace shaker
