@@ -210,6 +210,10 @@ ik::ConstraintEngineResult lift_window(const WindowInput& in, int threads) {
 // while the capture's hand slides over it can step where the capture did not (02_06's right palm
 // 6.7 against 2.9 at frame 149 at 120 fps): such a window is left as it was.
 constexpr int kPopContext = 6;  // frames: a step's pop ratio reads the two steps either side
+// A ratio this little over its bound is the lift's solve tolerance (kLiftTolerance) moving the
+// frames around a handle's worst step, not a pop: 131_01 at 120 fps, its stretch at frame 226
+// left as it was for its right palm's rise under 1e-6, sank 2.7 mm after the clean, lifted 0.6.
+constexpr double kPopNoise = 1e-6;
 
 bool pops(const CharacterModel& model, const SampledFrames& frames, const Window& w,
           const SampledFrames& lifted, const std::vector<quality::HandlePop>& whole) {
@@ -225,7 +229,8 @@ bool pops(const CharacterModel& model, const SampledFrames& frames, const Window
   const std::vector<quality::HandlePop> a =
       quality::handle_pop_ratios(quality_frames(model, after));
   for (size_t i = 0; i < a.size(); ++i)
-    if (a[i].pop_ratio > lift_pop_bound(b[i].pop_ratio, whole[i].pop_ratio)) return true;
+    if (a[i].pop_ratio > lift_pop_bound(b[i].pop_ratio, whole[i].pop_ratio) + kPopNoise)
+      return true;
   return false;
 }
 
