@@ -101,6 +101,7 @@ struct WindowInput {
   const std::array<Leg, 2>& legs;
   Window w;
   std::vector<double> heights;  // solid_heights over [w.first, w.last]
+  int spread = 0;               // frames a raise is spread over either side (raise_of)
 
   double time(int f) const { return (f - w.first) / frames.fps; }
   double height(int f, int b) const {
@@ -135,6 +136,25 @@ struct WindowInput {
     }
   }
 
+  // Per frame of the window, how far a handle on `bodypart` is raised: as deep as the bodypart's
+  // solid (or one below it) sinks there, spread over `spread` frames either side by a C2 bump
+  // (smootherstep), the largest of the bumps at each frame, never less than the depth itself: a
+  // raise that follows each frame's depth steps the foot up where the capture's toes dip for a
+  // frame or two (79_91's right ball 15.5 against 3.1 at frame 315 at 120 fps), one spread
+  // rises and settles over the ease.
+  std::vector<double> raise_of(int bodypart) const {
+    const int count = w.last - w.first + 1;
+    std::vector<double> depth(count), out(count, 0.0);
+    for (int f = 0; f < count; ++f)
+      depth[f] = std::max(0.0, -subtree_height(w.first + f, bodypart));
+    for (int f = 0; f < count; ++f)
+      for (int k = std::max(0, f - spread); k <= std::min(count - 1, f + spread); ++k) {
+        const double x = 1.0 - double(std::abs(f - k)) / double(spread + 1);
+        out[f] = std::max(out[f], depth[k] * x * x * x * (x * (6.0 * x - 15.0) + 10.0));
+      }
+    return out;
+  }
+
   // Every handle held on its path over the window, raised by as much as its bodypart's solid,
   // or one below it (a ball by its toes), sinks at each frame: a foot's heel or ball on the
   // motion's own contacts exactly (priority 1, below the floor's 0), every other handle as well as
@@ -154,14 +174,15 @@ struct WindowInput {
       const ik::ActorPoint point = ik::actor_point(model, h.name);
       bool raised = false;
       for (int f = w.first; f <= w.last; ++f) raised |= subtree_height(f, h.bodypart) < 0.0;
+      const std::vector<double> raise = raise_of(h.bodypart);
       for (int f = w.first; f <= w.last;) {
         int last = f;
         while (last + 1 <= w.last && touching(last + 1) == touching(f)) ++last;
         std::vector<Vec3> path;
         for (int g = f; g <= last; ++g) {
           sampled_pose(frames, g, model.bodypart_count(), pose);
-          const double depth = std::max(0.0, -subtree_height(g, h.bodypart));
-          path.push_back(world_point(model, pose, point.bodypart, point.local) + Vec3(0, depth, 0));
+          path.push_back(world_point(model, pose, point.bodypart, point.local) +
+                         Vec3(0, raise[g - w.first], 0));
         }
         const double t0 = time(f), fps = frames.fps;
         const int count = int(path.size());
@@ -236,8 +257,14 @@ bool pops(const CharacterModel& model, const SampledFrames& frames, const Window
 
 // A lift's eases, tried in turn until one does not pop: a longer one spreads the warp's
 // displacement over more of the motion's own steps, a shorter one keeps it off a pop site beside
-// the stretch.
-constexpr double kEaseTries[] = {1.0, 2.0, 0.5};  // times kFloorEase
+// the stretch; then each again with the raise spread over the ease (raise_of). The unspread
+// lifts come first: where they do not pop they hold the handles closer to the motion's own path.
+struct LiftTry {
+  double ease = 1.0;    // times kFloorEase
+  double spread = 0.0;  // times the ease's frames (WindowInput::spread)
+};
+constexpr LiftTry kLiftTries[] = {{1.0, 0.0}, {2.0, 0.0}, {0.5, 0.0},
+                                  {1.0, 1.0}, {2.0, 1.0}, {0.5, 1.0}};
 
 struct LiftContext {
   const CharacterModel& model;
@@ -253,13 +280,13 @@ struct LiftContext {
   // last frame, or -1 where each popped (out.frames is then as it was).
   int lift(const Window& sunk, int from, int to, FloorLift& out) const {
     const int n = model.bodypart_count();
-    for (double k : kEaseTries) {
-      const int ease = std::max(1, int(std::lround(k * kFloorEase * frames.fps)));
+    for (const LiftTry& k : kLiftTries) {
+      const int ease = std::max(1, int(std::lround(k.ease * kFloorEase * frames.fps)));
       Window w = sunk;
       w.first = std::max(from, w.sunk_first - ease);
       w.last = std::min(to, w.sunk_last + ease);
       if (w.last == w.first) continue;
-      WindowInput in{model, frames, contacts, legs, w, {}};
+      WindowInput in{model, frames, contacts, legs, w, {}, int(std::lround(k.spread * ease))};
       in.heights.assign(heights.begin() + size_t(w.first) * n,
                         heights.begin() + size_t(w.last + 1) * n);
       const ik::ConstraintEngineResult r = lift_window(in, threads);

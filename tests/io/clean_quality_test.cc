@@ -92,8 +92,8 @@ const char* const kSunk =
 const char* const kPivot =
     "a foot pivoting on a nailed heel or ball: the handle stands 20 mm above the sole, so the "
     "sole's far corner dips as the foot pitches about it; the floor lift raises such a foot on "
-    "its path, but at 120 fps the right foot landing with its toes 29 mm in the floor pops "
-    "lifted (its ball 15.5 against 3.1 at frame 315), so that stretch is left as it was";
+    "its path (at 120 fps the right foot landing with its toes 29 mm in the floor, its raise "
+    "spread over the ease)";
 const char* const kFirstPass =
     "a first pass's ball nail letting go a frame before the second pass's heel nail: no ramp fits "
     "(one turning about the heel would outlast its nail, one of the ball alone would cross it), "
@@ -102,7 +102,7 @@ const std::map<std::string, Known>& known() {
   static const std::map<std::string, Known> table = {
       {"02_04.bvh@30", {.pop = 0.31, .why = kRoot}},
       {"02_04.bvh@120", {.pop = 1.71, .why = kSpike}},
-      {"02_06.bvh@30", {.pop = 1.41, .penetration = 16.5, .source = 46.1, .why = kSunk}},
+      {"02_06.bvh@30", {.pop = 1.41, .why = kSunk}},
       {"02_06.bvh@120", {.pop = 0.58, .penetration = 44.0, .source = 48.7, .why = kSunk}},
       {"05_03.bvh@120", {.pop = 0.35, .why = kSunk}},
       {"06_14.bvh@30", {.pop = 3.17, .why = kSpike}},
@@ -127,7 +127,7 @@ const std::map<std::string, Known>& known() {
       {"79_08.bvh@30", {.pop = 0.03, .why = kSpike}},
       {"79_71.bvh@30", {.pop = 0.55, .broken = 1, .why = kSpike}},
       {"79_91.bvh@30", {.pop = 0.56, .why = kPivot}},
-      {"79_91.bvh@120", {.pop = 0.96, .penetration = 29.4, .planted = 29.4, .why = kPivot}},
+      {"79_91.bvh@120", {.pop = 0.96, .why = kPivot}},
   };
   return table;
 }
