@@ -133,6 +133,40 @@ TEST(FloorLift, RejectsFramesThatAreNotTheModelsPoses) {
   }
 }
 
+// The humanoid standing still, its right toes bent down into the floor over frames 20..22 (at
+// `angle`); the reference steps its root 10 mm up and back at frame 50, so that every handle's
+// worst pop over the motion is past kLiftPop and a lift may take its ratios up to that.
+SampledFrames pressed_toes(double angle) {
+  const CharacterModel& h = humanoid();
+  SampledFrames f = fixtures::rest_frames(h, kFrames, kFps);
+  const int toes = h.bodypart_index("R_Toes");
+  for (int i = 20; i <= 22; ++i)
+    f.rotations[size_t(i) * h.bodypart_count() + toes] = quat_log(axis_angle(Vec3(1, 0, 0), angle));
+  return f;
+}
+
+// A lift that raises the foot by each frame's depth steps it up in a frame (a pop of its heel and
+// ball); spread over the ease it rises and settles, and the toes come out of the floor.
+TEST(FloorLift, SpreadsARaiseOverTheEaseWhereFollowingTheDepthPops) {
+  const CharacterModel& h = humanoid();
+  const SampledFrames in = pressed_toes(0.5);
+  const double depth = -lowest(in)[21];
+  EXPECT_NEAR(depth, 0.0219, 1e-4);  // the toes' tip
+  SampledFrames reference = in;
+  reference.root[50].y += 0.01;
+  const FloorLift out = lift_out_of_floor(h, in, 1, &reference);
+  std::cout << "[ figures  ] pressed toes " << 1000.0 * out.deepest_before << " -> "
+            << 1000.0 * out.deepest_after << " mm, " << out.stretches << " lifted, "
+            << out.kept_stretches << " left\n";
+  EXPECT_NEAR(out.deepest_before, depth, 1e-9);
+  EXPECT_EQ(out.stretches, 1);
+  EXPECT_EQ(out.kept_stretches, 0);
+  EXPECT_LT(out.deepest_after, 1e-4);
+  // No handle pops past kLiftPop.
+  for (const quality::HandlePop& p : quality::handle_pop_ratios(quality_frames(h, out.frames)))
+    EXPECT_LE(p.pop_ratio, kLiftPop + 1e-6) << p.handle << " at frame " << p.frame;
+}
+
 // A lift may not give a handle a new pop, nor raise its worst over the motion; past kLiftPop a
 // rise of a few hundredths within the worst is allowed (49_02 at 120 fps: 3.927 -> 3.931).
 TEST(FloorLift, PopBoundAllowsASmallRiseWithinTheMotionsWorst) {
