@@ -66,7 +66,7 @@ std::string clean_ramps_line(const CharacterModel& h, const CleanedPlants& c) {
 // What the floor lift did (io/floor_lift.h): the stretches of sunk frames it lifted, those it
 // left as they were (each of its lifts popped a handle), and the deepest solid before and after.
 std::string clean_floor_line(const FloorLift& f) {
-  return "  --clean floor lift: " + std::to_string(f.stretches - f.kept_stretches) +
+  return "  --clean floor lift: " + std::to_string(f.stretches) +
          " stretches lifted, " + std::to_string(f.kept_stretches) +
          " left as they were (a lift popped); " + std::to_string(f.sunk_frames) +
          " frames sunk over " + fixed(1000.0 * kSinkTolerance, 0) + " mm; deepest " +
