@@ -229,12 +229,11 @@ ik::ConstraintEngineResult lift_window(const WindowInput& in, int threads) {
 // lift_pop_bound of its ratio there before and its worst over the whole motion (`whole`)? The
 // whole motion's ratios then never rise past `whole`. A lift that holds a hand on the floor
 // while the capture's hand slides over it can step where the capture did not (02_06's right palm
-// 6.7 against 2.9 at frame 149 at 120 fps): such a window is left as it was.
+// 6.7 against 2.9 at frame 149 at 120 fps, until its raise was spread over 0.6 s). No allowance
+// over the bound, not even the solve tolerance's 1e-6: the written file's ratio moves more than
+// that (49_04 at 30 fps: a lift within 1e-6 of its right heel's worst read 2.1e-4 over the
+// uncleaned motion's from the file).
 constexpr int kPopContext = 6;  // frames: a step's pop ratio reads the two steps either side
-// A ratio this little over its bound is the lift's solve tolerance (kLiftTolerance) moving the
-// frames around a handle's worst step, not a pop: 131_01 at 120 fps, its stretch at frame 226
-// left as it was for its right palm's rise under 1e-6, sank 2.7 mm after the clean, lifted 0.6.
-constexpr double kPopNoise = 1e-6;
 
 bool pops(const CharacterModel& model, const SampledFrames& frames, const Window& w,
           const SampledFrames& lifted, const std::vector<quality::HandlePop>& whole) {
@@ -250,21 +249,21 @@ bool pops(const CharacterModel& model, const SampledFrames& frames, const Window
   const std::vector<quality::HandlePop> a =
       quality::handle_pop_ratios(quality_frames(model, after));
   for (size_t i = 0; i < a.size(); ++i)
-    if (a[i].pop_ratio > lift_pop_bound(b[i].pop_ratio, whole[i].pop_ratio) + kPopNoise)
-      return true;
+    if (a[i].pop_ratio > lift_pop_bound(b[i].pop_ratio, whole[i].pop_ratio)) return true;
   return false;
 }
 
 // A lift's eases, tried in turn until one does not pop: a longer one spreads the warp's
 // displacement over more of the motion's own steps, a shorter one keeps it off a pop site beside
-// the stretch; then each again with the raise spread over the ease (raise_of). The unspread
-// lifts come first: where they do not pop they hold the handles closer to the motion's own path.
+// the stretch; then each again with the raise spread over the ease (raise_of), and a spread one
+// of 0.6 s (02_06's hand on the floor at 120 fps). The unspread lifts come first: where they do
+// not pop they hold the handles closer to the motion's own path.
 struct LiftTry {
   double ease = 1.0;    // times kFloorEase
   double spread = 0.0;  // times the ease's frames (WindowInput::spread)
 };
-constexpr LiftTry kLiftTries[] = {{1.0, 0.0}, {2.0, 0.0}, {0.5, 0.0},
-                                  {1.0, 1.0}, {2.0, 1.0}, {0.5, 1.0}};
+constexpr LiftTry kLiftTries[] = {{1.0, 0.0}, {2.0, 0.0}, {0.5, 0.0}, {1.0, 1.0},
+                                  {2.0, 1.0}, {0.5, 1.0}, {3.0, 1.0}};
 
 struct LiftContext {
   const CharacterModel& model;

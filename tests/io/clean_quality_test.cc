@@ -85,10 +85,9 @@ const char* const kSpike =
     "back)";
 const char* const kSunk =
     "the uncleaned motion's own depth where the floor lift (io/floor_lift.h) leaves a stretch as "
-    "it was because each of its lifts would pop a handle: a hand held on the floor while the "
-    "capture's slides over it (02_06's right palm), toes pressed into the floor "
-    "(131_01's left toes at 30 fps), or a still stance beside the motion's worst step (49_04 at "
-    "30 fps)";
+    "it was because each of its lifts would pop a handle: toes pressed into the floor (131_01's "
+    "left toes at 30 fps, its heel's worst step beside them), or a still stance at the motion's "
+    "start on its right heel's worst step (49_04 at 30 fps)";
 const char* const kPivot =
     "a foot pivoting on a nailed heel or ball: the handle stands 20 mm above the sole, so the "
     "sole's far corner dips as the foot pitches about it; the floor lift raises such a foot on "
@@ -103,7 +102,7 @@ const std::map<std::string, Known>& known() {
       {"02_04.bvh@30", {.pop = 0.31, .why = kRoot}},
       {"02_04.bvh@120", {.pop = 1.71, .why = kSpike}},
       {"02_06.bvh@30", {.pop = 1.41, .why = kSunk}},
-      {"02_06.bvh@120", {.pop = 0.58, .penetration = 44.0, .source = 48.7, .why = kSunk}},
+      {"02_06.bvh@120", {.pop = 0.58, .why = kSunk}},
       {"05_03.bvh@120", {.pop = 0.35, .why = kSunk}},
       {"06_14.bvh@30", {.pop = 3.17, .why = kSpike}},
       {"06_14.bvh@120", {.pop = 0.06, .why = kSpike}},
