@@ -12,8 +12,9 @@
 // kFloorEase before and after the stretch ease the lift in and out, and a body touching the
 // floor rests on it. A lift that would make a handle pop (its pop ratio, quality/metrics.h,
 // rising there past kLiftPop or past the motion's worst, lift_pop_bound) is tried again with a
-// longer and a shorter ease, and the stretch left as it was when each pops; the frames outside the
-// stretches are left as they were.
+// longer and a shorter ease, then with each handle's raise spread over the ease (rising and
+// settling rather than following each frame's depth), and the stretch left as it was when each
+// pops; the frames outside the stretches are left as they were.
 #pragma once
 
 #include <vector>
