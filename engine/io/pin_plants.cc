@@ -67,16 +67,54 @@ std::vector<ik::BracketKey> ease_keys(const SampledPrimitive& rough,
 // foot to its new place in those frames (06_14's left ball, 36 mm in two frames at 30 fps).
 constexpr double kBridge = 0.1;  // seconds
 
-HandleContacts bridged_contacts(HandleContacts c, const std::vector<FootPlant>& plants,
-                                double fps) {
-  const int bridge = std::max(1, int(std::lround(kBridge * fps)));
+// A run of touches does not begin on a spike: a touch of one frame alone whose steps in and out
+// are both faster than a touch and come back (the contact rule's speed is over the two frames
+// around it, so an out and back reads as slow) is the handle flapping past the floor. Beginning
+// a bridged run, it nailed 131_01's left ball at 30 fps over frames 93..104 (now 97..104) where its
+// spike of frame 93 had it (46.7 mm in, 39.5 out, 8 mm from frame 92 to 94), though the capture's
+// ball flaps 10-34 mm a frame to frame 97 (touching on 93, 97, 100, 101, 104), and the heel of that
+// foot, standing on its ball, took the flapping (22.6 mm at frame 96 between steps of 2.6 and
+// 2.0; pop ratio 8.7 against the capture's 3.1).
+bool spike(const std::vector<char>& touch, const std::vector<Vec3>& p, int f, double fps) {
+  if (f == 0 || f + 1 >= int(p.size()) || touch[f - 1] || touch[f + 1]) return false;
+  const double fastest = FootstepCriteria{}.max_speed / fps;
+  const double in = glm::length(p[f] - p[f - 1]), out = glm::length(p[f + 1] - p[f]);
+  return std::min(in, out) > fastest && glm::length(p[f + 1] - p[f - 1]) < 0.5 * std::min(in, out);
+}
+
+// The world path of each foot's heel and ball handles ([foot][0] heel, [foot][1] ball).
+std::array<std::array<std::vector<Vec3>, 2>, 2> handle_paths(const CharacterModel& model,
+                                                             const SampledFrames& frames) {
+  const std::array<Leg, 2> legs = character_legs(model);
+  std::array<std::array<std::vector<Vec3>, 2>, 2> out;
+  Pose pose;
+  for (int f = 0; f < frames.frame_count; ++f) {
+    sampled_pose(frames, f, model.bodypart_count(), pose);
+    for (int s = 0; s < 2; ++s) {
+      out[s][0].push_back(handle_position(model, pose, *legs[s].heel));
+      out[s][1].push_back(handle_position(model, pose, *legs[s].ball));
+    }
+  }
+  return out;
+}
+
+HandleContacts bridged_contacts(const CharacterModel& model, const SampledFrames& frames,
+                                const std::vector<FootPlant>& plants) {
+  HandleContacts c = handle_contacts(model, frames);
+  const auto paths = handle_paths(model, frames);
+  const int bridge = std::max(1, int(std::lround(kBridge * frames.fps)));
   for (const FootPlant& p : plants) {
-    for (std::vector<char>* touch : {&c.heel[p.foot], &c.ball[p.foot]}) {
+    for (int h = 0; h < 2; ++h) {
+      std::vector<char>& touch = h == 0 ? c.heel[p.foot] : c.ball[p.foot];
       int last_on = -1;
       for (int f = p.first_frame; f <= p.last_frame; ++f) {
-        if (!(*touch)[f]) continue;
-        if (last_on >= 0 && f - last_on - 1 <= bridge)
-          std::fill(touch->begin() + last_on + 1, touch->begin() + f, 1);
+        if (!touch[f]) continue;
+        const bool starts = last_on < 0 || f - last_on - 1 > bridge;
+        if (starts && spike(touch, paths[p.foot][h], f, frames.fps)) {
+          touch[f] = 0;
+          continue;
+        }
+        if (!starts) std::fill(touch.begin() + last_on + 1, touch.begin() + f, 1);
         last_on = f;
       }
     }
@@ -267,8 +305,7 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
     return out;
   }
   auto rough = std::make_shared<SampledPrimitive>(model, frames);
-  const HandleContacts contacts =
-      bridged_contacts(handle_contacts(model, frames), plants, frames.fps);
+  const HandleContacts contacts = bridged_contacts(model, frames, plants);
   std::array<std::vector<ik::TimedConstraint>, 2> nails;  // per foot
   // One nail per run of contact frames of one handle inside a plant: the heel from heel-strike
   // until it rises, the ball from toe-strike until lift-off, so the heel still peels off before

@@ -121,6 +121,39 @@ TEST(PinPlants, SecondPassHoldsTheFirstsBallThroughItsHeelNail) {
   EXPECT_LT(moved, 1e-4);
 }
 
+// The actor slides forward 20 mm a frame to frame 9, spikes 30 mm on into frame 10 and back to
+// 2 mm at frame 11, then stands: frame 10 reads as a touch (its speed is over frames 9..11),
+// bridged over frame 11 to the stance from frame 12. A run begun on that spike nailed the left
+// foot where the spike had it, 28 mm from where it stands (131_01's left ball at 30 fps); begun
+// at frame 12, the foot is held where it stands.
+TEST(PinPlants, ARunOfTouchesDoesNotBeginOnASpike) {
+  const CharacterModel& h = humanoid();
+  SampledFrames in = fixtures::rest_frames(h, 24, kFps);
+  for (int i = 0; i < 24; ++i) {
+    const double x = i <= 9 ? 0.02 * (i - 9) : i == 10 ? 0.03 : 0.002;
+    in.root[i] += Vec3(x, 0.0, 0.0);
+  }
+  const HandleContacts touch = handle_contacts(h, in);
+  ASSERT_TRUE(touch.heel[0][10] && !touch.heel[0][9] && !touch.heel[0][11] && touch.heel[0][12]);
+  const PinnedPlants out = pin_plants(h, in, {{0, 8, 23, 0.0, 0.0, 0.0}});
+  ASSERT_EQ(out.feet[0].runs.size(), 2u);
+  for (const NailRun& r : out.feet[0].runs) {
+    EXPECT_EQ(r.first, 12) << "handle " << r.handle;
+    EXPECT_EQ(r.last, 23) << "handle " << r.handle;
+  }
+  double off = 0.0;
+  Pose p, q;
+  for (int f = 12; f < 24; ++f) {
+    sampled_pose(in, f, h.bodypart_count(), p);
+    sampled_pose(out.frames, f, h.bodypart_count(), q);
+    for (const char* name : {"L_Foot.heel", "L_Foot.ball"})
+      off = std::max(off, glm::length(handle_position(h, q, h.handle(name)) -
+                                      handle_position(h, p, h.handle(name))));
+  }
+  std::cout << "[ figures  ] left foot held " << 1000.0 * off << " mm from where it stands\n";
+  EXPECT_LT(off, 1e-4);
+}
+
 // Skate counts a handle's move only between frames where it touches in the given contacts.
 TEST(PinPlants, SkateIsMeasuredWhereAHandleTouches) {
   const CharacterModel& h = humanoid();
