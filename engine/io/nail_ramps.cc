@@ -35,6 +35,10 @@ struct Ramp {
 // wherever the release it eases popped less (1: a step no larger than both its neighbours).
 constexpr int kPopWindow = 3;
 constexpr double kSmoothPop = 1.0;
+// A ramp that leaves its foot as pinned pops as much as the release, to rounding: such a tie, read
+// as more, dropped 13_26's left ball ramp at frame 171 at 30 fps on one solve and kept it on
+// another.
+constexpr double kPopTie = 1e-9;
 
 // The pinned foot, per frame: its handles' world positions ([0] heel, [1] ball) and the height
 // of its sole's lowest point (foot and toes solids) above the floor.
@@ -244,7 +248,7 @@ bool pops_more(const CharacterModel& model, const SampledFrames& pinned,
   const std::array<double, 2> before = foot_pops(model, pinned, leg, first, last);
   const std::array<double, 2> after = foot_pops(model, ramped, leg, first, last);
   for (int h = 0; h < 2; ++h)
-    if (after[h] > std::max(kSmoothPop, before[h])) return true;
+    if (after[h] > std::max(kSmoothPop, before[h]) + kPopTie) return true;
   return false;
 }
 
@@ -259,10 +263,13 @@ bool pops_more(const CharacterModel& model, const SampledFrames& pinned,
 // rises and falls over its frames: held to the release's step instead, 17 of 22 of 13_26's left
 // ramps at 30 fps were left out (16 now, most for the depth).
 std::vector<int> failed_frames(const CharacterModel& model, const SampledFrames& pinned,
-                               const ik::ConstraintEngineResult& r, int foot,
-                               const std::vector<Ramp>& ramps, const RampFrames& at) {
-  std::vector<int> failed = r.unsolved_frames;
-  const SampledFrames& ramped = r.final_cut->frames();
+                               const SampledFrames& ramped, const std::vector<int>& unsolved,
+                               int foot, const std::vector<Ramp>& ramps, const RampFrames& at) {
+  std::vector<int> failed;
+  for (const int f : unsolved)  // those of the ramps left
+    if (std::any_of(ramps.begin(), ramps.end(),
+                    [&](const Ramp& r) { return r.edge <= f && f <= r.end(); }))
+      failed.push_back(f);
   for (const Ramp& ramp : ramps) {
     for (int f = ramp.edge + 1; f < ramp.end(); ++f) {
       const FootFrame after = foot_frame(model, ramped, f, foot, at.points);
@@ -278,11 +285,22 @@ std::vector<int> failed_frames(const CharacterModel& model, const SampledFrames&
   return failed;
 }
 
-// Removes the ramps over any of the (sorted) failed frames, their nails' releases dropped.
-void drop_failed(std::vector<Ramp>& ramps, const std::vector<int>& failed, RampedNails& out) {
+// Removes the ramps over any of the (sorted) failed frames, their nails' releases dropped: their
+// frames back to the pinned ones. A ramp's frames depend on
+// the pinned frames alone (the engine's keys at its ends are the pinned poses, and no frame
+// between ramps moves), so the others' solve stands: solved again without the dropped ones, they
+// came out the same to 1e-13 (06_14, 13_26 and 33_01 at 30 fps, 79_08 at 120).
+void drop_failed(const SampledFrames& pinned, const std::vector<int>& failed,
+                 std::vector<Ramp>& ramps, SampledFrames& ramped, RampedNails& out) {
+  const int n = int(pinned.rotations.size() / pinned.root.size());
   std::erase_if(ramps, [&](const Ramp& r) {
     const auto it = std::lower_bound(failed.begin(), failed.end(), r.edge);
     if (it == failed.end() || *it > r.end()) return false;
+    for (int f = r.edge + 1; f < r.end(); ++f) {
+      ramped.root[f] = pinned.root[f];
+      std::copy_n(pinned.rotations.begin() + size_t(f) * n, n,
+                  ramped.rotations.begin() + size_t(f) * n);
+    }
     out.release[r.run] = Release::kDropped;
     ++out.dropped;
     return true;
@@ -313,22 +331,30 @@ RampedNails ramp_releases(const CharacterModel& model, const SampledFrames& pinn
                                                 ik::actor_point(model, leg.ball->name)};
   const FootPath path = foot_path(model, pinned, foot, points);
   // A ramp the leg cannot follow (the hip moving on pulls the leg straight while the heel is
-  // still low: 06_14's left heel at frame 60 at 30 fps) is dropped, and the others solved again.
-  for (int attempt = 0; attempt < kRampAttempts && !ramps.empty(); ++attempt) {
-    const ik::ConstraintEngineResult r =
-        solve_ramps(model, pinned, points, path, ramps, groups, threads);
+  // still low: 06_14's left heel at frame 60 at 30 fps) is dropped, and the others are checked
+  // again, until every ramp left passes: one solve. Solved again after each drop, at most three
+  // times, a foot whose third solve still missed came back with none of its ramps, the good ones
+  // too.
+  const ik::ConstraintEngineResult r =
+      solve_ramps(model, pinned, points, path, ramps, groups, threads);
+  SampledFrames ramped = r.final_cut->frames();
+  const std::vector<int>& unsolved = r.unsolved_frames;
+  for (;;) {
     const std::vector<int> failed =
-        failed_frames(model, pinned, r, foot, ramps, {leg, points, runs});
-    if (failed.empty()) {
-      out.frames = r.final_cut->frames();
-      out.ramps = int(ramps.size());
-      for (const Ramp& ramp : ramps) out.release[ramp.run] = Release::kRamped;
-      return out;
-    }
-    drop_failed(ramps, failed, out);
+        failed_frames(model, pinned, ramped, unsolved, foot, ramps, {leg, points, runs});
+    if (failed.empty()) break;
+    const size_t before = ramps.size();
+    drop_failed(pinned, failed, ramps, ramped, out);
+    if (ramps.size() < before) continue;
+    // A miss on no ramp's frames (none is expected): every ramp left out.
+    for (const Ramp& ramp : ramps) out.release[ramp.run] = Release::kDropped;
+    out.dropped += int(ramps.size());
+    ramps.clear();
+    ramped = pinned;
   }
-  for (const Ramp& ramp : ramps) out.release[ramp.run] = Release::kDropped;
-  out.dropped += int(ramps.size());
+  out.frames = std::move(ramped);
+  out.ramps = int(ramps.size());
+  for (const Ramp& ramp : ramps) out.release[ramp.run] = Release::kRamped;
   return out;
 }
 

@@ -43,7 +43,6 @@ struct RampedNails {
 inline constexpr double kNailRamp = 0.15;      // seconds, the longest ramp
 inline constexpr double kRampSink = 0.5e-3;    // metres a ramp may sink the foot below the pinned
 inline constexpr double kRampToesSink = 2e-3;  // and the sole, whose toes are bent out after
-inline constexpr int kRampAttempts = 3;        // solves, each without the ramps the last missed
 inline constexpr double kMaxRampTurn = 10.0 * kDegToRad;  // the most a ramp turns a joint
 
 // The releases of the nails `runs` of one foot (`foot`: 0 the left leg of io/legs.h, 1 the
@@ -55,8 +54,8 @@ inline constexpr double kMaxRampTurn = 10.0 * kDegToRad;  // the most a ramp tur
 // module's pop ratio, over the ramp and a few frames each side) than around the release it eases,
 // or one that puts the foot more than kRampSink (the sole, with its toes, kRampToesSink) deeper
 // into the floor than `pinned` has it or the sole more than its nail's `deepest` below it, is
-// left out and the rest solved again; after kRampAttempts solves that still miss, the frames come
-// back unramped. Throws shaker::Error for a foot other than 0 or 1 and a run with another handle
+// left out (its frames back to `pinned`'s) and the rest checked again, until all that are left
+// pass. Throws shaker::Error for a foot other than 0 or 1 and a run with another handle
 // or outside the frames.
 RampedNails ramp_releases(const CharacterModel& model, const SampledFrames& pinned, int foot,
                           const std::vector<NailRun>& runs, GroupSet groups, int threads = 1);

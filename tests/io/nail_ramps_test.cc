@@ -122,6 +122,8 @@ TEST(NailRamps, ARampPoppingLessThanItsReleaseIsKeptThoughItStepsFurther) {
   const std::vector<double> before = heel_steps(in), after = heel_steps(out.frames);
   EXPECT_NEAR(before[31], 0.007, 1e-9);
   EXPECT_NEAR(after[15], before[15], 1e-9);
+  // The one left out is the pinned frames exactly, though the ramps were solved together.
+  for (int f = 15; f <= 17; ++f) EXPECT_TRUE(same_frame(in, out.frames, f)) << "frame " << f;
   double longest = 0.0;
   for (int f = 31; f < 38; ++f) longest = std::max(longest, after[f]);
   std::cout << "[ figures  ] longest step of the kept ramp " << 1000.0 * longest
