@@ -98,6 +98,30 @@ std::array<std::array<std::vector<Vec3>, 2>, 2> handle_paths(const CharacterMode
   return out;
 }
 
+// A ball that stops touching for at most kFlatBridge while its heel touches throughout, and
+// stays within kFlatRise of its height, is held throughout: the foot standing flat on the heel's
+// nail. Free between two nails of its own, it took the foot's turning noise in the capture that
+// the heel's nail held still (33_01's right ball at 30 fps, frames 74..81: 13.3 and 7.0 mm steps
+// between ones under 1 mm where the capture's ball steps 6.9 and 5.2, its heel 9.5 and 7.2).
+constexpr double kFlatBridge = 0.3;  // seconds
+constexpr double kFlatRise = 0.01;   // metres
+
+void hold_ball_on_heel(const std::vector<Vec3>& ball_path, const std::vector<char>& heel,
+                       const FootPlant& p, double fps, std::vector<char>& ball) {
+  const int most = int(std::lround(kFlatBridge * fps));
+  int last_on = -1;
+  for (int f = p.first_frame; f <= p.last_frame; ++f) {
+    if (!ball[f]) continue;
+    auto flat = [&](int g) {
+      return heel[g] && std::abs(ball_path[g].y - ball_path[last_on].y) <= kFlatRise;
+    };
+    bool held = last_on >= 0 && f - last_on - 1 <= most;
+    for (int g = last_on; held && g <= f; ++g) held = flat(g);
+    if (held) std::fill(ball.begin() + last_on + 1, ball.begin() + f, 1);
+    last_on = f;
+  }
+}
+
 HandleContacts bridged_contacts(const CharacterModel& model, const SampledFrames& frames,
                                 const std::vector<FootPlant>& plants) {
   HandleContacts c = handle_contacts(model, frames);
@@ -118,6 +142,7 @@ HandleContacts bridged_contacts(const CharacterModel& model, const SampledFrames
         last_on = f;
       }
     }
+    hold_ball_on_heel(paths[p.foot][1], c.heel[p.foot], p, frames.fps, c.ball[p.foot]);
   }
   return c;
 }

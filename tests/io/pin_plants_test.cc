@@ -154,6 +154,38 @@ TEST(PinPlants, ARunOfTouchesDoesNotBeginOnASpike) {
   EXPECT_LT(off, 1e-4);
 }
 
+// The left leg turns 3 degrees a frame at the hip over frames 10..15 and then stands turned: the
+// ball swings 8 mm a frame, too fast to touch on frames 10..14, while the heel, close to the
+// leg's axis, touches throughout. Held through those frames, the ball has one nail over the
+// whole plant and the foot stands flat where it stood (33_01's right ball at 30 fps).
+TEST(PinPlants, ABallHeldWhileItsHeelTouchesThroughAShortGap) {
+  const CharacterModel& h = humanoid();
+  const int n = h.bodypart_count();
+  SampledFrames in = fixtures::rest_frames(h, 24, kFps);
+  for (int i = 10; i < 24; ++i)
+    in.rotations[size_t(i) * n + kLThigh] = Vec3(0.0, 3.0 * kDegToRad * std::min(i - 9, 6), 0.0);
+  const HandleContacts touch = handle_contacts(h, in);
+  for (int f = 0; f < 24; ++f) EXPECT_TRUE(touch.heel[0][f]) << "frame " << f;
+  for (int f = 10; f <= 14; ++f) EXPECT_FALSE(touch.ball[0][f]) << "frame " << f;
+  const PinnedPlants out = pin_plants(h, in, {{0, 0, 23, 0.0, 0.0, 0.0}});
+  std::vector<NailRun> balls;
+  for (const NailRun& r : out.feet[0].runs)
+    if (r.handle == 1) balls.push_back(r);
+  ASSERT_EQ(balls.size(), 1u);
+  EXPECT_EQ(balls[0].first, 0);
+  EXPECT_EQ(balls[0].last, 23);
+  Pose p;
+  sampled_pose(out.frames, 0, n, p);
+  const Vec3 at = handle_position(h, p, h.handle("L_Foot.ball"));
+  double moved = 0.0;
+  for (int f = 1; f < 24; ++f) {
+    sampled_pose(out.frames, f, n, p);
+    moved = std::max(moved, glm::length(handle_position(h, p, h.handle("L_Foot.ball")) - at));
+  }
+  std::cout << "[ figures  ] left ball moved " << 1000.0 * moved << " mm\n";
+  EXPECT_LT(moved, 1e-4);
+}
+
 // Skate counts a handle's move only between frames where it touches in the given contacts.
 TEST(PinPlants, SkateIsMeasuredWhereAHandleTouches) {
   const CharacterModel& h = humanoid();
