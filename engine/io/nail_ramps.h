@@ -28,6 +28,7 @@ struct NailRun {
   bool ramped = true;
   double deepest = std::numeric_limits<double>::infinity();
   int rank = 0;
+  Vec3 target{0.0};  // where it holds its handle (io/pin_plants.h; unused by the ramps)
 };
 
 // What became of a nail's release.

@@ -226,7 +226,7 @@ struct StretchNails {
       const TimeInterval active{rough.frame_time(r.a), rough.frame_time(r.b)};
       nails.push_back(
           {std::make_shared<ik::NailConstraint>(points[r.handle], target), active, kNoGroups});
-      held.push_back({.handle = r.handle, .first = r.a, .last = r.b});
+      held.push_back({.handle = r.handle, .first = r.a, .last = r.b, .target = target});
     }
   }
 };
@@ -298,13 +298,15 @@ void hold_earlier(const CharacterModel& model, const SampledFrames& frames,
       // Letting go with that nail or before, held they eased no pop (06_14's right ball at 120
       // fps popped 0.04 more, released with the heel at frame 173).
       if (a >= r.last || r.last <= o.last) continue;
-      // StretchNails' nails, one fixed target each, in the order of `runs`.
-      const auto* nail = static_cast<const ik::NailConstraint*>(nails[j].constraint.get());
-      const Vec3 target = at(r.handle, a) + nail->target(0.0) - at(o.handle, a);
+      const Vec3 target = at(r.handle, a) + o.target - at(o.handle, a);
       nails.push_back({std::make_shared<ik::NailConstraint>(points[r.handle], target),
                        {rough.frame_time(a), rough.frame_time(r.last)},
                        kNoGroups});
-      runs.push_back({.handle = r.handle, .first = a, .last = r.last, .deepest = kFreedSole});
+      runs.push_back({.handle = r.handle,
+                      .first = a,
+                      .last = r.last,
+                      .deepest = kFreedSole,
+                      .target = target});
       break;
     }
   }
