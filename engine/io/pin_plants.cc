@@ -312,6 +312,21 @@ void hold_earlier(const CharacterModel& model, const SampledFrames& frames,
   }
 }
 
+// Lets go of the held nails (those from `own` on, hold_earlier's) active on any of the (sorted)
+// frames the leg missed.
+void drop_missed(size_t own, const std::vector<int>& missed, std::vector<ik::TimedConstraint>& held,
+                 std::vector<NailRun>& runs) {
+  size_t kept = own;
+  for (size_t i = own; i < held.size(); ++i) {
+    const auto it = std::lower_bound(missed.begin(), missed.end(), runs[i].first);
+    if (it != missed.end() && *it <= runs[i].last) continue;
+    held[kept] = held[i];
+    runs[kept++] = runs[i];
+  }
+  held.resize(kept);
+  runs.resize(kept);
+}
+
 }  // namespace
 
 PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames,
@@ -375,6 +390,7 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
   // from the rough-cut, so a key where the other foot's nails switch, one frame after this
   // foot's ball let go, put this foot back where the capture has it (33_01's right ball 21.5 mm
   // in one frame at 30 fps). Each leg's nails move only that leg.
+  std::array<bool, 2> kept = {false, false};  // the feet whose held nails were kept
   for (int foot = 0; foot < 2; ++foot) {
     if (nails[foot].empty()) continue;
     const auto cut = foot == 0 ? rough : std::make_shared<SampledPrimitive>(model, out.frames);
@@ -390,7 +406,7 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
       for (ik::TimedConstraint& n : active) n.groups = groups;
       const std::vector<ik::BracketKey> brackets = ease_keys(*cut, active, groups);
       for (int other = 0; with > 0 && other < foot; ++other)
-        for (ik::TimedConstraint n : nails[other]) {
+        for (ik::TimedConstraint n : kept[other] ? held[other] : nails[other]) {
           n.groups = with == 1 ? leg_groups(model, legs[other].foot)
                                : ik::chain_groups(model, legs[other].foot);
           active.push_back(n);
@@ -401,14 +417,21 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
     // along (49_02's landings: 48 mm short with the leg alone), and the feet pinned before are
     // held where they were pinned as the root moves.
     // The earlier pass's nails held again only where the leg meets them alone: taking the root
-    // along for them moved the hands (79_08 at 120 fps: 9 frames unsolved by the leg).
-    const bool hold = held[foot].size() > nails[foot].size();
+    // along for them moved the hands (79_08 at 120 fps: 9 frames unsolved by the leg). Those
+    // active on frames the leg misses are let go, the rest held through the passes that take the
+    // root along: let go all at once where the leg missed a nail of this pass, they left 79_91's
+    // left foot free where the first pass held it (pop rise 0.96 at 120 fps, held 0.004).
+    bool hold = held[foot].size() > nails[foot].size();
     ik::ConstraintEngineResult r = run(0, hold);
-    if (hold && r.unsolved_frames.empty())
-      out.feet[foot].runs = held_runs[foot];
-    else if (hold)
-      r = run(0, false);
-    for (int with = 1; with <= 2 && !r.unsolved_frames.empty(); ++with) r = run(with, false);
+    if (hold && !r.unsolved_frames.empty()) {
+      const size_t before = held[foot].size();
+      drop_missed(nails[foot].size(), r.unsolved_frames, held[foot], held_runs[foot]);
+      hold = held[foot].size() > nails[foot].size();
+      if (held[foot].size() < before) r = run(0, hold);
+    }
+    for (int with = 1; with <= 2 && !r.unsolved_frames.empty(); ++with) r = run(with, hold);
+    if (hold) out.feet[foot].runs = held_runs[foot];
+    kept[foot] = hold;
     out.frames = r.final_cut->frames();
     if (earlier)
       ease_releases(model, foot, leg_groups(model, legs[foot].foot), &earlier->feet[foot], threads,

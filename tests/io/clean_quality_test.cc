@@ -128,7 +128,7 @@ const std::map<std::string, Known>& known() {
       {"79_08.bvh@30", {.pop = 0.03, .why = kSpike}},
       {"79_71.bvh@30", {.pop = 0.55, .broken = 1, .why = kSpike}},
       {"79_91.bvh@30", {.pop = 0.56, .why = kPivot}},
-      {"79_91.bvh@120", {.pop = 0.96, .penetration = 29.4, .planted = 29.4, .why = kPivot}},
+      {"79_91.bvh@120", {.pop = 0.01, .penetration = 29.4, .planted = 29.4, .why = kPivot}},
   };
   return table;
 }

@@ -186,6 +186,38 @@ TEST(PinPlants, ABallHeldWhileItsHeelTouchesThroughAShortGap) {
   EXPECT_LT(moved, 1e-4);
 }
 
+// 79_91 at 120 fps: the second pass nails the left heel over frames 0..298 and the ball over
+// 92..406 and 424..496; the first pass's heel nail over 363..496 is held again (hold_earlier). The
+// leg alone misses a frame of the second pass's own nails (233..235), away from that held nail:
+// let go with every held nail there, the heel was left free where the first pass held it (pop
+// rise 0.96); it is held through the pass that takes the root along.
+TEST(PinPlants, SecondPassKeepsTheHeldNailsTheLegMeets) {
+  const std::filesystem::path file =
+      std::filesystem::path(SHAKER_SHARED_DIR) / "mocap" / "cmu" / "79_91.bvh";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is absent";
+  const CharacterModel& h = humanoid();
+  ImportOptions o;
+  o.fps = 120.0;
+  const ImportedMotion m = import_bvh(read_bvh_file(file.string()), h, o);
+  const CleanedPlants c = clean_plants(h, m.frames, m.footsteps, 2);
+  EXPECT_TRUE(c.own.unsolved_frames.empty());
+  const std::vector<NailRun>& runs = c.own.feet[0].runs;
+  const auto held = std::find_if(runs.begin(), runs.end(), [](const NailRun& r) {
+    return r.handle == 0 && r.first == 363 && r.last == 496;
+  });
+  ASSERT_NE(held, runs.end()) << "the first pass's left heel nail 363..496 is not held";
+  Pose p;
+  sampled_pose(c.own.frames, 363, h.bodypart_count(), p);
+  const Vec3 at = handle_position(h, p, h.handle("L_Foot.heel"));
+  double moved = 0.0;
+  for (int f = 364; f <= 496; ++f) {
+    sampled_pose(c.own.frames, f, h.bodypart_count(), p);
+    moved = std::max(moved, glm::length(handle_position(h, p, h.handle("L_Foot.heel")) - at));
+  }
+  std::cout << "[ figures  ] left heel held 363..496, moved " << 1000.0 * moved << " mm\n";
+  EXPECT_LT(moved, 1e-4);
+}
+
 // Skate counts a handle's move only between frames where it touches in the given contacts.
 TEST(PinPlants, SkateIsMeasuredWhereAHandleTouches) {
   const CharacterModel& h = humanoid();
