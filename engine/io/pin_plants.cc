@@ -67,19 +67,82 @@ std::vector<ik::BracketKey> ease_keys(const SampledPrimitive& rough,
 // foot to its new place in those frames (06_14's left ball, 36 mm in two frames at 30 fps).
 constexpr double kBridge = 0.1;  // seconds
 
-HandleContacts bridged_contacts(HandleContacts c, const std::vector<FootPlant>& plants,
-                                double fps) {
-  const int bridge = std::max(1, int(std::lround(kBridge * fps)));
+// A run of touches does not begin on a spike: a touch of one frame alone whose steps in and out
+// are both faster than a touch and come back (the contact rule's speed is over the two frames
+// around it, so an out and back reads as slow) is the handle flapping past the floor. Beginning
+// a bridged run, it nailed 131_01's left ball at 30 fps over frames 93..104 (now 97..104) where its
+// spike of frame 93 had it (46.7 mm in, 39.5 out, 8 mm from frame 92 to 94), though the capture's
+// ball flaps 10-34 mm a frame to frame 97 (touching on 93, 97, 100, 101, 104), and the heel of that
+// foot, standing on its ball, took the flapping (22.6 mm at frame 96 between steps of 2.6 and
+// 2.0; pop ratio 8.7 against the capture's 3.1).
+bool spike(const std::vector<char>& touch, const std::vector<Vec3>& p, int f, double fps) {
+  if (f == 0 || f + 1 >= int(p.size()) || touch[f - 1] || touch[f + 1]) return false;
+  const double fastest = FootstepCriteria{}.max_speed / fps;
+  const double in = glm::length(p[f] - p[f - 1]), out = glm::length(p[f + 1] - p[f]);
+  return std::min(in, out) > fastest && glm::length(p[f + 1] - p[f - 1]) < 0.5 * std::min(in, out);
+}
+
+// The world path of each foot's heel and ball handles ([foot][0] heel, [foot][1] ball).
+std::array<std::array<std::vector<Vec3>, 2>, 2> handle_paths(const CharacterModel& model,
+                                                             const SampledFrames& frames) {
+  const std::array<Leg, 2> legs = character_legs(model);
+  std::array<std::array<std::vector<Vec3>, 2>, 2> out;
+  Pose pose;
+  for (int f = 0; f < frames.frame_count; ++f) {
+    sampled_pose(frames, f, model.bodypart_count(), pose);
+    for (int s = 0; s < 2; ++s) {
+      out[s][0].push_back(handle_position(model, pose, *legs[s].heel));
+      out[s][1].push_back(handle_position(model, pose, *legs[s].ball));
+    }
+  }
+  return out;
+}
+
+// A ball that stops touching for at most kFlatBridge while its heel touches throughout, and
+// stays within kFlatRise of its height, is held throughout: the foot standing flat on the heel's
+// nail. Free between two nails of its own, it took the foot's turning noise in the capture that
+// the heel's nail held still (33_01's right ball at 30 fps, frames 74..81: 13.3 and 7.0 mm steps
+// between ones under 1 mm where the capture's ball steps 6.9 and 5.2, its heel 9.5 and 7.2).
+constexpr double kFlatBridge = 0.3;  // seconds
+constexpr double kFlatRise = 0.01;   // metres
+
+void hold_ball_on_heel(const std::vector<Vec3>& ball_path, const std::vector<char>& heel,
+                       const FootPlant& p, double fps, std::vector<char>& ball) {
+  const int most = int(std::lround(kFlatBridge * fps));
+  int last_on = -1;
+  for (int f = p.first_frame; f <= p.last_frame; ++f) {
+    if (!ball[f]) continue;
+    auto flat = [&](int g) {
+      return heel[g] && std::abs(ball_path[g].y - ball_path[last_on].y) <= kFlatRise;
+    };
+    bool held = last_on >= 0 && f - last_on - 1 <= most;
+    for (int g = last_on; held && g <= f; ++g) held = flat(g);
+    if (held) std::fill(ball.begin() + last_on + 1, ball.begin() + f, 1);
+    last_on = f;
+  }
+}
+
+HandleContacts bridged_contacts(const CharacterModel& model, const SampledFrames& frames,
+                                const std::vector<FootPlant>& plants) {
+  HandleContacts c = handle_contacts(model, frames);
+  const auto paths = handle_paths(model, frames);
+  const int bridge = std::max(1, int(std::lround(kBridge * frames.fps)));
   for (const FootPlant& p : plants) {
-    for (std::vector<char>* touch : {&c.heel[p.foot], &c.ball[p.foot]}) {
+    for (int h = 0; h < 2; ++h) {
+      std::vector<char>& touch = h == 0 ? c.heel[p.foot] : c.ball[p.foot];
       int last_on = -1;
       for (int f = p.first_frame; f <= p.last_frame; ++f) {
-        if (!(*touch)[f]) continue;
-        if (last_on >= 0 && f - last_on - 1 <= bridge)
-          std::fill(touch->begin() + last_on + 1, touch->begin() + f, 1);
+        if (!touch[f]) continue;
+        const bool starts = last_on < 0 || f - last_on - 1 > bridge;
+        if (starts && spike(touch, paths[p.foot][h], f, frames.fps)) {
+          touch[f] = 0;
+          continue;
+        }
+        if (!starts) std::fill(touch.begin() + last_on + 1, touch.begin() + f, 1);
         last_on = f;
       }
     }
+    hold_ball_on_heel(paths[p.foot][1], c.heel[p.foot], p, frames.fps, c.ball[p.foot]);
   }
   return c;
 }
@@ -163,7 +226,7 @@ struct StretchNails {
       const TimeInterval active{rough.frame_time(r.a), rough.frame_time(r.b)};
       nails.push_back(
           {std::make_shared<ik::NailConstraint>(points[r.handle], target), active, kNoGroups});
-      held.push_back({.handle = r.handle, .first = r.a, .last = r.b});
+      held.push_back({.handle = r.handle, .first = r.a, .last = r.b, .target = target});
     }
   }
 };
@@ -235,16 +298,33 @@ void hold_earlier(const CharacterModel& model, const SampledFrames& frames,
       // Letting go with that nail or before, held they eased no pop (06_14's right ball at 120
       // fps popped 0.04 more, released with the heel at frame 173).
       if (a >= r.last || r.last <= o.last) continue;
-      // StretchNails' nails, one fixed target each, in the order of `runs`.
-      const auto* nail = static_cast<const ik::NailConstraint*>(nails[j].constraint.get());
-      const Vec3 target = at(r.handle, a) + nail->target(0.0) - at(o.handle, a);
+      const Vec3 target = at(r.handle, a) + o.target - at(o.handle, a);
       nails.push_back({std::make_shared<ik::NailConstraint>(points[r.handle], target),
                        {rough.frame_time(a), rough.frame_time(r.last)},
                        kNoGroups});
-      runs.push_back({.handle = r.handle, .first = a, .last = r.last, .deepest = kFreedSole});
+      runs.push_back({.handle = r.handle,
+                      .first = a,
+                      .last = r.last,
+                      .deepest = kFreedSole,
+                      .target = target});
       break;
     }
   }
+}
+
+// Lets go of the held nails (those from `own` on, hold_earlier's) active on any of the (sorted)
+// frames the leg missed.
+void drop_missed(size_t own, const std::vector<int>& missed, std::vector<ik::TimedConstraint>& held,
+                 std::vector<NailRun>& runs) {
+  size_t kept = own;
+  for (size_t i = own; i < held.size(); ++i) {
+    const auto it = std::lower_bound(missed.begin(), missed.end(), runs[i].first);
+    if (it != missed.end() && *it <= runs[i].last) continue;
+    held[kept] = held[i];
+    runs[kept++] = runs[i];
+  }
+  held.resize(kept);
+  runs.resize(kept);
 }
 
 }  // namespace
@@ -267,8 +347,7 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
     return out;
   }
   auto rough = std::make_shared<SampledPrimitive>(model, frames);
-  const HandleContacts contacts =
-      bridged_contacts(handle_contacts(model, frames), plants, frames.fps);
+  const HandleContacts contacts = bridged_contacts(model, frames, plants);
   std::array<std::vector<ik::TimedConstraint>, 2> nails;  // per foot
   // One nail per run of contact frames of one handle inside a plant: the heel from heel-strike
   // until it rises, the ball from toe-strike until lift-off, so the heel still peels off before
@@ -311,6 +390,7 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
   // from the rough-cut, so a key where the other foot's nails switch, one frame after this
   // foot's ball let go, put this foot back where the capture has it (33_01's right ball 21.5 mm
   // in one frame at 30 fps). Each leg's nails move only that leg.
+  std::array<bool, 2> kept = {false, false};  // the feet whose held nails were kept
   for (int foot = 0; foot < 2; ++foot) {
     if (nails[foot].empty()) continue;
     const auto cut = foot == 0 ? rough : std::make_shared<SampledPrimitive>(model, out.frames);
@@ -326,7 +406,7 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
       for (ik::TimedConstraint& n : active) n.groups = groups;
       const std::vector<ik::BracketKey> brackets = ease_keys(*cut, active, groups);
       for (int other = 0; with > 0 && other < foot; ++other)
-        for (ik::TimedConstraint n : nails[other]) {
+        for (ik::TimedConstraint n : kept[other] ? held[other] : nails[other]) {
           n.groups = with == 1 ? leg_groups(model, legs[other].foot)
                                : ik::chain_groups(model, legs[other].foot);
           active.push_back(n);
@@ -337,14 +417,21 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
     // along (49_02's landings: 48 mm short with the leg alone), and the feet pinned before are
     // held where they were pinned as the root moves.
     // The earlier pass's nails held again only where the leg meets them alone: taking the root
-    // along for them moved the hands (79_08 at 120 fps: 9 frames unsolved by the leg).
-    const bool hold = held[foot].size() > nails[foot].size();
+    // along for them moved the hands (79_08 at 120 fps: 9 frames unsolved by the leg). Those
+    // active on frames the leg misses are let go, the rest held through the passes that take the
+    // root along: let go all at once where the leg missed a nail of this pass, they left 79_91's
+    // left foot free where the first pass held it (pop rise 0.96 at 120 fps, held 0.004).
+    bool hold = held[foot].size() > nails[foot].size();
     ik::ConstraintEngineResult r = run(0, hold);
-    if (hold && r.unsolved_frames.empty())
-      out.feet[foot].runs = held_runs[foot];
-    else if (hold)
-      r = run(0, false);
-    for (int with = 1; with <= 2 && !r.unsolved_frames.empty(); ++with) r = run(with, false);
+    if (hold && !r.unsolved_frames.empty()) {
+      const size_t before = held[foot].size();
+      drop_missed(nails[foot].size(), r.unsolved_frames, held[foot], held_runs[foot]);
+      hold = held[foot].size() > nails[foot].size();
+      if (held[foot].size() < before) r = run(0, hold);
+    }
+    for (int with = 1; with <= 2 && !r.unsolved_frames.empty(); ++with) r = run(with, hold);
+    if (hold) out.feet[foot].runs = held_runs[foot];
+    kept[foot] = hold;
     out.frames = r.final_cut->frames();
     if (earlier)
       ease_releases(model, foot, leg_groups(model, legs[foot].foot), &earlier->feet[foot], threads,

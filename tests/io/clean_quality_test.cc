@@ -102,13 +102,12 @@ const std::map<std::string, Known>& known() {
       {"02_04.bvh@30", {.pop = 0.31, .why = kRoot}},
       {"02_04.bvh@120", {.pop = 1.71, .why = kSpike}},
       {"02_06.bvh@30", {.pop = 1.41, .why = kSunk}},
-      {"02_06.bvh@120", {.pop = 0.58, .why = kSunk}},
+      {"02_06.bvh@120", {.pop = 0.59, .why = kSunk}},
       {"05_03.bvh@120", {.pop = 0.35, .why = kSunk}},
       {"06_14.bvh@30", {.pop = 3.17, .why = kSpike}},
       {"06_14.bvh@120", {.pop = 0.06, .why = kSpike}},
       {"07_01.bvh@120", {.pop = 1.38, .why = kSunk}},
-      {"131_01.bvh@30",
-       {.pop = 5.66, .penetration = 37.4, .planted = 37.4, .source = 37.0, .why = kSunk}},
+      {"131_01.bvh@30", {.penetration = 37.4, .planted = 37.4, .source = 37.0, .why = kSunk}},
       {"131_01.bvh@120", {.pop = 1.24, .why = kSunk}},
       {"13_11.bvh@30", {.pop = 0.04, .why = kRoot}},
       {"13_11.bvh@120", {.pop = 0.02, .why = kRoot}},
@@ -117,7 +116,7 @@ const std::map<std::string, Known>& known() {
       {"16_01.bvh@120", {.pop = 0.11, .why = kSpike}},
       {"16_11.bvh@30", {.pop = 0.07, .why = kSpike}},
       {"21_01.bvh@30", {.pop = 0.06, .why = kSunk}},
-      {"33_01.bvh@30", {.pop = 3.33, .why = kSpike}},
+      {"33_01.bvh@30", {.pop = 0.84, .why = kSpike}},
       {"35_01.bvh@30", {.pop = 0.30, .why = kSpike}},
       {"49_02.bvh@30", {.pop = 0.27, .broken = 1, .why = kSunk}},
       {"49_02.bvh@120", {.pop = 0.16, .why = kSunk}},
@@ -126,7 +125,7 @@ const std::map<std::string, Known>& known() {
       {"79_08.bvh@30", {.pop = 0.03, .why = kSpike}},
       {"79_71.bvh@30", {.pop = 0.55, .broken = 1, .why = kSpike}},
       {"79_91.bvh@30", {.pop = 0.56, .why = kPivot}},
-      {"79_91.bvh@120", {.pop = 0.96, .why = kPivot}},
+      {"79_91.bvh@120", {.pop = 0.01, .why = kPivot}},
   };
   return table;
 }

@@ -121,6 +121,103 @@ TEST(PinPlants, SecondPassHoldsTheFirstsBallThroughItsHeelNail) {
   EXPECT_LT(moved, 1e-4);
 }
 
+// The actor slides forward 20 mm a frame to frame 9, spikes 30 mm on into frame 10 and back to
+// 2 mm at frame 11, then stands: frame 10 reads as a touch (its speed is over frames 9..11),
+// bridged over frame 11 to the stance from frame 12. A run begun on that spike nailed the left
+// foot where the spike had it, 28 mm from where it stands (131_01's left ball at 30 fps); begun
+// at frame 12, the foot is held where it stands.
+TEST(PinPlants, ARunOfTouchesDoesNotBeginOnASpike) {
+  const CharacterModel& h = humanoid();
+  SampledFrames in = fixtures::rest_frames(h, 24, kFps);
+  for (int i = 0; i < 24; ++i) {
+    const double x = i <= 9 ? 0.02 * (i - 9) : i == 10 ? 0.03 : 0.002;
+    in.root[i] += Vec3(x, 0.0, 0.0);
+  }
+  const HandleContacts touch = handle_contacts(h, in);
+  ASSERT_TRUE(touch.heel[0][10] && !touch.heel[0][9] && !touch.heel[0][11] && touch.heel[0][12]);
+  const PinnedPlants out = pin_plants(h, in, {{0, 8, 23, 0.0, 0.0, 0.0}});
+  ASSERT_EQ(out.feet[0].runs.size(), 2u);
+  for (const NailRun& r : out.feet[0].runs) {
+    EXPECT_EQ(r.first, 12) << "handle " << r.handle;
+    EXPECT_EQ(r.last, 23) << "handle " << r.handle;
+  }
+  double off = 0.0;
+  Pose p, q;
+  for (int f = 12; f < 24; ++f) {
+    sampled_pose(in, f, h.bodypart_count(), p);
+    sampled_pose(out.frames, f, h.bodypart_count(), q);
+    for (const char* name : {"L_Foot.heel", "L_Foot.ball"})
+      off = std::max(off, glm::length(handle_position(h, q, h.handle(name)) -
+                                      handle_position(h, p, h.handle(name))));
+  }
+  std::cout << "[ figures  ] left foot held " << 1000.0 * off << " mm from where it stands\n";
+  EXPECT_LT(off, 1e-4);
+}
+
+// The left leg turns 3 degrees a frame at the hip over frames 10..15 and then stands turned: the
+// ball swings 8 mm a frame, too fast to touch on frames 10..14, while the heel, close to the
+// leg's axis, touches throughout. Held through those frames, the ball has one nail over the
+// whole plant and the foot stands flat where it stood (33_01's right ball at 30 fps).
+TEST(PinPlants, ABallHeldWhileItsHeelTouchesThroughAShortGap) {
+  const CharacterModel& h = humanoid();
+  const int n = h.bodypart_count();
+  SampledFrames in = fixtures::rest_frames(h, 24, kFps);
+  for (int i = 10; i < 24; ++i)
+    in.rotations[size_t(i) * n + kLThigh] = Vec3(0.0, 3.0 * kDegToRad * std::min(i - 9, 6), 0.0);
+  const HandleContacts touch = handle_contacts(h, in);
+  for (int f = 0; f < 24; ++f) EXPECT_TRUE(touch.heel[0][f]) << "frame " << f;
+  for (int f = 10; f <= 14; ++f) EXPECT_FALSE(touch.ball[0][f]) << "frame " << f;
+  const PinnedPlants out = pin_plants(h, in, {{0, 0, 23, 0.0, 0.0, 0.0}});
+  std::vector<NailRun> balls;
+  for (const NailRun& r : out.feet[0].runs)
+    if (r.handle == 1) balls.push_back(r);
+  ASSERT_EQ(balls.size(), 1u);
+  EXPECT_EQ(balls[0].first, 0);
+  EXPECT_EQ(balls[0].last, 23);
+  Pose p;
+  sampled_pose(out.frames, 0, n, p);
+  const Vec3 at = handle_position(h, p, h.handle("L_Foot.ball"));
+  double moved = 0.0;
+  for (int f = 1; f < 24; ++f) {
+    sampled_pose(out.frames, f, n, p);
+    moved = std::max(moved, glm::length(handle_position(h, p, h.handle("L_Foot.ball")) - at));
+  }
+  std::cout << "[ figures  ] left ball moved " << 1000.0 * moved << " mm\n";
+  EXPECT_LT(moved, 1e-4);
+}
+
+// 79_91 at 120 fps: the second pass nails the left heel over frames 0..298 and the ball over
+// 92..406 and 424..496; the first pass's heel nail over 363..496 is held again (hold_earlier). The
+// leg alone misses a frame of the second pass's own nails (233..235), away from that held nail:
+// let go with every held nail there, the heel was left free where the first pass held it (pop
+// rise 0.96); it is held through the pass that takes the root along.
+TEST(PinPlants, SecondPassKeepsTheHeldNailsTheLegMeets) {
+  const std::filesystem::path file =
+      std::filesystem::path(SHAKER_SHARED_DIR) / "mocap" / "cmu" / "79_91.bvh";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is absent";
+  const CharacterModel& h = humanoid();
+  ImportOptions o;
+  o.fps = 120.0;
+  const ImportedMotion m = import_bvh(read_bvh_file(file.string()), h, o);
+  const CleanedPlants c = clean_plants(h, m.frames, m.footsteps, 2);
+  EXPECT_TRUE(c.own.unsolved_frames.empty());
+  const std::vector<NailRun>& runs = c.own.feet[0].runs;
+  const auto held = std::find_if(runs.begin(), runs.end(), [](const NailRun& r) {
+    return r.handle == 0 && r.first == 363 && r.last == 496;
+  });
+  ASSERT_NE(held, runs.end()) << "the first pass's left heel nail 363..496 is not held";
+  Pose p;
+  sampled_pose(c.own.frames, 363, h.bodypart_count(), p);
+  const Vec3 at = handle_position(h, p, h.handle("L_Foot.heel"));
+  double moved = 0.0;
+  for (int f = 364; f <= 496; ++f) {
+    sampled_pose(c.own.frames, f, h.bodypart_count(), p);
+    moved = std::max(moved, glm::length(handle_position(h, p, h.handle("L_Foot.heel")) - at));
+  }
+  std::cout << "[ figures  ] left heel held 363..496, moved " << 1000.0 * moved << " mm\n";
+  EXPECT_LT(moved, 1e-4);
+}
+
 // Skate counts a handle's move only between frames where it touches in the given contacts.
 TEST(PinPlants, SkateIsMeasuredWhereAHandleTouches) {
   const CharacterModel& h = humanoid();
