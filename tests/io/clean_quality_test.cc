@@ -85,9 +85,12 @@ const char* const kSpike =
     "back)";
 const char* const kSunk =
     "the uncleaned motion's own depth where the floor lift (io/floor_lift.h) leaves a stretch as "
-    "it was because each of its lifts would pop a handle: toes pressed into the floor (131_01's "
-    "left toes at 30 fps, its heel's worst step beside them), or a still stance at the motion's "
-    "start on its right heel's worst step (49_04 at 30 fps)";
+    "it was because each of its lifts would pop a handle: a still stance at the motion's start "
+    "on its right heel's worst step (49_04 at 30 fps: every lift raises that step by ~3e-6)";
+const char* const kLifted =
+    "the floor lift over a long sunk stretch (79_70 at 30 fps: 151 frames, 3.7 mm deep) on the "
+    "pins the second pass now keeps: the left fingertip's step at frame 117 rises by 6e-4; "
+    "neither pass alone raises it";
 const char* const kPivot =
     "a foot pivoting on a nailed heel or ball: the handle stands 20 mm above the sole, so the "
     "sole's far corner dips as the foot pitches about it; the floor lift raises such a foot on "
@@ -107,7 +110,6 @@ const std::map<std::string, Known>& known() {
       {"06_14.bvh@30", {.pop = 3.17, .why = kSpike}},
       {"06_14.bvh@120", {.pop = 0.06, .why = kSpike}},
       {"07_01.bvh@120", {.pop = 1.38, .why = kSunk}},
-      {"131_01.bvh@30", {.penetration = 37.4, .planted = 37.4, .source = 37.0, .why = kSunk}},
       {"131_01.bvh@120", {.pop = 1.24, .why = kSunk}},
       {"13_11.bvh@30", {.pop = 0.04, .why = kRoot}},
       {"13_11.bvh@120", {.pop = 0.02, .why = kRoot}},
@@ -124,6 +126,7 @@ const std::map<std::string, Known>& known() {
       {"49_04.bvh@120", {.pop = 0.10, .why = kSpike}},
       {"79_08.bvh@30", {.pop = 0.03, .why = kSpike}},
       {"79_71.bvh@30", {.pop = 0.55, .broken = 1, .why = kSpike}},
+      {"79_70.bvh@30", {.pop = 0.01, .why = kLifted}},
       {"79_91.bvh@30", {.pop = 0.56, .why = kPivot}},
       {"79_91.bvh@120", {.pop = 0.01, .why = kPivot}},
   };
