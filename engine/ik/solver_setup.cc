@@ -1,5 +1,6 @@
 // The set-up stages of an IK solve (ik/solver_stages.h): state columns and constraint rows.
 #include <algorithm>
+#include <cstring>
 #include <string>
 
 #include "core/error.h"
@@ -31,6 +32,18 @@ void check_actors(std::span<const IkActor> actors, SolverWorkspace& w) {
   }
 }
 
+namespace {
+
+// A reference that is the start pose itself (the constraint engine's frames start from their
+// reference) has the same DOFs: bit for bit the same pose, converted once.
+bool same_bytes(const CharacterModel& m, const Pose& a, const Pose& b) {
+  return std::memcmp(&a.root, &b.root, sizeof(Vec3)) == 0 &&
+         std::memcmp(a.rotations.data(), b.rotations.data(),
+                     sizeof(Quat) * size_t(m.bodypart_count())) == 0;
+}
+
+}  // namespace
+
 void set_up_columns(std::span<const IkActor> actors, SolverWorkspace& w, SolveState& s) {
   const int na = int(actors.size());
   s.actors = na;
@@ -53,13 +66,16 @@ void set_up_columns(std::span<const IkActor> actors, SolverWorkspace& w, SolveSt
     w.kin_ptr[a] = &w.kin[a];
     w.dofs[a].resize(m.dof_count());
     pose_to_dofs(m, actors[a].pose, w.dofs[a]);
-    clamp_dofs(m, w.dofs[a]);
-    if (actors[a].reference) {
+    if (const Pose* ref = actors[a].reference) {
       w.ref[a].resize(m.dof_count());
-      pose_to_dofs(m, *actors[a].reference, w.ref[a]);
+      if (same_bytes(m, *ref, actors[a].pose))
+        std::copy(w.dofs[a].begin(), w.dofs[a].end(), w.ref[a].begin());
+      else
+        pose_to_dofs(m, *ref, w.ref[a]);
     } else {
       w.ref[a].clear();
     }
+    clamp_dofs(m, w.dofs[a]);
     w.cols[a].assign(m.dof_count(), -1);
     for (int d = 0; d < m.dof_count(); ++d) {
       if (!actors[a].live.empty() && !actors[a].live[d]) continue;
