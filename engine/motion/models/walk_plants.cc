@@ -35,6 +35,38 @@ std::vector<std::pair<double, double>> off_flat(std::span<const FootPhase> phase
   return out;
 }
 
+// Per member of a stance, where the rough-cut has its nailed handle (minus the nail's point) at
+// 60 Hz over its plant (none for a member that is not a plant). The plants sharing an interval
+// (a flat foot's heel and ball) are sampled at the same instants: each pose is evaluated once.
+std::vector<std::vector<Vec3>> plant_offsets(const CharacterModel& m, const Clip& motion,
+                                             std::span<const KeyTime> times,
+                                             std::span<const ActionInvariant> invariants,
+                                             std::span<const size_t> members) {
+  std::vector<std::vector<Vec3>> out(members.size());
+  std::vector<char> sampled(members.size(), 0);
+  Pose p;
+  for (size_t a = 0; a < members.size(); ++a) {
+    if (!invariants[members[a]].plant || sampled[a]) continue;
+    const TimeInterval s = invariant_seconds(invariants[members[a]], times);
+    std::vector<size_t> sharing;
+    for (size_t b = a; b < members.size(); ++b) {
+      const ActionInvariant& inv = invariants[members[b]];
+      const TimeInterval sb = invariant_seconds(inv, times);
+      if (!inv.plant || sampled[b] || sb.start != s.start || sb.end != s.end) continue;
+      sampled[b] = 1;
+      sharing.push_back(b);
+    }
+    for (double t = s.start; t <= s.end + 1e-9; t += 1.0 / 60.0) {
+      motion.pose(t, p);
+      for (size_t b : sharing) {
+        const ActionInvariant& inv = invariants[members[b]];
+        out[b].push_back(world_point(m, p, inv.handle.bodypart, inv.handle.point) - inv.point);
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 // Plants whose place a piece gave (a step in place) put there.
@@ -154,16 +186,9 @@ void centre_stances(const CharacterModel& m, const Clip& motion, std::span<const
     if (from <= 1e-9 || to >= last - 1e-9) continue;  // where the actor stands
     Vec3 sum(0.0);
     int count = 0;
-    Pose p;
-    for (size_t j : members) {
-      const ActionInvariant& inv = invariants[j];
-      if (!inv.plant) continue;
-      const TimeInterval s = invariant_seconds(inv, times);
-      for (double t = s.start; t <= s.end + 1e-9; t += 1.0 / 60.0) {
-        motion.pose(t, p);
-        sum += world_point(m, p, inv.handle.bodypart, inv.handle.point) - inv.point;
-        ++count;
-      }
+    for (const std::vector<Vec3>& offsets : plant_offsets(m, motion, times, invariants, members)) {
+      for (const Vec3& d : offsets) sum += d;
+      count += int(offsets.size());
     }
     if (count == 0) continue;
     for (size_t j : members) {
