@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "ik/constraint_engine.h"
 #include "ik/position_constraints.h"
+#include "io/bridged_contacts.h"
 #include "io/leg_fit.h"
 #include "io/legs.h"
 #include "io/nail_ramps.h"
@@ -60,91 +61,6 @@ std::vector<ik::BracketKey> ease_keys(const SampledPrimitive& rough,
     f = last + 1;
   }
   return keys;
-}
-
-// A handle that stops touching for at most kBridge inside a plant touched throughout: a nail
-// released and set again a few frames later, where the capture's foot has moved on, pops the
-// foot to its new place in those frames (06_14's left ball, 36 mm in two frames at 30 fps).
-constexpr double kBridge = 0.1;  // seconds
-
-// A run of touches does not begin on a spike: a touch of one frame alone whose steps in and out
-// are both faster than a touch and come back (the contact rule's speed is over the two frames
-// around it, so an out and back reads as slow) is the handle flapping past the floor. Beginning
-// a bridged run, it nailed 131_01's left ball at 30 fps over frames 93..104 (now 97..104) where its
-// spike of frame 93 had it (46.7 mm in, 39.5 out, 8 mm from frame 92 to 94), though the capture's
-// ball flaps 10-34 mm a frame to frame 97 (touching on 93, 97, 100, 101, 104), and the heel of that
-// foot, standing on its ball, took the flapping (22.6 mm at frame 96 between steps of 2.6 and
-// 2.0; pop ratio 8.7 against the capture's 3.1).
-bool spike(const std::vector<char>& touch, const std::vector<Vec3>& p, int f, double fps) {
-  if (f == 0 || f + 1 >= int(p.size()) || touch[f - 1] || touch[f + 1]) return false;
-  const double fastest = FootstepCriteria{}.max_speed / fps;
-  const double in = glm::length(p[f] - p[f - 1]), out = glm::length(p[f + 1] - p[f]);
-  return std::min(in, out) > fastest && glm::length(p[f + 1] - p[f - 1]) < 0.5 * std::min(in, out);
-}
-
-// The world path of each foot's heel and ball handles ([foot][0] heel, [foot][1] ball).
-std::array<std::array<std::vector<Vec3>, 2>, 2> handle_paths(const CharacterModel& model,
-                                                             const SampledFrames& frames) {
-  const std::array<Leg, 2> legs = character_legs(model);
-  std::array<std::array<std::vector<Vec3>, 2>, 2> out;
-  Pose pose;
-  for (int f = 0; f < frames.frame_count; ++f) {
-    sampled_pose(frames, f, model.bodypart_count(), pose);
-    for (int s = 0; s < 2; ++s) {
-      out[s][0].push_back(handle_position(model, pose, *legs[s].heel));
-      out[s][1].push_back(handle_position(model, pose, *legs[s].ball));
-    }
-  }
-  return out;
-}
-
-// A ball that stops touching for at most kFlatBridge while its heel touches throughout, and
-// stays within kFlatRise of its height, is held throughout: the foot standing flat on the heel's
-// nail. Free between two nails of its own, it took the foot's turning noise in the capture that
-// the heel's nail held still (33_01's right ball at 30 fps, frames 74..81: 13.3 and 7.0 mm steps
-// between ones under 1 mm where the capture's ball steps 6.9 and 5.2, its heel 9.5 and 7.2).
-constexpr double kFlatBridge = 0.3;  // seconds
-constexpr double kFlatRise = 0.01;   // metres
-
-void hold_ball_on_heel(const std::vector<Vec3>& ball_path, const std::vector<char>& heel,
-                       const FootPlant& p, double fps, std::vector<char>& ball) {
-  const int most = int(std::lround(kFlatBridge * fps));
-  int last_on = -1;
-  for (int f = p.first_frame; f <= p.last_frame; ++f) {
-    if (!ball[f]) continue;
-    auto flat = [&](int g) {
-      return heel[g] && std::abs(ball_path[g].y - ball_path[last_on].y) <= kFlatRise;
-    };
-    bool held = last_on >= 0 && f - last_on - 1 <= most;
-    for (int g = last_on; held && g <= f; ++g) held = flat(g);
-    if (held) std::fill(ball.begin() + last_on + 1, ball.begin() + f, 1);
-    last_on = f;
-  }
-}
-
-HandleContacts bridged_contacts(const CharacterModel& model, const SampledFrames& frames,
-                                const std::vector<FootPlant>& plants) {
-  HandleContacts c = handle_contacts(model, frames);
-  const auto paths = handle_paths(model, frames);
-  const int bridge = std::max(1, int(std::lround(kBridge * frames.fps)));
-  for (const FootPlant& p : plants) {
-    for (int h = 0; h < 2; ++h) {
-      std::vector<char>& touch = h == 0 ? c.heel[p.foot] : c.ball[p.foot];
-      int last_on = -1;
-      for (int f = p.first_frame; f <= p.last_frame; ++f) {
-        if (!touch[f]) continue;
-        const bool starts = last_on < 0 || f - last_on - 1 > bridge;
-        if (starts && spike(touch, paths[p.foot][h], f, frames.fps)) {
-          touch[f] = 0;
-          continue;
-        }
-        if (!starts) std::fill(touch.begin() + last_on + 1, touch.begin() + f, 1);
-        last_on = f;
-      }
-    }
-    hold_ball_on_heel(paths[p.foot][1], c.heel[p.foot], p, frames.fps, c.ball[p.foot]);
-  }
-  return c;
 }
 
 // The nails of one stretch of a plant's frames [first, last] where its heel ([0]) or ball ([1])
