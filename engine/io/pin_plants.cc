@@ -243,11 +243,8 @@ void drop_missed(size_t own, const std::vector<int>& missed, std::vector<ik::Tim
   runs.resize(kept);
 }
 
-}  // namespace
-
-PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames,
-                        const std::vector<FootPlant>& plants, int threads,
-                        const PinnedPlants* earlier) {
+// Refuses a plant off the motion's frames or of a foot other than 0 or 1.
+void check_plants(const std::vector<FootPlant>& plants, const SampledFrames& frames) {
   for (const FootPlant& p : plants) {
     if (p.foot < 0 || p.foot > 1 || p.first_frame < 0 || p.last_frame < p.first_frame ||
         p.last_frame >= frames.frame_count)
@@ -255,19 +252,18 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
                   std::to_string(p.first_frame) + ".." + std::to_string(p.last_frame) +
                   " does not lie within the " + std::to_string(frames.frame_count) + " frames");
   }
-  PinnedPlants out;
-  // Nothing to pin, or one frame, which has no skate.
-  if (plants.empty() || frames.frame_count < 2) {
-    for (const FootPlant& p : plants) ++out.feet[p.foot].plants;
-    out.frames = frames;
-    return out;
-  }
-  auto rough = std::make_shared<SampledPrimitive>(model, frames);
+}
+
+// One nail per run of contact frames of one handle inside a plant: the heel from heel-strike
+// until it rises, the ball from toe-strike until lift-off, so the heel still peels off before
+// toe-off and the body is left alone. Counts each foot's plants and nailed plants in `out`.
+std::array<std::vector<ik::TimedConstraint>, 2> plant_nails(const CharacterModel& model,
+                                                            const SampledFrames& frames,
+                                                            const std::vector<FootPlant>& plants,
+                                                            const SampledPrimitive& rough,
+                                                            PinnedPlants& out) {
   const HandleContacts contacts = bridged_contacts(model, frames, plants);
   std::array<std::vector<ik::TimedConstraint>, 2> nails;  // per foot
-  // One nail per run of contact frames of one handle inside a plant: the heel from heel-strike
-  // until it rises, the ball from toe-strike until lift-off, so the heel still peels off before
-  // toe-off and the body is left alone.
   const std::array<Leg, 2> legs = character_legs(model);
   for (const FootPlant& p : plants) {
     const std::array<ik::ActorPoint, 2> points = {ik::actor_point(model, legs[p.foot].heel->name),
@@ -286,12 +282,41 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
       int b = a;
       while (b + 1 <= p.last_frame && ((*touch[0])[b + 1] || (*touch[1])[b + 1])) ++b;
       const StretchNails stretch{model, frames, points, touch, legs[p.foot].foot, a, b};
-      stretch.add(*rough, nails[p.foot], out.feet[p.foot].runs);
+      stretch.add(rough, nails[p.foot], out.feet[p.foot].runs);
       a = b + 1;
     }
     ++out.feet[p.foot].plants;
     out.feet[p.foot].nailed += nails[p.foot].size() > before;
   }
+  return nails;
+}
+
+// Adds one foot's engine run to the totals of `out`.
+void add_run(const ik::ConstraintEngineResult& r, PinnedPlants& out) {
+  out.warp_keys += r.warp_keys;
+  out.constrained_frames += r.constrained_frames;
+  out.unsolved_frames.insert(out.unsolved_frames.end(), r.unsolved_frames.begin(),
+                             r.unsolved_frames.end());
+  out.max_residual = std::max(out.max_residual, r.max_residual);
+}
+
+}  // namespace
+
+PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames,
+                        const std::vector<FootPlant>& plants, int threads,
+                        const PinnedPlants* earlier) {
+  check_plants(plants, frames);
+  PinnedPlants out;
+  // Nothing to pin, or one frame, which has no skate.
+  if (plants.empty() || frames.frame_count < 2) {
+    for (const FootPlant& p : plants) ++out.feet[p.foot].plants;
+    out.frames = frames;
+    return out;
+  }
+  auto rough = std::make_shared<SampledPrimitive>(model, frames);
+  const std::array<std::vector<ik::TimedConstraint>, 2> nails =
+      plant_nails(model, frames, plants, *rough, out);
+  const std::array<Leg, 2> legs = character_legs(model);
   // With the earlier pass's nails this one leaves free held again (hold_earlier), per foot.
   std::array<std::vector<ik::TimedConstraint>, 2> held = nails;
   std::array<std::vector<NailRun>, 2> held_runs = {out.feet[0].runs, out.feet[1].runs};
@@ -355,11 +380,7 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
     if (out.frames.frame_count != frames.frame_count)
       throw Error("pin plants: the final-cut has " + std::to_string(out.frames.frame_count) +
                   " frames, the motion " + std::to_string(frames.frame_count));
-    out.warp_keys += r.warp_keys;
-    out.constrained_frames += r.constrained_frames;
-    out.unsolved_frames.insert(out.unsolved_frames.end(), r.unsolved_frames.begin(),
-                               r.unsolved_frames.end());
-    out.max_residual = std::max(out.max_residual, r.max_residual);
+    add_run(r, out);
   }
   std::sort(out.unsolved_frames.begin(), out.unsolved_frames.end());
   out.unsolved_frames.erase(std::unique(out.unsolved_frames.begin(), out.unsolved_frames.end()),
