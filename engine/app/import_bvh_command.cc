@@ -66,12 +66,11 @@ std::string clean_ramps_line(const CharacterModel& h, const CleanedPlants& c) {
 // What the floor lift did (io/floor_lift.h): the stretches of sunk frames it lifted, those it
 // left as they were (each of its lifts popped a handle), and the deepest solid before and after.
 std::string clean_floor_line(const FloorLift& f) {
-  return "  --clean floor lift: " + std::to_string(f.stretches) +
-         " stretches lifted, " + std::to_string(f.kept_stretches) +
-         " left as they were (a lift popped); " + std::to_string(f.sunk_frames) +
-         " frames sunk over " + fixed(1000.0 * kSinkTolerance, 0) + " mm; deepest " +
-         fixed(1000.0 * f.deepest_before, 1) + " -> " + fixed(1000.0 * f.deepest_after, 1) +
-         " mm\n";
+  return "  --clean floor lift: " + std::to_string(f.stretches) + " stretches lifted, " +
+         std::to_string(f.kept_stretches) + " left as they were (a lift popped); " +
+         std::to_string(f.sunk_frames) + " frames sunk over " + fixed(1000.0 * kSinkTolerance, 0) +
+         " mm; deepest " + fixed(1000.0 * f.deepest_before, 1) + " -> " +
+         fixed(1000.0 * f.deepest_after, 1) + " mm\n";
 }
 
 // The rest alignment: its largest residual, the bodyparts without a source direction, and the
@@ -111,7 +110,8 @@ void print_clean(std::ostream& out, const CharacterModel& h, const CleanReport& 
   std::vector<int> unsolved = a.unsolved_frames;
   unsolved.insert(unsolved.end(), b.unsolved_frames.begin(), b.unsolved_frames.end());
   out << "  --clean: " << a.nails << " nails on the capture's plants and " << b.nails
-      << " on the result's own (heel and ball while each touches), " << a.warp_keys + b.warp_keys
+      << " on the result's own (heel and ball while each touches), " << b.held
+      << " of the capture's held through the result's, " << a.warp_keys + b.warp_keys
       << " warp keys, " << a.constrained_frames + b.constrained_frames << " frame solves, "
       << unsolved.size() << " unsolved, worst residual "
       << fixed(1000.0 * std::max(a.max_residual, b.max_residual), 4) << " mm\n";

@@ -371,7 +371,10 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
       if (held[foot].size() < before) r = run(0, hold);
     }
     for (int with = 1; with <= 2 && !r.unsolved_frames.empty(); ++with) r = run(with, hold);
-    if (hold) out.feet[foot].runs = held_runs[foot];
+    if (hold) {
+      out.feet[foot].runs = held_runs[foot];
+      out.held += int(held[foot].size() - nails[foot].size());
+    }
     kept[foot] = hold;
     out.frames = r.final_cut->frames();
     if (earlier)

@@ -33,6 +33,7 @@ struct FootPinning {
 struct PinnedPlants {
   SampledFrames frames;  // the final-cut, as many frames as the input at the same rate
   int nails = 0;         // one per run of contact frames of a handle inside a plant
+  int held = 0;          // the earlier pass's nails held again through this one's (kept, per run)
   std::array<FootPinning, 2> feet;
   int warp_keys = 0;
   int constrained_frames = 0;        // frames solved by IK

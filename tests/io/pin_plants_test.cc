@@ -103,6 +103,8 @@ TEST(PinPlants, SecondPassHoldsTheFirstsBallThroughItsHeelNail) {
     return r.handle == 1 && r.first <= 59 && r.last >= 60;
   });
   ASSERT_NE(held, runs.end()) << "no right ball nail held through frame 59";
+  EXPECT_EQ(c.own.held, 1);  // counted for --clean's report, as the only one held
+  EXPECT_EQ(c.capture.held, 0);
   EXPECT_EQ(held->first, 51);
   EXPECT_EQ(held->last, 64);
   EXPECT_TRUE(std::any_of(runs.begin(), runs.end(), [](const NailRun& r) {
