@@ -1,11 +1,7 @@
 #include "io/bridged_contacts.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-
-#include "io/legs.h"
-#include "skeleton/forward_kinematics.h"
 
 namespace shaker {
 
@@ -29,22 +25,6 @@ bool spike(const std::vector<char>& touch, const std::vector<Vec3>& p, int f, do
   const double fastest = FootstepCriteria{}.max_speed / fps;
   const double in = glm::length(p[f] - p[f - 1]), out = glm::length(p[f + 1] - p[f]);
   return std::min(in, out) > fastest && glm::length(p[f + 1] - p[f - 1]) < 0.5 * std::min(in, out);
-}
-
-// The world path of each foot's heel and ball handles ([foot][0] heel, [foot][1] ball).
-std::array<std::array<std::vector<Vec3>, 2>, 2> handle_paths(const CharacterModel& model,
-                                                             const SampledFrames& frames) {
-  const std::array<Leg, 2> legs = character_legs(model);
-  std::array<std::array<std::vector<Vec3>, 2>, 2> out;
-  Pose pose;
-  for (int f = 0; f < frames.frame_count; ++f) {
-    sampled_pose(frames, f, model.bodypart_count(), pose);
-    for (int s = 0; s < 2; ++s) {
-      out[s][0].push_back(handle_position(model, pose, *legs[s].heel));
-      out[s][1].push_back(handle_position(model, pose, *legs[s].ball));
-    }
-  }
-  return out;
 }
 
 // A ball that stops touching for at most kFlatBridge while its heel touches throughout, and
@@ -75,17 +55,18 @@ void hold_ball_on_heel(const std::vector<Vec3>& ball_path, const std::vector<cha
 
 HandleContacts bridged_contacts(const CharacterModel& model, const SampledFrames& frames,
                                 const std::vector<FootPlant>& plants) {
-  HandleContacts c = handle_contacts(model, frames);
-  const auto paths = handle_paths(model, frames);
+  const FootPoints paths = foot_points(model, frames);
+  HandleContacts c = handle_contacts(paths, frames.fps);
   const int bridge = std::max(1, int(std::lround(kBridge * frames.fps)));
   for (const FootPlant& p : plants) {
     for (int h = 0; h < 2; ++h) {
       std::vector<char>& touch = h == 0 ? c.heel[p.foot] : c.ball[p.foot];
+      const std::vector<Vec3>& path = h == 0 ? paths.heel[p.foot] : paths.ball[p.foot];
       int last_on = -1;
       for (int f = p.first_frame; f <= p.last_frame; ++f) {
         if (!touch[f]) continue;
         const bool starts = last_on < 0 || f - last_on - 1 > bridge;
-        if (starts && spike(touch, paths[p.foot][h], f, frames.fps)) {
+        if (starts && spike(touch, path, f, frames.fps)) {
           touch[f] = 0;
           continue;
         }
@@ -93,7 +74,7 @@ HandleContacts bridged_contacts(const CharacterModel& model, const SampledFrames
         last_on = f;
       }
     }
-    hold_ball_on_heel(paths[p.foot][1], c.heel[p.foot], p, frames.fps, c.ball[p.foot]);
+    hold_ball_on_heel(paths.ball[p.foot], c.heel[p.foot], p, frames.fps, c.ball[p.foot]);
   }
   return c;
 }

@@ -85,8 +85,7 @@ std::vector<FootPlant> detect_footsteps(const std::array<std::vector<Vec3>, 2>& 
   return detect_footsteps(feet, fps, start, c);
 }
 
-std::vector<FootPlant> detect_footsteps(const CharacterModel& model, const SampledFrames& frames,
-                                        const FootstepCriteria& c) {
+FootPoints foot_points(const CharacterModel& model, const SampledFrames& frames) {
   const std::array<Leg, 2> legs = character_legs(model);
   FootPoints feet;
   Pose pose;
@@ -97,7 +96,12 @@ std::vector<FootPlant> detect_footsteps(const CharacterModel& model, const Sampl
       feet.ball[s].push_back(handle_position(model, pose, *legs[s].ball));
     }
   }
-  return detect_footsteps(feet, frames.fps, frames.start, c);
+  return feet;
+}
+
+std::vector<FootPlant> detect_footsteps(const CharacterModel& model, const SampledFrames& frames,
+                                        const FootstepCriteria& c) {
+  return detect_footsteps(foot_points(model, frames), frames.fps, frames.start, c);
 }
 
 std::vector<FootPlant> resample_plants(const std::vector<FootPlant>& plants, double from_fps,
@@ -132,24 +136,18 @@ std::vector<char> planted_frames(const std::vector<FootPlant>& steps, int foot, 
   return out;
 }
 
-HandleContacts handle_contacts(const CharacterModel& model, const SampledFrames& frames,
-                               const FootstepCriteria& c) {
-  const std::array<Leg, 2> legs = character_legs(model);
+HandleContacts handle_contacts(const FootPoints& feet, double fps, const FootstepCriteria& c) {
   HandleContacts out;
-  Pose pose;
   for (int s = 0; s < 2; ++s) {
-    const Handle& heel = *legs[s].heel;
-    const Handle& ball = *legs[s].ball;
-    std::vector<Vec3> h, b;
-    for (int f = 0; f < frames.frame_count; ++f) {
-      sampled_pose(frames, f, model.bodypart_count(), pose);
-      h.push_back(handle_position(model, pose, heel));
-      b.push_back(handle_position(model, pose, ball));
-    }
-    out.heel[s] = point_contacts(h, frames.fps, 0.0, c);
-    out.ball[s] = point_contacts(b, frames.fps, 0.0, c);
+    out.heel[s] = point_contacts(feet.heel[s], fps, 0.0, c);
+    out.ball[s] = point_contacts(feet.ball[s], fps, 0.0, c);
   }
   return out;
+}
+
+HandleContacts handle_contacts(const CharacterModel& model, const SampledFrames& frames,
+                               const FootstepCriteria& c) {
+  return handle_contacts(foot_points(model, frames), frames.fps, c);
 }
 
 double max_plant_skate(const CharacterModel& model, const SampledFrames& frames,

@@ -61,6 +61,8 @@ struct FootPoints {
 // stance. Times are start + frame / fps. Sorted by first frame, then foot.
 std::vector<FootPlant> detect_footsteps(const FootPoints& feet, double fps, double start,
                                         const FootstepCriteria& c = {});
+// The world paths of each foot's heel and ball handles over `frames`, floors at 0.
+FootPoints foot_points(const CharacterModel& model, const SampledFrames& frames);
 
 // Footsteps from heel and ball trajectories of both feet ([0] left, [1] right) with each point's
 // floor height; times are start + frame / fps. Sorted by time, then foot.
@@ -91,6 +93,8 @@ struct HandleContacts {
 };
 HandleContacts handle_contacts(const CharacterModel& model, const SampledFrames& frames,
                                const FootstepCriteria& c = {});
+// The same of paths already taken (foot_points), at `fps`.
+HandleContacts handle_contacts(const FootPoints& feet, double fps, const FootstepCriteria& c = {});
 
 // Foot skate: the largest distance a foot's heel or ball handle moves from one frame to the
 // next inside one of its plants while that handle is in contact in both frames, in metres (0
