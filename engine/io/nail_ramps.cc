@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <tuple>
 
@@ -28,6 +29,7 @@ struct Ramp {
   int edge = 0;
   int inner = 0;
   bool turn = false;
+  bool raised = false;  // raised_ramp's: toward the path's end point, not each frame's
   int end() const { return edge + inner + 1; }
 };
 
@@ -107,6 +109,26 @@ std::vector<Ramp> fit_ramps(const std::vector<NailRun>& runs, int frames, int lo
 // at its speed.
 double smoothstep(double u) { return u * u * (3.0 - 2.0 * u); }
 
+// A raised ramp's targets (raised_ramp): the arm from the other handle, a cubic from the pinned
+// arm at rest to the path's arm at the ramp's end, with the path's own speed there, its length
+// eased between the two.
+std::vector<Vec3> raised_targets(const Ramp& r, const FootPath& path) {
+  const std::vector<Vec3>& p = path.handle[r.handle];
+  const std::vector<Vec3>& o = path.handle[1 - r.handle];
+  const int e = r.end();
+  const double span = double(r.inner + 1);
+  const Vec3 from = p[r.edge] - o[r.edge], to = p[e] - o[e];
+  const Vec3 speed = span * (to - (p[e - 1] - o[e - 1]));
+  std::vector<Vec3> out;
+  for (int f = r.edge; f <= e; ++f) {
+    const double u = double(f - r.edge) / span, s = smoothstep(u);
+    const Vec3 arm = (1.0 - s) * from + s * to + (u * u * u - u * u) * speed;
+    const double length = glm::length(from) + s * (glm::length(to) - glm::length(from));
+    out.push_back(o[f] + glm::normalize(arm) * length);
+  }
+  return out;
+}
+
 // The handle's target on each frame from the ramp's edge (the pinned point) to its end (the
 // path): the path's offset from the pinned point scaled by the smoothstep, or, turning, the
 // handle's arm from the other handle turned that far from the pinned arm toward the path's (the
@@ -119,6 +141,7 @@ std::vector<Vec3> ramp_targets(const Ramp& r, const FootPath& path) {
   const std::vector<Vec3>& o = path.handle[1 - r.handle];
   const Vec3 pinned = p[r.edge], arm = pinned - o[r.edge];
   std::vector<Vec3> out;
+  if (r.raised) return raised_targets(r, path);
   for (int f = r.edge; f <= r.end(); ++f) {
     const double s = smoothstep(double(f - r.edge) / double(r.inner + 1));
     if (!r.turn) {
@@ -133,6 +156,49 @@ std::vector<Vec3> ramp_targets(const Ramp& r, const FootPath& path) {
     out.push_back(o[f] + (part * arm) * stretch);
   }
   return out;
+}
+
+// A turning ramp the leg could not follow lags below its path where the hip pulls the leg
+// straight: 06_14's left heel at frame 60 at 30 fps, the ball nailed 36 mm behind the capture's
+// as the hip moves on 20 mm a frame, was out of reach on frames 61-64 held low. It is fitted
+// again starting up to kRaiseLead earlier inside its nail and ending up to kRaiseTail later, the
+// shortest fit (and of those the one leaving the nail latest) whose targets are nowhere below
+// the path after the release: the heel rises before it lets go, where the leg still reaches.
+constexpr double kRaiseLead = 0.3, kRaiseTail = 0.15;  // seconds
+
+bool above_path(const Ramp& r, int release, const FootPath& path) {
+  const std::vector<Vec3> targets = ramp_targets(r, path);
+  for (int f = release + 1; f < r.end(); ++f)
+    if (targets[f - r.edge].y < path.handle[r.handle][f].y) return false;
+  return true;
+}
+
+std::optional<Ramp> raised_ramp(const Ramp& r, const NailRun& n, const FootPath& path,
+                                const std::array<std::vector<char>, 2>& nailed,
+                                const std::vector<char>& taken, double fps) {
+  const int frames = int(path.sole.size()), h = r.handle, o = 1 - h;
+  const int leads = std::min(int(std::lround(kRaiseLead * fps)), n.last - n.first - 1);
+  const int tails = r.inner + int(std::lround(kRaiseTail * fps));
+  // The frames free for it: the handle free after its release, the other handle nailed, no other
+  // ramp's frames.
+  auto free_after = [&](int f) { return f < frames && !nailed[h][f] && nailed[o][f] && !taken[f]; };
+  auto free_before = [&](int f) { return nailed[o][f] && !taken[f]; };
+  for (int length = r.inner + 1; length <= leads + tails; ++length) {
+    for (int lead = 0; lead <= std::min(leads, length); ++lead) {
+      const int tail = length - lead;  // inner frames after the release
+      if (tail < r.inner || tail > tails) continue;
+      bool free = true;
+      for (int f = n.last - lead + 1; free && f <= n.last; ++f) free = free_before(f);
+      for (int f = n.last + 1; free && f <= n.last + tail + 1; ++f) free = free_after(f);
+      if (!free) continue;
+      Ramp raised = r;
+      raised.edge = n.last - lead;
+      raised.inner = lead + tail;
+      raised.raised = true;
+      if (above_path(raised, n.last, path)) return raised;
+    }
+  }
+  return std::nullopt;
 }
 
 // A nail on frames [first, first + targets - 1] following `targets`, one per frame.
@@ -307,6 +373,48 @@ void drop_failed(const SampledFrames& pinned, const std::vector<int>& failed,
   });
 }
 
+// The turning ramps with unsolved frames fitted again (raised_ramp) and solved on their own:
+// a ramp's frames depend on the pinned frames alone (drop_failed), so the others' solve stands.
+// Their frames replace theirs in `ramped`, and their misses their old ones in `unsolved`.
+void raise_unsolved(const CharacterModel& model, const SampledFrames& pinned,
+                    const std::array<ik::ActorPoint, 2>& points, const FootPath& path,
+                    const std::vector<NailRun>& runs, GroupSet groups, int threads,
+                    std::vector<Ramp>& ramps, SampledFrames& ramped, std::vector<int>& unsolved) {
+  auto missed = [&](const Ramp& r) {
+    return std::any_of(unsolved.begin(), unsolved.end(),
+                       [&](int f) { return r.edge < f && f < r.end(); });
+  };
+  const std::array<std::vector<char>, 2> nailed = nailed_frames(runs, pinned.frame_count);
+  std::vector<char> taken(pinned.frame_count, 0);
+  for (const Ramp& r : ramps)
+    for (int f = r.edge + 1; f <= r.end(); ++f) taken[f] = 1;
+  std::vector<Ramp> raised;
+  for (Ramp& r : ramps) {
+    if (!r.turn || !missed(r)) continue;
+    for (int f = r.edge + 1; f <= r.end(); ++f) taken[f] = 0;
+    const std::optional<Ramp> again = raised_ramp(r, runs[r.run], path, nailed, taken, pinned.fps);
+    const Ramp& now = again ? *again : r;
+    for (int f = now.edge + 1; f <= now.end(); ++f) taken[f] = 1;
+    if (!again) continue;
+    std::erase_if(unsolved, [&](int f) { return r.edge < f && f < r.end(); });
+    r = *again;
+    raised.push_back(r);
+  }
+  if (raised.empty()) return;
+  const ik::ConstraintEngineResult again =
+      solve_ramps(model, pinned, points, path, raised, groups, threads);
+  const SampledFrames& frames = again.final_cut->frames();
+  const int n = model.bodypart_count();
+  for (const Ramp& r : raised)
+    for (int f = r.edge + 1; f < r.end(); ++f) {
+      ramped.root[f] = frames.root[f];
+      std::copy_n(frames.rotations.begin() + size_t(f) * n, n,
+                  ramped.rotations.begin() + size_t(f) * n);
+    }
+  unsolved.insert(unsolved.end(), again.unsolved_frames.begin(), again.unsolved_frames.end());
+  std::sort(unsolved.begin(), unsolved.end());
+}
+
 }  // namespace
 
 RampedNails ramp_releases(const CharacterModel& model, const SampledFrames& pinned, int foot,
@@ -330,15 +438,16 @@ RampedNails ramp_releases(const CharacterModel& model, const SampledFrames& pinn
   const std::array<ik::ActorPoint, 2> points = {ik::actor_point(model, leg.heel->name),
                                                 ik::actor_point(model, leg.ball->name)};
   const FootPath path = foot_path(model, pinned, foot, points);
-  // A ramp the leg cannot follow (the hip moving on pulls the leg straight while the heel is
-  // still low: 06_14's left heel at frame 60 at 30 fps) is dropped, and the others are checked
+  // A turning ramp the leg cannot follow is fitted again (raise_unsolved); one it still cannot,
+  // or that fails a check, is dropped, and the others are checked
   // again, until every ramp left passes: one solve. Solved again after each drop, at most three
   // times, a foot whose third solve still missed came back with none of its ramps, the good ones
   // too.
   const ik::ConstraintEngineResult r =
       solve_ramps(model, pinned, points, path, ramps, groups, threads);
   SampledFrames ramped = r.final_cut->frames();
-  const std::vector<int>& unsolved = r.unsolved_frames;
+  std::vector<int> unsolved = r.unsolved_frames;
+  raise_unsolved(model, pinned, points, path, runs, groups, threads, ramps, ramped, unsolved);
   for (;;) {
     const std::vector<int> failed =
         failed_frames(model, pinned, ramped, unsolved, foot, ramps, {leg, points, runs});

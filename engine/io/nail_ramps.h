@@ -56,7 +56,10 @@ inline constexpr double kMaxRampTurn = 10.0 * kDegToRad;  // the most a ramp tur
 // or one that puts the foot more than kRampSink (the sole, with its toes, kRampToesSink) deeper
 // into the floor than `pinned` has it or the sole more than its nail's `deepest` below it, is
 // left out (its frames back to `pinned`'s) and the rest checked again, until all that are left
-// pass. Throws shaker::Error for a foot other than 0 or 1 and a run with another handle
+// pass. A ramp turning about the other handle that the leg cannot follow is first fitted again,
+// leaving the nail up to 0.3 s before its last frame and joining the path up to 0.15 s later,
+// so that it is nowhere below the path after the release (the heel rising while the leg still
+// reaches). Throws shaker::Error for a foot other than 0 or 1 and a run with another handle
 // or outside the frames.
 RampedNails ramp_releases(const CharacterModel& model, const SampledFrames& pinned, int foot,
                           const std::vector<NailRun>& runs, GroupSet groups, int threads = 1);

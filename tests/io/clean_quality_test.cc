@@ -107,7 +107,6 @@ const std::map<std::string, Known>& known() {
       {"02_06.bvh@30", {.pop = 1.41, .why = kSunk}},
       {"02_06.bvh@120", {.pop = 0.59, .why = kSunk}},
       {"05_03.bvh@120", {.pop = 0.35, .why = kSunk}},
-      {"06_14.bvh@30", {.pop = 3.17, .why = kSpike}},
       {"06_14.bvh@120", {.pop = 0.06, .why = kSpike}},
       {"07_01.bvh@120", {.pop = 1.38, .why = kSunk}},
       {"131_01.bvh@120", {.pop = 1.24, .why = kSunk}},

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -15,6 +16,9 @@
 #include "fixtures/rest_frames.h"
 #include "ik/constraint_engine.h"
 #include "io/footsteps.h"
+#include "io/import_bvh.h"
+#include "io/import_quality.h"
+#include "io/pin_plants.h"
 #include "skeleton/forward_kinematics.h"
 #include "skeleton/humanoid.h"
 
@@ -173,6 +177,32 @@ TEST(NailRamps, WithoutRoomOrNailsTheFramesStay) {
   const RampedNails end = ramp_releases(h, in, 1, {{.handle = 1, .first = 30, .last = 43}}, leg);
   EXPECT_EQ(end.ramps, 0);
   EXPECT_EQ(end.frames.root, in.root);
+}
+
+// A heel the leg cannot follow held low (06_14 at 30 fps: its left ball nailed 36 mm behind the
+// capture's as the hip moves on 20 mm a frame) rises before its release instead: its ramp fitted
+// again from inside the nail, toward the path's end point. Dropped, the heel stepped 11 mm at
+// frame 61 after steps under 0.02 mm (pop ratio 7.08 against the capture's worst 3.91).
+TEST(NailRamps, AHeelTheLegCannotFollowLowRisesBeforeItsRelease) {
+  const std::filesystem::path file =
+      std::filesystem::path(SHAKER_SHARED_DIR) / "mocap" / "cmu" / "06_14.bvh";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is absent";
+  const CharacterModel& h = humanoid();
+  ImportOptions o;
+  o.fps = 30.0;
+  const ImportedMotion m = import_bvh(read_bvh_file(file.string()), h, o);
+  const CleanedPlants p = clean_plants(h, m.frames, m.footsteps, 2);
+  const std::vector<double> steps = heel_steps(p.frames());
+  double longest = 0.0;
+  for (int f = 55; f <= 65; ++f) longest = std::max(longest, steps[f]);
+  double pop = 0.0;
+  for (const quality::HandlePop& r : quality::handle_pop_ratios(quality_frames(h, p.frames())))
+    if (r.handle == "L_Foot.heel") pop = r.pop_ratio;
+  std::cout << "[ figures  ] 06_14 at 30 fps: left heel's longest step on frames 55..65 "
+            << 1000.0 * longest << " mm, its pop ratio " << pop << "\n";
+  EXPECT_LT(longest, 0.007);    // 6.7 mm, 4.6 at frame 61
+  EXPECT_LT(pop, 3.0);          // 2.08
+  EXPECT_GT(steps[57], 0.002);  // rising before the nail's last frame, 60
 }
 
 using fixtures::error_of;
