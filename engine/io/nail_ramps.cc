@@ -30,6 +30,7 @@ struct Ramp {
   int inner = 0;
   bool turn = false;
   bool raised = false;  // raised_ramp's: toward the path's end point, not each frame's
+  bool leads = false;   // lead_in's: raised, ending where the other handle's nail lets go
   int end() const { return edge + inner + 1; }
 };
 
@@ -64,6 +65,27 @@ std::array<std::vector<char>, 2> nailed_frames(const std::vector<NailRun>& runs,
   return nailed;
 }
 
+// A release one frame before the other handle's, with no room for a ramp after it (turning about
+// the other handle would outlast that one's nail, alone it would cross it): the ramp leads in,
+// turning about the other handle from inside its own nail up to the other's last frame, toward
+// the path's point there (raised_targets). Freed a frame before the heel, 13_26's left ball
+// snapped 11.2 mm sideways at frame 452 at 30 fps as the foot's yaw was let go.
+bool lead_in(const NailRun& n, const std::array<std::vector<char>, 2>& nailed,
+             const std::vector<char>& taken, int longest, Ramp& r) {
+  const int h = n.handle, o = 1 - h, e = n.last + 1, frames = int(taken.size());
+  if (e + 1 >= frames || !nailed[o][e] || nailed[o][e + 1] || nailed[h][e] || taken[e])
+    return false;
+  int lead = 0;
+  while (lead < std::min(longest, n.last - n.first - 1) && nailed[o][n.last - lead] &&
+         !taken[n.last - lead])
+    ++lead;
+  if (lead == 0) return false;
+  r.edge = n.last - lead;
+  r.inner = lead;
+  r.turn = r.raised = r.leads = true;
+  return true;
+}
+
 // Each release's ramp, as long as it may be (up to `longest` inner frames), in order of rank and
 // then of frames: its
 // frames free of the handle's nails and of other ramps' inner frames, and of the other handle's
@@ -96,7 +118,7 @@ std::vector<Ramp> fit_ramps(const std::vector<NailRun>& runs, int frames, int lo
       if (r.turn ? !(nailed[o][f] && nailed[o][e]) : bool(nailed[o][f])) break;
       r.inner = k;
     }
-    if (r.inner == 0) continue;
+    if (r.inner == 0 && !lead_in(n, nailed, taken, longest, r)) continue;
     // Its end too: there its handle is back on the pinned path, which a ramp of the other handle
     // passing through that frame has left (a foot held in two places at once).
     for (int f = r.edge + 1; f <= r.end(); ++f) taken[f] = 1;
@@ -118,7 +140,10 @@ std::vector<Vec3> raised_targets(const Ramp& r, const FootPath& path) {
   const int e = r.end();
   const double span = double(r.inner + 1);
   const Vec3 from = p[r.edge] - o[r.edge], to = p[e] - o[e];
-  const Vec3 speed = span * (to - (p[e - 1] - o[e - 1]));
+  // The path's speed there: its step into the end, or for a ramp leading in (whose step into the
+  // end is the release's own) its step after it.
+  const int a = r.leads ? e : e - 1, b = r.leads ? std::min(e + 1, int(p.size()) - 1) : e;
+  const Vec3 speed = span * ((p[b] - o[b]) - (p[a] - o[a]));
   std::vector<Vec3> out;
   for (int f = r.edge; f <= e; ++f) {
     const double u = double(f - r.edge) / span, s = smoothstep(u);

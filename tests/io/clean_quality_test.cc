@@ -96,10 +96,10 @@ const char* const kPivot =
     "sole's far corner dips as the foot pitches about it; the floor lift raises such a foot on "
     "its path (at 120 fps the right foot landing with its toes 29 mm in the floor, its raise "
     "spread over the ease)";
-const char* const kFirstPass =
-    "a first pass's ball nail letting go a frame before the second pass's heel nail: no ramp fits "
-    "(one turning about the heel would outlast its nail, one of the ball alone would cross it), "
-    "and the heel's own ramp outruns its release (13_26's left ball at frame 452 at 30 fps)";
+const char* const kTakeHold =
+    "a heel nail taking hold as the foot comes down (take-holds are not ramped): the ball, free, "
+    "drops 4.1 mm the frame after as the heel is held (13_26's left ball at frame 189 at 30 fps: "
+    "a 5.0 mm step between steps of 2.6 and 1.1; its release at frame 452 leads in now)";
 const std::map<std::string, Known>& known() {
   static const std::map<std::string, Known> table = {
       {"02_04.bvh@30", {.pop = 0.31, .why = kRoot}},
@@ -112,7 +112,7 @@ const std::map<std::string, Known>& known() {
       {"131_01.bvh@120", {.pop = 1.24, .why = kSunk}},
       {"13_11.bvh@30", {.pop = 0.04, .why = kRoot}},
       {"13_11.bvh@120", {.pop = 0.02, .why = kRoot}},
-      {"13_26.bvh@30", {.pop = 1.56, .why = kFirstPass}},
+      {"13_26.bvh@30", {.pop = 1.22, .why = kTakeHold}},
       {"13_26.bvh@120", {.pop = 0.26, .why = kSunk}},
       {"16_01.bvh@120", {.pop = 0.11, .why = kSpike}},
       {"16_11.bvh@30", {.pop = 0.07, .why = kSpike}},

@@ -49,20 +49,23 @@ SampledFrames stand_and_go(double jump = kJump) {
 const std::vector<NailRun> kHeelNails = {{.handle = 0, .first = 0, .last = 14},
                                          {.handle = 0, .first = 20, .last = 30}};
 
-// The left heel's step into each frame (0 for frame 0), metres.
-std::vector<double> heel_steps(const SampledFrames& f) {
+// A handle's step into each frame (0 for frame 0), metres.
+std::vector<double> handle_steps(const SampledFrames& f, const std::string& handle) {
   const CharacterModel& h = humanoid();
   std::vector<double> steps(f.frame_count, 0.0);
   Pose pose;
   Vec3 last{0.0};
   for (int i = 0; i < f.frame_count; ++i) {
     sampled_pose(f, i, h.bodypart_count(), pose);
-    const Vec3 p = handle_position(h, pose, h.handle("L_Foot.heel"));
+    const Vec3 p = handle_position(h, pose, h.handle(handle));
     if (i > 0) steps[i] = glm::length(p - last);
     last = p;
   }
   return steps;
 }
+
+// The left heel's.
+std::vector<double> heel_steps(const SampledFrames& f) { return handle_steps(f, "L_Foot.heel"); }
 
 // The left leg without the root, as --clean moves it.
 GroupSet left_leg(const CharacterModel& h) {
@@ -203,6 +206,28 @@ TEST(NailRamps, AHeelTheLegCannotFollowLowRisesBeforeItsRelease) {
   EXPECT_LT(longest, 0.007);    // 6.7 mm, 4.6 at frame 61
   EXPECT_LT(pop, 3.0);          // 2.08
   EXPECT_GT(steps[57], 0.002);  // rising before the nail's last frame, 60
+}
+
+// A first pass's ball nail letting go a frame before the second pass's heel nail (13_26 at 30
+// fps, the left foot at frame 451): no ramp fits after it, so it leads in, turning about the heel
+// from inside its own nail. Freed at once, the ball snapped 11.2 mm sideways at frame 452 after
+// steps of 0.01 mm.
+TEST(NailRamps, ABallFreedAFrameBeforeTheHeelLeadsIn) {
+  const std::filesystem::path file =
+      std::filesystem::path(SHAKER_SHARED_DIR) / "mocap" / "cmu" / "13_26.bvh";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is absent";
+  const CharacterModel& h = humanoid();
+  ImportOptions o;
+  o.fps = 30.0;
+  const ImportedMotion m = import_bvh(read_bvh_file(file.string()), h, o);
+  const CleanedPlants p = clean_plants(h, m.frames, m.footsteps, 2);
+  const std::vector<double> steps = handle_steps(p.frames(), "L_Foot.ball");
+  double longest = 0.0;
+  for (int f = 446; f <= 453; ++f) longest = std::max(longest, steps[f]);
+  std::cout << "[ figures  ] 13_26 at 30 fps: left ball's longest step on frames 446..453 "
+            << 1000.0 * longest << " mm\n";
+  EXPECT_LT(longest, 0.0035);    // 3.0 mm
+  EXPECT_GT(steps[449], 0.001);  // turning before its nail's last frame, 451
 }
 
 using fixtures::error_of;
