@@ -102,6 +102,7 @@ struct WindowInput {
   Window w;
   std::vector<double> heights;  // solid_heights over [w.first, w.last]
   int spread = 0;               // frames a raise is spread over either side (raise_of)
+  GroupSet moved = ~kNoGroups;  // the groups the lift may move (LiftTry::root)
 
   double time(int f) const { return (f - w.first) / frames.fps; }
   double height(int f, int b) const {
@@ -129,10 +130,11 @@ struct WindowInput {
     for (int b = 0; b < model.bodypart_count(); ++b) {
       double lowest = height(w.first, b);
       for (int f = w.first; f <= w.last; ++f) lowest = std::min(lowest, height(f, b));
-      if (lowest > kFloorNear) continue;
+      const GroupSet groups = ik::chain_groups(model, b) & moved;
+      if (lowest > kFloorNear || groups == kNoGroups) continue;
       out.push_back({std::make_shared<ik::SolidAbovePlaneConstraint>(0, b, Vec3(0, 1, 0), 0.0),
                      {time(w.first), time(w.last)},
-                     ik::chain_groups(model, b)});
+                     groups});
     }
   }
 
@@ -172,6 +174,8 @@ struct WindowInput {
       }
       auto touching = [&](int f) { return !touch->empty() && (*touch)[f]; };
       const ik::ActorPoint point = ik::actor_point(model, h.name);
+      const GroupSet groups = ik::chain_groups(model, h.bodypart) & moved;
+      if (groups == kNoGroups) continue;
       bool raised = false;
       for (int f = w.first; f <= w.last; ++f) raised |= subtree_height(f, h.bodypart) < 0.0;
       const std::vector<double> raise = raise_of(h.bodypart);
@@ -194,7 +198,7 @@ struct WindowInput {
                                                             : raised    ? 2
                                                                         : 3),
                        {t0, time(last)},
-                       ik::chain_groups(model, h.bodypart)});
+                       groups});
         f = last + 1;
       }
     }
@@ -258,12 +262,17 @@ bool pops(const CharacterModel& model, const SampledFrames& frames, const Window
 // the stretch; then each again with the raise spread over the ease (raise_of), and a spread one
 // of 0.6 s (02_06's hand on the floor at 120 fps). The unspread lifts come first: where they do
 // not pop they hold the handles closer to the motion's own path.
+// Last, each limb lifted on its own, the root left as it is: a lift moving the root moved every
+// other handle within the solve's tolerance, and a capture's worst step beside the stretch rose
+// by as much (49_04 at 30 fps: its left foot 7.8 mm in the floor on frames 0..2, its right heel's
+// worst step at frame 4, 3e-6 higher on every lift).
 struct LiftTry {
   double ease = 1.0;    // times kFloorEase
   double spread = 0.0;  // times the ease's frames (WindowInput::spread)
+  bool root = true;     // the root moved as well
 };
 constexpr LiftTry kLiftTries[] = {{1.0, 0.0}, {2.0, 0.0}, {0.5, 0.0}, {1.0, 1.0},
-                                  {2.0, 1.0}, {0.5, 1.0}, {3.0, 1.0}};
+                                  {2.0, 1.0}, {0.5, 1.0}, {3.0, 1.0}, {1.0, 0.0, false}};
 
 struct LiftContext {
   const CharacterModel& model;
@@ -286,6 +295,7 @@ struct LiftContext {
       w.last = std::min(to, w.sunk_last + ease);
       if (w.last == w.first) continue;
       WindowInput in{model, frames, contacts, legs, w, {}, int(std::lround(k.spread * ease))};
+      if (!k.root) in.moved = ~group_bit(root_group(model));
       in.heights.assign(heights.begin() + size_t(w.first) * n,
                         heights.begin() + size_t(w.last + 1) * n);
       const ik::ConstraintEngineResult r = lift_window(in, threads);

@@ -13,8 +13,9 @@
 // floor rests on it. A lift that would make a handle pop (its pop ratio, quality/metrics.h,
 // rising there past kLiftPop or past the motion's worst, lift_pop_bound) is tried again with a
 // longer and a shorter ease, then with each handle's raise spread over the ease (rising and
-// settling rather than following each frame's depth), and the stretch left as it was when each
-// pops; the frames outside the stretches are left as they were.
+// settling rather than following each frame's depth), then limb by limb with the root left as
+// it is, and the stretch left as it was when each pops; the frames outside the stretches are
+// left as they were.
 #pragma once
 
 #include <vector>

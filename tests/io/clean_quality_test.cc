@@ -85,8 +85,8 @@ const char* const kSpike =
     "back)";
 const char* const kSunk =
     "the uncleaned motion's own depth where the floor lift (io/floor_lift.h) leaves a stretch as "
-    "it was because each of its lifts would pop a handle: a still stance at the motion's start "
-    "on its right heel's worst step (49_04 at 30 fps: every lift raises that step by ~3e-6)";
+    "it was because each of its lifts would pop a handle (49_04 at 30 fps until a last try lifted "
+    "its limbs without the root: its left foot 7.8 mm deep beside the right heel's worst step)";
 const char* const kLifted =
     "the floor lift over a long sunk stretch (79_70 at 30 fps: 151 frames, 3.7 mm deep) on the "
     "pins the second pass now keeps: the left fingertip's step at frame 117 rises by 6e-4; "
@@ -121,7 +121,6 @@ const std::map<std::string, Known>& known() {
       {"35_01.bvh@30", {.pop = 0.30, .why = kSpike}},
       {"49_02.bvh@30", {.pop = 0.27, .broken = 1, .why = kSunk}},
       {"49_02.bvh@120", {.pop = 0.16, .why = kSunk}},
-      {"49_04.bvh@30", {.penetration = 7.9, .planted = 7.9, .source = 7.8, .why = kSunk}},
       {"49_04.bvh@120", {.pop = 0.10, .why = kSpike}},
       {"79_08.bvh@30", {.pop = 0.03, .why = kSpike}},
       {"79_71.bvh@30", {.pop = 0.55, .broken = 1, .why = kSpike}},

@@ -6,11 +6,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <iostream>
 
 #include "core/error.h"
 #include "fixtures/rest_frames.h"
 #include "io/footsteps.h"
+#include "io/import_bvh.h"
 #include "io/import_quality.h"
+#include "io/pin_plants.h"
 #include "skeleton/forward_kinematics.h"
 #include "skeleton/humanoid.h"
 
@@ -169,6 +173,34 @@ TEST(FloorLift, SpreadsARaiseOverTheEaseWhereFollowingTheDepthPops) {
 
 // A lift may not give a handle a new pop, nor raise its worst over the motion; past kLiftPop a
 // rise of a few hundredths within the worst is allowed (49_02 at 120 fps: 3.927 -> 3.931).
+// A capture's first frames sunk beside its worst step (49_04 at 30 fps: the left foot 7.8 mm in
+// the floor on frames 0..2, the right heel's 52.6 mm step at frame 4): every lift moving the root
+// moved that heel within the solve's tolerance and raised its pop ratio by ~3e-6, and the stretch
+// was left sunk. Lifted limb by limb, the root left as it is, it is lifted and the step stays.
+TEST(FloorLift, LiftsAStretchBesideTheWorstStepWithoutTheRoot) {
+  const std::filesystem::path file =
+      std::filesystem::path(SHAKER_SHARED_DIR) / "mocap" / "cmu" / "49_04.bvh";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is absent";
+  const CharacterModel& h = humanoid();
+  ImportOptions o;
+  o.fps = 30.0;
+  const ImportedMotion m = import_bvh(read_bvh_file(file.string()), h, o);
+  const CleanedPlants p = clean_plants(h, m.frames, m.footsteps, 2);
+  std::cout << "[ figures  ] 49_04 at 30 fps: deepest " << 1000.0 * p.floor.deepest_before << " -> "
+            << 1000.0 * p.floor.deepest_after << " mm, " << p.floor.kept_stretches
+            << " stretches left sunk\n";
+  EXPECT_EQ(p.floor.kept_stretches, 0);
+  EXPECT_LT(p.floor.deepest_after, kSinkTolerance);
+  EXPECT_GT(p.floor.deepest_before, 0.007);
+  const auto heel = [&](const SampledFrames& f) {
+    for (const quality::HandlePop& r : quality::handle_pop_ratios(quality_frames(h, f)))
+      if (r.handle == "R_Foot.heel") return r;
+    return quality::HandlePop{};
+  };
+  EXPECT_EQ(heel(p.frames()).frame, 4);
+  EXPECT_LE(heel(p.frames()).pop_ratio, heel(m.frames).pop_ratio);
+}
+
 TEST(FloorLift, PopBoundAllowsASmallRiseWithinTheMotionsWorst) {
   EXPECT_DOUBLE_EQ(lift_pop_bound(1.5, 8.0), kLiftPop);  // up to kLiftPop where the motion pops
   EXPECT_DOUBLE_EQ(lift_pop_bound(1.5, 1.9), 1.9);       // or to its own worst, if that is less
