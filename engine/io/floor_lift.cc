@@ -13,6 +13,7 @@
 #include "io/footsteps.h"
 #include "io/import_quality.h"
 #include "io/legs.h"
+#include "io/path_nail.h"
 #include "quality/metrics.h"
 #include "skeleton/forward_kinematics.h"
 
@@ -188,17 +189,10 @@ struct WindowInput {
           path.push_back(world_point(model, pose, point.bodypart, point.local) +
                          Vec3(0, raise[g - w.first], 0));
         }
-        const double t0 = time(f), fps = frames.fps;
-        const int count = int(path.size());
-        auto at = [path = std::move(path), t0, fps, count](double t) {
-          return path[std::clamp(int(std::lround((t - t0) * fps)), 0, count - 1)];
-        };
-        out.push_back({std::make_shared<ik::NailConstraint>(point, at,
-                                                            touching(f) ? 1
-                                                            : raised    ? 2
-                                                                        : 3),
-                       {t0, time(last)},
-                       groups});
+        out.push_back(path_nail(point, std::move(path), time(f), frames.fps, groups,
+                                touching(f) ? 1
+                                : raised    ? 2
+                                            : 3));
         f = last + 1;
       }
     }

@@ -13,6 +13,7 @@
 #include "ik/position_constraints.h"
 #include "io/footsteps.h"
 #include "io/legs.h"
+#include "io/path_nail.h"
 #include "io/retarget.h"
 #include "quality/metrics.h"
 #include "skeleton/forward_kinematics.h"
@@ -229,12 +230,7 @@ std::optional<Ramp> raised_ramp(const Ramp& r, const NailRun& n, const FootPath&
 // A nail on frames [first, first + targets - 1] following `targets`, one per frame.
 ik::TimedConstraint following(const ik::ActorPoint& point, std::vector<Vec3> targets, int first,
                               const SampledFrames& f, GroupSet groups) {
-  const double t0 = f.start + first / f.fps, fps = f.fps;
-  const int last = int(targets.size()) - 1;
-  auto at = [targets = std::move(targets), t0, fps, last](double t) {
-    return targets[std::clamp(int(std::lround((t - t0) * fps)), 0, last)];
-  };
-  return {std::make_shared<ik::NailConstraint>(point, at), {t0, t0 + last / fps}, groups};
+  return path_nail(point, std::move(targets), f.start + first / f.fps, f.fps, groups);
 }
 
 FootPath foot_path(const CharacterModel& model, const SampledFrames& f, int foot,
