@@ -73,6 +73,17 @@ std::string clean_floor_line(const FloorLift& f) {
          fixed(1000.0 * f.deepest_after, 1) + " mm\n";
 }
 
+// What the pop repair did (io/pop_repair.h): the windows it tried and kept, and the handles
+// over their uncleaned pop ratio before it and brought back to it.
+std::string clean_pops_line(const PopRepair& p) {
+  return "  --clean pop repair: " + std::to_string(p.windows_kept) + " of " +
+         std::to_string(p.windows_tried) + " windows kept; " + std::to_string(p.handles_repaired) +
+         " of " + std::to_string(p.handles_popping) +
+         " handles over their uncleaned pop ratio repaired; largest rise " +
+         fixed(p.worst_rise_before, 2) + " -> " + fixed(p.worst_rise_after, 2) + "; skate " +
+         fixed(1000.0 * p.skate_before, 3) + " -> " + fixed(1000.0 * p.skate_after, 3) + " mm\n";
+}
+
 // The rest alignment: its largest residual, the bodyparts without a source direction, and the
 // hands (or other leaves) turned from the motion.
 std::string alignment_lines(const CharacterModel& h, const RetargetReport& r) {
@@ -117,6 +128,7 @@ void print_clean(std::ostream& out, const CharacterModel& h, const CleanReport& 
       << fixed(1000.0 * std::max(a.max_residual, b.max_residual), 4) << " mm\n";
   out << clean_ramps_line(h, c.cleaned);
   out << clean_floor_line(c.cleaned.floor);
+  out << clean_pops_line(c.cleaned.pops);
   out << "  foot skate on each motion's own contacts (mean, p95): " << fixed(c.before.skate_mm, 3)
       << ", " << fixed(c.before.skate_p95_mm, 3) << " mm per planted frame before; "
       << fixed(c.after.skate_mm, 3) << ", " << fixed(c.after.skate_p95_mm, 3) << " after\n";

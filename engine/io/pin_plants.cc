@@ -432,6 +432,7 @@ CleanedPlants clean_plants(const CharacterModel& model, const SampledFrames& fra
   out.own = pin_plants(model, out.capture.frames, out.own_plants, threads, &out.capture);
   lift_toes(model, out.own.frames);
   out.floor = lift_out_of_floor(model, out.own.frames, threads, &frames);
+  out.pops = repair_pops(model, out.floor.frames, frames);
   return out;
 }
 

@@ -13,6 +13,7 @@
 #include "io/floor_lift.h"
 #include "io/footsteps.h"
 #include "io/nail_ramps.h"
+#include "io/pop_repair.h"
 
 namespace shaker {
 
@@ -55,14 +56,16 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
 // result's own feet show (detect_footsteps on it) and their own contacts: a foot the first pass
 // left resting on the floor without a nail (13_26 at 30 fps: 762 frame pairs, 326 mm of travel)
 // is pinned as well, so that the result does not skate on its own contacts (io/import_quality.h).
-// The second pass ramps its releases and the first's that it leaves free (`earlier`). Last,
-// every solid is lifted out of the floor (io/floor_lift.h).
+// The second pass ramps its releases and the first's that it leaves free (`earlier`). Then every
+// solid is lifted out of the floor (io/floor_lift.h), and last the pops the clean made are eased
+// against the uncleaned `frames` (io/pop_repair.h).
 struct CleanedPlants {
   PinnedPlants capture;               // the pass on the given plants (the capture's)
   PinnedPlants own;                   // the pass on the result's own
   std::vector<FootPlant> own_plants;  // the plants of the second pass
-  FloorLift floor;                    // own.frames lifted out of the floor: the result
-  const SampledFrames& frames() const { return floor.frames; }
+  FloorLift floor;                    // own.frames lifted out of the floor
+  PopRepair pops;                     // floor.frames with the clean's pops eased: the result
+  const SampledFrames& frames() const { return pops.frames; }
 };
 CleanedPlants clean_plants(const CharacterModel& model, const SampledFrames& frames,
                            const std::vector<FootPlant>& plants, int threads = 1);

@@ -1,0 +1,254 @@
+#include "io/pop_repair.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
+#include "io/footsteps.h"
+#include "io/import_quality.h"
+#include "quality/metrics.h"
+#include "skeleton/forward_kinematics.h"
+#include "skeleton/joint.h"
+
+namespace shaker {
+
+namespace {
+
+void check_frames(const CharacterModel& model, const SampledFrames& f, const char* what) {
+  const size_t n = size_t(model.bodypart_count());
+  if (f.frame_count < 0 || f.root.size() != size_t(f.frame_count) ||
+      f.rotations.size() != size_t(f.frame_count) * n || f.groups != model.all_groups() ||
+      !(f.fps > 0.0) || !std::isfinite(f.fps))
+    throw Error(std::string("pop repair: expected the ") + what + " motion as " +
+                std::to_string(f.frame_count) + " poses of the " + std::to_string(n) +
+                " bodyparts of '" + model.class_name() +
+                "' defining every group, at a positive frame rate");
+}
+
+SampledFrames frame_range(const SampledFrames& frames, int first, int last) {
+  const size_t n = frames.rotations.size() / size_t(frames.frame_count);
+  SampledFrames out;
+  out.fps = frames.fps;
+  out.start = 0.0;
+  out.frame_count = last - first + 1;
+  out.groups = frames.groups;
+  out.root.assign(frames.root.begin() + first, frames.root.begin() + last + 1);
+  out.rotations.assign(frames.rotations.begin() + first * n,
+                       frames.rotations.begin() + (last + 1) * n);
+  return out;
+}
+
+std::vector<double> pop_ratios(const CharacterModel& model, const SampledFrames& frames) {
+  std::vector<double> out;
+  for (const quality::HandlePop& p : quality::handle_pop_ratios(quality_frames(model, frames)))
+    out.push_back(p.pop_ratio);
+  return out;
+}
+
+// The horizontal travel of the heels and balls over their own contact frames (as
+// quality::measure_plants counts skate): the sum, metres, and the steps counted.
+struct Skate {
+  double sum = 0.0;
+  int steps = 0;
+  double mean() const { return steps > 0 ? sum / steps : 0.0; }
+};
+
+Skate skate_of(const CharacterModel& model, const SampledFrames& frames) {
+  Skate out;
+  Pose pose, before;
+  for (const quality::Plant& p : contact_plants(model, own_contacts(model, frames))) {
+    const Handle& h = model.handle(p.handle);
+    sampled_pose(frames, p.first_frame, model.bodypart_count(), before);
+    Vec3 last = handle_position(model, before, h);
+    for (int f = p.first_frame + 1; f <= p.last_frame; ++f) {
+      sampled_pose(frames, f, model.bodypart_count(), pose);
+      const Vec3 at = handle_position(model, pose, h);
+      out.sum += std::hypot(at.x - last.x, at.z - last.z);
+      ++out.steps;
+      last = at;
+    }
+  }
+  return out;
+}
+
+// The deepest any solid reaches below the floor over the frames (metres, 0 above it) and the
+// bodypart-frames outside their joint's limits (quality's limit_violations).
+struct Floor {
+  double depth = 0.0;
+  int violations = 0;
+};
+
+Floor floor_of(const CharacterModel& model, const SampledFrames& frames) {
+  const int n = model.bodypart_count();
+  Floor out;
+  Pose pose;
+  Transform world[kMaxBodyparts];
+  for (int f = 0; f < frames.frame_count; ++f) {
+    sampled_pose(frames, f, n, pose);
+    world_transforms(model, pose, std::span<Transform>(world, n));
+    for (int b = 0; b < n; ++b) {
+      out.depth = std::max(out.depth, -lowest_point(model.bodypart(b), world[b]));
+      const Joint& joint = model.bodypart(b).joint;
+      if (joint.type == JointType::kRigidBody) continue;
+      const Quat& q = pose.rotations[b];
+      out.violations += angle_between(q, joint_clamp_rotation(joint, q)) > quality::kLimitTolerance;
+    }
+  }
+  return out;
+}
+
+// Cubic Hermite from p0 (slope m0) to p1 (slope m1) at u in [0, 1], slopes per unit u.
+Vec3 hermite(const Vec3& p0, const Vec3& m0, const Vec3& p1, const Vec3& m1, double u) {
+  const double u2 = u * u, u3 = u2 * u;
+  return (2 * u3 - 3 * u2 + 1) * p0 + (u3 - 2 * u2 + u) * m0 + (-2 * u3 + 3 * u2) * p1 +
+         (u3 - u2) * m1;
+}
+
+// The clean's change at a frame: the root's offset, and per bodypart the local rotation from the
+// uncleaned rotation to the cleaned one (as a rotation vector).
+struct Delta {
+  Vec3 root;
+  std::vector<Vec3> turn;
+};
+
+struct Repairer {
+  const CharacterModel& model;
+  const SampledFrames& uncleaned;
+  SampledFrames& frames;  // the motion being repaired
+  int n = model.bodypart_count();
+
+  Delta delta(int f) const {
+    Delta d{frames.root[f] - uncleaned.root[f], std::vector<Vec3>(n)};
+    for (int b = 0; b < n; ++b) {
+      const size_t i = size_t(f) * n + b;
+      d.turn[b] = quat_log(glm::conjugate(quat_exp(uncleaned.rotations[i])) *
+                           quat_exp(frames.rotations[i]));
+    }
+    return d;
+  }
+
+  // Frames [a, b] with the change eased between its values at a and b (slopes from the frames
+  // outside, zero at the motion's ends), from time 0.
+  SampledFrames eased(int a, int b) const {
+    const int last = frames.frame_count - 1;
+    const Delta da = delta(a), db = delta(b);
+    const Delta pa = delta(std::max(0, a - 1)), nb = delta(std::min(last, b + 1));
+    const double span = double(b - a);
+    SampledFrames out = frame_range(frames, a, b);
+    for (int f = a + 1; f < b; ++f) {
+      const double u = (f - a) / span;
+      out.root[f - a] = uncleaned.root[f] + hermite(da.root, span * (da.root - pa.root), db.root,
+                                                    span * (nb.root - db.root), u);
+      for (int j = 0; j < n; ++j) {
+        const Vec3 turn = hermite(da.turn[j], span * (da.turn[j] - pa.turn[j]), db.turn[j],
+                                  span * (nb.turn[j] - db.turn[j]), u);
+        const size_t i = size_t(f) * n + j;
+        out.rotations[size_t(f - a) * n + j] =
+            quat_log(quat_exp(uncleaned.rotations[i]) * quat_exp(turn));
+      }
+    }
+    return out;
+  }
+
+  // `frames` over [first, last] with `window` in place from frame a.
+  SampledFrames with(int first, int last, int a, const SampledFrames& window) const {
+    SampledFrames out = frame_range(frames, first, last);
+    const size_t at = size_t(a - first);
+    std::copy(window.root.begin(), window.root.end(), out.root.begin() + at);
+    std::copy(window.rotations.begin(), window.rotations.end(), out.rotations.begin() + at * n);
+    return out;
+  }
+
+  void put(int a, const SampledFrames& window) {
+    std::copy(window.root.begin(), window.root.end(), frames.root.begin() + a);
+    std::copy(window.rotations.begin(), window.rotations.end(),
+              frames.rotations.begin() + size_t(a) * n);
+  }
+};
+
+// A step's pop ratio reads the two steps either side; plants and contacts a longer stretch.
+constexpr int kPopContext = 6;            // frames
+constexpr double kSkateContext = 0.5;     // seconds
+constexpr int kWindows[] = {2, 3, 5, 8};  // frames either side of the step at 30 fps
+
+}  // namespace
+
+PopRepair repair_pops(const CharacterModel& model, const SampledFrames& cleaned,
+                      const SampledFrames& uncleaned, const PopRepairOptions& options) {
+  check_frames(model, cleaned, "cleaned");
+  check_frames(model, uncleaned, "uncleaned");
+  if (cleaned.frame_count != uncleaned.frame_count || cleaned.fps != uncleaned.fps)
+    throw Error("pop repair: the cleaned motion has " + std::to_string(cleaned.frame_count) +
+                " frames at " + std::to_string(cleaned.fps) + " fps, the uncleaned one " +
+                std::to_string(uncleaned.frame_count) + " at " + std::to_string(uncleaned.fps));
+  PopRepair out;
+  out.frames = cleaned;
+  const int frames = cleaned.frame_count;
+  if (frames < 4) return out;
+  const std::vector<double> unc = pop_ratios(model, uncleaned);
+  std::vector<double> cur = pop_ratios(model, cleaned);
+  const size_t handles = unc.size();
+  std::vector<char> popping(handles, 0), given_up(handles, 0);
+  for (size_t i = 0; i < handles; ++i) {
+    popping[i] = cur[i] > unc[i];
+    out.handles_popping += popping[i];
+    out.worst_rise_before = std::max(out.worst_rise_before, cur[i] - unc[i]);
+  }
+  Skate skate = skate_of(model, cleaned);
+  out.skate_before = skate.mean();
+  Repairer r{model, uncleaned, out.frames};
+  const double scale = cleaned.fps / 30.0;
+  const int skate_context = std::max(kPopContext, int(std::lround(kSkateContext * cleaned.fps)));
+  for (int round = 0; round < kRepairRounds; ++round) {
+    const std::vector<quality::HandlePop> now =
+        quality::handle_pop_ratios(quality_frames(model, out.frames));
+    int worst = -1;
+    for (size_t i = 0; i < handles; ++i) {
+      cur[i] = now[i].pop_ratio;
+      if (!given_up[i] && cur[i] > unc[i] &&
+          (worst < 0 || cur[i] - unc[i] > cur[worst] - unc[worst]))
+        worst = int(i);
+    }
+    if (worst < 0) break;
+    const int step = now[worst].frame;  // the step from step - 1 to step
+    bool kept = false;
+    for (int half : kWindows) {
+      const int w = std::max(1, int(std::lround(half * scale)));
+      const int a = std::max(0, step - 1 - w), b = std::min(frames - 1, step + w);
+      if (b - a < 2) continue;
+      ++out.windows_tried;
+      const SampledFrames window = r.eased(a, b);
+      // Pops, on the window and the steps beside it.
+      const int p0 = std::max(0, a - kPopContext), p1 = std::min(frames - 1, b + kPopContext);
+      const std::vector<double> after = pop_ratios(model, r.with(p0, p1, a, window));
+      bool ok = after[worst] <= unc[worst];
+      for (size_t i = 0; ok && i < handles; ++i) ok = after[i] <= std::max(cur[i], unc[i]);
+      if (!ok) continue;
+      // The floor and the joints' limits, on the window.
+      const Floor fb = floor_of(model, frame_range(out.frames, a, b)), fa = floor_of(model, window);
+      if (fa.depth > std::max(options.sink, fb.depth) || fa.violations > fb.violations) continue;
+      // Skate on the motion's own contacts, found again around the window.
+      const int s0 = std::max(0, a - skate_context), s1 = std::min(frames - 1, b + skate_context);
+      const Skate sb = skate_of(model, frame_range(out.frames, s0, s1));
+      const Skate sa = skate_of(model, r.with(s0, s1, a, window));
+      const Skate next{skate.sum + sa.sum - sb.sum, skate.steps + sa.steps - sb.steps};
+      if (next.mean() > std::max(options.skate, skate.mean()) && sa.sum > sb.sum) continue;
+      r.put(a, window);
+      skate = next;
+      ++out.windows_kept;
+      kept = true;
+      break;
+    }
+    given_up[worst] |= !kept;
+  }
+  const std::vector<double> last = pop_ratios(model, out.frames);
+  for (size_t i = 0; i < handles; ++i) {
+    out.handles_repaired += popping[i] && last[i] <= unc[i];
+    out.worst_rise_after = std::max(out.worst_rise_after, last[i] - unc[i]);
+  }
+  out.skate_after = skate_of(model, out.frames).mean();
+  return out;
+}
+
+}  // namespace shaker

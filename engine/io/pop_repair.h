@@ -1,0 +1,53 @@
+// The clean's last stage (issue 17): the pops the clean itself made, repaired. Pinning switches
+// nails on and off and the floor lift raises stretches, and where a switch lands in one frame a
+// handle steps further than the steps around it: its pop ratio (quality/metrics.h) rises past
+// the uncleaned motion's. For each standard handle whose ratio is over the uncleaned one's,
+// worst first, the clean's change around the frame it pops at — the cleaned motion's difference
+// from the uncleaned one, per joint rotation (the local quaternion between them) and in the
+// root's translation — is replaced over a short window by a cubic Hermite between the change at
+// the window's ends (C1 with the change outside it), so that the change eases in instead of
+// stepping, the motion inside the window following the uncleaned one's own shape. Windows of 2,
+// 3, 5 and 8 frames either side of the step (at 30 fps, scaled by the frame rate) are tried in
+// turn; the first is kept that brings the handle's ratio there to at most the uncleaned one's,
+// raises no handle's past the larger of its ratio before and its uncleaned one, keeps the mean
+// skate on the result's own contacts within kRepairSkate, the window's solids no deeper than
+// kRepairSink (or as deep as they were) and adds no joint-limit violation. All is measured on the
+// window and the frames beside it alone.
+#pragma once
+
+#include "clip/sampled_primitive.h"
+#include "skeleton/character_model.h"
+
+namespace shaker {
+
+inline constexpr double kRepairSkate = 0.3e-3;  // metres per planted frame, the mean allowed
+inline constexpr double kRepairSink = 2e-3;     // metres a window's solids may reach underfloor
+inline constexpr int kRepairRounds = 24;        // windows kept at most (bounded, deterministic)
+
+// What a kept window may cost (the defaults are the clean's).
+struct PopRepairOptions {
+  double skate = kRepairSkate;  // metres, the mean skate a window may raise the motion's to
+  double sink = kRepairSink;    // metres, the depth a window's solids may reach
+};
+
+struct PopRepair {
+  SampledFrames frames;            // the cleaned motion, repaired
+  int windows_tried = 0;           // candidate windows measured
+  int windows_kept = 0;            // and kept
+  int handles_popping = 0;         // handles whose ratio was over the uncleaned one's before
+  int handles_repaired = 0;        // of those, at most the uncleaned one's after
+  double worst_rise_before = 0.0;  // the largest rise of a handle's ratio over the uncleaned
+  double worst_rise_after = 0.0;
+  double skate_before = 0.0;  // metres, mean per planted frame on the motion's own contacts
+  double skate_after = 0.0;
+};
+
+// `cleaned` repaired against `uncleaned` (the motion the clean started from, as many frames at
+// the same rate). Throws shaker::Error for frames that are not one pose of `model` per frame
+// defining every group at a positive rate, or two motions of different lengths or rates.
+// Requires the foot handles of io/footsteps.h. Deterministic; a motion with no handle over its
+// uncleaned ratio comes back unchanged.
+PopRepair repair_pops(const CharacterModel& model, const SampledFrames& cleaned,
+                      const SampledFrames& uncleaned, const PopRepairOptions& options = {});
+
+}  // namespace shaker
