@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <string>
 
 #include "core/error.h"
@@ -129,8 +130,10 @@ struct Repairer {
   }
 
   // Frames [a, b] with the change eased between its values at a and b (slopes from the frames
-  // outside, zero at the motion's ends), from time 0.
-  SampledFrames eased(int a, int b) const {
+  // outside, zero at the motion's ends), from time 0: the root and every joint, or (`limb` >= 0)
+  // only the joints of that bodypart group. An eased rotation the joint cannot reach, where the
+  // cleaned one is within its limits, is clamped to them (the capture's own lie beyond them).
+  SampledFrames eased(int a, int b, int limb) const {
     const int last = frames.frame_count - 1;
     const Delta da = delta(a), db = delta(b);
     const Delta pa = delta(std::max(0, a - 1)), nb = delta(std::min(last, b + 1));
@@ -138,14 +141,21 @@ struct Repairer {
     SampledFrames out = frame_range(frames, a, b);
     for (int f = a + 1; f < b; ++f) {
       const double u = (f - a) / span;
-      out.root[f - a] = uncleaned.root[f] + hermite(da.root, span * (da.root - pa.root), db.root,
-                                                    span * (nb.root - db.root), u);
+      if (limb < 0)
+        out.root[f - a] = uncleaned.root[f] + hermite(da.root, span * (da.root - pa.root), db.root,
+                                                      span * (nb.root - db.root), u);
       for (int j = 0; j < n; ++j) {
+        const Bodypart& part = model.bodypart(j);
+        if (limb >= 0 && part.group != limb) continue;
         const Vec3 turn = hermite(da.turn[j], span * (da.turn[j] - pa.turn[j]), db.turn[j],
                                   span * (nb.turn[j] - db.turn[j]), u);
         const size_t i = size_t(f) * n + j;
-        out.rotations[size_t(f - a) * n + j] =
-            quat_log(quat_exp(uncleaned.rotations[i]) * quat_exp(turn));
+        Quat q = quat_exp(uncleaned.rotations[i]) * quat_exp(turn);
+        const Quat c = quat_exp(frames.rotations[i]);
+        if (part.joint.type != JointType::kRigidBody &&
+            angle_between(c, joint_clamp_rotation(part.joint, c)) <= quality::kLimitTolerance)
+          q = joint_clamp_rotation(part.joint, q);
+        out.rotations[size_t(f - a) * n + j] = quat_log(q);
       }
     }
     return out;
@@ -167,10 +177,82 @@ struct Repairer {
   }
 };
 
+// The written file's ratios move by up to ~1e-3 from the frames' (its rounded channels): a
+// repaired or raised ratio stays this far under the uncleaned one (02_06 at 120 fps: repaired to
+// its uncleaned 0.0 over, the file read 1.1e-4 over; 131_01: 7.3e-4).
+constexpr double kPopMargin = 2e-3;
 // A step's pop ratio reads the two steps either side; plants and contacts a longer stretch.
 constexpr int kPopContext = 6;            // frames
 constexpr double kSkateContext = 0.5;     // seconds
 constexpr int kWindows[] = {2, 3, 5, 8};  // frames either side of the step at 30 fps
+
+// One repair's state: the motion being repaired, the ratios it is held to and its skate.
+struct RepairRun {
+  const CharacterModel& model;
+  const PopRepairOptions& options;
+  Repairer& r;
+  const std::vector<double>& unc;  // each handle's ratio on the uncleaned motion
+  std::vector<double> cur;         // and now
+  Skate skate;                     // the motion's, on its own contacts
+  int skate_context = 0;           // frames either side of a window its contacts are found over
+
+  // A window eased, and what it costs.
+  struct Candidate {
+    int a = 0;
+    SampledFrames window;
+    Skate skate;  // the motion's with it
+    int tier = -1;
+  };
+
+  // How far the window brings handle `h` down: 0 under its uncleaned ratio by kPopMargin, 1 to
+  // it, 2 half-way from its ratio now, -1 none of them, or another handle's ratio rising past
+  // max(now, uncleaned - kPopMargin), or the floor, the limits or the skate refusing it.
+  int tier(int h, Candidate& c) const {
+    const int frames = r.frames.frame_count, b = c.a + c.window.frame_count - 1;
+    const int p0 = std::max(0, c.a - kPopContext), p1 = std::min(frames - 1, b + kPopContext);
+    const std::vector<double> after = pop_ratios(model, r.with(p0, p1, c.a, c.window));
+    for (size_t i = 0; i < after.size(); ++i)
+      if (after[i] > std::max(cur[i], unc[i] - kPopMargin)) return -1;
+    const double bounds[] = {unc[h] - kPopMargin, unc[h], 0.5 * (cur[h] + unc[h])};
+    int t = 0;
+    while (t < 3 && after[h] > bounds[t]) ++t;
+    if (t == 3) return -1;
+    const Floor fb = floor_of(model, frame_range(r.frames, c.a, b)), fa = floor_of(model, c.window);
+    if (fa.depth > std::max(options.sink, fb.depth) || fa.violations > fb.violations) return -1;
+    const int s0 = std::max(0, c.a - skate_context), s1 = std::min(frames - 1, b + skate_context);
+    const Skate sb = skate_of(model, frame_range(r.frames, s0, s1));
+    const Skate sa = skate_of(model, r.with(s0, s1, c.a, c.window));
+    c.skate = {skate.sum + sa.sum - sb.sum, skate.steps + sa.steps - sb.steps};
+    if (c.skate.mean() > std::max(options.skate, skate.mean()) && sa.sum > sb.sum) return -1;
+    return t;
+  }
+
+  // Handle h's pop at `step` (the step from step - 1 to step) eased by the first window, widest
+  // last, each of the whole body and then of h's limb alone, that reaches the lowest tier.
+  // Returns whether one was kept.
+  bool repair(int h, int step, PopRepair& out) {
+    const int frames = r.frames.frame_count;
+    const int limb = model.bodypart(model.handles()[h].bodypart).group;
+    const double scale = r.frames.fps / 30.0;
+    Candidate best;
+    for (int k = 0; k < 2 * int(std::size(kWindows)) && best.tier != 0; ++k) {
+      const int w = std::max(1, int(std::lround(kWindows[k / 2] * scale)));
+      Candidate c;
+      c.a = std::max(0, step - 1 - w);
+      const int b = std::min(frames - 1, step + w);
+      if (b - c.a < 2) continue;
+      ++out.windows_tried;
+      c.window = r.eased(c.a, b, k % 2 ? limb : -1);
+      c.tier = tier(h, c);
+      if (c.tier >= 0 && (best.tier < 0 || c.tier < best.tier)) best = std::move(c);
+    }
+    if (best.tier < 0) return false;
+    r.put(best.a, best.window);
+    skate = best.skate;
+    ++out.windows_kept;
+    return true;
+  }
+};
 
 }  // namespace
 
@@ -184,63 +266,36 @@ PopRepair repair_pops(const CharacterModel& model, const SampledFrames& cleaned,
                 std::to_string(uncleaned.frame_count) + " at " + std::to_string(uncleaned.fps));
   PopRepair out;
   out.frames = cleaned;
-  const int frames = cleaned.frame_count;
-  if (frames < 4) return out;
+  if (cleaned.frame_count < 4) return out;
   const std::vector<double> unc = pop_ratios(model, uncleaned);
-  std::vector<double> cur = pop_ratios(model, cleaned);
+  Repairer r{model, uncleaned, out.frames};
+  RepairRun run{model,
+                options,
+                r,
+                unc,
+                pop_ratios(model, cleaned),
+                skate_of(model, cleaned),
+                std::max(kPopContext, int(std::lround(kSkateContext * cleaned.fps)))};
   const size_t handles = unc.size();
   std::vector<char> popping(handles, 0), given_up(handles, 0);
   for (size_t i = 0; i < handles; ++i) {
-    popping[i] = cur[i] > unc[i];
+    popping[i] = run.cur[i] > unc[i];
     out.handles_popping += popping[i];
-    out.worst_rise_before = std::max(out.worst_rise_before, cur[i] - unc[i]);
+    out.worst_rise_before = std::max(out.worst_rise_before, run.cur[i] - unc[i]);
   }
-  Skate skate = skate_of(model, cleaned);
-  out.skate_before = skate.mean();
-  Repairer r{model, uncleaned, out.frames};
-  const double scale = cleaned.fps / 30.0;
-  const int skate_context = std::max(kPopContext, int(std::lround(kSkateContext * cleaned.fps)));
+  out.skate_before = run.skate.mean();
   for (int round = 0; round < kRepairRounds; ++round) {
     const std::vector<quality::HandlePop> now =
         quality::handle_pop_ratios(quality_frames(model, out.frames));
     int worst = -1;
     for (size_t i = 0; i < handles; ++i) {
-      cur[i] = now[i].pop_ratio;
-      if (!given_up[i] && cur[i] > unc[i] &&
-          (worst < 0 || cur[i] - unc[i] > cur[worst] - unc[worst]))
+      run.cur[i] = now[i].pop_ratio;
+      if (!given_up[i] && run.cur[i] > unc[i] &&
+          (worst < 0 || run.cur[i] - unc[i] > run.cur[worst] - unc[worst]))
         worst = int(i);
     }
     if (worst < 0) break;
-    const int step = now[worst].frame;  // the step from step - 1 to step
-    bool kept = false;
-    for (int half : kWindows) {
-      const int w = std::max(1, int(std::lround(half * scale)));
-      const int a = std::max(0, step - 1 - w), b = std::min(frames - 1, step + w);
-      if (b - a < 2) continue;
-      ++out.windows_tried;
-      const SampledFrames window = r.eased(a, b);
-      // Pops, on the window and the steps beside it.
-      const int p0 = std::max(0, a - kPopContext), p1 = std::min(frames - 1, b + kPopContext);
-      const std::vector<double> after = pop_ratios(model, r.with(p0, p1, a, window));
-      bool ok = after[worst] <= unc[worst];
-      for (size_t i = 0; ok && i < handles; ++i) ok = after[i] <= std::max(cur[i], unc[i]);
-      if (!ok) continue;
-      // The floor and the joints' limits, on the window.
-      const Floor fb = floor_of(model, frame_range(out.frames, a, b)), fa = floor_of(model, window);
-      if (fa.depth > std::max(options.sink, fb.depth) || fa.violations > fb.violations) continue;
-      // Skate on the motion's own contacts, found again around the window.
-      const int s0 = std::max(0, a - skate_context), s1 = std::min(frames - 1, b + skate_context);
-      const Skate sb = skate_of(model, frame_range(out.frames, s0, s1));
-      const Skate sa = skate_of(model, r.with(s0, s1, a, window));
-      const Skate next{skate.sum + sa.sum - sb.sum, skate.steps + sa.steps - sb.steps};
-      if (next.mean() > std::max(options.skate, skate.mean()) && sa.sum > sb.sum) continue;
-      r.put(a, window);
-      skate = next;
-      ++out.windows_kept;
-      kept = true;
-      break;
-    }
-    given_up[worst] |= !kept;
+    given_up[worst] = !run.repair(worst, now[worst].frame, out);
   }
   const std::vector<double> last = pop_ratios(model, out.frames);
   for (size_t i = 0; i < handles; ++i) {

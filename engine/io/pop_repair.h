@@ -21,7 +21,7 @@
 namespace shaker {
 
 inline constexpr double kRepairSkate = 0.3e-3;  // metres per planted frame, the mean allowed
-inline constexpr double kRepairSink = 2e-3;     // metres a window's solids may reach underfloor
+inline constexpr double kRepairSink = 1e-3;  // metres a window's solids may reach underfloor
 inline constexpr int kRepairRounds = 24;        // windows kept at most (bounded, deterministic)
 
 // What a kept window may cost (the defaults are the clean's).

@@ -82,8 +82,9 @@ TEST(PopRepair, LeavesAMotionWithoutNewPopsAsItIs) {
 }
 
 // Gliding, the uncleaned body dips 30 mm into the floor over frames 39..43, which the clean lifts
-// out exactly (a smooth change), and the clean's elbow steps at kStep inside the dip: every
-// window eased around the step bends the lift with it and puts the body back into the floor.
+// out exactly (a smooth change), and the clean's root steps 60 mm forward at kStep inside the dip:
+// every window eased around the step bends the lift with it and puts the body back into the
+// floor (and easing one limb alone leaves the root's step).
 TEST(PopRepair, RefusesAWindowThatSinksIntoTheFloor) {
   const CharacterModel& h = humanoid();
   SampledFrames uncleaned = gliding();
@@ -91,8 +92,9 @@ TEST(PopRepair, RefusesAWindowThatSinksIntoTheFloor) {
     const double s = std::sin(kPi * (i - 39) / 4.0);
     uncleaned.root[i].y -= 0.03 * s * s;
   }
-  SampledFrames cleaned = elbow_step(uncleaned);
+  SampledFrames cleaned = uncleaned;
   cleaned.root = gliding().root;
+  for (int i = kStep; i < kFrames; ++i) cleaned.root[i].x += 0.06;
   const PopRepair refused = repair_pops(h, cleaned, uncleaned);
   PopRepairOptions deep;
   deep.sink = 0.05;
