@@ -181,6 +181,7 @@ struct Repairer {
 // repaired or raised ratio stays this far under the uncleaned one (02_06 at 120 fps: repaired to
 // its uncleaned 0.0 over, the file read 1.1e-4 over; 131_01: 7.3e-4).
 constexpr double kPopMargin = 2e-3;
+constexpr double kMinGain = 0.01;  // the least a window that only lowers a pop must lower it
 // A step's pop ratio reads the two steps either side; plants and contacts a longer stretch.
 constexpr int kPopContext = 6;            // frames
 constexpr double kSkateContext = 0.5;     // seconds
@@ -205,15 +206,17 @@ struct RepairRun {
   };
 
   // How far the window brings handle `h` down: 0 under its uncleaned ratio by kPopMargin, 1 to
-  // it, 2 half-way from its ratio now, -1 none of them, or another handle's ratio rising past
-  // max(now, uncleaned - kPopMargin), or the floor, the limits or the skate refusing it.
+  // it, 2 half-way from its ratio now and by kMinGain at least (so that rounds make progress), -1
+  // none of them, or another handle's ratio rising past max(now, uncleaned - kPopMargin), or the
+  // floor, the limits or the skate refusing it.
   int tier(int h, Candidate& c) const {
     const int frames = r.frames.frame_count, b = c.a + c.window.frame_count - 1;
     const int p0 = std::max(0, c.a - kPopContext), p1 = std::min(frames - 1, b + kPopContext);
     const std::vector<double> after = pop_ratios(model, r.with(p0, p1, c.a, c.window));
     for (size_t i = 0; i < after.size(); ++i)
       if (after[i] > std::max(cur[i], unc[i] - kPopMargin)) return -1;
-    const double bounds[] = {unc[h] - kPopMargin, unc[h], 0.5 * (cur[h] + unc[h])};
+    const double bounds[] = {unc[h] - kPopMargin, unc[h],
+                             std::min(0.5 * (cur[h] + unc[h]), cur[h] - kMinGain)};
     int t = 0;
     while (t < 3 && after[h] > bounds[t]) ++t;
     if (t == 3) return -1;
