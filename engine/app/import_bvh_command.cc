@@ -80,7 +80,7 @@ std::string clean_pops_line(const PopRepair& p) {
          std::to_string(p.windows_tried) + " windows kept; " + std::to_string(p.handles_repaired) +
          " of " + std::to_string(p.handles_popping) +
          " handles over their uncleaned pop ratio repaired; largest rise " +
-         fixed(p.worst_rise_before, 2) + " -> " + fixed(p.worst_rise_after, 2) + "; skate " +
+         fixed(p.worst_rise_before, 3) + " -> " + fixed(p.worst_rise_after, 3) + "; skate " +
          fixed(1000.0 * p.skate_before, 3) + " -> " + fixed(1000.0 * p.skate_after, 3) + " mm\n";
 }
 

@@ -52,6 +52,7 @@ std::vector<double> pop_ratios(const CharacterModel& model, const SampledFrames&
 struct Skate {
   double sum = 0.0;
   int steps = 0;
+  double largest = 0.0;  // metres, the longest step
   double mean() const { return steps > 0 ? sum / steps : 0.0; }
 };
 
@@ -65,7 +66,9 @@ Skate skate_of(const CharacterModel& model, const SampledFrames& frames) {
     for (int f = p.first_frame + 1; f <= p.last_frame; ++f) {
       sampled_pose(frames, f, model.bodypart_count(), pose);
       const Vec3 at = handle_position(model, pose, h);
-      out.sum += std::hypot(at.x - last.x, at.z - last.z);
+      const double step = std::hypot(at.x - last.x, at.z - last.z);
+      out.sum += step;
+      out.largest = std::max(out.largest, step);
       ++out.steps;
       last = at;
     }
@@ -227,6 +230,7 @@ struct RepairRun {
     const Skate sa = skate_of(model, r.with(s0, s1, c.a, c.window));
     c.skate = {skate.sum + sa.sum - sb.sum, skate.steps + sa.steps - sb.steps};
     if (c.skate.mean() > std::max(options.skate, skate.mean()) && sa.sum > sb.sum) return -1;
+    if (sa.largest > std::max(options.skate_step, sb.largest)) return -1;
     return t;
   }
 

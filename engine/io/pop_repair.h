@@ -10,9 +10,9 @@
 // 3, 5 and 8 frames either side of the step (at 30 fps, scaled by the frame rate) are tried in
 // turn; the first is kept that brings the handle's ratio there to at most the uncleaned one's,
 // raises no handle's past the larger of its ratio before and its uncleaned one, keeps the mean
-// skate on the result's own contacts within kRepairSkate, the window's solids no deeper than
-// kRepairSink (or as deep as they were) and adds no joint-limit violation. All is measured on the
-// window and the frames beside it alone.
+// skate on the result's own contacts within kRepairSkate (and each step within kRepairSkateStep),
+// the window's solids no deeper than kRepairSink (or as deep as they were) and adds no joint-limit
+// violation. All is measured on the window and the frames beside it alone.
 #pragma once
 
 #include "clip/sampled_primitive.h"
@@ -21,13 +21,19 @@
 namespace shaker {
 
 inline constexpr double kRepairSkate = 0.3e-3;  // metres per planted frame, the mean allowed
-inline constexpr double kRepairSink = 1e-3;  // metres a window's solids may reach underfloor
-inline constexpr int kRepairRounds = 24;        // windows kept at most (bounded, deterministic)
+inline constexpr double kRepairSink = 1e-3;     // metres a window's solids may reach underfloor
+// The longest step a window may give a heel or ball on its own contacts, unless one was as long
+// there before: within the mean's budget a window unpinned a foot by 3.8 mm in one frame
+// (tests/io/pin_plants_test.cc), and at 2 mm or 0.5 mm the pinned walk still skated 1.9 or
+// 0.64 mm where clean_plants holds it under 0.1 mm.
+inline constexpr double kRepairSkateStep = 0.05e-3;  // metres
+inline constexpr int kRepairRounds = 24;  // windows kept at most (bounded, deterministic)
 
 // What a kept window may cost (the defaults are the clean's).
 struct PopRepairOptions {
   double skate = kRepairSkate;  // metres, the mean skate a window may raise the motion's to
   double sink = kRepairSink;    // metres, the depth a window's solids may reach
+  double skate_step = kRepairSkateStep;  // metres, the longest contact step a window may give
 };
 
 struct PopRepair {

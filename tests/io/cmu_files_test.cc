@@ -220,7 +220,7 @@ TEST_P(CmuFile, WithCleanPlantedFeetSkateUnderHalfAMillimetre) {
   for (int f = 0; f < m.frames.frame_count; ++f) {
     const Pose a = frame_pose(m.frames, f), b = frame_pose(c.own.frames, f);
     root_lifted =
-        std::max(root_lifted, double(glm::length(frame_pose(c.frames(), f).root - b.root)));
+        std::max(root_lifted, double(glm::length(frame_pose(c.floor.frames, f).root - b.root)));
     root_moved = std::max(root_moved, double(glm::length(a.root - b.root)));
     for (int j = 0; j < h.bodypart_count(); ++j) {
       const double turn = angle_between(a.rotations[j], b.rotations[j]);

@@ -123,9 +123,12 @@ TEST(PopRepair, RefusesAWindowThatSkatesPastTheBudget) {
   SampledFrames cleaned = uncleaned;
   for (int i = 0; i < kFrames; ++i)
     cleaned.root[i].x = h.rest_pose().root.x + (i >= kStep ? 0.028 : 0.0);
-  const PopRepair kept = repair_pops(h, cleaned, uncleaned);
-  PopRepairOptions strict;
+  PopRepairOptions loose;  // any one step: the mean's budget alone
+  loose.skate_step = 0.05;
+  const PopRepair kept = repair_pops(h, cleaned, uncleaned, loose);
+  PopRepairOptions strict = loose;
   strict.skate = 1e-6;
+  const PopRepair stepping = repair_pops(h, cleaned, uncleaned);  // kRepairSkateStep
   const PopRepair refused = repair_pops(h, cleaned, uncleaned, strict);
   std::cout << "[ figures  ] L_Foot.heel pop " << ratio(uncleaned, "L_Foot.heel") << " uncleaned, "
             << ratio(cleaned, "L_Foot.heel") << " cleaned, " << ratio(kept.frames, "L_Foot.heel")
@@ -139,6 +142,8 @@ TEST(PopRepair, RefusesAWindowThatSkatesPastTheBudget) {
   EXPECT_GT(refused.windows_tried, 0);
   EXPECT_EQ(refused.windows_kept, 0);
   EXPECT_EQ(refused.frames.root, cleaned.root);
+  EXPECT_EQ(stepping.windows_kept, 0);  // each of its windows slides a foot 0.05 mm or more
+  EXPECT_EQ(stepping.frames.root, cleaned.root);
 }
 
 TEST(PopRepair, MismatchedMotionsAreAClearError) {
