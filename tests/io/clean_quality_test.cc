@@ -99,7 +99,9 @@ const char* const kPivot =
 const char* const kTakeHold =
     "a heel nail taking hold as the foot comes down (take-holds are not ramped): the ball, free, "
     "drops 4.1 mm the frame after as the heel is held (13_26's left ball at frame 189 at 30 fps: "
-    "a 5.0 mm step between steps of 2.6 and 1.1; its release at frame 452 leads in now)";
+    "a 5.0 mm step between steps of 2.6 and 1.1, eased since by the pop repair; its release at "
+    "frame "
+    "452 leads in now; the largest left, its left ball at frame 587, is not yet looked into)";
 const std::map<std::string, Known>& known() {
   static const std::map<std::string, Known> table = {
       {"02_04.bvh@30", {.pop = 0.31, .why = kRoot}},
@@ -112,14 +114,12 @@ const std::map<std::string, Known>& known() {
       {"131_01.bvh@120", {.pop = 1.24, .why = kSunk}},
       {"13_11.bvh@30", {.pop = 0.04, .why = kRoot}},
       {"13_11.bvh@120", {.pop = 0.02, .why = kRoot}},
-      {"13_26.bvh@30", {.pop = 1.56, .why = kTakeHold}},
-      {"13_26.bvh@120", {.pop = 0.26, .why = kSunk}},
+      {"13_26.bvh@30", {.pop = 0.60, .why = kTakeHold}},
       {"16_01.bvh@120", {.pop = 0.11, .why = kSpike}},
       {"21_01.bvh@30", {.pop = 0.03, .why = kSunk}},
       {"33_01.bvh@30", {.pop = 0.84, .why = kSpike}},
       {"35_01.bvh@30", {.pop = 0.30, .why = kSpike}},
-      {"49_02.bvh@30", {.pop = 0.27, .broken = 1, .why = kSunk}},
-      {"49_02.bvh@120", {.pop = 0.16, .why = kSunk}},
+      {"49_02.bvh@120", {.pop = 0.11, .why = kSunk}},
       {"49_04.bvh@120", {.pop = 0.10, .why = kSpike}},
       {"79_08.bvh@30", {.pop = 0.03, .why = kSpike}},
       {"79_71.bvh@30", {.pop = 0.41, .broken = 1, .why = kSpike}},
