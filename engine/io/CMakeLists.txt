@@ -2,7 +2,7 @@
 # MJCF export, motion as MuJoCo joint trajectories (qpos/qvel as CSV or NPY, contact labels), and
 # the glTF export of animated characters and solids.
 shaker_module(io
-  SOURCES bvh.cc joint_map.cc legs.cc retarget.cc rest_frame.cc rest_alignment.cc leaf_calibration.cc source_pose.cc frame_placement.cc frame_passes.cc floor_level.cc leg_fit.cc resample.cc footsteps.cc import_bvh.cc bvh_writer.cc
+  SOURCES bvh.cc joint_map.cc legs.cc retarget.cc rest_frame.cc rest_alignment.cc leaf_calibration.cc source_pose.cc frame_placement.cc frame_passes.cc floor_level.cc frame_range.cc leg_fit.cc resample.cc footsteps.cc import_bvh.cc bvh_writer.cc
           mjcf.cc mjcf_layout.cc joint_trajectory.cc contact_labels.cc number_text.cc npy.cc
           output_files.cc motion_export.cc
           gltf_scene.cc gltf_shape_mesh.cc gltf_buffer.cc gltf_animation.cc gltf_writer.cc

@@ -11,6 +11,7 @@
 #include "ik/position_constraints.h"
 #include "ik/solid_floor_constraint.h"
 #include "io/footsteps.h"
+#include "io/frame_range.h"
 #include "io/import_quality.h"
 #include "io/legs.h"
 #include "io/path_nail.h"
@@ -65,31 +66,6 @@ std::vector<Window> sunk_windows(const std::vector<char>& sunk, int ease) {
     // The engine needs two frames.
     if (w.last == w.first) w.last < frames - 1 ? ++w.last : --w.first;
   }
-  return out;
-}
-
-void check_frames(const CharacterModel& model, const SampledFrames& f, const char* what) {
-  const size_t n = size_t(model.bodypart_count());
-  if (f.frame_count < 0 || f.root.size() != size_t(f.frame_count) ||
-      f.rotations.size() != size_t(f.frame_count) * n || f.groups != model.all_groups() ||
-      !(f.fps > 0.0) || !std::isfinite(f.fps))
-    throw Error(std::string("floor lift: expected the ") + what + " as " +
-                std::to_string(f.frame_count) + " poses of the " + std::to_string(n) +
-                " bodyparts of '" + model.class_name() +
-                "' defining every group, at a positive "
-                "frame rate");
-}
-
-SampledFrames frame_range(const SampledFrames& frames, int first, int last) {
-  const size_t n = frames.rotations.size() / size_t(frames.frame_count);
-  SampledFrames out;
-  out.fps = frames.fps;
-  out.start = 0.0;
-  out.frame_count = last - first + 1;
-  out.groups = frames.groups;
-  out.root.assign(frames.root.begin() + first, frames.root.begin() + last + 1);
-  out.rotations.assign(frames.rotations.begin() + first * n,
-                       frames.rotations.begin() + (last + 1) * n);
   return out;
 }
 
@@ -313,9 +289,9 @@ double lift_pop_bound(double before, double worst) {
 
 FloorLift lift_out_of_floor(const CharacterModel& model, const SampledFrames& frames, int threads,
                             const SampledFrames* reference) {
-  check_frames(model, frames, "frames");
+  check_model_frames(model, frames, "floor lift", "frames");
   if (reference) {
-    check_frames(model, *reference, "reference");
+    check_model_frames(model, *reference, "floor lift", "reference");
     if (reference->frame_count != frames.frame_count)
       throw Error("floor lift: the reference has " + std::to_string(reference->frame_count) +
                   " frames, the motion " + std::to_string(frames.frame_count));

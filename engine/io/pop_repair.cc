@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "io/footsteps.h"
+#include "io/frame_range.h"
 #include "io/import_quality.h"
 #include "quality/metrics.h"
 #include "skeleton/forward_kinematics.h"
@@ -15,30 +16,6 @@
 namespace shaker {
 
 namespace {
-
-void check_frames(const CharacterModel& model, const SampledFrames& f, const char* what) {
-  const size_t n = size_t(model.bodypart_count());
-  if (f.frame_count < 0 || f.root.size() != size_t(f.frame_count) ||
-      f.rotations.size() != size_t(f.frame_count) * n || f.groups != model.all_groups() ||
-      !(f.fps > 0.0) || !std::isfinite(f.fps))
-    throw Error(std::string("pop repair: expected the ") + what + " motion as " +
-                std::to_string(f.frame_count) + " poses of the " + std::to_string(n) +
-                " bodyparts of '" + model.class_name() +
-                "' defining every group, at a positive frame rate");
-}
-
-SampledFrames frame_range(const SampledFrames& frames, int first, int last) {
-  const size_t n = frames.rotations.size() / size_t(frames.frame_count);
-  SampledFrames out;
-  out.fps = frames.fps;
-  out.start = 0.0;
-  out.frame_count = last - first + 1;
-  out.groups = frames.groups;
-  out.root.assign(frames.root.begin() + first, frames.root.begin() + last + 1);
-  out.rotations.assign(frames.rotations.begin() + first * n,
-                       frames.rotations.begin() + (last + 1) * n);
-  return out;
-}
 
 std::vector<double> pop_ratios(const CharacterModel& model, const SampledFrames& frames) {
   std::vector<double> out;
@@ -265,8 +242,8 @@ struct RepairRun {
 
 PopRepair repair_pops(const CharacterModel& model, const SampledFrames& cleaned,
                       const SampledFrames& uncleaned, const PopRepairOptions& options) {
-  check_frames(model, cleaned, "cleaned");
-  check_frames(model, uncleaned, "uncleaned");
+  check_model_frames(model, cleaned, "pop repair", "cleaned motion");
+  check_model_frames(model, uncleaned, "pop repair", "uncleaned motion");
   if (cleaned.frame_count != uncleaned.frame_count || cleaned.fps != uncleaned.fps)
     throw Error("pop repair: the cleaned motion has " + std::to_string(cleaned.frame_count) +
                 " frames at " + std::to_string(cleaned.fps) + " fps, the uncleaned one " +

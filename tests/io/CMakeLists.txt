@@ -1,9 +1,9 @@
 # tests of the io module
 shaker_test(io_bvh_parser_test SOURCES bvh_parser_test.cc DEPS shaker_io)
 shaker_test(io_retarget_test SOURCES retarget_test.cc DEPS shaker_io_adopt)
-shaker_test(io_pin_plants_test SOURCES pin_plants_test.cc DEPS shaker_io_adopt)
-shaker_test(io_nail_ramps_test SOURCES nail_ramps_test.cc DEPS shaker_io_adopt)
-shaker_test(io_floor_lift_test SOURCES floor_lift_test.cc DEPS shaker_io_adopt)
+shaker_test(io_pin_plants_test SOURCES pin_plants_test.cc cleaned_trials.cc edited_trials.cc DEPS shaker_io_adopt)
+shaker_test(io_nail_ramps_test SOURCES nail_ramps_test.cc cleaned_trials.cc edited_trials.cc DEPS shaker_io_adopt)
+shaker_test(io_floor_lift_test SOURCES floor_lift_test.cc cleaned_trials.cc edited_trials.cc DEPS shaker_io_adopt)
 shaker_test(io_pop_repair_test SOURCES pop_repair_test.cc DEPS shaker_io_adopt)
 shaker_test(io_segment_export_test SOURCES segment_export_test.cc DEPS shaker_io_adopt)
 shaker_test(io_cmu_files_test SOURCES cmu_files_test.cc DEPS shaker_io_adopt)

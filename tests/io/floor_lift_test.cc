@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 
+#include "cleaned_trials.h"
 #include "core/error.h"
 #include "fixtures/rest_frames.h"
 #include "io/footsteps.h"
@@ -178,14 +178,11 @@ TEST(FloorLift, SpreadsARaiseOverTheEaseWhereFollowingTheDepthPops) {
 // moved that heel within the solve's tolerance and raised its pop ratio by ~3e-6, and the stretch
 // was left sunk. Lifted limb by limb, the root left as it is, it is lifted and the step stays.
 TEST(FloorLift, LiftsAStretchBesideTheWorstStepWithoutTheRoot) {
-  const std::filesystem::path file =
-      std::filesystem::path(SHAKER_SHARED_DIR) / "mocap" / "cmu" / "49_04.bvh";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is absent";
+  const std::optional<test::CleanedCapture> t = test::cleaned_shared_trial("49_04", 30.0);
+  if (!t) GTEST_SKIP() << "the shared CMU trials are absent";
   const CharacterModel& h = humanoid();
-  ImportOptions o;
-  o.fps = 30.0;
-  const ImportedMotion m = import_bvh(read_bvh_file(file.string()), h, o);
-  const CleanedPlants p = clean_plants(h, m.frames, m.footsteps, 2);
+  const ImportedMotion& m = t->imported;
+  const CleanedPlants& p = t->cleaned;
   std::cout << "[ figures  ] 49_04 at 30 fps: deepest " << 1000.0 * p.floor.deepest_before << " -> "
             << 1000.0 * p.floor.deepest_after << " mm, " << p.floor.kept_stretches
             << " stretches left sunk\n";

@@ -7,16 +7,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <iostream>
 #include <string>
 
+#include "cleaned_trials.h"
 #include "core/error.h"
 #include "fixtures/error_of.h"
 #include "fixtures/rest_frames.h"
 #include "ik/constraint_engine.h"
 #include "io/footsteps.h"
-#include "io/import_bvh.h"
 #include "io/import_quality.h"
 #include "io/pin_plants.h"
 #include "skeleton/forward_kinematics.h"
@@ -187,14 +186,10 @@ TEST(NailRamps, WithoutRoomOrNailsTheFramesStay) {
 // again from inside the nail, toward the path's end point. Dropped, the heel stepped 11 mm at
 // frame 61 after steps under 0.02 mm (pop ratio 7.08 against the capture's worst 3.91).
 TEST(NailRamps, AHeelTheLegCannotFollowLowRisesBeforeItsRelease) {
-  const std::filesystem::path file =
-      std::filesystem::path(SHAKER_SHARED_DIR) / "mocap" / "cmu" / "06_14.bvh";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is absent";
+  const std::optional<test::CleanedCapture> t = test::cleaned_shared_trial("06_14", 30.0);
+  if (!t) GTEST_SKIP() << "the shared CMU trials are absent";
   const CharacterModel& h = humanoid();
-  ImportOptions o;
-  o.fps = 30.0;
-  const ImportedMotion m = import_bvh(read_bvh_file(file.string()), h, o);
-  const CleanedPlants p = clean_plants(h, m.frames, m.footsteps, 2);
+  const CleanedPlants& p = t->cleaned;
   const std::vector<double> steps = heel_steps(p.frames());
   double longest = 0.0;
   for (int f = 55; f <= 65; ++f) longest = std::max(longest, steps[f]);
@@ -213,14 +208,9 @@ TEST(NailRamps, AHeelTheLegCannotFollowLowRisesBeforeItsRelease) {
 // from inside its own nail. Freed at once, the ball snapped 11.2 mm sideways at frame 452 after
 // steps of 0.01 mm.
 TEST(NailRamps, ABallFreedAFrameBeforeTheHeelLeadsIn) {
-  const std::filesystem::path file =
-      std::filesystem::path(SHAKER_SHARED_DIR) / "mocap" / "cmu" / "13_26.bvh";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is absent";
-  const CharacterModel& h = humanoid();
-  ImportOptions o;
-  o.fps = 30.0;
-  const ImportedMotion m = import_bvh(read_bvh_file(file.string()), h, o);
-  const CleanedPlants p = clean_plants(h, m.frames, m.footsteps, 2);
+  const std::optional<test::CleanedCapture> t = test::cleaned_shared_trial("13_26", 30.0);
+  if (!t) GTEST_SKIP() << "the shared CMU trials are absent";
+  const CleanedPlants& p = t->cleaned;
   const std::vector<double> steps = handle_steps(p.frames(), "L_Foot.ball");
   double longest = 0.0;
   for (int f = 446; f <= 453; ++f) longest = std::max(longest, steps[f]);

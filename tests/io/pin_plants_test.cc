@@ -7,14 +7,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 #include <string>
 
+#include "cleaned_trials.h"
 #include "core/error.h"
 #include "fixtures/error_of.h"
 #include "fixtures/rest_frames.h"
-#include "io/import_bvh.h"
 #include "io/style_export.h"
 #include "skeleton/forward_kinematics.h"
 #include "skeleton/humanoid.h"
@@ -90,14 +89,10 @@ TEST(PinPlants, NailsBothFeetWhereTheyPlantAndKeepsTheSwing) {
 // displacement as the heel let go (its pop ratio 4.12 over the uncleaned at frame 59); held again
 // through the heel's nail, chained to it, it stays put to its own last frame.
 TEST(PinPlants, SecondPassHoldsTheFirstsBallThroughItsHeelNail) {
-  const std::filesystem::path file =
-      std::filesystem::path(SHAKER_SHARED_DIR) / "mocap" / "cmu" / "16_11.bvh";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is absent";
+  const std::optional<test::CleanedCapture> t = test::cleaned_shared_trial("16_11", 30.0);
+  if (!t) GTEST_SKIP() << "the shared CMU trials are absent";
   const CharacterModel& h = humanoid();
-  ImportOptions o;
-  o.fps = 30.0;
-  const ImportedMotion m = import_bvh(read_bvh_file(file.string()), h, o);
-  const CleanedPlants c = clean_plants(h, m.frames, m.footsteps, 2);
+  const CleanedPlants& c = t->cleaned;
   const std::vector<NailRun>& runs = c.own.feet[1].runs;
   const auto held = std::find_if(runs.begin(), runs.end(), [](const NailRun& r) {
     return r.handle == 1 && r.first <= 59 && r.last >= 60;
@@ -194,14 +189,10 @@ TEST(PinPlants, ABallHeldWhileItsHeelTouchesThroughAShortGap) {
 // let go with every held nail there, the heel was left free where the first pass held it (pop
 // rise 0.96); it is held through the pass that takes the root along.
 TEST(PinPlants, SecondPassKeepsTheHeldNailsTheLegMeets) {
-  const std::filesystem::path file =
-      std::filesystem::path(SHAKER_SHARED_DIR) / "mocap" / "cmu" / "79_91.bvh";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " is absent";
+  const std::optional<test::CleanedCapture> t = test::cleaned_shared_trial("79_91", 120.0);
+  if (!t) GTEST_SKIP() << "the shared CMU trials are absent";
   const CharacterModel& h = humanoid();
-  ImportOptions o;
-  o.fps = 120.0;
-  const ImportedMotion m = import_bvh(read_bvh_file(file.string()), h, o);
-  const CleanedPlants c = clean_plants(h, m.frames, m.footsteps, 2);
+  const CleanedPlants& c = t->cleaned;
   EXPECT_TRUE(c.own.unsolved_frames.empty());
   const std::vector<NailRun>& runs = c.own.feet[0].runs;
   const auto held = std::find_if(runs.begin(), runs.end(), [](const NailRun& r) {
