@@ -74,6 +74,8 @@ void PrioritizedSolve::reserve(int rows, int cols, int levels) {
     res_.resize(rows);
     res2_.resize(rows);
     z_.resize(rows);
+    live_.resize(rows);
+    zall_.resize(rows);
   }
   done_.resize(levels);
   width_.resize(levels);
@@ -132,6 +134,39 @@ void PrioritizedSolve::project(std::span<double> x) {
   project_rows(x.data(), 1, false);
 }
 
+void PrioritizedSolve::build_q(const double* pl, int r0, int kl, int kn, int wp,
+                               bool well_conditioned, double scale, int width) {
+  // Orthonormal rows spanning the level: Q = L^-1 P (Q Q^T = I), with the factor of G itself
+  // (in g_) when well-conditioned, else lightly regularised. The zero rows of P stay zero rows
+  // of Q; the others are combined in row order, as if the zero rows were there with weight 0.
+  const int s = stride_;
+  const int* live = live_.data();
+  const Eigen::MatrixXd* lf = &g_;
+  if (!well_conditioned) {
+    auto lp = lp_.topLeftCorner(kn, kn);
+    lp = gsave_.topLeftCorner(kn, kn);
+    lp.diagonal().array() += 1e-10 * scale;
+    double mn, mx;
+    cholesky(lp, kn, mn, mx);
+    lf = &lp_;
+  }
+  double* ql = q_.data() + size_t(r0) * s;
+  double* w = t_.data();
+  for (int i = 0, li = 0; i < kl; ++i) {
+    double* qi = ql + size_t(i) * s;
+    std::copy(pl + size_t(i) * s, pl + size_t(i) * s + wp, qi);
+    if (li == kn || live[li] != i) continue;
+    std::fill(w, w + i, 0.0);
+    for (int p = 0; p < li; ++p) w[live[p]] = -(*lf)(li, p);
+    add_rows(qi, ql, s, w, i, wp);
+    const double inv = 1.0 / (*lf)(li, li);
+    for (int c = 0; c < wp; ++c) qi[c] *= inv;
+    ++li;
+  }
+  width_[done_count_] = width;
+  done_[done_count_++] = {r0, kl};
+}
+
 bool PrioritizedSolve::solve(const RowMatrix& a, const Eigen::VectorXd& rhs,
                              std::span<const int> level_start, int mv, int m_top,
                              const PrioritizedOptions& o, Eigen::Ref<Eigen::VectorXd> y,
@@ -173,47 +208,33 @@ bool PrioritizedSolve::solve(const RowMatrix& a, const Eigen::VectorXd& rhs,
       std::fill(pl + size_t(i) * s + width, pl + size_t(i) * s + wp, 0.0);
     }
     project_rows(pl, kl, true);
-    auto gs = gsave_.topLeftCorner(kl, kl);
+    // Exactly zero rows (a floor corner above its margin, a row on held DOFs) are left out of
+    // the Gram matrix: their rows and columns of G are zero, so every other entry of its
+    // factors is the same, but the first factorisation is known to fail on them (pivot 0).
+    int kn = 0;
     for (int i = 0; i < kl; ++i) {
+      const double* pi = pl + size_t(i) * s;
+      if (std::any_of(pi, pi + wp, [](double v) { return v != 0.0; })) live_[kn++] = i;
+    }
+    const int* live = live_.data();
+    auto gs = gsave_.topLeftCorner(kn, kn);
+    for (int i = 0; i < kn; ++i) {
       for (int j = 0; j <= i; ++j) {
-        gs(i, j) = dot(pl + size_t(i) * s, pl + size_t(j) * s, wp);
+        gs(i, j) = dot(pl + size_t(live[i]) * s, pl + size_t(live[j]) * s, wp);
         gs(j, i) = gs(i, j);
       }
     }
-    const double scale = gs.diagonal().maxCoeff();
+    const double scale = kn > 0 ? gs.diagonal().maxCoeff() : 0.0;
     if (!(scale > 0.0)) {  // nothing this level can move
       if (lv == 0) top_save(a, rhs, kl, width, o, false, false, y.data());
       continue;
     }
-    auto gl = g_.topLeftCorner(kl, kl);
+    auto gl = g_.topLeftCorner(kn, kn);
     gl = gs;
-    double mn, mx;
-    const bool ok = cholesky(gl, kl, mn, mx);
+    double mn = 0.0, mx = 0.0;
+    const bool ok = kn == kl && cholesky(gl, kn, mn, mx);
     const double ratio = ok ? mn / mx : 0.0;
-    if (need_q) {
-      // Orthonormal rows spanning this level: Q = L^-1 P (Q Q^T = I), with the factor of G
-      // itself when well-conditioned, else lightly regularised.
-      const Eigen::MatrixXd* lf = &g_;
-      if (!(ok && ratio > 1e-10)) {
-        auto lp = lp_.topLeftCorner(kl, kl);
-        lp = gs;
-        lp.diagonal().array() += 1e-10 * scale;
-        cholesky(lp, kl, mn, mx);
-        lf = &lp_;
-      }
-      double* ql = q_.data() + size_t(r0) * s;
-      double* w = t_.data();
-      for (int i = 0; i < kl; ++i) {
-        double* qi = ql + size_t(i) * s;
-        std::copy(pl + size_t(i) * s, pl + size_t(i) * s + wp, qi);
-        for (int p = 0; p < i; ++p) w[p] = -(*lf)(i, p);
-        add_rows(qi, ql, s, w, i, wp);
-        const double inv = 1.0 / (*lf)(i, i);
-        for (int c = 0; c < wp; ++c) qi[c] *= inv;
-      }
-      width_[done_count_] = width;
-      done_[done_count_++] = {r0, kl};
-    }
+    if (need_q) build_q(pl, r0, kl, kn, wp, ok && ratio > 1e-10, scale, width);
     double mu = 0.0;
     if (ratio < o.relax_ratio) {
       // Near-singular (the pivot ratio bounds the condition number from below): damp this
@@ -221,36 +242,36 @@ bool PrioritizedSolve::solve(const RowMatrix& a, const Eigen::VectorXd& rhs,
       mu = o.damping * scale * (1.0 - ratio / o.relax_ratio);
       relaxed = true;
     }
-    auto z = z_.head(kl);
+    auto z = z_.head(kn);
     auto solve_damped = [&](double m2) {
       gl = gs;
       gl.diagonal().array() += m2;
       double a, b;
-      cholesky(gl, kl, a, b);
-      z = res_.head(kl);
-      cholesky_solve(gl, kl, z);
+      cholesky(gl, kn, a, b);
+      for (int i = 0; i < kn; ++i) z(i) = res_(live[i]);
+      cholesky_solve(gl, kn, z);
     };
     if (mu > 0.0 || !ok) {
       solve_damped(mu);
     } else {
-      z = res_.head(kl);
-      cholesky_solve(gl, kl, z);
+      for (int i = 0; i < kn; ++i) z(i) = res_(live[i]);
+      cholesky_solve(gl, kn, z);
     }
     if (lv > 0 && radius > 0.0) {
       // Goals move at most `radius` in the mass-weighted metric (|y| = |q̇|_M) per
       // sub-problem: find the damping mu with |y(mu)| = radius by Newton's method on 1/|y|
       // (Moré & Sorensen), so a goal that is far, or nearly singular, is approached along a
       // well-conditioned path instead of a huge thrashing step.
-      auto ynorm = [&] { return std::sqrt(std::max(0.0, quad(gsave_, z_, kl))); };
+      auto ynorm = [&] { return std::sqrt(std::max(0.0, quad(gsave_, z_, kn))); };
       double yn = ynorm();
       if (yn > radius) {
         relaxed = true;
         for (int it = 0; it < 8 && std::fabs(yn - radius) > 0.05 * radius; ++it) {
-          auto wv = res2_.head(kl);
+          auto wv = res2_.head(kn);
           wv = z;
-          cholesky_solve(gl, kl, wv);
+          cholesky_solve(gl, kn, wv);
           double zgw = 0.0;
-          for (int i = 0; i < kl; ++i) zgw += z(i) * gs.row(i).dot(wv);
+          for (int i = 0; i < kn; ++i) zgw += z(i) * gs.row(i).dot(wv);
           const double dphi = zgw / (yn * yn * yn);
           if (!(dphi > 0.0)) break;
           mu = std::max(0.0, mu - (1.0 / yn - 1.0 / radius) / dphi);
@@ -259,7 +280,11 @@ bool PrioritizedSolve::solve(const RowMatrix& a, const Eigen::VectorXd& rhs,
         }
       }
     }
-    add_rows(y.data(), pl, s, z.data(), kl, width);
+    // y += Σ z_i P_i over every row of the level in order (the zero rows add nothing), so the
+    // sums group as they always have.
+    std::fill(zall_.begin(), zall_.begin() + kl, 0.0);
+    for (int i = 0; i < kn; ++i) zall_[live[i]] = z(i);
+    add_rows(y.data(), pl, s, zall_.data(), kl, width);
     y_zero = false;
     if (lv == 0) top_save(a, rhs, kl, width, o, need_q, relaxed && !relaxed_before, y.data());
   }

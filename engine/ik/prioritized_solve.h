@@ -48,6 +48,10 @@ class PrioritizedSolve {
   // Projects `rows` rows of stride stride_ at x onto the null space of the levels done so far
   // (`pad`: rows of p_, zero up to the padded widths).
   void project_rows(double* x, int rows, bool pad);
+  // The orthonormal rows Q of the level at row r0 (kl rows, kn of them in live_, padded width
+  // wp), from the factor of its Gram matrix in g_ when well-conditioned.
+  void build_q(const double* pl, int r0, int kl, int kn, int wp, bool well_conditioned,
+               double scale, int width);
 
   // P (the levels' rows in the null space of those above) and Q (orthonormal rows spanning
   // each level), row-major with stride_: every product is a dot product of rows.
@@ -55,6 +59,10 @@ class PrioritizedSolve {
   int stride_ = 0, cols_ = -1;
   Eigen::MatrixXd g_, gsave_, lp_;
   Eigen::VectorXd res_, res2_, z_;
+  // The level's rows that are not exactly zero (the Gram matrix and its factors are over
+  // these), and z over every row of the level (zero at the others).
+  std::vector<int> live_;
+  std::vector<double> zall_;
   std::vector<std::pair<int, int>> done_;  // levels projected: (first row, rows)
   std::vector<int> width_;                 // and the columns their rows span
   int done_count_ = 0;
