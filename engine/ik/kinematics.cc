@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
+#include "skeleton/dofs.h"
 #include "skeleton/shape.h"
 
 namespace shaker::ik {
@@ -57,63 +59,72 @@ Kinematics::Kinematics(const CharacterModel& model)
   }
 }
 
+namespace {
+
+// A joint's local rotation and its DOF axes in the parent's frame (a free root's in the world).
+Quat local_frame(const Joint& j, const double* d, Vec3* la) {
+  switch (j.type) {
+    case JointType::kRigidBody: {
+      Mat3 jl;
+      const Quat q = exp_and_left_jacobian(Vec3(d[3], d[4], d[5]), jl);
+      for (int k = 0; k < 3; ++k) la[k] = jl[k];
+      return q;
+    }
+    case JointType::kHinge:
+      la[0] = unit_axis(j.axes[0]);
+      return axis_angle(la[0], d[0]);
+    case JointType::kPivot:
+    case JointType::kElbow: {
+      const Vec3 a = unit_axis(j.axes[0]), c = unit_axis(j.axes[1]);
+      const Quat ra = axis_angle(a, d[0]);
+      la[0] = a;
+      la[1] = ra * c;
+      return ra * axis_angle(c, d[1]);
+    }
+    case JointType::kBallSocket: {
+      // DOFs (twist, sx, sz): q = exp(sx, 0, sz) * R(Y, twist).
+      Mat3 jl;
+      const Quat swing = exp_and_left_jacobian(Vec3(d[1], 0.0, d[2]), jl);
+      la[0] = swing * Vec3(0, 1, 0);
+      la[1] = jl[0];
+      la[2] = jl[2];
+      return swing * axis_angle(Vec3(0, 1, 0), d[0]);
+    }
+  }
+  return Quat(1, 0, 0, 0);
+}
+
+}  // namespace
+
 void Kinematics::update(std::span<const double> dofs, bool moments) {
   const CharacterModel& m = *model_;
   const int n = m.bodypart_count();
-  std::copy(dofs.begin(), dofs.begin() + m.dof_count(), dofs_.begin());
   for (int i = 0; i < n; ++i) {
     const Bodypart& b = m.bodypart(i);
-    const double* d = dofs.data() + m.first_dof(i);
-    DofAxis* ax = axes_.data() + m.first_dof(i);
-    const Joint& j = b.joint;
-    Quat q;
-    if (j.type == JointType::kRigidBody) {
-      const Vec3 v(d[3], d[4], d[5]);
+    const int first = m.first_dof(i), count = dof_count(b.joint.type);
+    const double* d = dofs.data() + first;
+    DofAxis* ax = axes_.data() + first;
+    const Vec3* la = local_axes_[i].data();
+    // Bitwise: -0 and +0 give differently signed rotations.
+    if (!warm_ || std::memcmp(d, dofs_.data() + first, sizeof(double) * count) != 0)
+      pose_.rotations[i] = local_frame(b.joint, d, local_axes_[i].data());
+    const Quat& q = pose_.rotations[i];
+    if (b.joint.type == JointType::kRigidBody) {
       pose_.root = Vec3(d[0], d[1], d[2]);
-      Mat3 jl;
-      q = exp_and_left_jacobian(v, jl);
       for (int k = 0; k < 3; ++k) {
         ax[k] = {unit_axis(k), pose_.root, true};
-        ax[3 + k] = {jl[k], pose_.root, false};
+        ax[3 + k] = {la[k], pose_.root, false};
       }
       world_[i] = {pose_.root, q};
-    } else {
-      const Transform& parent = world_[b.parent];
-      const Vec3 o = parent.apply(b.offset);
-      switch (j.type) {
-        case JointType::kHinge: {
-          const Vec3 a = unit_axis(j.axes[0]);
-          q = axis_angle(a, d[0]);
-          ax[0] = {parent.rotation * a, o, false};
-          break;
-        }
-        case JointType::kPivot:
-        case JointType::kElbow: {
-          const Vec3 a = unit_axis(j.axes[0]), c = unit_axis(j.axes[1]);
-          const Quat ra = axis_angle(a, d[0]);
-          q = ra * axis_angle(c, d[1]);
-          ax[0] = {parent.rotation * a, o, false};
-          ax[1] = {parent.rotation * (ra * c), o, false};
-          break;
-        }
-        case JointType::kBallSocket: {
-          // DOFs (twist, sx, sz): q = exp(sx, 0, sz) * R(Y, twist).
-          const Vec3 s(d[1], 0.0, d[2]);
-          Mat3 jl;
-          const Quat swing = exp_and_left_jacobian(s, jl);
-          q = swing * axis_angle(Vec3(0, 1, 0), d[0]);
-          ax[0] = {parent.rotation * (swing * Vec3(0, 1, 0)), o, false};
-          ax[1] = {parent.rotation * jl[0], o, false};
-          ax[2] = {parent.rotation * jl[2], o, false};
-          break;
-        }
-        case JointType::kRigidBody:
-          break;
-      }
-      world_[i] = {o, parent.rotation * q};
+      continue;
     }
-    pose_.rotations[i] = q;
+    const Transform& parent = world_[b.parent];
+    const Vec3 o = parent.apply(b.offset);
+    for (int k = 0; k < count; ++k) ax[k] = {parent.rotation * la[k], o, false};
+    world_[i] = {o, parent.rotation * q};
   }
+  std::copy(dofs.begin(), dofs.begin() + m.dof_count(), dofs_.begin());
+  warm_ = true;
   if (moments) update_moments();
 }
 

@@ -61,6 +61,11 @@ class Kinematics {
   std::array<Mat3, kMaxBodyparts> tensor_;  // mass tensor about the joint centre (eq. 4.16)
   std::vector<DofAxis> axes_;
   std::vector<double> dofs_;
+  // Per bodypart, its joint's DOF axes in the parent's frame (as the last update computed
+  // them with its local rotation, pose_.rotations): a joint whose DOFs have the same bits as
+  // at the last update reuses them, so only the joints an IK solve moves pay for their trig.
+  std::array<std::array<Vec3, 3>, kMaxBodyparts> local_axes_;
+  bool warm_ = false;
 };
 
 }  // namespace shaker::ik
