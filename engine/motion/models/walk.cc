@@ -255,8 +255,8 @@ MotionModelOutput Walk::run(const ActionInputs& in, std::vector<BoundParameter> 
   square_flat_plants(m, out.invariants);
   continue_plants(m, out.invariants);
   centre_stances(m, *out.motion, out.key_times, out.invariants);
-  add_sole_clearance(m, double(out.key_times.size() - 1), clean, out.invariants);
   out.motion = onto_plants(m, out.motion, out.invariants, out.key_times);
+  add_sole_clearance(m, double(out.key_times.size() - 1), clean, out.invariants);
 
   // Goals: each ball where standing in the end frame puts it, and the left foot (heel to ball)
   // along the final facing.

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "clip/space_warp.h"
-#include "ik/orientation_constraints.h"
 #include "ik/position_constraints.h"
 #include "ik/solver.h"
 #include "motion/goal_warp.h"
@@ -15,11 +14,8 @@ namespace shaker::motion {
 
 namespace {
 
-// Keys inside a plant every six frames (onto_plants): each holds every plant, toes and sole
-// corner then active, so fewer are needed (sweep's worst pop at every 4, 5, 6, 7, 8, 9 and 12
-// frames: 2.49, 2.49, 2.31, 2.31, 2.32, 2.32, 2.32; every 3: 2.47 and 7 of 24 over 2).
-constexpr double kPlantKey = 1.0 / 5.0;
-constexpr double kKeyRounding = 0.5 / 240.0;  // a key's time is rounded to 1/240 s
+// Keys inside a plant every four frames (onto_plants).
+constexpr double kPlantKey = 1.0 / 7.5;
 
 // The soles' corners (of the foot's box and the toes' box, at the bottom) stay above the floor
 // all through the walk, as high as they stand at rest: a foot rolling onto its heel, blended
@@ -208,6 +204,12 @@ void centre_stances(const CharacterModel& m, const Clip& motion, std::span<const
 // jumps where the other foot's keys (at other times) solve without it included: at four frames
 // apart the warp is smooth and the per-frame clean-up meets the nails in between (sweep's worst
 // pop 10.5 -> 3.3, a third of the IK solves).
+// Measured, not kept (walkpop8): each key holding every plant active at its time, the toes' flat
+// orientations and the soles' corners of its legs (the clean-up's rows there), keyed every six
+// frames, took `act walk speed=0.8 path=0,3` from 2.72 to 1.65 and the sweep's cases over 2 from
+// 4 to 2 (worst 2.24 -> 2.31), but scenes/walk.toml's from 1.89 to 2.58 (L_Hand.fingertip) and a
+// throw's sweep over 3; every four frames, 2.49-2.51 over the sweep. The toes alone in the keys:
+// 2.86 (default 90-degree arc, R_Foot.heel:67); the nails alone: 2.77 (speed 0.8).
 ClipPtr onto_plants(const CharacterModel& m, const ClipPtr& motion,
                     std::span<const ActionInvariant> invariants, std::span<const KeyTime> times,
                     PlantKeying keying) {
@@ -234,49 +236,12 @@ ClipPtr onto_plants(const CharacterModel& m, const ClipPtr& motion,
     const TimeInterval i = invariant_seconds(inv, times);
     const int n = std::max(1, int(std::ceil(i.duration() / kPlantKey)));
     for (int k = 0; k <= n; ++k) {
-      key_at(
-          motion->interval().clamp(std::round((i.start + i.duration() * k / n) * 240.0) / 240.0));
-    }
-  }
-  // Each key holds every plant active at its time, the toes' flat orientations and the soles'
-  // corners of the legs it moves, not only the nails keyed there: solved alone, a lifting foot's
-  // last key moved the root away from the other foot's plant (its leg not keyed there), and the
-  // rough-cut's toes, up to 28 degrees off flat at a lift-off and its corners below the floor,
-  // left the clean-up to move the foot and the root at its own keys and let them go a frame
-  // later.
-  const auto on_foot = [&](int bodypart) {
-    for (const char* foot : {"L_Foot", "R_Foot"}) {
-      const int f = m.bodypart_index(foot);
-      if (bodypart == f || bodypart == toes_of(m, f)) return true;
-    }
-    return false;
-  };
-  for (const ActionInvariant& inv : invariants) {
-    const bool toes = inv.kind == InvariantKind::kOrientation && on_foot(inv.handle.bodypart);
-    if (!inv.plant && !toes) continue;
-    const TimeInterval i = invariant_seconds(inv, times);
-    for (PlantKey& key : keys) {
-      if (key.time < i.start - kKeyRounding || key.time > i.end + kKeyRounding) continue;
+      const double t =
+          motion->interval().clamp(std::round((i.start + i.duration() * k / n) * 240.0) / 240.0);
+      PlantKey& key = key_at(t);
       key.groups |= group_bit(m.bodypart(inv.handle.bodypart).group);
-      if (toes) {
-        key.nails.push_back(std::make_shared<ik::OrientationConstraint>(
-            ik::BodyFrame{0, inv.handle.bodypart}, inv.orientation, 0));
-      } else {
-        key.nails.push_back(std::make_shared<ik::NailConstraint>(
-            ik::actor_point(m, inv.handle.handle), inv.point, 0));
-      }
-    }
-  }
-  for (const ActionInvariant& inv : invariants) {
-    if (inv.kind != InvariantKind::kAboveFloor || !on_foot(inv.handle.bodypart)) continue;
-    const TimeInterval i = invariant_seconds(inv, times);
-    const GroupSet leg = group_bit(m.bodypart(inv.handle.bodypart).group);
-    for (PlantKey& key : keys) {
-      if (key.time < i.start - kKeyRounding || key.time > i.end + kKeyRounding) continue;
-      if (!(key.groups & leg)) continue;
-      key.nails.push_back(std::make_shared<ik::HalfPlaneConstraint>(
-          ik::ActorPoint{0, inv.handle.bodypart, inv.handle.point}, Vec3(0.0, 1.0, 0.0),
-          inv.point.y, 0));
+      key.nails.push_back(std::make_shared<ik::NailConstraint>(
+          ik::actor_point(m, inv.handle.handle), inv.point, 0));
     }
   }
   std::sort(keys.begin(), keys.end(),
