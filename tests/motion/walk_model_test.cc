@@ -29,7 +29,12 @@ namespace {
 // jolts the root at a key frame: along a walk the stance's creep (the retargeted capture's root
 // outruns its feet by ~7% of its advance over a stance, 07_01, and the stride's scaling adds to
 // it), so a foot nailed for a stance is 3-9 cm from where the rough-cut has it at one end of it,
-// more than the legs reach at a double support. Held just above the figure (3.27 before the stop's
+// more than the legs reach at a double support. At the worst (the arc's frame 38) the step is
+// the clean-up's key at the lift-off: its toes-flat orientation, 10-28 degrees off the rough-cut's
+// toes (5-7 of them yaw; the toes' hinge bends 45 where the capture's foot rolls ~51), moves the
+// foot and pulls the root back 8 mm for that frame (rough-cut 15.6, 17.0, 13.7 mm a frame at the
+// fingertip; final-cut 13.4, 30.1, 14.0). `act walk speed=0.8 path=0,3` from the origin pops
+// 2.72 (R_Foot.ball:57), not in the sweep. Held just above the figure (3.27 before the stop's
 // and start's swinging feet were steered and the inserted steps keyed along their way).
 constexpr double kPopBound = 2.3;
 

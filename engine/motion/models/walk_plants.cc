@@ -204,6 +204,12 @@ void centre_stances(const CharacterModel& m, const Clip& motion, std::span<const
 // jumps where the other foot's keys (at other times) solve without it included: at four frames
 // apart the warp is smooth and the per-frame clean-up meets the nails in between (sweep's worst
 // pop 10.5 -> 3.3, a third of the IK solves).
+// Measured, not kept (walkpop8): each key holding every plant active at its time, the toes' flat
+// orientations and the soles' corners of its legs (the clean-up's rows there), keyed every six
+// frames, took `act walk speed=0.8 path=0,3` from 2.72 to 1.65 and the sweep's cases over 2 from
+// 4 to 2 (worst 2.24 -> 2.31), but scenes/walk.toml's from 1.89 to 2.58 (L_Hand.fingertip) and a
+// throw's sweep over 3; every four frames, 2.49-2.51 over the sweep. The toes alone in the keys:
+// 2.86 (default 90-degree arc, R_Foot.heel:67); the nails alone: 2.77 (speed 0.8).
 ClipPtr onto_plants(const CharacterModel& m, const ClipPtr& motion,
                     std::span<const ActionInvariant> invariants, std::span<const KeyTime> times,
                     PlantKeying keying) {
