@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <optional>
 #include <string>
 
 #include "core/error.h"
@@ -185,11 +186,26 @@ struct RepairRun {
     int tier = -1;
   };
 
+  // The motion's floor and skate as they are over a window's frames and its skate context: the
+  // same for the whole body's and the limb's easing of one window, so measured once for both
+  // (when the first of them passes the pop ratios).
+  struct Before {
+    Floor floor;
+    Skate skate;
+    int s0 = 0, s1 = 0;  // the skate context's frames
+  };
+  Before before(int a, int b) const {
+    const int frames = r.frames.frame_count;
+    const int s0 = std::max(0, a - skate_context), s1 = std::min(frames - 1, b + skate_context);
+    return {floor_of(model, frame_range(r.frames, a, b)),
+            skate_of(model, frame_range(r.frames, s0, s1)), s0, s1};
+  }
+
   // How far the window brings handle `h` down: 0 under its uncleaned ratio by kPopMargin, 1 to
   // it, 2 half-way from its ratio now and by kMinGain at least (so that rounds make progress), -1
   // none of them, or another handle's ratio rising past max(now, uncleaned - kPopMargin), or the
   // floor, the limits or the skate refusing it.
-  int tier(int h, Candidate& c) const {
+  int tier(int h, Candidate& c, std::optional<Before>& pre) const {
     const int frames = r.frames.frame_count, b = c.a + c.window.frame_count - 1;
     const int p0 = std::max(0, c.a - kPopContext), p1 = std::min(frames - 1, b + kPopContext);
     const std::vector<double> after = pop_ratios(model, r.with(p0, p1, c.a, c.window));
@@ -200,11 +216,12 @@ struct RepairRun {
     int t = 0;
     while (t < 3 && after[h] > bounds[t]) ++t;
     if (t == 3) return -1;
-    const Floor fb = floor_of(model, frame_range(r.frames, c.a, b)), fa = floor_of(model, c.window);
+    if (!pre) pre = before(c.a, b);
+    const Floor& fb = pre->floor;
+    const Floor fa = floor_of(model, c.window);
     if (fa.depth > std::max(options.sink, fb.depth) || fa.violations > fb.violations) return -1;
-    const int s0 = std::max(0, c.a - skate_context), s1 = std::min(frames - 1, b + skate_context);
-    const Skate sb = skate_of(model, frame_range(r.frames, s0, s1));
-    const Skate sa = skate_of(model, r.with(s0, s1, c.a, c.window));
+    const Skate& sb = pre->skate;
+    const Skate sa = skate_of(model, r.with(pre->s0, pre->s1, c.a, c.window));
     c.skate = {skate.sum + sa.sum - sb.sum, skate.steps + sa.steps - sb.steps};
     if (c.skate.mean() > std::max(options.skate, skate.mean()) && sa.sum > sb.sum) return -1;
     if (sa.largest > std::max(options.skate_step, sb.largest)) return -1;
@@ -219,16 +236,20 @@ struct RepairRun {
     const int limb = model.bodypart(model.handles()[h].bodypart).group;
     const double scale = r.frames.fps / 30.0;
     Candidate best;
-    for (int k = 0; k < 2 * int(std::size(kWindows)) && best.tier != 0; ++k) {
-      const int w = std::max(1, int(std::lround(kWindows[k / 2] * scale)));
-      Candidate c;
-      c.a = std::max(0, step - 1 - w);
-      const int b = std::min(frames - 1, step + w);
-      if (b - c.a < 2) continue;
-      ++out.windows_tried;
-      c.window = r.eased(c.a, b, k % 2 ? limb : -1);
-      c.tier = tier(h, c);
-      if (c.tier >= 0 && (best.tier < 0 || c.tier < best.tier)) best = std::move(c);
+    for (size_t k = 0; k < std::size(kWindows) && best.tier != 0; ++k) {
+      const int w = std::max(1, int(std::lround(kWindows[k] * scale)));
+      const int a = std::max(0, step - 1 - w), b = std::min(frames - 1, step + w);
+      if (b - a < 2) continue;
+      std::optional<Before> pre;
+      for (const int part : {-1, limb}) {
+        if (best.tier == 0) break;
+        Candidate c;
+        c.a = a;
+        ++out.windows_tried;
+        c.window = r.eased(a, b, part);
+        c.tier = tier(h, c, pre);
+        if (c.tier >= 0 && (best.tier < 0 || c.tier < best.tier)) best = std::move(c);
+      }
     }
     if (best.tier < 0) return false;
     r.put(best.a, best.window);
