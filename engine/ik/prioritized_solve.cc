@@ -151,12 +151,13 @@ void PrioritizedSolve::build_q(const double* pl, int r0, int kl, int kn, int wp,
     lf = &lp_;
   }
   double* ql = q_.data() + size_t(r0) * s;
+  // The weights of the zero rows stay 0; those of the live rows are all rewritten per row.
   double* w = t_.data();
+  std::fill(w, w + kl, 0.0);
   for (int i = 0, li = 0; i < kl; ++i) {
     double* qi = ql + size_t(i) * s;
     std::copy(pl + size_t(i) * s, pl + size_t(i) * s + wp, qi);
     if (li == kn || live[li] != i) continue;
-    std::fill(w, w + i, 0.0);
     for (int p = 0; p < li; ++p) w[live[p]] = -(*lf)(li, p);
     add_rows(qi, ql, s, w, i, wp);
     const double inv = 1.0 / (*lf)(li, li);

@@ -148,6 +148,8 @@ void set_up_rows(std::span<const ConstraintPtr> constraints, const SolverOptions
   w.q0dot.assign(n, 0.0);
   w.fixed.assign(n, 0);
   w.colnz.assign(n, 0);
+  w.rownz.assign(k, 0);
+  w.row_span.assign(k, {0, 0});  // J is all +0
   w.tangent_of.assign(n, -1);
   w.sub.reserve(k, n);
   w.levels.reserve(k, n, int(w.level_start.size()));

@@ -2,7 +2,9 @@
 #include "ik/solver_stages.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "core/error.h"
 #include "ik/joint_limits.h"
@@ -47,9 +49,9 @@ double goal_norm2(const SolverWorkspace& w, const SolveState& s) {
 // y from the levels' equations, plus the reference pose's pull in their null space.
 void solve_levels(const SolverOptions& o, SolverWorkspace& w, const SolveState& s,
                   const Eigen::MatrixXd* full, IkResult& result) {
-  const SubproblemInput in{w.jac.data(), s.rows,  s.columns,       s.top_rows, w.c,
-                           o.alpha,      w.colnz, s.any_reference, w.fixed,    w.tangent_of,
-                           w.tangents,   w.q0dot, w.mass,          full,       w.qref};
+  const SubproblemInput in{
+      w.jac.data(),    s.rows,  s.columns,    s.top_rows, w.c,     o.alpha, w.colnz, w.rownz,
+      s.any_reference, w.fixed, w.tangent_of, w.tangents, w.q0dot, w.mass,  full,    w.qref};
   w.sub.build(in);
   const int mv = w.sub.variables();
   auto y = w.y.head(mv);
@@ -166,24 +168,50 @@ bool leave_straight_limbs_once(std::span<const IkActor> actors, const SolverOpti
   return moved;
 }
 
+namespace {
+
+// Per column: bit 2 if a top-level row depends on it, bit 1 if a lower level does. Per row:
+// whether it is nonzero (a floor corner above its margin is not), and the span of its entries
+// that are not +0 (-0 included, so that zeroing the span restores J exactly).
+void mark_nonzeros(SolverWorkspace& w, const SolveState& s) {
+  const int n = s.columns;
+  auto written = [](double v) { return std::bit_cast<uint64_t>(v) != 0; };
+  std::fill(w.colnz.begin(), w.colnz.end(), 0);
+  for (int r = 0; r < s.rows; ++r) {
+    const double* row = w.jac.data() + size_t(r) * n;
+    int first = int(std::find_if(row, row + n, written) - row), end = n;
+    if (first == n) first = end = 0;
+    while (end > first && !written(row[end - 1])) --end;
+    w.row_span[r] = {first, end};
+    const char mark = r < s.top_rows ? 2 : 1;
+    char* __restrict nz = w.colnz.data();
+    char any = 0;
+    for (int c = first; c < end; ++c) {
+      const char m = char(mark & -char(row[c] != 0.0));
+      nz[c] |= m;
+      any |= m;
+    }
+    w.rownz[r] = any != 0;
+  }
+}
+
+}  // namespace
+
 void linearise(std::span<const ConstraintPtr> constraints, const EvalContext& ctx,
                SolverWorkspace& w, const SolveState& s) {
   const int n = s.columns;
-  std::fill(w.jac.begin(), w.jac.end(), 0.0);
+  // J back to zero: only each row's written span can hold anything else.
+  for (int r = 0; r < s.rows; ++r) {
+    double* row = w.jac.data() + size_t(r) * n;
+    std::fill(row + w.row_span[r].first, row + w.row_span[r].second, 0.0);
+  }
   // The residuals of the last evaluate_constraints are rewritten unchanged.
   for (int i = 0; i < s.constraints; ++i) {
     const int r0 = w.first_row[i], rows = w.first_row[i + 1] - r0;
     constraints[w.order[i]]->evaluate(ctx, std::span<double>(w.c.data() + r0, rows),
                                       JacobianRows{w.jac.data() + size_t(r0) * n, n});
   }
-  // Per column: bit 2 if a top-level row depends on it, bit 1 if a lower level does.
-  std::fill(w.colnz.begin(), w.colnz.end(), 0);
-  for (int r = 0; r < s.rows; ++r) {
-    const double* row = w.jac.data() + size_t(r) * n;
-    const char mark = r < s.top_rows ? 2 : 1;
-    char* __restrict nz = w.colnz.data();
-    for (int c = 0; c < n; ++c) nz[c] |= char(mark & -char(row[c] != 0.0));
-  }
+  mark_nonzeros(w, s);
 }
 
 void build_objective(const SolverOptions& o, SolverWorkspace& w, const SolveState& s) {

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "ik/constraint.h"
@@ -37,7 +38,9 @@ struct SolverWorkspace {
   std::vector<char> fixed;
   std::vector<int> tangent_of;  // per column: index into tangents, or -1
   std::vector<Tangent> tangents;
-  std::vector<char> colnz;  // per column: some constraint row depends on it
+  std::vector<char> colnz;                    // per column: some constraint row depends on it
+  std::vector<char> rownz;                    // per row: it depends on some column
+  std::vector<std::pair<int, int>> row_span;  // per row: [first, end) of its entries not +0
   std::vector<ActiveLimit> active;
   Eigen::MatrixXd mfull;
   Subproblem sub;

@@ -1,5 +1,6 @@
 #include "ik/subproblem.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -27,6 +28,12 @@ void Subproblem::set_mass(std::span<const double> mass, std::span<const double> 
     col_yref_[c] = mass[c] * qref[c] * col_isw_[c];
   }
 }
+
+namespace {
+
+bool row_nonzero(const SubproblemInput& in, int r) { return in.rownz.empty() || in.rownz[r]; }
+
+}  // namespace
 
 void Subproblem::build(const SubproblemInput& in) {
   const int n = in.cols, k = in.rows;
@@ -93,6 +100,10 @@ void Subproblem::build(const SubproblemInput& in) {
     for (int r = 0; r < k; ++r) {
       const double* row = in.jac + size_t(r) * n;
       double* ar = &a_(r, 0);
+      if (!row_nonzero(in, r)) {  // a zero row of J is a zero row of A: nothing to gather
+        std::fill(ar, ar + mv, 0.0);
+        continue;
+      }
       const int width = r < top_rows ? m_top_ : mv;
       for (int j = 0; j < width; ++j) ar[j] = row[vc0_[j]] * vu0_[j];
       for (int j = width; j < mv; ++j) ar[j] = 0.0;
@@ -148,7 +159,8 @@ void Subproblem::build(const SubproblemInput& in) {
   for (int r = 0; r < k; ++r) {
     const double* row = in.jac + size_t(r) * n;
     double s = 0.0;
-    for (int c : trial_nz_) s += row[c] * trial_[c];
+    if (row_nonzero(in, r))
+      for (int c : trial_nz_) s += row[c] * trial_[c];
     rhs_(r) = -in.alpha * in.c[r] - s;
   }
 }

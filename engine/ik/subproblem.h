@@ -30,6 +30,7 @@ struct SubproblemInput {
   std::span<const double> c;    // C per row
   double alpha = 1.0;           // eq. 4.1
   std::span<const char> colnz;  // bit 2: a top-level row depends on the column, bit 1: a lower one
+  std::span<const char> rownz;  // per row: not all zero (empty: every row may be nonzero)
   bool any_reference = false;   // a reference pose pulls every live DOF
   std::span<const char> fixed;  // held on a limit: q̇ = q̇0
   std::span<const int> tangent_of;  // >= 0: moves along tangents[i]

@@ -139,11 +139,13 @@ bool joint_within_limits(const Joint& j, std::span<const double> d, double tol) 
       if (d[0] < tw.min - tol || d[0] > tw.max + tol) return false;
       return swing_ellipse_measure(swing_bounds(j), d[1], d[2]) <= 1.0 + tol;
     }
-    default:
-      for (int i = 0; i < dof_count(j.type); ++i) {
+    default: {
+      const int n = dof_count(j.type);  // once: the loop test called it every pass
+      for (int i = 0; i < n; ++i) {
         if (d[i] < j.limits[i].min - tol || d[i] > j.limits[i].max + tol) return false;
       }
       return true;
+    }
   }
 }
 
@@ -164,9 +166,11 @@ bool joint_clamp(const Joint& j, std::span<double> d) {
       moved |= sx != d[1] || sz != d[2];
       return moved;
     }
-    default:
-      for (int i = 0; i < dof_count(j.type); ++i) clamp1(d[i], j.limits[i]);
+    default: {
+      const int n = dof_count(j.type);
+      for (int i = 0; i < n; ++i) clamp1(d[i], j.limits[i]);
       return moved;
+    }
   }
 }
 
