@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <string>
 
 #include "core/error.h"
@@ -32,6 +33,49 @@ std::vector<K> sorted(std::vector<K> keys, const std::string& what) {
   }
   return keys;
 }
+
+// The operand's rotations at the desired rotation keys' times: one evaluation per key time
+// of every group keyed then that the operand defines (a group is evaluated as it is alone, so
+// these are the values of the per-bodypart reads), instead of one per keyed bodypart.
+class OperandPoses {
+ public:
+  OperandPoses(const Clip& base, const SpaceWarpKeys& keys) : base_(&base) {
+    const CharacterModel& m = base.model();
+    std::map<double, GroupSet> wanted;
+    for (size_t b = 0; b < keys.rotations.size() && b < size_t(m.bodypart_count()); ++b) {
+      for (const RotationWarpKey& k : keys.rotations[b]) {
+        if (k.kind == WarpKeyKind::kDesired && std::isfinite(k.time))
+          wanted[k.time] |= group_bit(m.bodypart(int(b)).group);
+      }
+    }
+    for (const auto& [t, groups] : wanted) {
+      const GroupSet g = groups & base.defined_groups(t);
+      if (g == kNoGroups) continue;
+      Entry& e = entries_.emplace_back();
+      e.time = t;
+      e.groups = g;
+      base.evaluate(t, g, e.pose);
+    }
+  }
+  // As base.rotation(bodypart, t) (which throws for a group undefined at t).
+  Quat rotation(int bodypart, double t) const {
+    const auto it = std::lower_bound(entries_.begin(), entries_.end(), t,
+                                     [](const Entry& e, double x) { return e.time < x; });
+    if (it != entries_.end() && it->time == t &&
+        has_group(it->groups, base_->model().bodypart(bodypart).group))
+      return it->pose.rotations[bodypart];
+    return base_->rotation(bodypart, t);
+  }
+
+ private:
+  struct Entry {
+    double time = 0.0;
+    GroupSet groups = kNoGroups;
+    Pose pose;
+  };
+  const Clip* base_;
+  std::vector<Entry> entries_;
+};
 
 }  // namespace
 
@@ -127,6 +171,7 @@ ClipSpaceWarp::ClipSpaceWarp(ClipPtr base, const SpaceWarpKeys& keys, SpaceWarpO
     }
   }
   rotations_.resize(m.bodypart_count());
+  const OperandPoses operand(*base_, keys);
   for (size_t b = 0; b < keys.rotations.size() && b < size_t(m.bodypart_count()); ++b) {
     if (keys.rotations[b].empty()) continue;
     const std::string& name = m.bodypart(int(b)).name;
@@ -137,8 +182,9 @@ ClipSpaceWarp::ClipSpaceWarp(ClipPtr base, const SpaceWarpKeys& keys, SpaceWarpO
         throw Error("space-warp: key on " + name + " at t=" + format_number(k.time) +
                     " s is not a unit quaternion");
       const Quat q = glm::normalize(k.value);
-      const Quat disp =
-          k.kind == WarpKeyKind::kDesired ? q * glm::conjugate(base_->rotation(int(b), k.time)) : q;
+      const Quat disp = k.kind == WarpKeyKind::kDesired
+                            ? q * glm::conjugate(operand.rotation(int(b), k.time))
+                            : q;
       d.push_back({k.time, quat_log(disp), k.tangents});
     }
     rotations_[b] = DisplacementCurve(d, linear_below, opt.g1_scale);
