@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <random>
 #include <vector>
@@ -222,6 +223,39 @@ TEST(Solver, SatisfiedStartPoseIsReturnedUnchanged) {
   EXPECT_EQ(r.iterations, 0);
   for (int i = 0; i < H().bodypart_count(); ++i)
     EXPECT_LT(angle_between(a.pose.rotations[i], rest.rotations[i]), 1e-12);
+}
+
+// One solver over problems of different row layouts (the workspace keeps each Jacobian row's
+// written span and zeroes only that): every solve is bit-identical to a fresh solver's, with
+// floor rows that are zero (a heel far above its half-plane) and ones that are not.
+TEST(Solver, ReusedSolverMatchesAFreshOneBitForBit) {
+  std::mt19937 rng(29);
+  const Pose rest = H().rest_pose();
+  const ActorPoint palm = actor_point(H(), "R_Hand.palm"), heel = actor_point(H(), "L_Foot.heel");
+  Solver reused;
+  int moved = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    Pose start = pose_of(testing::random_dofs(H(), rng, 0.4));
+    start.root = rest.root;
+    std::vector<ConstraintPtr> cs = planted_feet(start);
+    if (trial % 2 == 0) cs.clear();
+    cs.push_back(std::make_shared<NailConstraint>(palm, point(start, palm) + Vec3(0.0, 0.1, 0.1),
+                                                  trial % 3 == 0 ? 0 : 1));
+    // A plane 1 m below the heel (a zero row) on odd trials, 2 cm above it (active) on even ones.
+    const double floor = point(start, heel).y + (trial % 2 ? -1.0 : 0.02);
+    cs.push_back(std::make_shared<HalfPlaneConstraint>(heel, Vec3(0, 1, 0), floor, 1));
+    IkActor a, b;
+    a.model = b.model = &H();
+    a.pose = b.pose = start;
+    const IkResult ra = reused.solve(std::span(&a, 1), cs);
+    Solver fresh;
+    const IkResult rb = fresh.solve(std::span(&b, 1), cs);
+    EXPECT_EQ(ra.iterations, rb.iterations) << "trial " << trial;
+    EXPECT_GT(ra.iterations, 0) << "trial " << trial;
+    EXPECT_EQ(std::memcmp(&a.pose, &b.pose, sizeof(Pose)), 0) << "trial " << trial;
+    moved += angle_between(a.pose.rotations[kWaist], start.rotations[kWaist]) > 1e-6;
+  }
+  EXPECT_GT(moved, 0);
 }
 
 // Minimal deviation (thesis 4.4.1): with a reference pose the solution is pulled towards it in
