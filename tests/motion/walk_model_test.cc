@@ -23,20 +23,19 @@
 namespace shaker::motion {
 namespace {
 
-// Not yet the bar of 2: measured over the sweep below, the pop ratio is 1.5-2.24 (4 of the
-// 24 cases above 2; worst: the leisurely style's 90-degree arc, L_Hand.fingertip; then the
-// default style's one-metre walk, R_Foot.ball, and its slowest, L_Foot.heel) where the clean-up
-// jolts the root at a key frame: along a walk the stance's creep (the retargeted capture's root
-// outruns its feet by ~7% of its advance over a stance, 07_01, and the stride's scaling adds to
-// it), so a foot nailed for a stance is 3-9 cm from where the rough-cut has it at one end of it,
-// more than the legs reach at a double support. At the worst (the arc's frame 38) the step is
-// the clean-up's key at the lift-off: its toes-flat orientation, 10-28 degrees off the rough-cut's
-// toes (5-7 of them yaw; the toes' hinge bends 45 where the capture's foot rolls ~51), moves the
-// foot and pulls the root back 8 mm for that frame (rough-cut 15.6, 17.0, 13.7 mm a frame at the
-// fingertip; final-cut 13.4, 30.1, 14.0). `act walk speed=0.8 path=0,3` from the origin pops
-// 2.72 (R_Foot.ball:57), not in the sweep. Held just above the figure (3.27 before the stop's
-// and start's swinging feet were steered and the inserted steps keyed along their way).
-constexpr double kPopBound = 2.3;
+// Not yet the bar of 2: measured over the sweep below, the pop ratio is 1.46-2.16 (3 of the
+// 25 cases above 2; worst: the default style's one-metre walk, R_Foot.ball:35, then the leisurely
+// style's 90-degree arc, L_Hand.fingertip:76, 2.15, and the default's, R_Foot.heel:36, 2.03).
+// The toe-offs' pops are gone (walk_plants.cc, cap_toe_roll): the capture rolls the foot 48-67
+// degrees over its ball where the toes' hinge bends 45, and the clean-up's key at the toe-lock's
+// last frame un-rolled it and pulled the root back 12-16 mm for that frame alone (`act walk
+// speed=0.8 path=0,3` from the origin 2.72, now 1.87; the sweep's worst was 2.24). What is left is
+// the stance's creep (the retargeted capture's root outruns its feet by ~7% of its advance over a
+// stance, 07_01, and the stride's scaling adds to it): a foot nailed for a stance is 3-9 cm from
+// where the rough-cut has it at one end of it, more than the legs reach at a double support.
+// Held just above the figure (3.27 before the stop's and start's swinging feet were steered and
+// the inserted steps keyed along their way, 2.3 before the toe-offs were capped).
+constexpr double kPopBound = 2.2;
 
 StyleLibrary& library() {
   static StyleLibrary styles(std::string(SHAKER_SOURCE_DIR) + "/styles", humanoid());
@@ -255,7 +254,47 @@ TEST(WalkModel, SweepsLengthsSpeedsAndTurnsInEveryStyle) {
       ++count;
     }
   }
-  EXPECT_EQ(count, 24);
+  // From the origin, slow: the toe-offs' roll past the toes' hinge popped it 2.72 (R_Foot.ball:57).
+  const Walked slow = walk("default", {set("path", "0,3"), set("speed", "0.8")});
+  expect_walked(slow, end_of({}, {{0, 0, 3}}, 0.0), "default speed 0.8 from the origin");
+  ++count;
+  EXPECT_EQ(count, 25);
+}
+
+// The rough-cut's toe-offs roll the foot over its ball no further than the toes' hinge (45
+// degrees) lets them lie flat on the floor: the capture's 48-67 degrees, un-rolled by the
+// clean-up's key at the lift-off alone, jolted the root there.
+TEST(WalkModel, ToeOffsRollNoFurtherThanTheToesHingeLetsThemLieFlat) {
+  const CharacterModel& m = humanoid();
+  for (const std::string& style : library().style_names("walk")) {
+    const Walked r = walk(style, {set("path", "0,3"), set("speed", "0.8")});
+    const MotionModelOutput& out = r.state.actions.front().output;
+    int frames = 0;
+    double steepest = 0.0;
+    for (const ActionInvariant& heel : out.invariants) {
+      if (heel.kind != InvariantKind::kAboveFloor ||
+          heel.handle.handle.find(".heel") == std::string::npos)
+        continue;  // a toe-lock: the heel kept above the floor while the ball is nailed
+      const int foot = heel.handle.bodypart;
+      const TimeInterval span = invariant_seconds(heel, out.key_times);
+      std::vector<Transform> world(size_t(m.bodypart_count()));
+      Pose p;
+      for (double t = std::ceil(span.start * 30.0 - 1e-6) / 30.0; t <= span.end + 1e-9;
+           t += 1.0 / 30.0) {
+        r.state.rough_cut->pose(t, p);
+        world_transforms(m, p, world);
+        const Vec3 ahead = world[foot].rotation * Vec3(0.0, 0.0, 1.0);
+        const double pitch = std::atan2(-ahead.y, std::hypot(ahead.x, ahead.z)) * kRadToDeg;
+        steepest = std::max(steepest, pitch);
+        ++frames;
+      }
+    }
+    EXPECT_GE(frames, 20) << style;
+    EXPECT_GT(steepest, 30.0) << style;  // the foot does roll
+    EXPECT_LT(steepest, 45.0) << style;
+    std::printf("walk %s speed 0.8: steepest toe-off roll %.1f deg over %d frames\n", style.c_str(),
+                steepest, frames);
+  }
 }
 
 // make_gait scans the capture for the first two cycles' lift-offs and heel-offs only and repeats

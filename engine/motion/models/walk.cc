@@ -255,6 +255,7 @@ MotionModelOutput Walk::run(const ActionInputs& in, std::vector<BoundParameter> 
   square_flat_plants(m, out.invariants);
   continue_plants(m, out.invariants);
   centre_stances(m, *out.motion, out.key_times, out.invariants);
+  out.motion = cap_toe_roll(m, out.motion, out.invariants, out.key_times, in.fps);
   out.motion = onto_plants(m, out.motion, out.invariants, out.key_times);
   add_sole_clearance(m, double(out.key_times.size() - 1), clean, out.invariants);
 

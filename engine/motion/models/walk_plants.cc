@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "clip/space_warp.h"
 #include "ik/position_constraints.h"
@@ -65,6 +66,52 @@ std::vector<std::vector<Vec3>> plant_offsets(const CharacterModel& m, const Clip
     }
   }
   return out;
+}
+
+// A toe-lock's ball plant: the foot's heel kept above the floor over the same interval.
+bool is_toe_lock(const CharacterModel& m, std::span<const ActionInvariant> invariants,
+                 const ActionInvariant& plant) {
+  const int foot = plant.handle.bodypart;
+  if (!plant.plant || plant.handle.handle != ball_handle(m, foot)) return false;
+  for (const ActionInvariant& inv : invariants) {
+    if (inv.kind == InvariantKind::kAboveFloor && inv.handle.handle == heel_handle(m, foot) &&
+        std::abs(inv.from - plant.from) < 1e-9 && std::abs(inv.to - plant.to) < 1e-9)
+      return true;
+  }
+  return false;
+}
+
+// The capture's toe-off rolls the foot 48-67 degrees over its ball; the toes' hinge bends 45. A
+// pitch past kToeRollFrom is eased (tanh) into at most kToeRollCap, a margin under the hinge, so
+// that the clean-up's toes lie flat without un-rolling the foot.
+constexpr double kToeRollFrom = 32.0 * kDegToRad, kToeRollCap = 42.0 * kDegToRad;
+// Seconds over which cap_toe_roll's displacement eases in before a capped run and out after it
+// (0.2: the other foot rode the root between its keys, pop 3.0-5.4 in the sweep; 0.3: a walk's
+// first toe-off reached its start, 4.4).
+constexpr double kRollEase = 0.25;
+
+double capped_roll(double pitch) {
+  if (pitch <= kToeRollFrom) return pitch;
+  const double span = kToeRollCap - kToeRollFrom;
+  return kToeRollFrom + span * std::tanh((pitch - kToeRollFrom) / span);
+}
+
+// Where the heel of a toe-lock's foot goes with the foot rolled back about its ball (nailed at
+// `ball`) to its capped pitch, from how the rough-cut has it in `p`; none where it is not capped.
+std::optional<Vec3> capped_heel(const CharacterModel& m, const Pose& p, int foot,
+                                const Vec3& ball) {
+  std::vector<Transform> world(size_t(m.bodypart_count()));
+  world_transforms(m, p, world);
+  const Vec3 ahead = world[foot].rotation * Vec3(0.0, 0.0, 1.0);
+  const double level = std::hypot(ahead.x, ahead.z);
+  const double pitch = std::atan2(-ahead.y, level);  // + nose down: the heel up
+  const Vec3 rough_ball = world_point(m, p, foot, m.handle(ball_handle(m, foot)).point);
+  const Vec3 rough_heel = world_point(m, p, foot, m.handle(heel_handle(m, foot)).point);
+  if (level < 1e-6 || capped_roll(pitch) > pitch - 1e-4) return std::nullopt;
+  // The hinge's axis, level and across the foot's heading (+ rolls the nose down).
+  const Vec3 across = Vec3(ahead.z, 0.0, -ahead.x) / level;
+  const Quat back = axis_angle(across, capped_roll(pitch) - pitch);
+  return ball + back * (rough_heel - rough_ball);
 }
 
 }  // namespace
@@ -260,6 +307,81 @@ ClipPtr onto_plants(const CharacterModel& m, const ClipPtr& motion,
     warp.pose(m, k.time, actor.pose, k.groups, WarpTangents::kClamped);
   }
   return warp.empty() ? motion : make_space_warp(motion, warp);
+}
+
+// The capture's toe-off rolls the foot past what the toes' hinge lets them lie flat at, fastest in
+// the last frames before the lift-off (up to 17 degrees a frame): the clean-up's key at the
+// toe-lock's last frame un-rolled the foot to the hinge's 45 and pulled the root back 12-16 mm
+// for that frame alone, which sprang forward at the next (issue 12's walk pops). At each frame of
+// a toe-lock where the rough-cut's roll is capped, the root and legs are solved with the ball on
+// its plant, the heel (at a lower priority) where the capped roll has it and the other foot where
+// the rough-cut has it; the displacement eases in and out over kRollEase either side, before
+// onto_plants nails the feet. Measured, not kept: the heel nailed at onto_plants' own keys
+// (every four frames) missed the last frames' roll and the root jumped between those keys and the
+// other foot's (leisurely sweep 2.24 -> 6.1); the leg alone cannot un-roll (the toe-off leg is at
+// full stretch), the act case 2.72 -> 8.2.
+ClipPtr cap_toe_roll(const CharacterModel& m, const ClipPtr& motion,
+                     std::span<const ActionInvariant> invariants, std::span<const KeyTime> times,
+                     double fps) {
+  ik::Solver solver;
+  struct Capped {
+    double time;
+    GroupSet groups;
+    Pose pose;
+  };
+  std::vector<Capped> capped;
+  Pose p;
+  const double origin = times.front().seconds;
+  const GroupSet root = group_bit(root_group(m));
+  for (const ActionInvariant& inv : invariants) {
+    if (!is_toe_lock(m, invariants, inv)) continue;
+    const int foot = inv.handle.bodypart;
+    const int other = m.bodypart(foot).mirror;
+    const GroupSet groups =
+        root | group_bit(m.bodypart(foot).group) | group_bit(m.bodypart(other).group);
+    const TimeInterval i = invariant_seconds(inv, times);
+    const ik::ConstraintPtr ball =
+        std::make_shared<ik::NailConstraint>(ik::actor_point(m, inv.handle.handle), inv.point, 0);
+    for (int f = int(std::ceil((i.start - origin) * fps - 1e-6)); origin + f / fps <= i.end + 1e-9;
+         ++f) {
+      const double t = origin + f / fps;
+      motion->pose(t, p);
+      const std::optional<Vec3> heel = capped_heel(m, p, foot, inv.point);
+      if (!heel) continue;
+      std::vector<ik::ConstraintPtr> nails = {
+          ball,
+          std::make_shared<ik::NailConstraint>(ik::actor_point(m, heel_handle(m, foot)), *heel, 1)};
+      for (const std::string& h : {heel_handle(m, other), ball_handle(m, other)}) {
+        nails.push_back(std::make_shared<ik::NailConstraint>(
+            ik::actor_point(m, h), handle_position(m, p, m.handle(h)), 0));
+      }
+      const Pose reference = p;
+      ik::IkActor actor{&m, p, &reference, ik::live_dofs(m, groups)};
+      solver.solve(std::span(&actor, 1), nails, t);
+      capped.push_back({t, groups, actor.pose});
+    }
+  }
+  if (capped.empty()) return motion;
+  std::sort(capped.begin(), capped.end(),
+            [](const Capped& x, const Capped& y) { return x.time < y.time; });
+  SpaceWarpKeys warp;
+  const TimeInterval span = motion->interval();
+  for (size_t k = 0; k < capped.size(); ++k) {
+    const Capped& c = capped[k];
+    warp.pose(m, c.time, c.pose, c.groups, WarpTangents::kSmooth);
+    // Zeros kRollEase before a run of capped frames and after it, unless another run is nearer.
+    const bool run_starts = k == 0 || capped[k - 1].time < c.time - 1.5 / fps;
+    const bool run_ends = k + 1 == capped.size() || capped[k + 1].time > c.time + 1.5 / fps;
+    const double before = std::max(c.time - kRollEase, span.start),
+                 after = std::min(c.time + kRollEase, span.end);
+    if (run_starts && before < c.time - 1e-6 &&
+        (k == 0 || capped[k - 1].time + kRollEase < before - 1e-6))
+      warp.zero(m, before, c.groups, WarpTangents::kSmooth);
+    if (run_ends && after > c.time + 1e-6 &&
+        (k + 1 == capped.size() || capped[k + 1].time - kRollEase > after + 1e-6))
+      warp.zero(m, after, c.groups, WarpTangents::kSmooth);
+  }
+  return make_space_warp(motion, warp);
 }
 
 // Toes flat on the floor (held there by the ball's nail and their orientation) put their corners

@@ -41,6 +41,13 @@ ClipPtr onto_plants(const CharacterModel& m, const ClipPtr& motion,
                     std::span<const ActionInvariant> invariants, std::span<const KeyTime> times,
                     PlantKeying keying = PlantKeying::kPlantedLegs);
 
+// A toe-lock's foot rolled back about its ball, at each frame (`fps` from the first key-time)
+// where the rough-cut rolls it further than the toes' hinge lets them lie flat, by an eased
+// space-warp of the root and legs (the other foot kept where it is).
+ClipPtr cap_toe_roll(const CharacterModel& m, const ClipPtr& motion,
+                     std::span<const ActionInvariant> invariants, std::span<const KeyTime> times,
+                     double fps);
+
 // The soles' corners kept above the floor between each foot's flat phases.
 void add_sole_clearance(const CharacterModel& m, double last_canonical,
                         std::span<const FootPhase> phases,
