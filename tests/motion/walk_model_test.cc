@@ -23,18 +23,19 @@
 namespace shaker::motion {
 namespace {
 
-// Not yet the bar of 2: measured over the sweep below, the pop ratio is 1.46-2.16 (3 of the
-// 25 cases above 2; worst: the default style's one-metre walk, R_Foot.ball:35, then the leisurely
-// style's 90-degree arc, L_Hand.fingertip:76, 2.15, and the default's, R_Foot.heel:36, 2.03).
-// The toe-offs' pops are gone (walk_plants.cc, cap_toe_roll): the capture rolls the foot 48-67
-// degrees over its ball where the toes' hinge bends 45, and the clean-up's key at the toe-lock's
-// last frame un-rolled it and pulled the root back 12-16 mm for that frame alone (`act walk
-// speed=0.8 path=0,3` from the origin 2.72, now 1.87; the sweep's worst was 2.24). What is left is
-// the stance's creep (the retargeted capture's root outruns its feet by ~7% of its advance over a
-// stance, 07_01, and the stride's scaling adds to it): a foot nailed for a stance is 3-9 cm from
-// where the rough-cut has it at one end of it, more than the legs reach at a double support.
-// Held just above the figure (3.27 before the stop's and start's swinging feet were steered and
-// the inserted steps keyed along their way, 2.3 before the toe-offs were capped).
+// Not yet the bar of 2: measured over the sweep below, the pop ratio is 1.46-2.18 (3 of the
+// 25 cases above 2; worst: the default style's five-metre walk, R_Foot.heel:12, then its
+// one-metre walk, R_Foot.ball:35, 2.16, and the leisurely style's 90-degree arc,
+// L_Hand.fingertip:76, 2.15). The toe-offs' pops are gone (walk_plants.cc, cap_toe_roll): the
+// capture rolls the foot 48-67 degrees over its ball where the toes' hinge bends 45, and the
+// clean-up's key at the toe-lock's last frame un-rolled it and pulled the root back 12-16 mm for
+// that frame alone (`act walk speed=0.8 path=0,3` from the origin 2.72, now 1.99; the sweep's
+// worst was 2.24). What is left is the stance's creep (the retargeted capture's root outruns its
+// feet by ~7% of its advance over a stance, 07_01, and the stride's scaling adds to it): a foot
+// nailed for a stance is 3-9 cm from where the rough-cut has it at one end of it, more than the
+// legs reach at a double support. Held just above the figure (3.27 before the stop's and start's
+// swinging feet were steered and the inserted steps keyed along their way, 2.3 before the
+// toe-offs were capped).
 constexpr double kPopBound = 2.2;
 
 StyleLibrary& library() {

@@ -85,10 +85,12 @@ bool is_toe_lock(const CharacterModel& m, std::span<const ActionInvariant> invar
 // pitch past kToeRollFrom is eased (tanh) into at most kToeRollCap, a margin under the hinge, so
 // that the clean-up's toes lie flat without un-rolling the foot.
 constexpr double kToeRollFrom = 32.0 * kDegToRad, kToeRollCap = 42.0 * kDegToRad;
-// Seconds over which cap_toe_roll's displacement eases in before a capped run and out after it
-// (0.2: the other foot rode the root between its keys, pop 3.0-5.4 in the sweep; 0.3: a walk's
-// first toe-off reached its start, 4.4).
-constexpr double kRollEase = 0.25;
+// Seconds over which cap_toe_roll's displacement eases in before a capped run (from no earlier
+// than its toe-lock's start, the heel-off) and out after it. Measured over the sweep and
+// scenes/walk.toml (sweep worst / scene): 0.2 3.00 / 1.91; 0.25 from anywhere 2.16 / 2.63
+// (R_Foot.heel in the leisurely walk's start); 0.3 from the heel-off 4.38 / 1.90 (a walk's first
+// toe-off, R_Foot.heel:7); 0.35 from the heel-off 2.18 / 1.90.
+constexpr double kRollEase = 0.35;
 
 double capped_roll(double pitch) {
   if (pitch <= kToeRollFrom) return pitch;
@@ -328,6 +330,7 @@ ClipPtr cap_toe_roll(const CharacterModel& m, const ClipPtr& motion,
     double time;
     GroupSet groups;
     Pose pose;
+    double from;  // the toe-lock's start
   };
   std::vector<Capped> capped;
   Pose p;
@@ -358,7 +361,7 @@ ClipPtr cap_toe_roll(const CharacterModel& m, const ClipPtr& motion,
       const Pose reference = p;
       ik::IkActor actor{&m, p, &reference, ik::live_dofs(m, groups)};
       solver.solve(std::span(&actor, 1), nails, t);
-      capped.push_back({t, groups, actor.pose});
+      capped.push_back({t, groups, actor.pose, i.start});
     }
   }
   if (capped.empty()) return motion;
@@ -372,7 +375,7 @@ ClipPtr cap_toe_roll(const CharacterModel& m, const ClipPtr& motion,
     // Zeros kRollEase before a run of capped frames and after it, unless another run is nearer.
     const bool run_starts = k == 0 || capped[k - 1].time < c.time - 1.5 / fps;
     const bool run_ends = k + 1 == capped.size() || capped[k + 1].time > c.time + 1.5 / fps;
-    const double before = std::max(c.time - kRollEase, span.start),
+    const double before = std::max({c.time - kRollEase, span.start, c.from}),
                  after = std::min(c.time + kRollEase, span.end);
     if (run_starts && before < c.time - 1e-6 &&
         (k == 0 || capped[k - 1].time + kRollEase < before - 1e-6))
