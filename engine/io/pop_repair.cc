@@ -10,6 +10,7 @@
 #include "io/footsteps.h"
 #include "io/frame_range.h"
 #include "io/import_quality.h"
+#include "io/pop_resolve.h"
 #include "quality/metrics.h"
 #include "skeleton/forward_kinematics.h"
 #include "skeleton/joint.h"
@@ -184,6 +185,7 @@ struct RepairRun {
     SampledFrames window;
     Skate skate;  // the motion's with it
     int tier = -1;
+    bool resolved = false;  // re-solved with its contacts held (io/pop_resolve.h)
   };
 
   // The motion's floor and skate as they are over a window's frames and its skate context: the
@@ -241,6 +243,7 @@ struct RepairRun {
       const int a = std::max(0, step - 1 - w), b = std::min(frames - 1, step + w);
       if (b - a < 2) continue;
       std::optional<Before> pre;
+      std::optional<HandleContacts> contacts;
       for (const int part : {-1, limb}) {
         if (best.tier == 0) break;
         Candidate c;
@@ -248,14 +251,37 @@ struct RepairRun {
         ++out.windows_tried;
         c.window = r.eased(a, b, part);
         c.tier = tier(h, c, pre);
+        if (c.tier != 0 && options.resolve) resolve(h, c, pre, contacts, best, out);
         if (c.tier >= 0 && (best.tier < 0 || c.tier < best.tier)) best = std::move(c);
       }
     }
     if (best.tier < 0) return false;
     r.put(best.a, best.window);
     skate = best.skate;
-    ++out.windows_kept;
+    ++(best.resolved ? out.resolved_kept : out.windows_kept);
     return true;
+  }
+
+  // The eased window `eased`, short of the lowest tier, re-solved with its contacts held
+  // (io/pop_resolve.h): kept in `best` where it reaches a lower tier than both.
+  void resolve(int h, const Candidate& eased, std::optional<Before>& pre,
+               std::optional<HandleContacts>& contacts, Candidate& best, PopRepair& out) const {
+    const int frames = r.frames.frame_count, b = eased.a + eased.window.frame_count - 1;
+    const int s0 = std::max(0, eased.a - skate_context),
+              s1 = std::min(frames - 1, b + skate_context);
+    if (!contacts) contacts = own_contacts(model, frame_range(r.frames, s0, s1));
+    std::optional<SampledFrames> held =
+        resolve_window({model, r.frames, *contacts, s0, eased.a, eased.window, h});
+    if (!held) return;
+    Candidate c;
+    c.a = eased.a;
+    c.window = std::move(*held);
+    c.resolved = true;
+    ++out.resolved_tried;
+    c.tier = tier(h, c, pre);
+    if (c.tier >= 0 && (best.tier < 0 || c.tier < best.tier) &&
+        (eased.tier < 0 || c.tier < eased.tier))
+      best = std::move(c);
   }
 };
 

@@ -34,12 +34,15 @@ struct PopRepairOptions {
   double skate = kRepairSkate;  // metres, the mean skate a window may raise the motion's to
   double sink = kRepairSink;    // metres, the depth a window's solids may reach
   double skate_step = kRepairSkateStep;  // metres, the longest contact step a window may give
+  bool resolve = true;  // eased windows short of a repair also re-solved with the pins held
 };
 
 struct PopRepair {
   SampledFrames frames;            // the cleaned motion, repaired
   int windows_tried = 0;           // candidate windows measured
   int windows_kept = 0;            // and kept
+  int resolved_tried = 0;          // eased windows re-solved with their contacts held, measured
+  int resolved_kept = 0;           // and kept
   int handles_popping = 0;         // handles whose ratio was over the uncleaned one's before
   int handles_repaired = 0;        // of those, at most the uncleaned one's after
   double worst_rise_before = 0.0;  // the largest rise of a handle's ratio over the uncleaned

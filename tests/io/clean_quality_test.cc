@@ -99,32 +99,31 @@ const char* const kPivot =
 const char* const kTakeHold =
     "a heel nail taking hold as the foot comes down (take-holds are not ramped): the ball, free, "
     "drops 4.1 mm the frame after as the heel is held (13_26's left ball at frame 189 at 30 fps: "
-    "a 5.0 mm step between steps of 2.6 and 1.1, eased since by the pop repair; its release at "
-    "frame "
-    "452 leads in now; the largest left, its left ball at frame 587, is not yet looked into)";
+    "a 5.0 mm step between steps of 2.6 and 1.1, eased by the pop repair to a 0.31 rise, no "
+    "window, eased or re-solved with the pins held, bringing it lower; its release at frame 452 "
+    "leads in now, its ball at frame 587 is re-solved with the heel held)";
+const char* const kRounded =
+    "repaired to its uncleaned ratio on the frames (a re-solved window, io/pop_resolve.h); the "
+    "written file's rounded channels read up to 1e-3 over it";
 const std::map<std::string, Known>& known() {
   static const std::map<std::string, Known> table = {
-      {"02_04.bvh@30", {.pop = 0.31, .why = kRoot}},
       {"02_04.bvh@120", {.pop = 0.36, .why = kSpike}},
-      {"02_06.bvh@30", {.pop = 1.41, .why = kSunk}},
       {"02_06.bvh@120", {.pop = 0.01, .why = kSunk}},
       {"05_03.bvh@120", {.pop = 0.35, .why = kSunk}},
       {"06_14.bvh@120", {.pop = 0.06, .why = kSpike}},
       {"07_01.bvh@120", {.pop = 0.05, .why = kSunk}},
-      {"131_01.bvh@120", {.pop = 1.24, .why = kSunk}},
+      {"131_01.bvh@120", {.pop = 0.01, .why = kRounded}},
       {"13_11.bvh@30", {.pop = 0.04, .why = kRoot}},
       {"13_11.bvh@120", {.pop = 0.02, .why = kRoot}},
-      {"13_26.bvh@30", {.pop = 0.60, .why = kTakeHold}},
+      {"13_26.bvh@30", {.pop = 0.31, .why = kTakeHold}},
       {"16_01.bvh@120", {.pop = 0.11, .why = kSpike}},
       {"21_01.bvh@30", {.pop = 0.03, .why = kSunk}},
-      {"33_01.bvh@30", {.pop = 0.84, .why = kSpike}},
-      {"35_01.bvh@30", {.pop = 0.30, .why = kSpike}},
-      {"49_02.bvh@120", {.pop = 0.11, .why = kSunk}},
+      {"33_01.bvh@30", {.pop = 0.01, .why = kRounded}},
+      {"49_02.bvh@120", {.pop = 0.03, .why = kSunk}},
       {"49_04.bvh@120", {.pop = 0.10, .why = kSpike}},
       {"79_08.bvh@30", {.pop = 0.03, .why = kSpike}},
       {"79_71.bvh@30", {.pop = 0.41, .broken = 1, .why = kSpike}},
       {"79_70.bvh@30", {.pop = 0.01, .why = kLifted}},
-      {"79_91.bvh@30", {.pop = 0.47, .why = kPivot}},
       {"79_91.bvh@120", {.pop = 0.01, .why = kPivot}},
   };
   return table;

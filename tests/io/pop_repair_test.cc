@@ -7,11 +7,16 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <memory>
+#include <vector>
 
 #include "core/error.h"
 #include "fixtures/rest_frames.h"
+#include "ik/constraint_engine.h"
+#include "ik/position_constraints.h"
 #include "io/import_quality.h"
 #include "quality/metrics.h"
+#include "skeleton/forward_kinematics.h"
 #include "skeleton/humanoid.h"
 
 namespace shaker {
@@ -123,12 +128,14 @@ TEST(PopRepair, RefusesAWindowThatSkatesPastTheBudget) {
   SampledFrames cleaned = uncleaned;
   for (int i = 0; i < kFrames; ++i)
     cleaned.root[i].x = h.rest_pose().root.x + (i >= kStep ? 0.028 : 0.0);
-  PopRepairOptions loose;  // any one step: the mean's budget alone
+  PopRepairOptions eased;  // the eased windows alone: re-solved, the pins hold
+  eased.resolve = false;
+  PopRepairOptions loose = eased;  // any one step: the mean's budget alone
   loose.skate_step = 0.05;
   const PopRepair kept = repair_pops(h, cleaned, uncleaned, loose);
   PopRepairOptions strict = loose;
   strict.skate = 1e-6;
-  const PopRepair stepping = repair_pops(h, cleaned, uncleaned);  // kRepairSkateStep
+  const PopRepair stepping = repair_pops(h, cleaned, uncleaned, eased);  // kRepairSkateStep
   const PopRepair refused = repair_pops(h, cleaned, uncleaned, strict);
   std::cout << "[ figures  ] L_Foot.heel pop " << ratio(uncleaned, "L_Foot.heel") << " uncleaned, "
             << ratio(cleaned, "L_Foot.heel") << " cleaned, " << ratio(kept.frames, "L_Foot.heel")
@@ -144,6 +151,83 @@ TEST(PopRepair, RefusesAWindowThatSkatesPastTheBudget) {
   EXPECT_EQ(refused.frames.root, cleaned.root);
   EXPECT_EQ(stepping.windows_kept, 0);  // each of its windows slides a foot 0.05 mm or more
   EXPECT_EQ(stepping.frames.root, cleaned.root);
+}
+
+const char* const kFootHandles[] = {"L_Foot.heel", "L_Foot.ball", "R_Foot.heel", "R_Foot.ball"};
+
+// The farthest any heel or ball of `f` is from where `g` has it on the same frame, metres.
+double feet_apart(const SampledFrames& f, const SampledFrames& g) {
+  const CharacterModel& h = humanoid();
+  double worst = 0.0;
+  Pose a, b;
+  for (int i = 0; i < f.frame_count; ++i) {
+    sampled_pose(f, i, h.bodypart_count(), a);
+    sampled_pose(g, i, h.bodypart_count(), b);
+    for (const char* name : kFootHandles) {
+      const Handle& hd = h.handle(name);
+      worst = std::max(worst, glm::length(handle_position(h, a, hd) - handle_position(h, b, hd)));
+    }
+  }
+  return worst;
+}
+
+// `rough` with each heel and ball nailed where `at` has it on every frame, each leg moving alone
+// (as io/pin_plants.h nails them).
+SampledFrames pinned(const SampledFrames& rough, const SampledFrames& at) {
+  const CharacterModel& h = humanoid();
+  std::vector<ik::TimedConstraint> nails;
+  Pose pose;
+  sampled_pose(at, 0, h.bodypart_count(), pose);
+  for (const char* name : kFootHandles) {
+    const ik::ActorPoint p = ik::actor_point(h, name);
+    const GroupSet leg = group_bit(h.bodypart(p.bodypart).group);
+    nails.push_back(
+        {std::make_shared<ik::NailConstraint>(p, world_point(h, pose, p.bodypart, p.local)),
+         {0.0, (kFrames - 1) / kFps},
+         leg});
+  }
+  ik::ConstraintEngineOptions o;
+  o.fps = kFps;
+  return ik::run_constraint_engine(std::make_shared<SampledPrimitive>(h, rough), nails, {}, o)
+      .final_cut->frames();
+}
+
+// Standing still, the clean drops the body 30 mm at kStep with both feet pinned through the
+// constraint engine (the knees bending under it): every hand steps 30 mm in one frame.
+// Easing the drop eases the knees' bend with it, which sinks the pinned feet into the floor
+// (refused); the eased window re-solved with the feet held (io/pop_resolve.h) is kept.
+TEST(PopRepair, ReSolvesAWindowWithThePinsHeld) {
+  const CharacterModel& h = humanoid();
+  const SampledFrames uncleaned = fixtures::rest_frames(h, kFrames, kFps);
+  SampledFrames dropped = uncleaned;
+  for (int i = kStep; i < kFrames; ++i) dropped.root[i].y -= 0.03;
+  const SampledFrames cleaned = pinned(dropped, uncleaned);
+  PopRepairOptions eased;
+  eased.resolve = false;
+  const PopRepair refused = repair_pops(h, cleaned, uncleaned, eased);
+  const PopRepair r = repair_pops(h, cleaned, uncleaned);
+  const double before = ratio(cleaned, "R_Hand.fingertip"),
+               after = ratio(r.frames, "R_Hand.fingertip");
+  const double alone = ratio(refused.frames, "R_Hand.fingertip");
+  std::cout << "[ figures  ] R_Hand.fingertip pop " << ratio(uncleaned, "R_Hand.fingertip")
+            << " uncleaned, " << before << " cleaned, " << alone << " eased alone ("
+            << refused.windows_kept << " of " << refused.windows_tried << " windows kept), "
+            << after << " with the re-solve (" << r.resolved_kept << " of " << r.resolved_tried
+            << " re-solved kept, " << r.windows_kept << " of " << r.windows_tried
+            << " eased); feet moved " << 1000.0 * feet_apart(cleaned, uncleaned)
+            << " mm by the clean, " << 1000.0 * feet_apart(r.frames, cleaned)
+            << " by the re-solve; largest rise " << r.worst_rise_before << " -> "
+            << r.worst_rise_after << "\n";
+  EXPECT_NEAR(before, 30.0, 0.5);  // 30 mm against steps of none (the 1 mm floor)
+  EXPECT_NEAR(alone, 30.0, 0.5);   // every eased window around the drop sinks the feet
+  EXPECT_GE(r.resolved_kept, 1);
+  EXPECT_NEAR(after, 1.19, 0.05);  // the drop eased over its window's steps
+  EXPECT_LT(feet_apart(cleaned, uncleaned), 0.05e-3);
+  EXPECT_LT(feet_apart(r.frames, cleaned), 0.05e-3);  // the pins held
+  const int n = h.bodypart_count(), shin = h.bodypart_index("L_Shin");
+  EXPECT_EQ(r.frames.root.back(), cleaned.root.back());  // the drop eased in, not undone
+  EXPECT_EQ(r.frames.rotations[size_t(kFrames - 1) * n + shin],
+            cleaned.rotations[size_t(kFrames - 1) * n + shin]);
 }
 
 TEST(PopRepair, MismatchedMotionsAreAClearError) {
