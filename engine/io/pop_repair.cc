@@ -56,29 +56,16 @@ Skate skate_of(const CharacterModel& model, const SampledFrames& frames) {
 }
 
 // The deepest any solid reaches below the floor over the frames (metres, 0 above it) and the
-// bodypart-frames outside their joint's limits (quality's limit_violations).
+// bodypart-frames outside their joint's limits: the quality module's penetration and limit
+// violations (no plants, the floor at y = 0).
 struct Floor {
   double depth = 0.0;
   int violations = 0;
 };
 
 Floor floor_of(const CharacterModel& model, const SampledFrames& frames) {
-  const int n = model.bodypart_count();
-  Floor out;
-  Pose pose;
-  Transform world[kMaxBodyparts];
-  for (int f = 0; f < frames.frame_count; ++f) {
-    sampled_pose(frames, f, n, pose);
-    world_transforms(model, pose, std::span<Transform>(world, n));
-    for (int b = 0; b < n; ++b) {
-      out.depth = std::max(out.depth, -lowest_point(model.bodypart(b), world[b]));
-      const Joint& joint = model.bodypart(b).joint;
-      if (joint.type == JointType::kRigidBody) continue;
-      const Quat& q = pose.rotations[b];
-      out.violations += angle_between(q, joint_clamp_rotation(joint, q)) > quality::kLimitTolerance;
-    }
-  }
-  return out;
+  const quality::Metrics m = quality::measure_motion(quality_frames(model, frames), {}, {});
+  return {m.penetration_mm / 1000.0, m.limit_violations};
 }
 
 // Cubic Hermite from p0 (slope m0) to p1 (slope m1) at u in [0, 1], slopes per unit u.
@@ -299,12 +286,17 @@ PopRepair repair_pops(const CharacterModel& model, const SampledFrames& cleaned,
   out.frames = cleaned;
   if (cleaned.frame_count < 4) return out;
   const std::vector<double> unc = pop_ratios(model, uncleaned);
+  // Each handle's ratio over the whole motion, measured again only after a window is kept.
+  std::vector<quality::HandlePop> now =
+      quality::handle_pop_ratios(quality_frames(model, out.frames));
   Repairer r{model, uncleaned, out.frames};
+  std::vector<double> cur;
+  for (const quality::HandlePop& p : now) cur.push_back(p.pop_ratio);
   RepairRun run{model,
                 options,
                 r,
                 unc,
-                pop_ratios(model, cleaned),
+                cur,
                 skate_of(model, cleaned),
                 std::max(kPopContext, int(std::lround(kSkateContext * cleaned.fps)))};
   const size_t handles = unc.size();
@@ -316,8 +308,6 @@ PopRepair repair_pops(const CharacterModel& model, const SampledFrames& cleaned,
   }
   out.skate_before = run.skate.mean();
   for (int round = 0; round < kRepairRounds; ++round) {
-    const std::vector<quality::HandlePop> now =
-        quality::handle_pop_ratios(quality_frames(model, out.frames));
     int worst = -1;
     for (size_t i = 0; i < handles; ++i) {
       run.cur[i] = now[i].pop_ratio;
@@ -327,11 +317,11 @@ PopRepair repair_pops(const CharacterModel& model, const SampledFrames& cleaned,
     }
     if (worst < 0) break;
     given_up[worst] = !run.repair(worst, now[worst].frame, out);
+    if (!given_up[worst]) now = quality::handle_pop_ratios(quality_frames(model, out.frames));
   }
-  const std::vector<double> last = pop_ratios(model, out.frames);
   for (size_t i = 0; i < handles; ++i) {
-    out.handles_repaired += popping[i] && last[i] <= unc[i];
-    out.worst_rise_after = std::max(out.worst_rise_after, last[i] - unc[i]);
+    out.handles_repaired += popping[i] && now[i].pop_ratio <= unc[i];
+    out.worst_rise_after = std::max(out.worst_rise_after, now[i].pop_ratio - unc[i]);
   }
   out.skate_after = skate_of(model, out.frames).mean();
   return out;
