@@ -73,15 +73,16 @@ std::string clean_floor_line(const FloorLift& f) {
          fixed(1000.0 * f.deepest_after, 1) + " mm\n";
 }
 
-// What the pop repair did (io/pop_repair.h): the windows it tried and kept, of each kind (eased,
-// re-solved with the pins held: io/pop_resolve.h), and the handles over their uncleaned pop
-// ratio before it and brought back to it.
+// What the pop repair did (io/pop_repair.h): the windows it tried and kept, of each kind (eased;
+// re-solved or smoothed with the pins held: io/pop_resolve.h), and the handles over their
+// uncleaned pop ratio before it and brought back to it.
 std::string clean_pops_line(const PopRepair& p) {
   return "  --clean pop repair: " + std::to_string(p.windows_kept) + " of " +
          std::to_string(p.windows_tried) + " eased windows kept, " +
          std::to_string(p.resolved_kept) + " of " + std::to_string(p.resolved_tried) +
-         " re-solved with the pins held; " + std::to_string(p.handles_repaired) + " of " +
-         std::to_string(p.handles_popping) +
+         " re-solved and " + std::to_string(p.smoothed_kept) + " of " +
+         std::to_string(p.smoothed_tried) + " smoothed with the pins held; " +
+         std::to_string(p.handles_repaired) + " of " + std::to_string(p.handles_popping) +
          " handles over their uncleaned pop ratio repaired; largest rise " +
          fixed(p.worst_rise_before, 3) + " -> " + fixed(p.worst_rise_after, 3) + "; skate " +
          fixed(1000.0 * p.skate_before, 3) + " -> " + fixed(1000.0 * p.skate_after, 3) + " mm\n";

@@ -166,13 +166,17 @@ struct RepairRun {
   Skate skate;                     // the motion's, on its own contacts
   int skate_context = 0;           // frames either side of a window its contacts are found over
 
-  // A window eased, and what it costs.
+  // How a window was made: the clean's change eased; that re-solved with the pins held; the
+  // popping handle's path smoothed with the pins held (io/pop_resolve.h).
+  enum class Kind { kEased, kResolved, kSmoothed };
+
+  // A window, and what it costs.
   struct Candidate {
     int a = 0;
     SampledFrames window;
     Skate skate;  // the motion's with it
     int tier = -1;
-    bool resolved = false;  // re-solved with its contacts held (io/pop_resolve.h)
+    Kind kind = Kind::kEased;
   };
 
   // The motion's floor and skate as they are over a window's frames and its skate context: the
@@ -241,30 +245,59 @@ struct RepairRun {
         if (c.tier != 0 && options.resolve) resolve(h, c, pre, contacts, best, out);
         if (c.tier >= 0 && (best.tier < 0 || c.tier < best.tier)) best = std::move(c);
       }
+      if (best.tier != 0 && options.resolve) {
+        Candidate c;
+        c.a = a;
+        c.window = frame_range(r.frames, a, b);
+        const std::vector<Vec3> path = smooth_path(h, a, b);
+        resolve(h, c, pre, contacts, best, out, &path);
+      }
     }
     if (best.tier < 0) return false;
     r.put(best.a, best.window);
     skate = best.skate;
-    ++(best.resolved ? out.resolved_kept : out.windows_kept);
+    ++(best.kind == Kind::kEased      ? out.windows_kept
+       : best.kind == Kind::kResolved ? out.resolved_kept
+                                      : out.smoothed_kept);
     return true;
+  }
+
+  // Handle h's positions over frames [a, b] as a cubic Hermite between its positions at a and b,
+  // its slopes the steps just outside (none at the motion's ends): its pop smoothed away.
+  std::vector<Vec3> smooth_path(int h, int a, int b) const {
+    const int last = r.frames.frame_count - 1;
+    const Handle& handle = model.handles()[h];
+    Pose pose;
+    auto at = [&](int f) {
+      sampled_pose(r.frames, f, model.bodypart_count(), pose);
+      return handle_position(model, pose, handle);
+    };
+    const Vec3 pa = at(a), pb = at(b), before = at(std::max(0, a - 1)),
+               after = at(std::min(last, b + 1));
+    const double span = double(b - a);
+    std::vector<Vec3> out;
+    for (int f = a; f <= b; ++f)
+      out.push_back(hermite(pa, span * (pa - before), pb, span * (after - pb), (f - a) / span));
+    return out;
   }
 
   // The eased window `eased`, short of the lowest tier, re-solved with its contacts held
   // (io/pop_resolve.h): kept in `best` where it reaches a lower tier than both.
   void resolve(int h, const Candidate& eased, std::optional<Before>& pre,
-               std::optional<HandleContacts>& contacts, Candidate& best, PopRepair& out) const {
+               std::optional<HandleContacts>& contacts, Candidate& best, PopRepair& out,
+               const std::vector<Vec3>* path = nullptr) const {
     const int frames = r.frames.frame_count, b = eased.a + eased.window.frame_count - 1;
     const int s0 = std::max(0, eased.a - skate_context),
               s1 = std::min(frames - 1, b + skate_context);
     if (!contacts) contacts = own_contacts(model, frame_range(r.frames, s0, s1));
     std::optional<SampledFrames> held =
-        resolve_window({model, r.frames, *contacts, s0, eased.a, eased.window, h});
+        resolve_window({model, r.frames, *contacts, s0, eased.a, eased.window, h, path});
     if (!held) return;
     Candidate c;
     c.a = eased.a;
     c.window = std::move(*held);
-    c.resolved = true;
-    ++out.resolved_tried;
+    c.kind = path ? Kind::kSmoothed : Kind::kResolved;
+    ++(path ? out.smoothed_tried : out.resolved_tried);
     c.tier = tier(h, c, pre);
     if (c.tier >= 0 && (best.tier < 0 || c.tier < best.tier) &&
         (eased.tier < 0 || c.tier < eased.tier))

@@ -34,7 +34,9 @@ struct PopRepairOptions {
   double skate = kRepairSkate;  // metres, the mean skate a window may raise the motion's to
   double sink = kRepairSink;    // metres, the depth a window's solids may reach
   double skate_step = kRepairSkateStep;  // metres, the longest contact step a window may give
-  bool resolve = true;  // eased windows short of a repair also re-solved with the pins held
+  // Windows short of a repair also re-solved with the pins held (io/pop_resolve.h): each eased
+  // one, and the popping handle's path smoothed.
+  bool resolve = true;
 };
 
 struct PopRepair {
@@ -43,6 +45,8 @@ struct PopRepair {
   int windows_kept = 0;            // and kept
   int resolved_tried = 0;          // eased windows re-solved with their contacts held, measured
   int resolved_kept = 0;           // and kept
+  int smoothed_tried = 0;          // windows with the popping handle's path smoothed, the pins held
+  int smoothed_kept = 0;           // and kept
   int handles_popping = 0;         // handles whose ratio was over the uncleaned one's before
   int handles_repaired = 0;        // of those, at most the uncleaned one's after
   double worst_rise_before = 0.0;  // the largest rise of a handle's ratio over the uncleaned

@@ -73,9 +73,11 @@ struct Resolve {
   void follow() {
     const Handle& h = in.model.handles()[in.handle];
     const GroupSet limb = group_bit(in.model.bodypart(h.bodypart).group);
+    if (in.path) legs |= limb;
     if (!(limb & legs)) return;
     const ik::ActorPoint point = ik::actor_point(in.model, h.name);
-    const std::vector<Vec3> path = path_of(in.model, in.eased, 0, count, point);
+    const std::vector<Vec3> path =
+        in.path ? *in.path : path_of(in.model, in.eased, 0, count, point);
     for (int i = 0; i < count;) {
       if (held[i]) {
         ++i;
@@ -101,7 +103,7 @@ std::optional<SampledFrames> resolve_window(const ResolveInput& in) {
     r.hold(*leg.heel, in.contacts.heel[s], bit);
     r.hold(*leg.ball, in.contacts.ball[s], bit);
   }
-  if (!r.moved) return std::nullopt;
+  if (!r.moved && !in.path) return std::nullopt;
   r.follow();
   // The window's ends are the motion's own (the easing leaves them): keyed there, the warp
   // leaves the frames beside the window as they are.

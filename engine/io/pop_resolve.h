@@ -5,10 +5,13 @@
 // heel and ball in contact on the window's frames (the result's own contacts) is nailed where the
 // motion being repaired holds it, and the popping handle follows its eased path on the frames it
 // is free; only the legs holding those contacts move (and the popping handle's limb with them
-// where it is one of them), so the rest of the body keeps the eased window's shape.
+// where it is one of them), so the rest of the body keeps the eased window's shape. Or the
+// popping handle follows a path of its own (io/pop_repair.h: a C1 Hermite between the window's
+// ends, on the window as it is), its limb moving with the held legs.
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "clip/sampled_primitive.h"
 #include "io/footsteps.h"
@@ -26,11 +29,14 @@ struct ResolveInput {
   int first = 0;
   const SampledFrames& eased;
   int handle = -1;  // the popping handle (an index into model.handles())
+  // The popping handle's path over the window, one point per frame, where it is to follow
+  // another than its eased one (its limb then moves with the held legs).
+  const std::vector<Vec3>* path = nullptr;
 };
 
 // The eased window with its contacts held, or none where the easing moves no contact held on
-// its frames (the re-solve would be the eased window itself). Requires the foot handles of
-// io/legs.h and contacts covering the window. Deterministic.
+// its frames and no `path` is given (the re-solve would be the eased window itself). Requires
+// the foot handles of io/legs.h and contacts covering the window. Deterministic.
 std::optional<SampledFrames> resolve_window(const ResolveInput& in);
 
 }  // namespace shaker

@@ -114,14 +114,16 @@ TEST(ImportBvhCli, CleanPinsThePlantsOfARealWalk) {
                         "\\(a lift popped\\); [0-9]+ frames sunk over 1 mm; deepest "
                         "[0-9]+\\.[0-9] -> [0-9]+\\.[0-9] mm\n")))
       << r.out;
-  // The pop repair: windows kept of those tried (eased, re-solved), handles repaired of those
-  // over their uncleaned pop ratio, the largest rise and the skate before and after it.
+  // The pop repair: windows kept of those tried (eased, re-solved, smoothed), handles repaired of
+  // those over their uncleaned pop ratio, the largest rise and the skate before and after it.
   EXPECT_TRUE(std::regex_search(
-      r.out, std::regex("  --clean pop repair: [0-9]+ of [0-9]+ eased windows kept, [0-9]+ of "
-                        "[0-9]+ re-solved with the pins held; [0-9]+ of [0-9]+ "
-                        "handles over their uncleaned pop ratio repaired; largest rise "
-                        "[0-9]+\\.[0-9]{3} -> [0-9]+\\.[0-9]{3}; skate [0-9]+\\.[0-9]{3} -> "
-                        "[0-9]+\\.[0-9]{3} mm\n")))
+      r.out,
+      std::regex(
+          "  --clean pop repair: [0-9]+ of [0-9]+ eased windows kept, [0-9]+ of "
+          "[0-9]+ re-solved and [0-9]+ of [0-9]+ smoothed with the pins held; [0-9]+ of [0-9]+ "
+          "handles over their uncleaned pop ratio repaired; largest rise "
+          "[0-9]+\\.[0-9]{3} -> [0-9]+\\.[0-9]{3}; skate [0-9]+\\.[0-9]{3} -> "
+          "[0-9]+\\.[0-9]{3} mm\n")))
       << r.out;
   // Skate (mean, p95) on each motion's own contacts, as the quality line after it says.
   const std::string skate = "foot skate on each motion's own contacts (mean, p95): ";

@@ -76,9 +76,6 @@ struct Known {
   const char* why = "";
 };
 constexpr double kSourceMargin = 0.5;  // mm (05_03 at 120 fps: 21.9 -> 22.4)
-const char* const kRoot =
-    "a nail the leg cannot reach alone takes the root along, and the whole body moves a little "
-    "where it switches";
 const char* const kSpike =
     "a capture step beside a pinned run: the same step the capture takes reads as a pop once the "
     "frames around it hold still (21_01's right ball at frame 104 at 30 fps: 14 and 15 mm out and "
@@ -91,40 +88,21 @@ const char* const kLifted =
     "the floor lift over a long sunk stretch (79_70 at 30 fps: 151 frames, 3.7 mm deep) on the "
     "pins the second pass now keeps: the left fingertip's step at frame 117 rises by 6e-4; "
     "neither pass alone raises it";
-const char* const kPivot =
-    "a foot pivoting on a nailed heel or ball: the handle stands 20 mm above the sole, so the "
-    "sole's far corner dips as the foot pitches about it; the floor lift raises such a foot on "
-    "its path (at 120 fps the right foot landing with its toes 29 mm in the floor, its raise "
-    "spread over the ease)";
-const char* const kTakeHold =
-    "a heel nail taking hold as the foot comes down (take-holds are not ramped): the ball, free, "
-    "drops 4.1 mm the frame after as the heel is held (13_26's left ball at frame 189 at 30 fps: "
-    "a 5.0 mm step between steps of 2.6 and 1.1, eased by the pop repair to a 0.31 rise, no "
-    "window, eased or re-solved with the pins held, bringing it lower; its release at frame 452 "
-    "leads in now, its ball at frame 587 is re-solved with the heel held)";
 const char* const kRounded =
-    "repaired to its uncleaned ratio on the frames (a re-solved window, io/pop_resolve.h); the "
-    "written file's rounded channels read up to 1e-3 over it";
+    "repaired to its uncleaned ratio on the frames (windows re-solved or smoothed with the pins "
+    "held, io/pop_resolve.h); the written file's rounded channels read up to 1e-3 over it";
+const char* const kEyes =
+    "its right ball repaired by a smoothed window (0.35 over before); left, Head.eyes at frame "
+    "338 reads 0.003 over its uncleaned ratio on the written file, not yet looked into";
 const std::map<std::string, Known>& known() {
   static const std::map<std::string, Known> table = {
       {"02_04.bvh@120", {.pop = 0.36, .why = kSpike}},
-      {"02_06.bvh@120", {.pop = 0.01, .why = kSunk}},
-      {"05_03.bvh@120", {.pop = 0.35, .why = kSunk}},
+      {"05_03.bvh@120", {.pop = 0.01, .why = kEyes}},
       {"06_14.bvh@120", {.pop = 0.06, .why = kSpike}},
       {"07_01.bvh@120", {.pop = 0.05, .why = kSunk}},
-      {"131_01.bvh@120", {.pop = 0.01, .why = kRounded}},
-      {"13_11.bvh@30", {.pop = 0.04, .why = kRoot}},
-      {"13_11.bvh@120", {.pop = 0.02, .why = kRoot}},
-      {"13_26.bvh@30", {.pop = 0.31, .why = kTakeHold}},
       {"16_01.bvh@120", {.pop = 0.11, .why = kSpike}},
-      {"21_01.bvh@30", {.pop = 0.03, .why = kSunk}},
       {"33_01.bvh@30", {.pop = 0.01, .why = kRounded}},
-      {"49_02.bvh@120", {.pop = 0.03, .why = kSunk}},
-      {"49_04.bvh@120", {.pop = 0.10, .why = kSpike}},
-      {"79_08.bvh@30", {.pop = 0.03, .why = kSpike}},
-      {"79_71.bvh@30", {.pop = 0.41, .broken = 1, .why = kSpike}},
       {"79_70.bvh@30", {.pop = 0.01, .why = kLifted}},
-      {"79_91.bvh@120", {.pop = 0.01, .why = kPivot}},
   };
   return table;
 }

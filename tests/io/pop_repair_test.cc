@@ -100,8 +100,10 @@ TEST(PopRepair, RefusesAWindowThatSinksIntoTheFloor) {
   SampledFrames cleaned = uncleaned;
   cleaned.root = gliding().root;
   for (int i = kStep; i < kFrames; ++i) cleaned.root[i].x += 0.06;
-  const PopRepair refused = repair_pops(h, cleaned, uncleaned);
-  PopRepairOptions deep;
+  PopRepairOptions eased;  // the eased windows alone (smoothed, the arm alone moves)
+  eased.resolve = false;
+  const PopRepair refused = repair_pops(h, cleaned, uncleaned, eased);
+  PopRepairOptions deep = eased;
   deep.sink = 0.05;
   const PopRepair sunk = repair_pops(h, cleaned, uncleaned, deep);
   std::cout << "[ figures  ] R_Hand.fingertip pop " << ratio(uncleaned, "R_Hand.fingertip")
