@@ -12,7 +12,10 @@
 // raises no handle's past the larger of its ratio before and its uncleaned one, keeps the mean
 // skate on the result's own contacts within kRepairSkate (and each step within kRepairSkateStep),
 // the window's solids no deeper than kRepairSink (or as deep as they were) and adds no joint-limit
-// violation. All is measured on the window and the frames beside it alone.
+// violation. All is measured on the window and the frames beside it alone. Easing toward the
+// uncleaned motion eases the pins away too, so an eased window short of the lowest tier is also
+// re-solved with the pins held, and where no window of a size reaches it, the popping handle's
+// path is smoothed with the pins held (io/pop_resolve.h); the same checks hold for both.
 #pragma once
 
 #include "clip/sampled_primitive.h"
