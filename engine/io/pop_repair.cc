@@ -10,6 +10,7 @@
 #include "io/footsteps.h"
 #include "io/frame_range.h"
 #include "io/import_quality.h"
+#include "io/pop_resolve.h"
 #include "quality/metrics.h"
 #include "skeleton/forward_kinematics.h"
 #include "skeleton/joint.h"
@@ -55,29 +56,16 @@ Skate skate_of(const CharacterModel& model, const SampledFrames& frames) {
 }
 
 // The deepest any solid reaches below the floor over the frames (metres, 0 above it) and the
-// bodypart-frames outside their joint's limits (quality's limit_violations).
+// bodypart-frames outside their joint's limits: the quality module's penetration and limit
+// violations (no plants, the floor at y = 0).
 struct Floor {
   double depth = 0.0;
   int violations = 0;
 };
 
 Floor floor_of(const CharacterModel& model, const SampledFrames& frames) {
-  const int n = model.bodypart_count();
-  Floor out;
-  Pose pose;
-  Transform world[kMaxBodyparts];
-  for (int f = 0; f < frames.frame_count; ++f) {
-    sampled_pose(frames, f, n, pose);
-    world_transforms(model, pose, std::span<Transform>(world, n));
-    for (int b = 0; b < n; ++b) {
-      out.depth = std::max(out.depth, -lowest_point(model.bodypart(b), world[b]));
-      const Joint& joint = model.bodypart(b).joint;
-      if (joint.type == JointType::kRigidBody) continue;
-      const Quat& q = pose.rotations[b];
-      out.violations += angle_between(q, joint_clamp_rotation(joint, q)) > quality::kLimitTolerance;
-    }
-  }
-  return out;
+  const quality::Metrics m = quality::measure_motion(quality_frames(model, frames), {}, {});
+  return {m.penetration_mm / 1000.0, m.limit_violations};
 }
 
 // Cubic Hermite from p0 (slope m0) to p1 (slope m1) at u in [0, 1], slopes per unit u.
@@ -178,12 +166,17 @@ struct RepairRun {
   Skate skate;                     // the motion's, on its own contacts
   int skate_context = 0;           // frames either side of a window its contacts are found over
 
-  // A window eased, and what it costs.
+  // How a window was made: the clean's change eased; that re-solved with the pins held; the
+  // popping handle's path smoothed with the pins held (io/pop_resolve.h).
+  enum class Kind { kEased, kResolved, kSmoothed };
+
+  // A window, and what it costs.
   struct Candidate {
     int a = 0;
     SampledFrames window;
     Skate skate;  // the motion's with it
     int tier = -1;
+    Kind kind = Kind::kEased;
   };
 
   // The motion's floor and skate as they are over a window's frames and its skate context: the
@@ -241,6 +234,7 @@ struct RepairRun {
       const int a = std::max(0, step - 1 - w), b = std::min(frames - 1, step + w);
       if (b - a < 2) continue;
       std::optional<Before> pre;
+      std::optional<HandleContacts> contacts;
       for (const int part : {-1, limb}) {
         if (best.tier == 0) break;
         Candidate c;
@@ -248,14 +242,66 @@ struct RepairRun {
         ++out.windows_tried;
         c.window = r.eased(a, b, part);
         c.tier = tier(h, c, pre);
+        if (c.tier != 0 && options.resolve) resolve(h, c, pre, contacts, best, out);
         if (c.tier >= 0 && (best.tier < 0 || c.tier < best.tier)) best = std::move(c);
+      }
+      if (best.tier != 0 && options.resolve) {
+        Candidate c;
+        c.a = a;
+        c.window = frame_range(r.frames, a, b);
+        const std::vector<Vec3> path = smooth_path(h, a, b);
+        resolve(h, c, pre, contacts, best, out, &path);
       }
     }
     if (best.tier < 0) return false;
     r.put(best.a, best.window);
     skate = best.skate;
-    ++out.windows_kept;
+    ++(best.kind == Kind::kEased      ? out.windows_kept
+       : best.kind == Kind::kResolved ? out.resolved_kept
+                                      : out.smoothed_kept);
     return true;
+  }
+
+  // Handle h's positions over frames [a, b] as a cubic Hermite between its positions at a and b,
+  // its slopes the steps just outside (none at the motion's ends): its pop smoothed away.
+  std::vector<Vec3> smooth_path(int h, int a, int b) const {
+    const int last = r.frames.frame_count - 1;
+    const Handle& handle = model.handles()[h];
+    Pose pose;
+    auto at = [&](int f) {
+      sampled_pose(r.frames, f, model.bodypart_count(), pose);
+      return handle_position(model, pose, handle);
+    };
+    const Vec3 pa = at(a), pb = at(b), before = at(std::max(0, a - 1)),
+               after = at(std::min(last, b + 1));
+    const double span = double(b - a);
+    std::vector<Vec3> out;
+    for (int f = a; f <= b; ++f)
+      out.push_back(hermite(pa, span * (pa - before), pb, span * (after - pb), (f - a) / span));
+    return out;
+  }
+
+  // The eased window `eased`, short of the lowest tier, re-solved with its contacts held
+  // (io/pop_resolve.h): kept in `best` where it reaches a lower tier than both.
+  void resolve(int h, const Candidate& eased, std::optional<Before>& pre,
+               std::optional<HandleContacts>& contacts, Candidate& best, PopRepair& out,
+               const std::vector<Vec3>* path = nullptr) const {
+    const int frames = r.frames.frame_count, b = eased.a + eased.window.frame_count - 1;
+    const int s0 = std::max(0, eased.a - skate_context),
+              s1 = std::min(frames - 1, b + skate_context);
+    if (!contacts) contacts = own_contacts(model, frame_range(r.frames, s0, s1));
+    std::optional<SampledFrames> held =
+        resolve_window({model, r.frames, *contacts, s0, eased.a, eased.window, h, path});
+    if (!held) return;
+    Candidate c;
+    c.a = eased.a;
+    c.window = std::move(*held);
+    c.kind = path ? Kind::kSmoothed : Kind::kResolved;
+    ++(path ? out.smoothed_tried : out.resolved_tried);
+    c.tier = tier(h, c, pre);
+    if (c.tier >= 0 && (best.tier < 0 || c.tier < best.tier) &&
+        (eased.tier < 0 || c.tier < eased.tier))
+      best = std::move(c);
   }
 };
 
@@ -273,12 +319,17 @@ PopRepair repair_pops(const CharacterModel& model, const SampledFrames& cleaned,
   out.frames = cleaned;
   if (cleaned.frame_count < 4) return out;
   const std::vector<double> unc = pop_ratios(model, uncleaned);
+  // Each handle's ratio over the whole motion, measured again only after a window is kept.
+  std::vector<quality::HandlePop> now =
+      quality::handle_pop_ratios(quality_frames(model, out.frames));
   Repairer r{model, uncleaned, out.frames};
+  std::vector<double> cur;
+  for (const quality::HandlePop& p : now) cur.push_back(p.pop_ratio);
   RepairRun run{model,
                 options,
                 r,
                 unc,
-                pop_ratios(model, cleaned),
+                cur,
                 skate_of(model, cleaned),
                 std::max(kPopContext, int(std::lround(kSkateContext * cleaned.fps)))};
   const size_t handles = unc.size();
@@ -290,8 +341,6 @@ PopRepair repair_pops(const CharacterModel& model, const SampledFrames& cleaned,
   }
   out.skate_before = run.skate.mean();
   for (int round = 0; round < kRepairRounds; ++round) {
-    const std::vector<quality::HandlePop> now =
-        quality::handle_pop_ratios(quality_frames(model, out.frames));
     int worst = -1;
     for (size_t i = 0; i < handles; ++i) {
       run.cur[i] = now[i].pop_ratio;
@@ -301,11 +350,11 @@ PopRepair repair_pops(const CharacterModel& model, const SampledFrames& cleaned,
     }
     if (worst < 0) break;
     given_up[worst] = !run.repair(worst, now[worst].frame, out);
+    if (!given_up[worst]) now = quality::handle_pop_ratios(quality_frames(model, out.frames));
   }
-  const std::vector<double> last = pop_ratios(model, out.frames);
   for (size_t i = 0; i < handles; ++i) {
-    out.handles_repaired += popping[i] && last[i] <= unc[i];
-    out.worst_rise_after = std::max(out.worst_rise_after, last[i] - unc[i]);
+    out.handles_repaired += popping[i] && now[i].pop_ratio <= unc[i];
+    out.worst_rise_after = std::max(out.worst_rise_after, now[i].pop_ratio - unc[i]);
   }
   out.skate_after = skate_of(model, out.frames).mean();
   return out;

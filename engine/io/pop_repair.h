@@ -12,7 +12,10 @@
 // raises no handle's past the larger of its ratio before and its uncleaned one, keeps the mean
 // skate on the result's own contacts within kRepairSkate (and each step within kRepairSkateStep),
 // the window's solids no deeper than kRepairSink (or as deep as they were) and adds no joint-limit
-// violation. All is measured on the window and the frames beside it alone.
+// violation. All is measured on the window and the frames beside it alone. Easing toward the
+// uncleaned motion eases the pins away too, so an eased window short of the lowest tier is also
+// re-solved with the pins held, and where no window of a size reaches it, the popping handle's
+// path is smoothed with the pins held (io/pop_resolve.h); the same checks hold for both.
 #pragma once
 
 #include "clip/sampled_primitive.h"
@@ -34,12 +37,19 @@ struct PopRepairOptions {
   double skate = kRepairSkate;  // metres, the mean skate a window may raise the motion's to
   double sink = kRepairSink;    // metres, the depth a window's solids may reach
   double skate_step = kRepairSkateStep;  // metres, the longest contact step a window may give
+  // Windows short of a repair also re-solved with the pins held (io/pop_resolve.h): each eased
+  // one, and the popping handle's path smoothed.
+  bool resolve = true;
 };
 
 struct PopRepair {
   SampledFrames frames;            // the cleaned motion, repaired
   int windows_tried = 0;           // candidate windows measured
   int windows_kept = 0;            // and kept
+  int resolved_tried = 0;          // eased windows re-solved with their contacts held, measured
+  int resolved_kept = 0;           // and kept
+  int smoothed_tried = 0;          // windows with the popping handle's path smoothed, the pins held
+  int smoothed_kept = 0;           // and kept
   int handles_popping = 0;         // handles whose ratio was over the uncleaned one's before
   int handles_repaired = 0;        // of those, at most the uncleaned one's after
   double worst_rise_before = 0.0;  // the largest rise of a handle's ratio over the uncleaned
