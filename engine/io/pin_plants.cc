@@ -9,6 +9,7 @@
 #include "ik/constraint_engine.h"
 #include "ik/position_constraints.h"
 #include "io/bridged_contacts.h"
+#include "io/heel_pitch.h"
 #include "io/leg_fit.h"
 #include "io/legs.h"
 #include "io/nail_ramps.h"
@@ -377,6 +378,11 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
     }
     kept[foot] = hold;
     out.frames = r.final_cut->frames();
+    // The foot's pitch about a heel nail smoothed before the releases are ramped from it.
+    if (earlier)
+      out.frames = smooth_heel_pitch(model, out.frames, foot, out.feet[foot].runs,
+                                     leg_groups(model, legs[foot].foot), threads)
+                       .frames;
     if (earlier)
       ease_releases(model, foot, leg_groups(model, legs[foot].foot), &earlier->feet[foot], threads,
                     out.feet[foot], out.frames);

@@ -99,14 +99,13 @@ const char* const kPivot =
 const char* const kTakeHold =
     "a heel nail taking hold as the foot comes down (take-holds are not ramped): the ball, free, "
     "drops 4.1 mm the frame after as the heel is held (13_26's left ball at frame 189 at 30 fps: "
-    "a 5.0 mm step between steps of 2.6 and 1.1, eased since by the pop repair; its release at "
-    "frame "
-    "452 leads in now; the largest left, its left ball at frame 587, is not yet looked into)";
+    "a 5.0 mm step between steps of 2.6 and 1.1, eased since by the pop repair, the largest left; "
+    "its release at frame 452 leads in now, and its ball at frame 587, swung about the heel's "
+    "nail, is smoothed about it, io/heel_pitch.h)";
 const std::map<std::string, Known>& known() {
   static const std::map<std::string, Known> table = {
       {"02_04.bvh@30", {.pop = 0.31, .why = kRoot}},
       {"02_04.bvh@120", {.pop = 0.36, .why = kSpike}},
-      {"02_06.bvh@30", {.pop = 1.41, .why = kSunk}},
       {"02_06.bvh@120", {.pop = 0.01, .why = kSunk}},
       {"05_03.bvh@120", {.pop = 0.35, .why = kSunk}},
       {"06_14.bvh@120", {.pop = 0.06, .why = kSpike}},
@@ -114,7 +113,7 @@ const std::map<std::string, Known>& known() {
       {"131_01.bvh@120", {.pop = 1.24, .why = kSunk}},
       {"13_11.bvh@30", {.pop = 0.04, .why = kRoot}},
       {"13_11.bvh@120", {.pop = 0.02, .why = kRoot}},
-      {"13_26.bvh@30", {.pop = 0.60, .why = kTakeHold}},
+      {"13_26.bvh@30", {.pop = 0.37, .why = kTakeHold}},
       {"16_01.bvh@120", {.pop = 0.11, .why = kSpike}},
       {"21_01.bvh@30", {.pop = 0.03, .why = kSunk}},
       {"33_01.bvh@30", {.pop = 0.84, .why = kSpike}},

@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "fixtures/error_of.h"
 #include "fixtures/rest_frames.h"
+#include "io/heel_pitch.h"
 #include "io/style_export.h"
 #include "skeleton/forward_kinematics.h"
 #include "skeleton/humanoid.h"
@@ -212,6 +213,31 @@ TEST(PinPlants, SecondPassKeepsTheHeldNailsTheLegMeets) {
 }
 
 // Skate counts a handle's move only between frames where it touches in the given contacts.
+// 02_06 at 30 fps: the right heel nailed over frames 454..503 with the ball free from 463; the
+// leg's solve swung the ball about the heel 12.2 mm in one frame at frame 491 (steps of 2.2 and
+// 1.6 around it; the capture's 5.0). Smoothed about the nailed heel (io/heel_pitch.h), the ball
+// steps at most a few mm and the heel stays on its nail.
+TEST(PinPlants, SecondPassSmoothsTheBallAboutANailedHeel) {
+  const std::optional<test::CleanedCapture> t = test::cleaned_shared_trial("02_06", 30.0);
+  if (!t) GTEST_SKIP() << "the shared CMU trials are absent";
+  const CharacterModel& h = humanoid();
+  const SampledFrames& own = t->cleaned.own.frames;
+  auto at = [&](const char* handle, int f) {
+    Pose p;
+    sampled_pose(own, f, h.bodypart_count(), p);
+    return handle_position(h, p, h.handle(handle));
+  };
+  double step = 0.0, heel = 0.0;
+  for (int f = 464; f <= 502; ++f) {
+    step = std::max(step, glm::length(at("R_Foot.ball", f) - at("R_Foot.ball", f - 1)));
+    heel = std::max(heel, glm::length(at("R_Foot.heel", f) - at("R_Foot.heel", 463)));
+  }
+  std::cout << "[ figures  ] right ball's largest step over 464..502 " << 1000.0 * step
+            << " mm, the heel off its nail " << 1000.0 * heel << " mm\n";
+  EXPECT_LT(step, 4e-3);
+  EXPECT_LT(heel, 2e-4);
+}
+
 TEST(PinPlants, SkateIsMeasuredWhereAHandleTouches) {
   const CharacterModel& h = humanoid();
   const SampledFrames in = drifting_step();
@@ -263,6 +289,11 @@ TEST(PinPlants, RefusesPlantsOutsideTheFrames) {
               max_plant_skate(h, in, {{0, -1, 4, 0.0, 0.0, 0.0}});
             }),
             "max_plant_skate: plant of frames -1..4 lies outside the 45 frames");
+  EXPECT_EQ(error_of([&] { smooth_heel_pitch(h, in, 2, {}, kNoGroups); }),
+            "heel pitch: foot 2 is neither 0 (left) nor 1 (right)");
+  EXPECT_EQ(error_of([&] { smooth_heel_pitch(h, in, 0, {{.first = 40, .last = 45}}, kNoGroups); }),
+            "heel pitch: a nail of handle 0 over frames 40..45 is not a heel (0) or ball (1) nail "
+            "within the 45 frames");
 }
 
 TEST(StyleExport, WrittenStyleLoadsBackWithTheFramesAndFootsteps) {

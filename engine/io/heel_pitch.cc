@@ -1,0 +1,201 @@
+#include "io/heel_pitch.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "core/error.h"
+#include "ik/constraint_engine.h"
+#include "ik/position_constraints.h"
+#include "io/footsteps.h"
+#include "io/legs.h"
+#include "io/path_nail.h"
+#include "quality/metrics.h"
+#include "skeleton/forward_kinematics.h"
+
+namespace shaker {
+
+namespace {
+
+// Frames on each side of a stretch its pop ratio is measured over, and the ratio it may reach
+// wherever pinned popped less (as nail_ramps' checks).
+constexpr int kPopWindow = 3;
+constexpr double kSmoothPop = 1.0;
+constexpr double kPopTie = 1e-9;
+
+struct Stretch {
+  int first = 0, last = 0;
+};
+
+// The frames a heel nail holds and no ball nail does, in runs at least `shortest` long.
+std::vector<Stretch> heel_stretches(const std::vector<NailRun>& runs, int frames, int shortest) {
+  std::array<std::vector<char>, 2> nailed = {std::vector<char>(frames, 0),
+                                             std::vector<char>(frames, 0)};
+  for (const NailRun& r : runs)
+    std::fill(nailed[r.handle].begin() + r.first, nailed[r.handle].begin() + r.last + 1, 1);
+  std::vector<Stretch> out;
+  for (int f = 0; f < frames;) {
+    if (!nailed[0][f] || nailed[1][f]) {
+      ++f;
+      continue;
+    }
+    int last = f;
+    while (last + 1 < frames && nailed[0][last + 1] && !nailed[1][last + 1]) ++last;
+    if (last - f + 1 >= shortest) out.push_back({f, last});
+    f = last + 1;
+  }
+  return out;
+}
+
+// The pinned foot per frame: heel, ball and the sole's lowest point.
+struct FootPath {
+  std::vector<Vec3> heel, ball;
+  std::vector<double> sole;
+};
+
+FootPath foot_path(const CharacterModel& model, const SampledFrames& f, int foot,
+                   const std::array<ik::ActorPoint, 2>& points) {
+  FootPath path;
+  Pose pose;
+  const int n = model.bodypart_count();
+  Transform world[kMaxBodyparts];
+  for (int i = 0; i < f.frame_count; ++i) {
+    sampled_pose(f, i, n, pose);
+    world_transforms(model, pose, std::span<Transform>(world, n));
+    path.heel.push_back(world[points[0].bodypart].apply(points[0].local));
+    path.ball.push_back(world[points[1].bodypart].apply(points[1].local));
+    path.sole.push_back(foot_lowest_point(model, std::span<const Transform>(world, n), foot));
+  }
+  return path;
+}
+
+// 0 at 0 and 1 at 1 with zero slope at both.
+double smoothstep(double u) { return u * u * (3.0 - 2.0 * u); }
+
+// The ball's targets over a stretch: its arm from the heel the mean of the arms `half` frames
+// each side (within the stretch), its length the pinned one's, eased from the pinned arm at the
+// stretch's ends (there the ball's path joins its nail or its free swing as pinned).
+std::vector<Vec3> smoothed_ball(const Stretch& s, const FootPath& path, int half) {
+  std::vector<Vec3> out;
+  for (int f = s.first; f <= s.last; ++f) {
+    Vec3 mean{0.0};
+    const int a = std::max(s.first, f - half), b = std::min(s.last, f + half);
+    for (int g = a; g <= b; ++g) mean += path.ball[g] - path.heel[g];
+    mean /= double(b - a + 1);
+    const Vec3 arm = path.ball[f] - path.heel[f];
+    const double w =
+        smoothstep(std::clamp(double(std::min(f - s.first, s.last - f)) / half, 0.0, 1.0));
+    const Vec3 eased = (1.0 - w) * arm + w * mean;
+    out.push_back(path.heel[f] + glm::normalize(eased) * glm::length(arm));
+  }
+  return out;
+}
+
+// The pop ratios of the foot's heel and ball over frames [first, last] alone.
+std::array<double, 2> foot_pops(const CharacterModel& model, const SampledFrames& frames,
+                                const Leg& leg, int first, int last) {
+  quality::MotionFrames m{&model, frames.fps, frames.start, {}};
+  m.poses.resize(last - first + 1);
+  for (int f = first; f <= last; ++f)
+    sampled_pose(frames, f, model.bodypart_count(), m.poses[f - first]);
+  std::array<double, 2> out{};
+  for (const quality::HandlePop& p : quality::handle_pop_ratios(m)) {
+    if (p.handle == leg.heel->name) out[0] = p.pop_ratio;
+    if (p.handle == leg.ball->name) out[1] = p.pop_ratio;
+  }
+  return out;
+}
+
+// Does the smoothed stretch fail: the heel off its nail by more than kHeelSlip (the leg at its
+// reach: the engine's tolerance is finer, and 02_06's right heel at 30 fps, 0.05 mm off at frame
+// 482, is no skate), a handle popping more around it, the sole deeper, a joint turned too far?
+constexpr double kHeelSlip = 0.1e-3;  // metres
+
+bool fails(const CharacterModel& model, const SampledFrames& pinned, const SampledFrames& smooth,
+           const Leg& leg, const std::array<ik::ActorPoint, 2>& points, const FootPath& path,
+           int foot, const Stretch& s) {
+  const int first = std::max(0, s.first - kPopWindow);
+  const int last = std::min(pinned.frame_count - 1, s.last + kPopWindow);
+  const std::array<double, 2> before = foot_pops(model, pinned, leg, first, last);
+  const std::array<double, 2> after = foot_pops(model, smooth, leg, first, last);
+  for (int h = 0; h < 2; ++h)
+    if (after[h] > std::max(kSmoothPop, before[h]) + kPopTie) return true;
+  const int n = model.bodypart_count();
+  Pose pose;
+  Transform world[kMaxBodyparts];
+  for (int f = s.first; f <= s.last; ++f) {
+    sampled_pose(smooth, f, n, pose);
+    world_transforms(model, pose, std::span<Transform>(world, n));
+    const Vec3 heel = world[points[0].bodypart].apply(points[0].local);
+    const double sole = foot_lowest_point(model, std::span<const Transform>(world, n), foot);
+    if (glm::length(heel - path.heel[f]) > kHeelSlip ||
+        sole < std::min(0.0, path.sole[f]) - kRampSink)
+      return true;
+    for (int j = 0; j < n; ++j) {
+      const size_t at = size_t(f) * n + j;
+      if (angle_between(quat_exp(pinned.rotations[at]), quat_exp(smooth.rotations[at])) >
+          kMaxRampTurn)
+        return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+HeelPitch smooth_heel_pitch(const CharacterModel& model, const SampledFrames& pinned, int foot,
+                            const std::vector<NailRun>& runs, GroupSet groups, int threads) {
+  if (foot < 0 || foot > 1)
+    throw Error("heel pitch: foot " + std::to_string(foot) + " is neither 0 (left) nor 1 (right)");
+  for (const NailRun& r : runs)
+    if (r.handle < 0 || r.handle > 1 || r.first < 0 || r.last < r.first ||
+        r.last >= pinned.frame_count)
+      throw Error("heel pitch: a nail of handle " + std::to_string(r.handle) + " over frames " +
+                  std::to_string(r.first) + ".." + std::to_string(r.last) +
+                  " is not a heel (0) or ball (1) nail within the " +
+                  std::to_string(pinned.frame_count) + " frames");
+  HeelPitch out;
+  out.frames = pinned;
+  const int half = std::max(1, int(std::lround(kPitchWindow * pinned.fps)));
+  const std::vector<Stretch> stretches = heel_stretches(runs, pinned.frame_count, 2 * half + 1);
+  if (stretches.empty()) return out;
+  const Leg leg = character_legs(model)[foot];
+  const std::array<ik::ActorPoint, 2> points = {ik::actor_point(model, leg.heel->name),
+                                                ik::actor_point(model, leg.ball->name)};
+  const FootPath path = foot_path(model, pinned, foot, points);
+  // Every stretch's targets meet `pinned` at its ends, so the engine's keys there are the pinned
+  // poses and a stretch's frames depend on the pinned frames alone: one solve for them all.
+  std::vector<ik::TimedConstraint> constraints;
+  for (const Stretch& s : stretches) {
+    const double t0 = pinned.start + s.first / pinned.fps;
+    constraints.push_back(
+        path_nail(points[1], smoothed_ball(s, path, half), t0, pinned.fps, groups));
+    constraints.push_back(path_nail(
+        points[0], std::vector<Vec3>(path.heel.begin() + s.first, path.heel.begin() + s.last + 1),
+        t0, pinned.fps, groups));
+  }
+  ik::ConstraintEngineOptions options;
+  options.fps = pinned.fps;
+  options.threads = threads;
+  const ik::ConstraintEngineResult r = ik::run_constraint_engine(
+      std::make_shared<SampledPrimitive>(model, pinned), constraints, {}, options);
+  const SampledFrames& solved = r.final_cut->frames();
+  const int n = model.bodypart_count();
+  for (const Stretch& s : stretches) {
+    if (fails(model, pinned, solved, leg, points, path, foot, s)) {
+      ++out.dropped;
+      continue;
+    }
+    ++out.smoothed;
+    for (int f = s.first + 1; f < s.last; ++f) {
+      out.frames.root[f] = solved.root[f];
+      std::copy_n(solved.rotations.begin() + size_t(f) * n, n,
+                  out.frames.rotations.begin() + size_t(f) * n);
+    }
+  }
+  return out;
+}
+
+}  // namespace shaker
