@@ -10,6 +10,7 @@
 #include "ik/constraint_engine.h"
 #include "ik/position_constraints.h"
 #include "io/footsteps.h"
+#include "io/frame_range.h"
 #include "io/legs.h"
 #include "io/path_nail.h"
 #include "quality/metrics.h"
@@ -24,6 +25,10 @@ namespace {
 constexpr int kPopWindow = 3;
 constexpr double kSmoothPop = 1.0;
 constexpr double kPopTie = 1e-9;
+// Only a stretch whose ball pops (its pop ratio over the stretch at least kPitchPop) is smoothed:
+// each stretch smoothed cost the clean of 13_26 at 30 fps 13 ms over its 21 (69 -> 82 ms), and
+// those whose ball popped less came out no smoother.
+constexpr double kPitchPop = 3.0;
 
 struct Stretch {
   int first = 0, last = 0;
@@ -159,41 +164,43 @@ HeelPitch smooth_heel_pitch(const CharacterModel& model, const SampledFrames& pi
   HeelPitch out;
   out.frames = pinned;
   const int half = std::max(1, int(std::lround(kPitchWindow * pinned.fps)));
-  const std::vector<Stretch> stretches = heel_stretches(runs, pinned.frame_count, 2 * half + 1);
-  if (stretches.empty()) return out;
   const Leg leg = character_legs(model)[foot];
+  std::vector<Stretch> stretches = heel_stretches(runs, pinned.frame_count, 2 * half + 1);
+  std::erase_if(stretches, [&](const Stretch& s) {
+    return foot_pops(model, pinned, leg, s.first, s.last)[1] < kPitchPop;
+  });
+  if (stretches.empty()) return out;
   const std::array<ik::ActorPoint, 2> points = {ik::actor_point(model, leg.heel->name),
                                                 ik::actor_point(model, leg.ball->name)};
   const FootPath path = foot_path(model, pinned, foot, points);
-  // Every stretch's targets meet `pinned` at its ends, so the engine's keys there are the pinned
-  // poses and a stretch's frames depend on the pinned frames alone: one solve for them all.
-  std::vector<ik::TimedConstraint> constraints;
-  for (const Stretch& s : stretches) {
-    const double t0 = pinned.start + s.first / pinned.fps;
-    constraints.push_back(
-        path_nail(points[1], smoothed_ball(s, path, half), t0, pinned.fps, groups));
-    constraints.push_back(path_nail(
-        points[0], std::vector<Vec3>(path.heel.begin() + s.first, path.heel.begin() + s.last + 1),
-        t0, pinned.fps, groups));
-  }
   ik::ConstraintEngineOptions options;
   options.fps = pinned.fps;
   options.threads = threads;
-  const ik::ConstraintEngineResult r = ik::run_constraint_engine(
-      std::make_shared<SampledPrimitive>(model, pinned), constraints, {}, options);
-  const SampledFrames& solved = r.final_cut->frames();
   const int n = model.bodypart_count();
+  // Each stretch solved on its own frames: its targets meet `pinned` at its ends, so the engine's
+  // keys there are the pinned poses (a solve over the whole motion cost 13_26's clean 7 ms).
   for (const Stretch& s : stretches) {
-    if (fails(model, pinned, solved, leg, points, path, foot, s)) {
+    const std::vector<ik::TimedConstraint> constraints = {
+        path_nail(points[1], smoothed_ball(s, path, half), 0.0, pinned.fps, groups),
+        path_nail(points[0],
+                  std::vector<Vec3>(path.heel.begin() + s.first, path.heel.begin() + s.last + 1),
+                  0.0, pinned.fps, groups)};
+    const ik::ConstraintEngineResult r = ik::run_constraint_engine(
+        std::make_shared<SampledPrimitive>(model, frame_range(pinned, s.first, s.last)),
+        constraints, {}, options);
+    const SampledFrames& solved = r.final_cut->frames();
+    SampledFrames smooth = out.frames;
+    for (int f = s.first + 1; f < s.last; ++f) {
+      smooth.root[f] = solved.root[f - s.first];
+      std::copy_n(solved.rotations.begin() + size_t(f - s.first) * n, n,
+                  smooth.rotations.begin() + size_t(f) * n);
+    }
+    if (fails(model, out.frames, smooth, leg, points, path, foot, s)) {
       ++out.dropped;
       continue;
     }
     ++out.smoothed;
-    for (int f = s.first + 1; f < s.last; ++f) {
-      out.frames.root[f] = solved.root[f];
-      std::copy_n(solved.rotations.begin() + size_t(f) * n, n,
-                  out.frames.rotations.begin() + size_t(f) * n);
-    }
+    out.frames = std::move(smooth);
   }
   return out;
 }
