@@ -51,10 +51,31 @@ void hold_ball_on_heel(const std::vector<Vec3>& ball_path, const std::vector<cha
   }
 }
 
+// With low gaps (the second pass), a heel's gap of at most kLowBridge between two touches, over
+// which it rises at most kLowRise above the touch before and after which it touches again within
+// kLowSlide of it (the foot rocking on the spot rather than stepping), is bridged too: released
+// and nailed again, 79_71's left heel at 30 fps rose 3.4 mm over frames 47..52 and came down 2.9
+// mm from where it left, its step at frame 52 a pop (2.3 mm between 0.8 and 1.2; pop ratio 2.3,
+// the capture's 1.9). Up to 10 mm of slide, 02_04's right heel at 120 fps (6.4 mm over 204..218)
+// bridged left the pop repair unable to ease the other heel (its pop rise 0.36 -> 1.70); in the
+// first pass too, or for the ball, 21_01's right fingertip at 30 fps rose 0.022 -> 0.055.
+constexpr double kLowBridge = 0.2;   // seconds
+constexpr double kLowRise = 0.005;   // metres
+constexpr double kLowSlide = 0.003;  // metres
+
+bool low_gap(const std::vector<Vec3>& path, int last_on, int f, double fps) {
+  if (f - last_on - 1 > int(std::lround(kLowBridge * fps))) return false;
+  const Vec3 slide = path[f] - path[last_on];
+  if (std::hypot(slide.x, slide.z) > kLowSlide) return false;
+  for (int g = last_on + 1; g < f; ++g)
+    if (path[g].y - path[last_on].y > kLowRise) return false;
+  return true;
+}
+
 }  // namespace
 
 HandleContacts bridged_contacts(const CharacterModel& model, const SampledFrames& frames,
-                                const std::vector<FootPlant>& plants) {
+                                const std::vector<FootPlant>& plants, bool low_gaps) {
   const FootPoints paths = foot_points(model, frames);
   HandleContacts c = handle_contacts(paths, frames.fps);
   const int bridge = std::max(1, int(std::lround(kBridge * frames.fps)));
@@ -65,7 +86,9 @@ HandleContacts bridged_contacts(const CharacterModel& model, const SampledFrames
       int last_on = -1;
       for (int f = p.first_frame; f <= p.last_frame; ++f) {
         if (!touch[f]) continue;
-        const bool starts = last_on < 0 || f - last_on - 1 > bridge;
+        const bool starts =
+            last_on < 0 || (f - last_on - 1 > bridge &&
+                            !(low_gaps && h == 0 && low_gap(path, last_on, f, frames.fps)));
         if (starts && spike(touch, path, f, frames.fps)) {
           touch[f] = 0;
           continue;

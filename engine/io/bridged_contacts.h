@@ -10,8 +10,10 @@
 
 namespace shaker {
 
-// The heel and ball contacts of `frames` (handle_contacts), edited inside each of `plants`.
+// The heel and ball contacts of `frames` (handle_contacts), edited inside each of `plants`; with
+// `low_gaps` (the clean's second pass), a heel's gap of at most 0.25 s over which it rises at most
+// 10 mm is bridged too.
 HandleContacts bridged_contacts(const CharacterModel& model, const SampledFrames& frames,
-                                const std::vector<FootPlant>& plants);
+                                const std::vector<FootPlant>& plants, bool low_gaps = false);
 
 }  // namespace shaker

@@ -262,8 +262,8 @@ std::array<std::vector<ik::TimedConstraint>, 2> plant_nails(const CharacterModel
                                                             const SampledFrames& frames,
                                                             const std::vector<FootPlant>& plants,
                                                             const SampledPrimitive& rough,
-                                                            PinnedPlants& out) {
-  const HandleContacts contacts = bridged_contacts(model, frames, plants);
+                                                            bool second, PinnedPlants& out) {
+  const HandleContacts contacts = bridged_contacts(model, frames, plants, second);
   std::array<std::vector<ik::TimedConstraint>, 2> nails;  // per foot
   const std::array<Leg, 2> legs = character_legs(model);
   for (const FootPlant& p : plants) {
@@ -316,7 +316,7 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
   }
   auto rough = std::make_shared<SampledPrimitive>(model, frames);
   const std::array<std::vector<ik::TimedConstraint>, 2> nails =
-      plant_nails(model, frames, plants, *rough, out);
+      plant_nails(model, frames, plants, *rough, earlier != nullptr, out);
   const std::array<Leg, 2> legs = character_legs(model);
   // With the earlier pass's nails this one leaves free held again (hold_earlier), per foot.
   std::array<std::vector<ik::TimedConstraint>, 2> held = nails;

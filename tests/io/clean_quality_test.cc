@@ -121,7 +121,6 @@ const std::map<std::string, Known>& known() {
       {"49_02.bvh@120", {.pop = 0.11, .why = kSunk}},
       {"49_04.bvh@120", {.pop = 0.10, .why = kSpike}},
       {"79_08.bvh@30", {.pop = 0.03, .why = kSpike}},
-      {"79_71.bvh@30", {.pop = 0.41, .broken = 1, .why = kSpike}},
       {"79_70.bvh@30", {.pop = 0.01, .why = kLifted}},
       {"79_91.bvh@30", {.pop = 0.47, .why = kPivot}},
       {"79_91.bvh@120", {.pop = 0.01, .why = kPivot}},

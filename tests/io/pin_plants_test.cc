@@ -238,6 +238,28 @@ TEST(PinPlants, SecondPassSmoothsTheBallAboutANailedHeel) {
   EXPECT_LT(heel, 2e-4);
 }
 
+// 79_71 at 30 fps: the result's left heel lets go at frame 46 and touches again at 53, 2.9 mm
+// from where it left, having risen 3.4 mm: nailed again there, the frames between were a pop at
+// frame 52 (2.3 mm between steps of 0.8 and 1.2). The second pass bridges the gap.
+TEST(PinPlants, SecondPassBridgesAHeelsLowGap) {
+  const std::optional<test::CleanedCapture> t = test::cleaned_shared_trial("79_71", 30.0);
+  if (!t) GTEST_SKIP() << "the shared CMU trials are absent";
+  const CharacterModel& h = humanoid();
+  const std::vector<NailRun>& runs = t->cleaned.own.feet[0].runs;
+  EXPECT_TRUE(std::any_of(runs.begin(), runs.end(), [](const NailRun& r) {
+    return r.handle == 0 && r.first <= 46 && r.last >= 53;
+  })) << "the left heel is not nailed through frames 46..53";
+  auto at = [&](int f) {
+    Pose p;
+    sampled_pose(t->cleaned.own.frames, f, h.bodypart_count(), p);
+    return handle_position(h, p, h.handle("L_Foot.heel"));
+  };
+  double step = 0.0;
+  for (int f = 45; f <= 54; ++f) step = std::max(step, glm::length(at(f) - at(f - 1)));
+  std::cout << "[ figures  ] left heel's largest step over 45..54 " << 1000.0 * step << " mm\n";
+  EXPECT_LT(step, 5e-4);
+}
+
 TEST(PinPlants, SkateIsMeasuredWhereAHandleTouches) {
   const CharacterModel& h = humanoid();
   const SampledFrames in = drifting_step();
