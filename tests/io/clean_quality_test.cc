@@ -82,7 +82,8 @@ const char* const kRoot =
 const char* const kSpike =
     "a capture step beside a pinned run: the same step the capture takes reads as a pop once the "
     "frames around it hold still (21_01's right ball at frame 104 at 30 fps: 14 and 15 mm out and "
-    "back)";
+    "back; 131_01's left ball at frame 464 at 120 fps drops 28.2 mm in the capture, its ratio "
+    "16.7 -> 17.9 as the ball's nail from 465 holds the frames after it still)";
 const char* const kSunk =
     "the uncleaned motion's own depth where the floor lift (io/floor_lift.h) leaves a stretch as "
     "it was because each of its lifts would pop a handle (49_04 at 30 fps until a last try lifted "
@@ -102,6 +103,15 @@ const char* const kTakeHold =
     "a 5.0 mm step between steps of 2.6 and 1.1, eased since by the pop repair, the largest left; "
     "its release at frame 452 leads in now, and its ball at frame 587, swung about the heel's "
     "nail, is smoothed about it, io/heel_pitch.h)";
+const char* const kFarRelease =
+    "a ball nail let go where the capture's ball has moved on from it: 33_01's right ball at 30 "
+    "fps, nailed over frames 2..54 16 mm from the capture's, steps 16.6 mm at frame 55 in the "
+    "first pass, 8.3 and 8.2 on the second's ramp; held to frame 60 (low gaps of up to 10 mm "
+    "bridged on both passes, the ball's too) it rose none, but 02_04 at 120 fps rose 1.70";
+held through its touches to
+    "
+    "frame 60 (a low gap bridged on both passes for the ball too) it rose none, but 02_04 at 120 "
+    "fps then rose 1.70";
 const std::map<std::string, Known>& known() {
   static const std::map<std::string, Known> table = {
       {"02_04.bvh@30", {.pop = 0.31, .why = kRoot}},
@@ -110,13 +120,13 @@ const std::map<std::string, Known>& known() {
       {"05_03.bvh@120", {.pop = 0.35, .why = kSunk}},
       {"06_14.bvh@120", {.pop = 0.06, .why = kSpike}},
       {"07_01.bvh@120", {.pop = 0.05, .why = kSunk}},
-      {"131_01.bvh@120", {.pop = 1.24, .why = kSunk}},
+      {"131_01.bvh@120", {.pop = 1.24, .why = kSpike}},
       {"13_11.bvh@30", {.pop = 0.04, .why = kRoot}},
       {"13_11.bvh@120", {.pop = 0.02, .why = kRoot}},
       {"13_26.bvh@30", {.pop = 0.37, .why = kTakeHold}},
       {"16_01.bvh@120", {.pop = 0.11, .why = kSpike}},
       {"21_01.bvh@30", {.pop = 0.03, .why = kSunk}},
-      {"33_01.bvh@30", {.pop = 0.84, .why = kSpike}},
+      {"33_01.bvh@30", {.pop = 0.84, .why = kFarRelease}},
       {"35_01.bvh@30", {.pop = 0.30, .why = kSpike}},
       {"49_02.bvh@120", {.pop = 0.11, .why = kSunk}},
       {"49_04.bvh@120", {.pop = 0.10, .why = kSpike}},
