@@ -108,10 +108,6 @@ const char* const kFarRelease =
     "fps, nailed over frames 2..54 16 mm from the capture's, steps 16.6 mm at frame 55 in the "
     "first pass, 8.3 and 8.2 on the second's ramp; held to frame 60 (low gaps of up to 10 mm "
     "bridged on both passes, the ball's too) it rose none, but 02_04 at 120 fps rose 1.70";
-held through its touches to
-    "
-    "frame 60 (a low gap bridged on both passes for the ball too) it rose none, but 02_04 at 120 "
-    "fps then rose 1.70";
 const std::map<std::string, Known>& known() {
   static const std::map<std::string, Known> table = {
       {"02_04.bvh@30", {.pop = 0.31, .why = kRoot}},
