@@ -9,6 +9,7 @@
 #include "ik/constraint_engine.h"
 #include "ik/position_constraints.h"
 #include "io/bridged_contacts.h"
+#include "io/heel_pitch.h"
 #include "io/leg_fit.h"
 #include "io/legs.h"
 #include "io/nail_ramps.h"
@@ -261,8 +262,8 @@ std::array<std::vector<ik::TimedConstraint>, 2> plant_nails(const CharacterModel
                                                             const SampledFrames& frames,
                                                             const std::vector<FootPlant>& plants,
                                                             const SampledPrimitive& rough,
-                                                            PinnedPlants& out) {
-  const HandleContacts contacts = bridged_contacts(model, frames, plants);
+                                                            bool second, PinnedPlants& out) {
+  const HandleContacts contacts = bridged_contacts(model, frames, plants, second);
   std::array<std::vector<ik::TimedConstraint>, 2> nails;  // per foot
   const std::array<Leg, 2> legs = character_legs(model);
   for (const FootPlant& p : plants) {
@@ -315,7 +316,7 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
   }
   auto rough = std::make_shared<SampledPrimitive>(model, frames);
   const std::array<std::vector<ik::TimedConstraint>, 2> nails =
-      plant_nails(model, frames, plants, *rough, out);
+      plant_nails(model, frames, plants, *rough, earlier != nullptr, out);
   const std::array<Leg, 2> legs = character_legs(model);
   // With the earlier pass's nails this one leaves free held again (hold_earlier), per foot.
   std::array<std::vector<ik::TimedConstraint>, 2> held = nails;
@@ -377,6 +378,11 @@ PinnedPlants pin_plants(const CharacterModel& model, const SampledFrames& frames
     }
     kept[foot] = hold;
     out.frames = r.final_cut->frames();
+    // The foot's pitch about a heel nail smoothed before the releases are ramped from it.
+    if (earlier)
+      out.frames = smooth_heel_pitch(model, out.frames, foot, out.feet[foot].runs,
+                                     leg_groups(model, legs[foot].foot), threads)
+                       .frames;
     if (earlier)
       ease_releases(model, foot, leg_groups(model, legs[foot].foot), &earlier->feet[foot], threads,
                     out.feet[foot], out.frames);
