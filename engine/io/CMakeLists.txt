@@ -11,6 +11,6 @@ shaker_module(io
 # the ik module (Eigen) nor the style module: --clean's plant pinning through the constraint
 # engine, the style export, and the quality metrics of imported motion.
 shaker_module(io_adopt
-  SOURCES pin_plants.cc bridged_contacts.cc nail_ramps.cc floor_lift.cc path_nail.cc heel_pitch.cc pop_repair.cc pop_resolve.cc style_export.cc
+  SOURCES pin_plants.cc bridged_contacts.cc nail_ramps.cc floor_lift.cc path_nail.cc heel_pitch.cc pop_repair.cc pop_resolve.cc foot_pops.cc style_export.cc
     import_quality.cc
   DEPS shaker_io shaker_ik shaker_style shaker_quality)

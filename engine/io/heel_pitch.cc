@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "ik/constraint_engine.h"
 #include "ik/position_constraints.h"
+#include "io/foot_pops.h"
 #include "io/footsteps.h"
 #include "io/frame_range.h"
 #include "io/legs.h"
@@ -20,11 +21,6 @@ namespace shaker {
 
 namespace {
 
-// Frames on each side of a stretch its pop ratio is measured over, and the ratio it may reach
-// wherever pinned popped less (as nail_ramps' checks).
-constexpr int kPopWindow = 3;
-constexpr double kSmoothPop = 1.0;
-constexpr double kPopTie = 1e-9;
 // Only a stretch whose ball pops (its pop ratio over the stretch at least kPitchPop) is smoothed:
 // each stretch smoothed cost the clean of 13_26 at 30 fps 13 ms over its 21 (69 -> 82 ms), and
 // those whose ball popped less came out no smoother.
@@ -98,21 +94,6 @@ std::vector<Vec3> smoothed_ball(const Stretch& s, const FootPath& path, int half
   return out;
 }
 
-// The pop ratios of the foot's heel and ball over frames [first, last] alone.
-std::array<double, 2> foot_pops(const CharacterModel& model, const SampledFrames& frames,
-                                const Leg& leg, int first, int last) {
-  quality::MotionFrames m{&model, frames.fps, frames.start, {}};
-  m.poses.resize(last - first + 1);
-  for (int f = first; f <= last; ++f)
-    sampled_pose(frames, f, model.bodypart_count(), m.poses[f - first]);
-  std::array<double, 2> out{};
-  for (const quality::HandlePop& p : quality::handle_pop_ratios(m)) {
-    if (p.handle == leg.heel->name) out[0] = p.pop_ratio;
-    if (p.handle == leg.ball->name) out[1] = p.pop_ratio;
-  }
-  return out;
-}
-
 // Does the smoothed stretch fail: the heel off its nail by more than kHeelSlip (the leg at its
 // reach: the engine's tolerance is finer, and 02_06's right heel at 30 fps, 0.05 mm off at frame
 // 482, is no skate), a handle popping more around it, the sole deeper, a joint turned too far?
@@ -121,12 +102,7 @@ constexpr double kHeelSlip = 0.1e-3;  // metres
 bool fails(const CharacterModel& model, const SampledFrames& pinned, const SampledFrames& smooth,
            const Leg& leg, const std::array<ik::ActorPoint, 2>& points, const FootPath& path,
            int foot, const Stretch& s) {
-  const int first = std::max(0, s.first - kPopWindow);
-  const int last = std::min(pinned.frame_count - 1, s.last + kPopWindow);
-  const std::array<double, 2> before = foot_pops(model, pinned, leg, first, last);
-  const std::array<double, 2> after = foot_pops(model, smooth, leg, first, last);
-  for (int h = 0; h < 2; ++h)
-    if (after[h] > std::max(kSmoothPop, before[h]) + kPopTie) return true;
+  if (foot_pops_more(model, pinned, smooth, leg, s.first, s.last)) return true;
   const int n = model.bodypart_count();
   Pose pose;
   Transform world[kMaxBodyparts];
@@ -138,12 +114,7 @@ bool fails(const CharacterModel& model, const SampledFrames& pinned, const Sampl
     if (glm::length(heel - path.heel[f]) > kHeelSlip ||
         sole < std::min(0.0, path.sole[f]) - kRampSink)
       return true;
-    for (int j = 0; j < n; ++j) {
-      const size_t at = size_t(f) * n + j;
-      if (angle_between(quat_exp(pinned.rotations[at]), quat_exp(smooth.rotations[at])) >
-          kMaxRampTurn)
-        return true;
-    }
+    if (widest_turn(model, pinned, smooth, f) > kMaxRampTurn) return true;
   }
   return false;
 }

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "ik/constraint_engine.h"
 #include "ik/position_constraints.h"
+#include "io/foot_pops.h"
 #include "io/footsteps.h"
 #include "io/legs.h"
 #include "io/path_nail.h"
@@ -34,15 +35,6 @@ struct Ramp {
   bool leads = false;   // lead_in's: raised, ending where the other handle's nail lets go
   int end() const { return edge + inner + 1; }
 };
-
-// Frames on each side of a ramp its pop ratio is measured over, and the ratio a ramp may reach
-// wherever the release it eases popped less (1: a step no larger than both its neighbours).
-constexpr int kPopWindow = 3;
-constexpr double kSmoothPop = 1.0;
-// A ramp that leaves its foot as pinned pops as much as the release, to rounding: such a tie, read
-// as more, dropped 13_26's left ball ramp at frame 171 at 30 fps on one solve and kept it on
-// another.
-constexpr double kPopTie = 1e-9;
 
 // The pinned foot, per frame: its handles' world positions ([0] heel, [1] ball) and the height
 // of its sole's lowest point (foot and toes solids) above the floor.
@@ -299,46 +291,6 @@ FootFrame foot_frame(const CharacterModel& model, const SampledFrames& frames, i
   return out;
 }
 
-// The largest turn of any joint between two frames' poses.
-double widest_turn(const CharacterModel& model, const SampledFrames& a, const SampledFrames& b,
-                   int f) {
-  const int n = model.bodypart_count();
-  double widest = 0.0;
-  for (int j = 0; j < n; ++j) {
-    const size_t at = size_t(f) * n + j;
-    widest = std::max(widest, angle_between(quat_exp(a.rotations[at]), quat_exp(b.rotations[at])));
-  }
-  return widest;
-}
-
-// The pop ratios (quality/metrics.h, the definition every command reports) of the foot's heel
-// and ball over frames [first, last] alone.
-std::array<double, 2> foot_pops(const CharacterModel& model, const SampledFrames& frames,
-                                const Leg& leg, int first, int last) {
-  quality::MotionFrames m{&model, frames.fps, frames.start, {}};
-  m.poses.resize(last - first + 1);
-  for (int f = first; f <= last; ++f)
-    sampled_pose(frames, f, model.bodypart_count(), m.poses[f - first]);
-  std::array<double, 2> out{};
-  for (const quality::HandlePop& p : quality::handle_pop_ratios(m)) {
-    if (p.handle == leg.heel->name) out[0] = p.pop_ratio;
-    if (p.handle == leg.ball->name) out[1] = p.pop_ratio;
-  }
-  return out;
-}
-
-// Does either handle pop more around the ramp than around the release, beyond kSmoothPop?
-bool pops_more(const CharacterModel& model, const SampledFrames& pinned,
-               const SampledFrames& ramped, const Leg& leg, const Ramp& ramp) {
-  const int first = std::max(0, ramp.edge - kPopWindow);
-  const int last = std::min(pinned.frame_count - 1, ramp.end() + kPopWindow);
-  const std::array<double, 2> before = foot_pops(model, pinned, leg, first, last);
-  const std::array<double, 2> after = foot_pops(model, ramped, leg, first, last);
-  for (int h = 0; h < 2; ++h)
-    if (after[h] > std::max(kSmoothPop, before[h]) + kPopTie) return true;
-  return false;
-}
-
 // The frames a ramp left unmet, where it put the foot deeper into the floor than the pinned
 // motion has it (a foot turned about its other handle dips a corner) or the sole more than
 // `deepest` below the floor, where it turned a joint more than kMaxRampTurn from the pinned pose (a
@@ -366,7 +318,9 @@ std::vector<int> failed_frames(const CharacterModel& model, const SampledFrames&
           widest_turn(model, pinned, ramped, f) > kMaxRampTurn)
         failed.push_back(f);
     }
-    if (pops_more(model, pinned, ramped, at.leg, ramp)) failed.push_back(ramp.edge + 1);
+    // Around the ramp its handles may not pop more than around the release, beyond kSmoothPop.
+    if (foot_pops_more(model, pinned, ramped, at.leg, ramp.edge, ramp.end()))
+      failed.push_back(ramp.edge + 1);
   }
   std::sort(failed.begin(), failed.end());
   return failed;

@@ -1,0 +1,47 @@
+#include "io/foot_pops.h"
+
+#include <algorithm>
+
+#include "core/math.h"
+#include "io/footsteps.h"
+#include "quality/metrics.h"
+
+namespace shaker {
+
+std::array<double, 2> foot_pops(const CharacterModel& model, const SampledFrames& frames,
+                                const Leg& leg, int first, int last) {
+  quality::MotionFrames m{&model, frames.fps, frames.start, {}};
+  m.poses.resize(last - first + 1);
+  for (int f = first; f <= last; ++f)
+    sampled_pose(frames, f, model.bodypart_count(), m.poses[f - first]);
+  std::array<double, 2> out{};
+  for (const quality::HandlePop& p : quality::handle_pop_ratios(m)) {
+    if (p.handle == leg.heel->name) out[0] = p.pop_ratio;
+    if (p.handle == leg.ball->name) out[1] = p.pop_ratio;
+  }
+  return out;
+}
+
+bool foot_pops_more(const CharacterModel& model, const SampledFrames& before,
+                    const SampledFrames& after, const Leg& leg, int first, int last) {
+  first = std::max(0, first - kFootPopWindow);
+  last = std::min(before.frame_count - 1, last + kFootPopWindow);
+  const std::array<double, 2> was = foot_pops(model, before, leg, first, last);
+  const std::array<double, 2> now = foot_pops(model, after, leg, first, last);
+  for (int h = 0; h < 2; ++h)
+    if (now[h] > std::max(kSmoothPop, was[h]) + kPopTie) return true;
+  return false;
+}
+
+double widest_turn(const CharacterModel& model, const SampledFrames& a, const SampledFrames& b,
+                   int f) {
+  const int n = model.bodypart_count();
+  double widest = 0.0;
+  for (int j = 0; j < n; ++j) {
+    const size_t at = size_t(f) * n + j;
+    widest = std::max(widest, angle_between(quat_exp(a.rotations[at]), quat_exp(b.rotations[at])));
+  }
+  return widest;
+}
+
+}  // namespace shaker
