@@ -5,8 +5,25 @@
 #include "core/math.h"
 #include "io/footsteps.h"
 #include "quality/metrics.h"
+#include "skeleton/forward_kinematics.h"
 
 namespace shaker {
+
+FootPath foot_path(const CharacterModel& model, const SampledFrames& f, int foot,
+                   const std::array<ik::ActorPoint, 2>& points) {
+  FootPath path;
+  Pose pose;
+  const int n = model.bodypart_count();
+  Transform world[kMaxBodyparts];
+  for (int i = 0; i < f.frame_count; ++i) {
+    sampled_pose(f, i, n, pose);
+    world_transforms(model, pose, std::span<Transform>(world, n));
+    for (int h = 0; h < 2; ++h)
+      path.handle[h].push_back(world[points[h].bodypart].apply(points[h].local));
+    path.sole.push_back(foot_lowest_point(model, std::span<const Transform>(world, n), foot));
+  }
+  return path;
+}
 
 std::array<double, 2> foot_pops(const CharacterModel& model, const SampledFrames& frames,
                                 const Leg& leg, int first, int last) {

@@ -50,28 +50,6 @@ std::vector<Stretch> heel_stretches(const std::vector<NailRun>& runs, int frames
   return out;
 }
 
-// The pinned foot per frame: heel, ball and the sole's lowest point.
-struct FootPath {
-  std::vector<Vec3> heel, ball;
-  std::vector<double> sole;
-};
-
-FootPath foot_path(const CharacterModel& model, const SampledFrames& f, int foot,
-                   const std::array<ik::ActorPoint, 2>& points) {
-  FootPath path;
-  Pose pose;
-  const int n = model.bodypart_count();
-  Transform world[kMaxBodyparts];
-  for (int i = 0; i < f.frame_count; ++i) {
-    sampled_pose(f, i, n, pose);
-    world_transforms(model, pose, std::span<Transform>(world, n));
-    path.heel.push_back(world[points[0].bodypart].apply(points[0].local));
-    path.ball.push_back(world[points[1].bodypart].apply(points[1].local));
-    path.sole.push_back(foot_lowest_point(model, std::span<const Transform>(world, n), foot));
-  }
-  return path;
-}
-
 // 0 at 0 and 1 at 1 with zero slope at both.
 double smoothstep(double u) { return u * u * (3.0 - 2.0 * u); }
 
@@ -83,13 +61,13 @@ std::vector<Vec3> smoothed_ball(const Stretch& s, const FootPath& path, int half
   for (int f = s.first; f <= s.last; ++f) {
     Vec3 mean{0.0};
     const int a = std::max(s.first, f - half), b = std::min(s.last, f + half);
-    for (int g = a; g <= b; ++g) mean += path.ball[g] - path.heel[g];
+    for (int g = a; g <= b; ++g) mean += path.handle[1][g] - path.handle[0][g];
     mean /= double(b - a + 1);
-    const Vec3 arm = path.ball[f] - path.heel[f];
+    const Vec3 arm = path.handle[1][f] - path.handle[0][f];
     const double w =
         smoothstep(std::clamp(double(std::min(f - s.first, s.last - f)) / half, 0.0, 1.0));
     const Vec3 eased = (1.0 - w) * arm + w * mean;
-    out.push_back(path.heel[f] + glm::normalize(eased) * glm::length(arm));
+    out.push_back(path.handle[0][f] + glm::normalize(eased) * glm::length(arm));
   }
   return out;
 }
@@ -111,7 +89,7 @@ bool fails(const CharacterModel& model, const SampledFrames& pinned, const Sampl
     world_transforms(model, pose, std::span<Transform>(world, n));
     const Vec3 heel = world[points[0].bodypart].apply(points[0].local);
     const double sole = foot_lowest_point(model, std::span<const Transform>(world, n), foot);
-    if (glm::length(heel - path.heel[f]) > kHeelSlip ||
+    if (glm::length(heel - path.handle[0][f]) > kHeelSlip ||
         sole < std::min(0.0, path.sole[f]) - kRampSink)
       return true;
     if (widest_turn(model, pinned, smooth, f) > kMaxRampTurn) return true;
@@ -154,7 +132,8 @@ HeelPitch smooth_heel_pitch(const CharacterModel& model, const SampledFrames& pi
     const std::vector<ik::TimedConstraint> constraints = {
         path_nail(points[1], smoothed_ball(s, path, half), 0.0, pinned.fps, groups),
         path_nail(points[0],
-                  std::vector<Vec3>(path.heel.begin() + s.first, path.heel.begin() + s.last + 1),
+                  std::vector<Vec3>(path.handle[0].begin() + s.first,
+                                    path.handle[0].begin() + s.last + 1),
                   0.0, pinned.fps, groups)};
     const ik::ConstraintEngineResult r = ik::run_constraint_engine(
         std::make_shared<SampledPrimitive>(model, frame_range(pinned, s.first, s.last)),

@@ -36,13 +36,6 @@ struct Ramp {
   int end() const { return edge + inner + 1; }
 };
 
-// The pinned foot, per frame: its handles' world positions ([0] heel, [1] ball) and the height
-// of its sole's lowest point (foot and toes solids) above the floor.
-struct FootPath {
-  std::array<std::vector<Vec3>, 2> handle;
-  std::vector<double> sole;
-};
-
 // What a ramp is checked against: the foot's handles, their pinned paths, and the nails.
 struct RampFrames {
   const Leg& leg;
@@ -223,22 +216,6 @@ std::optional<Ramp> raised_ramp(const Ramp& r, const NailRun& n, const FootPath&
 ik::TimedConstraint following(const ik::ActorPoint& point, std::vector<Vec3> targets, int first,
                               const SampledFrames& f, GroupSet groups) {
   return path_nail(point, std::move(targets), f.start + first / f.fps, f.fps, groups);
-}
-
-FootPath foot_path(const CharacterModel& model, const SampledFrames& f, int foot,
-                   const std::array<ik::ActorPoint, 2>& points) {
-  FootPath path;
-  Pose pose;
-  const int n = model.bodypart_count();
-  Transform world[kMaxBodyparts];
-  for (int i = 0; i < f.frame_count; ++i) {
-    sampled_pose(f, i, n, pose);
-    world_transforms(model, pose, std::span<Transform>(world, n));
-    for (int h = 0; h < 2; ++h)
-      path.handle[h].push_back(world[points[h].bodypart].apply(points[h].local));
-    path.sole.push_back(foot_lowest_point(model, std::span<const Transform>(world, n), foot));
-  }
-  return path;
 }
 
 // The ramps through the constraint engine: each ramp's handle following its targets and, turning,
