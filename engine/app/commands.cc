@@ -92,13 +92,14 @@ const Command kCommands[] = {
      "scenes land).\n",
      run_demo},
     {"import-bvh", "retarget a BVH motion capture file onto the humanoid",
-     "usage: shaker import-bvh FILE [--map MAP] [--fps N] [--resample N] [--clean] [--from S]\n"
-     "                         [--to S] [--motion-model M] [--out OUT]\n\n"
+     "usage: shaker import-bvh FILE [--map MAP] [--source-fps N] [--resample N] [--clean]\n"
+     "                         [--from S] [--to S] [--motion-model M] [--out OUT]\n\n"
      "Reads a BVH file, recognises its joint naming (cgspeed MotionBuilder or 3dsMax, raw CMU\n"
      "ASF, Daz/Poser, or shaker's own; --map FILE gives a map for any other skeleton), retargets\n"
      "it onto the canonical humanoid (rest-pose alignment, leg-length scale, joint limits) and\n"
-     "annotates its footsteps. --fps N overrides a wrong Frame Time in the header (the source\n"
-     "runs at N fps); --resample N resamples the result to N fps. --clean pins each detected\n"
+     "annotates its footsteps. --source-fps N overrides a wrong Frame Time in the header (the\n"
+     "source runs at N fps); --resample N resamples the result to N fps. --clean pins each "
+     "detected\n"
      "plant (heel and ball) through the constraint engine so the feet do not skate. --out X.bvh\n"
      "writes a BVH of the humanoid's hierarchy, --out X.style a style whose one base motion\n"
      "holds the frames and the footsteps (motion model 'imported'). --from S --to S keep only\n"

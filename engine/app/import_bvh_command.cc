@@ -148,7 +148,7 @@ void print_report(std::ostream& out, const std::string& file, const ImportedMoti
   out << "  joint map: " << r.map_name << (m.map_recognised ? " (recognised)" : " (map file)")
       << "\n";
   out << "  source: " << r.source_frames << " frames at " << fixed(r.source_fps, 3) << " fps"
-      << (m.source_fps_given ? " (--fps)" : " (Frame Time)")
+      << (m.source_fps_given ? " (--source-fps)" : " (Frame Time)")
       << (r.dropped_first_frame ? ", synthetic T-pose frame 0 dropped" : "")
       << (r.dropped_frames > 1
               ? " with the " + std::to_string(r.dropped_frames - 1) + " frames easing out of it"
@@ -251,8 +251,14 @@ int run_import_bvh(std::span<const std::string> args, std::ostream& out, std::os
     auto value = [&]() -> const std::string& { return option_value(args, i); };
     if (a == "--map") {
       opt.map_file = value();
-    } else if (a == "--fps") {
+    } else if (a == "--source-fps") {
       opt.source_fps = parse_frame_rate(a, value());
+    } else if (a == "--fps") {
+      // Once the header override; export-motion's --fps resamples. Refused rather than given a
+      // new meaning, so that no script changes what it does without a word.
+      throw Error(
+          "import-bvh has no --fps: --source-fps N says the source runs at N fps (a wrong Frame "
+          "Time in its header), --resample N resamples the output to N fps");
     } else if (a == "--resample") {
       opt.fps = parse_frame_rate(a, value());
     } else if (a == "--out") {
@@ -267,8 +273,8 @@ int run_import_bvh(std::span<const std::string> args, std::ostream& out, std::os
       motion_model = value();
     } else if (!a.empty() && a[0] == '-') {
       throw Error("unknown option '" + a + "'" +
-                  did_you_mean(a, {"--map", "--fps", "--resample", "--out", "--clean", "--from",
-                                   "--to", "--motion-model"}));
+                  did_you_mean(a, {"--map", "--source-fps", "--resample", "--out", "--clean",
+                                   "--from", "--to", "--motion-model"}));
     } else if (file.empty()) {
       file = a;
     } else {
@@ -277,7 +283,7 @@ int run_import_bvh(std::span<const std::string> args, std::ostream& out, std::os
   }
   if (file.empty())
     throw Error(
-        "usage: shaker import-bvh FILE [--map MAP] [--fps N] [--resample N] [--clean] "
+        "usage: shaker import-bvh FILE [--map MAP] [--source-fps N] [--resample N] [--clean] "
         "[--from S] [--to S] [--motion-model M] [--out OUT]");
   if (!outfile.empty() && !outfile.ends_with(".bvh") && !outfile.ends_with(".style"))
     throw Error("--out must end in .bvh or .style, got '" + outfile + "'");

@@ -31,12 +31,12 @@ TEST(ImportBvhCli, ReportsTheRecognisedMapTheDroppedTPoseAndTheClamping) {
   EXPECT_TRUE(has(r.out, "clamped to joint limits: ")) << r.out;
 }
 
-TEST(ImportBvhCli, FpsOverridesTheHeaderAndResampleChangesTheOutputRate) {
-  const CommandResult r = run_shaker("import-bvh " + kFixture + " --fps 30");
+TEST(ImportBvhCli, SourceFpsOverridesTheHeaderAndResampleChangesTheOutputRate) {
+  const CommandResult r = run_shaker("import-bvh " + kFixture + " --source-fps 30");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_TRUE(has(r.out, "source: 3 frames at 30.000 fps (--fps)")) << r.out;
+  EXPECT_TRUE(has(r.out, "source: 3 frames at 30.000 fps (--source-fps)")) << r.out;
   EXPECT_TRUE(has(r.out, "output: 2 frames at 30.000 fps")) << r.out;
-  const CommandResult s = run_shaker("import-bvh " + kFixture + " --fps 30 --resample 60");
+  const CommandResult s = run_shaker("import-bvh " + kFixture + " --source-fps 30 --resample 60");
   ASSERT_EQ(s.status, 0) << s.err;
   EXPECT_TRUE(has(s.out, "output: 3 frames at 60.000 fps")) << s.out;
 }
@@ -270,9 +270,16 @@ TEST(ImportBvhCli, BadInputIsAClearErrorAndWritesNothing) {
   r = run_shaker("import-bvh " + kFixture + " --resampel 30");
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(has(r.err, "unknown option '--resampel', did you mean '--resample'?")) << r.err;
-  r = run_shaker("import-bvh " + kFixture + " --fps -2");
+  r = run_shaker("import-bvh " + kFixture + " --source-fps -2");
   EXPECT_EQ(r.status, 1);
-  EXPECT_TRUE(has(r.err, "--fps expects a frame rate in fps")) << r.err;
+  EXPECT_TRUE(has(r.err, "--source-fps expects a frame rate in fps")) << r.err;
+  // export-motion's --fps resamples; import-bvh's once overrode the header: named, refused.
+  r = run_shaker("import-bvh " + kFixture + " --fps 30 --out " + dir + "/x.bvh");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(has(r.err, "import-bvh has no --fps: --source-fps N says the source runs at N fps"))
+      << r.err;
+  EXPECT_TRUE(has(r.err, "--resample N resamples the output to N fps")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/x.bvh"));
   r = run_shaker("import-bvh " + kFixture + " --out " + dir + "/x.txt");
   EXPECT_EQ(r.status, 1);
   EXPECT_TRUE(has(r.err, "--out must end in .bvh or .style")) << r.err;
