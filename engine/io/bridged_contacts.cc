@@ -72,10 +72,24 @@ bool low_gap(const std::vector<Vec3>& path, int last_on, int f, double fps) {
   return true;
 }
 
+// With the second pass, a touch of one frame alone inside a plant after a gap (neither the frame
+// before nor the one after touching) is no touch: on the first pass's frames, a handle its nail
+// let go where the capture lifts off can read slow for one frame as it peels (the contact rule's
+// speed is over the two frames around it), and bridged to, that frame held the handle down past
+// the capture's lift-off. 02_04's left heel at 120 fps, let go at frame 376 as the capture's, was
+// nailed again to 379 over its one-frame touch there (steps 3.36 in, 1.17, 2.31 out), and the
+// foot turning about it peeled the ball up 3.10 and 4.72 mm a frame (the capture's 2.02, 0.86;
+// pop ratio 2.58 against 2.23). In the first pass such a touch is the capture's own (bridged to,
+// it holds a foot that touches down anew: dropped there too, 9 of the 40 clean-quality runs
+// missed a goal, 7 of them popping more).
+bool lone(const std::vector<char>& touch, int f, const FootPlant& p) {
+  return (f == p.first_frame || !touch[f - 1]) && (f == p.last_frame || !touch[f + 1]);
+}
+
 }  // namespace
 
 HandleContacts bridged_contacts(const CharacterModel& model, const SampledFrames& frames,
-                                const std::vector<FootPlant>& plants, bool low_gaps) {
+                                const std::vector<FootPlant>& plants, bool second) {
   const FootPoints paths = foot_points(model, frames);
   HandleContacts c = handle_contacts(paths, frames.fps);
   const int bridge = std::max(1, int(std::lround(kBridge * frames.fps)));
@@ -86,9 +100,13 @@ HandleContacts bridged_contacts(const CharacterModel& model, const SampledFrames
       int last_on = -1;
       for (int f = p.first_frame; f <= p.last_frame; ++f) {
         if (!touch[f]) continue;
+        if (second && lone(touch, f, p)) {
+          touch[f] = 0;
+          continue;
+        }
         const bool starts =
             last_on < 0 || (f - last_on - 1 > bridge &&
-                            !(low_gaps && h == 0 && low_gap(path, last_on, f, frames.fps)));
+                            !(second && h == 0 && low_gap(path, last_on, f, frames.fps)));
         if (starts && spike(touch, path, f, frames.fps)) {
           touch[f] = 0;
           continue;

@@ -11,9 +11,10 @@
 namespace shaker {
 
 // The heel and ball contacts of `frames` (handle_contacts), edited inside each of `plants`; with
-// `low_gaps` (the clean's second pass), a heel's gap of at most 0.25 s over which it rises at most
-// 10 mm is bridged too.
+// `second` (the clean's second pass, on the first pass's pinned frames), a heel's gap of at most
+// 0.2 s over which it rises at most 5 mm is bridged too, and a touch of one frame alone after a
+// gap is no touch (neither bridged to nor begun on).
 HandleContacts bridged_contacts(const CharacterModel& model, const SampledFrames& frames,
-                                const std::vector<FootPlant>& plants, bool low_gaps = false);
+                                const std::vector<FootPlant>& plants, bool second = false);
 
 }  // namespace shaker

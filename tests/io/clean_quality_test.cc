@@ -96,7 +96,6 @@ const char* const kEyes =
     "338 reads 0.003 over its uncleaned ratio on the written file, not yet looked into";
 const std::map<std::string, Known>& known() {
   static const std::map<std::string, Known> table = {
-      {"02_04.bvh@120", {.pop = 0.36, .why = kSpike}},
       {"05_03.bvh@120", {.pop = 0.01, .why = kEyes}},
       {"06_14.bvh@120", {.pop = 0.06, .why = kSpike}},
       {"07_01.bvh@120", {.pop = 0.05, .why = kSunk}},

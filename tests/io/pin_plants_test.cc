@@ -260,6 +260,41 @@ TEST(PinPlants, SecondPassBridgesAHeelsLowGap) {
   EXPECT_LT(step, 5e-4);
 }
 
+// 02_04 at 120 fps: the first pass lets the left heel go at frame 376 and the ball at 374, as the
+// capture lifts off; on its frames the heel, peeling, reads slow for frame 379 alone (steps 3.36
+// in, 1.17 and 2.31 out). Bridged to it, the second pass nailed the heel to 379 and the foot,
+// turning about it, peeled the ball up 3.10 and 4.72 mm a frame (the capture's 2.02 and 0.86).
+// That touch is none: the heel is let go where the first pass let it go, and the ball steps as
+// the capture's.
+TEST(PinPlants, SecondPassDoesNotBridgeToALoneTouch) {
+  const std::optional<test::CleanedCapture> t = test::cleaned_shared_trial("02_04", 120.0);
+  if (!t) GTEST_SKIP() << "the shared CMU trials are absent";
+  const CharacterModel& h = humanoid();
+  const CleanedPlants& c = t->cleaned;
+  ASSERT_TRUE(handle_contacts(h, c.capture.frames).heel[0][379]);
+  auto heel_until = [](const FootPinning& p) {
+    for (const NailRun& r : p.runs)
+      if (r.handle == 0 && r.first <= 370 && r.last >= 370) return r.last;
+    return -1;
+  };
+  EXPECT_EQ(heel_until(c.capture.feet[0]), 376);
+  EXPECT_EQ(heel_until(c.own.feet[0]), 376);
+  auto ball = [&](const SampledFrames& frames, int f) {
+    Pose p;
+    sampled_pose(frames, f, h.bodypart_count(), p);
+    return handle_position(h, p, h.handle("L_Foot.ball"));
+  };
+  double step = 0.0, capture = 0.0;
+  for (int f = 376; f <= 383; ++f) {
+    step = std::max(step, glm::length(ball(c.own.frames, f) - ball(c.own.frames, f - 1)));
+    capture = std::max(capture,
+                       glm::length(ball(t->imported.frames, f) - ball(t->imported.frames, f - 1)));
+  }
+  std::cout << "[ figures  ] left ball's largest step over 376..383 " << 1000.0 * step
+            << " mm, the capture's " << 1000.0 * capture << " mm\n";
+  EXPECT_LT(step, capture + 2e-4);
+}
+
 TEST(PinPlants, SkateIsMeasuredWhereAHandleTouches) {
   const CharacterModel& h = humanoid();
   const SampledFrames in = drifting_step();
