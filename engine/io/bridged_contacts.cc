@@ -72,18 +72,31 @@ bool low_gap(const std::vector<Vec3>& path, int last_on, int f, double fps) {
   return true;
 }
 
-// With the second pass, a touch of one frame alone inside a plant after a gap (neither the frame
-// before nor the one after touching) is no touch: on the first pass's frames, a handle its nail
+// With the second pass, a run of touches does not end on a touch of one frame alone (neither
+// frame beside it touching) that it was bridged to: on the first pass's frames, a handle its nail
 // let go where the capture lifts off can read slow for one frame as it peels (the contact rule's
 // speed is over the two frames around it), and bridged to, that frame held the handle down past
 // the capture's lift-off. 02_04's left heel at 120 fps, let go at frame 376 as the capture's, was
 // nailed again to 379 over its one-frame touch there (steps 3.36 in, 1.17, 2.31 out), and the
 // foot turning about it peeled the ball up 3.10 and 4.72 mm a frame (the capture's 2.02, 0.86;
-// pop ratio 2.58 against 2.23). In the first pass such a touch is the capture's own (bridged to,
-// it holds a foot that touches down anew: dropped there too, 9 of the 40 clean-quality runs
-// missed a goal, 7 of them popping more).
-bool lone(const std::vector<char>& touch, int f, const FootPlant& p) {
-  return (f == p.first_frame || !touch[f - 1]) && (f == p.last_frame || !touch[f + 1]);
+// pop ratio 2.58 against 2.23). Such a touch beginning a run or bridging on to the next touch
+// stays (dropped there too, 13_11's left heel at 120 fps was nailed from frame 81, not 49, its
+// right ball split in two, and the floor lift moved the root 13.7 mm for a solid 3.2 mm deep); in
+// the first pass such touches are the capture's own (dropped there, 9 of the 40 clean-quality
+// runs missed a goal, 7 of them popping more).
+bool lone(const std::vector<char>& touch, int f) {
+  return (f == 0 || !touch[f - 1]) && (f + 1 == int(touch.size()) || !touch[f + 1]);
+}
+
+void end_before_lone(const std::vector<char>& touched, const FootPlant& p,
+                     std::vector<char>& touch) {
+  for (int b = p.first_frame + 1; b <= p.last_frame; ++b) {
+    const bool ends = touch[b] && (b == p.last_frame || !touch[b + 1]);
+    if (!ends || !touch[b - 1] || !lone(touched, b)) continue;
+    int g = b - 1;
+    while (g >= p.first_frame && !touched[g]) --g;
+    std::fill(touch.begin() + g + 1, touch.begin() + b + 1, 0);
+  }
 }
 
 }  // namespace
@@ -97,13 +110,10 @@ HandleContacts bridged_contacts(const CharacterModel& model, const SampledFrames
     for (int h = 0; h < 2; ++h) {
       std::vector<char>& touch = h == 0 ? c.heel[p.foot] : c.ball[p.foot];
       const std::vector<Vec3>& path = h == 0 ? paths.heel[p.foot] : paths.ball[p.foot];
+      const std::vector<char> touched = touch;
       int last_on = -1;
       for (int f = p.first_frame; f <= p.last_frame; ++f) {
         if (!touch[f]) continue;
-        if (second && lone(touch, f, p)) {
-          touch[f] = 0;
-          continue;
-        }
         const bool starts =
             last_on < 0 || (f - last_on - 1 > bridge &&
                             !(second && h == 0 && low_gap(path, last_on, f, frames.fps)));
@@ -114,6 +124,7 @@ HandleContacts bridged_contacts(const CharacterModel& model, const SampledFrames
         if (!starts) std::fill(touch.begin() + last_on + 1, touch.begin() + f, 1);
         last_on = f;
       }
+      if (second) end_before_lone(touched, p, touch);
     }
     hold_ball_on_heel(paths.ball[p.foot], c.heel[p.foot], p, frames.fps, c.ball[p.foot]);
   }

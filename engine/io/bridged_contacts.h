@@ -12,8 +12,8 @@ namespace shaker {
 
 // The heel and ball contacts of `frames` (handle_contacts), edited inside each of `plants`; with
 // `second` (the clean's second pass, on the first pass's pinned frames), a heel's gap of at most
-// 0.2 s over which it rises at most 5 mm is bridged too, and a touch of one frame alone after a
-// gap is no touch (neither bridged to nor begun on).
+// 0.2 s over which it rises at most 5 mm is bridged too, and a run does not end on a touch of one
+// frame alone that it was bridged to.
 HandleContacts bridged_contacts(const CharacterModel& model, const SampledFrames& frames,
                                 const std::vector<FootPlant>& plants, bool second = false);
 

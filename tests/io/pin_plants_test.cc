@@ -264,8 +264,8 @@ TEST(PinPlants, SecondPassBridgesAHeelsLowGap) {
 // capture lifts off; on its frames the heel, peeling, reads slow for frame 379 alone (steps 3.36
 // in, 1.17 and 2.31 out). Bridged to it, the second pass nailed the heel to 379 and the foot,
 // turning about it, peeled the ball up 3.10 and 4.72 mm a frame (the capture's 2.02 and 0.86).
-// That touch is none: the heel is let go where the first pass let it go, and the ball steps as
-// the capture's.
+// The run does not end on that touch: the heel is let go where the first pass let it go, and the
+// ball steps as the capture's.
 TEST(PinPlants, SecondPassDoesNotBridgeToALoneTouch) {
   const std::optional<test::CleanedCapture> t = test::cleaned_shared_trial("02_04", 120.0);
   if (!t) GTEST_SKIP() << "the shared CMU trials are absent";
