@@ -82,9 +82,12 @@ double ball_z(const CharacterModel& m, const Pose& p, int foot) {
 // pulls it towards the stance's, it stops and lurches on. The foot is steered instead along a
 // Hermite curve from where and how fast the blend has it at `from` to where and how fast it has
 // it at `to`, lifted by kLift at the middle (the leg's IK at kSwingKeys instants, its
-// displacement eased in and out).
+// displacement eased in and out). Four keys left the last fifth of a one-metre walk's final swing
+// to the warp's easing, where the blend's foot stops and backs up before it lands (sweep: 0,1
+// R_Foot.ball:35 2.16); five keys 1.50, six 1.49 (but the leisurely 0.6 m/s walk 1.90 -> 2.02),
+// eight 1.46 (the five-metre walk 2.18 -> 2.20).
 constexpr double kLift = 0.05;
-constexpr int kSwingKeys = 4;
+constexpr int kSwingKeys = 5;
 
 struct HandleMotion {
   Vec3 at{0.0}, velocity{0.0};
