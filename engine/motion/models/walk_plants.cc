@@ -311,6 +311,61 @@ ClipPtr onto_plants(const CharacterModel& m, const ClipPtr& motion,
   return warp.empty() ? motion : make_space_warp(motion, warp);
 }
 
+namespace {
+
+// A toe-lock's frame whose roll cap_toe_roll capped: the root and legs solved there.
+struct Capped {
+  double time;
+  GroupSet groups;
+  Pose pose;
+  double from;  // the toe-lock's start
+  int foot;
+  Vec3 ball;  // the toe-lock's plant
+};
+
+// The frames from a capped run's ease-in zero (`before`) to its first frame `c`, where the ease
+// reaches back to the toe-lock's heel-off: the root's displacement at `c` eased in (s^2 (3 - 2s)),
+// the legs solved to keep the feet where the rough-cut has them (the toe-lock's foot moved by as
+// much of its way to the plant). Eased as a whole pose, the legs' un-roll sank the foot, still flat
+// at the zero, 1 cm into the floor; the clean-up held it level and let go (the five-metre walk's
+// first toe-off, R_Foot.heel:12, 2.19 -> 1.73). Measured, not kept: at every run, the slow walk's
+// long toe-locks (heel already up at the zero) jittered the clean-up's root 2 mm (speed 0.8
+// 1.94 -> 2.03, R_Foot.heel:72).
+void ease_in_root(const CharacterModel& m, const Clip& motion, const Capped& c, double before,
+                  double fps, ik::Solver& solver, SpaceWarpKeys& warp) {
+  Pose rough, p;
+  motion.pose(c.time, rough);
+  const Vec3 to_plant = c.ball - handle_position(m, rough, m.handle(ball_handle(m, c.foot)));
+  const int other = m.bodypart(c.foot).mirror;
+  const GroupSet legs = group_bit(m.bodypart(c.foot).group) | group_bit(m.bodypart(other).group);
+  for (double t = c.time - 1.0 / fps; t > before + 0.5 / fps; t -= 1.0 / fps) {
+    const double s = (t - before) / (c.time - before), w = s * s * (3.0 - 2.0 * s);
+    motion.pose(t, p);
+    const Pose reference = p;
+    p.root += w * (c.pose.root - rough.root);
+    for (int b = 0; b < m.bodypart_count(); ++b) {
+      if (m.bodypart(b).group != root_group(m)) continue;
+      const Quat d = c.pose.rotations[b] * glm::conjugate(rough.rotations[b]);
+      p.rotations[b] = slerp(identity_quat(), d, w) * p.rotations[b];
+    }
+    std::vector<ik::ConstraintPtr> nails;
+    for (const std::string& h : {ball_handle(m, c.foot), heel_handle(m, c.foot)}) {
+      Vec3 at = handle_position(m, reference, m.handle(h)) + w * to_plant;
+      at.y = std::max(at.y, handle_position(m, m.rest_pose(), m.handle(h)).y);
+      nails.push_back(std::make_shared<ik::NailConstraint>(ik::actor_point(m, h), at, 0));
+    }
+    for (const std::string& h : {heel_handle(m, other), ball_handle(m, other)}) {
+      nails.push_back(std::make_shared<ik::NailConstraint>(
+          ik::actor_point(m, h), handle_position(m, reference, m.handle(h)), 0));
+    }
+    ik::IkActor actor{&m, p, &reference, ik::live_dofs(m, legs)};
+    solver.solve(std::span(&actor, 1), nails, t);
+    warp.pose(m, t, actor.pose, c.groups, WarpTangents::kSmooth);
+  }
+}
+
+}  // namespace
+
 // The capture's toe-off rolls the foot past what the toes' hinge lets them lie flat at, fastest in
 // the last frames before the lift-off (up to 17 degrees a frame): the clean-up's key at the
 // toe-lock's last frame un-rolled the foot to the hinge's 45 and pulled the root back 12-16 mm
@@ -326,12 +381,6 @@ ClipPtr cap_toe_roll(const CharacterModel& m, const ClipPtr& motion,
                      std::span<const ActionInvariant> invariants, std::span<const KeyTime> times,
                      double fps) {
   ik::Solver solver;
-  struct Capped {
-    double time;
-    GroupSet groups;
-    Pose pose;
-    double from;  // the toe-lock's start
-  };
   std::vector<Capped> capped;
   Pose p;
   const double origin = times.front().seconds;
@@ -361,7 +410,7 @@ ClipPtr cap_toe_roll(const CharacterModel& m, const ClipPtr& motion,
       const Pose reference = p;
       ik::IkActor actor{&m, p, &reference, ik::live_dofs(m, groups)};
       solver.solve(std::span(&actor, 1), nails, t);
-      capped.push_back({t, groups, actor.pose, i.start});
+      capped.push_back({t, groups, actor.pose, i.start, foot, inv.point});
     }
   }
   if (capped.empty()) return motion;
@@ -378,8 +427,10 @@ ClipPtr cap_toe_roll(const CharacterModel& m, const ClipPtr& motion,
     const double before = std::max({c.time - kRollEase, span.start, c.from}),
                  after = std::min(c.time + kRollEase, span.end);
     if (run_starts && before < c.time - 1e-6 &&
-        (k == 0 || capped[k - 1].time + kRollEase < before - 1e-6))
+        (k == 0 || capped[k - 1].time + kRollEase < before - 1e-6)) {
       warp.zero(m, before, c.groups, WarpTangents::kSmooth);
+      if (before <= c.from + 1e-6) ease_in_root(m, *motion, c, before, fps, solver, warp);
+    }
     if (run_ends && after > c.time + 1e-6 &&
         (k + 1 == capped.size() || capped[k + 1].time - kRollEase > after + 1e-6))
       warp.zero(m, after, c.groups, WarpTangents::kSmooth);
