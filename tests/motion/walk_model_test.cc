@@ -23,19 +23,21 @@
 namespace shaker::motion {
 namespace {
 
-// Not yet the bar of 2: measured over the sweep below, the pop ratio is 1.46-2.18 (3 of the
-// 25 cases above 2; worst: the default style's five-metre walk, R_Foot.heel:12, then its
-// one-metre walk, R_Foot.ball:35, 2.16, and the leisurely style's 90-degree arc,
-// L_Hand.fingertip:76, 2.15). The toe-offs' pops are gone (walk_plants.cc, cap_toe_roll): the
-// capture rolls the foot 48-67 degrees over its ball where the toes' hinge bends 45, and the
-// clean-up's key at the toe-lock's last frame un-rolled it and pulled the root back 12-16 mm for
-// that frame alone (`act walk speed=0.8 path=0,3` from the origin 2.72, now 1.99; the sweep's
-// worst was 2.24). What is left is the stance's creep (the retargeted capture's root outruns its
-// feet by ~7% of its advance over a stance, 07_01, and the stride's scaling adds to it): a foot
-// nailed for a stance is 3-9 cm from where the rough-cut has it at one end of it, more than the
-// legs reach at a double support. Held just above the figure (3.27 before the stop's and start's
-// swinging feet were steered and the inserted steps keyed along their way, 2.3 before the
-// toe-offs were capped).
+// Not yet the bar of 2: measured over the sweep below, the pop ratio is 1.46-2.15 (1 of the
+// 25 cases above 2: the leisurely style's 90-degree arc, L_Hand.fingertip:76). There the path's
+// bend turns the rough-cut's planted foot with the path's heading (~28 degrees over a stance): the
+// plant keys (onto_plants) nail the toe-lock's ball alone and leave the foot yawed, the clean-up's
+// toes, held at the plant's heading, pull the root 15 mm over the toe-lock's last four frames and
+// let go at the lift-off. Measured, not kept (walkpop11): the toe-lock's heel nailed at those keys
+// where the toes' heading puts it, worst 5.49 (default speed 0.8, R_Foot.ball:113), 15 over 2;
+// the toes' orientation keyed there, worst 3.51 (the same), 10 over 2 (the arc 2.52). Fixed at
+// their causes: the toe-offs (walk_plants.cc, cap_toe_roll: the capture rolls the foot 48-67
+// degrees over its ball where the toes' hinge bends 45; `act walk speed=0.8 path=0,3` from the
+// origin 2.72 -> 1.89), the five-metre walk's first toe-off (cap_toe_roll's ease-in from the
+// heel-off sank the still-flat foot into the floor, R_Foot.heel:12 2.18 -> 1.73) and the one-metre
+// walk's last landing (walk_pieces.cc, the steered swing's keys, R_Foot.ball:35 2.16 -> 1.50).
+// Held just above the figure (3.27 before the stop's and start's swinging feet were steered and
+// the inserted steps keyed along their way, 2.3 before the toe-offs were capped).
 constexpr double kPopBound = 2.2;
 
 StyleLibrary& library() {
@@ -260,6 +262,18 @@ TEST(WalkModel, SweepsLengthsSpeedsAndTurnsInEveryStyle) {
   expect_walked(slow, end_of({}, {{0, 0, 3}}, 0.0), "default speed 0.8 from the origin");
   ++count;
   EXPECT_EQ(count, 25);
+}
+
+// The bar where the sweep's walks popped over it: the five-metre walk's first toe-off
+// (cap_toe_roll's ease-in sank the still-flat foot, R_Foot.heel:12 2.18, now 1.73) and the
+// one-metre walk's last landing (the steered swing's keys, R_Foot.ball:35 2.16, now 1.50).
+TEST(WalkModel, AFiveMetreAndAOneMetreWalkStartAndStopWithoutPops) {
+  const ActorFrame start{{1.0, 0.0, -2.0}, 0.5};
+  for (const char* path : {"0,5", "0,1"}) {
+    const Walked r = walk("default", {set("path", path)}, start);
+    EXPECT_LT(r.metrics.pop_ratio, 2.0)
+        << path << ": " << r.metrics.pop.handle << ":" << r.metrics.pop.frame;
+  }
 }
 
 // The rough-cut's toe-offs roll the foot over its ball no further than the toes' hinge (45
