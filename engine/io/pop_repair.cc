@@ -1,6 +1,7 @@
 #include "io/pop_repair.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iterator>
 #include <optional>
@@ -10,6 +11,7 @@
 #include "io/footsteps.h"
 #include "io/frame_range.h"
 #include "io/import_quality.h"
+#include "io/legs.h"
 #include "io/pop_resolve.h"
 #include "quality/metrics.h"
 #include "skeleton/forward_kinematics.h"
@@ -165,6 +167,7 @@ struct RepairRun {
   std::vector<double> cur;         // and now
   Skate skate;                     // the motion's, on its own contacts
   int skate_context = 0;           // frames either side of a window its contacts are found over
+  std::array<Leg, 2> legs = character_legs(model);
 
   // How a window was made: the clean's change eased; that re-solved with the pins held; the
   // popping handle's path smoothed with the pins held (io/pop_resolve.h).
@@ -245,11 +248,11 @@ struct RepairRun {
         if (c.tier != 0 && options.resolve) resolve(h, c, pre, contacts, best, out);
         if (c.tier >= 0 && (best.tier < 0 || c.tier < best.tier)) best = std::move(c);
       }
-      if (best.tier != 0 && options.resolve) {
+      if (best.tier != 0 && options.resolve && options.smooth) {
         Candidate c;
         c.a = a;
         c.window = frame_range(r.frames, a, b);
-        const std::vector<Vec3> path = smooth_path(h, a, b);
+        const std::vector<Vec3> path = smooth_path(h, step, a, b, held_frames(h, a, b, contacts));
         resolve(h, c, pre, contacts, best, out, &path);
       }
     }
@@ -262,9 +265,38 @@ struct RepairRun {
     return true;
   }
 
-  // Handle h's positions over frames [a, b] as a cubic Hermite between its positions at a and b,
-  // its slopes the steps just outside (none at the motion's ends): its pop smoothed away.
-  std::vector<Vec3> smooth_path(int h, int a, int b) const {
+  // The own contacts of the frames over a window's skate context, found once per window.
+  const HandleContacts& contacts_of(int a, int b, std::optional<HandleContacts>& contacts) const {
+    const int frames = r.frames.frame_count;
+    const int s0 = std::max(0, a - skate_context), s1 = std::min(frames - 1, b + skate_context);
+    if (!contacts) contacts = own_contacts(model, frame_range(r.frames, s0, s1));
+    return *contacts;
+  }
+
+  // Which of frames [a, b] handle h is in contact on (held there by the re-solve): none for a
+  // handle that is no heel or ball.
+  std::vector<char> held_frames(int h, int a, int b,
+                                std::optional<HandleContacts>& contacts) const {
+    std::vector<char> out(size_t(b - a + 1), 0);
+    const Handle* handle = &model.handles()[h];
+    for (int s = 0; s < 2; ++s) {
+      const Leg& leg = legs[s];
+      if (handle != leg.heel && handle != leg.ball) continue;
+      const HandleContacts& c = contacts_of(a, b, contacts);
+      const std::vector<char>& touch = handle == leg.heel ? c.heel[s] : c.ball[s];
+      const int s0 = std::max(0, a - skate_context);
+      for (int f = a; f <= b; ++f) out[size_t(f - a)] = touch[size_t(f - s0)];
+    }
+    return out;
+  }
+
+  // Handle h's positions over frames [a, b]: around its pop at `step`, a cubic Hermite from its
+  // last held frame before the step (or a) to its first held frame after it (or b), its slopes
+  // the steps just outside (none at the motion's ends), so that the path leaves and meets the
+  // re-solve's nails where they hold it (spanning the whole window, it would jump to the curve
+  // on the first free frame); its own positions elsewhere.
+  std::vector<Vec3> smooth_path(int h, int step, int a, int b,
+                                const std::vector<char>& held) const {
     const int last = r.frames.frame_count - 1;
     const Handle& handle = model.handles()[h];
     Pose pose;
@@ -272,12 +304,18 @@ struct RepairRun {
       sampled_pose(r.frames, f, model.bodypart_count(), pose);
       return handle_position(model, pose, handle);
     };
-    const Vec3 pa = at(a), pb = at(b), before = at(std::max(0, a - 1)),
-               after = at(std::min(last, b + 1));
-    const double span = double(b - a);
+    int p0 = std::clamp(step - 1, a, b), p1 = std::clamp(step, a, b);
+    while (p0 > a && !held[size_t(p0 - a)]) --p0;
+    while (p1 < b && !held[size_t(p1 - a)]) ++p1;
     std::vector<Vec3> out;
-    for (int f = a; f <= b; ++f)
-      out.push_back(hermite(pa, span * (pa - before), pb, span * (after - pb), (f - a) / span));
+    for (int f = a; f <= b; ++f) out.push_back(at(f));
+    if (p1 - p0 < 2) return out;
+    const Vec3 pa = at(p0), pb = at(p1), before = at(std::max(0, p0 - 1)),
+               after = at(std::min(last, p1 + 1));
+    const double span = double(p1 - p0);
+    for (int f = p0; f <= p1; ++f)
+      out[size_t(f - a)] =
+          hermite(pa, span * (pa - before), pb, span * (after - pb), (f - p0) / span);
     return out;
   }
 
@@ -286,12 +324,11 @@ struct RepairRun {
   void resolve(int h, const Candidate& eased, std::optional<Before>& pre,
                std::optional<HandleContacts>& contacts, Candidate& best, PopRepair& out,
                const std::vector<Vec3>* path = nullptr) const {
-    const int frames = r.frames.frame_count, b = eased.a + eased.window.frame_count - 1;
-    const int s0 = std::max(0, eased.a - skate_context),
-              s1 = std::min(frames - 1, b + skate_context);
-    if (!contacts) contacts = own_contacts(model, frame_range(r.frames, s0, s1));
+    const int b = eased.a + eased.window.frame_count - 1;
+    const HandleContacts& held_contacts = contacts_of(eased.a, b, contacts);
     std::optional<SampledFrames> held =
-        resolve_window({model, r.frames, *contacts, s0, eased.a, eased.window, h, path});
+        resolve_window({model, r.frames, held_contacts, std::max(0, eased.a - skate_context),
+                        eased.a, eased.window, h, path});
     if (!held) return;
     Candidate c;
     c.a = eased.a;

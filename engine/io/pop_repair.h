@@ -40,6 +40,7 @@ struct PopRepairOptions {
   // Windows short of a repair also re-solved with the pins held (io/pop_resolve.h): each eased
   // one, and the popping handle's path smoothed.
   bool resolve = true;
+  bool smooth = true;  // with `resolve`, the popping handle's path smoothed (the third kind)
 };
 
 struct PopRepair {

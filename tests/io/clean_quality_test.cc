@@ -84,16 +84,16 @@ const char* const kSunk =
     "the uncleaned motion's own depth where the floor lift (io/floor_lift.h) leaves a stretch as "
     "it was because each of its lifts would pop a handle (49_04 at 30 fps until a last try lifted "
     "its limbs without the root: its left foot 7.8 mm deep beside the right heel's worst step)";
-const char* const kLifted =
-    "the floor lift over a long sunk stretch (79_70 at 30 fps: 151 frames, 3.7 mm deep) on the "
-    "pins the second pass now keeps: the left fingertip's step at frame 117 rises by 6e-4; "
-    "neither pass alone raises it";
 const char* const kRounded =
-    "repaired to its uncleaned ratio on the frames (windows re-solved or smoothed with the pins "
-    "held, io/pop_resolve.h); the written file's rounded channels read up to 1e-3 over it";
+    "repaired on the frames to under its uncleaned ratio (33_01: L_Hand.fingertip at frame 409, "
+    "2e-5 under; 79_70: L_Hand.fingertip at 117, 6.5e-6 under); the written file's %.6f "
+    "channels (the root to a micrometre, against steps near the 1 mm floor) move each motion's "
+    "ratio there apart by up to 6e-4 (79_70: uncleaned 5.20219 -> 5.20174, cleaned 5.20219 -> "
+    "5.20231)";
 const char* const kEyes =
-    "its right ball repaired by a smoothed window (0.35 over before); left, Head.eyes at frame "
-    "338 reads 0.003 over its uncleaned ratio on the written file, not yet looked into";
+    "its right ball repaired by a smoothed window (0.35 over before); Head.eyes at frame 338 is "
+    "6.8e-6 under its uncleaned ratio on the frames, and the written file's rounded channels read "
+    "the uncleaned 7.54410 as 7.54153 and the cleaned 7.54409 as 7.54465 (3.1e-3 over)";
 const std::map<std::string, Known>& known() {
   static const std::map<std::string, Known> table = {
       {"02_04.bvh@120", {.pop = 0.36, .why = kSpike}},
@@ -102,7 +102,7 @@ const std::map<std::string, Known>& known() {
       {"07_01.bvh@120", {.pop = 0.05, .why = kSunk}},
       {"16_01.bvh@120", {.pop = 0.11, .why = kSpike}},
       {"33_01.bvh@30", {.pop = 0.01, .why = kRounded}},
-      {"79_70.bvh@30", {.pop = 0.01, .why = kLifted}},
+      {"79_70.bvh@30", {.pop = 0.01, .why = kRounded}},
   };
   return table;
 }
