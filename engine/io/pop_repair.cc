@@ -248,7 +248,7 @@ struct RepairRun {
         if (c.tier != 0 && options.resolve) resolve(h, c, pre, contacts, best, out);
         if (c.tier >= 0 && (best.tier < 0 || c.tier < best.tier)) best = std::move(c);
       }
-      if (best.tier != 0 && options.resolve && options.smooth) {
+      if (best.tier != 0 && options.smooth) {
         Candidate c;
         c.a = a;
         c.window = frame_range(r.frames, a, b);

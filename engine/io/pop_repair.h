@@ -38,9 +38,9 @@ struct PopRepairOptions {
   double sink = kRepairSink;    // metres, the depth a window's solids may reach
   double skate_step = kRepairSkateStep;  // metres, the longest contact step a window may give
   // Windows short of a repair also re-solved with the pins held (io/pop_resolve.h): each eased
-  // one, and the popping handle's path smoothed.
+  // one (`resolve`), and the window as it is with the popping handle's path smoothed (`smooth`).
   bool resolve = true;
-  bool smooth = true;  // with `resolve`, the popping handle's path smoothed (the third kind)
+  bool smooth = true;
 };
 
 struct PopRepair {

@@ -102,6 +102,7 @@ TEST(PopRepair, RefusesAWindowThatSinksIntoTheFloor) {
   for (int i = kStep; i < kFrames; ++i) cleaned.root[i].x += 0.06;
   PopRepairOptions eased;  // the eased windows alone (smoothed, the arm alone moves)
   eased.resolve = false;
+  eased.smooth = false;
   const PopRepair refused = repair_pops(h, cleaned, uncleaned, eased);
   PopRepairOptions deep = eased;
   deep.sink = 0.05;
@@ -132,6 +133,7 @@ TEST(PopRepair, RefusesAWindowThatSkatesPastTheBudget) {
     cleaned.root[i].x = h.rest_pose().root.x + (i >= kStep ? 0.028 : 0.0);
   PopRepairOptions eased;  // the eased windows alone: re-solved, the pins hold
   eased.resolve = false;
+  eased.smooth = false;
   PopRepairOptions loose = eased;  // any one step: the mean's budget alone
   loose.skate_step = 0.05;
   const PopRepair kept = repair_pops(h, cleaned, uncleaned, loose);
@@ -206,6 +208,7 @@ TEST(PopRepair, ReSolvesAWindowWithThePinsHeld) {
   const SampledFrames cleaned = pinned(dropped, uncleaned);
   PopRepairOptions eased;
   eased.resolve = false;
+  eased.smooth = false;
   const PopRepair refused = repair_pops(h, cleaned, uncleaned, eased);
   const PopRepair r = repair_pops(h, cleaned, uncleaned);
   const double before = ratio(cleaned, "R_Hand.fingertip"),
@@ -230,6 +233,45 @@ TEST(PopRepair, ReSolvesAWindowWithThePinsHeld) {
   EXPECT_EQ(r.frames.root.back(), cleaned.root.back());  // the drop eased in, not undone
   EXPECT_EQ(r.frames.rotations[size_t(kFrames - 1) * n + shin],
             cleaned.rotations[size_t(kFrames - 1) * n + shin]);
+}
+
+// The same drop with no eased window re-solved: the body stays dropped where the clean put it
+// and only the popping handle's path is smoothed over the window, its arm following it with the
+// feet held (io/pop_resolve.h `path`); with the smoothed kind off too, nothing repairs it. The
+// uncleaned body shifts 1 mm at frame 10 (every handle's ratio 1): standing dead still, the feet's
+// ratio would be 0 and the micrometres the held feet move by rise past it.
+TEST(PopRepair, SmoothsThePoppingHandlesPathWithThePinsHeld) {
+  const CharacterModel& h = humanoid();
+  SampledFrames uncleaned = fixtures::rest_frames(h, kFrames, kFps);
+  for (int i = 10; i < kFrames; ++i) uncleaned.root[i].x += 0.001;
+  SampledFrames dropped = uncleaned;
+  for (int i = kStep; i < kFrames; ++i) dropped.root[i].y -= 0.03;
+  const SampledFrames cleaned = pinned(dropped, uncleaned);
+  PopRepairOptions smoothed;
+  smoothed.resolve = false;
+  PopRepairOptions none = smoothed;
+  none.smooth = false;
+  const PopRepair r = repair_pops(h, cleaned, uncleaned, smoothed);
+  const PopRepair refused = repair_pops(h, cleaned, uncleaned, none);
+  const double before = ratio(cleaned, "R_Hand.fingertip"),
+               after = ratio(r.frames, "R_Hand.fingertip"),
+               alone = ratio(refused.frames, "R_Hand.fingertip");
+  std::cout << "[ figures  ] R_Hand.fingertip pop " << ratio(uncleaned, "R_Hand.fingertip")
+            << " uncleaned, " << before << " cleaned, " << after << " smoothed (" << r.smoothed_kept
+            << " of " << r.smoothed_tried << " smoothed kept, " << r.windows_kept << " of "
+            << r.windows_tried << " eased), " << alone << " without (" << refused.windows_kept
+            << " of " << refused.windows_tried << "); feet moved "
+            << 1000.0 * feet_apart(r.frames, cleaned) << " mm by the smoothing; largest rise "
+            << r.worst_rise_before << " -> " << r.worst_rise_after << "\n";
+  EXPECT_NEAR(ratio(uncleaned, "R_Hand.fingertip"), 1.0, 1e-6);
+  EXPECT_NEAR(before, 30.0, 0.5);
+  EXPECT_NEAR(alone, 30.0, 0.5);  // every eased window sinks the feet, and none is re-solved
+  EXPECT_EQ(refused.smoothed_tried, 0);
+  EXPECT_EQ(r.resolved_tried, 0);
+  EXPECT_GE(r.smoothed_kept, 1);
+  EXPECT_NEAR(after, 1.25, 0.05);                     // the drop spread over the window's steps
+  EXPECT_LT(feet_apart(r.frames, cleaned), 0.05e-3);  // the pins held
+  EXPECT_EQ(r.frames.root, cleaned.root);  // the drop kept: only the arm follows its path
 }
 
 TEST(PopRepair, MismatchedMotionsAreAClearError) {
