@@ -80,10 +80,6 @@ const char* const kSpike =
     "a capture step beside a pinned run: the same step the capture takes reads as a pop once the "
     "frames around it hold still (21_01's right ball at frame 104 at 30 fps: 14 and 15 mm out and "
     "back)";
-const char* const kSunk =
-    "the uncleaned motion's own depth where the floor lift (io/floor_lift.h) leaves a stretch as "
-    "it was because each of its lifts would pop a handle (49_04 at 30 fps until a last try lifted "
-    "its limbs without the root: its left foot 7.8 mm deep beside the right heel's worst step)";
 const char* const kRounded =
     "repaired on the frames to under its uncleaned ratio (33_01: L_Hand.fingertip at frame 409, "
     "2e-5 under; 79_70: L_Hand.fingertip at 117, 6.5e-6 under); the written file's %.6f "
@@ -94,13 +90,24 @@ const char* const kEyes =
     "its right ball repaired by a smoothed window (0.35 over before); Head.eyes at frame 338 is "
     "6.8e-6 under its uncleaned ratio on the frames, and the written file's rounded channels read "
     "the uncleaned 7.54410 as 7.54153 and the cleaned 7.54409 as 7.54465 (3.1e-3 over)";
+// The pop repair's windows around these, measured (issue 17): 16_01@120's heels pop together
+// (left at 128, right at 127) and each window easing, re-solving or smoothing one raises the
+// other, or the left ball (smoothed: 3.63 against its 3.34); 06_14@120's right ball and heel pop
+// at 191 together, each smoothed the other rises (6.12 against 5.96) and the heel's smoothed
+// windows sink a solid 7.7 to 38.8 mm; 07_01@120's right heel at 200 is free on every window,
+// eased it reaches 7.649 against the 7.639 a window must reach, and its smoothed windows sink a
+// solid 29.8 to 75.8 mm.
+const char* const kPaired =
+    "two handles popping at one step, each window that lowers one raising the other";
+const char* const kFreeHeel =
+    "a free heel whose eased windows fall short and whose smoothed ones sink the leg";
 const std::map<std::string, Known>& known() {
   static const std::map<std::string, Known> table = {
       {"02_04.bvh@120", {.pop = 0.36, .why = kSpike}},
       {"05_03.bvh@120", {.pop = 0.01, .why = kEyes}},
-      {"06_14.bvh@120", {.pop = 0.06, .why = kSpike}},
-      {"07_01.bvh@120", {.pop = 0.05, .why = kSunk}},
-      {"16_01.bvh@120", {.pop = 0.11, .why = kSpike}},
+      {"06_14.bvh@120", {.pop = 0.06, .why = kPaired}},
+      {"07_01.bvh@120", {.pop = 0.05, .why = kFreeHeel}},
+      {"16_01.bvh@120", {.pop = 0.11, .why = kPaired}},
       {"33_01.bvh@30", {.pop = 0.01, .why = kRounded}},
       {"79_70.bvh@30", {.pop = 0.01, .why = kRounded}},
   };
