@@ -14,12 +14,18 @@ namespace shaker {
 
 namespace {
 
-void number(std::string& s, double v) {
-  char buf[40];
-  if (std::abs(v) < 5e-7) v = 0.0;  // no "-0.000000"
-  std::snprintf(buf, sizeof buf, "%.6f", v);
+void number(std::string& s, double v, int decimals = 6) {
+  char buf[48];
+  if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;  // no "-0.000000"
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
   s += buf;
 }
+
+// The frames to the nanometre (metres, and degrees to 1e-8: 0.2 nm a metre out): at 1 um and
+// 1e-6 degrees a still foot's sub-millimetre steps, read back, moved pop ratios by up to 3e-3
+// (05_03's eyes at 120 fps), more than the clean's repairs leave between it and the capture.
+constexpr int kRootDecimals = 9;
+constexpr int kAngleDecimals = 8;
 
 void vec(std::string& s, const Vec3& v) {
   for (int k = 0; k < 3; ++k) {
@@ -92,14 +98,14 @@ std::string format_bvh(const CharacterModel& m, const SampledFrames& frames) {
   std::snprintf(buf, sizeof buf, "%.9g", 1.0 / frames.fps);
   s += buf;
   s += "\n";
-  s.reserve(s.size() + size_t(frames.frame_count) * (n * 3 + 3) * 12);
+  s.reserve(s.size() + size_t(frames.frame_count) * (n * 3 + 3) * 14);
   std::vector<Vec3> angles(n);  // each bodypart's previous frame's Euler angles
   for (int f = 0; f < frames.frame_count; ++f) {
     const Vec3& root = frames.root[f];
-    number(s, root.x);
+    number(s, root.x, kRootDecimals);
     for (int k = 1; k < 3; ++k) {
       s += ' ';
-      number(s, root[k]);
+      number(s, root[k], kRootDecimals);
     }
     for (int b = 0; b < n; ++b) {
       const Quat q = quat_exp(frames.rotations[size_t(f) * n + b]);
@@ -107,7 +113,7 @@ std::string format_bvh(const CharacterModel& m, const SampledFrames& frames) {
       const Vec3 e = angles[b] * kRadToDeg;
       for (const double v : {e.z, e.x, e.y}) {
         s += ' ';
-        number(s, v);
+        number(s, v, kAngleDecimals);
       }
     }
     s += '\n';

@@ -76,20 +76,11 @@ struct Known {
   const char* why = "";
 };
 constexpr double kSourceMargin = 0.5;  // mm (05_03 at 120 fps: 21.9 -> 22.4)
-const char* const kSpike =
-    "a capture step beside a pinned run: the same step the capture takes reads as a pop once the "
-    "frames around it hold still (21_01's right ball at frame 104 at 30 fps: 14 and 15 mm out and "
-    "back)";
-const char* const kRounded =
-    "repaired on the frames to under its uncleaned ratio (33_01: L_Hand.fingertip at frame 409, "
-    "2e-5 under; 79_70: L_Hand.fingertip at 117, 6.5e-6 under); the written file's %.6f "
-    "channels (the root to a micrometre, against steps near the 1 mm floor) move each motion's "
-    "ratio there apart by up to 6e-4 (79_70: uncleaned 5.20219 -> 5.20174, cleaned 5.20219 -> "
-    "5.20231)";
-const char* const kEyes =
-    "its right ball repaired by a smoothed window (0.35 over before); Head.eyes at frame 338 is "
-    "6.8e-6 under its uncleaned ratio on the frames, and the written file's rounded channels read "
-    "the uncleaned 7.54410 as 7.54153 and the cleaned 7.54409 as 7.54465 (3.1e-3 over)";
+// The written file's channels once read pop ratios up to 3e-3 off the frames' (%.6f: the root to
+// a micrometre, against steps near the 1 mm floor): 05_03@120's eyes, 33_01@30's and 79_70@30's
+// left fingertips, under their uncleaned ratios on the frames, read over them. The writer now
+// keeps nanometres (io/bvh_writer.cc).
+
 // The pop repair's windows around these, measured (issue 17): 16_01@120's heels pop together
 // (left at 128, right at 127) and each window easing, re-solving or smoothing one raises the
 // other, or the left ball (smoothed: 3.63 against its 3.34); 06_14@120's right ball and heel pop
@@ -103,12 +94,9 @@ const char* const kFreeHeel =
     "a free heel whose eased windows fall short and whose smoothed ones sink the leg";
 const std::map<std::string, Known>& known() {
   static const std::map<std::string, Known> table = {
-      {"05_03.bvh@120", {.pop = 0.01, .why = kEyes}},
       {"06_14.bvh@120", {.pop = 0.06, .why = kPaired}},
       {"07_01.bvh@120", {.pop = 0.05, .why = kFreeHeel}},
       {"16_01.bvh@120", {.pop = 0.11, .why = kPaired}},
-      {"33_01.bvh@30", {.pop = 0.01, .why = kRounded}},
-      {"79_70.bvh@30", {.pop = 0.01, .why = kRounded}},
   };
   return table;
 }

@@ -389,6 +389,24 @@ TEST(BvhWriter, RoundTripThroughOurOwnHierarchy) {
   }
 }
 
+TEST(BvhWriter, KeepsTheFramesToTheNanometre) {
+  // At a micrometre a still foot's sub-millimetre steps read back pop ratios 3e-3 off the frames'.
+  const CharacterModel& h = humanoid();
+  const int n = h.bodypart_count(), frames = 5;
+  SampledFrames f = fixtures::rest_frames(h, frames, 120.0);
+  for (int i = 0; i < frames; ++i) {
+    f.root[i] = Vec3(0.1234567891234 + 3.3e-7 * i, 0.9876543219876, -0.4444444444444);
+    f.rotations[size_t(i) * n + kLForearm] = Vec3(-0.7123456789123 + 4.4e-9 * i, 0.05, 0.0);
+  }
+  const BvhMotion m = parse_bvh(format_bvh(h, f), "fine.bvh");
+  const int forearm = m.find_joint("L_Forearm");
+  for (int i = 0; i < frames; ++i) {
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(m.frame(i)[k], f.root[i][k], 6e-10) << i << k;
+    const Quat want = quat_exp(f.rotations[size_t(i) * n + kLForearm]);
+    EXPECT_LT(angle_between(bvh_local_rotation(m, forearm, i), want), 5e-10) << i;
+  }
+}
+
 TEST(BvhWriter, RejectsFramesOfAnotherCharacter) {
   SampledFrames f;
   f.frame_count = 1;
