@@ -148,9 +148,10 @@ struct Repairer {
   }
 };
 
-// The written file's ratios move by up to ~1e-3 from the frames' (its rounded channels): a
-// repaired or raised ratio stays this far under the uncleaned one (02_06 at 120 fps: repaired to
-// its uncleaned 0.0 over, the file read 1.1e-4 over; 131_01: 7.3e-4).
+// A repaired or raised ratio stays this far under the uncleaned one. Set when the written file
+// kept a micrometre and read ratios up to ~1e-3 off the frames' (02_06 at 120 fps: repaired to its
+// uncleaned 0.0 over, the file read 1.1e-4 over; 131_01: 7.3e-4); io/bvh_writer.cc now keeps
+// nanometres, and the margin is kept as the repair's own slack.
 constexpr double kPopMargin = 2e-3;
 constexpr double kMinGain = 0.01;  // the least a window that only lowers a pop must lower it
 // A step's pop ratio reads the two steps either side; plants and contacts a longer stretch.
