@@ -99,6 +99,10 @@ Quat local_frame(const Joint& j, const double* d, Vec3* la) {
 void Kinematics::update(std::span<const double> dofs, bool moments) {
   const CharacterModel& m = *model_;
   const int n = m.bodypart_count();
+  // Per bodypart: whether its world frame can differ from the last update's (its DOFs or an
+  // ancestor's changed). One that cannot keeps its frame and axes: a solve holding most of the
+  // body recomputes only the joints it moves and their descendants.
+  bool moved[kMaxBodyparts];
   for (int i = 0; i < n; ++i) {
     const Bodypart& b = m.bodypart(i);
     const int first = m.first_dof(i), count = dof_count(b.joint.type);
@@ -106,8 +110,10 @@ void Kinematics::update(std::span<const double> dofs, bool moments) {
     DofAxis* ax = axes_.data() + first;
     const Vec3* la = local_axes_[i].data();
     // Bitwise: -0 and +0 give differently signed rotations.
-    if (!warm_ || std::memcmp(d, dofs_.data() + first, sizeof(double) * count) != 0)
-      pose_.rotations[i] = local_frame(b.joint, d, local_axes_[i].data());
+    moved[i] = !warm_ || std::memcmp(d, dofs_.data() + first, sizeof(double) * count) != 0;
+    if (moved[i]) pose_.rotations[i] = local_frame(b.joint, d, local_axes_[i].data());
+    if (b.parent >= 0) moved[i] = moved[i] || moved[b.parent];
+    if (!moved[i]) continue;
     const Quat& q = pose_.rotations[i];
     if (b.joint.type == JointType::kRigidBody) {
       pose_.root = Vec3(d[0], d[1], d[2]);

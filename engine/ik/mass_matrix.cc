@@ -30,23 +30,39 @@ bool is_ancestor_or_self(const CharacterModel& m, int ancestor, int b) {
 
 }  // namespace
 
-void diagonal_mass_matrix(const Kinematics& kin, std::span<double> out) {
+namespace {
+
+// M_dd for the DOFs of bodypart b that `live` accepts.
+template <class Live>
+void bodypart_diagonal(const Kinematics& kin, int b, std::span<double> out, Live live) {
   const CharacterModel& m = kin.model();
-  for (int b = 0; b < m.bodypart_count(); ++b) {
-    const SubtreeMoments& st = kin.subtree(b);
-    const int first = m.first_dof(b), count = dof_count(m.bodypart(b).joint.type);
-    Mat3 s(0.0);
-    bool have = false;
-    for (int d = first; d < first + count; ++d) {
-      const DofAxis& a = kin.axis(d);
-      if (a.translation) {
-        out[d] = st.mass * glm::dot(a.axis, a.axis);
-        continue;
-      }
-      if (!have) s = second_about(st, a.origin), have = true;
-      out[d] = angular_quad(s, a.axis, a.axis);
+  const SubtreeMoments& st = kin.subtree(b);
+  const int first = m.first_dof(b), count = dof_count(m.bodypart(b).joint.type);
+  Mat3 s(0.0);
+  bool have = false;
+  for (int d = first; d < first + count; ++d) {
+    if (!live(d)) continue;
+    const DofAxis& a = kin.axis(d);
+    if (a.translation) {
+      out[d] = st.mass * glm::dot(a.axis, a.axis);
+      continue;
     }
+    if (!have) s = second_about(st, a.origin), have = true;
+    out[d] = angular_quad(s, a.axis, a.axis);
   }
+}
+
+}  // namespace
+
+void diagonal_mass_matrix(const Kinematics& kin, std::span<double> out) {
+  for (int b = 0; b < kin.model().bodypart_count(); ++b)
+    bodypart_diagonal(kin, b, out, [](int) { return true; });
+}
+
+void diagonal_mass_matrix(const Kinematics& kin, std::span<double> out,
+                          std::span<const int> columns) {
+  for (int b = 0; b < kin.model().bodypart_count(); ++b)
+    bodypart_diagonal(kin, b, out, [&](int d) { return columns[d] >= 0; });
 }
 
 void full_mass_matrix(const Kinematics& kin, Eigen::Ref<Eigen::MatrixXd> out) {

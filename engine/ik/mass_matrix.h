@@ -13,6 +13,10 @@ namespace shaker::ik {
 
 // out[s] = M_ss for every native DOF of the actor (kin must be updated with moments).
 void diagonal_mass_matrix(const Kinematics& kin, std::span<double> out);
+// The same for the DOFs with a solve column (columns[s] >= 0) only, the rest of `out` untouched:
+// a solve holding most of the body pays for its live joints alone.
+void diagonal_mass_matrix(const Kinematics& kin, std::span<double> out,
+                          std::span<const int> columns);
 // The full symmetric dof_count × dof_count matrix.
 void full_mass_matrix(const Kinematics& kin, Eigen::Ref<Eigen::MatrixXd> out);
 

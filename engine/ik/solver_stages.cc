@@ -220,7 +220,7 @@ void build_objective(const SolverOptions& o, SolverWorkspace& w, const SolveStat
   for (int a = 0; a < s.actors; ++a) {
     const CharacterModel& m = *w.models[a];
     double diag[kMaxActorDofs];
-    diagonal_mass_matrix(w.kin[a], std::span<double>(diag, m.dof_count()));
+    diagonal_mass_matrix(w.kin[a], std::span<double>(diag, m.dof_count()), w.cols[a]);
     const bool refd = !w.ref[a].empty();
     if (refd) nearest_root_branch(m, w.dofs[a], w.ref[a]);
     for (int d = 0; d < m.dof_count(); ++d) {
