@@ -1,11 +1,12 @@
 // Every clip of the clip language in one include (thesis 4.3, appendix A), for code that builds
 // motion expressions: primitives, time-warp, space-warp, pivot, mirror, select, blend, mix,
-// repeater, hold, trajectory and composite, each with its make_* factory returning a ClipPtr
-// (the composite's a CompositePtr, which converts to one).
+// repeater, hold, trajectory, composite and frame cache, each with its make_* factory returning a
+// ClipPtr (the composite's a CompositePtr, which converts to one).
 #pragma once
 
 #include "clip/blend.h"                // IWYU pragma: export
 #include "clip/composite.h"            // IWYU pragma: export
+#include "clip/frame_cache.h"          // IWYU pragma: export
 #include "clip/hold.h"                 // IWYU pragma: export
 #include "clip/keyframed_primitive.h"  // IWYU pragma: export
 #include "clip/mirror.h"               // IWYU pragma: export

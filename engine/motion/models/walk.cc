@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "clip/composite.h"
+#include "clip/frame_cache.h"
 #include "core/error.h"
 #include "ik/position_constraints.h"
 #include "motion/base_motion_blend.h"
@@ -219,7 +220,9 @@ MotionModelOutput Walk::run(const ActionInputs& in, std::vector<BoundParameter> 
     const double end = i + 1 < p.pieces.size() ? w.span.end - 1e-9 : w.span.end;
     segments.emplace_back(w.clip, m.all_groups(), 0, TimeInterval{w.span.start, end});
   }
-  out.motion = make_composite(m, std::move(segments));
+  // The rough-cut is read at its frames by the toe rolls, the plants' keys and the constraint
+  // engine: sampled once there.
+  out.motion = make_frame_cache(make_composite(m, std::move(segments)), in.start.time, in.fps);
   // The end on a frame at or after the last piece's end (the composite holds its last pose).
   const double end = in.start.time + std::ceil((p.time - in.start.time) * in.fps - 1e-6) / in.fps;
   out.key_times = {{"start", in.start.time},
