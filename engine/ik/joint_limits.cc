@@ -79,22 +79,22 @@ bool activate_limits(const CharacterModel& model, LimitActivation& s) {
   return added;
 }
 
+bool clamp_bodypart_dofs(const CharacterModel& model, int bodypart, std::span<double> dofs) {
+  const Joint& j = model.bodypart(bodypart).joint;
+  double* d = dofs.data() + model.first_dof(bodypart);
+  if (j.type != JointType::kRigidBody)
+    return joint_clamp(j, std::span<double>(d, dof_count(j.type)));
+  const Vec3 v(d[3], d[4], d[5]);
+  const double len = glm::length(v);
+  if (!(len > kPi)) return false;
+  // The same rotation by the shorter way round.
+  const Vec3 u = v * (1.0 - 2.0 * kPi / len);
+  d[3] = u.x, d[4] = u.y, d[5] = u.z;
+  return true;
+}
+
 void clamp_dofs(const CharacterModel& model, std::span<double> dofs) {
-  for (int b = 0; b < model.bodypart_count(); ++b) {
-    const Joint& j = model.bodypart(b).joint;
-    double* d = dofs.data() + model.first_dof(b);
-    if (j.type == JointType::kRigidBody) {
-      const Vec3 v(d[3], d[4], d[5]);
-      const double len = glm::length(v);
-      if (len > kPi) {
-        // The same rotation by the shorter way round.
-        const Vec3 u = v * (1.0 - 2.0 * kPi / len);
-        d[3] = u.x, d[4] = u.y, d[5] = u.z;
-      }
-      continue;
-    }
-    joint_clamp(j, std::span<double>(d, dof_count(j.type)));
-  }
+  for (int b = 0; b < model.bodypart_count(); ++b) clamp_bodypart_dofs(model, b, dofs);
 }
 
 bool leave_straight_limbs(const CharacterModel& m, const std::vector<char>& live, double margin,

@@ -39,6 +39,8 @@ bool activate_limits(const CharacterModel& model, LimitActivation& s);
 // Clamps every joint's rotational DOFs into its limits and keeps the root's rotation vector
 // within the principal range (|v| <= pi).
 void clamp_dofs(const CharacterModel& model, std::span<double> dofs);
+// The same for one bodypart's DOFs; true when it changed any.
+bool clamp_bodypart_dofs(const CharacterModel& model, int bodypart, std::span<double> dofs);
 
 // Moves live hinges and elbow bends that sit on a limit `margin` inside it (or to mid-range
 // for a narrower range); returns true if any moved. The straight knee or elbow is a singular

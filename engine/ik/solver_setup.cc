@@ -58,6 +58,7 @@ void set_up_columns(std::span<const IkActor> actors, SolverWorkspace& w, SolveSt
   w.dofs.resize(na);
   w.ref.resize(na);
   w.cols.resize(na);
+  w.settled.resize(na);
   w.col_ptr.resize(na);
   w.col_actor.clear();
   w.col_dof.clear();
@@ -82,6 +83,12 @@ void set_up_columns(std::span<const IkActor> actors, SolverWorkspace& w, SolveSt
       w.cols[a][d] = int(w.col_actor.size());
       w.col_actor.push_back(a);
       w.col_dof.push_back(d);
+    }
+    w.settled[a].assign(size_t(m.bodypart_count()), kHeld);
+    for (int b = 0; b < m.bodypart_count(); ++b) {
+      const int first = m.first_dof(b), count = dof_count(m.bodypart(b).joint.type);
+      for (int d = first; d < first + count; ++d)
+        if (w.cols[a][d] >= 0) w.settled[a][b] = kLive;
     }
     w.col_ptr[a] = w.cols[a].data();
   }

@@ -299,7 +299,15 @@ void predict_goal_progress(const SolverWorkspace& w, SolveState& s) {
 
 void integrate(SolverWorkspace& w, const SolveState& s) {
   for (int c = 0; c < s.columns; ++c) w.dofs[w.col_actor[c]][w.col_dof[c]] += w.qdot[c];
-  for (int a = 0; a < s.actors; ++a) clamp_dofs(*w.models[a], w.dofs[a]);
+  for (int a = 0; a < s.actors; ++a) {
+    const CharacterModel& m = *w.models[a];
+    std::vector<char>& state = w.settled[a];
+    for (int b = 0; b < m.bodypart_count(); ++b) {
+      if (state[b] == kSettled) continue;
+      const bool moved = clamp_bodypart_dofs(m, b, w.dofs[a]);
+      if (state[b] == kHeld && !moved) state[b] = kSettled;
+    }
+  }
 }
 
 }  // namespace shaker::ik

@@ -23,11 +23,16 @@
 
 namespace shaker::ik {
 
+enum : char { kHeld = 0, kSettled = 1, kLive = 2 };
+
 struct SolverWorkspace {
   std::vector<Kinematics> kin;
   std::vector<const Kinematics*> kin_ptr;
   std::vector<std::vector<double>> dofs, ref;
   std::vector<std::vector<int>> cols;
+  // Per actor and bodypart: kLive, kHeld, or kSettled (held, and its last clamp changed nothing:
+  // its DOFs stay as they are for the rest of the solve, so clamping them again is skipped).
+  std::vector<std::vector<char>> settled;
   std::vector<const int*> col_ptr;
   std::vector<int> col_actor, col_dof;
   std::vector<const CharacterModel*> models;
