@@ -220,7 +220,7 @@ void build_objective(const SolverOptions& o, SolverWorkspace& w, const SolveStat
   for (int a = 0; a < s.actors; ++a) {
     const CharacterModel& m = *w.models[a];
     double diag[kMaxActorDofs];
-    diagonal_mass_matrix(w.kin[a], std::span<double>(diag, m.dof_count()));
+    diagonal_mass_matrix(w.kin[a], std::span<double>(diag, m.dof_count()), w.cols[a]);
     const bool refd = !w.ref[a].empty();
     if (refd) nearest_root_branch(m, w.dofs[a], w.ref[a]);
     for (int d = 0; d < m.dof_count(); ++d) {
@@ -299,7 +299,15 @@ void predict_goal_progress(const SolverWorkspace& w, SolveState& s) {
 
 void integrate(SolverWorkspace& w, const SolveState& s) {
   for (int c = 0; c < s.columns; ++c) w.dofs[w.col_actor[c]][w.col_dof[c]] += w.qdot[c];
-  for (int a = 0; a < s.actors; ++a) clamp_dofs(*w.models[a], w.dofs[a]);
+  for (int a = 0; a < s.actors; ++a) {
+    const CharacterModel& m = *w.models[a];
+    std::vector<char>& state = w.settled[a];
+    for (int b = 0; b < m.bodypart_count(); ++b) {
+      if (state[b] == kSettled) continue;
+      const bool moved = clamp_bodypart_dofs(m, b, w.dofs[a]);
+      if (state[b] == kHeld && !moved) state[b] = kSettled;
+    }
+  }
 }
 
 }  // namespace shaker::ik
