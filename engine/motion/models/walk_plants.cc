@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "clip/space_warp.h"
+#include "ik/constraint_engine.h"
 #include "ik/position_constraints.h"
 #include "ik/solver.h"
 #include "motion/goal_warp.h"
@@ -57,8 +58,11 @@ std::vector<std::vector<Vec3>> plant_offsets(const CharacterModel& m, const Clip
       sampled[b] = 1;
       sharing.push_back(b);
     }
+    // Only the chains up to the plants' handles: the rest of the pose is never read.
+    GroupSet chains = kNoGroups;
+    for (size_t b : sharing) chains |= ik::chain_groups(m, invariants[members[b]].handle.bodypart);
     for (double t = s.start; t <= s.end + 1e-9; t += 1.0 / 60.0) {
-      motion.pose(t, p);
+      motion.evaluate(t, chains & motion.defined_groups(t), p);
       for (size_t b : sharing) {
         const ActionInvariant& inv = invariants[members[b]];
         out[b].push_back(world_point(m, p, inv.handle.bodypart, inv.handle.point) - inv.point);
