@@ -414,7 +414,12 @@ ClipPtr cap_toe_roll(const CharacterModel& m, const ClipPtr& motion,
       const Pose reference = p;
       ik::IkActor actor{&m, p, &reference, ik::live_dofs(m, groups)};
       solver.solve(std::span(&actor, 1), nails, t);
-      capped.push_back({t, groups, actor.pose, i.start, foot, inv.point});
+      capped.push_back({.time = t,
+                        .groups = groups,
+                        .pose = actor.pose,
+                        .from = i.start,
+                        .foot = foot,
+                        .ball = inv.point});
     }
   }
   if (capped.empty()) return motion;
